@@ -1,0 +1,23 @@
+# The harness: world, rig, robot, primary-LiDAR stand-in, scenarios, CLI.
+# Depends on the SDK and the renderers; nothing in sdk/ depends on it.
+
+add_library(vireloc_sim_base INTERFACE)
+target_include_directories(vireloc_sim_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(vireloc_sim_base INTERFACE VIRELOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(vireloc_sim_base INTERFACE vireloc yaml-cpp nlohmann_json::nlohmann_json)
+
+vireloc_module(NAME vireloc_sim_world DIR world
+  PUBLIC_DEPS vireloc_sim_base vireloc_render_common PRIVATE_DEPS assimp::assimp)
+vireloc_module(NAME vireloc_sim_rig DIR rig
+  PUBLIC_DEPS vireloc_sim_world vireloc_embree vireloc_osmesa)
+vireloc_module(NAME vireloc_sim_localizer DIR localizer
+  PUBLIC_DEPS vireloc_sim_rig)
+vireloc_module(NAME vireloc_sim_scenario DIR scenario
+  PUBLIC_DEPS vireloc_sim_localizer)
+
+file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cpp)
+add_executable(vireloc_cli ${cli_sources})
+target_link_libraries(vireloc_cli PRIVATE vireloc_sim_scenario)
+set_target_properties(vireloc_cli PROPERTIES OUTPUT_NAME vireloc
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+vireloc_warnings(vireloc_cli)

@@ -1,0 +1,20 @@
+# Benchmarks: one executable per *_bench.cpp, each printing one JSON object per line.
+# ci/bench.sh runs them all; they are not ctest tests (timing belongs here, not in tests).
+set(VIRELOC_BENCH_DEPS_sdk vireloc)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(source ${bench_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE VIRELOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    VIRELOC_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(name MATCHES "^sim_" AND VIRELOC_BUILD_SIM)
+    target_link_libraries(${name} PRIVATE vireloc_sim_scenario)
+  elseif(name MATCHES "^sim_")
+    set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
+  else()
+    target_link_libraries(${name} PRIVATE vireloc)
+  endif()
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+  list(APPEND VIRELOC_BENCHES ${name})
+endforeach()

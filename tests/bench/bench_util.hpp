@@ -1,0 +1,35 @@
+// Timing helpers for the benchmarks: run a callable repeatedly, report the median
+// (these machines are shared and noisy), and print one JSON object per line.
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace vireloc::bench {
+
+// Median wall time of `repeats` calls of `fn`, in milliseconds.
+inline double MedianMs(int repeats, const std::function<void()>& fn) {
+  std::vector<double> samples;
+  samples.reserve(repeats);
+  for (int i = 0; i < repeats; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    fn();
+    const auto stop = std::chrono::steady_clock::now();
+    samples.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
+  }
+  std::nth_element(samples.begin(), samples.begin() + samples.size() / 2, samples.end());
+  return samples[samples.size() / 2];
+}
+
+// Prints {"name": value, <extra>} on one line; `extra` is pre-formatted JSON members.
+inline void PrintJson(const std::string& name, double value, const std::string& extra = "") {
+  std::printf("{\"%s\": %.6g%s%s}\n", name.c_str(), value, extra.empty() ? "" : ", ",
+              extra.c_str());
+  std::fflush(stdout);
+}
+
+}  // namespace vireloc::bench

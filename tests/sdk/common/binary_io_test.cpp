@@ -1,0 +1,59 @@
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "common/atomic_file.hpp"
+#include "common/binary_io.hpp"
+
+using vireloc::internal::ByteReader;
+using vireloc::internal::ByteWriter;
+
+TEST_CASE("Crc32 matches the IEEE check value") {
+  const char* text = "123456789";
+  CHECK(vireloc::internal::Crc32(reinterpret_cast<const std::uint8_t*>(text), 9) == 0xCBF43926u);
+}
+
+TEST_CASE("ByteReader reads back what ByteWriter wrote and reports truncation") {
+  ByteWriter writer;
+  writer.Put<std::uint32_t>(0xDEADBEEF);
+  writer.Put<double>(2.5);
+  writer.PutString("keyframes");
+  const auto& bytes = writer.bytes();
+
+  ByteReader reader(bytes.data(), bytes.size(), "test");
+  std::uint32_t word = 0;
+  double real = 0;
+  std::string text;
+  REQUIRE(reader.Get(&word).ok());
+  REQUIRE(reader.Get(&real).ok());
+  REQUIRE(reader.GetString(&text).ok());
+  CHECK(word == 0xDEADBEEF);
+  CHECK(real == 2.5);
+  CHECK(text == "keyframes");
+  CHECK(reader.remaining() == 0);
+
+  ByteReader short_reader(bytes.data(), bytes.size() - 3, "short.bin");
+  REQUIRE(short_reader.Get(&word).ok());
+  REQUIRE(short_reader.Get(&real).ok());
+  const auto status = short_reader.GetString(&text);
+  REQUIRE_FALSE(status.ok());
+  CHECK(status.message().find("short.bin: truncated") != std::string::npos);
+}
+
+TEST_CASE("WriteFileAtomically replaces the file and leaves no temporary behind") {
+  const auto dir = std::filesystem::temp_directory_path() / "vireloc_atomic_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "map.bin").string();
+  REQUIRE(vireloc::internal::WriteFileAtomically(path, {1, 2, 3}).ok());
+  REQUIRE(vireloc::internal::WriteFileAtomically(path, {4, 5}).ok());
+  auto read = vireloc::internal::ReadWholeFile(path);
+  REQUIRE(read.ok());
+  CHECK(read.value() == std::vector<std::uint8_t>{4, 5});
+  CHECK(std::distance(std::filesystem::directory_iterator(dir), {}) == 1);
+
+  const auto missing = vireloc::internal::WriteFileAtomically((dir / "no/such/dir/x").string(), {1});
+  CHECK_FALSE(missing.ok());
+  std::filesystem::remove_all(dir);
+}
