@@ -1,8 +1,30 @@
-// vireloc command-line entry point; subcommands are registered as they land.
+// vireloc command-line entry point: dispatches to the subcommands in commands.cpp.
 #include <cstdio>
-#include <cstring>
+#include <string>
+
+#include "sim/cli/commands.hpp"
+
+namespace {
+
+void PrintUsage() {
+  std::fprintf(stderr, "usage: vireloc <command> [args]\n\ncommands:\n");
+  for (const auto& command : vireloc::cli::AllCommands()) {
+    std::fprintf(stderr, "  %-12s %s\n", command.name, command.summary);
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  std::fprintf(stderr, "usage: vireloc <command> [args]\n");
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    PrintUsage();
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string name = argv[1];
+  for (const auto& command : vireloc::cli::AllCommands()) {
+    if (name == command.name) return command.run(vireloc::cli::Args(argv + 2, argv + argc));
+  }
+  std::fprintf(stderr, "vireloc: unknown command '%s'\n", name.c_str());
+  PrintUsage();
   return 2;
 }
