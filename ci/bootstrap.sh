@@ -10,7 +10,7 @@ PACKAGES=(
   libopencv-dev libeigen3-dev libceres-dev libembree-dev libosmesa6-dev
   libassimp-dev libompl-dev libboost-serialization-dev libboost-filesystem-dev
   libboost-system-dev catch2 nlohmann-json3-dev libyaml-cpp-dev
-  sweethome3d-furniture plasma-workspace-wallpapers opencv-doc unzip
+  sweethome3d-furniture plasma-workspace-wallpapers opencv-doc mate-backgrounds unzip
 )
 
 missing=()
