@@ -1,0 +1,73 @@
+// ObjectMapper: builds the object map during a mapping session. Each frame brings a
+// camera's detections and the robot pose X_WB from the primary (LiDAR) SLAM; there is
+// no visual odometry. Detections are associated per camera with the object tracks by
+// label and IoU (Hungarian assignment) — against the track's last box and, once the
+// object exists in 3D, against its projected ellipsoid, which survives fast turns and
+// objects leaving and re-entering a narrow field of view. A track seen often enough
+// over a wide enough span of viewing directions becomes a sphere (triangulated box
+// centres) and is then refined into an ellipsoid with Ceres as observations arrive.
+// Not thread-safe: call from one thread; BuildMap() copies, so the map it returns can
+// be used elsewhere while mapping goes on.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "vireloc/detection.hpp"
+#include "vireloc/image.hpp"
+#include "vireloc/object_map.hpp"
+
+namespace vireloc {
+
+struct ObjectMapperOptions {
+  double min_confidence = 0.3;         // weaker detections are ignored
+  double min_association_iou = 0.1;    // below this a detection starts a new track
+  int max_missed_frames = 10;          // last-box association only within this many frames
+  int min_init_observations = 10;      // before a track is triangulated
+  double min_view_span_deg = 10.0;     // spread of viewing directions at the object
+  double max_init_reprojection_px = 100.0;  // box centres vs triangulated centre
+  double min_init_depth_m = 0.1;       // the centre must lie this far in front of every view
+  int refine_every_observations = 5;   // re-run Ceres after this many new observations
+  int max_refine_observations = 60;    // evenly subsampled beyond this (bounds the cost)
+  double border_margin_px = 2.0;       // box edges this close to the image edge are cut
+  int min_map_observations = 10;       // objects with fewer stay out of BuildMap()
+  double merge_center_ratio = 0.5;     // same-label objects closer than this x the
+                                       // larger mean semi-axis are merged into one
+};
+
+// Range checks; the message names the field, the value and the rule.
+Status Validate(const ObjectMapperOptions& options);
+
+// What happened to one object candidate (for reports and tests).
+struct ObjectTrackInfo {
+  int id = 0;
+  std::string label;
+  int observation_count = 0;
+  bool reconstructed = false;  // has an ellipsoid
+  Ellipsoid ellipsoid;         // valid when reconstructed
+};
+
+class ObjectMapper {
+ public:
+  static Result<std::unique_ptr<ObjectMapper>> Create(const ObjectMapperOptions& options);
+  ~ObjectMapper();
+
+  // Adds one camera frame: `camera` (its id, intrinsics and X_BC), the robot pose
+  // X_WB at the frame's timestamp, and the frame's detections. Returns, for each
+  // detection, the id of the object it was associated with (-1 when ignored for low
+  // confidence or an invalid box). Errors on invalid intrinsics or a non-finite pose.
+  Result<std::vector<int>> AddFrame(const CameraInfo& camera, const Pose& X_WB,
+                                    const std::vector<Detection>& detections);
+
+  // Every object candidate so far, reconstructed or not, by id.
+  std::vector<ObjectTrackInfo> Tracks() const;
+  // The reconstructed objects with at least min_map_observations observations.
+  ObjectMap BuildMap() const;
+
+ private:
+  struct Impl;
+  explicit ObjectMapper(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vireloc

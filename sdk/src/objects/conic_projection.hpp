@@ -1,0 +1,82 @@
+// Closed-form projection of an ellipsoid to the box of its image ellipse, templated
+// so Ceres can differentiate it with Jets (the ellipsoid refiner differentiates by
+// the ellipsoid, the camera-pose refiner by the camera).
+//
+// With M = P X_WO (3x4; P = K [R_CW | t_CW]) and Q*_O = diag(a^2, b^2, c^2, -1),
+// the dual conic is C* = M Q*_O M^T. A vertical image line x = u is the homogeneous
+// line l = (1, 0, -u); it is tangent to the ellipse when l^T C* l = 0, a quadratic
+// in u whose two roots are the box's left and right edges (rows likewise).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "vireloc/detection.hpp"
+
+namespace vireloc::internal {
+
+// C* = M diag(a^2, b^2, c^2, -1) M^T for the 3x4 matrix M = P X_WO.
+template <typename T>
+Eigen::Matrix<T, 3, 3> DualConicOf(const Eigen::Matrix<T, 3, 4>& M, const T& a, const T& b,
+                                   const T& c) {
+  Eigen::Matrix<T, 3, 3> C;
+  const T sq[3] = {a * a, b * b, c * c};
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i; j < 3; ++j) {
+      T v = -M(i, 3) * M(j, 3);
+      for (int k = 0; k < 3; ++k) v += sq[k] * M(i, k) * M(j, k);
+      C(i, j) = v;
+      C(j, i) = v;
+    }
+  }
+  return C;
+}
+
+// Box edges {x_min, y_min, x_max, y_max} of the ellipse with dual conic C. Returns
+// false when C is no ellipse in front of the camera: C(2,2) must be negative (the
+// principal plane misses the ellipsoid) and both discriminants positive. `eps`
+// keeps square roots differentiable near degeneracy.
+template <typename T>
+bool BoxOfDualConic(const Eigen::Matrix<T, 3, 3>& C, T box[4]) {
+  using std::sqrt;
+  if (!(C(2, 2) < T(0))) return false;
+  const T disc_x = C(0, 2) * C(0, 2) - C(0, 0) * C(2, 2);
+  const T disc_y = C(1, 2) * C(1, 2) - C(1, 1) * C(2, 2);
+  if (!(disc_x > T(0)) || !(disc_y > T(0))) return false;
+  const T sx = sqrt(disc_x);
+  const T sy = sqrt(disc_y);
+  // C(2,2) < 0, so (C02 + s) / C22 is the smaller root.
+  box[0] = (C(0, 2) + sx) / C(2, 2);
+  box[2] = (C(0, 2) - sx) / C(2, 2);
+  box[1] = (C(1, 2) + sy) / C(2, 2);
+  box[3] = (C(1, 2) - sy) / C(2, 2);
+  return true;
+}
+
+// P = K [R_CW | t_CW] as a 3x4 matrix from intrinsics in pixels.
+inline Eigen::Matrix<double, 3, 4> ProjectionMatrix(double fx, double fy, double cx, double cy,
+                                                    const Eigen::Matrix3d& R_CW,
+                                                    const Eigen::Vector3d& t_CW) {
+  Eigen::Matrix3d K;
+  K << fx, 0, cx, 0, fy, cy, 0, 0, 1;
+  Eigen::Matrix<double, 3, 4> Rt;
+  Rt << R_CW, t_CW;
+  return K * Rt;
+}
+
+// Which box edges of a detection are real object boundaries: an edge within
+// `margin_px` of the image border may be the border cutting the object off.
+struct EdgeMask {
+  bool use[4] = {true, true, true, true};  // x_min, y_min, x_max, y_max
+  int count() const { return use[0] + use[1] + use[2] + use[3]; }
+};
+
+inline EdgeMask UncutEdges(const BoxPx& box, int width_px, int height_px, double margin_px) {
+  EdgeMask m;
+  m.use[0] = box.x_min_px > -0.5 + margin_px;
+  m.use[1] = box.y_min_px > -0.5 + margin_px;
+  m.use[2] = box.x_max_px < width_px - 0.5 - margin_px;
+  m.use[3] = box.y_max_px < height_px - 0.5 - margin_px;
+  return m;
+}
+
+}  // namespace vireloc::internal

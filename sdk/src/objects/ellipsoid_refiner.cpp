@@ -1,0 +1,124 @@
+// Ceres problem: parameters centre_W (3), angle-axis of R_WO (3), log semi-axes (3).
+// Log axes keep the axes positive without bounds constraints.
+#include "objects/ellipsoid_refiner.hpp"
+
+#include <cmath>
+#include <string>
+
+#include <ceres/ceres.h>
+#include <ceres/rotation.h>
+
+#include "objects/conic_projection.hpp"
+
+namespace vireloc::internal {
+namespace {
+
+struct BoxBoundsResidual {
+  BoxBoundsResidual(const Eigen::Matrix<double, 3, 4>& P, const BoxPx& box, EdgeMask mask)
+      : P(P), mask(mask) {
+    target[0] = box.x_min_px;
+    target[1] = box.y_min_px;
+    target[2] = box.x_max_px;
+    target[3] = box.y_max_px;
+  }
+
+  template <typename T>
+  bool operator()(const T* center, const T* rotation, const T* log_axes, T* residuals) const {
+    T R[9];  // column-major
+    ceres::AngleAxisToRotationMatrix(rotation, R);
+    Eigen::Matrix<T, 3, 4> M;
+    const Eigen::Matrix<T, 3, 3> P3 = P.leftCols<3>().cast<T>();
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Matrix<T, 3, 1> axis(R[3 * k], R[3 * k + 1], R[3 * k + 2]);
+      M.col(k) = P3 * axis;
+    }
+    const Eigen::Matrix<T, 3, 1> c(center[0], center[1], center[2]);
+    M.col(3) = P3 * c + P.col(3).cast<T>();
+    using std::exp;
+    const Eigen::Matrix<T, 3, 3> C =
+        DualConicOf<T>(M, exp(log_axes[0]), exp(log_axes[1]), exp(log_axes[2]));
+    T box[4];
+    if (!BoxOfDualConic<T>(C, box)) return false;
+    for (int e = 0; e < 4; ++e) residuals[e] = mask.use[e] ? box[e] - T(target[e]) : T(0.0);
+    return true;
+  }
+
+  Eigen::Matrix<double, 3, 4> P;
+  EdgeMask mask;
+  double target[4];
+};
+
+Eigen::Matrix<double, 3, 4> ProjectionOf(const ObjectObservation& v) {
+  const Pose X_CW = v.X_WC.inverse();
+  return ProjectionMatrix(v.intrinsics.fx_px, v.intrinsics.fy_px, v.intrinsics.cx_px,
+                          v.intrinsics.cy_px, X_CW.linear(), X_CW.translation());
+}
+
+}  // namespace
+
+Result<Ellipsoid> RefineEllipsoid(const Ellipsoid& initial,
+                                  const std::vector<ObjectObservation>& views,
+                                  const EllipsoidRefineOptions& options,
+                                  EllipsoidRefineSummary* summary) {
+  double center[3] = {initial.center_W.x(), initial.center_W.y(), initial.center_W.z()};
+  double rotation[3];
+  const Eigen::Matrix3d R0 = initial.R_WO;
+  ceres::RotationMatrixToAngleAxis(ceres::ColumnMajorAdapter3x3(R0.data()), rotation);
+  double log_axes[3];
+  for (int k = 0; k < 3; ++k) log_axes[k] = std::log(initial.semi_axes_m[k]);
+
+  ceres::Problem::Options problem_options;
+  problem_options.loss_function_ownership = ceres::TAKE_OWNERSHIP;
+  ceres::Problem problem(problem_options);
+  int used = 0;
+  int edges = 0;
+  for (const ObjectObservation& v : views) {
+    if (!ProjectEllipsoid(initial, v.intrinsics, v.X_WC).ok()) continue;
+    const EdgeMask mask =
+        UncutEdges(v.box, v.intrinsics.width_px, v.intrinsics.height_px, options.border_margin_px);
+    if (mask.count() == 0) continue;
+    auto* cost = new ceres::AutoDiffCostFunction<BoxBoundsResidual, 4, 3, 3, 3>(
+        new BoxBoundsResidual(ProjectionOf(v), v.box, mask));
+    problem.AddResidualBlock(cost, new ceres::HuberLoss(options.huber_px), center, rotation,
+                             log_axes);
+    ++used;
+    edges += mask.count();
+  }
+  if (used < 3) {
+    return Status::Error("ellipsoid refine: " + std::to_string(used) +
+                         " usable views, need >= 3");
+  }
+  ceres::Solver::Options solver_options;
+  solver_options.linear_solver_type = ceres::DENSE_QR;
+  solver_options.max_num_iterations = options.max_iterations;
+  solver_options.num_threads = 1;
+  solver_options.logging_type = ceres::SILENT;
+  solver_options.minimizer_progress_to_stdout = false;
+  ceres::Solver::Summary solver_summary;
+  ceres::Solve(solver_options, &problem, &solver_summary);
+  if (!solver_summary.IsSolutionUsable()) {
+    return Status::Error("ellipsoid refine: Ceres found no usable solution: " +
+                         solver_summary.message);
+  }
+  Ellipsoid out;
+  out.center_W = Eigen::Vector3d(center[0], center[1], center[2]);
+  ceres::AngleAxisToRotationMatrix(rotation, ceres::ColumnMajorAdapter3x3(out.R_WO.data()));
+  for (int k = 0; k < 3; ++k) out.semi_axes_m[k] = std::exp(log_axes[k]);
+  if (!out.semi_axes_m.allFinite() || out.semi_axes_m.maxCoeff() > options.max_axis_m) {
+    return Status::Error("ellipsoid refine: semi-axes grew implausibly large");
+  }
+  for (const ObjectObservation& v : views) {
+    if (out.Contains(v.X_WC.translation())) {
+      return Status::Error("ellipsoid refine: a camera ended up inside the ellipsoid");
+    }
+  }
+  if (summary != nullptr) {
+    summary->views_used = used;
+    summary->iterations = static_cast<int>(solver_summary.iterations.size());
+    summary->initial_rms_px = std::sqrt(2.0 * solver_summary.initial_cost / edges);
+    summary->final_rms_px = std::sqrt(2.0 * solver_summary.final_cost / edges);
+  }
+  return out;
+}
+
+}  // namespace vireloc::internal

@@ -1,0 +1,46 @@
+// Refines an ellipsoid's nine parameters (centre, orientation, three semi-axes) on its
+// observations with Ceres.
+//
+// Cost: the box-bounds residual (QuadricSLAM-style): for each view, the four edges of
+// the tight box around the projected ellipse C* = P Q* P^T, in closed form, minus the
+// detection box's edges, in pixels. Why this rather than an ellipse-to-ellipse
+// distance (Wasserstein, Bhattacharyya) against the ellipse inscribed in the box: the
+// detector measures a box, not an ellipse, and an object seen at an angle fills its
+// box unlike its inscribed ellipse, so an inscribed-ellipse cost is biased by
+// construction; box edges are also what the image border cuts, so a cut edge can
+// simply be left out, which an ellipse distance cannot do. A Huber loss caps the pull
+// of a bad box.
+#pragma once
+
+#include <vector>
+
+#include "objects/object_observation.hpp"
+#include "vireloc/ellipsoid.hpp"
+#include "vireloc/status.hpp"
+
+namespace vireloc::internal {
+
+struct EllipsoidRefineOptions {
+  double border_margin_px = 2.0;  // edges this close to the image border are left out
+  double huber_px = 4.0;          // residuals above this count linearly
+  int max_iterations = 40;
+  double max_axis_m = 20.0;       // an ellipsoid growing beyond this is rejected
+};
+
+struct EllipsoidRefineSummary {
+  int views_used = 0;
+  int iterations = 0;
+  double initial_rms_px = 0.0;
+  double final_rms_px = 0.0;
+};
+
+// Starts from `initial` (a sphere from InitializeSphere, or the last refinement).
+// Views where `initial` does not project to an ellipse are left out. Fails with
+// fewer than 3 usable views, when Ceres finds no usable solution, or when the result
+// is implausible (an axis above max_axis_m, or a camera inside it).
+Result<Ellipsoid> RefineEllipsoid(const Ellipsoid& initial,
+                                  const std::vector<ObjectObservation>& views,
+                                  const EllipsoidRefineOptions& options,
+                                  EllipsoidRefineSummary* summary = nullptr);
+
+}  // namespace vireloc::internal

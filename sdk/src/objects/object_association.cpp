@@ -1,0 +1,29 @@
+#include "objects/object_association.hpp"
+
+#include <algorithm>
+
+#include "objects/hungarian.hpp"
+
+namespace vireloc::internal {
+
+std::vector<int> AssociateDetections(const std::vector<Detection>& detections,
+                                     const std::vector<AssociationCandidate>& candidates,
+                                     double min_iou) {
+  constexpr double kForbidden = 1e9;
+  Eigen::MatrixXd cost = Eigen::MatrixXd::Constant(
+      static_cast<Eigen::Index>(detections.size()), static_cast<Eigen::Index>(candidates.size()),
+      kForbidden);
+  for (std::size_t i = 0; i < detections.size(); ++i) {
+    for (std::size_t j = 0; j < candidates.size(); ++j) {
+      const AssociationCandidate& c = candidates[j];
+      if (c.label != detections[i].label) continue;
+      double iou = 0.0;
+      if (c.last_box) iou = std::max(iou, IoU(*c.last_box, detections[i].box));
+      if (c.projected_box) iou = std::max(iou, IoU(*c.projected_box, detections[i].box));
+      if (iou >= min_iou) cost(i, j) = 1.0 - iou;
+    }
+  }
+  return SolveAssignment(cost, kForbidden);
+}
+
+}  // namespace vireloc::internal

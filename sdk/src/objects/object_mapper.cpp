@@ -1,0 +1,273 @@
+// ObjectMapper: association per camera, then per object candidate the life cycle
+// "track -> sphere -> ellipsoid", refitted every few observations.
+#include "vireloc/object_mapper.hpp"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "objects/ellipsoid_refiner.hpp"
+#include "objects/object_association.hpp"
+#include "objects/object_observation.hpp"
+#include "objects/sphere_initializer.hpp"
+
+namespace vireloc {
+namespace {
+
+using internal::ObjectObservation;
+
+struct LastSeen {
+  BoxPx box;
+  long frame_index = 0;
+};
+
+struct Landmark {
+  int id = 0;
+  std::string label;
+  std::vector<ObjectObservation> views;
+  std::map<int, LastSeen> last_seen;  // by camera id
+  bool reconstructed = false;
+  Ellipsoid ellipsoid;
+  std::size_t views_at_last_fit = 0;
+  int merged_into = -1;  // folded into that landmark; kept so ids stay stable
+  bool merged() const { return merged_into >= 0; }
+};
+
+Status RangeError(const std::string& field, double value, const std::string& rule) {
+  std::ostringstream m;
+  m << "ObjectMapperOptions." << field << " = " << value << ": " << rule;
+  return Status::Error(m.str());
+}
+
+Status CheckCamera(const CameraInfo& camera, const Pose& X_WB) {
+  const CameraIntrinsics& k = camera.intrinsics;
+  if (k.width_px <= 0 || k.height_px <= 0 || !(k.fx_px > 0) || !(k.fy_px > 0) ||
+      !std::isfinite(k.cx_px) || !std::isfinite(k.cy_px)) {
+    return Status::Error("ObjectMapper::AddFrame: camera " + std::to_string(camera.camera_id) +
+                         ": intrinsics need width, height, fx, fy > 0 and finite cx, cy");
+  }
+  if (!X_WB.matrix().allFinite() || !camera.X_BC.matrix().allFinite()) {
+    return Status::Error("ObjectMapper::AddFrame: X_WB or X_BC has non-finite numbers");
+  }
+  return Status::Ok();
+}
+
+bool Usable(const Detection& d, double min_confidence) {
+  return d.confidence >= min_confidence && d.box.valid() && std::isfinite(d.box.x_min_px) &&
+         std::isfinite(d.box.x_max_px) && std::isfinite(d.box.y_min_px) &&
+         std::isfinite(d.box.y_max_px);
+}
+
+// At most `max_views` views, evenly spread over the whole history.
+std::vector<ObjectObservation> Subsample(const std::vector<ObjectObservation>& views,
+                                         int max_views) {
+  if (static_cast<int>(views.size()) <= max_views) return views;
+  std::vector<ObjectObservation> out;
+  out.reserve(max_views);
+  for (int i = 0; i < max_views; ++i) {
+    out.push_back(views[(i * (views.size() - 1)) / (max_views - 1)]);
+  }
+  return out;
+}
+
+}  // namespace
+
+Status Validate(const ObjectMapperOptions& o) {
+  if (!(o.min_confidence >= 0 && o.min_confidence <= 1))
+    return RangeError("min_confidence", o.min_confidence, "must be in [0, 1]");
+  if (!(o.min_association_iou > 0 && o.min_association_iou <= 1))
+    return RangeError("min_association_iou", o.min_association_iou, "must be in (0, 1]");
+  if (o.max_missed_frames < 0)
+    return RangeError("max_missed_frames", o.max_missed_frames, "must be >= 0");
+  if (o.min_init_observations < 3)
+    return RangeError("min_init_observations", o.min_init_observations, "must be >= 3");
+  if (!(o.min_view_span_deg >= 0 && o.min_view_span_deg < 180))
+    return RangeError("min_view_span_deg", o.min_view_span_deg, "must be in [0, 180)");
+  if (!(o.max_init_reprojection_px > 0))
+    return RangeError("max_init_reprojection_px", o.max_init_reprojection_px, "must be > 0");
+  if (!(o.min_init_depth_m > 0))
+    return RangeError("min_init_depth_m", o.min_init_depth_m, "must be > 0");
+  if (o.refine_every_observations < 1)
+    return RangeError("refine_every_observations", o.refine_every_observations, "must be >= 1");
+  if (o.max_refine_observations < 3)
+    return RangeError("max_refine_observations", o.max_refine_observations, "must be >= 3");
+  if (!(o.border_margin_px >= 0))
+    return RangeError("border_margin_px", o.border_margin_px, "must be >= 0");
+  if (o.min_map_observations < 0)
+    return RangeError("min_map_observations", o.min_map_observations, "must be >= 0");
+  if (!(o.merge_center_ratio >= 0))
+    return RangeError("merge_center_ratio", o.merge_center_ratio, "must be >= 0");
+  return Status::Ok();
+}
+
+struct ObjectMapper::Impl {
+  ObjectMapperOptions options;
+  std::vector<Landmark> landmarks;  // index == id
+  std::map<int, long> frames_seen;  // by camera id
+
+  std::vector<internal::AssociationCandidate> Candidates(const CameraInfo& camera,
+                                                         const Pose& X_WC, long frame,
+                                                         std::vector<int>* ids) const;
+  void Fit(Landmark& l);
+  void MergeDuplicates(Landmark& l);
+};
+
+std::vector<internal::AssociationCandidate> ObjectMapper::Impl::Candidates(
+    const CameraInfo& camera, const Pose& X_WC, long frame, std::vector<int>* ids) const {
+  std::vector<internal::AssociationCandidate> out;
+  const CameraIntrinsics& k = camera.intrinsics;
+  for (const Landmark& l : landmarks) {
+    if (l.merged()) continue;
+    internal::AssociationCandidate c;
+    c.label = l.label;
+    const auto seen = l.last_seen.find(camera.camera_id);
+    if (seen != l.last_seen.end() && frame - seen->second.frame_index <= options.max_missed_frames + 1) {
+      c.last_box = seen->second.box;
+    }
+    if (l.reconstructed) {
+      const auto projected = ProjectEllipsoid(l.ellipsoid, k, X_WC);
+      if (projected.ok()) {
+        const BoxPx clipped = ClipToImage(projected->box, k.width_px, k.height_px);
+        if (clipped.valid()) c.projected_box = clipped;
+      }
+    }
+    if (!c.last_box && !c.projected_box) continue;
+    out.push_back(std::move(c));
+    ids->push_back(l.id);
+  }
+  return out;
+}
+
+void ObjectMapper::Impl::Fit(Landmark& l) {
+  const std::vector<ObjectObservation> views = Subsample(l.views, options.max_refine_observations);
+  internal::EllipsoidRefineOptions refine;
+  refine.border_margin_px = options.border_margin_px;
+  l.views_at_last_fit = l.views.size();
+  Ellipsoid start = l.ellipsoid;
+  if (!l.reconstructed) {
+    internal::SphereInitOptions init;
+    init.min_view_span_deg = options.min_view_span_deg;
+    init.max_reprojection_px = options.max_init_reprojection_px;
+    init.min_depth_m = options.min_init_depth_m;
+    auto sphere = internal::InitializeSphere(views, init);
+    if (!sphere.ok()) return;  // not yet: retried after more observations
+    start = *sphere;
+  }
+  auto refined = internal::RefineEllipsoid(start, views, refine);
+  if (!refined.ok()) return;  // keep what we had (or stay a track)
+  l.ellipsoid = *refined;
+  l.reconstructed = true;
+}
+
+// Two candidates of one label whose centres nearly coincide are one object seen as
+// two tracks (a missed association): the younger is folded into the older.
+void ObjectMapper::Impl::MergeDuplicates(Landmark& l) {
+  if (!l.reconstructed || options.merge_center_ratio <= 0) return;
+  for (Landmark& other : landmarks) {
+    if (&other == &l || other.merged() || !other.reconstructed || other.label != l.label) continue;
+    const double size_m = std::max(l.ellipsoid.semi_axes_m.mean(), other.ellipsoid.semi_axes_m.mean());
+    if ((l.ellipsoid.center_W - other.ellipsoid.center_W).norm() >= options.merge_center_ratio * size_m)
+      continue;
+    Landmark& keep = other.id < l.id ? other : l;
+    Landmark& fold = other.id < l.id ? l : other;
+    keep.views.insert(keep.views.end(), fold.views.begin(), fold.views.end());
+    for (const auto& [camera_id, seen] : fold.last_seen) {
+      auto& mine = keep.last_seen[camera_id];
+      if (seen.frame_index > mine.frame_index) mine = seen;
+    }
+    fold.merged_into = keep.id;
+    fold.views.clear();
+    Fit(keep);
+    return;
+  }
+}
+
+Result<std::unique_ptr<ObjectMapper>> ObjectMapper::Create(const ObjectMapperOptions& options) {
+  if (Status s = Validate(options); !s) return s;
+  auto impl = std::make_unique<Impl>();
+  impl->options = options;
+  return std::unique_ptr<ObjectMapper>(new ObjectMapper(std::move(impl)));
+}
+
+ObjectMapper::ObjectMapper(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ObjectMapper::~ObjectMapper() = default;
+
+Result<std::vector<int>> ObjectMapper::AddFrame(const CameraInfo& camera, const Pose& X_WB,
+                                                const std::vector<Detection>& detections) {
+  if (Status s = CheckCamera(camera, X_WB); !s) return s;
+  Impl& m = *impl_;
+  const Pose X_WC = X_WB * camera.X_BC;
+  const long frame = ++m.frames_seen[camera.camera_id];
+
+  std::vector<Detection> usable;
+  std::vector<int> usable_index;
+  for (std::size_t i = 0; i < detections.size(); ++i) {
+    if (!Usable(detections[i], m.options.min_confidence)) continue;
+    usable.push_back(detections[i]);
+    usable_index.push_back(static_cast<int>(i));
+  }
+  std::vector<int> candidate_ids;
+  const auto candidates = m.Candidates(camera, X_WC, frame, &candidate_ids);
+  const std::vector<int> assigned =
+      internal::AssociateDetections(usable, candidates, m.options.min_association_iou);
+
+  std::vector<int> result(detections.size(), -1);
+  std::vector<int> touched;
+  for (std::size_t u = 0; u < usable.size(); ++u) {
+    int id = assigned[u] >= 0 ? candidate_ids[assigned[u]] : -1;
+    if (id < 0) {
+      Landmark l;
+      l.id = static_cast<int>(m.landmarks.size());
+      l.label = usable[u].label;
+      m.landmarks.push_back(std::move(l));
+      id = m.landmarks.back().id;
+    }
+    Landmark& l = m.landmarks[id];
+    l.views.push_back(ObjectObservation{X_WC, camera.intrinsics, usable[u].box});
+    l.last_seen[camera.camera_id] = LastSeen{usable[u].box, frame};
+    result[usable_index[u]] = id;
+    touched.push_back(id);
+  }
+  for (int id : touched) {
+    Landmark& l = m.landmarks[id];
+    if (l.merged()) continue;
+    const std::size_t due = l.views_at_last_fit + m.options.refine_every_observations;
+    const bool first = !l.reconstructed &&
+                       static_cast<int>(l.views.size()) >= m.options.min_init_observations &&
+                       (l.views_at_last_fit == 0 || l.views.size() >= due);
+    if (first || (l.reconstructed && l.views.size() >= due)) {
+      m.Fit(l);
+      m.MergeDuplicates(l);
+    }
+  }
+  // A merge may have folded a detection's landmark into another.
+  for (int& id : result) {
+    while (id >= 0 && m.landmarks[id].merged()) id = m.landmarks[id].merged_into;
+  }
+  return result;
+}
+
+std::vector<ObjectTrackInfo> ObjectMapper::Tracks() const {
+  std::vector<ObjectTrackInfo> out;
+  for (const Landmark& l : impl_->landmarks) {
+    if (l.merged()) continue;
+    out.push_back(ObjectTrackInfo{l.id, l.label, static_cast<int>(l.views.size()),
+                                  l.reconstructed, l.ellipsoid});
+  }
+  return out;
+}
+
+ObjectMap ObjectMapper::BuildMap() const {
+  ObjectMap map;
+  for (const Landmark& l : impl_->landmarks) {
+    if (l.merged() || !l.reconstructed ||
+        static_cast<int>(l.views.size()) < impl_->options.min_map_observations) {
+      continue;
+    }
+    // Add only fails on invalid numbers, which the refiner never returns.
+    (void)map.Add(MapObject{l.id, l.label, l.ellipsoid, static_cast<int>(l.views.size())});
+  }
+  return map;
+}
+
+}  // namespace vireloc

@@ -1,0 +1,92 @@
+// DLT triangulation in normalised image coordinates (better conditioned than pixels).
+#include "objects/sphere_initializer.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <Eigen/SVD>
+
+namespace vireloc::internal {
+namespace {
+
+std::string Fmt(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
+double MaxViewSpanRad(const std::vector<ObjectObservation>& views, const Eigen::Vector3d& c_W) {
+  double max_rad = 0.0;
+  std::vector<Eigen::Vector3d> dirs;
+  dirs.reserve(views.size());
+  for (const ObjectObservation& v : views) dirs.push_back((v.X_WC.translation() - c_W).normalized());
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    for (std::size_t j = i + 1; j < dirs.size(); ++j) {
+      max_rad = std::max(max_rad, std::acos(std::clamp(dirs[i].dot(dirs[j]), -1.0, 1.0)));
+    }
+  }
+  return max_rad;
+}
+
+}  // namespace
+
+Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& views,
+                                   const SphereInitOptions& options) {
+  const int n = static_cast<int>(views.size());
+  if (n < 2) return Status::Error("sphere init: " + std::to_string(n) + " views, need >= 2");
+  Eigen::MatrixXd A(2 * n, 4);
+  for (int i = 0; i < n; ++i) {
+    const ObjectObservation& v = views[i];
+    const Pose X_CW = v.X_WC.inverse();
+    Eigen::Matrix<double, 3, 4> Rt;
+    Rt << X_CW.linear(), X_CW.translation();
+    const double xn = (v.box.center_x_px() - v.intrinsics.cx_px) / v.intrinsics.fx_px;
+    const double yn = (v.box.center_y_px() - v.intrinsics.cy_px) / v.intrinsics.fy_px;
+    A.row(2 * i) = xn * Rt.row(2) - Rt.row(0);
+    A.row(2 * i + 1) = yn * Rt.row(2) - Rt.row(1);
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
+  const Eigen::Vector4d h = svd.matrixV().col(3);
+  if (std::abs(h(3)) < 1e-9 * h.head<3>().norm()) {
+    return Status::Error("sphere init: the box-centre rays are parallel (centre at infinity)");
+  }
+  const Eigen::Vector3d c_W = h.head<3>() / h(3);
+  double radius_sum_m = 0.0;
+  for (const ObjectObservation& v : views) {
+    const Eigen::Vector3d p_C = v.X_WC.inverse() * c_W;
+    if (p_C.z() < options.min_depth_m) {
+      return Status::Error("sphere init: the centre is " + Fmt(p_C.z()) +
+                           " m deep in a view, must be >= " + Fmt(options.min_depth_m));
+    }
+    const double du = v.intrinsics.fx_px * p_C.x() / p_C.z() + v.intrinsics.cx_px -
+                      v.box.center_x_px();
+    const double dv = v.intrinsics.fy_px * p_C.y() / p_C.z() + v.intrinsics.cy_px -
+                      v.box.center_y_px();
+    const double error_px = std::hypot(du, dv);
+    if (error_px > options.max_reprojection_px) {
+      return Status::Error("sphere init: a box centre reprojects " + Fmt(error_px) +
+                           " px off, must be <= " + Fmt(options.max_reprojection_px));
+    }
+    radius_sum_m += 0.5 * p_C.z() *
+                    0.5 * (v.box.width_px() / v.intrinsics.fx_px +
+                           v.box.height_px() / v.intrinsics.fy_px);
+  }
+  const double span_deg = MaxViewSpanRad(views, c_W) * 180.0 / M_PI;
+  if (span_deg < options.min_view_span_deg) {
+    return Status::Error("sphere init: views span " + Fmt(span_deg) + " deg, need >= " +
+                         Fmt(options.min_view_span_deg));
+  }
+  Ellipsoid sphere;
+  sphere.center_W = c_W;
+  const double r = radius_sum_m / n;
+  sphere.semi_axes_m = Eigen::Vector3d::Constant(r);
+  for (const ObjectObservation& v : views) {
+    if ((v.X_WC.translation() - c_W).norm() <= r) {
+      return Status::Error("sphere init: a camera is inside the sphere of radius " + Fmt(r) + " m");
+    }
+  }
+  return sphere;
+}
+
+}  // namespace vireloc::internal

@@ -1,0 +1,26 @@
+// First 3D guess of an object: a sphere whose centre triangulates the box-centre rays
+// of all its views (linear DLT) and whose radius follows from box size and depth,
+// r = 0.5 * mean(z_i * 0.5 * (w_i / fx + h_i / fy)). Refined later into an ellipsoid.
+#pragma once
+
+#include <vector>
+
+#include "objects/object_observation.hpp"
+#include "vireloc/ellipsoid.hpp"
+#include "vireloc/status.hpp"
+
+namespace vireloc::internal {
+
+struct SphereInitOptions {
+  double min_view_span_deg = 10.0;     // widest angle between two views, at the centre
+  double max_reprojection_px = 100.0;  // any view's box centre vs the projected centre
+  double min_depth_m = 0.1;            // in front of every camera by at least this
+};
+
+// Fails (saying which rule) with fewer than 2 views, a centre at infinity (parallel
+// rays), behind or too close to a camera, reprojecting too far off, too narrow a span
+// of viewing directions, or a camera inside the sphere.
+Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& views,
+                                   const SphereInitOptions& options);
+
+}  // namespace vireloc::internal

@@ -1,0 +1,119 @@
+// Sphere initialization and Ceres ellipsoid refinement on synthetic boxes from 20 poses.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+#include "objects/ellipsoid_refiner.hpp"
+#include "objects/sphere_initializer.hpp"
+#include "synthetic_objects.hpp"
+
+namespace vireloc {
+namespace {
+
+using internal::ObjectObservation;
+
+// 20 robot-like views on an arc around the object, camera heights varying a little.
+std::vector<ObjectObservation> ArcViews(const Ellipsoid& truth, double noise_px,
+                                        std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<ObjectObservation> views;
+  for (int i = 0; i < 20; ++i) {
+    const double bearing = -0.9 + 1.8 * i / 19.0;  // about 100 degrees of arc
+    const double range_m = 3.0 + 0.5 * std::sin(1.3 * i);
+    const Eigen::Vector3d eye = truth.center_W + Eigen::Vector3d(-range_m * std::cos(bearing),
+                                                                 range_m * std::sin(bearing),
+                                                                 0.4 + 0.3 * std::cos(0.7 * i));
+    ObjectObservation v;
+    v.intrinsics = test::TestIntrinsics();
+    v.X_WC = test::LookAt(eye, truth.center_W + Eigen::Vector3d(0, 0.2 * std::sin(i), 0));
+    const auto projected = ProjectEllipsoid(truth, v.intrinsics, v.X_WC);
+    REQUIRE(projected.ok());
+    v.box = noise_px > 0 ? test::Jitter(projected->box, noise_px, rng) : projected->box;
+    views.push_back(v);
+  }
+  return views;
+}
+
+Eigen::Vector3d Sorted(Eigen::Vector3d v) {
+  std::sort(v.data(), v.data() + 3);
+  return v;
+}
+
+double MaxRelativeAxisError(const Ellipsoid& a, const Ellipsoid& truth) {
+  return (Sorted(a.semi_axes_m) - Sorted(truth.semi_axes_m))
+      .cwiseQuotient(Sorted(truth.semi_axes_m))
+      .cwiseAbs()
+      .maxCoeff();
+}
+
+Result<Ellipsoid> Reconstruct(const std::vector<ObjectObservation>& views) {
+  const auto sphere = internal::InitializeSphere(views, internal::SphereInitOptions{});
+  if (!sphere.ok()) return sphere.status();
+  return internal::RefineEllipsoid(*sphere, views, internal::EllipsoidRefineOptions{});
+}
+
+const Ellipsoid kTruth = test::MakeEllipsoid({2.0, 1.0, 0.5}, {0.45, 0.25, 0.35}, 0.6, 0.0);
+
+TEST_CASE("noise-free boxes from 20 poses recover the ellipsoid") {
+  const auto views = ArcViews(kTruth, 0.0, 1);
+  const auto sphere = internal::InitializeSphere(views, internal::SphereInitOptions{});
+  REQUIRE(sphere.ok());
+  // The sphere is only a start: its centre is biased by the box-centre rays.
+  CHECK((sphere->center_W - kTruth.center_W).norm() < 0.2);
+  internal::EllipsoidRefineSummary summary;
+  const auto e = internal::RefineEllipsoid(*sphere, views, {}, &summary);
+  REQUIRE(e.ok());
+  INFO("centre error " << (e->center_W - kTruth.center_W).norm() << " m, axes "
+                       << e->semi_axes_m.transpose() << ", rms " << summary.final_rms_px);
+  CHECK((e->center_W - kTruth.center_W).norm() < 0.01);
+  CHECK(MaxRelativeAxisError(*e, kTruth) < 0.03);
+  CHECK(summary.final_rms_px < summary.initial_rms_px);
+}
+
+TEST_CASE("boxes with 2 px noise recover the ellipsoid within 5 cm and 10 percent") {
+  for (std::uint64_t seed : {11u, 12u, 13u}) {
+    const auto e = Reconstruct(ArcViews(kTruth, 2.0, seed));
+    REQUIRE(e.ok());
+    INFO("seed " << seed << " centre error " << (e->center_W - kTruth.center_W).norm()
+                 << " m, axes " << e->semi_axes_m.transpose());
+    CHECK((e->center_W - kTruth.center_W).norm() < 0.05);
+    CHECK(MaxRelativeAxisError(*e, kTruth) < 0.10);
+  }
+}
+
+TEST_CASE("degenerate views are rejected with a reason") {
+  auto views = ArcViews(kTruth, 0.0, 1);
+  SECTION("one view") {
+    views.resize(1);
+    const auto s = internal::InitializeSphere(views, {});
+    REQUIRE_FALSE(s.ok());
+    CHECK_THAT(s.message(), Catch::Contains("need >= 2"));
+  }
+  SECTION("pure rotation: every ray starts at one camera centre") {
+    for (auto& v : views) v.X_WC.translation() = views[0].X_WC.translation();
+    const auto s = internal::InitializeSphere(views, {});
+    REQUIRE_FALSE(s.ok());
+  }
+  SECTION("views too close in direction") {
+    views.resize(3);  // about 10 degrees of arc
+    internal::SphereInitOptions options;
+    options.min_view_span_deg = 30.0;
+    const auto s = internal::InitializeSphere(views, options);
+    REQUIRE_FALSE(s.ok());
+    CHECK_THAT(s.message(), Catch::Contains("span"));
+  }
+  SECTION("object behind the cameras") {
+    for (auto& v : views) v.X_WC.linear() = -v.X_WC.linear() * Eigen::Vector3d(1, -1, 1).asDiagonal().toDenseMatrix();
+    const auto s = internal::InitializeSphere(views, {});
+    REQUIRE_FALSE(s.ok());
+  }
+  SECTION("refinement with too few views") {
+    views.resize(2);
+    const auto e = internal::RefineEllipsoid(kTruth, views, {});
+    REQUIRE_FALSE(e.ok());
+    CHECK_THAT(e.message(), Catch::Contains("need >= 3"));
+  }
+}
+
+}  // namespace
+}  // namespace vireloc
