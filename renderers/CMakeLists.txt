@@ -8,4 +8,4 @@ target_link_libraries(vireloc_render_common INTERFACE Eigen3::Eigen)
 vireloc_module(NAME vireloc_embree DIR embree
   PUBLIC_DEPS vireloc_render_common PRIVATE_DEPS embree)
 vireloc_module(NAME vireloc_osmesa DIR osmesa
-  PUBLIC_DEPS vireloc_render_common PRIVATE_DEPS PkgConfig::OSMESA)
+  PUBLIC_DEPS vireloc_render_common vireloc_core PRIVATE_DEPS PkgConfig::OSMESA)

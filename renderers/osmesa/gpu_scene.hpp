@@ -1,0 +1,48 @@
+// A SceneGeometry uploaded to GL once: one interleaved vertex buffer, one index
+// buffer, and one draw batch per material (meshes sharing a material are merged and
+// tell themselves apart by a per-vertex instance id), plus mipmapped textures.
+// Needs the context that was current at Upload to be current when drawing.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "renderers/common/scene_geometry.hpp"
+#include "vireloc/status.hpp"
+
+namespace vireloc::render {
+
+struct GpuBatch {
+  int material = 0;
+  std::uint32_t texture = 0;  // GL texture name, 0 = untextured
+  std::size_t first_index = 0;
+  std::size_t index_count = 0;
+};
+
+class GpuScene {
+ public:
+  // `scene` must already be validated (ValidateSceneGeometry).
+  static Result<GpuScene> Upload(const SceneGeometry& scene);
+
+  // Binds the vertex array; call before Draw.
+  void Bind() const;
+  // Issues the draw call of one batch (textures and uniforms are the caller's).
+  void Draw(const GpuBatch& batch) const;
+
+  const std::vector<GpuBatch>& batches() const { return batches_; }
+  const std::vector<Material>& materials() const { return materials_; }
+  // Axis-aligned bounds of all vertices in W (empty scene: both zero).
+  const Eigen::Vector3d& min_W() const { return min_W_; }
+  const Eigen::Vector3d& max_W() const { return max_W_; }
+
+ private:
+  std::uint32_t vertex_array_ = 0;
+  std::vector<GpuBatch> batches_;
+  std::vector<Material> materials_;
+  Eigen::Vector3d min_W_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max_W_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace vireloc::render

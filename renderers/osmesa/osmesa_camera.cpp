@@ -1,0 +1,105 @@
+#include "renderers/osmesa/osmesa_camera.hpp"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cstdlib>
+
+#include "renderers/osmesa/gpu_scene.hpp"
+#include "renderers/osmesa/id_depth_pass.hpp"
+#include "renderers/osmesa/lamp_selection.hpp"
+#include "renderers/osmesa/lit_pass.hpp"
+#include "renderers/osmesa/offscreen_gl_context.hpp"
+#include "renderers/osmesa/render_targets.hpp"
+#include "renderers/osmesa/scene_validation.hpp"
+#include "renderers/osmesa/sun_shadow_map.hpp"
+
+namespace vireloc::render {
+
+struct OsmesaCamera::Impl {
+  PinholeModel pinhole;
+  // The context is destroyed last (members die in reverse order), freeing every GL
+  // object the others name.
+  OffscreenGlContext context;
+  GpuScene scene;
+  RenderTargets targets;
+  SunShadowMap shadow_map;
+  LitPass lit_pass;
+  IdDepthPass id_depth_pass;
+
+  void MakeCurrentOrDie() {
+    // Only fails if the driver is broken after Create succeeded: a bug, not input.
+    if (!context.MakeCurrent()) std::abort();
+  }
+};
+
+namespace {
+
+// The context's own framebuffer is never drawn to (everything goes to framebuffer
+// objects), so it is kept tiny.
+constexpr int kDefaultFramebufferSidePx = 16;
+
+}  // namespace
+
+Result<OsmesaCamera> OsmesaCamera::Create(const SceneGeometry& scene, const PinholeModel& pinhole,
+                                          const OsmesaCameraOptions& options) {
+  if (Status s = ValidatePinhole(pinhole); !s.ok()) return s;
+  if (Status s = ValidateSceneGeometry(scene); !s.ok()) return s;
+  Result<OffscreenGlContext> context =
+      OffscreenGlContext::Create(kDefaultFramebufferSidePx, kDefaultFramebufferSidePx, 0);
+  if (!context.ok()) return context.status();
+  Result<GpuScene> gpu_scene = GpuScene::Upload(scene);
+  if (!gpu_scene.ok()) return gpu_scene.status();
+  Result<RenderTargets> targets = RenderTargets::Create(pinhole.width_px, pinhole.height_px);
+  if (!targets.ok()) return targets.status();
+  Result<SunShadowMap> shadow_map = SunShadowMap::Create(options.shadow_map_size_px);
+  if (!shadow_map.ok()) return shadow_map.status();
+  Result<LitPass> lit_pass = LitPass::Create(kMaxLamps, options.output_gamma);
+  if (!lit_pass.ok()) return lit_pass.status();
+  Result<IdDepthPass> id_depth_pass = IdDepthPass::Create();
+  if (!id_depth_pass.ok()) return id_depth_pass.status();
+
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);  // assets are not reliably wound or closed
+  glDisable(GL_DITHER);
+  return OsmesaCamera(std::make_unique<Impl>(
+      Impl{pinhole, std::move(*context), std::move(*gpu_scene), std::move(*targets),
+           std::move(*shadow_map), std::move(*lit_pass), std::move(*id_depth_pass)}));
+}
+
+OsmesaCamera::OsmesaCamera(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+OsmesaCamera::OsmesaCamera(OsmesaCamera&&) noexcept = default;
+OsmesaCamera& OsmesaCamera::operator=(OsmesaCamera&&) noexcept = default;
+OsmesaCamera::~OsmesaCamera() = default;
+
+const PinholeModel& OsmesaCamera::pinhole() const { return impl_->pinhole; }
+
+CameraFrame OsmesaCamera::Render(const Eigen::Isometry3d& X_WC, const Lighting& lighting,
+                                 std::uint64_t noise_seed) {
+  Impl& impl = *impl_;
+  impl.MakeCurrentOrDie();
+  const bool shadows = lighting.sun_enabled && lighting.sun_shadows;
+  if (shadows) impl.shadow_map.Update(impl.scene, lighting.sun_direction_W);
+  const std::vector<int> lamps =
+      SelectVisibleLamps(lighting.lamps, impl.pinhole, X_WC, kMaxLamps);
+  impl.targets.BeginFrame(/*with_rgb=*/true);
+  impl.lit_pass.Draw(impl.scene, impl.shadow_map, impl.pinhole, X_WC, lighting, lamps,
+                     noise_seed);
+  CameraFrame frame;
+  impl.targets.ReadBack(/*with_rgb=*/true, frame);
+  return frame;
+}
+
+CameraFrame OsmesaCamera::RenderIdsAndDepth(const Eigen::Isometry3d& X_WC) {
+  Impl& impl = *impl_;
+  impl.MakeCurrentOrDie();
+  impl.targets.BeginFrame(/*with_rgb=*/false);
+  impl.id_depth_pass.Draw(impl.scene, impl.pinhole, X_WC);
+  CameraFrame frame;
+  impl.targets.ReadBack(/*with_rgb=*/false, frame);
+  return frame;
+}
+
+}  // namespace vireloc::render

@@ -1,0 +1,74 @@
+// A simulated pinhole camera drawn with OpenGL on Mesa's software rasterizer
+// (llvmpipe through OSMesa). It uploads a SceneGeometry once and then renders, per
+// call, one geometry pass into three targets: the lit RGB image (Phong with ambient,
+// a shadowed directional sun, up to kMaxLamps point/spot lamps, emissive materials,
+// textures x diffuse), the exact instance id of every pixel and metric z-depth. The
+// sensor model (exposure, gain, seeded read noise, 8-bit clamp) runs in the same pass.
+//
+// What it leaves to others: loading scenes and assets (sim/world), rig extrinsics
+// and timing (sim/rig), detections from the id image (the detector). No GL or OSMesa
+// type appears in this header; everything GL lives in .cpp files of this folder.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include <Eigen/Geometry>
+
+#include "renderers/common/camera_frame.hpp"
+#include "renderers/common/scene_geometry.hpp"
+#include "vireloc/status.hpp"
+
+namespace vireloc::render {
+
+struct OsmesaCameraOptions {
+  // Side of the square sun shadow map covering the whole scene. 2048 gives ~1 cm
+  // texels in a 25 m office and ~7 cm in a 150 m outdoor scene.
+  int shadow_map_size_px = 2048;
+  // Gamma of the sensor's tone curve (2.2 ~ sRGB); 1 keeps the output linear.
+  float output_gamma = 2.2f;
+};
+
+class OsmesaCamera {
+ public:
+  // At most this many lamps light one frame: lamps that are off, or whose range
+  // sphere lies outside the view frustum, are dropped first; if more remain, the
+  // ones nearest the camera are kept.
+  static constexpr int kMaxLamps = 32;
+
+  // Validates `scene` and `pinhole`, creates an offscreen GL context and uploads all
+  // meshes and textures (mipmapped). Fails with a message naming the field, the value
+  // and the rule (e.g. "meshes[3].indices[12] = 900: must be < 300 vertices"), or when
+  // the GL context cannot be created. The scene is copied to the GPU; `scene` need not
+  // outlive the camera.
+  static Result<OsmesaCamera> Create(const SceneGeometry& scene, const PinholeModel& pinhole,
+                                     const OsmesaCameraOptions& options = {});
+
+  OsmesaCamera(OsmesaCamera&&) noexcept;
+  OsmesaCamera& operator=(OsmesaCamera&&) noexcept;
+  ~OsmesaCamera();
+
+  const PinholeModel& pinhole() const;
+
+  // Renders RGB, instance ids and depth as seen from camera pose X_WC (camera frame C
+  // in OpenCV convention: x right, y down, z forward; maps C coordinates into world W).
+  // Pixels where nothing lies within [near_m, far_m] get lighting.sky_rgb, id
+  // kNoInstance and depth 0. The same (X_WC, lighting, noise_seed) gives a bit-identical
+  // frame; noise is a per-pixel hash of the seed, so it does not depend on threads.
+  // Lamps beyond kMaxLamps are dropped as described above.
+  // Thread safety: one thread at a time per camera (it makes its context current);
+  // different cameras may render on different threads.
+  CameraFrame Render(const Eigen::Isometry3d& X_WC, const Lighting& lighting,
+                     std::uint64_t noise_seed);
+
+  // Only instance ids and depth (frame.rgb stays empty): no lighting, no shadows, no
+  // sky pass, for detectors and depth sensors that do not need the picture.
+  CameraFrame RenderIdsAndDepth(const Eigen::Isometry3d& X_WC);
+
+ private:
+  struct Impl;
+  explicit OsmesaCamera(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vireloc::render

@@ -1,0 +1,218 @@
+#include "renderers/osmesa/shader_sources.hpp"
+
+namespace vireloc::render::shaders {
+namespace {
+
+// The sensor: exposure and gain on linear radiance, the tone curve, then read noise
+// in 8-bit levels and rounding. The noise is a counter-based hash of (seed, pixel,
+// channel), so it is the same for any rasterizer thread count or draw order.
+// Irwin-Hall of four uniform bytes approximates a unit Gaussian closely enough.
+constexpr const char* kSensorGlsl = R"(
+uniform float u_exposure_gain;
+uniform float u_inv_gamma;
+uniform float u_noise_levels;  // gain * read noise sigma, in 8-bit levels
+uniform uint u_seed_key;
+
+uint Hash32(uint x) {
+  x ^= x >> 16; x *= 0x7feb352du;
+  x ^= x >> 15; x *= 0x846ca68bu;
+  x ^= x >> 16;
+  return x;
+}
+
+float UnitNoise(uint key) {
+  uint h = Hash32(key);
+  float sum = float(h & 255u) + float((h >> 8) & 255u) + float((h >> 16) & 255u) +
+              float(h >> 24);
+  return (sum - 510.0) * (1.0 / 147.8);
+}
+
+vec3 SensorEncode(vec3 radiance) {
+  vec3 linear = clamp(radiance * u_exposure_gain, 0.0, 1.0);
+  vec3 level = pow(linear, vec3(u_inv_gamma)) * 255.0;
+  if (u_noise_levels > 0.0) {
+    uvec2 pixel = uvec2(gl_FragCoord.xy);
+    uint key = Hash32(pixel.x ^ Hash32(pixel.y ^ u_seed_key)) * 3u;
+    level += u_noise_levels * vec3(UnitNoise(key), UnitNoise(key + 1u), UnitNoise(key + 2u));
+  }
+  return clamp(floor(level + 0.5), 0.0, 255.0) * (1.0 / 255.0);
+}
+)";
+
+}  // namespace
+
+std::string LitVertex() {
+  return R"(#version 330 core
+layout(location = 0) in vec3 a_position_W;
+layout(location = 1) in vec3 a_normal_W;
+layout(location = 2) in vec2 a_uv;
+layout(location = 3) in uint a_instance_id;
+uniform mat4 u_clip_from_world;
+out vec3 v_position_W;
+out vec3 v_normal_W;
+out vec2 v_uv;
+out float v_depth_m;
+flat out uint v_instance_id;
+void main() {
+  gl_Position = u_clip_from_world * vec4(a_position_W, 1.0);
+  v_position_W = a_position_W;
+  v_normal_W = a_normal_W;
+  v_uv = a_uv;
+  v_depth_m = gl_Position.w;  // clip w is z_C: the projection's last row is (0, 0, 1, 0)
+  v_instance_id = a_instance_id;
+}
+)";
+}
+
+std::string LitFragment(int max_lamps) {
+  return std::string("#version 330 core\n#define MAX_LAMPS ") + std::to_string(max_lamps) +
+         "\n" + kSensorGlsl + R"(
+in vec3 v_position_W;
+in vec3 v_normal_W;
+in vec2 v_uv;
+in float v_depth_m;
+flat in uint v_instance_id;
+layout(location = 0) out vec4 o_rgb;
+layout(location = 1) out uint o_instance_id;
+layout(location = 2) out float o_depth_m;
+
+uniform vec3 u_camera_W;
+uniform vec3 u_diffuse_rgb;
+uniform vec3 u_emissive_rgb;
+uniform float u_specular;
+uniform float u_shininess;
+uniform bool u_textured;
+uniform sampler2D u_texture;
+
+uniform vec3 u_ambient_rgb;
+uniform vec3 u_sun_rgb;   // colour * intensity; zero when the sun is off
+uniform vec3 u_to_sun_W;  // unit vector towards the sun
+uniform bool u_shadows;
+uniform sampler2DShadow u_shadow_map;
+uniform mat4 u_shadow_from_world;  // world -> shadow texture coordinates
+uniform float u_shadow_offset_m;   // normal offset against shadow acne
+
+uniform int u_lamp_count;
+uniform vec4 u_lamp_position_range[MAX_LAMPS];  // xyz position_W, w range_m
+uniform vec4 u_lamp_axis_cos_outer[MAX_LAMPS];  // xyz spot axis, w cos(half angle); -2 = point
+uniform vec4 u_lamp_rgb_cos_inner[MAX_LAMPS];   // rgb colour * intensity, w cos(inner angle)
+
+void main() {
+  vec3 albedo = u_diffuse_rgb;
+  if (u_textured) albedo *= texture(u_texture, v_uv).rgb;
+  vec3 n = normalize(v_normal_W);
+  vec3 to_eye = normalize(u_camera_W - v_position_W);
+  // Assets are not consistently wound or closed: light the side we look at.
+  if (dot(n, to_eye) < 0.0) n = -n;
+
+  vec3 irradiance = u_ambient_rgb;
+  vec3 highlight = vec3(0.0);
+  float sun_cos = dot(n, u_to_sun_W);
+  if (sun_cos > 0.0 && u_sun_rgb != vec3(0.0)) {
+    float lit = 1.0;
+    if (u_shadows) {
+      vec4 s = u_shadow_from_world * vec4(v_position_W + n * u_shadow_offset_m, 1.0);
+      lit = texture(u_shadow_map, s.xyz);
+    }
+    irradiance += u_sun_rgb * (sun_cos * lit);
+    highlight += u_sun_rgb * (lit * pow(max(dot(n, normalize(u_to_sun_W + to_eye)), 0.0),
+                                        u_shininess));
+  }
+  for (int i = 0; i < u_lamp_count; ++i) {
+    vec3 to_lamp = u_lamp_position_range[i].xyz - v_position_W;
+    float range_m = u_lamp_position_range[i].w;
+    float d2 = dot(to_lamp, to_lamp);
+    if (d2 >= range_m * range_m) continue;  // exactly no light beyond the range
+    vec3 l = to_lamp * inversesqrt(d2);
+    float lamp_cos = dot(n, l);
+    if (lamp_cos <= 0.0) continue;
+    float r2 = d2 / (range_m * range_m);
+    float window = (1.0 - r2 * r2);
+    float falloff = window * window / max(d2, 0.01);
+    float cos_outer = u_lamp_axis_cos_outer[i].w;
+    if (cos_outer > -1.5) {
+      falloff *= smoothstep(cos_outer, u_lamp_rgb_cos_inner[i].w,
+                            dot(-l, u_lamp_axis_cos_outer[i].xyz));
+    }
+    vec3 e = u_lamp_rgb_cos_inner[i].rgb * falloff;
+    irradiance += e * lamp_cos;
+    highlight += e * pow(max(dot(n, normalize(l + to_eye)), 0.0), u_shininess);
+  }
+  vec3 radiance = albedo * irradiance + u_specular * highlight + u_emissive_rgb;
+  o_rgb = vec4(SensorEncode(radiance), 1.0);
+  o_instance_id = v_instance_id;
+  o_depth_m = v_depth_m;
+}
+)";
+}
+
+std::string SkyVertex() {
+  return R"(#version 330 core
+void main() {
+  // One triangle covering the screen, at the far plane (NDC z = 1).
+  vec2 p = vec2(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID >> 1) * 4 - 1));
+  gl_Position = vec4(p, 1.0, 1.0);
+}
+)";
+}
+
+std::string SkyFragment() {
+  return std::string("#version 330 core\n") + kSensorGlsl + R"(
+layout(location = 0) out vec4 o_rgb;
+layout(location = 1) out uint o_instance_id;
+layout(location = 2) out float o_depth_m;
+uniform vec3 u_sky_rgb;
+void main() {
+  o_rgb = vec4(SensorEncode(u_sky_rgb), 1.0);
+  o_instance_id = 0u;
+  o_depth_m = 0.0;
+}
+)";
+}
+
+std::string IdDepthVertex() {
+  return R"(#version 330 core
+layout(location = 0) in vec3 a_position_W;
+layout(location = 3) in uint a_instance_id;
+uniform mat4 u_clip_from_world;
+out float v_depth_m;
+flat out uint v_instance_id;
+void main() {
+  gl_Position = u_clip_from_world * vec4(a_position_W, 1.0);
+  v_depth_m = gl_Position.w;
+  v_instance_id = a_instance_id;
+}
+)";
+}
+
+std::string IdDepthFragment() {
+  return R"(#version 330 core
+in float v_depth_m;
+flat in uint v_instance_id;
+layout(location = 1) out uint o_instance_id;
+layout(location = 2) out float o_depth_m;
+void main() {
+  o_instance_id = v_instance_id;
+  o_depth_m = v_depth_m;
+}
+)";
+}
+
+std::string ShadowVertex() {
+  return R"(#version 330 core
+layout(location = 0) in vec3 a_position_W;
+uniform mat4 u_clip_from_world;
+void main() { gl_Position = u_clip_from_world * vec4(a_position_W, 1.0); }
+)";
+}
+
+std::string MinimalVertex() { return ShadowVertex(); }
+
+std::string MinimalFragment() {
+  return R"(#version 330 core
+out vec4 o_rgb;
+void main() { o_rgb = vec4(0.5, 0.5, 0.5, 1.0); }
+)";
+}
+
+}  // namespace vireloc::render::shaders
