@@ -1,0 +1,256 @@
+#include "sim/rig/rig_config.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "sim/rig/strict_yaml.hpp"
+
+namespace vireloc::sim {
+namespace {
+
+using rig_yaml::ConfigError;
+using rig_yaml::SequenceItems;
+using rig_yaml::StrictYamlMap;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+// Quaternions typed by hand carry a few digits; more slack would hide a typo.
+constexpr double kQuaternionNormTolerance = 1e-3;
+
+std::string Indexed(const std::string& list, std::size_t index) {
+  return list + "[" + std::to_string(index) + "]";
+}
+
+// xyz plus exactly one of rpy_deg / quaternion_wxyz.
+Pose ReadPose(StrictYamlMap& parent, const std::string& key) {
+  StrictYamlMap map = parent.Map(key);
+  map.AllowOnly({"xyz", "rpy_deg", "quaternion_wxyz"});
+  const std::vector<double> xyz = map.Doubles("xyz", 3);
+  const bool has_rpy = map.Has("rpy_deg");
+  const bool has_quaternion = map.Has("quaternion_wxyz");
+  if (has_rpy == has_quaternion) {
+    parent.Fail(key, "needs exactly one of rpy_deg [roll, pitch, yaw] or quaternion_wxyz");
+  }
+  Pose X = Pose::Identity();
+  X.translation() = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+  if (has_rpy) {
+    const std::vector<double> rpy = map.Doubles("rpy_deg", 3);
+    X.linear() = (Eigen::AngleAxisd(rpy[2] * kDegToRad, Eigen::Vector3d::UnitZ()) *
+                  Eigen::AngleAxisd(rpy[1] * kDegToRad, Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(rpy[0] * kDegToRad, Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+  } else {
+    const std::vector<double> q = map.Doubles("quaternion_wxyz", 4);
+    Eigen::Quaterniond quaternion(q[0], q[1], q[2], q[3]);
+    if (std::abs(quaternion.norm() - 1.0) > kQuaternionNormTolerance) {
+      map.Fail("quaternion_wxyz", "must have unit norm (|q| within 1e-3 of 1)");
+    }
+    X.linear() = quaternion.normalized().toRotationMatrix();
+  }
+  map.RejectUnknownKeys();
+  return X;
+}
+
+std::string ReadSensorName(StrictYamlMap& map, std::set<std::string>& names) {
+  const std::string name = map.String("name");
+  const bool safe = std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+  // Names become output file names (<camera>.png, <camera>_ids.png, <lidar>.csv).
+  if (!safe) map.Fail("name", "must use only letters, digits, '_' and '-'");
+  if (!names.insert(name).second) map.Fail("name", "must be unique among the rig's sensors");
+  return name;
+}
+
+CameraCalibration ReadCameraInfo(StrictYamlMap& map, const std::string& base_dir) {
+  const YAML::Node info = map.Node("camera_info");
+  Result<CameraCalibration> calibration = Status::Error("");
+  if (info.IsScalar()) {
+    const std::filesystem::path path = std::filesystem::path(base_dir) / info.Scalar();
+    if (!std::filesystem::is_regular_file(path)) {
+      map.Fail("camera_info", "file not found (" + path.string() + ")");
+    }
+    calibration = LoadCameraCalibration(path.string());
+  } else {
+    calibration = ParseCameraCalibration(info, map.file(), map.FieldName("camera_info"));
+  }
+  if (!calibration.ok()) throw ConfigError(calibration.message());
+  if (calibration->HasDistortion()) {
+    map.Fail("camera_info", "distortion_coefficients must all be 0: the simulator renders "
+                            "ideal pinhole images");
+  }
+  return *calibration;
+}
+
+CameraMount ReadCamera(const YAML::Node& node, const std::string& file, const std::string& field,
+                       const std::string& base_dir, std::set<std::string>& names) {
+  StrictYamlMap map(node, file, field);
+  map.AllowOnly({"name", "camera_info", "X_BC", "near_m", "far_m"});
+  CameraMount camera;
+  camera.name = ReadSensorName(map, names);
+  for (const char* suffix : {"_ids", "_depth"}) {
+    const std::string s = suffix;
+    if (camera.name.size() > s.size() && camera.name.ends_with(s)) {
+      map.Fail("name", "must not end in _ids or _depth (those are the camera's own outputs)");
+    }
+  }
+  camera.calibration = ReadCameraInfo(map, base_dir);
+  camera.X_BC = ReadPose(map, "X_BC");
+  camera.near_m = map.DoubleOr("near_m", camera.near_m);
+  if (!(camera.near_m > 0.0)) map.Fail("near_m", "must be > 0");
+  camera.far_m = map.DoubleOr("far_m", camera.far_m);
+  if (!(camera.far_m > camera.near_m)) map.Fail("far_m", "must be > near_m");
+  map.RejectUnknownKeys();
+  return camera;
+}
+
+double Positive(StrictYamlMap& map, const std::string& key) {
+  const double value = map.Double(key);
+  if (!(value > 0.0)) map.Fail(key, "must be > 0");
+  return value;
+}
+
+void ReadRanges(StrictYamlMap& map, double& min_range_m, double& max_range_m) {
+  min_range_m = map.Double("min_range_m");
+  if (!(min_range_m >= 0.0)) map.Fail("min_range_m", "must be >= 0");
+  max_range_m = map.Double("max_range_m");
+  if (!(max_range_m > min_range_m)) map.Fail("max_range_m", "must be > min_range_m");
+}
+
+render::LidarModel ReadPlanar(StrictYamlMap& parent) {
+  StrictYamlMap map = parent.Map("planar");
+  map.AllowOnly({"fov_deg", "step_deg", "min_range_m", "max_range_m"});
+  const double fov_deg = Positive(map, "fov_deg");
+  if (fov_deg > 360.0) map.Fail("fov_deg", "must be in (0, 360]");
+  const double step_deg = Positive(map, "step_deg");
+  if (step_deg > fov_deg) map.Fail("step_deg", "must be <= fov_deg");
+  double min_range_m = 0, max_range_m = 0;
+  ReadRanges(map, min_range_m, max_range_m);
+  map.RejectUnknownKeys();
+  return render::LidarModel::Planar(fov_deg, step_deg, min_range_m, max_range_m);
+}
+
+render::LidarModel ReadMultiBeam(StrictYamlMap& parent) {
+  StrictYamlMap map = parent.Map("multi_beam");
+  map.AllowOnly({"ring_count", "min_elevation_deg", "max_elevation_deg", "azimuth_step_deg",
+                 "min_range_m", "max_range_m"});
+  const int ring_count = map.Int("ring_count");
+  if (ring_count < 1 || ring_count > 256) map.Fail("ring_count", "must be in [1, 256]");
+  const double min_elevation_deg = map.Double("min_elevation_deg");
+  if (!(std::abs(min_elevation_deg) < 90.0)) map.Fail("min_elevation_deg", "must be in (-90, 90)");
+  const double max_elevation_deg = map.Double("max_elevation_deg");
+  if (!(max_elevation_deg >= min_elevation_deg) || !(max_elevation_deg < 90.0)) {
+    map.Fail("max_elevation_deg", "must be in [min_elevation_deg, 90)");
+  }
+  const double azimuth_step_deg = Positive(map, "azimuth_step_deg");
+  if (azimuth_step_deg > 360.0) map.Fail("azimuth_step_deg", "must be in (0, 360]");
+  double min_range_m = 0, max_range_m = 0;
+  ReadRanges(map, min_range_m, max_range_m);
+  map.RejectUnknownKeys();
+  return render::LidarModel::MultiBeam(ring_count, min_elevation_deg, max_elevation_deg,
+                                       azimuth_step_deg, min_range_m, max_range_m);
+}
+
+void ReadNoise(StrictYamlMap& parent, render::LidarModel& model) {
+  if (!parent.Has("noise")) return;
+  StrictYamlMap map = parent.Map("noise");
+  map.AllowOnly({"range_sigma_m", "dropout_probability"});
+  model.range_noise_sigma_m = map.DoubleOr("range_sigma_m", 0.0);
+  if (!(model.range_noise_sigma_m >= 0.0)) map.Fail("range_sigma_m", "must be >= 0");
+  model.dropout_probability = map.DoubleOr("dropout_probability", 0.0);
+  if (!(model.dropout_probability >= 0.0 && model.dropout_probability < 1.0)) {
+    map.Fail("dropout_probability", "must be in [0, 1)");
+  }
+  map.RejectUnknownKeys();
+}
+
+LidarMount ReadLidar(const YAML::Node& node, const std::string& file, const std::string& field,
+                     std::set<std::string>& names) {
+  StrictYamlMap map(node, file, field);
+  map.AllowOnly({"name", "X_BL", "planar", "multi_beam", "noise"});
+  LidarMount lidar;
+  lidar.name = ReadSensorName(map, names);
+  lidar.X_BL = ReadPose(map, "X_BL");
+  const bool planar = map.Has("planar");
+  if (planar == map.Has("multi_beam")) {
+    throw ConfigError(file + ": " + field + ": needs exactly one of planar or multi_beam");
+  }
+  lidar.model = planar ? ReadPlanar(map) : ReadMultiBeam(map);
+  ReadNoise(map, lidar.model);
+  map.RejectUnknownKeys();
+  // Backstop: the renderer's own rules, in case they are stricter than ours.
+  const std::string broken = lidar.model.Validate();
+  if (!broken.empty()) throw ConfigError(file + ": " + field + ": " + broken);
+  return lidar;
+}
+
+RigConfig ParseOrThrow(const YAML::Node& node, const std::string& file,
+                       const std::string& base_dir) {
+  StrictYamlMap root(node, file, "");
+  root.AllowOnly({"description", "cameras", "lidars"});
+  RigConfig rig;
+  rig.source = file;
+  std::set<std::string> names;
+  if (root.Has("cameras")) {
+    const auto items = SequenceItems(root.Node("cameras"), file, "cameras");
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      rig.cameras.push_back(ReadCamera(items[i], file, Indexed("cameras", i), base_dir, names));
+    }
+  }
+  if (root.Has("lidars")) {
+    const auto items = SequenceItems(root.Node("lidars"), file, "lidars");
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      rig.lidars.push_back(ReadLidar(items[i], file, Indexed("lidars", i), names));
+    }
+  }
+  root.StringOr("description", "");
+  root.RejectUnknownKeys();
+  if (rig.cameras.empty() && rig.lidars.empty()) {
+    throw ConfigError(file + ": cameras, lidars: the rig needs at least one sensor");
+  }
+  return rig;
+}
+
+}  // namespace
+
+std::vector<CameraInfo> RigConfig::CameraInfos() const {
+  std::vector<CameraInfo> infos;
+  for (std::size_t i = 0; i < cameras.size(); ++i) {
+    CameraInfo info;
+    info.camera_id = static_cast<int>(i);
+    info.name = cameras[i].name;
+    info.intrinsics = ToCameraIntrinsics(cameras[i].calibration);
+    info.X_BC = cameras[i].X_BC;
+    infos.push_back(info);
+  }
+  return infos;
+}
+
+Result<RigConfig> ParseRigConfig(const YAML::Node& node, const std::string& file,
+                                 const std::string& base_dir) {
+  try {
+    return ParseOrThrow(node, file, base_dir);
+  } catch (const ConfigError& error) {
+    return Status::Error(error.what());
+  } catch (const YAML::Exception& error) {
+    return Status::Error(file + ": " + error.what());
+  }
+}
+
+Result<RigConfig> LoadRigConfig(const std::string& path) {
+  YAML::Node node;
+  try {
+    node = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    return Status::Error(path + ": cannot open the rig file");
+  } catch (const YAML::Exception& error) {
+    return Status::Error(path + ": not valid YAML: " + error.what());
+  }
+  const std::string base_dir = std::filesystem::path(path).parent_path().string();
+  return ParseRigConfig(node, path, base_dir.empty() ? "." : base_dir);
+}
+
+}  // namespace vireloc::sim
