@@ -1,0 +1,142 @@
+#include "sim/scenario/html_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace vireloc::sim {
+namespace {
+
+std::string Value(double value, const char* format = "%.3f") {
+  if (std::isnan(value)) return "n/a";
+  if (!std::isfinite(value)) return "none";
+  char text[64];
+  std::snprintf(text, sizeof(text), format, value);
+  return text;
+}
+
+std::string Percent(double share) { return Value(100.0 * share, "%.1f %%"); }
+
+std::string Row(const std::string& name, const std::string& value) {
+  return "<tr><th>" + XmlEscape(name) + "</th><td>" + XmlEscape(value) + "</td></tr>\n";
+}
+
+std::string DistributionRow(const std::string& name, const Distribution& d) {
+  return Row(name, "p50 " + Value(d.p50) + " / p90 " + Value(d.p90) + " / max " + Value(d.max));
+}
+
+std::vector<double> Column(const std::vector<AttemptRecord>& attempts, double (*get)(const AttemptRecord&)) {
+  std::vector<double> values;
+  for (const AttemptRecord& attempt : attempts) values.push_back(get(attempt));
+  return values;
+}
+
+// Large enough to show the interesting part of the curves: the p90 of the guesses,
+// at least 1 m and at most 20 m.
+double PlotRange(const RunMetrics& metrics) {
+  double range = std::isfinite(metrics.guess_error_m.p90) ? metrics.guess_error_m.p90 * 1.2 : 10.0;
+  return std::clamp(std::ceil(range), 1.0, 20.0);
+}
+
+std::string ThresholdTable(const RunResult& result) {
+  if (result.thresholds.empty()) return "<p>No thresholds.</p>\n";
+  std::string html = "<table><tr><th>metric</th><th>rule</th><th>value</th><th>result</th></tr>\n";
+  for (const ThresholdResult& threshold : result.thresholds) {
+    html += "<tr class=\"" + std::string(threshold.pass ? "pass" : "fail") + "\"><td>" +
+            XmlEscape(threshold.spec.metric) + "</td><td>" + XmlEscape(threshold.spec.comparator) + " " +
+            Value(threshold.spec.limit, "%g") + "</td><td>" + Value(threshold.value, "%.4g") + "</td><td>" +
+            (threshold.pass ? "pass" : "FAIL") + "</td></tr>\n";
+  }
+  return html + "</table>\n";
+}
+
+std::string GuessPlot(const RunResult& result) {
+  const auto& attempts = result.attempts;
+  std::vector<CdfSeries> series;
+  series.push_back({"top guess", "#1f77b4", Column(attempts, [](const AttemptRecord& a) { return a.top_guess.position_m; })});
+  series.push_back({"best of top-K", "#1f77b4",
+                    Column(attempts, [](const AttemptRecord& a) { return a.best_of_top_k.position_m; }), true});
+  if (result.features == FeatureMode::kBoth) {
+    series.push_back({"points only (top)", "#2ca02c",
+                      Column(attempts, [](const AttemptRecord& a) { return a.top_point_guess.position_m; })});
+    series.push_back({"objects only (top)", "#9467bd",
+                      Column(attempts, [](const AttemptRecord& a) { return a.top_object_guess.position_m; })});
+  }
+  return CdfSvg("Visual guess error (add-on)", "distance to ground truth [m]", series, PlotRange(result.metrics));
+}
+
+std::string FinalPlot(const RunResult& result) {
+  std::vector<CdfSeries> series;
+  series.push_back({"after LiDAR, seeded by the add-on", "#d62728",
+                    Column(result.attempts, [](const AttemptRecord& a) { return a.final_error.position_m; })});
+  if (result.metrics.baseline_success_rate) {
+    series.push_back({"after LiDAR, without add-on (" + result.baseline_seeding + ")", "#7f7f7f",
+                      Column(result.attempts,
+                             [](const AttemptRecord& a) {
+                               return a.baseline_error ? a.baseline_error->position_m : kMissing;
+                             }),
+                      true});
+  }
+  return CdfSvg("Final pose error (primary localizer)", "distance to ground truth [m]", series, 1.0);
+}
+
+std::string Headline(const RunResult& result) {
+  const RunMetrics& m = result.metrics;
+  std::string html = "<table>\n";
+  html += Row("scenario", result.scenario);
+  html += Row("seed", std::to_string(result.seed));
+  html += Row("features", ToString(result.features));
+  html += Row("relocalization", result.kidnap ? "kidnap (random free spots)" : "offset path");
+  html += Row("attempts", std::to_string(m.attempts));
+  html += Row("success rate (final within 0.10 m, 2 deg)", Percent(m.success_rate));
+  if (m.baseline_success_rate) {
+    html += Row("success rate without add-on (" + result.baseline_seeding + ")", Percent(*m.baseline_success_rate));
+  }
+  html += DistributionRow("top guess error [m]", m.guess_error_m);
+  html += DistributionRow("best of top-K error [m]", m.best_of_top_k_error_m);
+  html += DistributionRow("final error [m]", m.final_error_m);
+  if (m.points_guess_error_m) html += DistributionRow("points: top guess error [m]", *m.points_guess_error_m);
+  if (m.objects_guess_error_m) html += DistributionRow("objects: top guess error [m]", *m.objects_guess_error_m);
+  html += Row("top guess within 0.25 m, 2 deg", Percent(m.guess_shares.within_0_25m_2deg));
+  html += Row("top guess within 0.5 m, 5 deg", Percent(m.guess_shares.within_0_5m_5deg));
+  html += Row("top guess within 5 m, 10 deg", Percent(m.guess_shares.within_5m_10deg));
+  html += Row("mapping", std::to_string(result.mapping.frames) + " frames, " +
+                             std::to_string(result.mapping.keyframes) + " keyframes, " +
+                             std::to_string(result.mapping.objects) + " objects, path " +
+                             Value(result.mapping.path_length_m, "%.1f m"));
+  return html + "</table>\n";
+}
+
+}  // namespace
+
+std::string ReportHtml(const RunResult& result, const TopView& view) {
+  std::string html =
+      "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n"
+      "<meta charset=\"utf-8\"/>\n<title>vireloc report: " +
+      XmlEscape(result.scenario) +
+      "</title>\n<style>\nbody { font-family: sans-serif; margin: 24px; color: #222; }\n"
+      "table { border-collapse: collapse; margin: 8px 0 16px 0; }\n"
+      "th, td { border: 1px solid #ccc; padding: 3px 8px; text-align: left; font-size: 13px; }\n"
+      "tr.pass td { background: #e6f4ea; } tr.fail td { background: #fde8e8; }\n"
+      ".plots { display: flex; flex-wrap: wrap; gap: 16px; }\n</style>\n</head>\n<body>\n";
+  html += "<h1>vireloc run: " + XmlEscape(result.scenario) + "</h1>\n";
+  html += std::string("<p class=\"verdict\">") + (result.AllThresholdsPass() ? "All thresholds hold." : "A threshold failed.") +
+          "</p>\n";
+  html += "<h2>Summary</h2>\n" + Headline(result);
+  html += "<h2>Thresholds</h2>\n" + ThresholdTable(result);
+  html += "<h2>Error distributions</h2>\n<div class=\"plots\">\n<div>" + GuessPlot(result) + "</div>\n<div>" +
+          FinalPlot(result) + "</div>\n</div>\n";
+  html += "<h2>Map (top view)</h2>\n<p>Blue line: mapping path. Dots: relocalization attempts at their true pose, "
+          "coloured by the top guess error (green &#8804; 0.25 m, light green &#8804; 0.5 m, orange &#8804; 5 m, "
+          "red beyond or none); a line joins each to its guess; black outline: localized after the LiDAR stage.</p>\n";
+  html += TopViewSvg(view);
+  if (!result.notes.empty()) {
+    html += "<h2>Notes</h2>\n<ul>\n";
+    for (const std::string& note : result.notes) html += "<li>" + XmlEscape(note) + "</li>\n";
+    html += "</ul>\n";
+  }
+  html += "</body>\n</html>\n";
+  return html;
+}
+
+}  // namespace vireloc::sim

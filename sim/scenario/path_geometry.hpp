@@ -1,0 +1,53 @@
+// Plane geometry of robot paths in W: the laterally offset relocalization path, evenly
+// spaced poses along a polyline, and the check that a path stays inside the map.
+// Pure functions; the world's free-space test comes in as a callback so this file does
+// not depend on the world's classes.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "vireloc/frames.hpp"
+#include "vireloc/status.hpp"
+
+namespace vireloc::sim {
+
+using Polyline2d = std::vector<Eigen::Vector2d>;
+
+double PathLength(const Polyline2d& path_W);
+
+// The polyline shifted by `offset_m` to its left (negative: right), vertex by vertex
+// along the bisector of the adjacent segments' normals (so parallel segments stay
+// `offset_m` apart). Fewer than two vertices are returned unchanged.
+Polyline2d OffsetPath(const Polyline2d& path_W, double offset_m);
+
+// `count` planar poses X_WB evenly spaced along the path (both ends included when
+// count > 1), heading along the segment they lie on.
+std::vector<Pose> SamplePosesAlong(const Polyline2d& path_W, int count);
+
+// Poses every `spacing_m` along the path, heading along it (the mapping frames).
+std::vector<Pose> PosesEvery(const Polyline2d& path_W, double spacing_m);
+
+// Axis-aligned bounds of the map in W (metres).
+struct MapBounds {
+  Eigen::Vector2d min_W{0, 0};
+  Eigen::Vector2d max_W{0, 0};
+  bool Contains(const Eigen::Vector2d& p_W) const {
+    return p_W.x() >= min_W.x() && p_W.y() >= min_W.y() && p_W.x() <= max_W.x() && p_W.y() <= max_W.y();
+  }
+};
+
+// Free-space test of the world: true when a disc of radius_m at (x, y) is free.
+using FreeSpaceTest = std::function<bool(double x_m, double y_m, double radius_m)>;
+
+// Checks every pose of the relocalization path: inside `bounds` and, when `is_free`
+// is given, free with `clearance_m`. The error names the scenario file, the key
+// (`relocalization.offset_m`), its value and the first pose that leaves the map.
+Status CheckOffsetPathInsideMap(const std::string& scenario_file, double offset_m,
+                                const std::vector<Pose>& poses_W, const MapBounds& bounds,
+                                const FreeSpaceTest& is_free, double clearance_m);
+
+}  // namespace vireloc::sim

@@ -1,0 +1,115 @@
+#include "sim/scenario/run_result.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace vireloc::sim {
+namespace {
+
+// JSON has no infinity: a value missing for too many attempts is written as null.
+nlohmann::json Number(double value) {
+  if (!std::isfinite(value)) return nullptr;
+  return value;
+}
+
+nlohmann::json DistributionJson(const Distribution& distribution) {
+  return {{"p50", Number(distribution.p50)}, {"p90", Number(distribution.p90)}, {"max", Number(distribution.max)}};
+}
+
+nlohmann::json SharesJson(const Shares& shares) {
+  return {{"within_0_25m_2deg", shares.within_0_25m_2deg},
+          {"within_0_5m_5deg", shares.within_0_5m_5deg},
+          {"within_5m_10deg", shares.within_5m_10deg},
+          {"within_5m", shares.within_5m}};
+}
+
+std::string Cell(double value) {
+  if (!std::isfinite(value)) return "";
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.4f", value);
+  return text;
+}
+
+}  // namespace
+
+bool RunResult::AllThresholdsPass() const {
+  for (const ThresholdResult& threshold : thresholds) {
+    if (!threshold.pass) return false;
+  }
+  return true;
+}
+
+nlohmann::json SummaryJson(const RunResult& result) {
+  const RunMetrics& m = result.metrics;
+  nlohmann::json summary;
+  summary["scenario"] = result.scenario;
+  summary["seed"] = result.seed;
+  summary["features"] = ToString(result.features);
+  summary["relocalization"] = result.kidnap ? "kidnap" : "offset_path";
+  summary["attempts"] = m.attempts;
+  summary["success_rate"] = m.success_rate;
+  summary["guess_error_m"] = DistributionJson(m.guess_error_m);
+  summary["guess_error_deg"] = DistributionJson(m.guess_error_deg);
+  summary["best_of_top_k_error_m"] = DistributionJson(m.best_of_top_k_error_m);
+  summary["final_error_m"] = DistributionJson(m.final_error_m);
+  summary["shares"] = SharesJson(m.guess_shares);
+  summary["mean_accepted_rank"] = Number(m.mean_accepted_rank);
+  if (m.points_guess_error_m) {
+    summary["points"] = {{"guess_error_m", DistributionJson(*m.points_guess_error_m)},
+                         {"shares", SharesJson(*m.points_guess_shares)}};
+  }
+  if (m.objects_guess_error_m) {
+    summary["objects"] = {{"guess_error_m", DistributionJson(*m.objects_guess_error_m)},
+                          {"shares", SharesJson(*m.objects_guess_shares)}};
+  }
+  if (m.baseline_success_rate) {
+    summary["baseline"] = {{"seeded_from", result.baseline_seeding},
+                           {"success_rate", *m.baseline_success_rate},
+                           {"final_error_m", DistributionJson(*m.baseline_final_error_m)}};
+  }
+  summary["mapping"] = {{"frames", result.mapping.frames},
+                        {"keyframes", result.mapping.keyframes},
+                        {"objects", result.mapping.objects},
+                        {"path_length_m", result.mapping.path_length_m},
+                        {"visual_map", result.mapping.visual_map_file},
+                        {"grid_map", result.mapping.grid_map_file}};
+  nlohmann::json thresholds = nlohmann::json::array();
+  for (const ThresholdResult& threshold : result.thresholds) {
+    thresholds.push_back({{"metric", threshold.spec.metric},
+                          {"comparator", threshold.spec.comparator},
+                          {"limit", threshold.spec.limit},
+                          {"value", Number(threshold.value)},
+                          {"pass", threshold.pass}});
+  }
+  summary["thresholds"] = thresholds;
+  summary["all_thresholds_pass"] = result.AllThresholdsPass();
+  summary["notes"] = result.notes;
+  nlohmann::json timing = nlohmann::json::object();
+  for (const auto& [stage, ms] : result.timing_ms) timing[stage + "_ms"] = ms;
+  summary[kTimingKey] = timing;
+  return summary;
+}
+
+std::string AttemptsCsv(const std::vector<AttemptRecord>& attempts) {
+  std::string csv =
+      "attempt,t_s,true_x_m,true_y_m,true_yaw_deg,guesses,top_guess_error_m,top_guess_error_deg,"
+      "best_of_top_k_error_m,best_of_top_k_error_deg,top_point_guess_error_m,top_object_guess_error_m,"
+      "accepted_rank,final_error_m,final_error_deg,success,baseline_final_error_m,baseline_success,"
+      "capture_ms,points_ms,objects_ms,localizer_ms\n";
+  for (const AttemptRecord& a : attempts) {
+    const Eigen::Vector3d t = a.X_WB_true.translation();
+    const double yaw_deg = YawOf(a.X_WB_true) * 180.0 / M_PI;
+    csv += std::to_string(a.index) + "," + Cell(a.time_s) + "," + Cell(t.x()) + "," + Cell(t.y()) + "," +
+           Cell(yaw_deg) + "," + std::to_string(a.guesses) + "," + Cell(a.top_guess.position_m) + "," +
+           Cell(a.top_guess.angle_deg) + "," + Cell(a.best_of_top_k.position_m) + "," +
+           Cell(a.best_of_top_k.angle_deg) + "," + Cell(a.top_point_guess.position_m) + "," +
+           Cell(a.top_object_guess.position_m) + "," + std::to_string(a.accepted_rank) + "," +
+           Cell(a.final_error.position_m) + "," + Cell(a.final_error.angle_deg) + "," +
+           (a.success ? "1" : "0") + "," + (a.baseline_error ? Cell(a.baseline_error->position_m) : "") + "," +
+           (a.baseline_error ? (a.baseline_success ? "1" : "0") : "") + "," + Cell(a.timing.capture_ms) + "," +
+           Cell(a.timing.points_ms) + "," + Cell(a.timing.objects_ms) + "," + Cell(a.timing.localizer_ms) + "\n";
+  }
+  return csv;
+}
+
+}  // namespace vireloc::sim

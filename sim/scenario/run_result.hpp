@@ -1,0 +1,52 @@
+// Everything one scenario run produced, and its two tabular outputs: summary.json
+// (the contract in ARCHITECTURE.md) and attempts.csv (one row per attempt).
+// Wall-clock numbers live only under the summary's `timing` key, so a determinism
+// check compares the summary with that one key removed.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/scenario/path_geometry.hpp"
+#include "sim/scenario/scenario_metrics.hpp"
+
+namespace vireloc::sim {
+
+// Facts about the mapping session, for the summary and the report.
+struct MappingStats {
+  int frames = 0;
+  int keyframes = 0;           // in the visual map (points)
+  int objects = 0;             // in the object map
+  double path_length_m = 0;
+  std::string visual_map_file;  // relative to the output folder
+  std::string grid_map_file;
+};
+
+struct RunResult {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  FeatureMode features = FeatureMode::kPoints;
+  bool kidnap = false;
+  std::string baseline_seeding;   // "last known pose" etc; empty without a baseline
+  MappingStats mapping;
+  Polyline2d mapping_path_W;
+  std::vector<AttemptRecord> attempts;
+  RunMetrics metrics;
+  std::vector<ThresholdResult> thresholds;
+  std::map<std::string, double> timing_ms;  // total per stage
+  std::vector<std::string> notes;           // pieces that were unavailable, and why
+
+  bool AllThresholdsPass() const;
+};
+
+// The name of the key holding wall-clock timings (excluded from determinism checks).
+constexpr const char* kTimingKey = "timing";
+
+nlohmann::json SummaryJson(const RunResult& result);
+std::string AttemptsCsv(const std::vector<AttemptRecord>& attempts);
+
+}  // namespace vireloc::sim

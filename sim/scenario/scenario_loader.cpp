@@ -1,0 +1,315 @@
+#include "sim/scenario/scenario_loader.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/scenario/scenario_metrics.hpp"
+#include "sim/scenario/strict_yaml.hpp"
+
+namespace vireloc::sim {
+namespace {
+
+using namespace scenario_yaml;
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kLightingPresets = {"day", "evening", "night_lamps", "dark"};
+
+std::string ResolveExistingFile(StrictMap& map, const std::string& key, const fs::path& base_dir) {
+  const std::string given = map.RequiredString(key);
+  const fs::path resolved = fs::path(given).is_absolute() ? fs::path(given) : base_dir / given;
+  std::error_code error;
+  if (!fs::is_regular_file(resolved, error)) {
+    map.Fail(key, "file not found (looked for " + resolved.lexically_normal().string() + ")");
+  }
+  return resolved.lexically_normal().string();
+}
+
+Eigen::Vector2d ReadPoint2(const YAML::Node& node, const std::string& file, const std::string& key_path) {
+  if (!node.IsSequence() || node.size() != 2) {
+    throw StrictYamlError(file + ": " + key_path + " = " + DescribeNode(node) +
+                          ": must be a point [x_m, y_m]");
+  }
+  return {ReadNumber(node[0], file, key_path + "[0]"), ReadNumber(node[1], file, key_path + "[1]")};
+}
+
+LightingSpec ReadLighting(StrictMap& parent, const std::string& key) {
+  LightingSpec lighting;
+  if (!parent.Has(key)) return lighting;
+  const YAML::Node node = parent.Child(key);
+  if (node.IsScalar()) {
+    lighting.preset = parent.Choice(key, kLightingPresets, "day");
+    return lighting;
+  }
+  StrictMap map(node, parent.file(), parent.KeyPath(key));
+  lighting.preset = map.Choice("preset", kLightingPresets, "day");
+  const auto read_positive = [&map](const char* name, std::optional<double>* out) {
+    if (!map.Has(name)) return;
+    const double value = map.RequiredNumber(name);
+    map.Check(value >= 0.0 && value <= 100.0, name, "must be in [0, 100]");
+    *out = value;
+  };
+  read_positive("exposure", &lighting.exposure);
+  read_positive("gain", &lighting.gain);
+  read_positive("sun_intensity", &lighting.sun_intensity);
+  map.RejectUnknownKeys();
+  return lighting;
+}
+
+PathSpec ReadPath(StrictMap& mapping, const fs::path& base_dir) {
+  PathSpec path;
+  const YAML::Node node = mapping.Child("path");
+  const std::string key_path = mapping.KeyPath("path");
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      path.waypoints_W.push_back(ReadPoint2(node[i], mapping.file(), key_path + "[" + std::to_string(i) + "]"));
+    }
+    if (path.waypoints_W.size() < 2) mapping.Fail("path", "needs at least 2 waypoints");
+    return path;
+  }
+  StrictMap map(node, mapping.file(), key_path);
+  const std::string planner = map.Choice("planner", {"coverage", "lane", "keypoints"}, "");
+  if (planner == "coverage") path.source = PathSpec::Source::kCoverage;
+  if (planner == "lane") path.source = PathSpec::Source::kLane;
+  if (planner == "keypoints") path.source = PathSpec::Source::kKeypoints;
+  if (map.Has("start")) path.start_W = ReadPoint2(map.Child("start"), map.file(), map.KeyPath("start"));
+  if (map.Has("goal")) path.goal_W = ReadPoint2(map.Child("goal"), map.file(), map.KeyPath("goal"));
+  if (path.source == PathSpec::Source::kLane && (!path.start_W || !path.goal_W)) {
+    map.Fail("planner", "the lane planner needs `start` and `goal`");
+  }
+  if (path.source == PathSpec::Source::kKeypoints) {
+    path.keypoints_file = ResolveExistingFile(map, "keypoints_file", base_dir);
+  }
+  map.OptionalNumber("lane_spacing_m", &path.lane_spacing_m);
+  map.Check(path.lane_spacing_m >= 0.2 && path.lane_spacing_m <= 20.0, "lane_spacing_m", "must be in [0.2, 20]");
+  map.OptionalNumber("inflation_m", &path.inflation_m);
+  map.Check(path.inflation_m >= 0.0 && path.inflation_m <= 3.0, "inflation_m", "must be in [0, 3]");
+  map.RejectUnknownKeys();
+  return path;
+}
+
+MappingSpec ReadMapping(StrictMap& root, const fs::path& base_dir) {
+  StrictMap map = root.ChildMap("mapping");
+  MappingSpec mapping;
+  mapping.path = ReadPath(map, base_dir);
+  map.OptionalNumber("speed_mps", &mapping.speed_mps);
+  map.Check(mapping.speed_mps > 0.0 && mapping.speed_mps <= 5.0, "speed_mps", "must be in (0, 5]");
+  map.OptionalNumber("frame_rate_hz", &mapping.frame_rate_hz);
+  map.Check(mapping.frame_rate_hz > 0.0 && mapping.frame_rate_hz <= 60.0, "frame_rate_hz", "must be in (0, 60]");
+  mapping.lighting = ReadLighting(map, "lighting");
+  map.OptionalNumber("slam_noise_m", &mapping.slam_noise_m);
+  map.Check(mapping.slam_noise_m >= 0.0 && mapping.slam_noise_m <= 1.0, "slam_noise_m", "must be in [0, 1]");
+  map.OptionalNumber("slam_noise_deg", &mapping.slam_noise_deg);
+  map.Check(mapping.slam_noise_deg >= 0.0 && mapping.slam_noise_deg <= 10.0, "slam_noise_deg", "must be in [0, 10]");
+  map.RejectUnknownKeys();
+  return mapping;
+}
+
+SceneChange ReadSceneChange(const YAML::Node& node, const std::string& file, const std::string& key_path) {
+  StrictMap map(node, file, key_path);
+  SceneChange change;
+  change.label = map.RequiredString("label");
+  map.OptionalNumber("fraction", &change.fraction);
+  map.Check(change.fraction > 0.0 && change.fraction <= 1.0, "fraction", "must be in (0, 1]");
+  const std::string action = map.Choice("action", {"remove", "move"}, "");
+  change.action = action == "move" ? SceneChange::Action::kMove : SceneChange::Action::kRemove;
+  if (change.action == SceneChange::Action::kMove) {
+    change.move_m = ReadPoint2(map.Child("move_m"), file, map.KeyPath("move_m"));
+  }
+  map.RejectUnknownKeys();
+  return change;
+}
+
+RelocalizationSpec ReadRelocalization(StrictMap& root) {
+  StrictMap map = root.ChildMap("relocalization");
+  RelocalizationSpec reloc;
+  if (map.Has("offset_m") == map.Has("kidnap")) {
+    throw StrictYamlError(map.file() + ": " + map.KeyPath("offset_m") +
+                          ": exactly one of `offset_m` and `kidnap` must be given");
+  }
+  if (map.Has("offset_m")) {
+    reloc.offset_m = map.RequiredNumber("offset_m");
+    map.Check(std::abs(*reloc.offset_m) <= 20.0, "offset_m", "must be in [-20, 20]");
+  } else {
+    StrictMap kidnap = map.ChildMap("kidnap");
+    int count = 0;
+    if (!kidnap.Has("count")) kidnap.Child("count");
+    kidnap.OptionalInt("count", &count);
+    kidnap.Check(count >= 1 && count <= 10000, "count", "must be in [1, 10000]");
+    reloc.kidnap_count = count;
+    kidnap.OptionalNumber("clearance_m", &reloc.kidnap_clearance_m);
+    kidnap.Check(reloc.kidnap_clearance_m >= 0.0 && reloc.kidnap_clearance_m <= 5.0, "clearance_m",
+                 "must be in [0, 5]");
+    kidnap.RejectUnknownKeys();
+  }
+  map.OptionalInt("attempts", &reloc.attempts);
+  map.Check(reloc.attempts >= 1 && reloc.attempts <= 10000, "attempts", "must be in [1, 10000]");
+  reloc.lighting = ReadLighting(map, "lighting");
+  if (map.Has("scene_changes")) {
+    const YAML::Node list = map.Child("scene_changes");
+    if (!list.IsSequence()) map.Fail("scene_changes", "must be a list");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      reloc.scene_changes.push_back(
+          ReadSceneChange(list[i], map.file(), map.KeyPath("scene_changes") + "[" + std::to_string(i) + "]"));
+    }
+  }
+  map.RejectUnknownKeys();
+  return reloc;
+}
+
+PrimaryLocalizerSpec ReadLocalizer(StrictMap& root) {
+  PrimaryLocalizerSpec localizer;
+  if (!root.Has("primary_localizer")) return localizer;
+  StrictMap map = root.ChildMap("primary_localizer");
+  localizer.kind = map.Choice("type", {"2d", "3d"}, "2d") == "3d" ? LocalizerKind::k3D : LocalizerKind::k2D;
+  map.OptionalNumber("search_window_m", &localizer.search_window_m);
+  map.Check(localizer.search_window_m > 0.0 && localizer.search_window_m <= 50.0, "search_window_m",
+            "must be in (0, 50]");
+  map.OptionalNumber("search_window_deg", &localizer.search_window_deg);
+  map.Check(localizer.search_window_deg > 0.0 && localizer.search_window_deg <= 180.0, "search_window_deg",
+            "must be in (0, 180]");
+  map.OptionalNumber("min_score", &localizer.min_score);
+  map.Check(localizer.min_score >= 0.0 && localizer.min_score <= 1.0, "min_score", "must be in [0, 1]");
+  map.OptionalNumber("grid_resolution_m", &localizer.grid_resolution_m);
+  map.Check(localizer.grid_resolution_m >= 0.01 && localizer.grid_resolution_m <= 1.0, "grid_resolution_m",
+            "must be in [0.01, 1]");
+  map.RejectUnknownKeys();
+  return localizer;
+}
+
+DetectorNoiseSpec ReadDetector(StrictMap& root) {
+  DetectorNoiseSpec detector;
+  if (!root.Has("detector")) return detector;
+  StrictMap map = root.ChildMap("detector");
+  map.OptionalNumber("box_noise_px", &detector.box_noise_px);
+  map.Check(detector.box_noise_px >= 0.0 && detector.box_noise_px <= 100.0, "box_noise_px", "must be in [0, 100]");
+  map.OptionalNumber("miss_rate", &detector.miss_rate);
+  map.Check(detector.miss_rate >= 0.0 && detector.miss_rate < 1.0, "miss_rate", "must be in [0, 1)");
+  map.OptionalNumber("false_positive_rate", &detector.false_positive_rate);
+  map.Check(detector.false_positive_rate >= 0.0 && detector.false_positive_rate <= 10.0, "false_positive_rate",
+            "must be in [0, 10]");
+  map.OptionalNumber("min_box_px", &detector.min_box_px);
+  map.Check(detector.min_box_px >= 0.0 && detector.min_box_px <= 1000.0, "min_box_px", "must be in [0, 1000]");
+  map.RejectUnknownKeys();
+  return detector;
+}
+
+std::vector<ThresholdSpec> ReadThresholds(StrictMap& root) {
+  std::vector<ThresholdSpec> thresholds;
+  if (!root.Has("thresholds")) return thresholds;
+  const YAML::Node list = root.Child("thresholds");
+  if (!list.IsSequence()) root.Fail("thresholds", "must be a list of {metric, comparator, limit}");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    StrictMap map(list[i], root.file(), "thresholds[" + std::to_string(i) + "]");
+    ThresholdSpec threshold;
+    threshold.metric = map.RequiredString("metric");
+    if (!IsThresholdMetric(threshold.metric)) {
+      std::string names;
+      for (const std::string& name : ThresholdMetricNames()) names += (names.empty() ? "" : ", ") + name;
+      map.Fail("metric", "must be one of " + names);
+    }
+    threshold.comparator = map.RequiredString("comparator");
+    map.Check(IsComparator(threshold.comparator), "comparator", "must be one of <, <=, >, >=");
+    threshold.limit = map.RequiredNumber("limit");
+    map.RejectUnknownKeys();
+    thresholds.push_back(threshold);
+  }
+  return thresholds;
+}
+
+ScenarioSpec ReadScenario(const YAML::Node& root_node, const std::string& file) {
+  const fs::path base_dir = fs::path(file).parent_path();
+  StrictMap root(root_node, file, "");
+  ScenarioSpec spec;
+  spec.file = file;
+  spec.name = fs::path(file).stem().string();
+  root.OptionalString("name", &spec.name);
+  spec.scene_file = ResolveExistingFile(root, "scene", base_dir);
+  spec.rig_file = ResolveExistingFile(root, "rig", base_dir);
+  if (root.Has("seed")) {
+    const YAML::Node seed = root.Child("seed");
+    unsigned long long value = 0;
+    if (!seed.IsScalar() || !YAML::convert<unsigned long long>::decode(seed, value)) {
+      root.Fail("seed", "must be a non-negative integer");
+    }
+    spec.seed = value;
+  }
+  const std::string features = root.Choice("features", {"points", "objects", "both"}, "");
+  spec.features = features == "points" ? FeatureMode::kPoints
+                  : features == "objects" ? FeatureMode::kObjects
+                                          : FeatureMode::kBoth;
+  root.OptionalInt("top_k", &spec.top_k);
+  root.Check(spec.top_k >= 1 && spec.top_k <= 100, "top_k", "must be in [1, 100]");
+  spec.primary_localizer = ReadLocalizer(root);
+  spec.mapping = ReadMapping(root, base_dir);
+  spec.relocalization = ReadRelocalization(root);
+  spec.detector = ReadDetector(root);
+  spec.thresholds = ReadThresholds(root);
+  root.RejectUnknownKeys();
+  return spec;
+}
+
+// Sets `value` at the dotted `key_path` below `node`, creating maps on the way.
+void ApplyOverride(YAML::Node node, const std::vector<std::string>& keys, std::size_t depth,
+                   const YAML::Node& value, const std::string& file, const std::string& key_path) {
+  if (!node.IsMap() && !node.IsNull()) {
+    throw StrictYamlError(file + ": --set " + key_path + ": `" + keys[depth - 1] + "` is not a mapping");
+  }
+  if (depth + 1 == keys.size()) {
+    node[keys[depth]] = value;
+    return;
+  }
+  YAML::Node child = node[keys[depth]];
+  if (!child) node[keys[depth]] = YAML::Node(YAML::NodeType::Map);
+  ApplyOverride(node[keys[depth]], keys, depth + 1, value, file, key_path);
+}
+
+}  // namespace
+
+Result<ScenarioOverride> ParseOverride(const std::string& text) {
+  const std::size_t equals = text.find('=');
+  if (equals == std::string::npos || equals == 0 || equals + 1 == text.size()) {
+    return Status::Error("--set " + text + ": must be key.path=value");
+  }
+  return ScenarioOverride{text.substr(0, equals), text.substr(equals + 1)};
+}
+
+Result<ScenarioSpec> ParseScenario(const std::string& yaml_text, const std::string& file,
+                                   const std::vector<ScenarioOverride>& overrides) {
+  try {
+    YAML::Node root = YAML::Load(yaml_text);
+    if (!root.IsMap()) return Status::Error(file + ": must be a YAML mapping (key: value lines)");
+    for (const ScenarioOverride& item : overrides) {
+      std::vector<std::string> keys;
+      std::stringstream parts(item.key_path);
+      for (std::string key; std::getline(parts, key, '.');) {
+        if (key.empty()) return Status::Error(file + ": --set " + item.key_path + ": empty key in path");
+        keys.push_back(key);
+      }
+      YAML::Node value;
+      try {
+        value = YAML::Load(item.value);
+      } catch (const YAML::Exception& error) {
+        return Status::Error(file + ": --set " + item.key_path + " = " + item.value + ": not a YAML value");
+      }
+      ApplyOverride(root, keys, 0, value, file, item.key_path);
+    }
+    return ReadScenario(root, file);
+  } catch (const StrictYamlError& error) {
+    return Status::Error(error.what());
+  } catch (const YAML::Exception& error) {
+    return Status::Error(file + ": YAML syntax error at line " + std::to_string(error.mark.line + 1) + ": " +
+                         error.msg);
+  }
+}
+
+Result<ScenarioSpec> LoadScenario(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
+  std::ifstream in(path);
+  if (!in) return Status::Error(path + ": cannot open the scenario file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseScenario(text.str(), path, overrides);
+}
+
+}  // namespace vireloc::sim

@@ -1,0 +1,207 @@
+#include "sim/scenario/scenario_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+
+namespace vireloc::sim {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+std::vector<double> Positions(const std::vector<PoseError>& errors) {
+  std::vector<double> values;
+  values.reserve(errors.size());
+  for (const PoseError& error : errors) values.push_back(error.position_m);
+  return values;
+}
+
+template <typename Get>
+std::vector<PoseError> Collect(const std::vector<AttemptRecord>& attempts, Get get) {
+  std::vector<PoseError> errors;
+  errors.reserve(attempts.size());
+  for (const AttemptRecord& attempt : attempts) errors.push_back(get(attempt));
+  return errors;
+}
+
+using MetricGetter = std::function<double(const RunMetrics&)>;
+
+void AddDistribution(std::map<std::string, MetricGetter>* table, const std::string& prefix,
+                     std::function<std::optional<Distribution>(const RunMetrics&)> get) {
+  (*table)[prefix + ".p50"] = [get](const RunMetrics& m) { auto d = get(m); return d ? d->p50 : NAN; };
+  (*table)[prefix + ".p90"] = [get](const RunMetrics& m) { auto d = get(m); return d ? d->p90 : NAN; };
+  (*table)[prefix + ".max"] = [get](const RunMetrics& m) { auto d = get(m); return d ? d->max : NAN; };
+}
+
+void AddShares(std::map<std::string, MetricGetter>* table, const std::string& prefix,
+               std::function<std::optional<Shares>(const RunMetrics&)> get) {
+  (*table)[prefix + ".within_0_25m_2deg"] = [get](const RunMetrics& m) { auto s = get(m); return s ? s->within_0_25m_2deg : NAN; };
+  (*table)[prefix + ".within_0_5m_5deg"] = [get](const RunMetrics& m) { auto s = get(m); return s ? s->within_0_5m_5deg : NAN; };
+  (*table)[prefix + ".within_5m_10deg"] = [get](const RunMetrics& m) { auto s = get(m); return s ? s->within_5m_10deg : NAN; };
+  (*table)[prefix + ".within_5m"] = [get](const RunMetrics& m) { auto s = get(m); return s ? s->within_5m : NAN; };
+}
+
+// Built on each call (no mutable statics); small, and only used at load and evaluation.
+std::map<std::string, MetricGetter> MetricTable() {
+  std::map<std::string, MetricGetter> table;
+  table["success_rate"] = [](const RunMetrics& m) { return m.success_rate; };
+  table["baseline.success_rate"] = [](const RunMetrics& m) {
+    return m.baseline_success_rate ? *m.baseline_success_rate : NAN;
+  };
+  table["success_gain_over_baseline"] = [](const RunMetrics& m) {
+    return m.baseline_success_rate ? m.success_rate - *m.baseline_success_rate : NAN;
+  };
+  AddDistribution(&table, "guess_error_m", [](const RunMetrics& m) { return std::optional(m.guess_error_m); });
+  AddDistribution(&table, "guess_error_deg", [](const RunMetrics& m) { return std::optional(m.guess_error_deg); });
+  AddDistribution(&table, "best_of_top_k_error_m",
+                  [](const RunMetrics& m) { return std::optional(m.best_of_top_k_error_m); });
+  AddDistribution(&table, "final_error_m", [](const RunMetrics& m) { return std::optional(m.final_error_m); });
+  AddDistribution(&table, "points.guess_error_m", [](const RunMetrics& m) { return m.points_guess_error_m; });
+  AddDistribution(&table, "objects.guess_error_m", [](const RunMetrics& m) { return m.objects_guess_error_m; });
+  AddShares(&table, "shares", [](const RunMetrics& m) { return std::optional(m.guess_shares); });
+  AddShares(&table, "points.shares", [](const RunMetrics& m) { return m.points_guess_shares; });
+  AddShares(&table, "objects.shares", [](const RunMetrics& m) { return m.objects_guess_shares; });
+  return table;
+}
+
+}  // namespace
+
+PoseError ComparePoses(const Pose& X_WB_true, const Pose& X_WB_estimate) {
+  PoseError error;
+  error.position_m = (X_WB_true.translation() - X_WB_estimate.translation()).norm();
+  error.angle_deg = AngleBetween(X_WB_true, X_WB_estimate) * kRadToDeg;
+  return error;
+}
+
+double Percentile(std::vector<double> values, double p) {
+  if (values.empty()) return kMissing;
+  for (double& value : values) {
+    if (std::isnan(value)) value = kMissing;
+  }
+  std::sort(values.begin(), values.end());
+  const double clamped = std::clamp(p, 0.0, 1.0);
+  // Nearest rank: the smallest value with at least p of the values at or below it.
+  const std::size_t rank = static_cast<std::size_t>(std::ceil(clamped * static_cast<double>(values.size())));
+  return values[rank == 0 ? 0 : rank - 1];
+}
+
+Distribution Summarize(const std::vector<double>& values) {
+  Distribution distribution;
+  distribution.p50 = Percentile(values, 0.5);
+  distribution.p90 = Percentile(values, 0.9);
+  distribution.max = Percentile(values, 1.0);
+  return distribution;
+}
+
+Shares ComputeShares(const std::vector<PoseError>& errors) {
+  Shares shares;
+  if (errors.empty()) return shares;
+  const double n = static_cast<double>(errors.size());
+  for (const PoseError& error : errors) {
+    shares.within_0_25m_2deg += error.within(0.25, 2.0) / n;
+    shares.within_0_5m_5deg += error.within(0.5, 5.0) / n;
+    shares.within_5m_10deg += error.within(5.0, 10.0) / n;
+    shares.within_5m += (error.position_m <= 5.0) / n;
+  }
+  return shares;
+}
+
+RunMetrics ComputeMetrics(const std::vector<AttemptRecord>& attempts, FeatureMode mode) {
+  RunMetrics metrics;
+  metrics.attempts = static_cast<int>(attempts.size());
+  if (attempts.empty()) return metrics;
+  const double n = static_cast<double>(attempts.size());
+  int successes = 0, baseline_runs = 0, baseline_successes = 0, accepted = 0;
+  double rank_sum = 0;
+  std::vector<double> baseline_final_m;
+  for (const AttemptRecord& attempt : attempts) {
+    successes += attempt.success;
+    if (attempt.accepted_rank >= 0) {
+      ++accepted;
+      rank_sum += attempt.accepted_rank;
+    }
+    if (attempt.baseline_error) {
+      ++baseline_runs;
+      baseline_successes += attempt.baseline_success;
+      baseline_final_m.push_back(attempt.baseline_error->position_m);
+    }
+  }
+  metrics.success_rate = successes / n;
+  if (accepted > 0) metrics.mean_accepted_rank = rank_sum / accepted;
+  const auto top = Collect(attempts, [](const AttemptRecord& a) { return a.top_guess; });
+  metrics.guess_error_m = Summarize(Positions(top));
+  std::vector<double> top_deg;
+  for (const PoseError& error : top) top_deg.push_back(error.angle_deg);
+  metrics.guess_error_deg = Summarize(top_deg);
+  metrics.guess_shares = ComputeShares(top);
+  metrics.best_of_top_k_error_m =
+      Summarize(Positions(Collect(attempts, [](const AttemptRecord& a) { return a.best_of_top_k; })));
+  metrics.final_error_m = Summarize(Positions(Collect(attempts, [](const AttemptRecord& a) { return a.final_error; })));
+  if (mode != FeatureMode::kObjects) {
+    const auto points = Collect(attempts, [](const AttemptRecord& a) { return a.top_point_guess; });
+    metrics.points_guess_error_m = Summarize(Positions(points));
+    metrics.points_guess_shares = ComputeShares(points);
+  }
+  if (mode != FeatureMode::kPoints) {
+    const auto objects = Collect(attempts, [](const AttemptRecord& a) { return a.top_object_guess; });
+    metrics.objects_guess_error_m = Summarize(Positions(objects));
+    metrics.objects_guess_shares = ComputeShares(objects);
+  }
+  if (baseline_runs > 0) {
+    metrics.baseline_success_rate = static_cast<double>(baseline_successes) / baseline_runs;
+    metrics.baseline_final_error_m = Summarize(baseline_final_m);
+  }
+  return metrics;
+}
+
+const std::vector<std::string>& ThresholdMetricNames() {
+  // A constant table (never mutated after its first construction).
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> result;
+    for (const auto& entry : MetricTable()) result.push_back(entry.first);
+    return result;
+  }();
+  return names;
+}
+
+bool IsThresholdMetric(const std::string& name) {
+  const auto& names = ThresholdMetricNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+bool IsComparator(const std::string& comparator) {
+  return comparator == "<" || comparator == "<=" || comparator == ">" || comparator == ">=";
+}
+
+double MetricValue(const RunMetrics& metrics, const std::string& name) {
+  const auto table = MetricTable();
+  const auto found = table.find(name);
+  return found == table.end() ? NAN : found->second(metrics);
+}
+
+bool Compare(double value, const std::string& comparator, double limit) {
+  // NaN (a metric this run does not have) never passes; infinity compares as a number
+  // (an error distribution dominated by attempts without an estimate is "large").
+  if (std::isnan(value)) return false;
+  if (comparator == "<") return value < limit;
+  if (comparator == "<=") return value <= limit;
+  if (comparator == ">") return value > limit;
+  if (comparator == ">=") return value >= limit;
+  return false;
+}
+
+std::vector<ThresholdResult> EvaluateThresholds(const RunMetrics& metrics,
+                                                const std::vector<ThresholdSpec>& thresholds) {
+  std::vector<ThresholdResult> results;
+  for (const ThresholdSpec& spec : thresholds) {
+    ThresholdResult result;
+    result.spec = spec;
+    result.value = MetricValue(metrics, spec.metric);
+    result.pass = Compare(result.value, spec.comparator, spec.limit);
+    results.push_back(result);
+  }
+  return results;
+}
+
+}  // namespace vireloc::sim

@@ -1,0 +1,112 @@
+// Metrics of a relocalization run computed from per-attempt records: percentiles of
+// the error distributions, the shares within the paper's (distance, angle) bands, and
+// regression thresholds. Pure functions on plain data, so they are unit-testable
+// without the simulator. This is the only place that compares guesses with ground truth.
+#pragma once
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/scenario/scenario_spec.hpp"
+#include "vireloc/frames.hpp"
+
+namespace vireloc::sim {
+
+constexpr double kMissing = std::numeric_limits<double>::infinity();
+
+// Position and heading error of an estimate against ground truth. A missing estimate
+// has infinite errors, so it counts as a failure in every share and percentile.
+struct PoseError {
+  double position_m = kMissing;
+  double angle_deg = kMissing;
+  bool within(double max_m, double max_deg) const { return position_m <= max_m && angle_deg <= max_deg; }
+};
+
+PoseError ComparePoses(const Pose& X_WB_true, const Pose& X_WB_estimate);
+
+// The success rule of ARCHITECTURE.md: final pose within 0.10 m and 2 degrees.
+constexpr double kSuccessMaxM = 0.10;
+constexpr double kSuccessMaxDeg = 2.0;
+
+// Timing of one attempt's stages, milliseconds.
+struct AttemptTiming {
+  double capture_ms = 0;
+  double points_ms = 0;
+  double objects_ms = 0;
+  double localizer_ms = 0;
+};
+
+// One relocalization attempt as the evaluation sees it.
+struct AttemptRecord {
+  int index = 0;
+  double time_s = 0;          // TUM timestamp
+  Pose X_WB_true = Pose::Identity();
+  int guesses = 0;            // guesses the add-on returned (<= top_k)
+  PoseError top_guess;        // error of the add-on's first guess
+  PoseError best_of_top_k;    // smallest position error among the top-K guesses
+  PoseError top_point_guess;  // per pipeline (both mode records both; others one)
+  PoseError top_object_guess;
+  int accepted_rank = -1;     // 0-based rank of the guess the localizer accepted, -1 none
+  std::optional<Pose> X_WB_final;  // the localizer's pose, absent when "not found"
+  PoseError final_error;
+  bool success = false;
+  // The "without add-on" baseline (kidnap scenarios): localizer seeded from the last
+  // known pose / map origin.
+  std::optional<PoseError> baseline_error;
+  bool baseline_success = false;
+  AttemptTiming timing;
+};
+
+// Nearest-rank percentile (p in [0, 1]) of `values`; kMissing entries sort last.
+// Returns kMissing for an empty list.
+double Percentile(std::vector<double> values, double p);
+
+struct Distribution {
+  double p50 = kMissing, p90 = kMissing, max = kMissing;
+};
+Distribution Summarize(const std::vector<double>& values);
+
+struct Shares {
+  double within_0_25m_2deg = 0, within_0_5m_5deg = 0, within_5m_10deg = 0, within_5m = 0;
+};
+Shares ComputeShares(const std::vector<PoseError>& errors);
+
+// Everything summary.json holds except timing and identification.
+struct RunMetrics {
+  int attempts = 0;
+  double success_rate = 0;
+  Distribution guess_error_m, guess_error_deg, best_of_top_k_error_m, final_error_m;
+  Shares guess_shares;
+  std::optional<Distribution> points_guess_error_m, objects_guess_error_m;
+  std::optional<Shares> points_guess_shares, objects_guess_shares;
+  std::optional<double> baseline_success_rate;
+  std::optional<Distribution> baseline_final_error_m;
+  double mean_accepted_rank = kMissing;  // over accepted attempts
+};
+
+RunMetrics ComputeMetrics(const std::vector<AttemptRecord>& attempts, FeatureMode mode);
+
+// Threshold metric names (dotted, as they appear in summary.json).
+const std::vector<std::string>& ThresholdMetricNames();
+bool IsThresholdMetric(const std::string& name);
+bool IsComparator(const std::string& comparator);
+
+// The value of a named metric; NaN when the run has no such value (for instance
+// baseline.success_rate outside kidnap scenarios). Error percentiles are infinite when
+// that share of attempts had no estimate at all.
+double MetricValue(const RunMetrics& metrics, const std::string& name);
+
+struct ThresholdResult {
+  ThresholdSpec spec;
+  double value = kMissing;
+  bool pass = false;
+};
+
+// A NaN value (metric absent) never passes; infinity compares as a number.
+bool Compare(double value, const std::string& comparator, double limit);
+std::vector<ThresholdResult> EvaluateThresholds(const RunMetrics& metrics,
+                                                const std::vector<ThresholdSpec>& thresholds);
+
+}  // namespace vireloc::sim

@@ -1,0 +1,114 @@
+// The contents of a scenario file (scenarios/*.yaml) as plain structs: what to map,
+// how to kidnap the robot, what to measure and which thresholds must hold.
+// Filled by LoadScenario (scenario_loader.hpp); the runner reads it. Nothing here touches
+// YAML, the world or the SDK. The schema itself is documented in docs/scenarios.md.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace vireloc::sim {
+
+// Which add-on pipelines produce guesses.
+enum class FeatureMode { kPoints, kObjects, kBoth };
+
+enum class LocalizerKind { k2D, k3D };
+
+// Options of the primary LiDAR localizer stand-in (sim/localizer).
+struct PrimaryLocalizerSpec {
+  LocalizerKind kind = LocalizerKind::k2D;
+  double search_window_m = 5.0;      // half-size of the linear search window around a guess
+  double search_window_deg = 30.0;   // half-size of the angular search window
+  double min_score = 0.55;           // acceptance threshold of the match score, in [0, 1]
+  double grid_resolution_m = 0.05;   // occupancy grid cell size (2d)
+};
+
+// A lighting state: one of the world's presets, optionally scaled.
+struct LightingSpec {
+  std::string preset = "day";  // day | evening | night_lamps | dark
+  std::optional<double> exposure;
+  std::optional<double> gain;
+  std::optional<double> sun_intensity;
+};
+
+// The mapping path: either explicit waypoints or a mapping planner's output.
+struct PathSpec {
+  enum class Source { kWaypoints, kCoverage, kLane, kKeypoints };
+  Source source = Source::kWaypoints;
+  std::vector<Eigen::Vector2d> waypoints_W;  // kWaypoints: the path itself, metres in W
+  // Planner inputs (metres in W). kLane: start and goal. kKeypoints: keypoints_file
+  // (a JSON file, relative to the scenario file). kCoverage: the whole free space.
+  std::optional<Eigen::Vector2d> start_W;
+  std::optional<Eigen::Vector2d> goal_W;
+  std::string keypoints_file;
+  double lane_spacing_m = 1.5;   // coverage: distance between boustrophedon lanes
+  double inflation_m = 0.35;     // obstacle inflation for planning
+};
+
+struct MappingSpec {
+  PathSpec path;
+  double speed_mps = 0.5;
+  double frame_rate_hz = 2.0;
+  LightingSpec lighting;
+  double slam_noise_m = 0.02;     // std-dev of the primary SLAM's position error per axis
+  double slam_noise_deg = 0.3;    // std-dev of its heading error
+};
+
+// One change to the scene between mapping and relocalization (moved or removed objects).
+struct SceneChange {
+  std::string label;              // every object with this semantic label ...
+  double fraction = 1.0;          // ... or this share of them (chosen with the seed)
+  enum class Action { kRemove, kMove } action = Action::kRemove;
+  Eigen::Vector2d move_m{0.0, 0.0};  // kMove: displacement in W
+};
+
+struct RelocalizationSpec {
+  // Exactly one of offset_m (a path parallel to the mapping path at this lateral
+  // distance, left positive) and kidnap_count (random free spots) is set.
+  std::optional<double> offset_m;
+  std::optional<int> kidnap_count;
+  double kidnap_clearance_m = 0.4;  // kidnap spots are at least this far from obstacles
+  int attempts = 20;                // offset mode: attempts spaced evenly along the path
+  LightingSpec lighting;
+  std::vector<SceneChange> scene_changes;
+};
+
+struct DetectorNoiseSpec {
+  double box_noise_px = 2.0;         // std-dev of each box edge
+  double miss_rate = 0.05;           // probability an object visible in the frame is missed
+  double false_positive_rate = 0.0;  // expected spurious boxes per frame
+  double min_box_px = 12.0;          // smaller visible boxes are not reported
+};
+
+// One regression threshold: `metric comparator limit`, metric a name from
+// kThresholdMetrics (scenario_metrics.hpp).
+struct ThresholdSpec {
+  std::string metric;
+  std::string comparator;  // one of < <= > >=
+  double limit = 0.0;
+};
+
+struct ScenarioSpec {
+  std::string file;            // the scenario file as given (for messages)
+  std::string name;            // `name:` or the file's stem
+  std::string scene_file;      // resolved against the scenario file's folder
+  std::string rig_file;        // idem
+  std::uint64_t seed = 1;
+  FeatureMode features = FeatureMode::kPoints;
+  int top_k = 5;               // guesses handed to the primary localizer
+  PrimaryLocalizerSpec primary_localizer;
+  MappingSpec mapping;
+  RelocalizationSpec relocalization;
+  DetectorNoiseSpec detector;
+  std::vector<ThresholdSpec> thresholds;
+};
+
+const char* ToString(FeatureMode mode);
+const char* ToString(LocalizerKind kind);
+const char* ToString(PathSpec::Source source);
+
+}  // namespace vireloc::sim

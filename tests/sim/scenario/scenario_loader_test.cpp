@@ -1,0 +1,182 @@
+#include "sim/scenario/scenario_loader.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+
+namespace vireloc::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A scratch folder with placeholder scene and rig files (the loader only checks that
+// they exist; their contents belong to the world and rig loaders).
+class ScratchDir {
+ public:
+  ScratchDir() {
+    path_ = fs::temp_directory_path() / ("vireloc_scenario_loader_" + std::to_string(::getpid()));
+    fs::create_directories(path_);
+    std::ofstream(path_ / "scene.yaml") << "# placeholder\n";
+    std::ofstream(path_ / "rig.yaml") << "# placeholder\n";
+  }
+  ~ScratchDir() { fs::remove_all(path_); }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  fs::path path_;
+};
+
+const char* kValid = R"(
+name: test
+scene: scene.yaml
+rig: rig.yaml
+seed: 42
+features: both
+top_k: 3
+primary_localizer: {type: 2d, search_window_m: 4, search_window_deg: 20}
+mapping:
+  path: [[0, 0], [10, 0], [10, 5]]
+  speed_mps: 0.8
+  frame_rate_hz: 2
+  lighting: day
+relocalization:
+  offset_m: 2.4
+  attempts: 12
+  lighting: {preset: dark, exposure: 0.5}
+  scene_changes: [{label: car, fraction: 0.5, action: move, move_m: [1, 0]}]
+detector: {box_noise_px: 3, miss_rate: 0.1}
+thresholds:
+  - {metric: success_rate, comparator: ">=", limit: 0.9}
+  - {metric: objects.guess_error_m.p50, comparator: "<=", limit: 0.6}
+)";
+
+Result<ScenarioSpec> Parse(const ScratchDir& dir, const std::string& text,
+                           const std::vector<ScenarioOverride>& overrides = {}) {
+  return ParseScenario(text, dir.file("test.yaml"), overrides);
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+TEST_CASE("a valid scenario loads with every field", "[scenario]") {
+  ScratchDir dir;
+  const auto spec = Parse(dir, kValid);
+  REQUIRE(spec.ok());
+  CHECK(spec->name == "test");
+  CHECK(spec->seed == 42);
+  CHECK(spec->features == FeatureMode::kBoth);
+  CHECK(spec->top_k == 3);
+  CHECK(spec->primary_localizer.search_window_m == 4.0);
+  CHECK(spec->mapping.path.waypoints_W.size() == 3);
+  CHECK(spec->mapping.path.waypoints_W[2].y() == 5.0);
+  CHECK(spec->mapping.speed_mps == 0.8);
+  REQUIRE(spec->relocalization.offset_m.has_value());
+  CHECK(*spec->relocalization.offset_m == 2.4);
+  CHECK(spec->relocalization.attempts == 12);
+  CHECK(spec->relocalization.lighting.preset == "dark");
+  CHECK(spec->relocalization.lighting.exposure == 0.5);
+  REQUIRE(spec->relocalization.scene_changes.size() == 1);
+  CHECK(spec->relocalization.scene_changes[0].action == SceneChange::Action::kMove);
+  CHECK(spec->detector.miss_rate == 0.1);
+  REQUIRE(spec->thresholds.size() == 2);
+  CHECK(spec->thresholds[1].metric == "objects.guess_error_m.p50");
+  CHECK(spec->scene_file == dir.file("scene.yaml"));
+}
+
+TEST_CASE("an unknown key names file, key path and value", "[scenario]") {
+  ScratchDir dir;
+  const auto spec = Parse(dir, Replace(kValid, "speed_mps: 0.8", "speed_mps: 0.8\n  sped_mps: 3"));
+  REQUIRE_FALSE(spec.ok());
+  CHECK_THAT(spec.message(), Catch::Contains(dir.file("test.yaml")));
+  CHECK_THAT(spec.message(), Catch::Contains("mapping.sped_mps = 3"));
+  CHECK_THAT(spec.message(), Catch::Contains("unknown key"));
+}
+
+TEST_CASE("a wrong type names file, key path and value", "[scenario]") {
+  ScratchDir dir;
+  const auto spec = Parse(dir, Replace(kValid, "frame_rate_hz: 2", "frame_rate_hz: fast"));
+  REQUIRE_FALSE(spec.ok());
+  CHECK_THAT(spec.message(), Catch::Contains("test.yaml: mapping.frame_rate_hz = fast: must be a number"));
+}
+
+TEST_CASE("out-of-range values and bad choices are rejected", "[scenario]") {
+  ScratchDir dir;
+  auto spec = Parse(dir, Replace(kValid, "speed_mps: 0.8", "speed_mps: -1"));
+  REQUIRE_FALSE(spec.ok());
+  CHECK_THAT(spec.message(), Catch::Contains("mapping.speed_mps = -1: must be in (0, 5]"));
+  spec = Parse(dir, Replace(kValid, "features: both", "features: lines"));
+  REQUIRE_FALSE(spec.ok());
+  CHECK_THAT(spec.message(), Catch::Contains("features = lines: must be one of points, objects, both"));
+  spec = Parse(dir, Replace(kValid, "metric: success_rate", "metric: succes_rate"));
+  REQUIRE_FALSE(spec.ok());
+  CHECK_THAT(spec.message(), Catch::Contains("thresholds[0].metric = succes_rate"));
+  spec = Parse(dir, Replace(kValid, "lighting: day", "lighting: noon"));
+  REQUIRE_FALSE(spec.ok());
+  CHECK_THAT(spec.message(), Catch::Contains("mapping.lighting = noon: must be one of"));
+}
+
+TEST_CASE("a missing scene file is named with the path looked for", "[scenario]") {
+  ScratchDir dir;
+  const auto spec = Parse(dir, Replace(kValid, "scene: scene.yaml", "scene: nowhere.yaml"));
+  REQUIRE_FALSE(spec.ok());
+  CHECK_THAT(spec.message(), Catch::Contains("scene = nowhere.yaml: file not found"));
+}
+
+TEST_CASE("offset and kidnap are mutually exclusive and one is required", "[scenario]") {
+  ScratchDir dir;
+  auto spec = Parse(dir, Replace(kValid, "offset_m: 2.4", "offset_m: 2.4\n  kidnap: {count: 5}"));
+  REQUIRE_FALSE(spec.ok());
+  CHECK_THAT(spec.message(), Catch::Contains("exactly one of"));
+  spec = Parse(dir, Replace(kValid, "offset_m: 2.4", "kidnap: {count: 5, clearance_m: 0.3}"));
+  REQUIRE(spec.ok());
+  CHECK(spec->relocalization.kidnap_count == 5);
+  CHECK_FALSE(spec->relocalization.offset_m.has_value());
+}
+
+TEST_CASE("planner paths are read with their options", "[scenario]") {
+  ScratchDir dir;
+  auto spec = Parse(dir, Replace(kValid, "path: [[0, 0], [10, 0], [10, 5]]",
+                                 "path: {planner: lane, start: [0, 0], goal: [30, 0], inflation_m: 0.4}"));
+  REQUIRE(spec.ok());
+  CHECK(spec->mapping.path.source == PathSpec::Source::kLane);
+  CHECK(spec->mapping.path.goal_W->x() == 30.0);
+  spec = Parse(dir, Replace(kValid, "path: [[0, 0], [10, 0], [10, 5]]", "path: {planner: lane, start: [0, 0]}"));
+  REQUIRE_FALSE(spec.ok());
+  CHECK_THAT(spec.message(), Catch::Contains("needs `start` and `goal`"));
+}
+
+TEST_CASE("--set overrides are applied and validated like file values", "[scenario]") {
+  ScratchDir dir;
+  auto spec = Parse(dir, kValid, {{"relocalization.offset_m", "0.8"}, {"seed", "9"}, {"relocalization.lighting", "day"}});
+  REQUIRE(spec.ok());
+  CHECK(*spec->relocalization.offset_m == 0.8);
+  CHECK(spec->seed == 9);
+  CHECK(spec->relocalization.lighting.preset == "day");
+  spec = Parse(dir, kValid, {{"mapping.speed", "1"}});
+  REQUIRE_FALSE(spec.ok());
+  CHECK_THAT(spec.message(), Catch::Contains("mapping.speed = 1: unknown key"));
+  CHECK_FALSE(ParseOverride("noequals").ok());
+  const auto parsed = ParseOverride("a.b=[1, 2]");
+  REQUIRE(parsed.ok());
+  CHECK(parsed->key_path == "a.b");
+  CHECK(parsed->value == "[1, 2]");
+}
+
+TEST_CASE("YAML syntax errors and non-mapping files are reported", "[scenario]") {
+  ScratchDir dir;
+  auto spec = Parse(dir, "scene: [unclosed");
+  REQUIRE_FALSE(spec.ok());
+  CHECK_THAT(spec.message(), Catch::Contains("YAML syntax error"));
+  spec = Parse(dir, "- just\n- a list\n");
+  REQUIRE_FALSE(spec.ok());
+  CHECK_FALSE(LoadScenario(dir.file("does_not_exist.yaml")).ok());
+}
+
+}  // namespace
+}  // namespace vireloc::sim

@@ -1,0 +1,108 @@
+#include "sim/scenario/scenario_metrics.hpp"
+
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+namespace vireloc::sim {
+namespace {
+
+AttemptRecord Attempt(double guess_m, double final_m, bool success) {
+  AttemptRecord attempt;
+  attempt.top_guess = {guess_m, 1.0};
+  attempt.best_of_top_k = {guess_m / 2, 1.0};
+  attempt.top_point_guess = {guess_m, 1.0};
+  attempt.top_object_guess = {guess_m * 0.1, 0.5};
+  attempt.final_error = {final_m, 0.5};
+  attempt.success = success;
+  attempt.accepted_rank = success ? 1 : -1;
+  return attempt;
+}
+
+TEST_CASE("nearest-rank percentiles", "[scenario][metrics]") {
+  CHECK(Percentile({4, 1, 3, 2}, 0.5) == 2);
+  CHECK(Percentile({4, 1, 3, 2}, 0.9) == 4);
+  CHECK(Percentile({4, 1, 3, 2}, 1.0) == 4);
+  CHECK(Percentile({4, 1, 3, 2}, 0.0) == 1);
+  CHECK(Percentile({7}, 0.5) == 7);
+  CHECK(std::isinf(Percentile({}, 0.5)));
+  // Missing estimates sort last: half missing pushes the p90 to infinity, not the p50.
+  CHECK(Percentile({1, 2, kMissing, kMissing}, 0.5) == 2);
+  CHECK(std::isinf(Percentile({1, 2, kMissing, kMissing}, 0.9)));
+  CHECK(std::isinf(Percentile({1, NAN}, 1.0)));
+}
+
+TEST_CASE("pose errors in metres and degrees", "[scenario][metrics]") {
+  const PoseError error = ComparePoses(PlanarPose(1, 2, 0.0), PlanarPose(4, 6, M_PI / 18));
+  CHECK(error.position_m == Approx(5.0));
+  CHECK(error.angle_deg == Approx(10.0));
+  CHECK(error.within(5.0, 10.0 + 1e-9));
+  CHECK_FALSE(error.within(4.9, 11));
+  CHECK_FALSE(PoseError{}.within(1e9, 1e9));
+}
+
+TEST_CASE("shares within the paper's bands", "[scenario][metrics]") {
+  const Shares shares = ComputeShares({{0.1, 1}, {0.3, 1}, {0.4, 6}, {4, 9}, {6, 1}, {}});
+  CHECK(shares.within_0_25m_2deg == Approx(1.0 / 6));
+  CHECK(shares.within_0_5m_5deg == Approx(2.0 / 6));
+  CHECK(shares.within_5m_10deg == Approx(4.0 / 6));
+  CHECK(shares.within_5m == Approx(4.0 / 6));
+}
+
+TEST_CASE("run metrics from attempts", "[scenario][metrics]") {
+  std::vector<AttemptRecord> attempts = {Attempt(1, 0.05, true), Attempt(2, 0.08, true), Attempt(3, 3, false),
+                                         Attempt(10, kMissing, false)};
+  const RunMetrics m = ComputeMetrics(attempts, FeatureMode::kBoth);
+  CHECK(m.attempts == 4);
+  CHECK(m.success_rate == Approx(0.5));
+  CHECK(m.guess_error_m.p50 == 2);
+  CHECK(m.guess_error_m.max == 10);
+  CHECK(m.best_of_top_k_error_m.p50 == 1);
+  CHECK(std::isinf(m.final_error_m.max));
+  REQUIRE(m.objects_guess_error_m);
+  CHECK(m.objects_guess_error_m->p50 == Approx(0.2));
+  CHECK(m.mean_accepted_rank == Approx(1.0));
+  CHECK_FALSE(m.baseline_success_rate);
+  const RunMetrics points_only = ComputeMetrics(attempts, FeatureMode::kPoints);
+  CHECK_FALSE(points_only.objects_guess_error_m);
+  CHECK(points_only.points_guess_error_m);
+}
+
+TEST_CASE("baseline metrics only with baseline attempts", "[scenario][metrics]") {
+  std::vector<AttemptRecord> attempts = {Attempt(1, 0.05, true), Attempt(2, 0.08, true)};
+  attempts[0].baseline_error = PoseError{8, 20};
+  attempts[1].baseline_error = PoseError{0.05, 1};
+  attempts[1].baseline_success = true;
+  const RunMetrics m = ComputeMetrics(attempts, FeatureMode::kPoints);
+  REQUIRE(m.baseline_success_rate);
+  CHECK(*m.baseline_success_rate == Approx(0.5));
+  CHECK(MetricValue(m, "success_gain_over_baseline") == Approx(0.5));
+}
+
+TEST_CASE("threshold evaluation", "[scenario][metrics]") {
+  std::vector<AttemptRecord> attempts = {Attempt(1, 0.05, true), Attempt(2, 0.08, true), Attempt(3, 3, false)};
+  const RunMetrics m = ComputeMetrics(attempts, FeatureMode::kPoints);
+  const auto results = EvaluateThresholds(m, {{"success_rate", ">=", 0.6},
+                                              {"success_rate", ">=", 0.7},
+                                              {"guess_error_m.p50", "<=", 2},
+                                              {"guess_error_m.p50", "<", 2},
+                                              {"objects.guess_error_m.p50", "<=", 100},
+                                              {"baseline.success_rate", "<", 1}});
+  REQUIRE(results.size() == 6);
+  CHECK(results[0].pass);
+  CHECK(results[0].value == Approx(2.0 / 3));
+  CHECK_FALSE(results[1].pass);
+  CHECK(results[2].pass);
+  CHECK_FALSE(results[3].pass);
+  // Absent metrics (objects in a points run, baseline outside kidnap) never pass.
+  CHECK(std::isnan(results[4].value));
+  CHECK_FALSE(results[4].pass);
+  CHECK_FALSE(results[5].pass);
+  CHECK(Compare(kMissing, ">=", 1.5));
+  CHECK_FALSE(Compare(kMissing, "<=", 1.5));
+  CHECK(IsThresholdMetric("shares.within_5m_10deg"));
+  CHECK_FALSE(IsThresholdMetric("shares.within_5m_11deg"));
+}
+
+}  // namespace
+}  // namespace vireloc::sim
