@@ -27,6 +27,12 @@ struct ObjectRelocalizerOptions {
   double max_depth_m = 30.0;         // objects farther from the camera are implausible
   double depth_tolerance = 0.5;      // relative slack of the box-size depth prior
   int max_triples = 400;             // P3P calls at most (cheap pair checks prune first)
+  // Early stop (RANSAC-like): once a pose explains at least good_inlier_fraction of
+  // the detections with a score <= good_score, only triples_after_good more triples
+  // are tried (in plausibility order), to catch a still better pose.
+  double good_score = 0.35;
+  double good_inlier_fraction = 0.75;
+  int triples_after_good = 40;
   int refine_top = 3;                // hypotheses refined with Ceres
   int max_hypotheses = 10;           // returned, best first
   double duplicate_distance_m = 0.3;   // hypotheses closer than this and
@@ -54,6 +60,7 @@ struct ObjectPoseHypothesis {
 struct ObjectRelocalization {
   std::vector<ObjectPoseHypothesis> hypotheses;  // best (lowest score) first; may be empty
   int usable_detections = 0;
+  int triples_feasible = 0;   // label-consistent triples passing the depth/pair checks
   int triples_tried = 0;      // P3P calls
   int poses_scored = 0;       // P3P solutions in front of the camera that were scored
   std::string note;           // why nothing was found, when hypotheses is empty

@@ -4,15 +4,15 @@
 #include "vireloc/object_relocalizer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <optional>
 #include <sstream>
 
-#include <opencv2/calib3d.hpp>
-#include <opencv2/core.hpp>
-
 #include "objects/camera_pose_refiner.hpp"
+#include "objects/conic_projection.hpp"
+#include "objects/p3p.hpp"
 #include "objects/triple_candidates.hpp"
 
 namespace vireloc {
@@ -25,28 +25,41 @@ Status RangeError(const std::string& field, double value, const std::string& rul
 }
 
 // Projected, image-clipped boxes of map objects for one camera pose, computed on
-// first use: a hypothesis usually needs only the objects of a few labels.
+// first use: a hypothesis usually needs only the objects of a few labels. Uses the
+// precomputed dual quadrics; a camera inside an ellipsoid needs no own test, since the
+// principal plane then cuts it (C*(2,2) >= 0).
 class ProjectionCache {
  public:
-  ProjectionCache(const ObjectMap& map, const CameraIntrinsics& k, const Pose& X_WC)
-      : map_(map), k_(k), X_WC_(X_WC), boxes_(map.size()), done_(map.size(), false) {}
+  ProjectionCache(const std::vector<Eigen::Matrix4d>& quadrics_W,
+                  const std::vector<Eigen::Vector4d>& centers_W, const CameraIntrinsics& k,
+                  const Pose& X_WC)
+      : quadrics_W_(quadrics_W), centers_W_(centers_W), k_(k),
+        boxes_(quadrics_W.size()), done_(quadrics_W.size(), false) {
+    const Pose X_CW = X_WC.inverse();
+    P_ = internal::ProjectionMatrix(k.fx_px, k.fy_px, k.cx_px, k.cy_px, X_CW.linear(),
+                                    X_CW.translation());
+  }
 
   const std::optional<BoxPx>& Box(int object_index) {
     if (!done_[object_index]) {
       done_[object_index] = true;
-      const auto p = ProjectEllipsoid(map_.objects()[object_index].ellipsoid, k_, X_WC_);
-      if (p.ok()) {
-        const BoxPx clipped = ClipToImage(p->box, k_.width_px, k_.height_px);
-        if (clipped.valid()) boxes_[object_index] = clipped;
+      if (P_.row(2).dot(centers_W_[object_index]) > 0.0) {  // centre in front
+        const Eigen::Matrix3d C = P_ * quadrics_W_[object_index] * P_.transpose();
+        double b[4];
+        if (internal::BoxOfDualConic<double>(C, b)) {
+          const BoxPx clipped = ClipToImage(BoxPx{b[0], b[1], b[2], b[3]}, k_.width_px, k_.height_px);
+          if (clipped.valid()) boxes_[object_index] = clipped;
+        }
       }
     }
     return boxes_[object_index];
   }
 
  private:
-  const ObjectMap& map_;
+  const std::vector<Eigen::Matrix4d>& quadrics_W_;
+  const std::vector<Eigen::Vector4d>& centers_W_;
   const CameraIntrinsics& k_;
-  Pose X_WC_;
+  Eigen::Matrix<double, 3, 4> P_;
   std::vector<std::optional<BoxPx>> boxes_;
   std::vector<bool> done_;
 };
@@ -62,6 +75,12 @@ Status Validate(const ObjectRelocalizerOptions& o) {
   if (!(o.depth_tolerance >= 0 && o.depth_tolerance < 1))
     return RangeError("depth_tolerance", o.depth_tolerance, "must be in [0, 1)");
   if (o.max_triples < 1) return RangeError("max_triples", o.max_triples, "must be >= 1");
+  if (!(o.good_score >= 0 && o.good_score <= 1))
+    return RangeError("good_score", o.good_score, "must be in [0, 1]");
+  if (!(o.good_inlier_fraction >= 0 && o.good_inlier_fraction <= 1))
+    return RangeError("good_inlier_fraction", o.good_inlier_fraction, "must be in [0, 1]");
+  if (o.triples_after_good < 0)
+    return RangeError("triples_after_good", o.triples_after_good, "must be >= 0");
   if (o.refine_top < 0) return RangeError("refine_top", o.refine_top, "must be >= 0");
   if (o.max_hypotheses < 1) return RangeError("max_hypotheses", o.max_hypotheses, "must be >= 1");
   if (!(o.duplicate_distance_m >= 0))
@@ -77,13 +96,44 @@ struct ObjectRelocalizer::Impl {
   ObjectMap map;
   ObjectRelocalizerOptions options;
   std::map<std::string, std::vector<int>> objects_by_label;  // indices into map.objects()
+  std::vector<Eigen::Matrix4d> quadrics_W;                  // Q* per object
+  std::vector<Eigen::Vector4d> centers_W;                   // homogeneous centres
+
+  ProjectionCache Cache(const CameraIntrinsics& k, const Pose& X_WC) const {
+    return ProjectionCache(quadrics_W, centers_W, k, X_WC);
+  }
 
   // Scores X_WC against all `detections`; fills score, inliers and matches.
   ObjectPoseHypothesis Score(const std::vector<Detection>& detections,
                              const std::vector<int>& original_index, const CameraIntrinsics& k,
                              const Pose& X_WC, ProjectionCache& cache) const;
   void RemoveDuplicates(std::vector<ObjectPoseHypothesis>* hypotheses) const;
+  // Refines h on the box bounds of its matched objects; keeps it when not better.
+  void Refine(const std::vector<Detection>& usable, const std::vector<int>& original_index,
+              const std::vector<Detection>& detections, const CameraIntrinsics& k,
+              ObjectPoseHypothesis* h) const;
 };
+
+void ObjectRelocalizer::Impl::Refine(const std::vector<Detection>& usable,
+                                     const std::vector<int>& original_index,
+                                     const std::vector<Detection>& detections,
+                                     const CameraIntrinsics& k, ObjectPoseHypothesis* h) const {
+  std::vector<internal::PoseRefineMatch> matches;
+  for (const ObjectMatch& match : h->matches) {
+    matches.push_back({&map.Find(match.object_id)->ellipsoid, detections[match.detection_index].box});
+  }
+  internal::PoseRefineOptions refine_options;
+  refine_options.border_margin_px = options.border_margin_px;
+  const auto refined = internal::RefineCameraPose(h->X_WC, k, matches, refine_options);
+  h->refined = true;  // tried: not again
+  if (!refined.ok()) return;
+  ProjectionCache cache = Cache(k, *refined);
+  ObjectPoseHypothesis better = Score(usable, original_index, k, *refined, cache);
+  if (better.score <= h->score) {
+    better.refined = true;
+    *h = std::move(better);
+  }
+}
 
 ObjectPoseHypothesis ObjectRelocalizer::Impl::Score(const std::vector<Detection>& detections,
                                                     const std::vector<int>& original_index,
@@ -137,7 +187,10 @@ Result<std::unique_ptr<ObjectRelocalizer>> ObjectRelocalizer::Create(
   impl->map = map;
   impl->options = options;
   for (int a = 0; a < static_cast<int>(map.size()); ++a) {
+    const Ellipsoid& e = map.objects()[a].ellipsoid;
     impl->objects_by_label[map.objects()[a].label].push_back(a);
+    impl->quadrics_W.push_back(e.DualQuadric_W());
+    impl->centers_W.push_back(e.center_W.homogeneous());
   }
   return std::unique_ptr<ObjectRelocalizer>(new ObjectRelocalizer(std::move(impl)));
 }
@@ -185,41 +238,28 @@ Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
   triple_options.depth_tolerance = m.options.depth_tolerance;
   triple_options.border_margin_px = m.options.border_margin_px;
   triple_options.max_triples = m.options.max_triples;
-  const auto triples = internal::CandidateTriples(usable, m.map, k, triple_options);
+  int feasible = 0;
+  const auto triples = internal::CandidateTriples(usable, m.map, k, triple_options, &feasible);
+  out.triples_feasible = feasible;
+  const int good_inliers =
+      std::max(3, static_cast<int>(std::ceil(m.options.good_inlier_fraction * usable.size())));
+  int stop_after = static_cast<int>(triples.size());
+  int refined_early = 0;
 
-  const cv::Matx33d K(k.fx_px, 0, k.cx_px, 0, k.fy_px, k.cy_px, 0, 0, 1);
   std::vector<ObjectPoseHypothesis> hypotheses;
-  std::vector<cv::Point3d> object_points(3);
-  std::vector<cv::Point2d> image_points(3);
-  std::vector<cv::Mat> rvecs, tvecs;
-  for (const internal::Triple& t : triples) {
+  for (int t_index = 0; t_index < stop_after; ++t_index) {
+    const internal::Triple& t = triples[t_index];
+    std::array<Eigen::Vector3d, 3> centers_W;
+    std::array<Eigen::Vector2d, 3> pixels;
     for (int c = 0; c < 3; ++c) {
-      const Eigen::Vector3d& p = m.map.objects()[t.object[c]].ellipsoid.center_W;
-      object_points[c] = cv::Point3d(p.x(), p.y(), p.z());
+      centers_W[c] = m.map.objects()[t.object[c]].ellipsoid.center_W;
       const BoxPx& b = usable[t.detection[c]].box;
-      image_points[c] = cv::Point2d(b.center_x_px(), b.center_y_px());
+      pixels[c] = Eigen::Vector2d(b.center_x_px(), b.center_y_px());
     }
-    rvecs.clear();
-    tvecs.clear();
     ++out.triples_tried;
-    const int solutions = cv::solveP3P(object_points, image_points, K, cv::noArray(), rvecs,
-                                       tvecs, cv::SOLVEPNP_AP3P);
-    for (int s = 0; s < solutions; ++s) {
-      cv::Matx33d R;
-      cv::Rodrigues(rvecs[s], R);
-      Pose X_CW = Pose::Identity();
-      for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) X_CW.linear()(r, c) = R(r, c);
-        X_CW.translation()(r) = tvecs[s].at<double>(r);
-      }
-      if (!X_CW.matrix().allFinite()) continue;
-      bool in_front = true;
-      for (int c = 0; c < 3; ++c) {
-        in_front &= (X_CW * m.map.objects()[t.object[c]].ellipsoid.center_W).z() > 0.0;
-      }
-      if (!in_front) continue;
-      const Pose X_WC = X_CW.inverse();
-      ProjectionCache cache(m.map, k, X_WC);
+    // SolveP3P already dropped solutions with one of the three objects behind the camera.
+    for (const Pose& X_WC : internal::SolveP3P(centers_W, pixels, k)) {
+      ProjectionCache cache = m.Cache(k, X_WC);
       // Cheap early reject: the triple's own objects must explain their detections.
       bool own_ok = true;
       for (int c = 0; c < 3 && own_ok; ++c) {
@@ -228,29 +268,29 @@ Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
       }
       if (!own_ok) continue;
       ++out.poses_scored;
-      hypotheses.push_back(m.Score(usable, original_index, k, X_WC, cache));
+      ObjectPoseHypothesis h = m.Score(usable, original_index, k, X_WC, cache);
+      // A pose explaining most detections is refined at once: P3P on box centres is
+      // biased, so an unrefined right pose may still score poorly.
+      if (h.inlier_count >= good_inliers && refined_early < m.options.refine_top) {
+        ++refined_early;
+        m.Refine(usable, original_index, detections, k, &h);
+      }
+      if (h.score <= m.options.good_score && h.inlier_count >= good_inliers &&
+          stop_after == static_cast<int>(triples.size())) {
+        stop_after = std::min(stop_after, t_index + 1 + m.options.triples_after_good);
+      }
+      hypotheses.push_back(std::move(h));
     }
   }
   m.RemoveDuplicates(&hypotheses);
 
-  // Refine the best few on the box bounds of their matched objects, then re-rank.
-  internal::PoseRefineOptions refine_options;
-  refine_options.border_margin_px = m.options.border_margin_px;
-  const int to_refine = std::min<int>(m.options.refine_top, static_cast<int>(hypotheses.size()));
-  for (int r = 0; r < to_refine; ++r) {
-    ObjectPoseHypothesis& h = hypotheses[r];
-    std::vector<internal::PoseRefineMatch> matches;
-    for (const ObjectMatch& match : h.matches) {
-      matches.push_back({&m.map.Find(match.object_id)->ellipsoid, detections[match.detection_index].box});
-    }
-    const auto refined = internal::RefineCameraPose(h.X_WC, k, matches, refine_options);
-    if (!refined.ok()) continue;
-    ProjectionCache cache(m.map, k, *refined);
-    ObjectPoseHypothesis better = m.Score(usable, original_index, k, *refined, cache);
-    if (better.score <= h.score) {
-      better.refined = true;
-      h = std::move(better);
-    }
+  // Refine the best few not refined yet, then re-rank.
+  int refined = 0;
+  for (ObjectPoseHypothesis& h : hypotheses) {
+    if (refined >= m.options.refine_top) break;
+    if (h.refined) continue;
+    m.Refine(usable, original_index, detections, k, &h);
+    ++refined;
   }
   m.RemoveDuplicates(&hypotheses);
   if (static_cast<int>(hypotheses.size()) > m.options.max_hypotheses) {

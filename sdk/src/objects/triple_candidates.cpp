@@ -13,12 +13,13 @@ namespace {
 struct PairPrior {
   int object = -1;
   double range_min_m = 0.0, range_max_m = 0.0;
+  double range_m = 0.0;  // point estimate from the mean semi-axis, for the ordering
 };
 
 // Distance from an ellipsoid of semi-axes in [a_min, a_max] imaged w px wide at depth
 // z: w ~ f * 2a / z (up to perspective), so z in [f 2 a_min / w, f 2 a_max / w].
 bool DepthRange(const Detection& d, const Ellipsoid& e, const CameraIntrinsics& k,
-                const TripleOptions& o, double* z_min, double* z_max) {
+                const TripleOptions& o, double* z_min, double* z_max, double* z_hat) {
   const double a_min = e.semi_axes_m.minCoeff(), a_max = e.semi_axes_m.maxCoeff();
   const EdgeMask m = UncutEdges(d.box, k.width_px, k.height_px, o.border_margin_px);
   const bool cut_x = !m.use[0] || !m.use[2], cut_y = !m.use[1] || !m.use[3];
@@ -30,6 +31,8 @@ bool DepthRange(const Detection& d, const Ellipsoid& e, const CameraIntrinsics& 
   if (!cut_y) lo = std::max(lo, k.fy_px * 2 * a_min / h * (1 - o.depth_tolerance));
   *z_min = lo;
   *z_max = hi;
+  const double size_px = std::sqrt(w * h * k.fx_px / k.fy_px);  // in fx units
+  *z_hat = std::clamp(k.fx_px * 2 * e.semi_axes_m.mean() / size_px, lo, hi);
   return lo <= hi;
 }
 
@@ -48,7 +51,7 @@ void DistanceRange(double a0, double a1, double b0, double b1, double c, double*
 
 std::vector<Triple> CandidateTriples(const std::vector<Detection>& detections,
                                      const ObjectMap& map, const CameraIntrinsics& k,
-                                     const TripleOptions& options) {
+                                     const TripleOptions& options, int* feasible) {
   const int n = static_cast<int>(detections.size());
   const auto& objects = map.objects();
   std::vector<Eigen::Vector3d> rays(n);
@@ -60,9 +63,10 @@ std::vector<Triple> CandidateTriples(const std::vector<Detection>& detections,
                   .normalized();
     for (int a = 0; a < static_cast<int>(objects.size()); ++a) {
       if (objects[a].label != d.label) continue;
-      double z_min, z_max;
-      if (!DepthRange(d, objects[a].ellipsoid, k, options, &z_min, &z_max)) continue;
-      priors[i].push_back(PairPrior{a, z_min / rays[i].z(), z_max / rays[i].z()});
+      double z_min, z_max, z_hat;
+      if (!DepthRange(d, objects[a].ellipsoid, k, options, &z_min, &z_max, &z_hat)) continue;
+      priors[i].push_back(
+          PairPrior{a, z_min / rays[i].z(), z_max / rays[i].z(), z_hat / rays[i].z()});
     }
   }
   // How badly the pair (i, pi) and (j, pj) fits; infinity when incompatible.
@@ -76,33 +80,68 @@ std::vector<Triple> CandidateTriples(const std::vector<Detection>& detections,
                   rays[i].dot(rays[j]), &d_min, &d_max);
     const double slack = 0.5 * (ea.semi_axes_m.maxCoeff() + eb.semi_axes_m.maxCoeff());
     if (D < d_min - slack || D > d_max + slack) return std::numeric_limits<double>::infinity();
-    return std::abs(D - 0.5 * (d_min + d_max)) / (d_max - d_min + slack);
+    // Order by how far the point estimates' distance is from the true one.
+    const double d_hat = (pi.range_m * rays[i] - pj.range_m * rays[j]).norm();
+    return std::abs(d_hat - D) / (D + slack);
   };
-  std::vector<Triple> triples;
+  // Pair misfits once: index (i, candidate of i) pairs into a flat table.
+  std::vector<int> first(n + 1, 0);
+  for (int i = 0; i < n; ++i) first[i + 1] = first[i] + static_cast<int>(priors[i].size());
+  const int slots = first[n];
+  std::vector<double> table(static_cast<std::size_t>(slots) * slots,
+                            std::numeric_limits<double>::infinity());
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
-      for (const PairPrior& pi : priors[i]) {
-        for (const PairPrior& pj : priors[j]) {
-          const double m_ij = pair_misfit(i, pi, j, pj);
+      for (int a = 0; a < static_cast<int>(priors[i].size()); ++a) {
+        for (int b = 0; b < static_cast<int>(priors[j].size()); ++b) {
+          table[static_cast<std::size_t>(first[i] + a) * slots + first[j] + b] =
+              pair_misfit(i, priors[i][a], j, priors[j][b]);
+        }
+      }
+    }
+  }
+  auto misfit = [&](int i, int a, int j, int b) {
+    return table[static_cast<std::size_t>(first[i] + a) * slots + first[j] + b];
+  };
+  // Ties broken by enumeration order (the detection and object indices): deterministic.
+  auto less = [](const Triple& x, const Triple& y) {
+    if (x.misfit != y.misfit) return x.misfit < y.misfit;
+    if (x.detection != y.detection) return x.detection < y.detection;
+    return x.object < y.object;
+  };
+  // Memory stays bounded: past 4x the cap, only the best `cap` are kept.
+  const std::size_t cap = static_cast<std::size_t>(options.max_triples);
+  int count = 0;
+  std::vector<Triple> triples;
+  auto keep_best = [&] {
+    std::nth_element(triples.begin(), triples.begin() + cap, triples.end(), less);
+    triples.resize(cap);
+  };
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      for (int a = 0; a < static_cast<int>(priors[i].size()); ++a) {
+        for (int b = 0; b < static_cast<int>(priors[j].size()); ++b) {
+          const double m_ij = misfit(i, a, j, b);
           if (!std::isfinite(m_ij)) continue;
           for (int l = j + 1; l < n; ++l) {
-            for (const PairPrior& pl : priors[l]) {
-              const double m_il = pair_misfit(i, pi, l, pl);
-              if (!std::isfinite(m_il)) continue;
-              const double m_jl = pair_misfit(j, pj, l, pl);
-              if (!std::isfinite(m_jl)) continue;
-              triples.push_back(Triple{{i, j, l}, {pi.object, pj.object, pl.object},
+            for (int c = 0; c < static_cast<int>(priors[l].size()); ++c) {
+              const double m_il = misfit(i, a, l, c);
+              const double m_jl = misfit(j, b, l, c);
+              if (!std::isfinite(m_il) || !std::isfinite(m_jl)) continue;
+              triples.push_back(Triple{{i, j, l},
+                                       {priors[i][a].object, priors[j][b].object, priors[l][c].object},
                                        m_ij + m_il + m_jl});
+              ++count;
+              if (triples.size() >= 4 * cap) keep_best();
             }
           }
         }
       }
     }
   }
-  // stable_sort keeps the enumeration order among equals: deterministic.
-  std::stable_sort(triples.begin(), triples.end(),
-                   [](const Triple& a, const Triple& b) { return a.misfit < b.misfit; });
-  if (static_cast<int>(triples.size()) > options.max_triples) triples.resize(options.max_triples);
+  if (feasible != nullptr) *feasible = count;
+  if (triples.size() > cap) keep_best();
+  std::sort(triples.begin(), triples.end(), less);
   return triples;
 }
 

@@ -31,9 +31,10 @@ struct Triple {
 };
 
 // `detections` are the usable ones (label present in the map); the result is capped
-// at options.max_triples, most plausible first, in a deterministic order.
+// at options.max_triples, most plausible first, in a deterministic order. `feasible`
+// receives the count before the cap.
 std::vector<Triple> CandidateTriples(const std::vector<Detection>& detections,
                                      const ObjectMap& map, const CameraIntrinsics& intrinsics,
-                                     const TripleOptions& options);
+                                     const TripleOptions& options, int* feasible = nullptr);
 
 }  // namespace vireloc::internal

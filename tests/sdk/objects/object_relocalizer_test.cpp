@@ -1,0 +1,210 @@
+// P3P and the object relocalizer on a synthetic map of 10 objects with 4 labels.
+#include <catch2/catch.hpp>
+
+#include "objects/p3p.hpp"
+#include "synthetic_objects.hpp"
+#include "vireloc/object_relocalizer.hpp"
+
+namespace vireloc {
+namespace {
+
+// A camera 1 m above the base, looking forward (base x) — OpenCV axes.
+Pose CameraMount() {
+  Pose X_BC = Pose::Identity();
+  Eigen::Matrix3d R;
+  R.col(0) = -Eigen::Vector3d::UnitY();  // image x: base right
+  R.col(1) = -Eigen::Vector3d::UnitZ();  // image y: down
+  R.col(2) = Eigen::Vector3d::UnitX();   // optical axis: forward
+  X_BC.linear() = R;
+  X_BC.translation() = Eigen::Vector3d(0.1, 0.0, 1.0);
+  return X_BC;
+}
+
+CameraInfo TestCamera() {
+  CameraInfo c;
+  c.camera_id = 3;
+  c.intrinsics = test::TestIntrinsics();
+  c.X_BC = CameraMount();
+  return c;
+}
+
+// 10 objects in a 10 x 8 m room, 4 labels, duplicates of each.
+ObjectMap TenObjectMap() {
+  struct Spec { const char* label; double x, y, z, a, b, c, yaw; };
+  const Spec specs[] = {
+      {"chair", 6.0, 1.0, 0.45, 0.3, 0.3, 0.45, 0.3},   {"chair", 7.0, -1.5, 0.45, 0.3, 0.3, 0.45, 1.2},
+      {"chair", 3.0, 3.5, 0.45, 0.3, 0.3, 0.45, 2.0},   {"table", 5.0, -0.2, 0.4, 0.8, 0.5, 0.4, 0.1},
+      {"table", 8.5, 2.5, 0.4, 0.7, 0.45, 0.4, 1.4},    {"plant", 6.5, 3.0, 0.6, 0.25, 0.25, 0.6, 0.0},
+      {"plant", 9.0, -2.8, 0.6, 0.25, 0.25, 0.6, 0.0},  {"plant", 4.0, -3.0, 0.6, 0.3, 0.3, 0.5, 0.0},
+      {"monitor", 5.2, -0.1, 1.05, 0.05, 0.3, 0.2, 0.1}, {"monitor", 8.0, 0.8, 1.2, 0.05, 0.35, 0.25, -0.3},
+  };
+  ObjectMap map;
+  int id = 100;
+  for (const Spec& s : specs) {
+    MapObject o;
+    o.id = id++;
+    o.label = s.label;
+    o.ellipsoid = test::MakeEllipsoid({s.x, s.y, s.z}, {s.a, s.b, s.c}, s.yaw);
+    o.observation_count = 30;
+    REQUIRE(map.Add(o).ok());
+  }
+  return map;
+}
+
+// The boxes a perfect detector would report (clipped to the image), optionally noisy.
+std::vector<Detection> Detect(const ObjectMap& map, const CameraInfo& camera, const Pose& X_WB,
+                              double noise_px, std::mt19937_64& rng) {
+  std::vector<Detection> out;
+  const CameraIntrinsics& k = camera.intrinsics;
+  for (const MapObject& o : map.objects()) {
+    const auto p = ProjectEllipsoid(o.ellipsoid, k, X_WB * camera.X_BC);
+    if (!p.ok()) continue;
+    BoxPx box = noise_px > 0 ? test::Jitter(p->box, noise_px, rng) : p->box;
+    box = ClipToImage(box, k.width_px, k.height_px);
+    if (box.width_px() < 8 || box.height_px() < 8) continue;
+    out.push_back(Detection{o.label, box, 0.9, camera.camera_id, 1.0});
+  }
+  return out;
+}
+
+const Pose kQueries[] = {PlanarPose(0.0, 0.0, 0.0), PlanarPose(1.0, 0.5, 0.15),
+                         PlanarPose(2.0, -0.5, -0.1), PlanarPose(0.5, 1.0, -0.25)};
+
+TEST_CASE("P3P on exact correspondences returns the true pose among its solutions") {
+  const CameraIntrinsics k = test::TestIntrinsics();
+  const Pose X_WC = test::LookAt({0.0, 0.0, 1.2}, {5.0, 0.5, 0.8});
+  const std::array<Eigen::Vector3d, 3> points = {Eigen::Vector3d(5.0, -1.0, 0.5),
+                                                 Eigen::Vector3d(6.0, 1.5, 1.1),
+                                                 Eigen::Vector3d(4.0, 0.8, 0.3)};
+  std::array<Eigen::Vector2d, 3> pixels;
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d p_C = X_WC.inverse() * points[i];
+    pixels[i] = Eigen::Vector2d(k.fx_px * p_C.x() / p_C.z() + k.cx_px,
+                                k.fy_px * p_C.y() / p_C.z() + k.cy_px);
+  }
+  const std::vector<Pose> solutions = internal::SolveP3P(points, pixels, k);
+  REQUIRE(!solutions.empty());
+  CHECK(solutions.size() <= 4);
+  double best_m = 1e9;
+  for (const Pose& s : solutions) {
+    best_m = std::min(best_m, (s.translation() - X_WC.translation()).norm() +
+                                  AngleBetween(s, X_WC));
+  }
+  CHECK(best_m < 1e-6);
+}
+
+TEST_CASE("relocalizer recovers the pose within 2 cm from noise-free detections") {
+  const ObjectMap map = TenObjectMap();
+  const CameraInfo camera = TestCamera();
+  auto relocalizer = ObjectRelocalizer::Create(map);
+  REQUIRE(relocalizer.ok());
+  std::mt19937_64 rng(1);
+  for (const Pose& X_WB : kQueries) {
+    const auto detections = Detect(map, camera, X_WB, 0.0, rng);
+    REQUIRE(detections.size() >= 4);
+    const auto result = (*relocalizer)->Relocalize(camera, detections);
+    REQUIRE(result.ok());
+    REQUIRE(!result->hypotheses.empty());
+    const ObjectPoseHypothesis& best = result->hypotheses.front();
+    INFO("query " << X_WB.translation().transpose() << ": best " << best.X_WB.translation().transpose()
+                  << " score " << best.score << " of " << result->hypotheses.size());
+    CHECK((best.X_WB.translation() - X_WB.translation()).norm() < 0.02);
+    CHECK(AngleBetween(best.X_WB, X_WB) < 0.01);
+    CHECK(best.score < 0.02);
+    CHECK(best.inlier_count == static_cast<int>(detections.size()));
+    // Ranked best first; matches name real detections and map objects.
+    for (std::size_t i = 1; i < result->hypotheses.size(); ++i) {
+      CHECK(result->hypotheses[i - 1].score <= result->hypotheses[i].score);
+    }
+    for (const ObjectMatch& match : best.matches) {
+      REQUIRE(map.Find(match.object_id) != nullptr);
+      CHECK(map.Find(match.object_id)->label == detections[match.detection_index].label);
+    }
+  }
+}
+
+TEST_CASE("relocalizer stays within 0.3 m with 2 px box noise") {
+  const ObjectMap map = TenObjectMap();
+  const CameraInfo camera = TestCamera();
+  auto relocalizer = ObjectRelocalizer::Create(map);
+  REQUIRE(relocalizer.ok());
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 3; ++trial) {
+    for (const Pose& X_WB : kQueries) {
+      const auto detections = Detect(map, camera, X_WB, 2.0, rng);
+      const auto result = (*relocalizer)->Relocalize(camera, detections);
+      REQUIRE(result.ok());
+      REQUIRE(!result->hypotheses.empty());
+      const Pose& guess = result->hypotheses.front().X_WB;
+      INFO("query " << X_WB.translation().transpose() << " guess " << guess.translation().transpose());
+      CHECK((guess.translation() - X_WB.translation()).norm() < 0.3);
+    }
+  }
+}
+
+TEST_CASE("degenerate relocalization input returns a status") {
+  const ObjectMap map = TenObjectMap();
+  const CameraInfo camera = TestCamera();
+  auto relocalizer = ObjectRelocalizer::Create(map);
+  REQUIRE(relocalizer.ok());
+  std::mt19937_64 rng(1);
+  const auto all = Detect(map, camera, kQueries[0], 0.0, rng);
+  REQUIRE(all.size() >= 4);
+
+  SECTION("two detections") {
+    const std::vector<Detection> two(all.begin(), all.begin() + 2);
+    const auto r = (*relocalizer)->Relocalize(camera, two);
+    REQUIRE_FALSE(r.ok());
+    CHECK_THAT(r.message(), Catch::Contains("P3P needs 3"));
+  }
+  SECTION("all one label with only two such objects in the map") {
+    std::vector<Detection> same = all;
+    for (auto& d : same) d.label = "table";
+    const auto r = (*relocalizer)->Relocalize(camera, same);
+    REQUIRE_FALSE(r.ok());
+    CHECK_THAT(r.message(), Catch::Contains("2 distinct map objects"));
+  }
+  SECTION("labels the map does not know") {
+    std::vector<Detection> unknown = all;
+    for (auto& d : unknown) d.label = "unicorn";
+    const auto r = (*relocalizer)->Relocalize(camera, unknown);
+    REQUIRE_FALSE(r.ok());
+    CHECK_THAT(r.message(), Catch::Contains("0 of"));
+  }
+  SECTION("invalid intrinsics") {
+    CameraInfo bad = camera;
+    bad.intrinsics.fx_px = 0;
+    CHECK_FALSE((*relocalizer)->Relocalize(bad, all).ok());
+  }
+  SECTION("inconsistent boxes give no hypothesis, with a note, not a crash") {
+    std::vector<Detection> scrambled = all;
+    for (std::size_t i = 0; i < scrambled.size(); ++i) {
+      scrambled[i].box = BoxPx{10.0 + 150 * (i % 4), 400.0 - 100 * (i % 3), 30.0 + 150 * (i % 4),
+                               420.0 - 100 * (i % 3)};
+    }
+    const auto r = (*relocalizer)->Relocalize(camera, scrambled);
+    REQUIRE(r.ok());
+    for (const auto& h : r->hypotheses) CHECK(h.score > 0.5);
+    if (r->hypotheses.empty()) CHECK_FALSE(r->note.empty());
+  }
+  SECTION("every matched object of every hypothesis lies in front of the camera") {
+    const auto r = (*relocalizer)->Relocalize(camera, all);
+    REQUIRE(r.ok());
+    for (const auto& h : r->hypotheses) {
+      for (const auto& match : h.matches) {
+        CHECK((h.X_WC.inverse() * map.Find(match.object_id)->ellipsoid.center_W).z() > 0);
+      }
+    }
+  }
+}
+
+TEST_CASE("invalid relocalizer options are rejected with the field name") {
+  ObjectRelocalizerOptions o;
+  o.inlier_iou = 1.5;
+  const auto r = ObjectRelocalizer::Create(ObjectMap{}, o);
+  REQUIRE_FALSE(r.ok());
+  CHECK_THAT(r.message(), Catch::Contains("inlier_iou = 1.5"));
+}
+
+}  // namespace
+}  // namespace vireloc
