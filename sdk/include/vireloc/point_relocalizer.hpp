@@ -30,7 +30,9 @@ struct PointRelocalizerOptions {
   OrbOptions orb;
   bool use_map_orb_options = true;
   int min_features = 50;                // fewer query features: kTooFewFeatures
-  double min_shared_word_ratio = 0.8;   // candidates share >= this x the best sharer's words
+  // Candidates share >= this x the best sharer's words (ORB-SLAM uses 0.8; lower here
+  // because a keyframe with fewer features shares fewer words yet may match best).
+  double min_shared_word_ratio = 0.5;
   double min_bow_score = 0.0;           // and score at least this
   int max_candidates = 20;              // best-scoring candidates that get ORB matching
   int max_hamming_distance = 50;        // bits, of 256

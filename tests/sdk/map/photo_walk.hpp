@@ -8,6 +8,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <cstdio>
+#include <filesystem>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -17,10 +19,21 @@
 
 namespace vireloc::testing {
 
+// The largest landscape image of a wallpaper package (files are named WxH.ext).
 inline std::string WallpaperPath(const std::string& name) {
-  return "/usr/share/wallpapers/" + name + "/contents/images/" +
-         (name == "Cascade" || name == "Canopee" || name == "Cluster" ? "3840x2160.png"
-                                                                       : "2560x1600.jpg");
+  const std::string folder = "/usr/share/wallpapers/" + name + "/contents/images";
+  std::string best;
+  long best_pixels = 0;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+    int w = 0, h = 0;
+    if (std::sscanf(entry.path().filename().c_str(), "%dx%d", &w, &h) == 2 && w > h &&
+        long(w) * h > best_pixels) {
+      best_pixels = long(w) * h;
+      best = entry.path().string();
+    }
+  }
+  return best;
 }
 
 struct ViewChange {

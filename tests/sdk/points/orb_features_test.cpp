@@ -49,7 +49,7 @@ TEST_CASE("direct-index matching finds most of the exhaustive matches, rotation 
   const testing::PhotoWalk walk("Path");
   const cv::Mat a = walk.ViewAt(1.0);
   const cv::Mat b = walk.ViewAt(1.1, {8.0, 1.0, 10, 2, 5});  // moved, turned 8 deg, re-lit
-  const cv::Mat other = testing::PhotoWalk("Autumn").ViewAt(1.0);
+  const cv::Mat other = testing::PhotoWalk("Patak").ViewAt(1.0);
   auto fa = ExtractOrbFeatures(testing::View(a), {});
   auto fb = ExtractOrbFeatures(testing::View(b), {});
   auto fo = ExtractOrbFeatures(testing::View(other), {});

@@ -1,0 +1,198 @@
+#include "vireloc/visual_map.hpp"
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+
+#include "common/atomic_file.hpp"
+#include "common/binary_io.hpp"
+#include <cstring>
+#include "map/keyframe_policy.hpp"
+#include "sdk/map/photo_walk.hpp"
+
+namespace vireloc {
+namespace {
+
+std::shared_ptr<const Vocabulary> DefaultVocabulary() {
+  auto vocabulary = Vocabulary::Load(VIRELOC_DEFAULT_VOCABULARY_PATH);
+  REQUIRE(vocabulary.ok());
+  return std::make_shared<const Vocabulary>(std::move(vocabulary).value());
+}
+
+std::string TempPath(const std::string& name) {
+  return std::string(VIRELOC_BINARY_DIR) + "/map_test_" + name;
+}
+
+// A map of a walk along one photo, a keyframe every 0.5 m from camera 0.
+VisualMap MapOfWalk(std::shared_ptr<const Vocabulary> vocabulary, const std::string& photo,
+                    double step_m, int camera_id = 0) {
+  auto map = VisualMap::Create(std::move(vocabulary));
+  REQUIRE(map.ok());
+  const testing::PhotoWalk walk(photo);
+  for (double x = 0; x <= walk.length_m(); x += step_m) {
+    const cv::Mat view = walk.ViewAt(x);
+    CameraFrame frame;
+    frame.image = testing::View(view);
+    frame.timestamp_s = 100 + x;
+    frame.camera_id = camera_id;
+    frame.X_WB = testing::PhotoWalk::PoseAt(x);
+    auto result = map->AddFrame(frame);
+    REQUIRE(result.ok());
+  }
+  return std::move(map).value();
+}
+
+}  // namespace
+
+TEST_CASE("keyframe policy keeps the first frame, then on motion, turn or new words") {
+  const KeyframePolicy policy{0.25, 10.0, 0.5, 100};
+  const Pose origin = PlanarPose(0, 0, 0);
+  CHECK(internal::DecideKeyframe(policy, nullptr, origin, 0.0).keep);
+  CHECK_FALSE(internal::DecideKeyframe(policy, &origin, PlanarPose(0.2, 0, 0), 0.1).keep);
+  CHECK(internal::DecideKeyframe(policy, &origin, PlanarPose(0.3, 0, 0), 0.1).keep);
+  CHECK(internal::DecideKeyframe(policy, &origin, PlanarPose(0, 0, 11 * M_PI / 180), 0.1).keep);
+  CHECK_FALSE(internal::DecideKeyframe(policy, &origin, PlanarPose(0, 0, 9 * M_PI / 180), 0.1).keep);
+  const auto fresh = internal::DecideKeyframe(policy, &origin, origin, 0.6);
+  CHECK(fresh.keep);
+  CHECK(fresh.reason == "new words 0.60 >= 0.50");
+  CHECK(internal::NewWordFraction({1, 2, 3, 4}, {2, 4, 9}) == Approx(0.5));
+}
+
+TEST_CASE("mapping a walk keeps keyframes by the policy; blank frames are not indexed") {
+  auto vocabulary = DefaultVocabulary();
+  auto map = VisualMap::Create(vocabulary);
+  REQUIRE(map.ok());
+  const testing::PhotoWalk walk("Path");
+  int added = 0, skipped = 0;
+  for (double x = 0; x <= 2.0; x += 0.1) {
+    const cv::Mat view = walk.ViewAt(x);
+    auto result = map->AddFrame({testing::View(view), x, 0, testing::PhotoWalk::PoseAt(x)});
+    REQUIRE(result.ok());
+    (result->decision == FrameDecision::kKeyframeAdded ? added : skipped)++;
+  }
+  // 0.1 m steps on a 0.25 m policy: roughly every third frame (new words may add some).
+  CHECK(added >= 6);
+  CHECK(added <= 12);
+  CHECK(skipped >= 9);
+  const cv::Mat blank(480, 640, CV_8UC1, cv::Scalar(90));
+  auto blank_result = map->AddFrame({testing::View(blank), 9.0, 0, PlanarPose(5, 0, 0)});
+  REQUIRE(blank_result.ok());
+  CHECK(blank_result->decision == FrameDecision::kSkippedTooFewFeatures);
+  CHECK(map->keyframe_count() == static_cast<std::size_t>(added));
+  auto info = map->keyframe(1);
+  REQUIRE(info.ok());
+  CHECK(info->feature_count >= 900);
+  CHECK(info->X_WB.translation().x() >= 0.25);
+  CHECK_FALSE(map->keyframe(1000).ok());
+
+  auto bad = map->AddFrame({testing::View(blank), std::nan(""), 0, Pose::Identity()});
+  CHECK_FALSE(bad.ok());
+}
+
+TEST_CASE("map save and load round trip keeps keyframes, BoW and extra sections") {
+  auto vocabulary = DefaultVocabulary();
+  VisualMap map = MapOfWalk(vocabulary, "Path", 0.5, 3);
+  REQUIRE(map.keyframe_count() >= 7);
+  REQUIRE(map.SetSection("OBJM", {1, 2, 3, 4, 5}).ok());
+  CHECK_FALSE(map.SetSection("KFRM", {}).ok());
+  CHECK_FALSE(map.SetSection("toolong", {}).ok());
+  const std::string path = TempPath("roundtrip.vmap");
+  REQUIRE(map.Save(path).ok());
+  auto loaded = VisualMap::Load(path, vocabulary);
+  REQUIRE(loaded.ok());
+  REQUIRE(loaded->keyframe_count() == map.keyframe_count());
+  CHECK(loaded->ToBytes() == map.ToBytes());
+  for (std::uint32_t id = 0; id < map.keyframe_count(); ++id) {
+    auto a = map.keyframe(id);
+    auto b = loaded->keyframe(id);
+    CHECK(b->camera_id == 3);
+    CHECK(b->timestamp_s == a->timestamp_s);
+    CHECK(b->X_WB.isApprox(a->X_WB));
+    auto fa = map.keyframe_features(id);
+    auto fb = loaded->keyframe_features(id);
+    CHECK(fa->descriptors == fb->descriptors);
+    auto bow_a = map.keyframe_bow(id);
+    auto bow_b = loaded->keyframe_bow(id);
+    REQUIRE(bow_a->size() == bow_b->size());
+    CHECK(bow_a->size() == static_cast<std::size_t>(b->word_count));
+  }
+  auto section = loaded->Section("OBJM");
+  REQUIRE(section.has_value());
+  CHECK(*section == std::vector<std::uint8_t>{1, 2, 3, 4, 5});
+  CHECK_FALSE(loaded->Section("NONE").has_value());
+  std::remove(path.c_str());
+}
+
+TEST_CASE("incremental mapping: load, add keyframes, save, load again") {
+  auto vocabulary = DefaultVocabulary();
+  VisualMap first = MapOfWalk(vocabulary, "Path", 0.5, 0);
+  const std::size_t first_count = first.keyframe_count();
+  const std::string path = TempPath("incremental.vmap");
+  REQUIRE(first.Save(path).ok());
+
+  auto grown = VisualMap::Load(path, vocabulary);
+  REQUIRE(grown.ok());
+  const testing::PhotoWalk walk("Autumn");
+  std::uint32_t last_id = 0;
+  for (double x = 0; x <= 2.0; x += 0.5) {
+    const cv::Mat view = walk.ViewAt(x);
+    auto result = grown->AddFrame({testing::View(view), 500 + x, 1, PlanarPose(x, 10, 0)});
+    REQUIRE(result.ok());
+    REQUIRE(result->decision == FrameDecision::kKeyframeAdded);
+    last_id = result->keyframe_id;
+  }
+  CHECK(last_id == first_count + 4);
+  REQUIRE(grown->Save(path).ok());
+  auto again = VisualMap::Load(path, vocabulary);
+  REQUIRE(again.ok());
+  CHECK(again->keyframe_count() == first_count + 5);
+  CHECK(again->keyframe(0)->camera_id == 0);
+  CHECK(again->keyframe(last_id)->camera_id == 1);
+  std::remove(path.c_str());
+}
+
+TEST_CASE("corrupted, truncated, wrong-version and other-vocabulary maps are errors") {
+  auto vocabulary = DefaultVocabulary();
+  VisualMap map = MapOfWalk(vocabulary, "Path", 1.0);
+  const std::vector<std::uint8_t> good = map.ToBytes();
+  REQUIRE(VisualMap::FromBytes(good, vocabulary, "good").ok());
+
+  std::vector<std::uint8_t> flipped = good;
+  flipped[good.size() / 2] ^= 0x01;
+  auto corrupted = VisualMap::FromBytes(flipped, vocabulary, "a.vmap");
+  REQUIRE_FALSE(corrupted.ok());
+  CHECK(corrupted.message() == "a.vmap: section 'KFRM' checksum mismatch (corrupted file)");
+
+  for (std::size_t size : {std::size_t{0}, std::size_t{15}, std::size_t{40}, good.size() / 3,
+                           good.size() - 1}) {
+    std::vector<std::uint8_t> truncated(good.begin(), good.begin() + size);
+    auto result = VisualMap::FromBytes(truncated, vocabulary, "t.vmap");
+    REQUIRE_FALSE(result.ok());
+    INFO(result.message());
+    CHECK(result.message().find("t.vmap: truncated") == 0);
+  }
+
+  std::vector<std::uint8_t> versioned = good;
+  versioned[4] = 7;
+  auto damaged_header = VisualMap::FromBytes(versioned, vocabulary, "h.vmap");
+  REQUIRE_FALSE(damaged_header.ok());
+  CHECK(damaged_header.message() == "h.vmap: header checksum mismatch (corrupted file)");
+  // A consistent header of another version (as a future writer would make it).
+  const std::uint32_t crc = internal::Crc32(versioned.data(), 12);
+  std::memcpy(versioned.data() + 12, &crc, 4);
+  auto wrong_version = VisualMap::FromBytes(versioned, vocabulary, "v.vmap");
+  REQUIRE_FALSE(wrong_version.ok());
+  CHECK(wrong_version.message() == "v.vmap: map format version 7: this build reads version 1");
+
+  auto other = Vocabulary::Train({map.keyframe_features(0)->descriptors}, {10, 2, 5}, 1);
+  REQUIRE(other.ok());
+  auto mismatch = VisualMap::FromBytes(
+      good, std::make_shared<const Vocabulary>(std::move(other).value()), "m.vmap");
+  REQUIRE_FALSE(mismatch.ok());
+  CHECK(mismatch.message().find("m.vmap: built with another vocabulary") == 0);
+
+  auto missing = VisualMap::Load("/nonexistent/x.vmap", vocabulary);
+  REQUIRE_FALSE(missing.ok());
+  CHECK(missing.message().find("/nonexistent/x.vmap") == 0);
+}
+
+}  // namespace vireloc
