@@ -30,6 +30,8 @@ if(VIRELOC_BUILD_SIM)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
   find_package(assimp 5 REQUIRED)
+  # The SweetHome3D furniture packs are ZIP files; the world reads them in place.
+  pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET GLOBAL minizip)
   find_package(yaml-cpp REQUIRED)
 endif()
 if(VIRELOC_BUILD_TESTS)

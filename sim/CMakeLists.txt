@@ -7,7 +7,7 @@ target_compile_definitions(vireloc_sim_base INTERFACE VIRELOC_SOURCE_DIR="${PROJ
 target_link_libraries(vireloc_sim_base INTERFACE vireloc yaml-cpp nlohmann_json::nlohmann_json)
 
 vireloc_module(NAME vireloc_sim_world DIR world
-  PUBLIC_DEPS vireloc_sim_base vireloc_render_common PRIVATE_DEPS assimp::assimp)
+  PUBLIC_DEPS vireloc_sim_base vireloc_render_common PRIVATE_DEPS assimp::assimp PkgConfig::MINIZIP opencv_imgcodecs opencv_imgproc)
 vireloc_module(NAME vireloc_sim_rig DIR rig
   PUBLIC_DEPS vireloc_sim_world vireloc_embree vireloc_osmesa)
 vireloc_module(NAME vireloc_sim_localizer DIR localizer
