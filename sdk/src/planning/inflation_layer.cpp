@@ -1,0 +1,106 @@
+#include "planning/inflation_layer.hpp"
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace vireloc::internal {
+
+InflationLayer::InflationLayer(const GridMap& map, const InflationOptions& options)
+    : map_(map), options_(options) {
+  const int w = map.width_cells(), h = map.height_cells();
+  // One cell of obstacle border around the map: the robot must not leave the map.
+  cv::Mat free_mask(h + 2, w + 2, CV_8U, cv::Scalar(0));
+  for (int row = 0; row < h; ++row) {
+    auto* out = free_mask.ptr<std::uint8_t>(row + 1);
+    for (int col = 0; col < w; ++col) out[col + 1] = IsObstacle(GridCell{col, row}) ? 0 : 255;
+  }
+  cv::Mat distance_px;
+  cv::distanceTransform(free_mask, distance_px, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  clearance_m_.assign(static_cast<std::size_t>(w) * h, 0.0f);
+  cv::Mat safe(h, w, CV_8U, cv::Scalar(0));
+  const float res = static_cast<float>(map.resolution_m());
+  const float radius = static_cast<float>(options.robot_radius_m);
+  for (int row = 0; row < h; ++row) {
+    const float* in = distance_px.ptr<float>(row + 1) + 1;
+    auto* safe_row = safe.ptr<std::uint8_t>(row);
+    for (int col = 0; col < w; ++col) {
+      const float clearance = std::max(0.0f, (in[col] - 1.0f) * res);
+      clearance_m_[static_cast<std::size_t>(row) * w + col] = clearance;
+      safe_row[col] = clearance >= radius ? 1 : 0;
+    }
+  }
+  cv::Mat labels;
+  cv::connectedComponents(safe, labels, 8, CV_32S);
+  component_.assign(static_cast<std::size_t>(w) * h, -1);
+  for (int row = 0; row < h; ++row) {
+    const int* in = labels.ptr<int>(row);
+    const auto* safe_row = safe.ptr<std::uint8_t>(row);
+    for (int col = 0; col < w; ++col) {
+      if (safe_row[col]) component_[static_cast<std::size_t>(row) * w + col] = in[col];
+    }
+  }
+}
+
+bool InflationLayer::IsObstacle(GridCell cell) const {
+  const CellState state = map_.State(cell);
+  return state == CellState::kOccupied ||
+         (options_.unknown_is_obstacle && state == CellState::kUnknown);
+}
+
+bool InflationLayer::IsSafe(const Eigen::Vector2d& p_W) const {
+  const auto cell = map_.WorldToCell(p_W);
+  return cell && IsSafe(*cell);
+}
+
+double InflationLayer::Cost(const Eigen::Vector2d& p_W) const {
+  const auto cell = map_.WorldToCell(p_W);
+  if (!cell || !IsSafe(*cell)) return 1.0;
+  const double beyond_m = ClearanceM(*cell) - options_.robot_radius_m;
+  return std::exp(-beyond_m / std::max(1e-6, options_.decay_m));
+}
+
+bool InflationLayer::SegmentSafe(const Eigen::Vector2d& a_W, const Eigen::Vector2d& b_W) const {
+  const double step_m = 0.25 * map_.resolution_m();
+  const double length_m = (b_W - a_W).norm();
+  const int steps = std::max(1, static_cast<int>(std::ceil(length_m / step_m)));
+  for (int i = 0; i <= steps; ++i) {
+    if (!IsSafe(Eigen::Vector2d(a_W + (b_W - a_W) * (static_cast<double>(i) / steps)))) {
+      return false;
+    }
+  }
+  return true;
+}
+
+int InflationLayer::Component(const Eigen::Vector2d& p_W) const {
+  const auto cell = map_.WorldToCell(p_W);
+  return cell ? Component(*cell) : -1;
+}
+
+std::optional<GridCell> InflationLayer::NearestSafeCell(const Eigen::Vector2d& p_W,
+                                                        double max_distance_m) const {
+  const GridCell center = map_.WorldToCellUnchecked(p_W);
+  const int reach = static_cast<int>(std::ceil(max_distance_m / map_.resolution_m()));
+  std::optional<GridCell> best;
+  double best_m = max_distance_m;
+  // Deterministic scan order; ties keep the first (lowest row, then column).
+  for (int dr = -reach; dr <= reach; ++dr) {
+    for (int dc = -reach; dc <= reach; ++dc) {
+      const GridCell cell{center.col + dc, center.row + dr};
+      if (!IsSafe(cell)) continue;
+      const double d = (map_.CellCenter(cell) - p_W).norm();
+      if (d <= best_m && (!best || d < best_m)) {
+        best = cell;
+        best_m = d;
+      }
+    }
+  }
+  return best;
+}
+
+double InflationLayer::ObstacleDistanceM(const Eigen::Vector2d& p_W) const {
+  const auto cell = map_.WorldToCell(p_W);
+  if (!cell) return 0.0;
+  return ClearanceM(*cell) + map_.resolution_m();
+}
+
+}  // namespace vireloc::internal

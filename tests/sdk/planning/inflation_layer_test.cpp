@@ -1,0 +1,45 @@
+#include <catch2/catch.hpp>
+
+#include "planning/inflation_layer.hpp"
+#include "synthetic_maps.hpp"
+
+using vireloc::GridCell;
+using vireloc::internal::InflationLayer;
+using vireloc::internal::InflationOptions;
+
+TEST_CASE("InflationLayer clearance is a conservative distance to the nearest obstacle") {
+  vireloc::GridMap map = vireloc::test::Room(6.0, 4.0, 0.05);
+  vireloc::test::FillDisc(&map, 3.0, 2.0, 0.4);
+  const InflationLayer layer(map, InflationOptions{0.3, 0.5, true});
+  for (int row = 0; row < map.height_cells(); row += 7) {
+    for (int col = 0; col < map.width_cells(); col += 7) {
+      const GridCell cell{col, row};
+      const Eigen::Vector2d c = map.CellCenter(cell);
+      const double brute = vireloc::test::NearestObstacleM(map, c, 3.0);
+      // Centre-to-centre distance minus one cell, never more than the truth.
+      CHECK(layer.ClearanceM(cell) <= brute + 1e-6);
+      CHECK(layer.ClearanceM(cell) >= std::min(brute, 3.0) - 0.05 - 0.02);
+      if (layer.IsSafe(cell)) CHECK(brute >= 0.3);
+    }
+  }
+  // Cost: lethal inside, decays beyond the radius.
+  CHECK(layer.Cost(Eigen::Vector2d(3.0, 2.0)) == 1.0);
+  CHECK(layer.Cost(Eigen::Vector2d(3.0, 2.0 + 0.4 + 0.4)) > layer.Cost(Eigen::Vector2d(3.0, 2.0 + 0.4 + 1.0)));
+  CHECK(layer.Cost(Eigen::Vector2d(1.0, 2.0)) < 0.5);
+  CHECK_FALSE(layer.SegmentSafe(Eigen::Vector2d(1.0, 2.0), Eigen::Vector2d(5.0, 2.0)));
+  CHECK(layer.SegmentSafe(Eigen::Vector2d(1.0, 0.8), Eigen::Vector2d(5.0, 0.8)));
+}
+
+TEST_CASE("InflationLayer finds components and the nearest safe cell") {
+  vireloc::GridMap map = vireloc::test::Room(6.0, 4.0, 0.05);
+  vireloc::test::FillBox(&map, 2.9, 0.0, 3.1, 4.0);  // a wall splitting the room
+  const InflationLayer layer(map, InflationOptions{0.3, 0.5, true});
+  CHECK(layer.Component(Eigen::Vector2d(1.0, 2.0)) >= 0);
+  CHECK(layer.Component(Eigen::Vector2d(1.0, 2.0)) != layer.Component(Eigen::Vector2d(5.0, 2.0)));
+  const auto cell = layer.NearestSafeCell(Eigen::Vector2d(2.95, 2.0), 2.0);
+  REQUIRE(cell.has_value());
+  const Eigen::Vector2d moved = map.CellCenter(*cell);
+  CHECK(layer.IsSafe(moved));
+  CHECK(vireloc::test::NearestObstacleM(map, moved, 2.0) >= 0.3);
+  CHECK((moved - Eigen::Vector2d(2.95, 2.0)).norm() < 0.6);
+}
