@@ -8,6 +8,7 @@
 #include <functional>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <random>
 #include <string>
 #include <thread>
@@ -15,6 +16,7 @@
 
 #include "bench_util.hpp"
 #include "renderers/embree/embree_lidar.hpp"
+#include "sim/world/world.hpp"
 
 namespace {
 
@@ -23,7 +25,7 @@ using vireloc::render::LidarModel;
 using vireloc::render::Mesh;
 using vireloc::render::SceneGeometry;
 
-constexpr int kRepeats = 31;
+constexpr int kRepeats = 41;
 constexpr int kThreads = 2;
 
 void AddBox(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, std::uint32_t id,
@@ -187,36 +189,54 @@ void RawPacket(RTCScene scene, const std::vector<RTCRayHit>& rays, int threads) 
   }
 }
 
+double ProcessCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+struct Timing {
+  double wall_ms = 0.0;  // median wall time: what the numbers are
+  double cpu_ms = 0.0;   // median CPU time of all threads: robust when others load the machine
+};
+
 // Medians of several callables timed round-robin, so load from other processes on
 // this shared machine hits every contender alike.
-std::vector<double> InterleavedMedianMs(int repeats, const std::vector<std::function<void()>>& fns) {
-  std::vector<std::vector<double>> samples(fns.size());
+std::vector<Timing> InterleavedMedians(int repeats, const std::vector<std::function<void()>>& fns) {
+  std::vector<std::vector<double>> wall(fns.size()), cpu(fns.size());
   for (int r = 0; r < repeats; ++r) {
     for (std::size_t f = 0; f < fns.size(); ++f) {
+      const double cpu_start = ProcessCpuMs();
       const auto start = std::chrono::steady_clock::now();
       fns[f]();
       const auto stop = std::chrono::steady_clock::now();
-      samples[f].push_back(std::chrono::duration<double, std::milli>(stop - start).count());
+      cpu[f].push_back(ProcessCpuMs() - cpu_start);
+      wall[f].push_back(std::chrono::duration<double, std::milli>(stop - start).count());
     }
   }
-  std::vector<double> medians;
-  for (std::vector<double>& s : samples) {
-    std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
-    medians.push_back(s[s.size() / 2]);
-  }
+  auto median = [](std::vector<double>& v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  std::vector<Timing> medians;
+  for (std::size_t f = 0; f < fns.size(); ++f) medians.push_back({median(wall[f]), median(cpu[f])});
   return medians;
 }
 
 }  // namespace
 
 int main() {
-  const SceneGeometry geometry = SyntheticOffice();
-  const std::string scene_name = "synthetic_office_200k";
+  // The office scene when it loads; the synthetic stand-in otherwise (named in the JSON).
+  const std::string office_path = std::string(VIRELOC_SOURCE_DIR) + "/scenes/office.yaml";
+  auto world = vireloc::sim::World::Load(office_path);
+  if (!world.ok()) std::fprintf(stderr, "office scene: %s\n", world.message().c_str());
+  const SceneGeometry geometry = world.ok() ? world->geometry() : SyntheticOffice();
+  const std::string scene_name = world.ok() ? "office" : "synthetic_office_200k";
   std::fprintf(stderr, "scene %s: %zu triangles\n", scene_name.c_str(), geometry.TriangleCount());
 
   const LidarModel model = LidarModel::MultiBeam(32, -25.0, 15.0, 0.2, 0.1, 100.0);
   Eigen::Isometry3d X_WL = Eigen::Isometry3d::Identity();
-  X_WL.translation() = Eigen::Vector3d(0.5, 0.3, 0.6);
+  X_WL.translation() = Eigen::Vector3d(0.0, 0.0, 0.6);  // the scene origin is free
   const double rays = model.RayCount();
 
   RTCDevice device = rtcNewDevice(("threads=" + std::to_string(kThreads)).c_str());
@@ -232,16 +252,17 @@ int main() {
     }
     std::uint64_t seed = 0;
     std::vector<RTCRayHit> work(world_rays.size());
-    const std::vector<double> ms = InterleavedMedianMs(kRepeats, {
+    const std::vector<Timing> ms = InterleavedMedians(kRepeats, {
         [&] {
           const auto scan = lidar->Scan(model, X_WL, ++seed);
           if (scan.RayCount() != model.RayCount()) std::abort();
         },
         [&] { RawStream(raw_scene, world_rays, threads, work); },
         [&] { RawPacket(raw_scene, world_rays, threads); }});
-    const double ours_ms = ms[0];
-    const double stream_ms = ms[1];
-    const double packet_ms = ms[2];
+    const double ours_ms = ms[0].wall_ms;
+    const double stream_ms = ms[1].wall_ms;
+    const double packet_ms = ms[2].wall_ms;
+    const double cpu_ratio = std::min(ms[1].cpu_ms, ms[2].cpu_ms) / ms[0].cpu_ms;
     // The faster of the two bare paths is the ceiling we compare against.
     const double raw_ms = std::min(stream_ms, packet_ms);
     const double ours = rays / ours_ms / 1e3;
@@ -249,7 +270,8 @@ int main() {
     const std::string suffix = threads == kThreads ? "" : "_1thread";
     const std::string extra = "\"threads\": " + std::to_string(threads) +
                               ", \"rays\": " + std::to_string(model.RayCount()) +
-                              ", \"scene\": \"" + scene_name + "\"";
+                              ", \"scene\": \"" + scene_name + "\", \"triangles\": " +
+                              std::to_string(geometry.TriangleCount());
     vireloc::bench::PrintJson("lidar3d_mrays_per_s" + suffix, ours, extra);
     vireloc::bench::PrintJson("embree_raw_mrays_per_s" + suffix, raw,
                               extra + ", \"stream_1m_mrays_per_s\": " +
@@ -257,7 +279,8 @@ int main() {
                                   ", \"packet16_mrays_per_s\": " +
                                   std::to_string(rays / packet_ms / 1e3));
     vireloc::bench::PrintJson("lidar3d_over_raw" + suffix, ours / raw,
-                              extra + ", \"target\": 0.8");
+                              extra + ", \"target\": 0.8, \"cpu_time_ratio\": " +
+                                  std::to_string(cpu_ratio));
   }
 
   const LidarModel planar = LidarModel::Planar(360.0, 0.25, 0.1, 30.0);

@@ -1,0 +1,142 @@
+#include "sim/localizer/branch_and_bound_matcher_2d.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vireloc::sim {
+namespace {
+
+struct Candidate {
+  int angle = 0;  // index into the rotated scans
+  int dx = 0;     // cell offset of the block's first column
+  int dy = 0;
+  double score = 0.0;
+};
+
+// The scan rotated by one search angle and rasterised at the guess translation.
+using DiscreteScan = std::vector<Eigen::Vector2i>;
+
+struct SearchSpace {
+  std::vector<DiscreteScan> scans;
+  std::vector<double> yaws_rad;
+  int linear_cells = 0;  // offsets run over [-linear_cells, linear_cells]
+};
+
+SearchSpace MakeSearchSpace(double resolution_m, const std::vector<Eigen::Vector2d>& points_B,
+                            const GridPose2D& guess_GB, const BranchAndBoundOptions2D& options) {
+  double max_range_m = resolution_m;
+  for (const Eigen::Vector2d& p : points_B) max_range_m = std::max(max_range_m, p.norm());
+  // Step so the farthest point moves about one cell (Cartographer's rule).
+  const double cell_step_rad = std::acos(
+      std::clamp(1.0 - resolution_m * resolution_m / (2.0 * max_range_m * max_range_m), -1.0, 1.0));
+  const double step_rad = std::min(cell_step_rad, options.max_angular_step_rad);
+  const int half_steps = static_cast<int>(std::ceil(options.angular_window_rad / step_rad));
+  SearchSpace space;
+  space.linear_cells = static_cast<int>(std::ceil(options.linear_window_m / resolution_m));
+  for (int k = -half_steps; k <= half_steps; ++k) {
+    const double yaw_rad = guess_GB.yaw_rad + k * step_rad;
+    const double c = std::cos(yaw_rad);
+    const double s = std::sin(yaw_rad);
+    DiscreteScan scan;
+    scan.reserve(points_B.size());
+    for (const Eigen::Vector2d& p : points_B) {
+      const double x = c * p.x() - s * p.y() + guess_GB.x_m;
+      const double y = s * p.x() + c * p.y() + guess_GB.y_m;
+      scan.emplace_back(static_cast<int>(std::floor(x / resolution_m)),
+                        static_cast<int>(std::floor(y / resolution_m)));
+    }
+    space.scans.push_back(std::move(scan));
+    space.yaws_rad.push_back(yaw_rad);
+  }
+  return space;
+}
+
+double Score(const MaxGridPyramid2D& pyramid, int level, const DiscreteScan& scan, int dx,
+             int dy) {
+  double sum = 0.0;
+  for (const Eigen::Vector2i& cell : scan) sum += pyramid.At(level, cell.x() + dx, cell.y() + dy);
+  return sum / static_cast<double>(scan.size());
+}
+
+class Search {
+ public:
+  Search(const MaxGridPyramid2D& pyramid, const SearchSpace& space)
+      : pyramid_(pyramid), space_(space) {}
+
+  // Depth-first: best bounds first, so good leaves arrive early and raise the bar.
+  Candidate Run(std::vector<Candidate> candidates, int level, double min_score) {
+    std::sort(candidates.begin(), candidates.end(),
+              [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+    Candidate best{-1, 0, 0, min_score};
+    for (const Candidate& candidate : candidates) {
+      if (candidate.score <= best.score) break;
+      if (level == 0) return candidate;  // sorted: the first above the bar is the best
+      const Candidate child_best = Run(Children(candidate, level), level - 1, best.score);
+      if (child_best.angle >= 0 && child_best.score > best.score) best = child_best;
+    }
+    return best;
+  }
+
+  std::vector<Candidate> TopLevel(int level) {
+    const int stride = 1 << level;
+    std::vector<Candidate> candidates;
+    for (int a = 0; a < static_cast<int>(space_.scans.size()); ++a) {
+      for (int dx = -space_.linear_cells; dx <= space_.linear_cells; dx += stride) {
+        for (int dy = -space_.linear_cells; dy <= space_.linear_cells; dy += stride) {
+          candidates.push_back({a, dx, dy, Bound(level, a, dx, dy)});
+        }
+      }
+    }
+    return candidates;
+  }
+
+  long long scored() const { return scored_; }
+
+ private:
+  std::vector<Candidate> Children(const Candidate& parent, int level) {
+    const int half = 1 << (level - 1);
+    std::vector<Candidate> children;
+    for (int ix = 0; ix < 2; ++ix) {
+      for (int iy = 0; iy < 2; ++iy) {
+        const int dx = parent.dx + ix * half;
+        const int dy = parent.dy + iy * half;
+        if (dx > space_.linear_cells || dy > space_.linear_cells) continue;
+        children.push_back({parent.angle, dx, dy, Bound(level - 1, parent.angle, dx, dy)});
+      }
+    }
+    return children;
+  }
+
+  double Bound(int level, int angle, int dx, int dy) {
+    ++scored_;
+    return Score(pyramid_, level, space_.scans[angle], dx, dy);
+  }
+
+  const MaxGridPyramid2D& pyramid_;
+  const SearchSpace& space_;
+  long long scored_ = 0;
+};
+
+}  // namespace
+
+BranchAndBoundResult2D MatchBranchAndBound2D(const MaxGridPyramid2D& pyramid,
+                                             double resolution_m,
+                                             const std::vector<Eigen::Vector2d>& points_B,
+                                             const GridPose2D& guess_GB,
+                                             const BranchAndBoundOptions2D& options) {
+  BranchAndBoundResult2D result;
+  if (points_B.empty() || pyramid.levels() < 1) return result;
+  const SearchSpace space = MakeSearchSpace(resolution_m, points_B, guess_GB, options);
+  Search search(pyramid, space);
+  const int top = pyramid.levels() - 1;
+  const Candidate best = search.Run(search.TopLevel(top), top, options.prune_score);
+  result.candidates_scored = search.scored();
+  if (best.angle < 0) return result;
+  result.found = true;
+  result.score = best.score;
+  result.pose_GB = {guess_GB.x_m + best.dx * resolution_m, guess_GB.y_m + best.dy * resolution_m,
+                    space.yaws_rad[best.angle]};
+  return result;
+}
+
+}  // namespace vireloc::sim

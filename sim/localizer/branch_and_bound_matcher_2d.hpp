@@ -1,0 +1,48 @@
+// Exhaustive-but-pruned search for the pose of a 2D scan in a probability grid:
+// every angle on a fine step and every integer cell offset inside a window around
+// a guess, scored as the mean probability under the scan points, pruned by the
+// upper bounds of the max-grid pyramid (multi-resolution branch-and-bound, as in
+// Cartographer's fast correlative scan matcher). Returns the best cell-exact
+// candidate; sub-cell refinement is ceres_scan_refiner_2d's job.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sim/localizer/probability_grid_2d.hpp"
+
+namespace vireloc::sim {
+
+struct BranchAndBoundOptions2D {
+  double linear_window_m = 5.0;     // search x and y in guess +- this
+  double angular_window_rad = 0.5235987755982988;  // search yaw in guess +- this (30 deg)
+  // Candidates whose bound is below this are never expanded; the answer must beat it.
+  double prune_score = 0.35;
+  // Finest angular step; the actual step is also bounded so the farthest point
+  // moves at most one cell per step.
+  double max_angular_step_rad = 0.0175;
+};
+
+struct GridPose2D {
+  double x_m = 0.0;  // of the base B in the grid frame G
+  double y_m = 0.0;
+  double yaw_rad = 0.0;
+};
+
+struct BranchAndBoundResult2D {
+  bool found = false;       // a leaf beat prune_score
+  GridPose2D pose_GB;       // the best leaf (found only)
+  double score = 0.0;       // its score
+  long long candidates_scored = 0;  // work done, for benchmarks and tests
+};
+
+// points_B: scan points in the base frame's floor plane (metres). guess_GB: the
+// centre of the search window.
+BranchAndBoundResult2D MatchBranchAndBound2D(const MaxGridPyramid2D& pyramid,
+                                             double resolution_m,
+                                             const std::vector<Eigen::Vector2d>& points_B,
+                                             const GridPose2D& guess_GB,
+                                             const BranchAndBoundOptions2D& options);
+
+}  // namespace vireloc::sim
