@@ -1,0 +1,180 @@
+// ObjectMapper on synthetic projected-box sequences: reconstruction while driving,
+// object ids kept through a 30 deg/s turn (10 Hz camera, 3 degrees between frames)
+// and across leaving and re-entering the view, plus bad input.
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <set>
+
+#include "synthetic_objects.hpp"
+#include "vireloc/object_mapper.hpp"
+
+namespace vireloc {
+namespace {
+
+CameraInfo ForwardCamera() {
+  CameraInfo c;
+  c.camera_id = 1;
+  c.intrinsics = test::TestIntrinsics();
+  Eigen::Matrix3d R;
+  R.col(0) = -Eigen::Vector3d::UnitY();
+  R.col(1) = -Eigen::Vector3d::UnitZ();
+  R.col(2) = Eigen::Vector3d::UnitX();
+  c.X_BC.linear() = R;
+  c.X_BC.translation() = Eigen::Vector3d(0.1, 0, 0.9);
+  return c;
+}
+
+struct TrueObject {
+  std::string label;
+  Ellipsoid ellipsoid;
+};
+
+std::vector<TrueObject> Scene() {
+  return {
+      {"chair", test::MakeEllipsoid({5.5, 1.2, 0.45}, {0.3, 0.28, 0.45}, 0.4)},
+      {"chair", test::MakeEllipsoid({6.0, -0.6, 0.45}, {0.3, 0.28, 0.45}, 1.0)},
+      {"table", test::MakeEllipsoid({7.0, 0.4, 0.4}, {0.7, 0.45, 0.4}, 0.2)},
+      {"plant", test::MakeEllipsoid({5.0, -1.8, 0.6}, {0.25, 0.25, 0.6}, 0.0)},
+      {"plant", test::MakeEllipsoid({1.5, 2.5, 0.6}, {0.25, 0.25, 0.6}, 0.0)},   // seen in the turn
+      {"monitor", test::MakeEllipsoid({0.5, -2.5, 1.0}, {0.05, 0.3, 0.2}, 1.57)}, // seen in the turn
+  };
+}
+
+struct Frame {
+  Pose X_WB;
+  std::vector<Detection> detections;
+  std::vector<int> truth;  // index into Scene() per detection (the test's ground truth)
+};
+
+Frame Render(const std::vector<TrueObject>& scene, const CameraInfo& camera, const Pose& X_WB,
+             double t_s, double noise_px, std::mt19937_64& rng) {
+  Frame f{X_WB, {}, {}};
+  const CameraIntrinsics& k = camera.intrinsics;
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    const auto p = ProjectEllipsoid(scene[i].ellipsoid, k, X_WB * camera.X_BC);
+    if (!p.ok()) continue;
+    const BoxPx box = ClipToImage(test::Jitter(p->box, noise_px, rng), k.width_px, k.height_px);
+    if (box.width_px() < 12 || box.height_px() < 12) continue;
+    f.detections.push_back(Detection{scene[i].label, box, 0.8, camera.camera_id, t_s});
+    f.truth.push_back(static_cast<int>(i));
+  }
+  return f;
+}
+
+// Drive 3 m along x at 0.5 m/s (5 Hz), then turn in place a full circle and a bit
+// more at 30 deg/s (10 Hz: 3 degrees, about 26 px, between frames).
+std::vector<Frame> DriveThenTurn(double noise_px, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const auto scene = Scene();
+  const CameraInfo camera = ForwardCamera();
+  std::vector<Frame> frames;
+  const double dt_s = 0.2;
+  for (int i = 0; i <= 30; ++i) {
+    const double y = 0.9 * std::sin(0.2 * i);  // a weave gives parallax on objects ahead
+    frames.push_back(Render(scene, camera, PlanarPose(0.1 * i, y, 0.15 * std::cos(0.2 * i)),
+                            i * dt_s, noise_px, rng));
+  }
+  const Pose start = frames.back().X_WB;
+  const double rate_rad_s = 30.0 * M_PI / 180.0;
+  const double turn_dt_s = 0.1;
+  for (int i = 1; i <= 132; ++i) {
+    const double yaw = YawOf(start) + rate_rad_s * turn_dt_s * i;
+    frames.push_back(Render(scene, camera,
+                            PlanarPose(start.translation().x(), start.translation().y(), yaw),
+                            30 * dt_s + i * turn_dt_s, noise_px, rng));
+  }
+  return frames;
+}
+
+TEST_CASE("mapper reconstructs objects and keeps ids through a 30 deg/s turn") {
+  const auto scene = Scene();
+  const CameraInfo camera = ForwardCamera();
+  auto mapper = ObjectMapper::Create(ObjectMapperOptions{});
+  REQUIRE(mapper.ok());
+  std::map<int, std::set<int>> ids_of_truth;
+  std::map<int, std::set<int>> truths_of_id;
+  int frames_after_drive = 0;
+  for (const Frame& f : DriveThenTurn(1.0, 3)) {
+    const auto ids = (*mapper)->AddFrame(camera, f.X_WB, f.detections);
+    REQUIRE(ids.ok());
+    REQUIRE(ids->size() == f.detections.size());
+    for (std::size_t d = 0; d < ids->size(); ++d) {
+      REQUIRE((*ids)[d] >= 0);
+      ids_of_truth[f.truth[d]].insert((*ids)[d]);
+      truths_of_id[(*ids)[d]].insert(f.truth[d]);
+    }
+    if (++frames_after_drive == 31) {
+      // After the drive, the four objects ahead are ellipsoids near the truth.
+      const ObjectMap map = (*mapper)->BuildMap();
+      CHECK(map.size() == 4);
+      for (const MapObject& o : map.objects()) {
+        double best_m = 1e9;
+        for (const TrueObject& t : scene) {
+          if (t.label == o.label) best_m = std::min(best_m, (t.ellipsoid.center_W - o.ellipsoid.center_W).norm());
+        }
+        INFO(o.label << " " << o.id << " off by " << best_m << " m");
+        CHECK(best_m < 0.05);
+      }
+    }
+  }
+  // No id ever mixes two true objects.
+  for (const auto& [id, truths] : truths_of_id) {
+    INFO("id " << id);
+    CHECK(truths.size() == 1);
+  }
+  // The objects reconstructed while driving keep one id through the turn although
+  // they leave the view for seconds, far beyond the last-box window (10 frames):
+  // the projected ellipsoid brings them back.
+  for (int t = 0; t < 4; ++t) {
+    INFO("true object " << t << " (" << scene[t].label << ")");
+    CHECK(ids_of_truth[t].size() == 1);
+  }
+  // Objects seen only while turning (pure rotation: no triangulation) keep their id
+  // across the turn's consecutive frames: the 3 degree steps are bridged by box IoU.
+  for (int t = 4; t < 6; ++t) {
+    INFO("true object " << t << " (" << scene[t].label << ")");
+    CHECK(ids_of_truth[t].size() == 1);
+  }
+}
+
+TEST_CASE("mapper output is deterministic and round-trips through bytes") {
+  const CameraInfo camera = ForwardCamera();
+  auto run = [&] {
+    auto mapper = ObjectMapper::Create(ObjectMapperOptions{});
+    for (const Frame& f : DriveThenTurn(2.0, 9)) REQUIRE((*mapper)->AddFrame(camera, f.X_WB, f.detections).ok());
+    return (*mapper)->BuildMap().Serialize();
+  };
+  const auto bytes = run();
+  CHECK(bytes == run());
+  const auto map = ObjectMap::Deserialize(bytes.data(), bytes.size());
+  REQUIRE(map.ok());
+  CHECK(map->size() >= 4);
+}
+
+TEST_CASE("mapper rejects bad input with a status") {
+  auto mapper = ObjectMapper::Create(ObjectMapperOptions{});
+  REQUIRE(mapper.ok());
+  CameraInfo camera = ForwardCamera();
+  camera.intrinsics.fx_px = -1;
+  CHECK_FALSE((*mapper)->AddFrame(camera, Pose::Identity(), {}).ok());
+  camera = ForwardCamera();
+  Pose bad = Pose::Identity();
+  bad.translation().x() = std::nan("");
+  CHECK_FALSE((*mapper)->AddFrame(camera, bad, {}).ok());
+  // Invalid boxes and weak detections are ignored (-1), not tracked.
+  const std::vector<Detection> junk = {Detection{"chair", BoxPx{10, 10, 5, 20}, 0.9, 1, 0},
+                                       Detection{"chair", BoxPx{10, 10, 50, 60}, 0.01, 1, 0}};
+  const auto ids = (*mapper)->AddFrame(camera, Pose::Identity(), junk);
+  REQUIRE(ids.ok());
+  CHECK((*ids)[0] == -1);
+  CHECK((*ids)[1] == -1);
+  ObjectMapperOptions o;
+  o.min_init_observations = 1;
+  const auto r = ObjectMapper::Create(o);
+  REQUIRE_FALSE(r.ok());
+  CHECK_THAT(r.message(), Catch::Contains("min_init_observations = 1"));
+}
+
+}  // namespace
+}  // namespace vireloc
