@@ -1,0 +1,147 @@
+#include "sim/rig/sensor_rig.hpp"
+
+#include <utility>
+
+#include "sim/rig/sensor_seeds.hpp"
+
+namespace vireloc::sim {
+namespace {
+
+bool SamePinhole(const render::PinholeModel& a, const render::PinholeModel& b) {
+  return a.width_px == b.width_px && a.height_px == b.height_px && a.fx_px == b.fx_px &&
+         a.fy_px == b.fy_px && a.cx_px == b.cx_px && a.cy_px == b.cy_px &&
+         a.near_m == b.near_m && a.far_m == b.far_m;
+}
+
+}  // namespace
+
+struct SensorRig::Impl {
+  RigConfig config;
+  std::vector<render::OsmesaCamera> renderers;  // one per distinct pinhole model
+  std::vector<int> renderer_of_camera;          // camera index -> renderers index
+  std::unique_ptr<render::EmbreeLidar> lidar;   // null when the rig has no LiDAR
+
+  Status CheckCamera(int camera_index) const {
+    if (camera_index < 0 || camera_index >= static_cast<int>(config.cameras.size())) {
+      return Status::Error(config.source + ": camera index " + std::to_string(camera_index) +
+                           ": must be in [0, " + std::to_string(config.cameras.size()) + ")");
+    }
+    return Status::Ok();
+  }
+};
+
+Result<SensorRig> SensorRig::Create(RigConfig config, const render::SceneGeometry& geometry,
+                                    const SensorRigOptions& options) {
+  auto impl = std::make_unique<Impl>();
+  std::vector<render::PinholeModel> models;
+  for (const CameraMount& camera : config.cameras) {
+    const render::PinholeModel pinhole = camera.Pinhole();
+    int shared = -1;
+    for (std::size_t i = 0; i < models.size(); ++i) {
+      if (SamePinhole(models[i], pinhole)) shared = static_cast<int>(i);
+    }
+    if (shared < 0) {
+      auto renderer = render::OsmesaCamera::Create(geometry, pinhole, options.camera);
+      if (!renderer.ok()) {
+        return Status::Error(config.source + ": camera '" + camera.name + "': " +
+                             renderer.message());
+      }
+      shared = static_cast<int>(models.size());
+      models.push_back(pinhole);
+      impl->renderers.push_back(std::move(renderer).value());
+    }
+    impl->renderer_of_camera.push_back(shared);
+  }
+  for (const LidarMount& lidar : config.lidars) {
+    const std::string broken = lidar.model.Validate();
+    if (!broken.empty()) {
+      return Status::Error(config.source + ": lidar '" + lidar.name + "': " + broken);
+    }
+  }
+  if (!config.lidars.empty()) {
+    std::string error;
+    impl->lidar = render::EmbreeLidar::Create(geometry, options.lidar, &error);
+    if (!impl->lidar) {
+      return Status::Error(config.source + ": lidar '" + config.lidars[0].name + "': " + error);
+    }
+  }
+  impl->config = std::move(config);
+  return SensorRig(std::move(impl));
+}
+
+SensorRig::SensorRig(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+SensorRig::SensorRig(SensorRig&&) noexcept = default;
+SensorRig& SensorRig::operator=(SensorRig&&) noexcept = default;
+SensorRig::~SensorRig() = default;
+
+const RigConfig& SensorRig::config() const { return impl_->config; }
+int SensorRig::camera_count() const { return static_cast<int>(impl_->config.cameras.size()); }
+int SensorRig::lidar_count() const { return static_cast<int>(impl_->config.lidars.size()); }
+
+Result<CameraCapture> SensorRig::CaptureCamera(int camera_index, const Pose& X_WB,
+                                               const render::Lighting& lighting,
+                                               std::uint64_t scenario_seed,
+                                               std::uint64_t frame_index) {
+  if (Status status = impl_->CheckCamera(camera_index); !status.ok()) return status;
+  const CameraMount& mount = impl_->config.cameras[camera_index];
+  CameraCapture capture;
+  capture.name = mount.name;
+  capture.camera_index = camera_index;
+  capture.X_WC = X_WB * mount.X_BC;
+  const std::uint64_t seed =
+      DeriveSeed(scenario_seed, frame_index, static_cast<std::uint64_t>(CameraSensorIndex(camera_index)));
+  render::OsmesaCamera& renderer = impl_->renderers[impl_->renderer_of_camera[camera_index]];
+  capture.frame = renderer.Render(capture.X_WC, lighting, seed);
+  return capture;
+}
+
+Result<CameraCapture> SensorRig::CaptureCameraIdsAndDepth(int camera_index, const Pose& X_WB) {
+  if (Status status = impl_->CheckCamera(camera_index); !status.ok()) return status;
+  const CameraMount& mount = impl_->config.cameras[camera_index];
+  CameraCapture capture;
+  capture.name = mount.name;
+  capture.camera_index = camera_index;
+  capture.X_WC = X_WB * mount.X_BC;
+  render::OsmesaCamera& renderer = impl_->renderers[impl_->renderer_of_camera[camera_index]];
+  capture.frame = renderer.RenderIdsAndDepth(capture.X_WC);
+  return capture;
+}
+
+Result<LidarCapture> SensorRig::ScanLidar(int lidar_index, const Pose& X_WB,
+                                          std::uint64_t scenario_seed,
+                                          std::uint64_t frame_index) const {
+  if (lidar_index < 0 || lidar_index >= lidar_count()) {
+    return Status::Error(impl_->config.source + ": lidar index " + std::to_string(lidar_index) +
+                         ": must be in [0, " + std::to_string(lidar_count()) + ")");
+  }
+  const LidarMount& mount = impl_->config.lidars[lidar_index];
+  LidarCapture capture;
+  capture.name = mount.name;
+  capture.lidar_index = lidar_index;
+  capture.X_WL = X_WB * mount.X_BL;
+  const std::uint64_t seed =
+      DeriveSeed(scenario_seed, frame_index, static_cast<std::uint64_t>(LidarSensorIndex(lidar_index)));
+  std::string error;
+  capture.scan = impl_->lidar->Scan(mount.model, capture.X_WL, seed, &error);
+  if (!error.empty()) return Status::Error(impl_->config.source + ": lidar '" + mount.name + "': " + error);
+  return capture;
+}
+
+Result<RigCapture> SensorRig::Capture(const Pose& X_WB, const render::Lighting& lighting,
+                                      std::uint64_t scenario_seed, std::uint64_t frame_index) {
+  RigCapture capture;
+  capture.X_WB = X_WB;
+  for (int i = 0; i < camera_count(); ++i) {
+    auto camera = CaptureCamera(i, X_WB, lighting, scenario_seed, frame_index);
+    if (!camera.ok()) return camera.status();
+    capture.cameras.push_back(std::move(camera).value());
+  }
+  for (int i = 0; i < lidar_count(); ++i) {
+    auto lidar = ScanLidar(i, X_WB, scenario_seed, frame_index);
+    if (!lidar.ok()) return lidar.status();
+    capture.lidars.push_back(std::move(lidar).value());
+  }
+  return capture;
+}
+
+}  // namespace vireloc::sim

@@ -1,0 +1,94 @@
+// The robot's sensors in one world: every camera and LiDAR of a RigConfig, ready to
+// capture from a base pose X_WB. Cameras with the same pinhole model share one
+// OsmesaCamera (the scene is uploaded once per distinct model); all LiDARs share one
+// Embree BVH. Noise seeds come from (scenario seed, frame index, sensor index) via
+// DeriveSeed, so a frame is reproducible on its own.
+//
+// What it leaves to others: the robot's motion (differential_drive.hpp), the pose
+// the SDK is told (primary_slam_pose.hpp), detections (simulated_detector.hpp),
+// writing files (the CLI).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "renderers/common/camera_frame.hpp"
+#include "renderers/common/scene_geometry.hpp"
+#include "renderers/embree/embree_lidar.hpp"
+#include "renderers/osmesa/osmesa_camera.hpp"
+#include "sim/rig/rig_config.hpp"
+#include "vireloc/frames.hpp"
+#include "vireloc/status.hpp"
+
+namespace vireloc::sim {
+
+struct SensorRigOptions {
+  render::OsmesaCameraOptions camera;
+  render::EmbreeLidarOptions lidar;
+};
+
+struct CameraCapture {
+  std::string name;
+  int camera_index = 0;        // index in RigConfig::cameras (= SDK camera_id)
+  Pose X_WC = Pose::Identity();  // X_WB * X_BC at capture time
+  render::CameraFrame frame;
+};
+
+struct LidarCapture {
+  std::string name;
+  int lidar_index = 0;         // index in RigConfig::lidars
+  Pose X_WL = Pose::Identity();  // X_WB * X_BL at capture time
+  render::LidarScan scan;      // points in L
+};
+
+struct RigCapture {
+  Pose X_WB = Pose::Identity();  // the ground-truth base pose it was taken from
+  std::vector<CameraCapture> cameras;  // in RigConfig order
+  std::vector<LidarCapture> lidars;
+};
+
+class SensorRig {
+ public:
+  // Uploads `geometry` to one OsmesaCamera per distinct pinhole model and builds the
+  // LiDAR BVH (only when the rig has cameras / LiDARs). Fails when a model is
+  // invalid, the geometry is rejected, or a GL context cannot be made; the message
+  // names the sensor. `geometry` need not outlive the rig.
+  static Result<SensorRig> Create(RigConfig config, const render::SceneGeometry& geometry,
+                                  const SensorRigOptions& options = {});
+  SensorRig(SensorRig&&) noexcept;
+  SensorRig& operator=(SensorRig&&) noexcept;
+  ~SensorRig();
+
+  const RigConfig& config() const;
+  int camera_count() const;
+  int lidar_count() const;
+  // The stream index DeriveSeed uses: cameras 0..n-1, then LiDARs n..n+m-1.
+  int CameraSensorIndex(int camera_index) const { return camera_index; }
+  int LidarSensorIndex(int lidar_index) const { return camera_count() + lidar_index; }
+
+  // Every sensor from base pose X_WB (robot base B in world W) under `lighting`.
+  // Fails only on a broken rig (never for a valid config); captures in rig order.
+  Result<RigCapture> Capture(const Pose& X_WB, const render::Lighting& lighting,
+                             std::uint64_t scenario_seed, std::uint64_t frame_index);
+  // One camera: RGB, ids and depth. Fails on an out-of-range index.
+  Result<CameraCapture> CaptureCamera(int camera_index, const Pose& X_WB,
+                                      const render::Lighting& lighting,
+                                      std::uint64_t scenario_seed, std::uint64_t frame_index);
+  // One camera's ids and depth only (frame.rgb empty): for the simulated detector.
+  Result<CameraCapture> CaptureCameraIdsAndDepth(int camera_index, const Pose& X_WB);
+  // One LiDAR. Fails on an out-of-range index.
+  Result<LidarCapture> ScanLidar(int lidar_index, const Pose& X_WB, std::uint64_t scenario_seed,
+                                 std::uint64_t frame_index) const;
+
+  // Thread safety: cameras own GL contexts, so one thread at a time may call the
+  // Capture* methods of one rig; ScanLidar is const and thread-safe.
+
+ private:
+  struct Impl;
+  explicit SensorRig(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vireloc::sim

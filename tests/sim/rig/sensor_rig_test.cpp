@@ -1,0 +1,168 @@
+#include "sim/rig/sensor_rig.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numeric>
+
+#include <opencv2/core.hpp>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "sim/world/world.hpp"
+
+namespace vireloc::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string SourcePath(const std::string& relative) {
+  return std::string(VIRELOC_SOURCE_DIR) + "/" + relative;
+}
+
+World LoadWorld(const std::string& relative) {
+  auto world = World::Load(SourcePath(relative));
+  INFO(world.message());
+  REQUIRE(world.ok());
+  return *world;
+}
+
+RigConfig ForwardUpwardRig(bool lidar_noise) {
+  auto rig = LoadRigConfig(SourcePath("scenarios/rigs/forward_upward.yaml"));
+  INFO(rig.message());
+  REQUIRE(rig.ok());
+  if (!lidar_noise) rig->lidars[0].model.range_noise_sigma_m = 0.0;
+  return *rig;
+}
+
+SensorRig MakeRig(const RigConfig& config, const World& world) {
+  auto rig = SensorRig::Create(config, world.geometry());
+  INFO(rig.message());
+  REQUIRE(rig.ok());
+  return std::move(rig).value();
+}
+
+float DepthAt(const render::CameraFrame& frame, int u, int v) {
+  return frame.depth_m[static_cast<std::size_t>(v) * frame.width_px + u];
+}
+
+// The ray of a full-circle planar scan that points along L's +x.
+int ForwardRay(const render::LidarModel& model) {
+  return static_cast<int>(std::lround(-model.azimuth_start_rad / model.azimuth_step_rad));
+}
+
+double MeanGrey(const render::CameraFrame& frame) {
+  const double sum = std::accumulate(frame.rgb.begin(), frame.rgb.end(), 0.0);
+  return sum / static_cast<double>(frame.rgb.size());
+}
+
+}  // namespace
+
+TEST_CASE("rig extrinsics put depths and ranges where the box room's walls are") {
+  const World world = LoadWorld("tests/sim/rig/data/tiny_box.yaml");
+  const RigConfig config = ForwardUpwardRig(/*lidar_noise=*/false);
+  SensorRig rig = MakeRig(config, world);
+  REQUIRE(rig.camera_count() == 2);
+  REQUIRE(rig.lidar_count() == 1);
+  CHECK(rig.LidarSensorIndex(0) == 2);
+
+  render::Lighting lighting = world.Lighting(LightingSpec{});
+  // Inner wall faces: x = +-2.95 m, y = +-1.95 m; ceiling at 2.5 m (data/tiny_box.yaml).
+  // Forward camera at x_B = 0.2 m, LiDAR at x_B = 0.25 m, upward camera 75 deg up at
+  // (0.1, 0, 1.1) in B.
+  struct Case {
+    Pose X_WB;
+    double forward_depth_m;
+    double lidar_range_m;
+  };
+  const std::vector<Case> cases = {
+      {PlanarPose(0.5, 0.3, 0.0), 2.95 - 0.7, 2.95 - 0.75},
+      {PlanarPose(0.5, 0.3, 0.5 * kPi), 1.95 - 0.5, 1.95 - 0.55},
+      {PlanarPose(-1.0, -0.5, kPi), 2.95 - 1.2, 2.95 - 1.25},
+  };
+  for (const Case& c : cases) {
+    auto capture = rig.Capture(c.X_WB, lighting, 1, 0);
+    REQUIRE(capture.ok());
+    REQUIRE(capture->cameras.size() == 2);
+    const CameraCapture& forward = capture->cameras[0];
+    CHECK(forward.X_WC.isApprox(c.X_WB * config.cameras[0].X_BC, 1e-12));
+    // A wall square to the optical axis has the same z-depth at every pixel on it.
+    for (const auto& [u, v] : std::vector<std::pair<int, int>>{{320, 240}, {100, 200}, {600, 300}}) {
+      CHECK(DepthAt(forward.frame, u, v) == Approx(c.forward_depth_m).margin(0.01));
+    }
+    const LidarCapture& lidar = capture->lidars[0];
+    CHECK(lidar.X_WL.isApprox(c.X_WB * config.lidars[0].X_BL, 1e-12));
+    const int ray = ForwardRay(config.lidars[0].model);
+    REQUIRE(lidar.scan.HasReturn(ray));
+    CHECK(lidar.scan.ranges_m[ray] == Approx(c.lidar_range_m).margin(1e-3));
+    // In the sensor frame the forward return lies on +x_L.
+    CHECK(lidar.scan.points_L[ray].x() == Approx(c.lidar_range_m).margin(1e-3));
+    CHECK(std::abs(lidar.scan.points_L[ray].y()) < 1e-3);
+  }
+
+  // Upward camera: the optical axis meets the ceiling 1.4 m up at 75 deg elevation.
+  auto upward = rig.CaptureCamera(1, PlanarPose(0, 0, 0), lighting, 1, 0);
+  REQUIRE(upward.ok());
+  const double expected_m = (2.5 - 1.1) / std::sin(75.0 * kPi / 180.0);
+  CHECK(DepthAt(upward->frame, 320, 240) == Approx(expected_m).margin(0.01));
+
+  CHECK_FALSE(rig.CaptureCamera(2, PlanarPose(0, 0, 0), lighting, 1, 0).ok());
+  CHECK_FALSE(rig.ScanLidar(-1, PlanarPose(0, 0, 0), 1, 0).ok());
+}
+
+TEST_CASE("same seed and frame give identical images and scans; others differ") {
+  const World world = LoadWorld("tests/sim/rig/data/tiny_box.yaml");
+  SensorRig rig = MakeRig(ForwardUpwardRig(/*lidar_noise=*/true), world);
+  render::Lighting lighting = world.Lighting(LightingSpec{});
+  REQUIRE(lighting.noise_sigma > 0.0f);
+  const Pose X_WB = PlanarPose(0.3, -0.2, 0.4);
+  auto a = rig.Capture(X_WB, lighting, 42, 7);
+  auto b = rig.Capture(X_WB, lighting, 42, 7);
+  auto other_frame = rig.Capture(X_WB, lighting, 42, 8);
+  auto other_seed = rig.Capture(X_WB, lighting, 43, 7);
+  REQUIRE((a.ok() && b.ok() && other_frame.ok() && other_seed.ok()));
+  for (std::size_t i = 0; i < a->cameras.size(); ++i) {
+    CHECK(a->cameras[i].frame.rgb == b->cameras[i].frame.rgb);
+    CHECK(a->cameras[i].frame.instance_ids == b->cameras[i].frame.instance_ids);
+    CHECK(a->cameras[i].frame.depth_m == b->cameras[i].frame.depth_m);
+    CHECK(a->cameras[i].frame.rgb != other_frame->cameras[i].frame.rgb);
+    CHECK(a->cameras[i].frame.rgb != other_seed->cameras[i].frame.rgb);
+  }
+  // The two cameras share a renderer but not their noise.
+  CHECK(a->cameras[0].frame.rgb != a->cameras[1].frame.rgb);
+  const render::LidarScan& scan = a->lidars[0].scan;
+  CHECK(scan.ranges_m == b->lidars[0].scan.ranges_m);
+  CHECK(scan.ranges_m != other_frame->lidars[0].scan.ranges_m);
+  CHECK(scan.ranges_m != other_seed->lidars[0].scan.ranges_m);
+}
+
+TEST_CASE("office from its centre: real texture for ORB, dark darker than day") {
+  const World world = LoadWorld("scenes/office.yaml");
+  SensorRig rig = MakeRig(ForwardUpwardRig(/*lidar_noise=*/true), world);
+  const Pose X_WB = PlanarPose(0, 0, 0);
+
+  LightingSpec day_spec;
+  auto day = rig.CaptureCamera(0, X_WB, world.Lighting(day_spec), 1, 0);
+  REQUIRE(day.ok());
+  const render::CameraFrame& frame = day->frame;
+  cv::Mat rgb(frame.height_px, frame.width_px, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
+  cv::Mat grey;
+  cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
+  std::vector<cv::KeyPoint> keypoints;
+  cv::ORB::create(1000)->detect(grey, keypoints);
+  INFO("ORB keypoints in the forward camera: " << keypoints.size());
+  CHECK(keypoints.size() >= 500);
+
+  LightingSpec dark_spec;
+  dark_spec.preset = LightingPreset::kDark;
+  auto dark = rig.CaptureCamera(0, X_WB, world.Lighting(dark_spec), 1, 0);
+  REQUIRE(dark.ok());
+  INFO("mean grey day " << MeanGrey(frame) << ", dark " << MeanGrey(dark->frame));
+  CHECK(MeanGrey(dark->frame) < 0.7 * MeanGrey(frame));
+
+  auto scan = rig.ScanLidar(0, X_WB, 1, 0);
+  REQUIRE(scan.ok());
+  // Indoors every ray of the 30 m scanner hits something.
+  CHECK(scan->scan.ReturnCount() == scan->scan.RayCount());
+}
+
+}  // namespace vireloc::sim
