@@ -2,8 +2,9 @@
 //
 //   header:  magic "VVOC" (u32), version (u32), branching k (u32), levels L (u32),
 //            node_count (u32), word_count (u32), payload_bytes (u64),
-//            payload_crc (u32, CRC-32 of the payload), header_crc (u32, CRC-32 of
-//            the 40 bytes before it), zero padding to 64 bytes.
+//            payload_crc (u32, CRC-32 of the payload, computed by slicing-by-8),
+//            header_crc (u32, CRC-32 of the 36 bytes before it), zero padding
+//            to 64 bytes.
 //   payload: descriptors[node_count] (32 bytes each), first_child[node_count],
 //            child_count[node_count], word_of_node[node_count] (u32 each),
 //            word_weight[word_count] (f32).
@@ -18,6 +19,7 @@
 #include <cstring>
 
 #include "common/binary_io.hpp"
+#include "points/crc32_slicing.hpp"
 #include "points/vocabulary_tree.hpp"
 #include "vireloc/vocabulary.hpp"
 
@@ -90,7 +92,7 @@ std::vector<std::uint8_t> SerializeTree(const TreeArrays& tree) {
   header.Put(static_cast<std::uint32_t>(tree.descriptors.size()));
   header.Put(static_cast<std::uint32_t>(tree.word_weight.size()));
   header.Put(static_cast<std::uint64_t>(payload.size()));
-  header.Put(Crc32(payload.data(), payload.size()));
+  header.Put(Crc32Slicing8(payload.data(), payload.size()));
   header.Put(Crc32(header.bytes().data(), kHeaderCrcOffset));
   header.bytes().resize(kHeaderBytes, 0);
 
@@ -144,7 +146,7 @@ Status ParseTree(TreeBuffer* buffer, const std::string& what) {
                          std::to_string(buffer->size_bytes - kHeaderBytes));
   }
   const std::uint8_t* payload = bytes + kHeaderBytes;
-  if (Crc32(payload, payload_bytes) != payload_crc) {
+  if (Crc32Slicing8(payload, payload_bytes) != payload_crc) {
     return Status::Error(what + ": payload checksum mismatch (corrupted file)");
   }
   view.node_count = node_count;
