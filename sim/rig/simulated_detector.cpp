@@ -1,0 +1,229 @@
+// SimulatedDetector: one pass over the id image gathers per-object pixel statistics,
+// a second look at each object's box surroundings gives its contrast; the noise
+// model then turns visibility and image quality into detections.
+#include "sim/rig/simulated_detector.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "sim/rig/sensor_seeds.hpp"
+#include "sim/world/world.hpp"
+
+namespace vireloc::sim {
+namespace {
+
+constexpr std::size_t kIdSpace = 65536;  // instance ids are 16-bit (scene_geometry.hpp)
+
+struct PixelStats {
+  int count = 0;
+  int x_min = 1 << 30, y_min = 1 << 30, x_max = -1, y_max = -1;
+  double luma_sum = 0, luma_sq_sum = 0;
+  int saturated = 0;
+  double depth_sum_m = 0;
+  int depth_count = 0;
+};
+
+double Luma(const std::uint8_t* rgb) { return 0.299 * rgb[0] + 0.587 * rgb[1] + 0.114 * rgb[2]; }
+
+Status RangeError(const std::string& field, double value, const std::string& rule) {
+  std::ostringstream m;
+  m << "SimulatedDetectorOptions." << field << " = " << value << ": " << rule;
+  return Status::Error(m.str());
+}
+
+double Clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
+
+// Mean luma of the ring around the box (pixels of other instances or background).
+double SurroundingLuma(const render::CameraFrame& f, const PixelStats& s, std::uint32_t id) {
+  const int margin = std::max(4, (s.x_max - s.x_min + s.y_max - s.y_min) / 12);
+  const int x0 = std::max(0, s.x_min - margin), x1 = std::min(f.width_px - 1, s.x_max + margin);
+  const int y0 = std::max(0, s.y_min - margin), y1 = std::min(f.height_px - 1, s.y_max + margin);
+  double sum = 0;
+  int n = 0;
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * f.width_px + x;
+      if (f.instance_ids[i] == id) continue;
+      sum += Luma(&f.rgb[3 * i]);
+      ++n;
+    }
+  }
+  return n > 0 ? sum / n : s.luma_sum / s.count;
+}
+
+int Poisson(double mean, SeededRandom& rng) {
+  const double limit = std::exp(-mean);
+  int k = 0;
+  for (double p = rng.Uniform(); p > limit && k < 1000; p *= rng.Uniform()) ++k;
+  return k;
+}
+
+}  // namespace
+
+Status Validate(const SimulatedDetectorOptions& o) {
+  if (!(o.min_visible_px >= 1)) return RangeError("min_visible_px", o.min_visible_px, "must be >= 1");
+  if (!(o.base_miss_rate >= 0 && o.base_miss_rate <= 1))
+    return RangeError("base_miss_rate", o.base_miss_rate, "must be in [0, 1]");
+  if (!(o.occlusion_miss_gain >= 0 && o.occlusion_miss_gain <= 1))
+    return RangeError("occlusion_miss_gain", o.occlusion_miss_gain, "must be in [0, 1]");
+  if (!(o.miss_start_distance_m >= 0))
+    return RangeError("miss_start_distance_m", o.miss_start_distance_m, "must be >= 0");
+  if (!(o.miss_per_m >= 0)) return RangeError("miss_per_m", o.miss_per_m, "must be >= 0");
+  if (!(o.box_jitter_px >= 0)) return RangeError("box_jitter_px", o.box_jitter_px, "must be >= 0");
+  if (!(o.false_positives_per_frame >= 0 && o.false_positives_per_frame <= 20))
+    return RangeError("false_positives_per_frame", o.false_positives_per_frame, "must be in [0, 20]");
+  if (!(o.base_confidence > 0 && o.base_confidence <= 1))
+    return RangeError("base_confidence", o.base_confidence, "must be in (0, 1]");
+  if (!(o.confidence_noise >= 0)) return RangeError("confidence_noise", o.confidence_noise, "must be >= 0");
+  if (!(o.min_confidence >= 0 && o.min_confidence < 1))
+    return RangeError("min_confidence", o.min_confidence, "must be in [0, 1)");
+  if (!(o.black_luma >= 0 && o.black_luma < o.dark_luma && o.dark_luma <= 255))
+    return RangeError("dark_luma", o.dark_luma, "must be in (black_luma, 255]");
+  if (!(o.saturated_luma > 0 && o.saturated_luma <= 255))
+    return RangeError("saturated_luma", o.saturated_luma, "must be in (0, 255]");
+  if (!(o.good_contrast > 0)) return RangeError("good_contrast", o.good_contrast, "must be > 0");
+  return Status::Ok();
+}
+
+SimulatedDetector::SimulatedDetector(SimulatedDetectorOptions options,
+                                     std::map<std::uint32_t, DetectableObject> objects)
+    : options_(options), objects_(std::move(objects)) {
+  std::set<std::string> labels;
+  for (const auto& [id, o] : objects_) labels.insert(o.label);
+  labels_.assign(labels.begin(), labels.end());
+  slot_of_id_.assign(kIdSpace, -1);
+  for (const auto& [id, o] : objects_) {
+    slot_of_id_[id] = static_cast<int>(ids_.size());
+    ids_.push_back(id);
+  }
+}
+
+Result<SimulatedDetector> SimulatedDetector::Create(
+    const SimulatedDetectorOptions& options, std::map<std::uint32_t, DetectableObject> objects) {
+  if (Status s = Validate(options); !s) return s;
+  for (const auto& [id, o] : objects) {
+    if (id == render::kNoInstance || id >= kIdSpace) {
+      return Status::Error("SimulatedDetector: instance id " + std::to_string(id) +
+                           " must be in [1, 65535]");
+    }
+    if (o.label.empty()) {
+      return Status::Error("SimulatedDetector: instance id " + std::to_string(id) + " has no label");
+    }
+  }
+  return SimulatedDetector(options, std::move(objects));
+}
+
+Result<SimulatedDetector> SimulatedDetector::Create(const SimulatedDetectorOptions& options,
+                                                    const World& world) {
+  std::map<std::uint32_t, DetectableObject> objects;
+  for (const SceneObject& o : world.objects()) {
+    if (o.detectable) objects[o.instance_id] = DetectableObject{o.label, o.size_O_m};
+  }
+  return Create(options, std::move(objects));
+}
+
+std::vector<Detection> SimulatedDetector::Detect(const render::CameraFrame& f,
+                                                 const render::PinholeModel& camera,
+                                                 int camera_id, double timestamp_s,
+                                                 std::uint64_t seed,
+                                                 std::vector<SimulatedDetectionTrace>* trace) const {
+  std::vector<Detection> out;
+  if (trace != nullptr) trace->clear();
+  const std::size_t pixels = static_cast<std::size_t>(std::max(0, f.width_px)) * std::max(0, f.height_px);
+  if (pixels == 0 || f.instance_ids.size() != pixels || f.rgb.size() != 3 * pixels) return out;
+  const bool has_depth = f.depth_m.size() == pixels;
+  const SimulatedDetectorOptions& o = options_;
+
+  std::vector<PixelStats> stats(ids_.size());
+  for (std::size_t i = 0; i < pixels; ++i) {
+    const std::uint32_t id = f.instance_ids[i];
+    if (id >= kIdSpace || slot_of_id_[id] < 0) continue;
+    PixelStats& s = stats[slot_of_id_[id]];
+    const int x = static_cast<int>(i % f.width_px), y = static_cast<int>(i / f.width_px);
+    const double l = Luma(&f.rgb[3 * i]);
+    ++s.count;
+    s.x_min = std::min(s.x_min, x);
+    s.x_max = std::max(s.x_max, x);
+    s.y_min = std::min(s.y_min, y);
+    s.y_max = std::max(s.y_max, y);
+    s.luma_sum += l;
+    s.luma_sq_sum += l * l;
+    s.saturated += l >= o.saturated_luma;
+    if (has_depth && f.depth_m[i] > 0) {
+      s.depth_sum_m += f.depth_m[i];
+      ++s.depth_count;
+    }
+  }
+
+  SeededRandom rng(seed);
+  for (std::size_t slot = 0; slot < ids_.size(); ++slot) {
+    const std::uint32_t id = ids_[slot];
+    const PixelStats& s = stats[slot];
+    if (s.count == 0) continue;
+    const DetectableObject& object = objects_.at(id);
+    SimulatedDetectionTrace t;
+    t.instance_id = id;
+    t.visible_px = s.count;
+    t.depth_m = s.depth_count > 0 ? s.depth_sum_m / s.depth_count : 0.0;
+    // Occlusion: visible pixels against the area the whole object would cover at this
+    // depth (its horizontal and vertical extents, about 70% of their rectangle).
+    if (object.size_m.minCoeff() > 0 && t.depth_m > 0) {
+      const double width_m = 0.5 * (object.size_m.x() + object.size_m.y());
+      const double expected_px = 0.7 * camera.fx_px * camera.fy_px * width_m * object.size_m.z() /
+                                 (t.depth_m * t.depth_m);
+      t.occlusion = Clamp01(1.0 - s.count / std::max(expected_px, 1.0));
+    }
+    // Image quality in the box: brightness, glare (blown-out pixels), contrast with the
+    // surroundings plus the object's own texture.
+    const double mean = s.luma_sum / s.count;
+    const double texture = std::sqrt(std::max(0.0, s.luma_sq_sum / s.count - mean * mean));
+    const double contrast = std::abs(mean - SurroundingLuma(f, s, id)) + 0.5 * texture;
+    const double q_dark = Clamp01((mean - o.black_luma) / (o.dark_luma - o.black_luma));
+    const double q_glare = Clamp01(1.0 - (static_cast<double>(s.saturated) / s.count - 0.1) / 0.6);
+    const double q_contrast = Clamp01(contrast / o.good_contrast);
+    t.quality = q_dark * q_glare * (0.2 + 0.8 * q_contrast);
+    const double distance_factor =
+        Clamp01(1.0 - o.miss_per_m * std::max(0.0, t.depth_m - o.miss_start_distance_m));
+    t.detect_probability = s.count < o.min_visible_px
+                               ? 0.0
+                               : (1.0 - o.base_miss_rate) * (1.0 - o.occlusion_miss_gain * t.occlusion) *
+                                     distance_factor * t.quality;
+    // Fixed draws per object keep the stream aligned whatever happens to the others.
+    const double u = rng.Uniform();
+    const double sigma_px = o.box_jitter_px * (1.0 + 2.0 * (1.0 - t.quality));
+    const double jitter[4] = {rng.Normal(), rng.Normal(), rng.Normal(), rng.Normal()};
+    const double confidence_noise = rng.Normal();
+    const double confidence =
+        Clamp01(o.base_confidence * (0.4 + 0.6 * t.quality) * (1.0 - 0.5 * t.occlusion) +
+                o.confidence_noise * confidence_noise);
+    if (u < t.detect_probability && confidence >= o.min_confidence) {
+      const BoxPx box = ClipToImage(BoxPx{s.x_min - 0.5 + sigma_px * jitter[0], s.y_min - 0.5 + sigma_px * jitter[1],
+                                          s.x_max + 0.5 + sigma_px * jitter[2], s.y_max + 0.5 + sigma_px * jitter[3]},
+                                    f.width_px, f.height_px);
+      if (box.valid()) {
+        out.push_back(Detection{object.label, box, confidence, camera_id, timestamp_s});
+        t.detected = true;
+      }
+    }
+    if (trace != nullptr) trace->push_back(t);
+  }
+
+  // False positives: a random label at a random place, with a weak confidence.
+  if (!labels_.empty()) {
+    const int count = Poisson(o.false_positives_per_frame, rng);
+    for (int k = 0; k < count; ++k) {
+      const std::string& label = labels_[std::min(labels_.size() - 1,
+                                                  static_cast<std::size_t>(rng.Uniform() * labels_.size()))];
+      const double w = 20 + 120 * rng.Uniform(), h = 20 + 120 * rng.Uniform();
+      const double x = rng.Uniform() * (f.width_px - w), y = rng.Uniform() * (f.height_px - h);
+      const double confidence = o.min_confidence + rng.Uniform() * std::max(0.0, 0.6 - o.min_confidence);
+      const BoxPx box = ClipToImage(BoxPx{x, y, x + w, y + h}, f.width_px, f.height_px);
+      if (box.valid()) out.push_back(Detection{label, box, confidence, camera_id, timestamp_s});
+    }
+  }
+  return out;
+}
+
+}  // namespace vireloc::sim

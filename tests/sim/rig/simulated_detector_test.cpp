@@ -1,0 +1,183 @@
+// SimulatedDetector on hand-made camera frames: lighting (dark, bright, glare)
+// changes misses and confidence, occlusion and tiny objects are handled, and the
+// output is a pure function of the seed.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "renderers/common/scene_geometry.hpp"
+#include "sim/rig/simulated_detector.hpp"
+
+namespace vireloc::sim {
+namespace {
+
+constexpr int kW = 640, kH = 480;
+
+// Eight 60 x 80 px textured objects (ids 1..8, 0.4 x 0.4 x 0.55 m at 3 m: about their
+// full image area) on a background. `gain` scales all light (1 = bright office);
+// `glare` blows the objects out.
+render::CameraFrame MakeFrame(double gain, bool glare = false) {
+  render::CameraFrame f;
+  f.width_px = kW;
+  f.height_px = kH;
+  f.rgb.resize(3 * kW * kH);
+  f.instance_ids.assign(kW * kH, render::kNoInstance);
+  f.depth_m.assign(kW * kH, 6.0f);
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * kW + x;
+      double luma = 95 + 10 * std::sin(0.05 * x) * std::cos(0.07 * y);  // wall
+      for (int k = 0; k < 8; ++k) {
+        const int x0 = 40 + 150 * (k % 4), y0 = 80 + 200 * (k / 4);
+        if (x >= x0 && x < x0 + 60 && y >= y0 && y < y0 + 80) {
+          f.instance_ids[i] = k + 1;
+          f.depth_m[i] = 3.0f;
+          luma = glare ? 255.0 : 170 + 25 * std::sin(0.6 * x + 0.4 * y);
+        }
+      }
+      const double v = std::clamp(glare && f.instance_ids[i] != 0 ? luma : luma * gain, 0.0, 255.0);
+      f.rgb[3 * i] = f.rgb[3 * i + 1] = f.rgb[3 * i + 2] = static_cast<std::uint8_t>(std::lround(v));
+    }
+  }
+  return f;
+}
+
+render::PinholeModel Camera() {
+  render::PinholeModel c;
+  c.fx_px = c.fy_px = 500;
+  return c;
+}
+
+SimulatedDetector MakeDetector(double false_positives = 0.0) {
+  std::map<std::uint32_t, DetectableObject> objects;
+  for (std::uint32_t id = 1; id <= 8; ++id) {
+    objects[id] = DetectableObject{id % 2 ? "chair" : "plant", Eigen::Vector3d(0.4, 0.4, 0.55)};
+  }
+  SimulatedDetectorOptions o;
+  o.false_positives_per_frame = false_positives;
+  auto d = SimulatedDetector::Create(o, objects);
+  REQUIRE(d.ok());
+  return *d;
+}
+
+struct Tally {
+  int detections = 0;
+  double confidence_sum = 0;
+  double mean_confidence() const { return detections ? confidence_sum / detections : 0.0; }
+};
+
+Tally Run(const SimulatedDetector& detector, const render::CameraFrame& frame) {
+  Tally t;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    for (const Detection& d : detector.Detect(frame, Camera(), 0, 0.0, seed)) {
+      ++t.detections;
+      t.confidence_sum += d.confidence;
+    }
+  }
+  return t;
+}
+
+TEST_CASE("a dark frame gives more misses and lower confidence than a bright one") {
+  const SimulatedDetector detector = MakeDetector();
+  const Tally bright = Run(detector, MakeFrame(1.0));
+  const Tally dim = Run(detector, MakeFrame(0.25));
+  const Tally dark = Run(detector, MakeFrame(0.07));
+  const Tally glare = Run(detector, MakeFrame(1.0, true));
+  INFO("bright " << bright.detections << " / " << bright.mean_confidence() << ", dim "
+                 << dim.detections << " / " << dim.mean_confidence() << ", dark " << dark.detections
+                 << " / " << dark.mean_confidence() << ", glare " << glare.detections);
+  CHECK(bright.detections > 0.9 * 8 * 40);
+  CHECK(dark.detections < 0.5 * bright.detections);
+  CHECK(dim.detections <= bright.detections);
+  CHECK(dark.detections < dim.detections);
+  CHECK(dark.mean_confidence() < bright.mean_confidence() - 0.1);
+  CHECK(glare.detections < 0.7 * bright.detections);
+}
+
+TEST_CASE("bright detections box the objects within a few pixels, with labels") {
+  const SimulatedDetector detector = MakeDetector();
+  std::vector<SimulatedDetectionTrace> trace;
+  const auto detections = detector.Detect(MakeFrame(1.0), Camera(), 4, 2.5, 77, &trace);
+  REQUIRE(trace.size() == 8);
+  for (const auto& t : trace) {
+    CHECK(t.visible_px == 60 * 80);
+    CHECK(t.depth_m == Approx(3.0));
+    CHECK(t.occlusion < 0.2);
+    CHECK(t.quality > 0.8);
+  }
+  for (const Detection& d : detections) {
+    CHECK(d.camera_id == 4);
+    CHECK(d.timestamp_s == 2.5);
+    CHECK(d.box.width_px() == Approx(60).margin(10));
+    CHECK(d.box.height_px() == Approx(80).margin(10));
+    const int k = static_cast<int>((d.box.center_x_px() - 40) / 150) + 4 * (d.box.center_y_px() > 240);
+    CHECK(d.label == ((k + 1) % 2 ? "chair" : "plant"));
+  }
+}
+
+TEST_CASE("the simulated detector is a pure function of its seed") {
+  const SimulatedDetector detector = MakeDetector(2.0);
+  const render::CameraFrame frame = MakeFrame(0.3);
+  const auto a = detector.Detect(frame, Camera(), 0, 0.0, 123);
+  const auto b = detector.Detect(frame, Camera(), 0, 0.0, 123);
+  const auto c = detector.Detect(frame, Camera(), 0, 0.0, 124);
+  REQUIRE(a.size() == b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    CHECK(a[i].label == b[i].label);
+    CHECK(a[i].box.x_min_px == b[i].box.x_min_px);
+    CHECK(a[i].confidence == b[i].confidence);
+  }
+  bool differs = a.size() != c.size();
+  for (std::size_t i = 0; !differs && i < a.size(); ++i) differs = a[i].box.x_min_px != c[i].box.x_min_px;
+  CHECK(differs);
+}
+
+TEST_CASE("occluded and tiny objects are found less or never") {
+  const SimulatedDetector detector = MakeDetector();
+  render::CameraFrame frame = MakeFrame(1.0);
+  // Object 1: its left half hidden behind an undetectable instance (id 50).
+  for (int y = 80; y < 160; ++y) {
+    for (int x = 40; x < 70; ++x) frame.instance_ids[static_cast<std::size_t>(y) * kW + x] = 50;
+  }
+  // Object 2: only a 6 x 6 px corner visible.
+  for (int y = 80; y < 160; ++y) {
+    for (int x = 190; x < 250; ++x) {
+      if (x >= 196 || y >= 86) frame.instance_ids[static_cast<std::size_t>(y) * kW + x] = 50;
+    }
+  }
+  std::vector<SimulatedDetectionTrace> trace;
+  int half_found = 0, tiny_found = 0, clear_found = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    detector.Detect(frame, Camera(), 0, 0.0, seed, &trace);
+    for (const auto& t : trace) {
+      half_found += t.instance_id == 1 && t.detected;
+      tiny_found += t.instance_id == 2 && t.detected;
+      clear_found += t.instance_id == 3 && t.detected;
+    }
+  }
+  const auto occluded = std::find_if(trace.begin(), trace.end(), [](const auto& t) { return t.instance_id == 1; });
+  REQUIRE(occluded != trace.end());
+  CHECK(occluded->occlusion == Approx(0.5).margin(0.15));
+  CHECK(tiny_found == 0);
+  CHECK(half_found < clear_found);
+  CHECK(clear_found > 50);
+}
+
+TEST_CASE("simulated detector options and ids are validated") {
+  SimulatedDetectorOptions o;
+  o.base_miss_rate = 1.5;
+  auto r = SimulatedDetector::Create(o, std::map<std::uint32_t, DetectableObject>{});
+  REQUIRE_FALSE(r.ok());
+  CHECK_THAT(r.message(), Catch::Contains("base_miss_rate = 1.5"));
+  r = SimulatedDetector::Create(SimulatedDetectorOptions{},
+                                std::map<std::uint32_t, DetectableObject>{{0u, DetectableObject{"chair", {}}}});
+  REQUIRE_FALSE(r.ok());
+  CHECK_THAT(r.message(), Catch::Contains("instance id 0"));
+  // A frame with mismatched buffers yields nothing rather than reading out of bounds.
+  render::CameraFrame broken = MakeFrame(1.0);
+  broken.instance_ids.resize(10);
+  CHECK(MakeDetector().Detect(broken, Camera(), 0, 0.0, 1).empty());
+}
+
+}  // namespace
+}  // namespace vireloc::sim
