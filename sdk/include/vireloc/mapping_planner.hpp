@@ -35,7 +35,7 @@ struct MappingPlannerOptions {
   double pose_spacing_m = 0.25;       // poses are at most this far apart
   double spin_every_m = 0.0;          // > 0: spin in place after every this many metres
   std::uint32_t seed = 1;             // OMPL seed (0 is mapped to 1 as OMPL requires)
-  int ompl_iterations = 4000;         // RRT* iterations for lane / key-point legs
+  int ompl_iterations = 2500;         // RRT* iterations for lane / key-point legs
   int ompl_connect_iterations = 20000;  // RRT-Connect iteration cap for coverage transits
   double clearance_weight = 2.0;      // weight of the inflation cost against path length
   double coverage_radius_m = 0.75;    // metrics radius for lane and key-point paths

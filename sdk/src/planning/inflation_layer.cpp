@@ -7,6 +7,9 @@ namespace vireloc::internal {
 
 InflationLayer::InflationLayer(const GridMap& map, const InflationOptions& options)
     : map_(map), options_(options) {
+  cos_ = std::cos(map.origin_yaw_rad());
+  sin_ = std::sin(map.origin_yaw_rad());
+  inverse_resolution_ = 1.0 / map.resolution_m();
   const int w = map.width_cells(), h = map.height_cells();
   // One cell of obstacle border around the map: the robot must not leave the map.
   cv::Mat free_mask(h + 2, w + 2, CV_8U, cv::Scalar(0));
@@ -17,6 +20,8 @@ InflationLayer::InflationLayer(const GridMap& map, const InflationOptions& optio
   cv::Mat distance_px;
   cv::distanceTransform(free_mask, distance_px, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   clearance_m_.assign(static_cast<std::size_t>(w) * h, 0.0f);
+  cost_.assign(static_cast<std::size_t>(w) * h, 1.0f);
+  const double decay_m = std::max(1e-6, options.decay_m);
   cv::Mat safe(h, w, CV_8U, cv::Scalar(0));
   const float res = static_cast<float>(map.resolution_m());
   const float radius = static_cast<float>(options.robot_radius_m);
@@ -25,8 +30,10 @@ InflationLayer::InflationLayer(const GridMap& map, const InflationOptions& optio
     auto* safe_row = safe.ptr<std::uint8_t>(row);
     for (int col = 0; col < w; ++col) {
       const float clearance = std::max(0.0f, (in[col] - 1.0f) * res);
-      clearance_m_[static_cast<std::size_t>(row) * w + col] = clearance;
+      const std::size_t i = static_cast<std::size_t>(row) * w + col;
+      clearance_m_[i] = clearance;
       safe_row[col] = clearance >= radius ? 1 : 0;
+      if (safe_row[col]) cost_[i] = static_cast<float>(std::exp(-(clearance - radius) / decay_m));
     }
   }
   cv::Mat labels;
@@ -48,15 +55,13 @@ bool InflationLayer::IsObstacle(GridCell cell) const {
 }
 
 bool InflationLayer::IsSafe(const Eigen::Vector2d& p_W) const {
-  const auto cell = map_.WorldToCell(p_W);
-  return cell && IsSafe(*cell);
+  const auto cell = CellOf(p_W);
+  return cell && clearance_m_[map_.Index(*cell)] >= options_.robot_radius_m;
 }
 
 double InflationLayer::Cost(const Eigen::Vector2d& p_W) const {
-  const auto cell = map_.WorldToCell(p_W);
-  if (!cell || !IsSafe(*cell)) return 1.0;
-  const double beyond_m = ClearanceM(*cell) - options_.robot_radius_m;
-  return std::exp(-beyond_m / std::max(1e-6, options_.decay_m));
+  const auto cell = CellOf(p_W);
+  return cell ? cost_[map_.Index(*cell)] : 1.0;
 }
 
 bool InflationLayer::SegmentSafe(const Eigen::Vector2d& a_W, const Eigen::Vector2d& b_W) const {
@@ -72,7 +77,7 @@ bool InflationLayer::SegmentSafe(const Eigen::Vector2d& a_W, const Eigen::Vector
 }
 
 int InflationLayer::Component(const Eigen::Vector2d& p_W) const {
-  const auto cell = map_.WorldToCell(p_W);
+  const auto cell = CellOf(p_W);
   return cell ? Component(*cell) : -1;
 }
 
@@ -98,7 +103,7 @@ std::optional<GridCell> InflationLayer::NearestSafeCell(const Eigen::Vector2d& p
 }
 
 double InflationLayer::ObstacleDistanceM(const Eigen::Vector2d& p_W) const {
-  const auto cell = map_.WorldToCell(p_W);
+  const auto cell = CellOf(p_W);
   if (!cell) return 0.0;
   return ClearanceM(*cell) + map_.resolution_m();
 }

@@ -48,11 +48,24 @@ class InflationLayer {
   std::optional<GridCell> NearestSafeCell(const Eigen::Vector2d& p_W, double max_distance_m) const;
   // Distance from the point's cell centre to the nearest obstacle cell centre, metres.
   double ObstacleDistanceM(const Eigen::Vector2d& p_W) const;
+  // GridMap::WorldToCell with the origin's rotation precomputed (planners call it millions
+  // of times per query).
+  std::optional<GridCell> CellOf(const Eigen::Vector2d& p_W) const {
+    const double dx = p_W.x() - map_.origin_x_m(), dy = p_W.y() - map_.origin_y_m();
+    const double gx = (cos_ * dx + sin_ * dy) * inverse_resolution_;
+    const double gy = (-sin_ * dx + cos_ * dy) * inverse_resolution_;
+    if (!(gx >= 0.0 && gy >= 0.0 && gx < map_.width_cells() && gy < map_.height_cells())) {
+      return std::nullopt;  // also catches NaN
+    }
+    return GridCell{static_cast<int>(gx), static_cast<int>(gy)};
+  }
 
  private:
   const GridMap& map_;
   InflationOptions options_;
+  double cos_ = 1.0, sin_ = 0.0, inverse_resolution_ = 1.0;
   std::vector<float> clearance_m_;
+  std::vector<float> cost_;
   std::vector<int> component_;
 };
 

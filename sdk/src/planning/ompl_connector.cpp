@@ -33,7 +33,7 @@ class LayerValidityChecker : public ob::StateValidityChecker {
   }
   bool isValid(const ob::State* state) const override { return layer_.IsSafe(ToPoint(state)); }
   double clearance(const ob::State* state) const override {
-    const auto cell = layer_.map().WorldToCell(ToPoint(state));
+    const auto cell = layer_.CellOf(ToPoint(state));
     if (!cell) return 0.0;
     return layer_.ClearanceM(*cell) - layer_.options().robot_radius_m;
   }
