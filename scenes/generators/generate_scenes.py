@@ -160,8 +160,246 @@ def office():
     return s
 
 
+# --------------------------------------------------------------------------- corridor
+def corridor():
+    rng = random.Random(20261215)
+    s = Scene("corridor", "Office-building corridor, 40 m long and 2.5 m wide, 2.7 m ceiling: "
+              "doors on both sides, posters between them, plants and cabinets in a few "
+              "recesses, a lamp every 4 m in two groups.")
+    s.ambient_rgb = [0.36, 0.36, 0.36]
+    s.sun = {"elevation_deg": 35, "azimuth_deg": 60, "intensity": 0.35}
+    s.material("floor_tiles", procedural="tiles", seed=21, tile_m=1.2, color_rgb=[0.8, 0.78, 0.72])
+    s.material("ceiling_tiles", procedural="tiles", seed=22, tile_m=2.4, color_rgb=[0.95, 0.95, 0.94])
+    s.material("plaster", procedural="noise", seed=23, tile_m=2.5, color_rgb=[0.86, 0.9, 0.84])
+    photos = photo_materials(s)
+    x0, y0, x1, y1, h, t = -20.0, -1.25, 20.0, 1.25, 2.7, 0.15
+    s.add("floors", polygon_m=[[x0, y0], [x1, y0], [x1, y1], [x0, y1]], material="floor_tiles")
+    s.add("ceilings", polygon_m=[[x0, y0], [x1, y0], [x1, y1], [x0, y1]], z_m=h,
+          material="ceiling_tiles")
+    walls = box_walls(s, x0, y0, x1, y1, h, t, "plaster")
+    south, east, north, west = walls
+    door_x = [-17.0, -11.0, -5.0, 3.0, 9.0, 15.0]
+    doors_on = {"south": [], "north": []}
+    for i, x in enumerate(door_x):
+        # Doors sit in the wall plane, alternating sides; fronts face the corridor.
+        for dx, wall in ((0.0, "south" if i % 2 == 0 else "north"),
+                         (2.5, "north" if i % 2 == 0 else "south")):
+            y, yaw = (y0, 90.0) if wall == "south" else (y1, -90.0)
+            s.obj(DOOR, "door", x + dx, y, yaw)
+            doors_on[wall].append(x + dx)
+    # Posters every 2 m on both long walls, wherever no door is (along_m runs from each
+    # wall's start: the south wall runs +x, the north wall -x).
+    for (a, b), wall in ((south, "south"), (north, "north")):
+        for k in range(20):
+            x = -19.0 + k * 2.0
+            if any(abs(x - d) < 1.0 for d in doors_on[wall]) or abs(x) < 0.6:
+                continue
+            along = x - a[0] if a[0] < b[0] else a[0] - x
+            s.poster_on_wall(rng.choice(photos), a, b, along, 1.5, 0.9, 0.65, +1, t)
+    for a, b in (east, west):
+        s.poster_on_wall(rng.choice(photos), a, b, 1.25, 1.5, 1.4, 1.0, +1, t)
+    # Recess furniture against the walls (fronts into the corridor), leaving 1.8 m to pass.
+    for x, side in ((-14.2, -1), (-8.0, +1), (-2.2, -1), (6.2, +1), (12.0, -1), (18.4, +1)):
+        y = side * 0.95
+        s.obj(PLANT_POT, "plant", x, y, rng.uniform(-180, 180))
+    for x, side in ((-19.2, +1), (-7.2, -1), (1.2, +1), (11.2, +1), (18.6, -1)):
+        s.obj(FILING, "cabinet", x, side * 0.9, -90.0 * side)
+    s.obj(WATER_COOLER, "water_cooler", -3.0, 1.05, -90.0)
+    s.obj(SHELVES, "cabinet", 7.0, -1.0, 90.0)
+    for x in range(-18, 19, 4):
+        s.add("lamps", name=s.unique_name("lamp"), position_m=[float(x), 0.0, 2.6],
+              intensity=2.2, range_m=6.0, group="west" if x < 0 else "east")
+    s.add("lanes", name="corridor", points_m=[[-19.0, 0.0], [19.0, 0.0]], width_m=1.6)
+    return s
+
+
+# ------------------------------------------------------------------------------- hall
+def hall():
+    rng = random.Random(20261216)
+    s = Scene("hall", "L-shaped entrance hall, 30 x 20 m overall with a 12 x 8 m corner cut "
+              "out, 6 m ceiling: pillars with posters, benches, sofas, plants, a reception "
+              "desk, high lamps and accent spots.")
+    s.ambient_rgb = [0.38, 0.38, 0.38]
+    s.sun = {"elevation_deg": 45, "azimuth_deg": 200, "intensity": 0.4}
+    s.material("stone", procedural="tiles", seed=31, tile_m=3.0, color_rgb=[0.78, 0.74, 0.68])
+    s.material("bricks", procedural="bricks", seed=32, tile_m=2.5, color_rgb=[0.95, 0.9, 0.85])
+    s.material("concrete", procedural="concrete", seed=33, tile_m=4.0, color_rgb=[0.85, 0.85, 0.85])
+    s.material("pillar_paint", procedural="noise", seed=34, tile_m=1.5, color_rgb=[0.9, 0.88, 0.8])
+    photos = photo_materials(s)
+    outline = [(-15.0, -10.0), (15.0, -10.0), (15.0, 2.0), (3.0, 2.0), (3.0, 10.0), (-15.0, 10.0)]
+    h, t = 6.0, 0.3
+    s.add("floors", polygon_m=[list(p) for p in outline], material="stone")
+    s.add("ceilings", polygon_m=[list(p) for p in outline], z_m=h, material="concrete")
+    for i in range(len(outline)):
+        a, b = outline[i], outline[(i + 1) % len(outline)]
+        s.add("walls", from_m=list(a), to_m=list(b), height_m=h, thickness_m=t, material="bricks")
+        posters_along(s, rng, photos, a, b, 4.0, 2.0, (1.6, 1.1), t)
+    for x, y in ((-10.0, -5.0), (-4.0, -5.0), (4.0, -5.0), (10.0, -5.0), (-10.0, 5.0), (-4.0, 5.0)):
+        s.add("pillars", name=s.unique_name("pillar"), center_m=[x, y], size_m=[0.7, 0.7, h],
+              material="pillar_paint")
+        for k, facing in enumerate((0.0, 90.0, 180.0, 270.0)):
+            if rng.random() < 0.6:
+                r = math.radians(facing)
+                s.add("posters", name=s.unique_name("poster"),
+                      center_m=[x + 0.36 * math.cos(r), y + 0.36 * math.sin(r), 1.7],
+                      facing_deg=facing, size_m=[0.6, 0.85], material=rng.choice(photos))
+    # Reception in the long arm, waiting area in the short arm.
+    s.obj(DESK, "desk", 9.0, -1.0, 180.0, name="reception_desk")
+    s.obj(OFFICE_CHAIR, "chair", 9.8, -1.0, 180.0)
+    s.obj(OFFICE_BOX, "cabinet", 14.5, -3.0, 180.0)
+    for x, y, yaw in ((-12.0, 8.0, -90.0), (-8.0, 8.0, -90.0), (-1.0, 8.0, -90.0)):
+        s.obj(SOFA, "sofa", x, y, yaw)
+    for x, y, yaw in ((-7.0, -9.2, 90.0), (0.0, -9.2, 90.0), (7.0, -9.2, 90.0), (-14.2, 0.0, 0.0)):
+        s.obj(BENCH, "bench", x, y, yaw)
+    for x, y in ((-14.0, -9.0), (14.0, -9.0), (14.0, 1.0), (2.0, 9.0), (-14.0, 9.0), (-7.0, 0.0),
+                 (4.0, 1.0), (-12.0, -2.5)):
+        s.obj(PLANT_TALL if rng.random() < 0.5 else PLANT_POT, "plant", x, y, rng.uniform(-180, 180))
+    s.obj(FRIDGE, "vending_machine", -14.3, -4.0, 0.0)
+    s.obj(WATER_COOLER, "water_cooler", -14.4, -6.0, 0.0)
+    s.obj(TRASHCAN, "trash_can", 3.5, -8.8, 0.0)
+    s.obj(BOOKCASE, "cabinet", 2.6, 6.0, 180.0)
+    for x in (-11.0, -5.0, 1.0, 7.0, 13.0):
+        for y in (-6.0, 0.0):
+            s.add("lamps", name=s.unique_name("lamp"), position_m=[x, y, 5.7], intensity=9.0,
+                  range_m=14.0, group="hall")
+    for x in (-11.0, -5.0, 1.0):
+        s.add("lamps", name=s.unique_name("lamp"), position_m=[x, 6.0, 5.7], intensity=9.0,
+              range_m=14.0, group="hall")
+    for x, y in ((9.0, -1.0), (-8.0, 8.0)):
+        s.add("lamps", name=s.unique_name("spot"), kind="spot", position_m=[x, y, 5.5],
+              direction=[0, 0, -1], cone_half_angle_deg=30, intensity=12.0, range_m=9.0,
+              color_rgb=[1.0, 0.85, 0.65], group="accent")
+    s.add("lanes", name="long_arm", points_m=[[-13.0, -2.0], [13.0, -2.0]], width_m=2.0)
+    s.add("lanes", name="short_arm", points_m=[[-6.0, -2.0], [-6.0, 8.0]], width_m=2.0)
+    return s
+
+
+# ----------------------------------------------------------------------------- garage
+def garage():
+    rng = random.Random(20261217)
+    s = Scene("garage", "Underground car park, 50 x 40 m, 2.8 m ceiling: a 6 x 4 grid of "
+              "pillars, about 40 parked cars in four rows beside a central drive lane, "
+              "sparse lamps, dark.")
+    s.ambient_rgb = [0.07, 0.07, 0.075]
+    s.sun = {"elevation_deg": 30, "azimuth_deg": 0, "intensity": 0.0}
+    s.material("concrete_floor", procedural="concrete", seed=41, tile_m=4.0, color_rgb=[0.7, 0.7, 0.7])
+    s.material("concrete", procedural="concrete", seed=42, tile_m=3.0, color_rgb=[0.8, 0.8, 0.78])
+    s.material("asphalt", procedural="asphalt", seed=43, tile_m=3.0, color_rgb=[0.6, 0.6, 0.62])
+    s.material("pillar_paint", procedural="noise", seed=44, tile_m=1.0, color_rgb=[0.95, 0.85, 0.4])
+    photos = photo_materials(s)
+    x0, y0, x1, y1, h, t = -25.0, -20.0, 25.0, 20.0, 2.8, 0.3
+    s.add("floors", polygon_m=[[x0, y0], [x1, y0], [x1, y1], [x0, y1]], material="concrete_floor")
+    s.add("ceilings", polygon_m=[[x0, y0], [x1, y0], [x1, y1], [x0, y1]], z_m=h, material="concrete")
+    walls = box_walls(s, x0, y0, x1, y1, h, t, "concrete")
+    for a, b in walls:
+        posters_along(s, rng, photos, a, b, 9.0, 1.6, (2.0, 1.3), t)
+    pillar_x = (-20.0, -12.0, -4.0, 4.0, 12.0, 20.0)
+    for x in pillar_x:
+        for y in (-13.0, -6.5, 6.5, 13.0):
+            s.add("pillars", name=s.unique_name("pillar"), center_m=[x, y], size_m=[0.6, 0.6, h],
+                  material="pillar_paint")
+    # Parking rows between the pillars; cars nose-in or nose-out at random.
+    for row_y in (-16.6, -9.75, 9.75, 16.6):
+        for bay in range(5):
+            for slot in range(3):
+                if rng.random() > 0.65:
+                    continue
+                x = pillar_x[bay] + 1.33 + slot * 2.67
+                yaw = rng.choice((90.0, -90.0))
+                s.obj(rng.choice(CARS), "car", x + rng.uniform(-0.15, 0.15),
+                      row_y + rng.uniform(-0.2, 0.2), yaw + rng.uniform(-3, 3))
+    s.obj(VAN, "van", -22.0, 0.0 - 4.0, 0.0)
+    for x in (-20.0, -10.0, 0.0, 10.0, 20.0):
+        s.add("lamps", name=s.unique_name("lamp"), position_m=[x, 0.0, 2.7], intensity=2.5,
+              range_m=9.0, group="main", color_rgb=[0.9, 0.95, 1.0])
+    for x in (-16.0, 0.0, 16.0):
+        for y in (-13.0, 13.0):
+            s.add("lamps", name=s.unique_name("lamp"), position_m=[x, y + 0.8, 2.7], intensity=2.5,
+                  range_m=9.0, group="main", color_rgb=[0.9, 0.95, 1.0])
+    for x, y in ((-24.0, -19.0), (24.0, 19.0)):
+        s.add("lamps", name=s.unique_name("exit_light"), position_m=[x, y, 2.4], intensity=0.8,
+              range_m=5.0, group="emergency", color_rgb=[0.6, 1.0, 0.6])
+    s.add("lanes", name="drive", points_m=[[-23.0, 0.0], [23.0, 0.0]], width_m=5.0,
+          material="asphalt")
+    s.add("lanes", name="north_aisle", points_m=[[-23.0, 13.0 - 0.0], [23.0, 13.0]], width_m=1.2)
+    return s
+
+
+# ------------------------------------------------------------------------------- park
+def park():
+    rng = random.Random(20261218)
+    s = Scene("park", "Outdoor industrial park, 150 x 150 m: a main road along x with two "
+              "cross roads, six warehouses and office blocks with photo billboards, parking "
+              "lots with cars and trucks, palms and cypresses, street lights.", outdoor=True)
+    s.ambient_rgb = [0.35, 0.36, 0.4]
+    s.sun = {"elevation_deg": 50, "azimuth_deg": 135, "intensity": 0.9}
+    s.material("grass", procedural="grass", seed=51, tile_m=4.0, color_rgb=[0.8, 0.9, 0.7])
+    s.material("asphalt", procedural="asphalt", seed=52, tile_m=5.0, color_rgb=[0.55, 0.55, 0.58])
+    s.material("bricks", procedural="bricks", seed=53, tile_m=3.0, color_rgb=[0.9, 0.85, 0.8])
+    s.material("cladding", procedural="planks", seed=54, tile_m=4.0, color_rgb=[0.75, 0.8, 0.85])
+    s.material("concrete", procedural="concrete", seed=55, tile_m=5.0, color_rgb=[0.8, 0.8, 0.78])
+    s.material("facade_tiles", procedural="tiles", seed=56, tile_m=3.0, color_rgb=[0.85, 0.82, 0.75])
+    s.material("roof", procedural="noise", seed=57, tile_m=8.0, color_rgb=[0.45, 0.45, 0.48])
+    photos = photo_materials(s)
+    half = 75.0
+    s.add("floors", polygon_m=[[-half, -half], [half, -half], [half, half], [-half, half]],
+          material="grass")
+    s.add("lanes", name="main_road", points_m=[[-half, 0.0], [half, 0.0]], width_m=7.0,
+          material="asphalt")
+    s.add("lanes", name="west_road", points_m=[[-40.0, -half], [-40.0, half]], width_m=6.0,
+          material="asphalt")
+    s.add("lanes", name="east_road", points_m=[[35.0, -half], [35.0, half]], width_m=6.0,
+          material="asphalt")
+    buildings = [("warehouse_a", -59.5, 30.0, 30, 25, 10, "bricks"),
+                 ("office_block", -15.0, 35.0, 35, 20, 12, "facade_tiles"),
+                 ("warehouse_b", 10.0, -35.0, 40, 25, 9, "cladding"),
+                 ("lab", 58.0, 35.0, 25, 30, 14, "facade_tiles"),
+                 ("depot", -58.0, -35.0, 28, 22, 8, "cladding"),
+                 ("workshop", 58.0, -40.0, 22, 22, 11, "bricks")]
+    for name, x, y, w, d, hgt, facade in buildings:
+        s.add("buildings", name=name, center_m=[x, y], size_m=[w, d, hgt], material=facade,
+              roof_material="roof")
+        # Billboards on the facade facing the main road.
+        face_y = y - d / 2 if y > 0 else y + d / 2
+        facing = -90.0 if y > 0 else 90.0
+        for k in (-1, 1):
+            s.add("posters", name=s.unique_name("billboard"),
+                  center_m=[x + k * w / 4, face_y + (-0.02 if y > 0 else 0.02), hgt * 0.55],
+                  facing_deg=facing, size_m=[6.0, 3.75], material=rng.choice(photos))
+    # Parking lots in front of the buildings.
+    for x_start, x_end, row_y, yaw in ((-30.0, -2.0, 16.0, -90.0), (-4.0, 26.0, -16.0, 90.0),
+                                       (47.0, 68.0, 15.0, -90.0), (-70.0, -48.0, -18.0, 90.0)):
+        x = x_start
+        while x < x_end:
+            if rng.random() < 0.7:
+                s.obj(rng.choice(CARS), "car", x, row_y + rng.uniform(-0.3, 0.3),
+                      yaw + rng.choice((0.0, 180.0)) + rng.uniform(-4, 4))
+            x += 2.8
+    s.obj(TRUCK, "truck", 20.0, -10.0, 0.0)
+    s.obj(TRUCK, "truck", -62.0, 12.0, 90.0)
+    s.obj(VAN, "van", 50.0, 8.0, 180.0)
+    s.obj(FORKLIFT, "forklift", 28.0, -20.0, 30.0)
+    # Palms along the main road, cypresses by the office block.
+    for x in range(-70, 71, 20):
+        if abs(x + 40) < 8 or abs(x - 35) < 8:
+            continue
+        for y in (-8.0, 8.0):
+            if rng.random() < 0.6:
+                s.obj(PALM, "tree", float(x) + rng.uniform(-2, 2), y, rng.uniform(-180, 180))
+    for x, y in ((-36.0, 28.0), (-36.0, 42.0), (6.0, 28.0), (6.0, 42.0)):
+        s.obj(CYPRESS, "tree", x, y, rng.uniform(-180, 180))
+    for x in range(-70, 71, 25):
+        s.obj(STREET_LIGHT, "street_light", float(x), -5.0, 90.0, detectable=False)
+        s.add("lamps", name=s.unique_name("street_lamp"), position_m=[float(x), -4.0, 7.2],
+              intensity=25.0, range_m=22.0, group="street", fixture=False,
+              color_rgb=[1.0, 0.85, 0.6])
+    for name, x in (("lot_north", 16.0), ("lot_south", -16.0)):
+        s.add("lanes", name=name, points_m=[[-30.0, x * 0.62], [26.0, x * 0.62]], width_m=4.0)
+    return s
+
+
 def main():
-    for scene in (office(),):
+    for scene in (office(), corridor(), hall(), garage(), park()):
         path = os.path.join(SCENES_DIR, scene.name + ".yaml")
         scene.write(path)
         print("wrote", path)
