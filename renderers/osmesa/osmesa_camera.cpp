@@ -6,10 +6,11 @@
 
 #include <cstdlib>
 
+#include "renderers/osmesa/geometry_pass.hpp"
 #include "renderers/osmesa/gpu_scene.hpp"
 #include "renderers/osmesa/id_depth_pass.hpp"
 #include "renderers/osmesa/lamp_selection.hpp"
-#include "renderers/osmesa/lit_pass.hpp"
+#include "renderers/osmesa/lighting_pass.hpp"
 #include "renderers/osmesa/offscreen_gl_context.hpp"
 #include "renderers/osmesa/render_targets.hpp"
 #include "renderers/osmesa/scene_validation.hpp"
@@ -25,7 +26,8 @@ struct OsmesaCamera::Impl {
   GpuScene scene;
   RenderTargets targets;
   SunShadowMap shadow_map;
-  LitPass lit_pass;
+  GeometryPass geometry_pass;
+  LightingPass lighting_pass;
   IdDepthPass id_depth_pass;
 
   void MakeCurrentOrDie() {
@@ -55,8 +57,11 @@ Result<OsmesaCamera> OsmesaCamera::Create(const SceneGeometry& scene, const Pinh
   if (!targets.ok()) return targets.status();
   Result<SunShadowMap> shadow_map = SunShadowMap::Create(options.shadow_map_size_px);
   if (!shadow_map.ok()) return shadow_map.status();
-  Result<LitPass> lit_pass = LitPass::Create(kMaxLamps, options.output_gamma);
-  if (!lit_pass.ok()) return lit_pass.status();
+  Result<GeometryPass> geometry_pass = GeometryPass::Create();
+  if (!geometry_pass.ok()) return geometry_pass.status();
+  Result<LightingPass> lighting_pass =
+      LightingPass::Create(scene.materials, kMaxLamps, options.output_gamma);
+  if (!lighting_pass.ok()) return lighting_pass.status();
   Result<IdDepthPass> id_depth_pass = IdDepthPass::Create();
   if (!id_depth_pass.ok()) return id_depth_pass.status();
 
@@ -66,7 +71,8 @@ Result<OsmesaCamera> OsmesaCamera::Create(const SceneGeometry& scene, const Pinh
   glDisable(GL_DITHER);
   return OsmesaCamera(std::make_unique<Impl>(
       Impl{pinhole, std::move(*context), std::move(*gpu_scene), std::move(*targets),
-           std::move(*shadow_map), std::move(*lit_pass), std::move(*id_depth_pass)}));
+           std::move(*shadow_map), std::move(*geometry_pass), std::move(*lighting_pass),
+           std::move(*id_depth_pass)}));
 }
 
 OsmesaCamera::OsmesaCamera(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -80,13 +86,15 @@ CameraFrame OsmesaCamera::Render(const Eigen::Isometry3d& X_WC, const Lighting& 
                                  std::uint64_t noise_seed) {
   Impl& impl = *impl_;
   impl.MakeCurrentOrDie();
-  const bool shadows = lighting.sun_enabled && lighting.sun_shadows;
+  const bool shadows = lighting.sun_enabled && lighting.sun_shadows &&
+                       lighting.sun_direction_W.squaredNorm() > 0.0f;
   if (shadows) impl.shadow_map.Update(impl.scene, lighting.sun_direction_W);
   const std::vector<int> lamps =
       SelectVisibleLamps(lighting.lamps, impl.pinhole, X_WC, kMaxLamps);
-  impl.targets.BeginFrame(/*with_rgb=*/true);
-  impl.lit_pass.Draw(impl.scene, impl.shadow_map, impl.pinhole, X_WC, lighting, lamps,
-                     noise_seed);
+  impl.targets.BeginGeometry(/*with_rgb=*/true);
+  impl.geometry_pass.Draw(impl.scene, impl.pinhole, X_WC);
+  impl.lighting_pass.Draw(impl.targets, impl.shadow_map, impl.pinhole, X_WC, lighting, lamps,
+                          noise_seed);
   CameraFrame frame;
   impl.targets.ReadBack(/*with_rgb=*/true, frame);
   return frame;
@@ -95,7 +103,7 @@ CameraFrame OsmesaCamera::Render(const Eigen::Isometry3d& X_WC, const Lighting& 
 CameraFrame OsmesaCamera::RenderIdsAndDepth(const Eigen::Isometry3d& X_WC) {
   Impl& impl = *impl_;
   impl.MakeCurrentOrDie();
-  impl.targets.BeginFrame(/*with_rgb=*/false);
+  impl.targets.BeginGeometry(/*with_rgb=*/false);
   impl.id_depth_pass.Draw(impl.scene, impl.pinhole, X_WC);
   CameraFrame frame;
   impl.targets.ReadBack(/*with_rgb=*/false, frame);

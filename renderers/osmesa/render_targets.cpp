@@ -17,66 +17,106 @@ GLuint MakeRenderbuffer(GLenum format, int width_px, int height_px) {
   return name;
 }
 
+// A texture read back with texelFetch only: one level, nearest filtering (integer
+// textures require it, and a mipmapped filter would leave it incomplete).
+GLuint MakeTargetTexture(GLenum internal_format, GLenum format, GLenum type, int width_px,
+                         int height_px) {
+  GLuint name = 0;
+  glGenTextures(1, &name);
+  glBindTexture(GL_TEXTURE_2D, name);
+  glTexImage2D(GL_TEXTURE_2D, 0, internal_format, width_px, height_px, 0, format, type, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  return name;
+}
+
+Status CheckComplete(const char* what, int width_px, int height_px) {
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status == GL_FRAMEBUFFER_COMPLETE) return Status::Ok();
+  return Status::Error(std::string("camera ") + what + " framebuffer " +
+                       std::to_string(width_px) + "x" + std::to_string(height_px) +
+                       " is incomplete (status " + std::to_string(status) + ")");
+}
+
 }  // namespace
 
 Result<RenderTargets> RenderTargets::Create(int width_px, int height_px) {
-  RenderTargets targets;
-  targets.width_px_ = width_px;
-  targets.height_px_ = height_px;
-  GLuint framebuffer = 0;
-  glGenFramebuffers(1, &framebuffer);
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                            MakeRenderbuffer(GL_RGBA8, width_px, height_px));
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER,
-                            MakeRenderbuffer(GL_R32UI, width_px, height_px));
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_RENDERBUFFER,
-                            MakeRenderbuffer(GL_R32F, width_px, height_px));
+  RenderTargets t;
+  t.width_px_ = width_px;
+  t.height_px_ = height_px;
+  t.albedo_ = MakeTargetTexture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, width_px, height_px);
+  t.ids_ = MakeTargetTexture(GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, width_px, height_px);
+  t.depth_ = MakeTargetTexture(GL_R32F, GL_RED, GL_FLOAT, width_px, height_px);
+  t.normal_material_ = MakeTargetTexture(GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, width_px,
+                                         height_px);
+  GLuint framebuffers[2] = {0, 0};
+  glGenFramebuffers(2, framebuffers);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffers[0]);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.albedo_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, t.ids_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, t.depth_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT3, GL_TEXTURE_2D,
+                         t.normal_material_, 0);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
                             MakeRenderbuffer(GL_DEPTH_COMPONENT32F, width_px, height_px));
-  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  Status geometry = CheckComplete("geometry", width_px, height_px);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffers[1]);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                            MakeRenderbuffer(GL_RGBA8, width_px, height_px));
+  Status output = CheckComplete("output", width_px, height_px);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (status != GL_FRAMEBUFFER_COMPLETE) {
-    return Status::Error("camera framebuffer " + std::to_string(width_px) + "x" +
-                         std::to_string(height_px) + " is incomplete (status " +
-                         std::to_string(status) + ")");
-  }
+  if (!geometry.ok()) return geometry;
+  if (!output.ok()) return output;
   if (const std::string error = PendingGlError(); !error.empty()) {
-    return Status::Error("creating the camera framebuffer failed: " + error);
+    return Status::Error("creating the camera framebuffers failed: " + error);
   }
-  targets.framebuffer_ = framebuffer;
-  return targets;
+  t.geometry_framebuffer_ = framebuffers[0];
+  t.output_framebuffer_ = framebuffers[1];
+  return t;
 }
 
-void RenderTargets::BeginFrame(bool with_rgb) const {
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+void RenderTargets::BeginGeometry(bool with_rgb) const {
+  glBindFramebuffer(GL_FRAMEBUFFER, geometry_framebuffer_);
   glViewport(0, 0, width_px_, height_px_);
-  const GLenum all[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-  const GLenum no_rgb[] = {GL_NONE, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-  glDrawBuffers(3, with_rgb ? all : no_rgb);
+  const GLenum all[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
+                        GL_COLOR_ATTACHMENT3};
+  const GLenum ids_depth[] = {GL_NONE, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2, GL_NONE};
+  glDrawBuffers(4, with_rgb ? all : ids_depth);
+  // Albedo and normals need no clear: the lighting pass reads them only where an
+  // id was drawn.
   const GLuint no_id[] = {0, 0, 0, 0};
   const GLfloat no_depth[] = {0.0f, 0.0f, 0.0f, 0.0f};
   glClearBufferuiv(GL_COLOR, 1, no_id);
   glClearBufferfv(GL_COLOR, 2, no_depth);
   const GLfloat far_depth = 1.0f;
   glClearBufferfv(GL_DEPTH, 0, &far_depth);
-  // The sky pass overwrites every colour pixel nothing was drawn on, so colour
-  // needs no clear.
+}
+
+void RenderTargets::BeginLighting(int first_unit) const {
+  glBindFramebuffer(GL_FRAMEBUFFER, output_framebuffer_);
+  glViewport(0, 0, width_px_, height_px_);
+  const GLuint textures[] = {albedo_, normal_material_, depth_, ids_};
+  for (int i = 0; i < 4; ++i) {
+    glActiveTexture(GL_TEXTURE0 + first_unit + i);
+    glBindTexture(GL_TEXTURE_2D, textures[i]);
+  }
 }
 
 void RenderTargets::ReadBack(bool with_rgb, CameraFrame& frame) const {
   const std::size_t pixels = static_cast<std::size_t>(width_px_) * height_px_;
   frame.width_px = width_px_;
   frame.height_px = height_px_;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   if (with_rgb) {
     frame.rgb.resize(pixels * 3);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, output_framebuffer_);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glReadPixels(0, 0, width_px_, height_px_, GL_RGB, GL_UNSIGNED_BYTE, frame.rgb.data());
   } else {
     frame.rgb.clear();
   }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, geometry_framebuffer_);
   frame.instance_ids.resize(pixels);
   glReadBuffer(GL_COLOR_ATTACHMENT1);
   glReadPixels(0, 0, width_px_, height_px_, GL_RED_INTEGER, GL_UNSIGNED_INT,

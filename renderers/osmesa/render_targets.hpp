@@ -1,7 +1,9 @@
-// The camera's framebuffer: RGBA8 colour, R32UI instance id and R32F depth_m as
-// three colour attachments of one framebuffer object (written by one geometry pass),
-// plus a float depth buffer for the depth test. Reads them back straight into a
-// CameraFrame: GL's first row is the image top because the projection flips y.
+// The camera's framebuffers. The geometry framebuffer holds the G-buffer the one
+// geometry pass writes: albedo (sRGB8), instance id (R32UI), depth_m (R32F) and
+// normal + material (RGBA16), with a float depth buffer for the depth test. The
+// output framebuffer holds the final RGB8 the lighting pass writes. ReadBack copies
+// them straight into a CameraFrame: GL's first row is the image top because the
+// projection flips y, so no per-pixel CPU work is needed.
 #pragma once
 
 #include <cstdint>
@@ -15,16 +17,21 @@ class RenderTargets {
  public:
   static Result<RenderTargets> Create(int width_px, int height_px);
 
-  // Binds the framebuffer and viewport for drawing all three targets (with_rgb) or
-  // ids and depth only; clears ids and depth to 0 and the depth buffer to 1.
-  void BeginFrame(bool with_rgb) const;
+  // Binds the geometry framebuffer and viewport for drawing the whole G-buffer
+  // (with_rgb) or ids and depth only; clears ids and depth to 0 and the depth buffer.
+  void BeginGeometry(bool with_rgb) const;
+  // Binds the output framebuffer and the G-buffer textures to units first_unit + 0..3
+  // (albedo, normal + material, depth_m, instance ids).
+  void BeginLighting(int first_unit) const;
   // Reads the targets drawn into `frame` (resized as needed).
   void ReadBack(bool with_rgb, CameraFrame& frame) const;
 
  private:
   int width_px_ = 0;
   int height_px_ = 0;
-  std::uint32_t framebuffer_ = 0;
+  std::uint32_t geometry_framebuffer_ = 0;
+  std::uint32_t output_framebuffer_ = 0;
+  std::uint32_t albedo_ = 0, ids_ = 0, depth_ = 0, normal_material_ = 0;
 };
 
 }  // namespace vireloc::render

@@ -27,11 +27,10 @@ float UnitNoise(uint key) {
   return (sum - 510.0) * (1.0 / 147.8);
 }
 
-vec3 SensorEncode(vec3 radiance) {
+vec3 SensorEncode(vec3 radiance, uvec2 pixel) {
   vec3 linear = clamp(radiance * u_exposure_gain, 0.0, 1.0);
   vec3 level = pow(linear, vec3(u_inv_gamma)) * 255.0;
   if (u_noise_levels > 0.0) {
-    uvec2 pixel = uvec2(gl_FragCoord.xy);
     uint key = Hash32(pixel.x ^ Hash32(pixel.y ^ u_seed_key)) * 3u;
     level += u_noise_levels * vec3(UnitNoise(key), UnitNoise(key + 1u), UnitNoise(key + 2u));
   }
@@ -41,21 +40,19 @@ vec3 SensorEncode(vec3 radiance) {
 
 }  // namespace
 
-std::string LitVertex() {
+std::string GeometryVertex() {
   return R"(#version 330 core
 layout(location = 0) in vec3 a_position_W;
 layout(location = 1) in vec3 a_normal_W;
 layout(location = 2) in vec2 a_uv;
 layout(location = 3) in uint a_instance_id;
 uniform mat4 u_clip_from_world;
-out vec3 v_position_W;
 out vec3 v_normal_W;
 out vec2 v_uv;
 out float v_depth_m;
 flat out uint v_instance_id;
 void main() {
   gl_Position = u_clip_from_world * vec4(a_position_W, 1.0);
-  v_position_W = a_position_W;
   v_normal_W = a_normal_W;
   v_uv = a_uv;
   v_depth_m = gl_Position.w;  // clip w is z_C: the projection's last row is (0, 0, 1, 0)
@@ -64,25 +61,60 @@ void main() {
 )";
 }
 
-std::string LitFragment(int max_lamps) {
-  return std::string("#version 330 core\n#define MAX_LAMPS ") + std::to_string(max_lamps) +
-         "\n" + kSensorGlsl + R"(
-in vec3 v_position_W;
+std::string GeometryFragment() {
+  return R"(#version 330 core
 in vec3 v_normal_W;
 in vec2 v_uv;
 in float v_depth_m;
 flat in uint v_instance_id;
-layout(location = 0) out vec4 o_rgb;
+layout(location = 0) out vec4 o_albedo;
 layout(location = 1) out uint o_instance_id;
 layout(location = 2) out float o_depth_m;
-
-uniform vec3 u_camera_W;
+layout(location = 3) out vec4 o_normal_material;
 uniform vec3 u_diffuse_rgb;
-uniform vec3 u_emissive_rgb;
-uniform float u_specular;
-uniform float u_shininess;
 uniform bool u_textured;
 uniform sampler2D u_texture;
+uniform float u_material_code;  // material index / 65535, exact in a 16-bit channel
+uniform float u_shininess_code;  // shininess / 255
+void main() {
+  vec3 albedo = u_diffuse_rgb;
+  if (u_textured) albedo *= texture(u_texture, v_uv).rgb;
+  // sqrt keeps 8-bit precision in the darks and is cheap to undo (x * x).
+  o_albedo = vec4(sqrt(albedo), u_shininess_code);
+  o_instance_id = v_instance_id;
+  o_depth_m = v_depth_m;
+  // Interpolated normals are no longer than 1, so they fit [0, 1] after the shift;
+  // the lighting pass normalizes.
+  o_normal_material = vec4(v_normal_W * 0.5 + 0.5, u_material_code);
+}
+)";
+}
+
+std::string ScreenVertex() {
+  return R"(#version 330 core
+void main() {
+  // One triangle covering the screen.
+  vec2 p = vec2(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID >> 1) * 4 - 1));
+  gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+}
+
+std::string LightingFragment(int max_lamps) {
+  return std::string("#version 330 core\n#define MAX_LAMPS ") + std::to_string(max_lamps) +
+         "\n" + kSensorGlsl + R"(
+layout(location = 0) out vec4 o_rgb;
+
+uniform sampler2D u_albedo;           // rgb sqrt(albedo), a shininess / 255
+uniform sampler2D u_normal_material;  // xyz normal * 0.5 + 0.5, w material code
+uniform sampler2D u_depth_m;
+uniform usampler2D u_instance_ids;
+uniform sampler2D u_materials;        // per material: emissive rgb, specular
+
+uniform vec4 u_intrinsics;  // fx, fy, cx, cy in pixels
+uniform mat3 u_R_WC;
+uniform vec3 u_camera_W;
+uniform vec3 u_sky_rgb;
 
 uniform vec3 u_ambient_rgb;
 uniform vec3 u_sun_rgb;   // colour * intensity; zero when the sun is off
@@ -97,13 +129,20 @@ uniform vec4 u_lamp_position_range[MAX_LAMPS];  // xyz position_W, w range_m
 uniform vec4 u_lamp_axis_cos_outer[MAX_LAMPS];  // xyz spot axis, w cos(half angle); -2 = point
 uniform vec4 u_lamp_rgb_cos_inner[MAX_LAMPS];   // rgb colour * intensity, w cos(inner angle)
 
-void main() {
-  vec3 albedo = u_diffuse_rgb;
-  if (u_textured) albedo *= texture(u_texture, v_uv).rgb;
-  vec3 n = normalize(v_normal_W);
-  vec3 to_eye = normalize(u_camera_W - v_position_W);
+vec3 Shade(ivec2 pixel, float depth_m) {
+  // Window row j is image row v = j (the projection flips y), so the pixel is (u, v).
+  vec3 p_C = depth_m * vec3((float(pixel.x) - u_intrinsics.z) / u_intrinsics.x,
+                            (float(pixel.y) - u_intrinsics.w) / u_intrinsics.y, 1.0);
+  vec3 p_W = u_R_WC * p_C + u_camera_W;
+  vec4 normal_material = texelFetch(u_normal_material, pixel, 0);
+  vec3 n = normalize(normal_material.xyz * 2.0 - 1.0);
+  vec3 to_eye = normalize(u_camera_W - p_W);
   // Assets are not consistently wound or closed: light the side we look at.
   if (dot(n, to_eye) < 0.0) n = -n;
+  int material = int(normal_material.w * 65535.0 + 0.5);
+  vec4 emissive_specular = texelFetch(u_materials, ivec2(material, 0), 0);
+  vec4 albedo_shininess = texelFetch(u_albedo, pixel, 0);
+  float shininess = albedo_shininess.a * 255.0;
 
   vec3 irradiance = u_ambient_rgb;
   vec3 highlight = vec3(0.0);
@@ -111,15 +150,15 @@ void main() {
   if (sun_cos > 0.0 && u_sun_rgb != vec3(0.0)) {
     float lit = 1.0;
     if (u_shadows) {
-      vec4 s = u_shadow_from_world * vec4(v_position_W + n * u_shadow_offset_m, 1.0);
+      vec4 s = u_shadow_from_world * vec4(p_W + n * u_shadow_offset_m, 1.0);
       lit = texture(u_shadow_map, s.xyz);
     }
     irradiance += u_sun_rgb * (sun_cos * lit);
     highlight += u_sun_rgb * (lit * pow(max(dot(n, normalize(u_to_sun_W + to_eye)), 0.0),
-                                        u_shininess));
+                                        shininess));
   }
   for (int i = 0; i < u_lamp_count; ++i) {
-    vec3 to_lamp = u_lamp_position_range[i].xyz - v_position_W;
+    vec3 to_lamp = u_lamp_position_range[i].xyz - p_W;
     float range_m = u_lamp_position_range[i].w;
     float d2 = dot(to_lamp, to_lamp);
     if (d2 >= range_m * range_m) continue;  // exactly no light beyond the range
@@ -127,7 +166,7 @@ void main() {
     float lamp_cos = dot(n, l);
     if (lamp_cos <= 0.0) continue;
     float r2 = d2 / (range_m * range_m);
-    float window = (1.0 - r2 * r2);
+    float window = 1.0 - r2 * r2;
     float falloff = window * window / max(d2, 0.01);
     float cos_outer = u_lamp_axis_cos_outer[i].w;
     if (cos_outer > -1.5) {
@@ -136,36 +175,17 @@ void main() {
     }
     vec3 e = u_lamp_rgb_cos_inner[i].rgb * falloff;
     irradiance += e * lamp_cos;
-    highlight += e * pow(max(dot(n, normalize(l + to_eye)), 0.0), u_shininess);
+    highlight += e * pow(max(dot(n, normalize(l + to_eye)), 0.0), shininess);
   }
-  vec3 radiance = albedo * irradiance + u_specular * highlight + u_emissive_rgb;
-  o_rgb = vec4(SensorEncode(radiance), 1.0);
-  o_instance_id = v_instance_id;
-  o_depth_m = v_depth_m;
-}
-)";
+  vec3 albedo = albedo_shininess.rgb * albedo_shininess.rgb;
+  return albedo * irradiance + emissive_specular.w * highlight + emissive_specular.rgb;
 }
 
-std::string SkyVertex() {
-  return R"(#version 330 core
 void main() {
-  // One triangle covering the screen, at the far plane (NDC z = 1).
-  vec2 p = vec2(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID >> 1) * 4 - 1));
-  gl_Position = vec4(p, 1.0, 1.0);
-}
-)";
-}
-
-std::string SkyFragment() {
-  return std::string("#version 330 core\n") + kSensorGlsl + R"(
-layout(location = 0) out vec4 o_rgb;
-layout(location = 1) out uint o_instance_id;
-layout(location = 2) out float o_depth_m;
-uniform vec3 u_sky_rgb;
-void main() {
-  o_rgb = vec4(SensorEncode(u_sky_rgb), 1.0);
-  o_instance_id = 0u;
-  o_depth_m = 0.0;
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  bool sky = texelFetch(u_instance_ids, pixel, 0).r == 0u;
+  vec3 radiance = sky ? u_sky_rgb : Shade(pixel, texelFetch(u_depth_m, pixel, 0).r);
+  o_rgb = vec4(SensorEncode(radiance, uvec2(pixel)), 1.0);
 }
 )";
 }

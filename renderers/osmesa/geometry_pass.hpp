@@ -1,0 +1,29 @@
+// The camera's one geometry pass: every batch drawn once into the G-buffer (albedo,
+// instance id, depth_m, normal + material). Cheap per fragment on purpose; the
+// lighting runs afterwards once per pixel (see shader_sources.hpp for why).
+#pragma once
+
+#include <cstdint>
+
+#include <Eigen/Geometry>
+
+#include "renderers/common/camera_frame.hpp"
+#include "renderers/osmesa/gpu_scene.hpp"
+#include "vireloc/status.hpp"
+
+namespace vireloc::render {
+
+class GeometryPass {
+ public:
+  static Result<GeometryPass> Create();
+  // Draws into the bound geometry framebuffer (RenderTargets::BeginGeometry(true)).
+  void Draw(const GpuScene& scene, const PinholeModel& pinhole,
+            const Eigen::Isometry3d& X_WC) const;
+
+ private:
+  std::uint32_t program_ = 0;
+  int clip_from_world_ = -1, diffuse_rgb_ = -1, textured_ = -1, texture_ = -1,
+      material_code_ = -1, shininess_code_ = -1;
+};
+
+}  // namespace vireloc::render

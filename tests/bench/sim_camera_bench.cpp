@@ -1,0 +1,184 @@
+// Camera throughput: our OsmesaCamera (one MRT pass for RGB + ids + depth, sensor
+// model, readback of all three) against a bare OSMesa render loop of the same
+// triangles (minimal shader, same image size, glFinish), measured in the same run.
+// Prints medians as one JSON object per line on stdout; progress goes to stderr.
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "bench_util.hpp"
+#include "renderers/osmesa/osmesa_camera.hpp"
+#include "renderers/osmesa/raw_render_baseline.hpp"
+
+namespace {
+
+using namespace vireloc::render;
+
+constexpr int kRepeats = 41;
+constexpr int kViews = 8;  // the camera turns through these yaws while being timed
+constexpr double kPi = 3.14159265358979;
+
+// A deterministic value-noise photograph stand-in: blotches at several scales.
+Texture NoiseTexture(int size_px, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> byte(0, 255);
+  Texture texture;
+  texture.width_px = texture.height_px = size_px;
+  texture.rgb.resize(static_cast<std::size_t>(size_px) * size_px * 3);
+  const int cells = 16;
+  std::vector<int> lattice(cells * cells * 3);
+  for (int& value : lattice) value = byte(rng);
+  for (int y = 0; y < size_px; ++y) {
+    for (int x = 0; x < size_px; ++x) {
+      const int cx = x * cells / size_px, cy = y * cells / size_px;
+      for (int c = 0; c < 3; ++c) {
+        const int coarse = lattice[(cy * cells + cx) * 3 + c];
+        texture.rgb[(static_cast<std::size_t>(y) * size_px + x) * 3 + c] =
+            static_cast<std::uint8_t>((coarse * 3 + byte(rng)) / 4);
+      }
+    }
+  }
+  return texture;
+}
+
+void AddQuad(SceneGeometry& scene, const Eigen::Vector3f& corner, const Eigen::Vector3f& u,
+             const Eigen::Vector3f& v, float uv_scale, int material, std::uint32_t id) {
+  Mesh mesh;
+  mesh.positions_W = {corner, corner + u, corner + u + v, corner + v};
+  const Eigen::Vector3f n = u.cross(v).normalized();
+  mesh.normals_W = {n, n, n, n};
+  mesh.uvs = {{0, 0}, {uv_scale, 0}, {uv_scale, uv_scale}, {0, uv_scale}};
+  mesh.indices = {0, 1, 2, 0, 2, 3};
+  mesh.material = material;
+  mesh.instance_id = id;
+  scene.meshes.push_back(std::move(mesh));
+}
+
+void AddSphere(SceneGeometry& scene, const Eigen::Vector3f& centre, float radius_m, int rings,
+               int segments, int material, std::uint32_t id) {
+  Mesh mesh;
+  for (int r = 0; r <= rings; ++r) {
+    const float polar = static_cast<float>(kPi) * r / rings;
+    for (int s = 0; s <= segments; ++s) {
+      const float azimuth = 2.0f * static_cast<float>(kPi) * s / segments;
+      const Eigen::Vector3f n(std::sin(polar) * std::cos(azimuth),
+                              std::sin(polar) * std::sin(azimuth), std::cos(polar));
+      mesh.positions_W.push_back(centre + radius_m * n);
+      mesh.normals_W.push_back(n);
+      mesh.uvs.emplace_back(static_cast<float>(s) / segments, static_cast<float>(r) / rings);
+    }
+  }
+  for (int r = 0; r < rings; ++r) {
+    for (int s = 0; s < segments; ++s) {
+      const std::uint32_t a = r * (segments + 1) + s, b = a + 1;
+      const std::uint32_t c = a + segments + 1, d = c + 1;
+      mesh.indices.insert(mesh.indices.end(), {a, c, b, b, c, d});
+    }
+  }
+  mesh.material = material;
+  mesh.instance_id = id;
+  scene.meshes.push_back(std::move(mesh));
+}
+
+// An office-sized stand-in: a 25 x 20 x 3 m room with textured walls and floor and
+// ~420 textured round objects (~150k triangles), until the office scene loads.
+SceneGeometry SyntheticOffice() {
+  SceneGeometry scene;
+  for (std::uint32_t t = 0; t < 6; ++t) scene.textures.push_back(NoiseTexture(512, t + 1));
+  for (int m = 0; m < 12; ++m) {
+    Material material;
+    material.texture = m % 2 == 0 ? m / 2 : -1;
+    material.diffuse_rgb = Eigen::Vector3f(0.5f + 0.04f * m, 0.7f, 0.9f - 0.05f * m);
+    material.specular = m % 3 == 0 ? 0.3f : 0.0f;
+    scene.materials.push_back(material);
+  }
+  std::uint32_t id = 1;
+  AddQuad(scene, {-12.5f, -10, 0}, {25, 0, 0}, {0, 20, 0}, 8, 0, id++);    // floor
+  AddQuad(scene, {-12.5f, 10, 3}, {25, 0, 0}, {0, -20, 0}, 4, 1, id++);    // ceiling
+  AddQuad(scene, {-12.5f, -10, 0}, {25, 0, 0}, {0, 0, 3}, 4, 2, id++);     // walls
+  AddQuad(scene, {12.5f, 10, 0}, {-25, 0, 0}, {0, 0, 3}, 4, 4, id++);
+  AddQuad(scene, {-12.5f, 10, 0}, {0, -20, 0}, {0, 0, 3}, 4, 6, id++);
+  AddQuad(scene, {12.5f, -10, 0}, {0, 20, 0}, {0, 0, 3}, 4, 8, id++);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> x(-12.0f, 12.0f), y(-9.5f, 9.5f), r(0.15f, 0.45f);
+  while (scene.TriangleCount() < 150000) {
+    const float radius_m = r(rng);
+    Eigen::Vector3f centre(x(rng), y(rng), radius_m + 0.4f);
+    if (centre.head<2>().norm() < 1.5f) continue;  // keep the camera free
+    AddSphere(scene, centre, radius_m, 12, 15, static_cast<int>(id % 12), id);
+    ++id;
+  }
+  return scene;
+}
+
+Lighting DayWithLamps() {
+  Lighting lighting;  // defaults: ambient, shadowed sun, noise 1 level
+  for (int i = 0; i < 8; ++i) {
+    Lamp lamp;
+    lamp.position_W = Eigen::Vector3f(-10.0f + 2.8f * i, (i % 2) ? 4.0f : -4.0f, 2.9f);
+    lamp.kind = i % 2 ? LampKind::kSpot : LampKind::kPoint;
+    lamp.intensity = 2.0f;
+    lamp.range_m = 8.0f;
+    lighting.lamps.push_back(lamp);
+  }
+  return lighting;
+}
+
+Eigen::Isometry3d View(int index) {
+  const double yaw_rad = 2.0 * kPi * index / kViews;
+  Eigen::Matrix3d R_W_level;  // looking along world +x, z up; C is x right, y down
+  R_W_level << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  X_WC.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) * R_W_level;
+  X_WC.translation() = Eigen::Vector3d(0.0, 0.0, 1.2);
+  return X_WC;
+}
+
+}  // namespace
+
+int main() {
+  using vireloc::bench::MedianMs;
+  using vireloc::bench::PrintJson;
+  const SceneGeometry scene = SyntheticOffice();
+  const std::string scene_name = "synthetic_office";
+  PinholeModel pinhole;  // 640 x 480, fx = fy = 525
+  std::fprintf(stderr, "camera bench: %s, %zu triangles, %zu meshes\n", scene_name.c_str(),
+               scene.TriangleCount(), scene.meshes.size());
+
+  vireloc::Result<OsmesaCamera> camera = OsmesaCamera::Create(scene, pinhole);
+  if (!camera.ok()) {
+    std::fprintf(stderr, "camera bench: %s\n", camera.message().c_str());
+    return 1;
+  }
+  vireloc::Result<RawRenderBaseline> raw = RawRenderBaseline::Create(scene, pinhole);
+  if (!raw.ok()) {
+    std::fprintf(stderr, "camera bench: %s\n", raw.message().c_str());
+    return 1;
+  }
+  const Lighting lighting = DayWithLamps();
+  camera->Render(View(0), lighting, 0);  // draws the shadow map once (static sun)
+  raw->RenderOnce(View(0));
+
+  int frame = 0;
+  const double raw_ms = MedianMs(kRepeats, [&] { raw->RenderOnce(View(frame++ % kViews)); });
+  frame = 0;
+  const double camera_ms = MedianMs(kRepeats, [&] {
+    const CameraFrame f = camera->Render(View(frame % kViews), lighting, frame);
+    ++frame;
+  });
+  frame = 0;
+  const double ids_ms =
+      MedianMs(kRepeats, [&] { camera->RenderIdsAndDepth(View(frame++ % kViews)); });
+
+  const std::string extra = "\"scene\": \"" + scene_name + "\", \"triangles\": " +
+                            std::to_string(scene.TriangleCount()) + ", \"width_px\": " +
+                            std::to_string(pinhole.width_px) + ", \"height_px\": " +
+                            std::to_string(pinhole.height_px);
+  PrintJson("camera_fps", 1000.0 / camera_ms, extra + ", \"median_ms\": " + std::to_string(camera_ms));
+  PrintJson("osmesa_raw_fps", 1000.0 / raw_ms, extra + ", \"median_ms\": " + std::to_string(raw_ms));
+  PrintJson("camera_to_raw_ratio", raw_ms / camera_ms, "\"acceptance\": \">= 0.7\"");
+  PrintJson("camera_ids_depth_fps", 1000.0 / ids_ms, extra);
+  return 0;
+}

@@ -1,0 +1,308 @@
+// OsmesaCamera appearance: lighting levels, lamps that light only their range,
+// seeded sensor noise, textures, emissive materials and sun shadows, on a scene of
+// analytic quads built here.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "renderers/osmesa/osmesa_camera.hpp"
+#include "osmesa_test_scene.hpp"
+
+namespace vireloc::render {
+namespace {
+
+using testing::Quad;
+
+constexpr std::uint32_t kFloorId = 1, kWallId = 2, kPosterId = 3, kBlockId = 4;
+
+// A floor, a back wall, a textured poster on the wall and a block above the floor.
+std::vector<Quad> RoomQuads() {
+  return {
+      Quad{{0.0, 6.0, 0.0}, {8.0, 0.0, 0.0}, {0.0, -12.0, 0.0}, kFloorId},
+      Quad{{8.0, 6.0, 0.0}, {0.0, -12.0, 0.0}, {0.0, 0.0, 4.0}, kWallId},
+      // Corner bottom-left as seen from the camera (edge_u to the image right).
+      Quad{{7.99, 1.0, 0.8}, {0.0, -2.0, 0.0}, {0.0, 0.0, 2.0}, kPosterId},
+      Quad{{4.0, 2.5, 0.6}, {0.0, -1.0, 0.0}, {0.0, 0.0, 0.8}, kBlockId},
+  };
+}
+
+// A 4 x 4 grid of distinct colours: cell (row from top r, column c) has
+// red = 40 + 60 c, green = 40 + 60 r, blue = 200.
+Texture GridTexture() {
+  Texture texture;
+  texture.width_px = texture.height_px = 64;
+  texture.rgb.resize(64 * 64 * 3);
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      std::uint8_t* px = &texture.rgb[(y * 64 + x) * 3];
+      px[0] = static_cast<std::uint8_t>(40 + 60 * (x / 16));
+      px[1] = static_cast<std::uint8_t>(40 + 60 * (y / 16));
+      px[2] = 200;
+    }
+  }
+  return texture;
+}
+
+SceneGeometry RoomScene() {
+  SceneGeometry scene;
+  scene.textures = {GridTexture()};
+  Material poster = testing::Matte({1.0f, 1.0f, 1.0f});
+  poster.texture = 0;
+  scene.materials = {testing::Matte({0.6f, 0.6f, 0.6f}), testing::Matte({0.7f, 0.7f, 0.7f}),
+                     poster, testing::Matte({0.5f, 0.4f, 0.3f})};
+  const std::vector<Quad> quads = RoomQuads();
+  for (std::size_t i = 0; i < quads.size(); ++i) {
+    testing::AddQuad(scene, quads[i], static_cast<int>(i));
+  }
+  return scene;
+}
+
+OsmesaCamera MakeCamera(const SceneGeometry& scene) {
+  OsmesaCameraOptions options;
+  options.shadow_map_size_px = 1024;
+  Result<OsmesaCamera> camera = OsmesaCamera::Create(scene, testing::TestPinhole(), options);
+  INFO(camera.message());
+  REQUIRE(camera.ok());
+  return std::move(camera).value();
+}
+
+Eigen::Isometry3d RoomView() { return testing::LookAlongX({0.5, 0.0, 1.6}, 0.0, 0.15); }
+
+double MeanIntensity(const CameraFrame& frame) {
+  double sum = 0.0;
+  for (std::uint8_t value : frame.rgb) sum += value;
+  return sum / static_cast<double>(frame.rgb.size());
+}
+
+Lighting Day() {
+  Lighting lighting;  // ambient, shadowed sun, sky
+  lighting.noise_sigma = 0.0f;
+  return lighting;
+}
+
+Lighting Dark() {
+  Lighting lighting;
+  lighting.ambient_rgb = {0.02f, 0.02f, 0.02f};
+  lighting.sky_rgb = {0.01f, 0.01f, 0.02f};
+  lighting.sun_enabled = false;
+  lighting.noise_sigma = 0.0f;
+  return lighting;
+}
+
+TEST_CASE("dark lighting lowers the mean intensity versus day", "[osmesa]") {
+  OsmesaCamera camera = MakeCamera(RoomScene());
+  const double day = MeanIntensity(camera.Render(RoomView(), Day(), 1));
+  const double dark = MeanIntensity(camera.Render(RoomView(), Dark(), 1));
+  INFO("day " << day << ", dark " << dark);
+  CHECK(day > 60.0);
+  CHECK(dark < 0.5 * day);
+  // Exposure scales the signal too.
+  Lighting short_exposure = Day();
+  short_exposure.exposure = 0.25f;
+  CHECK(MeanIntensity(camera.Render(RoomView(), short_exposure, 1)) < 0.8 * day);
+}
+
+// World point seen at pixel (u, v) with z-depth `depth_m`.
+Eigen::Vector3d BackProject(const PinholeModel& pinhole, const Eigen::Isometry3d& X_WC, int u,
+                            int v, double depth_m) {
+  const Eigen::Vector3d p_C(depth_m * (u - pinhole.cx_px) / pinhole.fx_px,
+                            depth_m * (v - pinhole.cy_px) / pinhole.fy_px, depth_m);
+  return X_WC * p_C;
+}
+
+void CheckLampChangesOnlyItsRange(const Lamp& lamp_on) {
+  const PinholeModel pinhole = testing::TestPinhole();
+  OsmesaCamera camera = MakeCamera(RoomScene());
+  Lighting lighting = Dark();
+  lighting.ambient_rgb = {0.1f, 0.1f, 0.1f};
+  Lamp other = lamp_on;  // a second lamp stays on elsewhere, so sums must be exact
+  other.kind = LampKind::kPoint;
+  other.position_W = {5.0f, -3.5f, 1.0f};
+  other.range_m = 2.0f;
+  other.on = true;
+  Lamp switched = lamp_on;
+  switched.on = false;
+  lighting.lamps = {other, switched};
+  const CameraFrame off = camera.Render(RoomView(), lighting, 5);
+  lighting.lamps[1].on = true;
+  const CameraFrame on = camera.Render(RoomView(), lighting, 5);
+
+  std::size_t far_pixels = 0, far_changed = 0, near_changed = 0;
+  for (int v = 0; v < pinhole.height_px; ++v) {
+    for (int u = 0; u < pinhole.width_px; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * pinhole.width_px + u;
+      const bool changed = off.rgb[3 * i] != on.rgb[3 * i] ||
+                           off.rgb[3 * i + 1] != on.rgb[3 * i + 1] ||
+                           off.rgb[3 * i + 2] != on.rgb[3 * i + 2];
+      if (on.instance_ids[i] == kNoInstance) {
+        if (changed) ++far_changed;  // the sky is never lit
+        continue;
+      }
+      const double distance_m =
+          (BackProject(pinhole, RoomView(), u, v, on.depth_m[i]) -
+           lamp_on.position_W.cast<double>())
+              .norm();
+      if (distance_m > 1.02 * lamp_on.range_m) {
+        ++far_pixels;
+        if (changed) ++far_changed;
+      } else if (changed) {
+        ++near_changed;
+      }
+    }
+  }
+  INFO("far " << far_pixels << ", far changed " << far_changed << ", near changed "
+              << near_changed);
+  CHECK(far_pixels > 1000);
+  CHECK(far_changed == 0);
+  CHECK(near_changed > 300);
+}
+
+TEST_CASE("switching a point lamp on changes only pixels within its range", "[osmesa]") {
+  Lamp lamp;
+  lamp.kind = LampKind::kPoint;
+  lamp.position_W = {4.0f, 1.5f, 0.3f};
+  lamp.range_m = 1.5f;
+  lamp.intensity = 2.0f;
+  CheckLampChangesOnlyItsRange(lamp);
+}
+
+TEST_CASE("a spot lamp lights its cone and nothing outside its range", "[osmesa]") {
+  Lamp lamp;
+  lamp.kind = LampKind::kSpot;
+  lamp.position_W = {3.0f, -1.0f, 2.5f};
+  lamp.direction_W = {0.0f, 0.0f, -1.0f};
+  lamp.cone_half_angle_rad = 0.5f;
+  lamp.range_m = 3.0f;
+  lamp.intensity = 3.0f;
+  CheckLampChangesOnlyItsRange(lamp);
+
+  // The floor right below the spot is lit, the floor beside the cone is not.
+  const PinholeModel pinhole = testing::TestPinhole();
+  OsmesaCamera camera = MakeCamera(RoomScene());
+  Lighting lighting = Dark();
+  const CameraFrame off = camera.Render(RoomView(), lighting, 0);
+  lighting.lamps = {lamp};
+  const CameraFrame on = camera.Render(RoomView(), lighting, 0);
+  const auto pixel_of = [&](const Eigen::Vector3d& p_W) {
+    const Eigen::Vector2d uv = testing::Project(pinhole, RoomView(), p_W);
+    return static_cast<std::size_t>(std::lround(uv.y())) * pinhole.width_px +
+           static_cast<std::size_t>(std::lround(uv.x()));
+  };
+  const std::size_t below = pixel_of({3.0, -1.0, 0.0});
+  const std::size_t beside = pixel_of({3.0, 1.0, 0.0});  // 2 m off axis: 39 deg > 29 deg
+  REQUIRE(on.instance_ids[below] == kFloorId);
+  REQUIRE(on.instance_ids[beside] == kFloorId);
+  CHECK(on.rgb[3 * below] > off.rgb[3 * below] + 50);
+  CHECK(on.rgb[3 * beside] == off.rgb[3 * beside]);
+}
+
+TEST_CASE("the same seed gives identical images, another seed different noise", "[osmesa]") {
+  OsmesaCamera camera = MakeCamera(RoomScene());
+  Lighting lighting = Day();
+  lighting.noise_sigma = 2.0f;
+  const CameraFrame a = camera.Render(RoomView(), lighting, 42);
+  const CameraFrame b = camera.Render(RoomView(), lighting, 42);
+  const CameraFrame c = camera.Render(RoomView(), lighting, 43);
+  lighting.noise_sigma = 0.0f;
+  const CameraFrame clean = camera.Render(RoomView(), lighting, 42);
+  CHECK(a.rgb == b.rgb);
+  std::size_t differ = 0, unclamped = 0;
+  double sum_noise = 0.0, sum_noise2 = 0.0;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) {
+    differ += a.rgb[i] != c.rgb[i];
+    if (clean.rgb[i] > 10 && clean.rgb[i] < 245) {  // away from the clamp
+      const double noise = double(a.rgb[i]) - clean.rgb[i];
+      sum_noise += noise;
+      sum_noise2 += noise * noise;
+      ++unclamped;
+    }
+  }
+  CHECK(differ > a.rgb.size() / 2);
+  // The noise has the requested spread (sigma 2 levels, plus rounding) and no bias
+  // beyond what rounding the clean image leaves (< 0.5 level) on flat surfaces.
+  REQUIRE(unclamped > a.rgb.size() / 2);
+  const double n = static_cast<double>(unclamped);
+  INFO("noise mean " << sum_noise / n << ", rms " << std::sqrt(sum_noise2 / n));
+  CHECK(std::abs(sum_noise / n) < 0.5);
+  CHECK(std::sqrt(sum_noise2 / n) == Approx(2.0).margin(0.3));
+  // Noise never touches ids or depth.
+  CHECK(a.instance_ids == c.instance_ids);
+  CHECK(a.depth_m == c.depth_m);
+}
+
+// Expected 8-bit output for an sRGB texel under ambient 1 (albedo = texel), with the
+// camera's gamma 2.2 tone curve.
+double ExpectedFromTexel(int srgb) {
+  const double s = srgb / 255.0;
+  const double linear = s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
+  return 255.0 * std::pow(linear, 1.0 / 2.2);
+}
+
+TEST_CASE("a textured quad shows its texture, upright and unmirrored", "[osmesa]") {
+  const PinholeModel pinhole = testing::TestPinhole();
+  OsmesaCamera camera = MakeCamera(RoomScene());
+  const CameraFrame frame = camera.Render(RoomView(), testing::FlatLighting(), 0);
+  const Quad poster = RoomQuads()[2];
+  int checked = 0;
+  for (int row = 0; row < 4; ++row) {
+    for (int column = 0; column < 4; ++column) {
+      // Cell centre in uv (v up from the bottom row, texture row 0 at the top).
+      const double s = (column + 0.5) / 4.0, t = 1.0 - (row + 0.5) / 4.0;
+      const Eigen::Vector3d p_W = poster.corner_W + s * poster.edge_u_W + t * poster.edge_v_W;
+      const Eigen::Vector2d uv = testing::Project(pinhole, RoomView(), p_W);
+      const std::size_t i = static_cast<std::size_t>(std::lround(uv.y())) * pinhole.width_px +
+                            static_cast<std::size_t>(std::lround(uv.x()));
+      INFO("cell row " << row << " column " << column);
+      REQUIRE(frame.instance_ids[i] == kPosterId);
+      CHECK(std::abs(frame.rgb[3 * i] - ExpectedFromTexel(40 + 60 * column)) <= 3.0);
+      CHECK(std::abs(frame.rgb[3 * i + 1] - ExpectedFromTexel(40 + 60 * row)) <= 3.0);
+      CHECK(std::abs(frame.rgb[3 * i + 2] - ExpectedFromTexel(200)) <= 3.0);
+      ++checked;
+    }
+  }
+  CHECK(checked == 16);
+}
+
+TEST_CASE("emissive materials glow in the dark", "[osmesa]") {
+  SceneGeometry scene = RoomScene();
+  scene.materials[3].emissive_rgb = {1.0f, 0.2f, 0.0f};
+  OsmesaCamera camera = MakeCamera(scene);
+  const PinholeModel pinhole = testing::TestPinhole();
+  const CameraFrame frame = camera.Render(RoomView(), Dark(), 0);
+  const Quad block = RoomQuads()[3];
+  const Eigen::Vector2d uv = testing::Project(
+      pinhole, RoomView(), block.corner_W + 0.5 * (block.edge_u_W + block.edge_v_W));
+  const std::size_t i = static_cast<std::size_t>(std::lround(uv.y())) * pinhole.width_px +
+                        static_cast<std::size_t>(std::lround(uv.x()));
+  REQUIRE(frame.instance_ids[i] == kBlockId);
+  CHECK(frame.rgb[3 * i] >= 250);
+  CHECK(frame.rgb[3 * i + 2] < 60);
+}
+
+TEST_CASE("the sun casts the block's shadow on the floor", "[osmesa]") {
+  const PinholeModel pinhole = testing::TestPinhole();
+  OsmesaCamera camera = MakeCamera(RoomScene());
+  // The block is the vertical quad x = 4, y in [1.5, 2.5], z in [0.6, 1.4]. With the
+  // sun travelling along (0.6, 0, -0.8), its middle (z = 1) shadows the floor at
+  // x = 4 + 0.75 * 1.0.
+  Lighting lighting = Day();
+  lighting.sun_direction_W = Eigen::Vector3f(0.6f, 0.0f, -0.8f);
+  const CameraFrame shadowed = camera.Render(RoomView(), lighting, 0);
+  lighting.sun_shadows = false;
+  const CameraFrame unshadowed = camera.Render(RoomView(), lighting, 0);
+  const auto pixel_of = [&](const Eigen::Vector3d& p_W) {
+    const Eigen::Vector2d uv = testing::Project(pinhole, RoomView(), p_W);
+    return static_cast<std::size_t>(std::lround(uv.y())) * pinhole.width_px +
+           static_cast<std::size_t>(std::lround(uv.x()));
+  };
+  const std::size_t in_shadow = pixel_of({4.75, 2.0, 0.0});
+  const std::size_t in_sun = pixel_of({4.0, -1.0, 0.0});
+  REQUIRE(shadowed.instance_ids[in_shadow] == kFloorId);
+  REQUIRE(shadowed.instance_ids[in_sun] == kFloorId);
+  CHECK(shadowed.rgb[3 * in_shadow] + 30 < unshadowed.rgb[3 * in_shadow]);
+  // No shadow acne: open floor renders the same with and without shadow mapping.
+  CHECK(shadowed.rgb[3 * in_sun] == unshadowed.rgb[3 * in_sun]);
+}
+
+}  // namespace
+}  // namespace vireloc::render
