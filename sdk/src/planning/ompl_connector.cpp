@@ -113,6 +113,27 @@ bool PolylineSafe(const InflationLayer& layer, const std::vector<Eigen::Vector2d
   return !points.empty();
 }
 
+// Greedy visibility pass: from each kept vertex jump to the farthest later vertex in
+// straight sight. Removes the zig-zags sampling planners leave in transit paths.
+std::vector<Eigen::Vector2d> PullString(const InflationLayer& layer,
+                                        const std::vector<Eigen::Vector2d>& points) {
+  if (points.size() < 3) return points;
+  std::vector<Eigen::Vector2d> pulled = {points.front()};
+  std::size_t i = 0;
+  while (i + 1 < points.size()) {
+    std::size_t next = i + 1;
+    for (std::size_t j = points.size() - 1; j > i + 1; --j) {
+      if (layer.SegmentSafe(points[i], points[j])) {
+        next = j;
+        break;
+      }
+    }
+    pulled.push_back(points[next]);
+    i = next;
+  }
+  return pulled;
+}
+
 // OMPL planners call the condition once per iteration: counting calls makes the budget
 // deterministic, unlike wall time.
 ob::PlannerTerminationCondition IterationBudget(int iterations) {
@@ -190,11 +211,16 @@ Result<std::vector<Eigen::Vector2d>> PlanConnection(const InflationLayer& layer,
   }
   og::PathSimplifier simplifier(si, pdef->getGoal(),
                                 request.kind == ConnectionKind::kOptimal ? objective : nullptr);
-  simplifier.reduceVertices(path, 100, 30);
-  simplifier.shortcutPath(path, 100, 30);
+  // Fixed step counts: bounded and seed-deterministic.
+  simplifier.reduceVertices(path, 200, 50);
+  simplifier.shortcutPath(path, 200, 50);
   std::vector<Eigen::Vector2d> shortcut = ToPolyline(path);
-  simplifier.smoothBSpline(path, 3);
-  std::vector<Eigen::Vector2d> smooth = ToPolyline(path);
+  if (request.kind == ConnectionKind::kTransit) shortcut = PullString(layer, shortcut);
+  std::vector<Eigen::Vector2d> smooth = shortcut;
+  if (request.kind == ConnectionKind::kOptimal) {
+    simplifier.smoothBSpline(path, 3);
+    smooth = ToPolyline(path);
+  }
   // The spline only keeps changes OMPL found valid; re-check on the fine grid anyway
   // and fall back to the less processed path if needed.
   for (auto* candidate : {&smooth, &shortcut, &raw}) {
