@@ -110,5 +110,11 @@ lanes:
   - {name: main_road, points_m: [[-75, 0], [75, 0]], width_m: 7, material: asphalt}
   - {name: west_road, points_m: [[-40, -75], [-40, 75]], width_m: 6, material: asphalt}
   - {name: east_road, points_m: [[35, -75], [35, 75]], width_m: 6, material: asphalt}
-  - {name: lot_north, points_m: [[-30, 9.92], [26, 9.92]], width_m: 4}
-  - {name: lot_south, points_m: [[-30, -9.92], [26, -9.92]], width_m: 4}
+  - {name: parking_1, points_m: [[-32, 16], [-1, 16]], width_m: 6, material: asphalt}
+  - {name: parking_aisle_1, points_m: [[-32, 11.5], [-1, 11.5]], width_m: 4, material: asphalt}
+  - {name: parking_2, points_m: [[-6, -16], [27, -16]], width_m: 6, material: asphalt}
+  - {name: parking_aisle_2, points_m: [[-6, -11.5], [27, -11.5]], width_m: 4, material: asphalt}
+  - {name: parking_3, points_m: [[45, 15], [69, 15]], width_m: 6, material: asphalt}
+  - {name: parking_aisle_3, points_m: [[45, 10.5], [69, 10.5]], width_m: 4, material: asphalt}
+  - {name: parking_4, points_m: [[-72, -18], [-47, -18]], width_m: 6, material: asphalt}
+  - {name: parking_aisle_4, points_m: [[-72, -13.5], [-47, -13.5]], width_m: 4, material: asphalt}

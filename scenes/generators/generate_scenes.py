@@ -370,9 +370,15 @@ def park():
             s.add("posters", name=s.unique_name("billboard"),
                   center_m=[x + k * w / 4, face_y + (-0.02 if y > 0 else 0.02), hgt * 0.55],
                   facing_deg=facing, size_m=[6.0, 3.75], material=rng.choice(photos))
-    # Parking lots in front of the buildings.
+    # Parking lots in front of the buildings: an asphalt strip under each row of cars,
+    # its centre line a lane for the planner.
     for x_start, x_end, row_y, yaw in ((-30.0, -2.0, 16.0, -90.0), (-4.0, 26.0, -16.0, 90.0),
                                        (47.0, 68.0, 15.0, -90.0), (-70.0, -48.0, -18.0, 90.0)):
+        aisle_y = row_y - 4.5 if row_y > 0 else row_y + 4.5
+        s.add("lanes", name=s.unique_name("parking"), points_m=[[x_start - 2, row_y], [x_end + 1, row_y]],
+              width_m=6.0, material="asphalt")
+        s.add("lanes", name=s.unique_name("parking_aisle"),
+              points_m=[[x_start - 2, aisle_y], [x_end + 1, aisle_y]], width_m=4.0, material="asphalt")
         x = x_start
         while x < x_end:
             if rng.random() < 0.7:
@@ -397,8 +403,6 @@ def park():
         s.add("lamps", name=s.unique_name("street_lamp"), position_m=[float(x), -4.0, 7.2],
               intensity=25.0, range_m=22.0, group="street", fixture=False,
               color_rgb=[1.0, 0.85, 0.6])
-    for name, x in (("lot_north", 16.0), ("lot_south", -16.0)):
-        s.add("lanes", name=name, points_m=[[-30.0, x * 0.62], [26.0, x * 0.62]], width_m=4.0)
     return s
 
 

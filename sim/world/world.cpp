@@ -72,6 +72,18 @@ bool World::OnFloor(double x_m, double y_m) const {
 }
 
 const Bounds2d& World::bounds() const { return state_->free_space.bounds(); }
+
+std::optional<Eigen::Vector2d> World::SampleFreePoint(std::mt19937_64& rng, double radius_m,
+                                                      int max_tries) const {
+  const Bounds2d& box = bounds();
+  std::uniform_real_distribution<double> x_m(box.min_m.x(), box.max_m.x());
+  std::uniform_real_distribution<double> y_m(box.min_m.y(), box.max_m.y());
+  for (int i = 0; i < max_tries; ++i) {
+    const Eigen::Vector2d p(x_m(rng), y_m(rng));
+    if (IsFree(p.x(), p.y(), radius_m)) return p;
+  }
+  return std::nullopt;
+}
 const std::vector<Lane>& World::lanes() const { return state_->description.lanes; }
 const std::vector<AssetCredit>& World::credits() const { return state_->assembled.credits; }
 

@@ -12,6 +12,8 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -90,6 +92,10 @@ class World {
   bool OnFloor(double x_m, double y_m) const;
   // The axis-aligned box around the floor areas, in W.
   const Bounds2d& bounds() const;
+  // A uniformly random point p_W with IsFree(p, radius_m), drawn from the caller's
+  // generator (kidnap spots, random starts); nullopt after max_tries misses.
+  std::optional<Eigen::Vector2d> SampleFreePoint(std::mt19937_64& rng, double radius_m,
+                                                 int max_tries = 10000) const;
 
   const std::vector<Lane>& lanes() const;
   const std::vector<AssetCredit>& credits() const;

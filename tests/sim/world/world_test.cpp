@@ -169,3 +169,17 @@ TEST_CASE("repeated models share one loaded asset and its materials") {
   CHECK_FALSE(chair_materials[0].empty());
   CHECK(chair_materials[0] == chair_materials[1]);
 }
+
+TEST_CASE("free points are drawn from the caller's generator and are free") {
+  const World world = SmallWorld();
+  std::mt19937_64 a(7), b(7);
+  for (int i = 0; i < 50; ++i) {
+    const auto p = world.SampleFreePoint(a, 0.3);
+    const auto q = world.SampleFreePoint(b, 0.3);
+    REQUIRE(p.has_value());
+    CHECK(world.IsFree(p->x(), p->y(), 0.3));
+    CHECK(*p == *q);
+  }
+  // A robot wider than the room never fits.
+  CHECK_FALSE(world.SampleFreePoint(a, 6.0, 200).has_value());
+}
