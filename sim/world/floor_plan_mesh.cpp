@@ -30,6 +30,17 @@ std::array<Eigen::Vector2d, 4> FootprintCorners(const OrientedBox& box) {
           box.center_m - hx + hy};
 }
 
+void AddTop(render::Mesh& mesh, const OrientedBox& box, double tile_m) {
+  const auto corners = FootprintCorners(box);
+  std::array<Eigen::Vector3d, 4> top;
+  std::array<Eigen::Vector2d, 4> uv;
+  for (int i = 0; i < 4; ++i) {
+    top[i] = Eigen::Vector3d(corners[i].x(), corners[i].y(), box.z_max_m());
+    uv[i] = corners[i] / tile_m;
+  }
+  AddQuad(mesh, top, uv, Eigen::Vector3d::UnitZ());
+}
+
 void AddBox(render::Mesh& mesh, const OrientedBox& box, double tile_m, bool with_top) {
   const auto corners = FootprintCorners(box);
   const double z0 = box.z_min_m, z1 = box.z_max_m();
@@ -48,14 +59,7 @@ void AddBox(render::Mesh& mesh, const OrientedBox& box, double tile_m, bool with
             normal);
     perimeter_m += length_m;
   }
-  if (!with_top) return;
-  std::array<Eigen::Vector3d, 4> top;
-  std::array<Eigen::Vector2d, 4> uv;
-  for (int i = 0; i < 4; ++i) {
-    top[i] = Eigen::Vector3d(corners[i].x(), corners[i].y(), z1);
-    uv[i] = corners[i] / tile_m;
-  }
-  AddQuad(mesh, top, uv, Eigen::Vector3d::UnitZ());
+  if (with_top) AddTop(mesh, box, tile_m);
 }
 
 bool PointInTriangle(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
@@ -105,6 +109,12 @@ OrientedBox BlockBox(const Block& block) {
   box.yaw_rad = block.yaw_deg * kPi / 180.0;
   box.size_m = block.size_m;
   return box;
+}
+
+render::Mesh BoxTopMesh(const OrientedBox& box, double tile_m) {
+  render::Mesh mesh;
+  AddTop(mesh, box, tile_m);
+  return mesh;
 }
 
 render::Mesh BoxesMesh(const std::vector<OrientedBox>& boxes, double tile_m, bool with_top) {

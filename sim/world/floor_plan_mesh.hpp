@@ -22,6 +22,8 @@ OrientedBox BlockBox(const Block& block);
 // Five faces (no bottom) of each box, outward normals, appended to one mesh.
 // material and instance_id are left for the caller.
 render::Mesh BoxesMesh(const std::vector<OrientedBox>& boxes, double tile_m, bool with_top);
+// Only the top face of a box (a roof in its own material).
+render::Mesh BoxTopMesh(const OrientedBox& box, double tile_m);
 
 // A horizontal polygon at z_m, facing up (floors) or down (ceilings). Triangulated by
 // ear clipping; fails (empty mesh) only for degenerate polygons.

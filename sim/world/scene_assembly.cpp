@@ -141,19 +141,7 @@ class SceneAssembler {
       if (Status s = AddGenerated(std::move(sides), block.material, block.name, label); !s.ok()) return s;
       if (block.roof_material != block.material) {
         // The roof shares the block's instance id: it is the same thing to a detector.
-        OrientedBox roof = box;
-        roof.z_min_m = box.z_max_m() - 0.01;
-        roof.size_m.z() = 0.01;
-        render::Mesh top;
-        auto corners = BoxesMesh({roof}, TileOf(block.roof_material), true);
-        // Keep only the top face (the last quad of the box mesh).
-        const std::size_t first_vertex = corners.positions_W.size() - 4;
-        for (std::size_t v = first_vertex; v < corners.positions_W.size(); ++v) {
-          top.positions_W.push_back(corners.positions_W[v]);
-          top.normals_W.push_back(corners.normals_W[v]);
-          top.uvs.push_back(corners.uvs[v]);
-        }
-        top.indices = {0, 1, 2, 0, 2, 3};
+        render::Mesh top = BoxTopMesh(box, TileOf(block.roof_material));
         auto roof_material = SurfaceMaterialIndex(block.roof_material);
         if (!roof_material) return roof_material.status();
         top.material = *roof_material;
