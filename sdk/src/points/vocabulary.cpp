@@ -16,34 +16,46 @@ struct Vocabulary::Impl {
 namespace {
 
 // Descends the tree for every descriptor; writes its word and (when wanted) the node
-// it passed at `group_depth` (or its leaf, when the leaf is shallower).
+// it passed at `group_depth` (or its leaf, when the leaf is shallower). The descent
+// runs level by level over all descriptors rather than one descriptor at a time:
+// the tree (~4 MB) does not fit in cache, and independent descriptors let the CPU
+// overlap their cache misses, helped by prefetching a few descriptors ahead.
 VIRELOC_POPCNT_CLONES
 void DescendAll(const internal::TreeView& tree, const OrbDescriptor* descriptors,
                 std::size_t count, std::uint32_t group_depth, std::uint32_t* words,
                 std::uint32_t* group_nodes) {
-  for (std::size_t i = 0; i < count; ++i) {
-    const OrbDescriptor& d = descriptors[i];
-    std::uint32_t node = 0;
-    std::uint32_t depth = 0;
-    std::uint32_t group = 0;
-    while (tree.first_child[node] != 0) {
-      const std::uint32_t first = tree.first_child[node];
-      const std::uint32_t end = first + tree.child_count[node];
+  constexpr std::size_t kAhead = 8;
+  std::vector<std::uint32_t> node(count, 0);
+  std::vector<std::uint32_t> group(count, 0);
+  for (std::uint32_t depth = 1; depth <= tree.levels; ++depth) {
+    for (std::size_t i = 0; i < count; ++i) {
+      if (i + 2 * kAhead < count) __builtin_prefetch(&tree.first_child[node[i + 2 * kAhead]]);
+      if (i + kAhead < count) {
+        __builtin_prefetch(&tree.descriptors[tree.first_child[node[i + kAhead]]]);
+        __builtin_prefetch(&tree.descriptors[tree.first_child[node[i + kAhead]]] + 2);
+        __builtin_prefetch(&tree.descriptors[tree.first_child[node[i + kAhead]]] + 4);
+        __builtin_prefetch(&tree.descriptors[tree.first_child[node[i + kAhead]]] + 6);
+        __builtin_prefetch(&tree.descriptors[tree.first_child[node[i + kAhead]]] + 8);
+      }
+      const std::uint32_t first = tree.first_child[node[i]];
+      if (first == 0) continue;  // reached a leaf above depth L
+      const std::uint32_t end = first + tree.child_count[node[i]];
+      const OrbDescriptor& d = descriptors[i];
       std::uint32_t best = first;
       int best_distance = internal::HammingDistance(d, tree.descriptors[first]);
       for (std::uint32_t c = first + 1; c < end; ++c) {
         const int distance = internal::HammingDistance(d, tree.descriptors[c]);
-        if (distance < best_distance) {
-          best_distance = distance;
-          best = c;
-        }
+        const bool closer = distance < best_distance;  // first wins ties
+        best_distance = closer ? distance : best_distance;
+        best = closer ? c : best;
       }
-      node = best;
-      ++depth;
-      if (depth <= group_depth) group = node;
+      node[i] = best;
+      if (depth <= group_depth) group[i] = best;
     }
-    words[i] = tree.word_of_node[node];
-    if (group_nodes) group_nodes[i] = group;
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    words[i] = tree.word_of_node[node[i]];
+    if (group_nodes) group_nodes[i] = group[i];
   }
 }
 

@@ -40,10 +40,10 @@ Status CheckNodes(const TreeView& view, const std::string& what) {
     const std::uint32_t first = view.first_child[i];
     const std::uint32_t count = view.child_count[i];
     const std::uint32_t word = view.word_of_node[i];
-    const std::string where = what + ": node " + std::to_string(i) + ": ";
+    auto where = [&] { return what + ": node " + std::to_string(i) + ": "; };
     if (first == 0) {
       if (count != 0 || word >= view.word_count) {
-        return Status::Error(where + "leaf with child_count " + std::to_string(count) +
+        return Status::Error(where() + "leaf with child_count " + std::to_string(count) +
                              " and word " + std::to_string(word) +
                              ": a leaf needs no children and a word < " +
                              std::to_string(view.word_count) + " (corrupted tree)");
@@ -52,7 +52,7 @@ Status CheckNodes(const TreeView& view, const std::string& what) {
     }
     if (first <= i || count == 0 || count > view.branching ||
         std::uint64_t{first} + count > view.node_count || word != kNoWord) {
-      return Status::Error(where + "children [" + std::to_string(first) + ", +" +
+      return Status::Error(where() + "children [" + std::to_string(first) + ", +" +
                            std::to_string(count) +
                            ") must follow the node, number 1..k and lie inside the tree "
                            "(corrupted tree)");
