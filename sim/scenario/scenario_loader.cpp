@@ -1,5 +1,6 @@
 #include "sim/scenario/scenario_loader.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -34,25 +35,44 @@ Eigen::Vector2d ReadPoint2(const YAML::Node& node, const std::string& file, cons
   return {ReadNumber(node[0], file, key_path + "[0]"), ReadNumber(node[1], file, key_path + "[1]")};
 }
 
+// `lighting: dark` or `lighting: {preset: dark, exposure: 2, sun_elevation_deg: 30,
+// sun_azimuth_deg: 90, ambient: 0.1, lamps: {aisle: true}}`. Ranges and lamp groups
+// are checked against the scene by the world (World::CheckLighting) when the run starts.
 LightingSpec ReadLighting(StrictMap& parent, const std::string& key) {
   LightingSpec lighting;
   if (!parent.Has(key)) return lighting;
   const YAML::Node node = parent.Child(key);
+  const auto preset = [](StrictMap& map, const std::string& preset_key) {
+    const std::string name = map.Choice(preset_key, kLightingPresets, "day");
+    return LightingPresetFromName(name).value();
+  };
   if (node.IsScalar()) {
-    lighting.preset = parent.Choice(key, kLightingPresets, "day");
+    lighting.preset = preset(parent, key);
     return lighting;
   }
   StrictMap map(node, parent.file(), parent.KeyPath(key));
-  lighting.preset = map.Choice("preset", kLightingPresets, "day");
-  const auto read_positive = [&map](const char* name, std::optional<double>* out) {
+  lighting.preset = preset(map, "preset");
+  const auto read = [&map](const char* name, double low, double high, std::optional<double>* out) {
     if (!map.Has(name)) return;
     const double value = map.RequiredNumber(name);
-    map.Check(value >= 0.0 && value <= 100.0, name, "must be in [0, 100]");
+    char rule[64];
+    std::snprintf(rule, sizeof(rule), "must be in [%g, %g]", low, high);
+    map.Check(value >= low && value <= high, name, rule);
     *out = value;
   };
-  read_positive("exposure", &lighting.exposure);
-  read_positive("gain", &lighting.gain);
-  read_positive("sun_intensity", &lighting.sun_intensity);
+  read("sun_elevation_deg", -90.0, 90.0, &lighting.sun_elevation_deg);
+  read("sun_azimuth_deg", -360.0, 360.0, &lighting.sun_azimuth_deg);
+  read("ambient", 0.0, 2.0, &lighting.ambient);
+  read("exposure", 1e-6, 16.0, &lighting.exposure);
+  if (map.Has("lamps")) {
+    StrictMap lamps = map.ChildMap("lamps");
+    for (const auto& entry : map.Child("lamps")) {
+      bool on = false;
+      lamps.OptionalBool(entry.first.Scalar(), &on);
+      lighting.lamp_groups[entry.first.Scalar()] = on;
+    }
+    lamps.RejectUnknownKeys();
+  }
   map.RejectUnknownKeys();
   return lighting;
 }
@@ -241,6 +261,9 @@ ScenarioSpec ReadScenario(const YAML::Node& root_node, const std::string& file) 
                                           : FeatureMode::kBoth;
   root.OptionalInt("top_k", &spec.top_k);
   root.Check(spec.top_k >= 1 && spec.top_k <= 100, "top_k", "must be in [1, 100]");
+  root.OptionalNumber("object_trust_score", &spec.object_trust_score);
+  root.Check(spec.object_trust_score >= 0.0 && spec.object_trust_score <= 1.0, "object_trust_score",
+             "must be in [0, 1]");
   spec.primary_localizer = ReadLocalizer(root);
   spec.mapping = ReadMapping(root, base_dir);
   spec.relocalization = ReadRelocalization(root);

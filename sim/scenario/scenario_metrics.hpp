@@ -44,6 +44,7 @@ struct AttemptRecord {
   double time_s = 0;          // TUM timestamp
   Pose X_WB_true = Pose::Identity();
   int guesses = 0;            // guesses the add-on returned (<= top_k)
+  std::optional<Pose> X_WB_top_guess;  // the add-on's first guess, if any
   PoseError top_guess;        // error of the add-on's first guess
   PoseError best_of_top_k;    // smallest position error among the top-K guesses
   PoseError top_point_guess;  // per pipeline (both mode records both; others one)

@@ -1,7 +1,7 @@
 // The contents of a scenario file (scenarios/*.yaml) as plain structs: what to map,
 // how to kidnap the robot, what to measure and which thresholds must hold.
 // Filled by LoadScenario (scenario_loader.hpp); the runner reads it. Nothing here touches
-// YAML, the world or the SDK. The schema itself is documented in docs/scenarios.md.
+// YAML or the SDK; lighting uses the world's LightingSpec. The schema itself is documented in docs/scenarios.md.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +10,8 @@
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "sim/world/lighting_presets.hpp"  // LightingSpec: preset + overrides
 
 namespace vireloc::sim {
 
@@ -25,14 +27,6 @@ struct PrimaryLocalizerSpec {
   double search_window_deg = 30.0;   // half-size of the angular search window
   double min_score = 0.55;           // acceptance threshold of the match score, in [0, 1]
   double grid_resolution_m = 0.05;   // occupancy grid cell size (2d)
-};
-
-// A lighting state: one of the world's presets, optionally scaled.
-struct LightingSpec {
-  std::string preset = "day";  // day | evening | night_lamps | dark
-  std::optional<double> exposure;
-  std::optional<double> gain;
-  std::optional<double> sun_intensity;
 };
 
 // The mapping path: either explicit waypoints or a mapping planner's output.
@@ -100,6 +94,9 @@ struct ScenarioSpec {
   std::uint64_t seed = 1;
   FeatureMode features = FeatureMode::kPoints;
   int top_k = 5;               // guesses handed to the primary localizer
+  // `both`: object guesses with an IoU score (mean 1 - IoU) at most this go first
+  // (guess_merge.hpp).
+  double object_trust_score = 0.5;
   PrimaryLocalizerSpec primary_localizer;
   MappingSpec mapping;
   RelocalizationSpec relocalization;

@@ -45,7 +45,7 @@ mapping:
 relocalization:
   offset_m: 2.4
   attempts: 12
-  lighting: {preset: dark, exposure: 0.5}
+  lighting: {preset: dark, exposure: 0.5, lamps: {aisle: true}}
   scene_changes: [{label: car, fraction: 0.5, action: move, move_m: [1, 0]}]
 detector: {box_noise_px: 3, miss_rate: 0.1}
 thresholds:
@@ -79,8 +79,9 @@ TEST_CASE("a valid scenario loads with every field", "[scenario]") {
   REQUIRE(spec->relocalization.offset_m.has_value());
   CHECK(*spec->relocalization.offset_m == 2.4);
   CHECK(spec->relocalization.attempts == 12);
-  CHECK(spec->relocalization.lighting.preset == "dark");
+  CHECK(spec->relocalization.lighting.preset == LightingPreset::kDark);
   CHECK(spec->relocalization.lighting.exposure == 0.5);
+  CHECK(spec->relocalization.lighting.lamp_groups.at("aisle"));
   REQUIRE(spec->relocalization.scene_changes.size() == 1);
   CHECK(spec->relocalization.scene_changes[0].action == SceneChange::Action::kMove);
   CHECK(spec->detector.miss_rate == 0.1);
@@ -157,7 +158,7 @@ TEST_CASE("--set overrides are applied and validated like file values", "[scenar
   REQUIRE(spec.ok());
   CHECK(*spec->relocalization.offset_m == 0.8);
   CHECK(spec->seed == 9);
-  CHECK(spec->relocalization.lighting.preset == "day");
+  CHECK(spec->relocalization.lighting.preset == LightingPreset::kDay);
   spec = Parse(dir, kValid, {{"mapping.speed", "1"}});
   REQUIRE_FALSE(spec.ok());
   CHECK_THAT(spec.message(), Catch::Contains("mapping.speed = 1: unknown key"));

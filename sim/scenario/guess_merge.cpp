@@ -1,0 +1,58 @@
+#include "sim/scenario/guess_merge.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vireloc::sim {
+namespace {
+
+constexpr double kDuplicateDistanceM = 0.3;
+constexpr double kDuplicateAngleRad = 5.0 * M_PI / 180.0;
+
+bool SamePlace(const RankedGuess& a, const RankedGuess& b) {
+  return (a.X_WB.translation() - b.X_WB.translation()).norm() < kDuplicateDistanceM &&
+         AngleBetween(a.X_WB, b.X_WB) < kDuplicateAngleRad;
+}
+
+}  // namespace
+
+std::vector<RankedGuess> SortPointGuesses(std::vector<RankedGuess> guesses) {
+  std::stable_sort(guesses.begin(), guesses.end(),
+                   [](const RankedGuess& a, const RankedGuess& b) { return a.score > b.score; });
+  return guesses;
+}
+
+std::vector<RankedGuess> SortObjectGuesses(std::vector<RankedGuess> guesses) {
+  std::stable_sort(guesses.begin(), guesses.end(),
+                   [](const RankedGuess& a, const RankedGuess& b) { return a.score < b.score; });
+  return guesses;
+}
+
+std::vector<RankedGuess> Deduplicate(const std::vector<RankedGuess>& guesses, int top_k) {
+  std::vector<RankedGuess> kept;
+  for (const RankedGuess& guess : guesses) {
+    if (static_cast<int>(kept.size()) >= top_k) break;
+    const bool duplicate =
+        std::any_of(kept.begin(), kept.end(), [&](const RankedGuess& other) { return SamePlace(guess, other); });
+    if (!duplicate) kept.push_back(guess);
+  }
+  return kept;
+}
+
+std::vector<RankedGuess> MergeGuesses(const std::vector<RankedGuess>& points,
+                                      const std::vector<RankedGuess>& objects, double object_trust_score,
+                                      int top_k) {
+  std::vector<RankedGuess> merged;
+  std::size_t next_object = 0;
+  while (next_object < objects.size() && objects[next_object].score <= object_trust_score) {
+    merged.push_back(objects[next_object++]);
+  }
+  std::size_t next_point = 0;
+  while (next_point < points.size() || next_object < objects.size()) {
+    if (next_point < points.size()) merged.push_back(points[next_point++]);
+    if (next_object < objects.size()) merged.push_back(objects[next_object++]);
+  }
+  return Deduplicate(merged, top_k);
+}
+
+}  // namespace vireloc::sim

@@ -1,0 +1,45 @@
+// Merging the two pipelines' pose guesses into the one ranked list the primary
+// localizer tries (feature mode `both`), and the multi-camera merge within one
+// pipeline.
+//
+// The rule for `both` (also in docs/scenarios.md):
+//   * Object guesses are metric camera poses (P3P, refined on the IoU of projected
+//     ellipsoids); point guesses are recorded keyframe poses, which carry the distance
+//     between the mapping and the relocalization path. So when the best object guess
+//     is trustworthy — its IoU score (mean of 1 - IoU, lower is better) is at most
+//     `object_trust_score` — every object guess with a score that good comes first.
+//   * The rest are interleaved by rank, starting with points (the more reliable
+//     pipeline when objects are weak): P1, O1, P2, O2, ...
+//   * A guess within 0.3 m and 5 deg of an earlier one is a duplicate and dropped;
+//     the list is cut to top_k.
+#pragma once
+
+#include <vector>
+
+#include "vireloc/frames.hpp"
+
+namespace vireloc::sim {
+
+enum class GuessSource { kPoints, kObjects };
+
+struct RankedGuess {
+  Pose X_WB = Pose::Identity();
+  GuessSource source = GuessSource::kPoints;
+  double score = 0;  // points: matched features (higher better); objects: 1 - IoU mean (lower better)
+  int camera_id = 0;
+};
+
+// Points from several cameras: by matched features, descending (stable: camera order
+// breaks ties). Objects: by score, ascending.
+std::vector<RankedGuess> SortPointGuesses(std::vector<RankedGuess> guesses);
+std::vector<RankedGuess> SortObjectGuesses(std::vector<RankedGuess> guesses);
+
+// Both lists must be sorted already. Either may be empty.
+std::vector<RankedGuess> MergeGuesses(const std::vector<RankedGuess>& points,
+                                      const std::vector<RankedGuess>& objects, double object_trust_score,
+                                      int top_k);
+
+// Drops duplicates (0.3 m, 5 deg) keeping the first, then cuts to top_k.
+std::vector<RankedGuess> Deduplicate(const std::vector<RankedGuess>& guesses, int top_k);
+
+}  // namespace vireloc::sim

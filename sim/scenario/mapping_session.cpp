@@ -1,0 +1,240 @@
+#include "sim/scenario/mapping_session.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "sim/localizer/lidar_points_from_scan.hpp"
+#include "sim/localizer/occupancy_grid_builder_2d.hpp"
+#include "sim/rig/primary_slam_pose.hpp"
+#include "sim/scenario/camera_images.hpp"
+#include "vireloc/mapping_planner.hpp"
+#include "vireloc/object_mapper.hpp"
+
+namespace vireloc::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Survey frames use frame indices far from the mapping frames' so their noise is
+// independent of them.
+constexpr std::uint64_t kSurveyFrameBase = 50'000'000;
+
+std::vector<Pose> SurveyPoses(const World& world) {
+  std::vector<Pose> poses;
+  const Bounds2d& bounds = world.bounds();
+  for (double y = bounds.min_m.y() + 0.5 * kSurveySpacingM; y < bounds.max_m.y(); y += kSurveySpacingM) {
+    for (double x = bounds.min_m.x() + 0.5 * kSurveySpacingM; x < bounds.max_m.x(); x += kSurveySpacingM) {
+      if (world.IsFree(x, y, kRobotRadiusM)) poses.push_back(PlanarPose(x, y, 0.0));
+    }
+  }
+  if (world.IsFree(0, 0, kRobotRadiusM)) poses.push_back(PlanarPose(0, 0, 0));
+  return poses;
+}
+
+Status AddScan(SensorRig& rig, int lidar, const Pose& X_WB, std::uint64_t seed, std::uint64_t frame, double t_s,
+               OccupancyGridBuilder2D* builder) {
+  auto scan = rig.ScanLidar(lidar, X_WB, seed, frame);
+  if (!scan.ok()) return scan.status();
+  builder->AddScan(X_WB, ToLidarPoints(scan->scan, rig.config().lidars[lidar].X_BL, t_s));
+  return Status::Ok();
+}
+
+Result<Polyline2d> PlannedPath(const ScenarioSpec& spec, const GridMap& grid, std::vector<std::string>* notes) {
+  const PathSpec& path = spec.mapping.path;
+  MappingPlannerOptions options;
+  options.robot_radius_m = std::max(0.05, path.inflation_m);
+  options.seed = static_cast<std::uint32_t>(spec.seed & 0xffffffffu);
+  MappingPathRequest request;
+  if (path.source == PathSpec::Source::kLane) {
+    request.planner = MappingPlannerKind::kLane;
+    request.from_W = *path.start_W;
+    request.to_W = *path.goal_W;
+  } else if (path.source == PathSpec::Source::kKeypoints) {
+    request.planner = MappingPlannerKind::kKeyPoints;
+    auto keypoints = LoadKeyPointsJson(path.keypoints_file);
+    if (!keypoints.ok()) return Status::Error(spec.file + ": mapping.path.keypoints_file: " + keypoints.message());
+    request.keypoints_W = *keypoints;
+  } else {
+    request.planner = MappingPlannerKind::kCoverage;
+    request.coverage.spacing_m = path.lane_spacing_m;
+    if (path.start_W) request.coverage.start_W = *path.start_W;
+  }
+  auto planned = PlanMappingPath(grid, options, request);
+  if (!planned.ok()) {
+    return Status::Error(spec.file + ": mapping.path (planner " + ToString(path.source) + "): " + planned.message());
+  }
+  for (const std::string& note : planned->notes) notes->push_back("planner: " + note);
+  Polyline2d waypoints;
+  for (const PathPose& pose : planned->poses) {
+    // Spins and repeated poses add nothing to a waypoint list.
+    if (waypoints.empty() || (waypoints.back() - pose.p_W()).norm() > 1e-6) waypoints.push_back(pose.p_W());
+  }
+  if (waypoints.size() < 2) return Status::Error(spec.file + ": mapping.path: the planner returned fewer than 2 poses");
+  return waypoints;
+}
+
+Status CheckWaypoints(const ScenarioSpec& spec, const World& world, const Polyline2d& path_W) {
+  for (std::size_t i = 0; i < path_W.size(); ++i) {
+    if (!world.IsFree(path_W[i].x(), path_W[i].y(), 0.0)) {
+      return Status::Error(spec.file + ": mapping.path[" + std::to_string(i) + "] = [" +
+                           std::to_string(path_W[i].x()) + ", " + std::to_string(path_W[i].y()) +
+                           "]: not in the scene's free space");
+    }
+  }
+  return Status::Ok();
+}
+
+// Everything per mapping frame: render, SDK points, SDK objects, LiDAR.
+class FrameMapper {
+ public:
+  FrameMapper(const MappingContext& context, MappingOutput* out, OccupancyGridBuilder2D* grid_builder,
+              ObjectMapper* object_mapper, int lidar)
+      : context_(context), out_(out), grid_builder_(grid_builder), object_mapper_(object_mapper), lidar_(lidar) {}
+
+  Status Map(const RobotState& state, const Pose& X_WB_slam, const render::Lighting& lighting) {
+    const ScenarioSpec& spec = *context_.spec;
+    auto start = Clock::now();
+    auto capture = context_.rig->Capture(state.X_WB, lighting, spec.seed, state.frame_index);
+    if (!capture.ok()) return capture.status();
+    out_->capture_ms += MsSince(start);
+    const std::vector<CameraInfo> cameras = context_.rig->config().CameraInfos();
+    if (spec.features != FeatureMode::kObjects) {
+      start = Clock::now();
+      for (const CameraCapture& camera : capture->cameras) {
+        CameraFrame frame;
+        frame.image = RgbView(camera.frame);
+        frame.timestamp_s = state.time_s;
+        frame.camera_id = camera.camera_index;
+        frame.X_WB = X_WB_slam;
+        frame.X_BC = cameras[camera.camera_index].X_BC;
+        auto added = out_->visual_map->AddFrame(frame);
+        if (!added.ok()) return Status::Error("mapping frame " + std::to_string(state.frame_index) + ": " + added.message());
+      }
+      out_->points_ms += MsSince(start);
+    }
+    if (spec.features != FeatureMode::kPoints) {
+      start = Clock::now();
+      const Status mapped = MapObjects(*capture, cameras, X_WB_slam, state);
+      if (!mapped.ok()) return mapped;
+      out_->objects_ms += MsSince(start);
+    }
+    start = Clock::now();
+    for (const LidarCapture& scan : capture->lidars) {
+      if (scan.lidar_index != lidar_) continue;
+      grid_builder_->AddScan(state.X_WB, ToLidarPoints(scan.scan, context_.rig->config().lidars[lidar_].X_BL, state.time_s));
+    }
+    out_->grid_ms += MsSince(start);
+    return Status::Ok();
+  }
+
+ private:
+  Status MapObjects(const RigCapture& capture, const std::vector<CameraInfo>& cameras, const Pose& X_WB_slam,
+                    const RobotState& state);
+
+  const MappingContext& context_;
+  MappingOutput* out_;
+  OccupancyGridBuilder2D* grid_builder_;
+  ObjectMapper* object_mapper_;
+  int lidar_;
+};
+
+Status FrameMapper::MapObjects(const RigCapture& capture, const std::vector<CameraInfo>& cameras,
+                               const Pose& X_WB_slam, const RobotState& state) {
+  return Status::Error("features: objects needs the simulated detector (sim/rig/simulated_detector.hpp), "
+                       "which is not available in this build");
+}
+
+Result<Polyline2d> MappingPath(const MappingContext& context, const GridMap& grid, std::vector<std::string>* notes) {
+  const ScenarioSpec& spec = *context.spec;
+  if (spec.mapping.path.source == PathSpec::Source::kWaypoints) {
+    const Status free = CheckWaypoints(spec, *context.world, spec.mapping.path.waypoints_W);
+    if (!free.ok()) return free;
+    return spec.mapping.path.waypoints_W;
+  }
+  return PlannedPath(spec, grid, notes);
+}
+
+}  // namespace
+
+Result<MappingOutput> RunMappingSession(const MappingContext& context) {
+  const ScenarioSpec& spec = *context.spec;
+  SensorRig& rig = *context.rig;
+  MappingOutput out;
+  const std::optional<int> lidar = PlanarLidarIndex(rig.config());
+  if (!lidar) {
+    return Status::Error(spec.rig_file + ": lidars: the 2d primary localizer needs a planar LiDAR in the rig");
+  }
+  OccupancyGridOptions2D grid_options;
+  grid_options.resolution_m = spec.primary_localizer.grid_resolution_m;
+  grid_options.max_range_m = rig.config().lidars[*lidar].model.max_range_m;
+  OccupancyGridBuilder2D grid_builder(grid_options);
+
+  // 1. The robot's existing LiDAR map: a survey of free-space scans.
+  auto start = Clock::now();
+  const std::vector<Pose> survey = SurveyPoses(*context.world);
+  for (std::size_t i = 0; i < survey.size(); ++i) {
+    const Status scanned = AddScan(rig, *lidar, survey[i], spec.seed, kSurveyFrameBase + i, 0.0, &grid_builder);
+    if (!scanned.ok()) return scanned;
+  }
+  auto survey_grid = grid_builder.Build();
+  if (!survey_grid.ok()) return Status::Error("LiDAR survey: " + survey_grid.message());
+  out.survey_ms = MsSince(start);
+
+  // 2. The mapping path.
+  start = Clock::now();
+  auto path = MappingPath(context, *survey_grid, &out.notes);
+  if (!path.ok()) return path.status();
+  out.path_W = *path;
+  out.planning_ms = MsSince(start);
+
+  // 3. Drive it.
+  std::vector<Waypoint> waypoints;
+  for (const Eigen::Vector2d& p_W : out.path_W) waypoints.push_back({p_W.x(), p_W.y(), std::nullopt});
+  DifferentialDriveOptions drive;
+  drive.linear_speed_mps = spec.mapping.speed_mps;
+  drive.frame_rate_hz = spec.mapping.frame_rate_hz;
+  auto states = FollowPath(waypoints, drive);
+  if (!states.ok()) return Status::Error(spec.file + ": mapping: " + states.message());
+  out.states = std::move(*states);
+  PrimarySlamNoise noise;
+  noise.position_sigma_m = spec.mapping.slam_noise_m;
+  noise.yaw_sigma_deg = spec.mapping.slam_noise_deg;
+  out.slam_poses_X_WB = PrimarySlamPoses(out.states, noise, spec.seed);
+
+  // 4. Map, frame by frame.
+  auto visual_map = VisualMap::Create(context.vocabulary);
+  if (!visual_map.ok()) return Status::Error("visual map: " + visual_map.message());
+  out.visual_map = std::make_shared<VisualMap>(std::move(*visual_map));
+  auto object_mapper = ObjectMapper::Create(ObjectMapperOptions{});
+  if (!object_mapper.ok()) return Status::Error("object mapper: " + object_mapper.message());
+  const render::Lighting lighting = context.world->Lighting(spec.mapping.lighting);
+  FrameMapper mapper(context, &out, &grid_builder, object_mapper->get(), *lidar);
+  for (std::size_t i = 0; i < out.states.size(); ++i) {
+    const Status mapped = mapper.Map(out.states[i], out.slam_poses_X_WB[i], lighting);
+    if (!mapped.ok()) return mapped;
+    if (context.progress) context.progress("mapping", static_cast<int>(i + 1), static_cast<int>(out.states.size()));
+  }
+  out.object_map = (*object_mapper)->BuildMap();
+  out.object_tracks = static_cast<int>((*object_mapper)->Tracks().size());
+
+  // 5. The final LiDAR map: survey plus mapping scans.
+  start = Clock::now();
+  auto grid = grid_builder.Build();
+  if (!grid.ok()) return Status::Error("LiDAR map: " + grid.message());
+  out.grid = std::move(*grid);
+  out.grid_ms += MsSince(start);
+  return out;
+}
+
+std::optional<int> PlanarLidarIndex(const RigConfig& rig) {
+  for (std::size_t i = 0; i < rig.lidars.size(); ++i) {
+    if (rig.lidars[i].model.RingCount() == 1) return static_cast<int>(i);
+  }
+  return std::nullopt;
+}
+
+}  // namespace vireloc::sim

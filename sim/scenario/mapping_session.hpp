@@ -1,0 +1,65 @@
+// The mapping session of a scenario: the robot's LiDAR map (the navigation grid W),
+// the mapping path (waypoints or a mapping planner on that grid), the drive along
+// it, and per frame the SDK's mapping calls with the primary SLAM's (noisy) pose:
+// point mapping (VisualMap::AddFrame per camera) and object mapping (detector ->
+// ObjectMapper). The SDK never sees ground truth; the ground-truth states are kept
+// for the evaluation and the report only.
+//
+// The LiDAR map stands for the map the robot's own LiDAR SLAM already has: 2D scans
+// from a lattice of free spots (every `survey_spacing_m`) plus every mapping frame,
+// rasterised at their ground-truth poses (W *is* the LiDAR SLAM map frame).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/rig/differential_drive.hpp"
+#include "sim/rig/sensor_rig.hpp"
+#include "sim/scenario/path_geometry.hpp"
+#include "sim/scenario/scenario_spec.hpp"
+#include "sim/world/world.hpp"
+#include "vireloc/grid_map.hpp"
+#include "vireloc/object_map.hpp"
+#include "vireloc/visual_map.hpp"
+
+namespace vireloc::sim {
+
+// (stage, done, total): called after each unit of work, from the calling thread.
+using ProgressCallback = std::function<void(const std::string& stage, int done, int total)>;
+
+struct MappingOutput {
+  GridMap grid;                       // the LiDAR map (ROS map_server values)
+  Polyline2d path_W;                  // the mapping path as driven (waypoints)
+  std::vector<RobotState> states;     // ground truth per frame: evaluation/report only
+  std::vector<Pose> slam_poses_X_WB;  // what the SDK was told, per frame
+  std::shared_ptr<VisualMap> visual_map;  // points (empty map for `objects`)
+  ObjectMap object_map;
+  int object_tracks = 0;
+  std::vector<std::string> notes;
+  double survey_ms = 0, planning_ms = 0, capture_ms = 0, points_ms = 0, objects_ms = 0, grid_ms = 0;
+};
+
+struct MappingContext {
+  const ScenarioSpec* spec = nullptr;
+  const World* world = nullptr;
+  SensorRig* rig = nullptr;  // the mapping-time scene
+  std::shared_ptr<const Vocabulary> vocabulary;
+  ProgressCallback progress;
+};
+
+// Lattice spacing of the LiDAR survey scans.
+constexpr double kSurveySpacingM = 3.0;
+// Clearance of survey and kidnap spots from obstacles.
+constexpr double kRobotRadiusM = 0.3;
+
+// Builds the LiDAR map, plans or takes the path, drives it and maps. Errors: a path
+// the planner cannot produce, a waypoint off the map, a renderer failure.
+Result<MappingOutput> RunMappingSession(const MappingContext& context);
+
+// The 2D LiDAR of the rig: index of the first planar LiDAR, or nullopt.
+std::optional<int> PlanarLidarIndex(const RigConfig& rig);
+
+}  // namespace vireloc::sim

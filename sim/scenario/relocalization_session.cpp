@@ -1,0 +1,176 @@
+#include "sim/scenario/relocalization_session.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "sim/localizer/lidar_points_from_scan.hpp"
+#include "sim/rig/sensor_seeds.hpp"
+#include "sim/scenario/camera_images.hpp"
+#include "vireloc/point_relocalizer.hpp"
+
+namespace vireloc::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Relocalization frames get their own frame indices (independent sensor noise).
+constexpr std::uint64_t kRelocalizationFrameBase = 10'000'000;
+constexpr std::uint64_t kKidnapStream = 0x4B49'444EULL;  // "KIDN"
+// Seconds between attempts in the TUM files.
+constexpr double kAttemptSpacingS = 1.0;
+
+class AttemptRunner {
+ public:
+  explicit AttemptRunner(const RelocalizationContext& context) : context_(context) {}
+
+  Status Init() {
+    const ScenarioSpec& spec = *context_.spec;
+    if (spec.features != FeatureMode::kObjects) {
+      PointRelocalizerOptions options;
+      options.top_k = spec.top_k;
+      auto relocalizer = PointRelocalizer::Create(context_.visual_map, options);
+      if (!relocalizer.ok()) return Status::Error("point relocalizer: " + relocalizer.message());
+      points_ = std::make_unique<PointRelocalizer>(std::move(*relocalizer));
+    }
+    lidar_ = PlanarLidarIndex(context_.rig->config()).value_or(0);
+    const MappingOutput& mapping = *context_.mapping;
+    last_known_X_WB_ = mapping.slam_poses_X_WB.empty() ? Pose::Identity() : mapping.slam_poses_X_WB.back();
+    return Status::Ok();
+  }
+
+  Result<AttemptOutput> Run(int index, const Pose& X_WB_true) {
+    const ScenarioSpec& spec = *context_.spec;
+    AttemptOutput out;
+    out.index = index;
+    out.time_s = index * kAttemptSpacingS;
+    out.X_WB_true = X_WB_true;
+    auto start = Clock::now();
+    auto capture = context_.rig->Capture(X_WB_true, lighting_, spec.seed, kRelocalizationFrameBase + index);
+    if (!capture.ok()) return capture.status();
+    out.capture_ms = MsSince(start);
+    // From here on only sensor data: images, detections, the scan.
+    if (points_) {
+      start = Clock::now();
+      const Status found = PointGuesses(*capture, &out);
+      if (!found.ok()) return found;
+      out.points_ms = MsSince(start);
+    }
+    if (spec.features != FeatureMode::kPoints) {
+      start = Clock::now();
+      out.notes.push_back("objects: the simulated detector is not available in this build");
+      out.objects_ms = MsSince(start);
+    }
+    out.guesses = spec.features == FeatureMode::kPoints    ? out.point_guesses
+                  : spec.features == FeatureMode::kObjects ? out.object_guesses
+                                                           : MergeGuesses(out.point_guesses, out.object_guesses,
+                                                                          spec.object_trust_score, spec.top_k);
+    const LidarPoints scan = Scan(*capture);
+    std::vector<Pose> seeds;
+    for (const RankedGuess& guess : out.guesses) seeds.push_back(guess.X_WB);
+    start = Clock::now();
+    auto final = context_.localizer->Localize(seeds, scan);
+    if (!final.ok()) return Status::Error("primary localizer: " + final.message());
+    out.final = *final;
+    out.localizer_ms = MsSince(start);
+    if (spec.relocalization.kidnap_count) {
+      auto baseline = context_.localizer->Localize({last_known_X_WB_, Pose::Identity()}, scan);
+      if (!baseline.ok()) return Status::Error("primary localizer (baseline): " + baseline.message());
+      out.baseline = *baseline;
+    }
+    return out;
+  }
+
+  void SetLighting(const render::Lighting& lighting) { lighting_ = lighting; }
+
+ private:
+  Status PointGuesses(const RigCapture& capture, AttemptOutput* out) const {
+    std::vector<RankedGuess> all;
+    for (const CameraCapture& camera : capture.cameras) {
+      auto result = points_->Relocalize(RgbView(camera.frame));
+      if (!result.ok()) return Status::Error("point relocalizer: " + result.message());
+      if (result->status != PointRelocalizationStatus::kFound) {
+        out->notes.push_back("points (" + camera.name + "): " + result->reason);
+      }
+      for (const PointGuess& guess : result->guesses) {
+        all.push_back({guess.X_WB, GuessSource::kPoints, static_cast<double>(guess.matches), camera.camera_index});
+      }
+    }
+    out->point_guesses = Deduplicate(SortPointGuesses(std::move(all)), context_.spec->top_k);
+    return Status::Ok();
+  }
+
+  LidarPoints Scan(const RigCapture& capture) const {
+    for (const LidarCapture& lidar : capture.lidars) {
+      if (lidar.lidar_index == lidar_) {
+        return ToLidarPoints(lidar.scan, context_.rig->config().lidars[lidar_].X_BL, 0.0);
+      }
+    }
+    return LidarPoints{};
+  }
+
+  const RelocalizationContext& context_;
+  std::unique_ptr<PointRelocalizer> points_;
+  int lidar_ = 0;
+  Pose last_known_X_WB_ = Pose::Identity();
+  render::Lighting lighting_;
+};
+
+Result<std::vector<Pose>> KidnapPoses(const ScenarioSpec& spec, const World& world) {
+  const int count = *spec.relocalization.kidnap_count;
+  SeededRandom random(DeriveSeed(spec.seed, 0, kKidnapStream));
+  const Bounds2d& bounds = world.bounds();
+  std::vector<Pose> poses;
+  const int max_tries = 1000 * count;
+  for (int tries = 0; static_cast<int>(poses.size()) < count && tries < max_tries; ++tries) {
+    const double x = bounds.min_m.x() + random.Uniform() * (bounds.max_m.x() - bounds.min_m.x());
+    const double y = bounds.min_m.y() + random.Uniform() * (bounds.max_m.y() - bounds.min_m.y());
+    const double yaw = (2.0 * random.Uniform() - 1.0) * M_PI;
+    if (world.IsFree(x, y, spec.relocalization.kidnap_clearance_m)) poses.push_back(PlanarPose(x, y, yaw));
+  }
+  if (static_cast<int>(poses.size()) < count) {
+    return Status::Error(spec.file + ": relocalization.kidnap.clearance_m = " +
+                         std::to_string(spec.relocalization.kidnap_clearance_m) +
+                         ": found too few free spots with this clearance");
+  }
+  return poses;
+}
+
+}  // namespace
+
+Result<std::vector<Pose>> AttemptPoses(const ScenarioSpec& spec, const World& world, const Polyline2d& mapping_path_W) {
+  if (spec.relocalization.kidnap_count) return KidnapPoses(spec, world);
+  const double offset_m = *spec.relocalization.offset_m;
+  const std::vector<Pose> poses =
+      SamplePosesAlong(OffsetPath(mapping_path_W, offset_m), spec.relocalization.attempts);
+  const Bounds2d& world_bounds = world.bounds();
+  const MapBounds bounds{world_bounds.min_m, world_bounds.max_m};
+  const Status inside = CheckOffsetPathInsideMap(
+      spec.file, offset_m, poses, bounds,
+      [&world](double x_m, double y_m, double radius_m) { return world.IsFree(x_m, y_m, radius_m); }, 0.1);
+  if (!inside.ok()) return inside;
+  return poses;
+}
+
+Result<std::vector<AttemptOutput>> RunRelocalizationSession(const RelocalizationContext& context,
+                                                            const std::vector<Pose>& attempt_poses_X_WB) {
+  AttemptRunner runner(context);
+  const Status ready = runner.Init();
+  if (!ready.ok()) return ready;
+  runner.SetLighting(context.world->Lighting(context.spec->relocalization.lighting));
+  std::vector<AttemptOutput> outputs;
+  for (std::size_t i = 0; i < attempt_poses_X_WB.size(); ++i) {
+    auto attempt = runner.Run(static_cast<int>(i), attempt_poses_X_WB[i]);
+    if (!attempt.ok()) return attempt.status();
+    outputs.push_back(std::move(*attempt));
+    if (context.progress) {
+      context.progress("relocalization", static_cast<int>(i + 1), static_cast<int>(attempt_poses_X_WB.size()));
+    }
+  }
+  return outputs;
+}
+
+}  // namespace vireloc::sim

@@ -1,0 +1,56 @@
+// The relocalization session: where the robot is put (spots along a path offset
+// from the mapping path, or random free-space kidnap spots), and per spot what a
+// lost robot does: capture at its true pose, hand the SDK only the images (points)
+// and detections (objects), merge the ranked guesses, and let the primary LiDAR
+// localizer verify them with the current scan. Kidnap runs also seed the localizer
+// the way a robot without the add-on would (its last known pose, then the map
+// origin). Nothing here compares with ground truth: that is scenario_evaluation.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "sim/scenario/guess_merge.hpp"
+#include "sim/scenario/mapping_session.hpp"
+#include "vireloc/primary_localizer.hpp"
+
+namespace vireloc::sim {
+
+// What one attempt produced. X_WB_true is where the harness put the robot (for the
+// sensors and the evaluation); everything else came from sensors and the SDK.
+struct AttemptOutput {
+  int index = 0;
+  double time_s = 0;
+  Pose X_WB_true = Pose::Identity();
+  std::vector<RankedGuess> point_guesses;   // sorted, deduplicated
+  std::vector<RankedGuess> object_guesses;  // sorted, deduplicated
+  std::vector<RankedGuess> guesses;         // what the localizer was given, best first
+  PrimaryLocalization final;
+  std::optional<PrimaryLocalization> baseline;
+  double capture_ms = 0, points_ms = 0, objects_ms = 0, localizer_ms = 0;
+  std::vector<std::string> notes;  // SDK reasons when a pipeline found nothing
+};
+
+struct RelocalizationContext {
+  const ScenarioSpec* spec = nullptr;
+  const World* world = nullptr;
+  SensorRig* rig = nullptr;  // the relocalization-time scene (changes applied)
+  const MappingOutput* mapping = nullptr;
+  const PrimaryLocalizer* localizer = nullptr;
+  std::shared_ptr<const VisualMap> visual_map;
+  ProgressCallback progress;
+};
+
+// Where the attempts happen, in order. Offset mode: evenly along the offset path,
+// checked inside the map (error naming relocalization.offset_m). Kidnap mode: seeded
+// uniform free spots with random headings.
+Result<std::vector<Pose>> AttemptPoses(const ScenarioSpec& spec, const World& world, const Polyline2d& mapping_path_W);
+
+Result<std::vector<AttemptOutput>> RunRelocalizationSession(const RelocalizationContext& context,
+                                                            const std::vector<Pose>& attempt_poses_X_WB);
+
+// The pose a robot without the add-on would start its LiDAR search from.
+constexpr const char* kBaselineSeeding = "last known pose, then map origin";
+
+}  // namespace vireloc::sim

@@ -1,0 +1,81 @@
+// WriteRunOutputs (scenario_runner.hpp): the files of a finished run.
+#include <filesystem>
+
+#include "common/atomic_file.hpp"
+#include "sim/scenario/html_report.hpp"
+#include "sim/scenario/scenario_runner.hpp"
+#include "sim/scenario/tum_trajectory.hpp"
+
+namespace vireloc::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+Status WriteText(const fs::path& path, const std::string& text) {
+  return internal::WriteFileAtomically(path.string(), std::vector<std::uint8_t>(text.begin(), text.end()));
+}
+
+OccupancyImage ToImage(const GridMap& grid) {
+  OccupancyImage image;
+  image.width_cells = grid.width_cells();
+  image.height_cells = grid.height_cells();
+  image.resolution_m = grid.resolution_m();
+  image.origin_W = {grid.origin_x_m(), grid.origin_y_m()};
+  image.values = grid.values();
+  return image;
+}
+
+TopView MakeTopView(const RunResult& result, const GridMap* grid, const ObjectMap& objects,
+                    const Polyline2d& mapping_path_W) {
+  TopView view;
+  Eigen::Vector2d low(1e9, 1e9), high(-1e9, -1e9);
+  const auto extend = [&](const Eigen::Vector2d& p_W) {
+    low = low.cwiseMin(p_W);
+    high = high.cwiseMax(p_W);
+  };
+  if (grid && grid->width_cells() > 0) {
+    view.grid = ToImage(*grid);
+    extend(view.grid->origin_W);
+    extend(view.grid->origin_W + grid->resolution_m() * Eigen::Vector2d(grid->width_cells(), grid->height_cells()));
+  }
+  for (const Eigen::Vector2d& p_W : mapping_path_W) extend(p_W);
+  for (const AttemptRecord& attempt : result.attempts) extend(attempt.X_WB_true.translation().head<2>());
+  if (low.x() > high.x()) low = high = Eigen::Vector2d::Zero();
+  view.bounds = {low - Eigen::Vector2d(1, 1), high + Eigen::Vector2d(1, 1)};
+  view.mapping_path_W = mapping_path_W;
+  for (const MapObject& object : objects.objects()) {
+    view.objects.push_back({object.ellipsoid.center_W.head<2>(), object.ellipsoid.semi_axes_m.head<2>().maxCoeff(),
+                            object.label});
+  }
+  for (const AttemptRecord& attempt : result.attempts) {
+    TopViewAttempt marker;
+    marker.true_W = attempt.X_WB_true.translation().head<2>();
+    marker.error_m = attempt.top_guess.position_m;
+    if (attempt.X_WB_top_guess) marker.guess_W = attempt.X_WB_top_guess->translation().head<2>();
+    marker.success = attempt.success;
+    view.attempts.push_back(marker);
+  }
+  return view;
+}
+
+}  // namespace
+
+Status WriteRunOutputs(const std::string& out_dir, const RunResult& result, const GridMap* grid,
+                       const ObjectMap& objects, const Polyline2d& mapping_path_W) {
+  const fs::path dir(out_dir);
+  std::vector<StampedPose> truth, estimate;
+  for (const AttemptRecord& attempt : result.attempts) {
+    truth.push_back({attempt.time_s, attempt.X_WB_true});
+    if (attempt.X_WB_final) estimate.push_back({attempt.time_s, *attempt.X_WB_final});
+  }
+  for (const Status& status :
+       {WriteText(dir / "summary.json", SummaryJson(result).dump(2) + "\n"),
+        WriteText(dir / "attempts.csv", AttemptsCsv(result.attempts)), WriteTum((dir / "groundtruth.tum").string(), truth),
+        WriteTum((dir / "estimate.tum").string(), estimate),
+        WriteText(dir / "report.html", ReportHtml(result, MakeTopView(result, grid, objects, mapping_path_W)))}) {
+    if (!status.ok()) return status;
+  }
+  return Status::Ok();
+}
+
+}  // namespace vireloc::sim

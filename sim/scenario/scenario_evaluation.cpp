@@ -1,0 +1,49 @@
+#include "sim/scenario/scenario_evaluation.hpp"
+
+namespace vireloc::sim {
+namespace {
+
+PoseError TopError(const Pose& X_WB_true, const std::vector<RankedGuess>& guesses) {
+  return guesses.empty() ? PoseError{} : ComparePoses(X_WB_true, guesses.front().X_WB);
+}
+
+// The guess closest in position (the one a perfect re-ranking would put first).
+PoseError BestError(const Pose& X_WB_true, const std::vector<RankedGuess>& guesses) {
+  PoseError best;
+  for (const RankedGuess& guess : guesses) {
+    const PoseError error = ComparePoses(X_WB_true, guess.X_WB);
+    if (error.position_m < best.position_m) best = error;
+  }
+  return best;
+}
+
+bool Success(const PoseError& error) { return error.within(kSuccessMaxM, kSuccessMaxDeg); }
+
+}  // namespace
+
+AttemptRecord EvaluateAttempt(const AttemptOutput& output) {
+  AttemptRecord record;
+  record.index = output.index;
+  record.time_s = output.time_s;
+  record.X_WB_true = output.X_WB_true;
+  record.guesses = static_cast<int>(output.guesses.size());
+  record.top_guess = TopError(output.X_WB_true, output.guesses);
+  if (!output.guesses.empty()) record.X_WB_top_guess = output.guesses.front().X_WB;
+  record.best_of_top_k = BestError(output.X_WB_true, output.guesses);
+  record.top_point_guess = TopError(output.X_WB_true, output.point_guesses);
+  record.top_object_guess = TopError(output.X_WB_true, output.object_guesses);
+  if (output.final.found) {
+    record.accepted_rank = output.final.guess_index;
+    record.X_WB_final = output.final.X_WB;
+    record.final_error = ComparePoses(output.X_WB_true, output.final.X_WB);
+    record.success = Success(record.final_error);
+  }
+  if (output.baseline) {
+    record.baseline_error = output.baseline->found ? ComparePoses(output.X_WB_true, output.baseline->X_WB) : PoseError{};
+    record.baseline_success = output.baseline->found && Success(*record.baseline_error);
+  }
+  record.timing = {output.capture_ms, output.points_ms, output.objects_ms, output.localizer_ms};
+  return record;
+}
+
+}  // namespace vireloc::sim

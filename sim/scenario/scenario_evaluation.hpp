@@ -1,0 +1,13 @@
+// The evaluation: the only code that holds the add-on's and the localizer's answers
+// against ground truth. Turns what an attempt produced into its AttemptRecord
+// (errors, rank of the accepted guess, success).
+#pragma once
+
+#include "sim/scenario/relocalization_session.hpp"
+#include "sim/scenario/scenario_metrics.hpp"
+
+namespace vireloc::sim {
+
+AttemptRecord EvaluateAttempt(const AttemptOutput& output);
+
+}  // namespace vireloc::sim

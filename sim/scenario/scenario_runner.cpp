@@ -1,0 +1,185 @@
+#include "sim/scenario/scenario_runner.hpp"
+
+#include <chrono>
+#include <filesystem>
+
+#include "sim/localizer/grid_localizer_2d.hpp"
+#include "sim/rig/rig_config.hpp"
+#include "sim/scenario/relocalization_session.hpp"
+#include "sim/scenario/scenario_evaluation.hpp"
+#include "sim/scenario/scene_changes.hpp"
+#include "vireloc/grid_map.hpp"
+
+namespace vireloc::sim {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+void Report(const RunOptions& options, const std::string& stage) {
+  if (options.progress) options.progress(stage, 0, 0);
+}
+
+Status CheckInputs(const ScenarioSpec& spec, const World& world) {
+  if (spec.primary_localizer.kind == LocalizerKind::k3D) {
+    return Status::Error(spec.file + ": primary_localizer.type = 3d: the 3D (NDT) localizer stand-in is not "
+                         "available in this build; use 2d");
+  }
+  const Status mapping = world.CheckLighting(spec.mapping.lighting);
+  if (!mapping.ok()) return Status::Error(spec.file + ": mapping.lighting: " + mapping.message());
+  const Status reloc = world.CheckLighting(spec.relocalization.lighting);
+  if (!reloc.ok()) return Status::Error(spec.file + ": relocalization.lighting: " + reloc.message());
+  return Status::Ok();
+}
+
+Result<std::unique_ptr<GridLocalizer2D>> MakeLocalizer(const ScenarioSpec& spec, const std::string& grid_yaml) {
+  GridLocalizerOptions2D options;
+  options.search.linear_window_m = spec.primary_localizer.search_window_m;
+  options.search.angular_window_rad = spec.primary_localizer.search_window_deg * M_PI / 180.0;
+  options.min_score = spec.primary_localizer.min_score;
+  auto localizer = GridLocalizer2D::Load(grid_yaml, options);
+  if (!localizer.ok()) return Status::Error(grid_yaml + ": " + localizer.message());
+  return localizer;
+}
+
+Status SaveMaps(const std::string& out_dir, MappingOutput* mapping) {
+  const Status section = mapping->visual_map->SetSection(kObjectSectionTag, mapping->object_map.Serialize());
+  if (!section.ok()) return section;
+  // VisualMap::Save and SaveGridMap write atomically (temporary file + rename).
+  const Status saved = mapping->visual_map->Save((fs::path(out_dir) / kVisualMapFile).string());
+  if (!saved.ok()) return saved;
+  return SaveGridMap(mapping->grid, (fs::path(out_dir) / kGridMapFile).string());
+}
+
+RunResult Evaluate(const ScenarioSpec& spec, const MappingOutput& mapping, const std::vector<AttemptOutput>& outputs) {
+  RunResult result;
+  result.scenario = spec.name;
+  result.seed = spec.seed;
+  result.features = spec.features;
+  result.kidnap = spec.relocalization.kidnap_count.has_value();
+  result.baseline_seeding = result.kidnap ? kBaselineSeeding : "";
+  for (const AttemptOutput& output : outputs) result.attempts.push_back(EvaluateAttempt(output));
+  result.metrics = ComputeMetrics(result.attempts, spec.features);
+  result.thresholds = EvaluateThresholds(result.metrics, spec.thresholds);
+  result.mapping.frames = static_cast<int>(mapping.states.size());
+  result.mapping.keyframes = static_cast<int>(mapping.visual_map->keyframe_count());
+  result.mapping.objects = static_cast<int>(mapping.object_map.size());
+  result.mapping.path_length_m = PathLength(mapping.path_W);
+  result.mapping.visual_map_file = kVisualMapFile;
+  result.mapping.grid_map_file = kGridMapFile;
+  result.mapping_path_W = mapping.path_W;
+  result.notes = mapping.notes;
+  return result;
+}
+
+void AddTiming(const MappingOutput& mapping, const std::vector<AttemptOutput>& outputs, RunResult* result) {
+  auto& timing = result->timing_ms;
+  timing["lidar_survey"] = mapping.survey_ms;
+  timing["path_planning"] = mapping.planning_ms;
+  timing["mapping_capture"] = mapping.capture_ms;
+  timing["mapping_points"] = mapping.points_ms;
+  timing["mapping_objects"] = mapping.objects_ms;
+  timing["mapping_grid"] = mapping.grid_ms;
+  for (const AttemptOutput& output : outputs) {
+    timing["relocalization_capture"] += output.capture_ms;
+    timing["relocalization_points"] += output.points_ms;
+    timing["relocalization_objects"] += output.objects_ms;
+    timing["primary_localizer"] += output.localizer_ms;
+  }
+}
+
+// Distinct notes of the attempts (e.g. "points (upward): too few features"), counted.
+void AddAttemptNotes(const std::vector<AttemptOutput>& outputs, RunResult* result) {
+  std::map<std::string, int> counts;
+  for (const AttemptOutput& output : outputs) {
+    for (const std::string& note : output.notes) {
+      // Reasons carry numbers; the text before the first digit groups them.
+      counts[note.substr(0, note.find_first_of("0123456789"))]++;
+    }
+  }
+  for (const auto& [note, count] : counts) result->notes.push_back(note + "... (" + std::to_string(count) + " attempts)");
+}
+
+}  // namespace
+
+Result<SavedMaps> LoadSavedMaps(const std::string& out_dir, std::shared_ptr<const Vocabulary> vocabulary) {
+  const std::string path = (fs::path(out_dir) / kVisualMapFile).string();
+  auto visual_map = VisualMap::Load(path, std::move(vocabulary));
+  if (!visual_map.ok()) return Status::Error(path + ": " + visual_map.message());
+  SavedMaps maps;
+  const auto section = visual_map->Section(kObjectSectionTag);
+  if (section) {
+    auto objects = ObjectMap::Deserialize(section->data(), section->size(), path + " section OBJM");
+    if (!objects.ok()) return objects.status();
+    maps.object_map = std::move(*objects);
+  }
+  maps.visual_map = std::make_shared<const VisualMap>(std::move(*visual_map));
+  return maps;
+}
+
+Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& options) {
+  std::error_code error;
+  fs::create_directories(options.out_dir, error);
+  if (error) return Status::Error(options.out_dir + ": cannot create the output folder: " + error.message());
+  Report(options, "loading world");
+  auto world = World::Load(spec.scene_file);
+  if (!world.ok()) return Status::Error(spec.file + ": scene: " + world.message());
+  const Status inputs = CheckInputs(spec, *world);
+  if (!inputs.ok()) return inputs;
+  if (spec.mapping.path.source == PathSpec::Source::kWaypoints) {
+    // Fail before the slow part when the offset path leaves the map.
+    auto poses = AttemptPoses(spec, *world, spec.mapping.path.waypoints_W);
+    if (!poses.ok()) return poses.status();
+  }
+  auto rig_config = LoadRigConfig(spec.rig_file);
+  if (!rig_config.ok()) return Status::Error(spec.file + ": rig: " + rig_config.message());
+  const std::string vocabulary_file =
+      options.vocabulary_file.empty() ? std::string(VIRELOC_DEFAULT_VOCABULARY_PATH) : options.vocabulary_file;
+  auto vocabulary = Vocabulary::Load(vocabulary_file);
+  if (!vocabulary.ok()) return Status::Error(vocabulary_file + ": " + vocabulary.message());
+  auto shared_vocabulary = std::make_shared<const Vocabulary>(std::move(*vocabulary));
+  auto rig = SensorRig::Create(*rig_config, world->geometry());
+  if (!rig.ok()) return Status::Error(spec.rig_file + ": " + rig.message());
+
+  auto mapping = RunMappingSession({&spec, &*world, &*rig, shared_vocabulary, options.progress});
+  if (!mapping.ok()) return mapping.status();
+  Report(options, "saving maps");
+  const Status saved = SaveMaps(options.out_dir, &*mapping);
+  if (!saved.ok()) return saved;
+
+  // Relocalize as a restarted robot would: from the files.
+  auto maps = LoadSavedMaps(options.out_dir, shared_vocabulary);
+  if (!maps.ok()) return maps.status();
+  auto localizer = MakeLocalizer(spec, (fs::path(options.out_dir) / kGridMapFile).string());
+  if (!localizer.ok()) return localizer.status();
+  auto attempt_poses = AttemptPoses(spec, *world, mapping->path_W);
+  if (!attempt_poses.ok()) return attempt_poses.status();
+  SensorRig* reloc_rig = &*rig;
+  std::optional<SensorRig> changed_rig;
+  if (!spec.relocalization.scene_changes.empty()) {
+    auto changed = ApplySceneChanges(*world, spec.relocalization.scene_changes, spec.seed, spec.file);
+    if (!changed.ok()) return changed.status();
+    auto created = SensorRig::Create(*rig_config, changed->geometry);
+    if (!created.ok()) return Status::Error(spec.rig_file + ": " + created.message());
+    changed_rig.emplace(std::move(*created));
+    reloc_rig = &*changed_rig;
+  }
+  RelocalizationContext reloc{&spec, &*world, reloc_rig, &*mapping, localizer->get(), maps->visual_map,
+                              options.progress};
+  auto outputs = RunRelocalizationSession(reloc, *attempt_poses);
+  if (!outputs.ok()) return outputs.status();
+
+  RunResult result = Evaluate(spec, *mapping, *outputs);
+  AddTiming(*mapping, *outputs, &result);
+  AddAttemptNotes(*outputs, &result);
+  Report(options, "writing outputs");
+  const Status written = WriteRunOutputs(options.out_dir, result, &mapping->grid, maps->object_map, mapping->path_W);
+  if (!written.ok()) return written;
+  return result;
+}
+
+}  // namespace vireloc::sim

@@ -1,0 +1,49 @@
+// `vireloc run`: one scenario end to end, headless. Loads the world and the rig,
+// runs the mapping session, saves the maps (atomically) into the output folder,
+// reloads them from disk as a robot would after a restart, runs the relocalization
+// session against them, evaluates against ground truth and writes the outputs
+// ARCHITECTURE.md lists: summary.json, attempts.csv, groundtruth.tum, estimate.tum,
+// report.html (plus the maps: visual_map.vmap, lidar_map.yaml/.pgm).
+#pragma once
+
+#include <string>
+
+#include "sim/scenario/mapping_session.hpp"
+#include "sim/scenario/run_result.hpp"
+#include "sim/scenario/scenario_spec.hpp"
+#include "vireloc/object_map.hpp"
+#include "vireloc/visual_map.hpp"
+
+namespace vireloc::sim {
+
+struct RunOptions {
+  std::string out_dir;
+  std::string vocabulary_file;  // empty: the default vocabulary the build trained
+  ProgressCallback progress;    // may be empty
+};
+
+// File names inside the output folder.
+inline constexpr const char* kVisualMapFile = "visual_map.vmap";
+inline constexpr const char* kGridMapFile = "lidar_map.yaml";
+inline constexpr const char* kObjectSectionTag = "OBJM";
+
+// Runs the scenario. An error means the run could not happen (bad scene, rig,
+// lighting, offset path off the map, unreadable vocabulary or map file ...): the
+// message names the file and field. Threshold failures are not errors: they are in
+// the result (RunResult::AllThresholdsPass).
+Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& options);
+
+// The saved maps of an output folder, as the relocalization session reads them.
+struct SavedMaps {
+  std::shared_ptr<const VisualMap> visual_map;
+  ObjectMap object_map;
+};
+// Errors (missing, truncated, corrupted, wrong version, other vocabulary) name the file.
+Result<SavedMaps> LoadSavedMaps(const std::string& out_dir, std::shared_ptr<const Vocabulary> vocabulary);
+
+// Writes summary.json, attempts.csv, the two TUM files and report.html into out_dir,
+// each atomically.
+Status WriteRunOutputs(const std::string& out_dir, const RunResult& result, const GridMap* grid,
+                       const ObjectMap& objects, const Polyline2d& mapping_path_W);
+
+}  // namespace vireloc::sim

@@ -1,0 +1,41 @@
+#include "sim/scenario/guess_merge.hpp"
+
+#include <catch2/catch.hpp>
+
+namespace vireloc::sim {
+namespace {
+
+RankedGuess Guess(double x_m, GuessSource source, double score) {
+  return {PlanarPose(x_m, 0, 0), source, score, 0};
+}
+
+std::vector<double> Xs(const std::vector<RankedGuess>& guesses) {
+  std::vector<double> xs;
+  for (const auto& guess : guesses) xs.push_back(guess.X_WB.translation().x());
+  return xs;
+}
+
+TEST_CASE("trusted object guesses come first, the rest interleave from points", "[scenario][merge]") {
+  const auto points = SortPointGuesses({Guess(2, GuessSource::kPoints, 40), Guess(1, GuessSource::kPoints, 80),
+                                        Guess(3, GuessSource::kPoints, 30)});
+  const auto objects = SortObjectGuesses({Guess(20, GuessSource::kObjects, 0.7), Guess(10, GuessSource::kObjects, 0.4)});
+  CHECK(Xs(points) == std::vector<double>{1, 2, 3});
+  CHECK(Xs(MergeGuesses(points, objects, 0.5, 10)) == std::vector<double>{10, 1, 20, 2, 3});
+  // No object is trusted: plain interleave starting with points.
+  CHECK(Xs(MergeGuesses(points, objects, 0.3, 10)) == std::vector<double>{1, 10, 2, 20, 3});
+  CHECK(Xs(MergeGuesses(points, objects, 0.3, 2)) == std::vector<double>{1, 10});
+  CHECK(Xs(MergeGuesses({}, objects, 0.3, 5)) == std::vector<double>{10, 20});
+  CHECK(MergeGuesses({}, {}, 0.3, 5).empty());
+}
+
+TEST_CASE("duplicates are dropped before cutting to top-K", "[scenario][merge]") {
+  const std::vector<RankedGuess> guesses = {Guess(1, GuessSource::kPoints, 9), Guess(1.1, GuessSource::kObjects, 0.2),
+                                            Guess(2, GuessSource::kPoints, 8), Guess(3, GuessSource::kPoints, 7)};
+  CHECK(Xs(Deduplicate(guesses, 2)) == std::vector<double>{1, 2});
+  RankedGuess turned = Guess(1, GuessSource::kPoints, 5);
+  turned.X_WB = PlanarPose(1, 0, 0.5);  // same place, another heading: kept
+  CHECK(Deduplicate({guesses[0], turned}, 5).size() == 2);
+}
+
+}  // namespace
+}  // namespace vireloc::sim
