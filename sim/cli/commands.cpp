@@ -4,6 +4,9 @@ namespace vireloc::cli {
 
 // One declaration and one table row per subcommand; each defined in <name>_command.cpp.
 // (declarations go here)
+int RunVocabCommand(const Args& args);
+int RunMapCommand(const Args& args);
+int RunRelocalizeCommand(const Args& args);
 int RunRunCommand(const Args& args);
 int RunRenderCommand(const Args& args);
 int RunPlanCommand(const Args& args);
@@ -11,6 +14,9 @@ int RunPlanCommand(const Args& args);
 const std::vector<Command>& AllCommands() {
   static const std::vector<Command> commands = {
       // (rows go here)
+      {"vocab", "train an ORB vocabulary from folders of photographs", RunVocabCommand},
+      {"map", "build a visual map from timestamped images and TUM poses", RunMapCommand},
+      {"relocalize", "rank pose guesses for one image against a visual map (JSON)", RunRelocalizeCommand},
       {"run", "run one scenario headless: map, relocalize, evaluate, report", RunRunCommand},
       {"render", "render every sensor of a rig from one pose in a scene", RunRenderCommand},
       {"plan", "plan a mapping path (lane, key points, coverage) on a grid map", RunPlanCommand},
