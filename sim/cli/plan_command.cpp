@@ -78,8 +78,9 @@ int ParseArgs(const Args& args, PlanArgs* out) {
     } else if (a == "--keypoints") {
       out->keypoints_json = v;
     } else if (a == "--from") {
-      if (!ParsePoint(v, &out->request.from_W)) return BadArg("--from " + v + ": expected X,Y");
-      out->request.has_from = true;
+      Eigen::Vector2d from_W;
+      if (!ParsePoint(v, &from_W)) return BadArg("--from " + v + ": expected X,Y");
+      out->request.from_W = from_W;
     } else if (a == "--to") {
       if (!ParsePoint(v, &out->request.to_W)) return BadArg("--to " + v + ": expected X,Y");
       out->has_to = true;
@@ -110,7 +111,7 @@ int RunPlanCommand(const Args& args) {
   auto kind = ParseMappingPlannerKind(plan.mode);
   if (!kind.ok()) return BadArg("--mode: " + kind.message());
   plan.request.planner = *kind;
-  if (*kind == MappingPlannerKind::kLane && (!plan.request.has_from || !plan.has_to)) {
+  if (*kind == MappingPlannerKind::kLane && (!plan.request.from_W || !plan.has_to)) {
     return BadArg("--mode lane needs --from X,Y and --to X,Y");
   }
   if (*kind == MappingPlannerKind::kKeyPoints) {
@@ -127,13 +128,13 @@ int RunPlanCommand(const Args& args) {
   Result<MappingPath> path = Status::Error("not planned");
   switch (*kind) {
     case MappingPlannerKind::kLane:
-      path = planner->PlanLane(plan.request.from_W, plan.request.to_W);
+      path = planner->PlanLane(*plan.request.from_W, plan.request.to_W);
       break;
     case MappingPlannerKind::kKeyPoints:
       path = planner->PlanKeyPoints(plan.request.keypoints_W, plan.request.reversed_round);
       break;
     case MappingPlannerKind::kCoverage:
-      if (plan.request.has_from) plan.request.coverage.start_W = plan.request.from_W;
+      plan.request.coverage.start_W = plan.request.from_W;
       path = planner->PlanCoverage(plan.request.coverage);
       break;
   }

@@ -106,9 +106,9 @@ Result<std::vector<Eigen::Vector2d>> LoadKeyPointsJson(const std::string& json_p
 enum class MappingPlannerKind { kLane, kKeyPoints, kCoverage };
 struct MappingPathRequest {
   MappingPlannerKind planner = MappingPlannerKind::kCoverage;
-  Eigen::Vector2d from_W = Eigen::Vector2d::Zero();  // lane start; coverage start if has_from
-  Eigen::Vector2d to_W = Eigen::Vector2d::Zero();    // lane goal
-  bool has_from = false;
+  std::optional<Eigen::Vector2d> from_W;  // lane start (required); coverage start if
+                                          // coverage.start_W is unset
+  Eigen::Vector2d to_W = Eigen::Vector2d::Zero();  // lane goal
   std::vector<Eigen::Vector2d> keypoints_W;          // key-point planner
   bool reversed_round = false;
   CoverageOptions coverage;                          // coverage planner

@@ -165,13 +165,13 @@ Result<MappingPath> PlanMappingPath(const GridMap& map, const MappingPlannerOpti
   if (!planner.ok()) return planner.status();
   switch (request.planner) {
     case MappingPlannerKind::kLane:
-      if (!request.has_from) return Status::Error("lane planner: needs a start point (from)");
-      return planner->PlanLane(request.from_W, request.to_W);
+      if (!request.from_W) return Status::Error("lane planner: needs a start point (from_W)");
+      return planner->PlanLane(*request.from_W, request.to_W);
     case MappingPlannerKind::kKeyPoints:
       return planner->PlanKeyPoints(request.keypoints_W, request.reversed_round);
     case MappingPlannerKind::kCoverage: {
       CoverageOptions coverage = request.coverage;
-      if (request.has_from) coverage.start_W = request.from_W;
+      if (!coverage.start_W) coverage.start_W = request.from_W;
       return planner->PlanCoverage(coverage);
     }
   }

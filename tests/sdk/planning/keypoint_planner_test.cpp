@@ -30,7 +30,9 @@ GridMap RoomWithPillar() {
 
 TEST_CASE("Key-point planner visits the key points in order around an obstacle, then reversed") {
   const GridMap map = RoomWithPillar();
-  auto planner = MappingPlanner::Create(map, MappingPlannerOptions{});
+  MappingPlannerOptions options;
+  options.ompl_iterations = 1200;  // open room legs: a smaller budget keeps the test quick
+  auto planner = MappingPlanner::Create(map, options);
   REQUIRE(planner.ok());
   const std::vector<Eigen::Vector2d> keypoints = {{3, 3}, {17, 3}, {17, 17}, {3, 17}, {3, 4}};
   auto path = planner->PlanKeyPoints(keypoints, true);
