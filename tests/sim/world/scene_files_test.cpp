@@ -8,6 +8,7 @@
 #include <iostream>
 #include <set>
 
+#include "sim/world/floor_plan_mesh.hpp"
 #include "sim/world/world.hpp"
 
 namespace {
@@ -52,6 +53,31 @@ TEST_CASE("every scene under scenes/ loads and validates") {
       CHECK(mesh.indices.size() % 3 == 0);
     }
     CHECK(mesh_ids.size() == objects.size());
+    // Walls, pillars, buildings and obstacle objects are not free space.
+    const auto& scene = world->description();
+    for (const auto& wall : scene.walls) {
+      const auto boxes = vireloc::sim::WallBoxes(wall);
+      REQUIRE_FALSE(boxes.empty());
+      if (boxes[0].z_min_m > 0.0) continue;
+      CHECK_FALSE(world->IsFree(boxes[0].center_m.x(), boxes[0].center_m.y(), 0.0));
+    }
+    for (const auto& pillar : scene.pillars) CHECK_FALSE(world->IsFree(pillar.center_m.x(), pillar.center_m.y(), 0.0));
+    for (const auto& building : scene.buildings) CHECK_FALSE(world->IsFree(building.center_m.x(), building.center_m.y(), 0.0));
+    for (const auto& object : world->objects()) {
+      if (object.asset.empty()) continue;
+      bool obstacle = true;
+      for (const auto& placed : scene.objects) {
+        if (placed.name == object.name) obstacle = placed.obstacle;
+      }
+      if (obstacle && object.center_W_m.z() - 0.5 * object.size_W_m.z() < 1.0) {
+        CHECK_FALSE(world->IsFree(object.center_W_m.x(), object.center_W_m.y(), 0.0));
+      }
+    }
+    // The map is about as big as its description says and contains the origin.
+    CHECK(world->bounds().Contains(Eigen::Vector2d::Zero()));
+    const Eigen::Vector2d extent = world->bounds().max_m - world->bounds().min_m;
+    CHECK(extent.maxCoeff() >= 25.0);
+    CHECK(extent.maxCoeff() <= 160.0);
     for (const auto& material : world->geometry().materials) {
       CHECK(material.texture < static_cast<int>(world->geometry().textures.size()));
     }
