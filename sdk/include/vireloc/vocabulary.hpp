@@ -3,6 +3,11 @@
 // k-medians, TF-IDF word weights, the L1 score, the direct index, and a flat binary
 // file that loads in one read into one allocation. Keyframe storage and queries are
 // in visual_map.hpp; this class only maps descriptors to words.
+//
+// The build trains a default vocabulary (k=10, L=5) from real photographs of the
+// mate-backgrounds and opencv-doc packages (sdk/CMakeLists.txt, once, cached) into
+// <build>/vocabulary/orb_k10_l5.vvoc; targets linking vireloc_map get its path as the
+// compile definition VIRELOC_DEFAULT_VOCABULARY_PATH.
 #pragma once
 
 #include <cstdint>
