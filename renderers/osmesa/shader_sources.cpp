@@ -144,6 +144,8 @@ vec3 Shade(ivec2 pixel, float depth_m) {
   vec4 albedo_shininess = texelFetch(u_albedo, pixel, 0);
   float shininess = albedo_shininess.a * 255.0;
 
+  // Most surfaces are matte: skipping their highlights saves a pow per light.
+  bool glossy = emissive_specular.w > 0.0;
   vec3 irradiance = u_ambient_rgb;
   vec3 highlight = vec3(0.0);
   float sun_cos = dot(n, u_to_sun_W);
@@ -154,8 +156,10 @@ vec3 Shade(ivec2 pixel, float depth_m) {
       lit = texture(u_shadow_map, s.xyz);
     }
     irradiance += u_sun_rgb * (sun_cos * lit);
-    highlight += u_sun_rgb * (lit * pow(max(dot(n, normalize(u_to_sun_W + to_eye)), 0.0),
-                                        shininess));
+    if (glossy) {
+      highlight += u_sun_rgb * (lit * pow(max(dot(n, normalize(u_to_sun_W + to_eye)), 0.0),
+                                          shininess));
+    }
   }
   for (int i = 0; i < u_lamp_count; ++i) {
     vec3 to_lamp = u_lamp_position_range[i].xyz - p_W;
@@ -175,7 +179,7 @@ vec3 Shade(ivec2 pixel, float depth_m) {
     }
     vec3 e = u_lamp_rgb_cos_inner[i].rgb * falloff;
     irradiance += e * lamp_cos;
-    highlight += e * pow(max(dot(n, normalize(l + to_eye)), 0.0), shininess);
+    if (glossy) highlight += e * pow(max(dot(n, normalize(l + to_eye)), 0.0), shininess);
   }
   vec3 albedo = albedo_shininess.rgb * albedo_shininess.rgb;
   return albedo * irradiance + emissive_specular.w * highlight + emissive_specular.rgb;

@@ -4,6 +4,7 @@
 // Prints medians as one JSON object per line on stdout; progress goes to stderr.
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "bench_util.hpp"
 #include "renderers/osmesa/osmesa_camera.hpp"
 #include "renderers/osmesa/raw_render_baseline.hpp"
+#include "sim/world/world.hpp"
 
 namespace {
 
@@ -83,7 +85,8 @@ void AddSphere(SceneGeometry& scene, const Eigen::Vector3f& centre, float radius
 }
 
 // An office-sized stand-in: a 25 x 20 x 3 m room with textured walls and floor and
-// ~420 textured round objects (~150k triangles), until the office scene loads.
+// ~420 textured round objects (~150k triangles), used only if the office scene
+// does not load (the JSON lines name the scene measured).
 SceneGeometry SyntheticOffice() {
   SceneGeometry scene;
   for (std::uint32_t t = 0; t < 6; ++t) scene.textures.push_back(NoiseTexture(512, t + 1));
@@ -126,13 +129,24 @@ Lighting DayWithLamps() {
   return lighting;
 }
 
+// Camera height of the paper's forward camera on a ground robot, roughly.
+constexpr double kCameraHeightM = 1.2;
+
+// Process CPU time (all llvmpipe threads) in ms: on a shared machine this moves
+// less than wall time, so it is reported beside the medians.
+double ProcessCpuMs() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return now.tv_sec * 1e3 + now.tv_nsec * 1e-6;
+}
+
 Eigen::Isometry3d View(int index) {
   const double yaw_rad = 2.0 * kPi * index / kViews;
   Eigen::Matrix3d R_W_level;  // looking along world +x, z up; C is x right, y down
   R_W_level << 0, 0, 1, -1, 0, 0, 0, -1, 0;
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
   X_WC.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) * R_W_level;
-  X_WC.translation() = Eigen::Vector3d(0.0, 0.0, 1.2);
+  X_WC.translation() = Eigen::Vector3d(0.0, 0.0, kCameraHeightM);
   return X_WC;
 }
 
@@ -141,8 +155,14 @@ Eigen::Isometry3d View(int index) {
 int main() {
   using vireloc::bench::MedianMs;
   using vireloc::bench::PrintJson;
-  const SceneGeometry scene = SyntheticOffice();
-  const std::string scene_name = "synthetic_office";
+  const std::string office_path = std::string(VIRELOC_SOURCE_DIR) + "/scenes/office.yaml";
+  vireloc::Result<vireloc::sim::World> world = vireloc::sim::World::Load(office_path);
+  if (!world.ok()) {
+    std::fprintf(stderr, "camera bench: office scene did not load (%s); using a synthetic one\n",
+                 world.message().c_str());
+  }
+  const SceneGeometry scene = world.ok() ? world->geometry() : SyntheticOffice();
+  const std::string scene_name = world.ok() ? "office" : "synthetic_office";
   PinholeModel pinhole;  // 640 x 480, fx = fy = 525
   std::fprintf(stderr, "camera bench: %s, %zu triangles, %zu meshes\n", scene_name.c_str(),
                scene.TriangleCount(), scene.meshes.size());
@@ -157,17 +177,23 @@ int main() {
     std::fprintf(stderr, "camera bench: %s\n", raw.message().c_str());
     return 1;
   }
-  const Lighting lighting = DayWithLamps();
+  // The office's day preset (its lamps as the preset sets them), or the stand-in's.
+  const Lighting lighting = world.ok() ? world->Lighting(vireloc::sim::LightingSpec{})
+                                       : DayWithLamps();
   camera->Render(View(0), lighting, 0);  // draws the shadow map once (static sun)
   raw->RenderOnce(View(0));
 
   int frame = 0;
+  double cpu_start_ms = ProcessCpuMs();
   const double raw_ms = MedianMs(kRepeats, [&] { raw->RenderOnce(View(frame++ % kViews)); });
+  const double raw_cpu_ms = (ProcessCpuMs() - cpu_start_ms) / kRepeats;
   frame = 0;
+  cpu_start_ms = ProcessCpuMs();
   const double camera_ms = MedianMs(kRepeats, [&] {
     const CameraFrame f = camera->Render(View(frame % kViews), lighting, frame);
     ++frame;
   });
+  const double camera_cpu_ms = (ProcessCpuMs() - cpu_start_ms) / kRepeats;
   frame = 0;
   const double ids_ms =
       MedianMs(kRepeats, [&] { camera->RenderIdsAndDepth(View(frame++ % kViews)); });
@@ -176,8 +202,14 @@ int main() {
                             std::to_string(scene.TriangleCount()) + ", \"width_px\": " +
                             std::to_string(pinhole.width_px) + ", \"height_px\": " +
                             std::to_string(pinhole.height_px);
-  PrintJson("camera_fps", 1000.0 / camera_ms, extra + ", \"median_ms\": " + std::to_string(camera_ms));
-  PrintJson("osmesa_raw_fps", 1000.0 / raw_ms, extra + ", \"median_ms\": " + std::to_string(raw_ms));
+  const auto timing = [](double median_ms, double cpu_ms) {
+    return ", \"median_ms\": " + std::to_string(median_ms) +
+           ", \"mean_cpu_ms_per_frame\": " + std::to_string(cpu_ms);
+  };
+  PrintJson("camera_fps", 1000.0 / camera_ms,
+            extra + ", \"lamps\": " + std::to_string(lighting.lamps.size()) +
+                timing(camera_ms, camera_cpu_ms));
+  PrintJson("osmesa_raw_fps", 1000.0 / raw_ms, extra + timing(raw_ms, raw_cpu_ms));
   PrintJson("camera_to_raw_ratio", raw_ms / camera_ms, "\"acceptance\": \">= 0.7\"");
   PrintJson("camera_ids_depth_fps", 1000.0 / ids_ms, extra);
   return 0;
