@@ -149,6 +149,14 @@ int main() {
   PrintJson("map_memory_mb_10000", map->MemoryBytes() / 1048576.0,
             "\"rss_delta_mb\": " + std::to_string(rss_after_mb - rss_before_mb) +
                 ", \"keyframes\": 10000, \"features_per_keyframe\": 1000, \"target\": 600");
+  {
+    // The same map as a robot loads it from its file (exact-size posting lists).
+    const double before_load_mb = ResidentMb();
+    auto loaded = VisualMap::FromBytes(map->ToBytes(), vocabulary);
+    PrintJson("map_memory_mb_10000_loaded", loaded->MemoryBytes() / 1048576.0,
+              "\"rss_delta_mb\": " + std::to_string(ResidentMb() - before_load_mb) +
+                  ", \"target\": 600");
+  }
   for (std::uint32_t k = 0; k < 10000; ++k) {
     auto bow = map->keyframe_features(k);
     BowVector v;

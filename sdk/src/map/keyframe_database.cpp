@@ -96,6 +96,11 @@ BowVector KeyframeDatabase::BowOf(std::uint32_t keyframe) const {
   return bow;
 }
 
+void KeyframeDatabase::ShrinkToFit() {
+  keyframes_.shrink_to_fit();
+  for (auto& list : inverted_) list.shrink_to_fit();
+}
+
 std::size_t KeyframeDatabase::MemoryBytes() const {
   std::size_t bytes = keyframes_.capacity() * sizeof(StoredKeyframe) +
                       inverted_.capacity() * sizeof(std::vector<Posting>);

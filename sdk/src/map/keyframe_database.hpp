@@ -68,6 +68,8 @@ class KeyframeDatabase {
   std::size_t size() const { return keyframes_.size(); }
   const StoredKeyframe& keyframe(std::uint32_t index) const { return keyframes_[index]; }
   std::size_t MemoryBytes() const;
+  // Drops the spare capacity growth left in the posting lists (after a bulk load).
+  void ShrinkToFit();
 
  private:
   std::vector<StoredKeyframe> keyframes_;

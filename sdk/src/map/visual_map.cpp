@@ -100,6 +100,7 @@ Result<VisualMap> VisualMap::FromBytes(const std::vector<std::uint8_t>& bytes,
       !s.ok()) {
     return s;
   }
+  impl->database.ShrinkToFit();
   for (const auto& section : *sections) {
     if (&section == meta || &section == keyframes) continue;
     impl->extra_sections[section.tag].assign(section.data, section.data + section.size);
