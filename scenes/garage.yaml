@@ -8,7 +8,7 @@ materials:
   concrete_floor: {procedural: concrete, seed: 41, tile_m: 4, color_rgb: [0.7, 0.7, 0.7]}
   concrete: {procedural: concrete, seed: 42, tile_m: 3, color_rgb: [0.8, 0.8, 0.78]}
   asphalt: {procedural: asphalt, seed: 43, tile_m: 3, color_rgb: [0.6, 0.6, 0.62]}
-  pillar_paint: {procedural: noise, seed: 44, tile_m: 1, color_rgb: [0.95, 0.85, 0.4]}
+  pillar_paint: {procedural: stripes, seed: 44, tile_m: 1, color_rgb: [0.95, 0.8, 0.2]}
   photo_autumn: {photo: Autumn, color_rgb: [1, 1, 1]}
   photo_bythewater: {photo: BytheWater, color_rgb: [1, 1, 1]}
   photo_coldripple: {photo: ColdRipple, color_rgb: [1, 1, 1]}

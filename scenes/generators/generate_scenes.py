@@ -289,7 +289,7 @@ def garage():
     s.material("concrete_floor", procedural="concrete", seed=41, tile_m=4.0, color_rgb=[0.7, 0.7, 0.7])
     s.material("concrete", procedural="concrete", seed=42, tile_m=3.0, color_rgb=[0.8, 0.8, 0.78])
     s.material("asphalt", procedural="asphalt", seed=43, tile_m=3.0, color_rgb=[0.6, 0.6, 0.62])
-    s.material("pillar_paint", procedural="noise", seed=44, tile_m=1.0, color_rgb=[0.95, 0.85, 0.4])
+    s.material("pillar_paint", procedural="stripes", seed=44, tile_m=1.0, color_rgb=[0.95, 0.8, 0.2])
     photos = photo_materials(s)
     x0, y0, x1, y1, h, t = -25.0, -20.0, 25.0, 20.0, 2.8, 0.3
     s.add("floors", polygon_m=[[x0, y0], [x1, y0], [x1, y1], [x0, y1]], material="concrete_floor")

@@ -121,6 +121,12 @@ Rgb Pixel(ProceduralPattern pattern, float u, float v, const Fractal& coarse, co
       const float g = 0.45f + 0.3f * coarse.At(u, v) + 0.25f * blade;
       return {g * 0.55f, g, g * 0.4f};
     }
+    case ProceduralPattern::kStripes: {
+      // Diagonal warning stripes (4 pairs per tile, so they wrap), worn by noise.
+      const float phase = 4.0f * (u + v);
+      const bool dark = phase - std::floor(phase) < 0.5f;
+      return Grey((dark ? 0.12f : 0.95f) * (0.85f + 0.15f * fine.At(u, v)));
+    }
     case ProceduralPattern::kNoise:
     default:
       return Grey(0.5f + 0.5f * coarse.At(u, v));

@@ -15,7 +15,9 @@
 namespace vireloc::sim {
 
 enum class SurfaceKind { kColor, kPhoto, kProcedural };
-enum class ProceduralPattern { kNoise, kTiles, kCarpet, kConcrete, kAsphalt, kBricks, kPlanks, kGrass };
+enum class ProceduralPattern {
+  kNoise, kTiles, kCarpet, kConcrete, kAsphalt, kBricks, kPlanks, kGrass, kStripes
+};
 
 // A named surface appearance. Photo textures come from real photographs
 // (plasma-workspace-wallpapers); procedural ones are generated from `seed`.

@@ -44,7 +44,8 @@ SurfaceMaterial ParseMaterial(YamlReader& in, const std::string& name) {
         {"noise", ProceduralPattern::kNoise},       {"tiles", ProceduralPattern::kTiles},
         {"carpet", ProceduralPattern::kCarpet},     {"concrete", ProceduralPattern::kConcrete},
         {"asphalt", ProceduralPattern::kAsphalt},   {"bricks", ProceduralPattern::kBricks},
-        {"planks", ProceduralPattern::kPlanks},     {"grass", ProceduralPattern::kGrass}};
+        {"planks", ProceduralPattern::kPlanks},     {"grass", ProceduralPattern::kGrass},
+        {"stripes", ProceduralPattern::kStripes}};
     std::vector<std::string> names;
     for (const auto& [key, value] : kPatterns) names.push_back(key);
     material.kind = SurfaceKind::kProcedural;
