@@ -132,7 +132,8 @@ std::vector<Detection> SimulatedDetector::Detect(const render::CameraFrame& f,
   std::vector<Detection> out;
   if (trace != nullptr) trace->clear();
   const std::size_t pixels = static_cast<std::size_t>(std::max(0, f.width_px)) * std::max(0, f.height_px);
-  if (pixels == 0 || f.instance_ids.size() != pixels || f.rgb.size() != 3 * pixels) return out;
+  const bool has_rgb = f.rgb.size() == 3 * pixels;
+  if (pixels == 0 || f.instance_ids.size() != pixels || (!has_rgb && !f.rgb.empty())) return out;
   const bool has_depth = f.depth_m.size() == pixels;
   const SimulatedDetectorOptions& o = options_;
 
@@ -142,7 +143,7 @@ std::vector<Detection> SimulatedDetector::Detect(const render::CameraFrame& f,
     if (id >= kIdSpace || slot_of_id_[id] < 0) continue;
     PixelStats& s = stats[slot_of_id_[id]];
     const int x = static_cast<int>(i % f.width_px), y = static_cast<int>(i / f.width_px);
-    const double l = Luma(&f.rgb[3 * i]);
+    const double l = has_rgb ? Luma(&f.rgb[3 * i]) : 128.0;
     ++s.count;
     s.x_min = std::min(s.x_min, x);
     s.x_max = std::max(s.x_max, x);
@@ -179,11 +180,12 @@ std::vector<Detection> SimulatedDetector::Detect(const render::CameraFrame& f,
     // surroundings plus the object's own texture.
     const double mean = s.luma_sum / s.count;
     const double texture = std::sqrt(std::max(0.0, s.luma_sq_sum / s.count - mean * mean));
-    const double contrast = std::abs(mean - SurroundingLuma(f, s, id)) + 0.5 * texture;
+    const double contrast =
+        has_rgb ? std::abs(mean - SurroundingLuma(f, s, id)) + 0.5 * texture : o.good_contrast;
     const double q_dark = Clamp01((mean - o.black_luma) / (o.dark_luma - o.black_luma));
     const double q_glare = Clamp01(1.0 - (static_cast<double>(s.saturated) / s.count - 0.1) / 0.6);
     const double q_contrast = Clamp01(contrast / o.good_contrast);
-    t.quality = q_dark * q_glare * (0.2 + 0.8 * q_contrast);
+    t.quality = has_rgb ? q_dark * q_glare * (0.2 + 0.8 * q_contrast) : 1.0;
     const double distance_factor =
         Clamp01(1.0 - o.miss_per_m * std::max(0.0, t.depth_m - o.miss_start_distance_m));
     t.detect_probability = s.count < o.min_visible_px

@@ -76,7 +76,10 @@ class SimulatedDetector {
                                           const World& world);
 
   // Detections of one frame of camera `camera_id` (box pixels as vireloc::BoxPx).
-  // `trace`, when given, receives one entry per visible detectable object.
+  // `trace`, when given, receives one entry per visible detectable object. A frame
+  // without RGB (SensorRig::CaptureCameraIdsAndDepth) skips the image terms (quality
+  // 1): lighting then has no effect, so lighting studies must capture RGB. Buffers of
+  // the wrong size give no detections.
   std::vector<Detection> Detect(const render::CameraFrame& frame,
                                 const render::PinholeModel& camera, int camera_id,
                                 double timestamp_s, std::uint64_t seed,

@@ -45,6 +45,7 @@ struct ObjectTrackInfo {
   int observation_count = 0;
   bool reconstructed = false;  // has an ellipsoid
   Ellipsoid ellipsoid;         // valid when reconstructed
+  std::string last_fit_error;  // why the last initialization / refinement failed, or ""
 };
 
 class ObjectMapper {

@@ -29,6 +29,7 @@ struct Landmark {
   bool reconstructed = false;
   Ellipsoid ellipsoid;
   std::size_t views_at_last_fit = 0;
+  std::string last_fit_error;
   int merged_into = -1;  // folded into that landmark; kept so ids stay stable
   bool merged() const { return merged_into >= 0; }
 };
@@ -150,11 +151,18 @@ void ObjectMapper::Impl::Fit(Landmark& l) {
     init.max_reprojection_px = options.max_init_reprojection_px;
     init.min_depth_m = options.min_init_depth_m;
     auto sphere = internal::InitializeSphere(views, init);
-    if (!sphere.ok()) return;  // not yet: retried after more observations
+    if (!sphere.ok()) {  // not yet: retried after more observations
+      l.last_fit_error = sphere.message();
+      return;
+    }
     start = *sphere;
   }
   auto refined = internal::RefineEllipsoid(start, views, refine);
-  if (!refined.ok()) return;  // keep what we had (or stay a track)
+  if (!refined.ok()) {  // keep what we had (or stay a track)
+    l.last_fit_error = refined.message();
+    return;
+  }
+  l.last_fit_error.clear();
   l.ellipsoid = *refined;
   l.reconstructed = true;
 }
@@ -252,7 +260,7 @@ std::vector<ObjectTrackInfo> ObjectMapper::Tracks() const {
   for (const Landmark& l : impl_->landmarks) {
     if (l.merged()) continue;
     out.push_back(ObjectTrackInfo{l.id, l.label, static_cast<int>(l.views.size()),
-                                  l.reconstructed, l.ellipsoid});
+                                  l.reconstructed, l.ellipsoid, l.last_fit_error});
   }
   return out;
 }

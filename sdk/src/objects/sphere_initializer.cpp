@@ -1,10 +1,14 @@
 // DLT triangulation in normalised image coordinates (better conditioned than pixels).
 #include "objects/sphere_initializer.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include <Eigen/SVD>
+
+#include "objects/conic_projection.hpp"
 
 namespace vireloc::internal {
 namespace {
@@ -29,12 +33,10 @@ double MaxViewSpanRad(const std::vector<ObjectObservation>& views, const Eigen::
   return max_rad;
 }
 
-}  // namespace
 
-Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& views,
-                                   const SphereInitOptions& options) {
+// Linear DLT over the box-centre rays of `views`; fails for a centre at infinity.
+Result<Eigen::Vector3d> Triangulate(const std::vector<ObjectObservation>& views) {
   const int n = static_cast<int>(views.size());
-  if (n < 2) return Status::Error("sphere init: " + std::to_string(n) + " views, need >= 2");
   Eigen::MatrixXd A(2 * n, 4);
   for (int i = 0; i < n; ++i) {
     const ObjectObservation& v = views[i];
@@ -51,24 +53,61 @@ Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& views,
   if (std::abs(h(3)) < 1e-9 * h.head<3>().norm()) {
     return Status::Error("sphere init: the box-centre rays are parallel (centre at infinity)");
   }
-  const Eigen::Vector3d c_W = h.head<3>() / h(3);
+  return Eigen::Vector3d(h.head<3>() / h(3));
+}
+
+// Pixel distance between the box centre and the projected point (infinite behind).
+double ReprojectionPx(const ObjectObservation& v, const Eigen::Vector3d& c_W, double* depth_m) {
+  const Eigen::Vector3d p_C = v.X_WC.inverse() * c_W;
+  *depth_m = p_C.z();
+  if (p_C.z() <= 0) return std::numeric_limits<double>::infinity();
+  return std::hypot(v.intrinsics.fx_px * p_C.x() / p_C.z() + v.intrinsics.cx_px - v.box.center_x_px(),
+                    v.intrinsics.fy_px * p_C.y() / p_C.z() + v.intrinsics.cy_px - v.box.center_y_px());
+}
+
+}  // namespace
+
+Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& all_views,
+                                   const SphereInitOptions& options) {
+  const int n_all = static_cast<int>(all_views.size());
+  if (n_all < 2) return Status::Error("sphere init: " + std::to_string(n_all) + " views, need >= 2");
+  // Boxes cut by the image border have their centre off the object's: leave them out
+  // of the triangulation while enough whole boxes remain.
+  std::vector<ObjectObservation> views;
+  for (const ObjectObservation& v : all_views) {
+    if (UncutEdges(v.box, v.intrinsics.width_px, v.intrinsics.height_px, 2.0).count() == 4) {
+      views.push_back(v);
+    }
+  }
+  if (static_cast<int>(views.size()) < std::max(3, n_all / 3)) views = all_views;
+  auto centre = Triangulate(views);
+  if (!centre.ok()) return centre.status();
+  // One robust pass: drop the views reprojecting too far off and triangulate again,
+  // when most views agree; otherwise the track is rejected.
+  std::vector<ObjectObservation> inliers;
+  double depth_m = 0;
+  for (const ObjectObservation& v : views) {
+    if (ReprojectionPx(v, *centre, &depth_m) <= options.max_reprojection_px) inliers.push_back(v);
+  }
+  if (inliers.size() != views.size() && inliers.size() >= std::max<std::size_t>(3, (2 * views.size() + 2) / 3)) {
+    views = std::move(inliers);
+    centre = Triangulate(views);
+    if (!centre.ok()) return centre.status();
+  }
+  const Eigen::Vector3d c_W = *centre;
+  const int n = static_cast<int>(views.size());
   double radius_sum_m = 0.0;
   for (const ObjectObservation& v : views) {
-    const Eigen::Vector3d p_C = v.X_WC.inverse() * c_W;
-    if (p_C.z() < options.min_depth_m) {
-      return Status::Error("sphere init: the centre is " + Fmt(p_C.z()) +
+    const double error_px = ReprojectionPx(v, c_W, &depth_m);
+    if (depth_m < options.min_depth_m) {
+      return Status::Error("sphere init: the centre is " + Fmt(depth_m) +
                            " m deep in a view, must be >= " + Fmt(options.min_depth_m));
     }
-    const double du = v.intrinsics.fx_px * p_C.x() / p_C.z() + v.intrinsics.cx_px -
-                      v.box.center_x_px();
-    const double dv = v.intrinsics.fy_px * p_C.y() / p_C.z() + v.intrinsics.cy_px -
-                      v.box.center_y_px();
-    const double error_px = std::hypot(du, dv);
     if (error_px > options.max_reprojection_px) {
       return Status::Error("sphere init: a box centre reprojects " + Fmt(error_px) +
                            " px off, must be <= " + Fmt(options.max_reprojection_px));
     }
-    radius_sum_m += 0.5 * p_C.z() *
+    radius_sum_m += 0.5 * depth_m *
                     0.5 * (v.box.width_px() / v.intrinsics.fx_px +
                            v.box.height_px() / v.intrinsics.fy_px);
   }
@@ -81,7 +120,7 @@ Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& views,
   sphere.center_W = c_W;
   const double r = radius_sum_m / n;
   sphere.semi_axes_m = Eigen::Vector3d::Constant(r);
-  for (const ObjectObservation& v : views) {
+  for (const ObjectObservation& v : all_views) {
     if ((v.X_WC.translation() - c_W).norm() <= r) {
       return Status::Error("sphere init: a camera is inside the sphere of radius " + Fmt(r) + " m");
     }

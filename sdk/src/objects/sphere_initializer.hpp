@@ -1,6 +1,9 @@
 // First 3D guess of an object: a sphere whose centre triangulates the box-centre rays
 // of all its views (linear DLT) and whose radius follows from box size and depth,
 // r = 0.5 * mean(z_i * 0.5 * (w_i / fx + h_i / fy)). Refined later into an ellipsoid.
+// Boxes cut by the image border are left out while enough whole ones remain (their
+// centre is not the object's), and one robust pass drops views reprojecting beyond
+// max_reprojection_px when at least two thirds agree.
 #pragma once
 
 #include <vector>

@@ -163,6 +163,20 @@ TEST_CASE("occluded and tiny objects are found less or never") {
   CHECK(clear_found > 50);
 }
 
+TEST_CASE("a frame without RGB (ids and depth only) skips the image terms") {
+  const SimulatedDetector detector = MakeDetector();
+  render::CameraFrame ids_only = MakeFrame(0.07);  // dark, but the detector cannot see that
+  ids_only.rgb.clear();
+  std::vector<SimulatedDetectionTrace> trace;
+  int found = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    found += static_cast<int>(detector.Detect(ids_only, Camera(), 0, 0.0, seed, &trace).size());
+  }
+  REQUIRE(trace.size() == 8);
+  CHECK(trace[0].quality == 1.0);
+  CHECK(found > 0.9 * 80);
+}
+
 TEST_CASE("simulated detector options and ids are validated") {
   SimulatedDetectorOptions o;
   o.base_miss_rate = 1.5;
