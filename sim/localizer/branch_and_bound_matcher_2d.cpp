@@ -24,12 +24,15 @@ struct SearchSpace {
 
 SearchSpace MakeSearchSpace(double resolution_m, const std::vector<Eigen::Vector2d>& points_B,
                             const GridPose2D& guess_GB, const BranchAndBoundOptions2D& options) {
-  double max_range_m = resolution_m;
-  for (const Eigen::Vector2d& p : points_B) max_range_m = std::max(max_range_m, p.norm());
-  // Step so the farthest point moves about one cell (Cartographer's rule).
+  std::vector<double> ranges_m;
+  for (const Eigen::Vector2d& p : points_B) ranges_m.push_back(p.norm());
+  const std::size_t p90 = ranges_m.size() * 9 / 10;
+  std::nth_element(ranges_m.begin(), ranges_m.begin() + p90, ranges_m.end());
+  const double range_m = std::max(ranges_m[p90], resolution_m);
   const double cell_step_rad = std::acos(
-      std::clamp(1.0 - resolution_m * resolution_m / (2.0 * max_range_m * max_range_m), -1.0, 1.0));
-  const double step_rad = std::min(cell_step_rad, options.max_angular_step_rad);
+      std::clamp(1.0 - resolution_m * resolution_m / (2.0 * range_m * range_m), -1.0, 1.0));
+  const double step_rad =
+      std::clamp(cell_step_rad, options.min_angular_step_rad, options.max_angular_step_rad);
   const int half_steps = static_cast<int>(std::ceil(options.angular_window_rad / step_rad));
   SearchSpace space;
   space.linear_cells = static_cast<int>(std::ceil(options.linear_window_m / resolution_m));
@@ -84,6 +87,7 @@ class Search {
       for (int dx = -space_.linear_cells; dx <= space_.linear_cells; dx += stride) {
         for (int dy = -space_.linear_cells; dy <= space_.linear_cells; dy += stride) {
           candidates.push_back({a, dx, dy, Bound(level, a, dx, dy)});
+          if (level == 0) best_leaf_score_ = std::max(best_leaf_score_, candidates.back().score);
         }
       }
     }
@@ -91,6 +95,7 @@ class Search {
   }
 
   long long scored() const { return scored_; }
+  double best_leaf_score() const { return best_leaf_score_; }
 
  private:
   std::vector<Candidate> Children(const Candidate& parent, int level) {
@@ -102,6 +107,7 @@ class Search {
         const int dy = parent.dy + iy * half;
         if (dx > space_.linear_cells || dy > space_.linear_cells) continue;
         children.push_back({parent.angle, dx, dy, Bound(level - 1, parent.angle, dx, dy)});
+        if (level == 1) best_leaf_score_ = std::max(best_leaf_score_, children.back().score);
       }
     }
     return children;
@@ -115,6 +121,7 @@ class Search {
   const MaxGridPyramid2D& pyramid_;
   const SearchSpace& space_;
   long long scored_ = 0;
+  double best_leaf_score_ = 0.0;
 };
 
 }  // namespace
@@ -131,6 +138,7 @@ BranchAndBoundResult2D MatchBranchAndBound2D(const MaxGridPyramid2D& pyramid,
   const int top = pyramid.levels() - 1;
   const Candidate best = search.Run(search.TopLevel(top), top, options.prune_score);
   result.candidates_scored = search.scored();
+  result.best_leaf_score = search.best_leaf_score();
   if (best.angle < 0) return result;
   result.found = true;
   result.score = best.score;

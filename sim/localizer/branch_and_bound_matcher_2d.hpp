@@ -18,10 +18,12 @@ struct BranchAndBoundOptions2D {
   double linear_window_m = 5.0;     // search x and y in guess +- this
   double angular_window_rad = 0.5235987755982988;  // search yaw in guess +- this (30 deg)
   // Candidates whose bound is below this are never expanded; the answer must beat it.
-  double prune_score = 0.35;
-  // Finest angular step; the actual step is also bounded so the farthest point
-  // moves at most one cell per step.
-  double max_angular_step_rad = 0.0175;
+  double prune_score = 0.5;
+  // The angular step moves a point at the scan's 90th-percentile range by about one
+  // cell (Cartographer's rule), clamped to [min, max]: the few farthest points
+  // would otherwise force hundreds of extra angles that refinement does not need.
+  double min_angular_step_rad = 0.0017453292519943296;  // 0.1 deg
+  double max_angular_step_rad = 0.0174532925199432958;  // 1 deg
 };
 
 struct GridPose2D {
@@ -34,6 +36,7 @@ struct BranchAndBoundResult2D {
   bool found = false;       // a leaf beat prune_score
   GridPose2D pose_GB;       // the best leaf (found only)
   double score = 0.0;       // its score
+  double best_leaf_score = 0.0;  // best cell-exact score evaluated, found or not
   long long candidates_scored = 0;  // work done, for benchmarks and tests
 };
 

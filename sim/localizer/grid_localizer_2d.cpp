@@ -28,9 +28,11 @@ std::string ValidateGridLocalizerOptions(const GridLocalizerOptions2D& o) {
   if (!(o.search.angular_window_rad >= 0.0 && o.search.angular_window_rad <= kPi)) {
     return Broken("search.angular_window_rad", o.search.angular_window_rad, "must be in [0, pi]");
   }
-  if (!(o.search.max_angular_step_rad > 1e-5 && o.search.max_angular_step_rad <= 0.5)) {
-    return Broken("search.max_angular_step_rad", o.search.max_angular_step_rad,
-                  "must be in (1e-5, 0.5]");
+  if (!(o.search.min_angular_step_rad > 1e-5 &&
+        o.search.min_angular_step_rad <= o.search.max_angular_step_rad &&
+        o.search.max_angular_step_rad <= 0.5)) {
+    return Broken("search.min_angular_step_rad", o.search.min_angular_step_rad,
+                  "must satisfy 1e-5 < min_angular_step_rad <= max_angular_step_rad <= 0.5");
   }
   if (!(o.search.prune_score >= 0.0 && o.search.prune_score < 1.0)) {
     return Broken("search.prune_score", o.search.prune_score, "must be in [0, 1)");
@@ -38,11 +40,17 @@ std::string ValidateGridLocalizerOptions(const GridLocalizerOptions2D& o) {
   if (!(o.min_score > 0.0 && o.min_score <= 1.0)) {
     return Broken("min_score", o.min_score, "must be in (0, 1]");
   }
+  if (o.search.prune_score > o.min_score) {
+    return Broken("search.prune_score", o.search.prune_score, "must be <= min_score");
+  }
   if (o.pyramid_levels < 1 || o.pyramid_levels > 12) {
     return Broken("pyramid_levels", o.pyramid_levels, "must be in [1, 12]");
   }
-  if (!(o.voxel_size_m >= 0.0 && o.voxel_size_m < 10.0)) {
-    return Broken("voxel_size_m", o.voxel_size_m, "must be in [0, 10)");
+  if (!(o.search_voxel_size_m >= 0.0 && o.search_voxel_size_m < 10.0)) {
+    return Broken("search_voxel_size_m", o.search_voxel_size_m, "must be in [0, 10)");
+  }
+  if (!(o.refine_voxel_size_m >= 0.0 && o.refine_voxel_size_m < 10.0)) {
+    return Broken("refine_voxel_size_m", o.refine_voxel_size_m, "must be in [0, 10)");
   }
   if (!(o.max_point_range_m > 0.0)) {
     return Broken("max_point_range_m", o.max_point_range_m, "must be > 0");
@@ -122,7 +130,9 @@ Result<PrimaryLocalization> GridLocalizer2D::Localize(const std::vector<Pose>& g
   PrimaryLocalization result;
   result.min_score = options.min_score;
   const std::vector<Eigen::Vector2d> points_B =
-      PlanarPointsInBase(scan, options.max_point_range_m, options.voxel_size_m);
+      PlanarPointsInBase(scan, options.max_point_range_m, options.refine_voxel_size_m);
+  const std::vector<Eigen::Vector2d> search_points_B =
+      PlanarPointsInBase(scan, options.max_point_range_m, options.search_voxel_size_m);
   if (static_cast<int>(points_B.size()) < options.min_points) {
     result.reason = "scan has " + std::to_string(points_B.size()) +
                     " usable points, needs >= " + std::to_string(options.min_points);
@@ -132,12 +142,18 @@ Result<PrimaryLocalization> GridLocalizer2D::Localize(const std::vector<Pose>& g
     result.reason = "no guesses";
     return result;
   }
+  // Not found reports the best refined score; when no window even passed the
+  // branch-and-bound bar, its best cell-exact score (then below prune_score).
+  bool refined_any = false;
+  double best_leaf_score = 0.0;
   for (std::size_t i = 0; i < guesses_X_WB.size(); ++i) {
     ++result.guesses_tried;
     const GridPose2D guess_GB = impl_->WorldToGrid(guesses_X_WB[i]);
     const BranchAndBoundResult2D coarse = MatchBranchAndBound2D(
-        impl_->pyramid, impl_->grid.resolution_m(), points_B, guess_GB, options.search);
+        impl_->pyramid, impl_->grid.resolution_m(), search_points_B, guess_GB, options.search);
+    best_leaf_score = std::max(best_leaf_score, coarse.best_leaf_score);
     if (!coarse.found) continue;
+    refined_any = true;
     const GridPose2D refined_GB =
         RefineScanPose2D(impl_->grid, points_B, coarse.pose_GB, options.refine);
     const double score = InterpolatedScore2D(impl_->grid, points_B, refined_GB);
@@ -151,8 +167,14 @@ Result<PrimaryLocalization> GridLocalizer2D::Localize(const std::vector<Pose>& g
     }
   }
   std::ostringstream reason;
-  reason << "no guess of " << guesses_X_WB.size() << " reached min_score " << options.min_score
-         << " (best " << result.score << ")";
+  reason << "no guess of " << guesses_X_WB.size() << " reached min_score " << options.min_score;
+  if (refined_any) {
+    reason << " (best refined score " << result.score << ")";
+  } else {
+    result.score = best_leaf_score;
+    reason << " (no candidate passed the branch-and-bound bar " << options.search.prune_score
+           << "; best cell-exact score " << best_leaf_score << ")";
+  }
   result.reason = reason.str();
   return result;
 }

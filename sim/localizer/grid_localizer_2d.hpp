@@ -22,7 +22,10 @@ struct GridLocalizerOptions2D {
   CeresRefineOptions2D refine;
   int pyramid_levels = 7;        // coarsest block is 2^(levels-1) cells wide
   double min_score = 0.55;       // accept when the refined mean probability reaches this
-  double voxel_size_m = 0.05;    // scan thinning before matching
+  // Scan thinning: branch-and-bound scores every candidate with every point, so it
+  // gets a sparser set; refinement and the acceptance score use the denser one.
+  double search_voxel_size_m = 0.15;
+  double refine_voxel_size_m = 0.05;
   double max_point_range_m = 30.0;
   int min_points = 20;           // fewer matched points than this: not found
   // Map occupancy -> matching probability: clamp to [floor, ceiling]; unknown cells

@@ -1,0 +1,76 @@
+#include "sim/localizer/localizer_options_yaml.hpp"
+
+#include "sim/rig/strict_yaml.hpp"
+
+namespace vireloc::sim {
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+// The validators name fields "grid_localizer.x"; the user wrote "<file>: <field>.x".
+Status InFile(const std::string& file, const std::string& problem) {
+  return Status::Error(file + ": " + problem);
+}
+
+}  // namespace
+
+Status ReadGridLocalizerOptions(const YAML::Node& node, const std::string& file,
+                                const std::string& field, GridLocalizerOptions2D* options) {
+  try {
+    rig_yaml::StrictYamlMap map(node, file, field);
+    map.AllowOnly({"linear_search_window_m", "angular_search_window_deg", "min_score",
+                   "prune_score", "pyramid_levels", "search_voxel_size_m",
+                   "refine_voxel_size_m", "max_point_range_m", "min_points",
+                   "translation_weight", "rotation_weight"});
+    GridLocalizerOptions2D o = *options;
+    o.search.linear_window_m = map.DoubleOr("linear_search_window_m", o.search.linear_window_m);
+    o.search.angular_window_rad =
+        map.DoubleOr("angular_search_window_deg", o.search.angular_window_rad / kDegToRad) *
+        kDegToRad;
+    o.min_score = map.DoubleOr("min_score", o.min_score);
+    o.search.prune_score = map.DoubleOr("prune_score", o.search.prune_score);
+    o.pyramid_levels = map.IntOr("pyramid_levels", o.pyramid_levels);
+    o.search_voxel_size_m = map.DoubleOr("search_voxel_size_m", o.search_voxel_size_m);
+    o.refine_voxel_size_m = map.DoubleOr("refine_voxel_size_m", o.refine_voxel_size_m);
+    o.max_point_range_m = map.DoubleOr("max_point_range_m", o.max_point_range_m);
+    o.min_points = map.IntOr("min_points", o.min_points);
+    o.refine.translation_weight = map.DoubleOr("translation_weight", o.refine.translation_weight);
+    o.refine.rotation_weight = map.DoubleOr("rotation_weight", o.refine.rotation_weight);
+    map.RejectUnknownKeys();
+    if (std::string problem = ValidateGridLocalizerOptions(o); !problem.empty()) {
+      return InFile(file, field + " (as " + problem + ")");
+    }
+    if (!(o.refine.translation_weight >= 0.0) || !(o.refine.rotation_weight >= 0.0)) {
+      return InFile(file, field + ".translation_weight / rotation_weight: must be >= 0");
+    }
+    *options = o;
+    return Status::Ok();
+  } catch (const rig_yaml::ConfigError& error) {
+    return Status::Error(error.what());
+  }
+}
+
+Status ReadOccupancyGridOptions(const YAML::Node& node, const std::string& file,
+                                const std::string& field, OccupancyGridOptions2D* options) {
+  try {
+    rig_yaml::StrictYamlMap map(node, file, field);
+    map.AllowOnly({"resolution_m", "hit_probability", "miss_probability", "max_range_m",
+                   "margin_m"});
+    OccupancyGridOptions2D o = *options;
+    o.resolution_m = map.DoubleOr("resolution_m", o.resolution_m);
+    o.hit_probability = map.DoubleOr("hit_probability", o.hit_probability);
+    o.miss_probability = map.DoubleOr("miss_probability", o.miss_probability);
+    o.max_range_m = map.DoubleOr("max_range_m", o.max_range_m);
+    o.margin_m = map.DoubleOr("margin_m", o.margin_m);
+    map.RejectUnknownKeys();
+    if (std::string problem = ValidateOccupancyGridOptions(o); !problem.empty()) {
+      return InFile(file, field + " (as " + problem + ")");
+    }
+    *options = o;
+    return Status::Ok();
+  } catch (const rig_yaml::ConfigError& error) {
+    return Status::Error(error.what());
+  }
+}
+
+}  // namespace vireloc::sim

@@ -1,0 +1,35 @@
+// Fills the 2D localizer's and the occupancy-grid builder's options from a YAML
+// mapping (a scenario's `primary_localizer:` block, say). Strict: an unknown key,
+// a wrong type or a value breaking a rule is an error naming the file, the dotted
+// field, the value and the rule. Absent keys keep the options' defaults.
+//
+//   primary_localizer:
+//     linear_search_window_m: 5.0      angular_search_window_deg: 30
+//     min_score: 0.55                  prune_score: 0.5
+//     pyramid_levels: 7                search_voxel_size_m: 0.15
+//     refine_voxel_size_m: 0.05        max_point_range_m: 30
+//     min_points: 20                   translation_weight: 0.1
+//     rotation_weight: 0.1
+//   occupancy_grid:
+//     resolution_m: 0.05  hit_probability: 0.7  miss_probability: 0.4
+//     max_range_m: 30     margin_m: 1.0
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "sim/localizer/grid_localizer_2d.hpp"
+#include "sim/localizer/occupancy_grid_builder_2d.hpp"
+#include "vireloc/status.hpp"
+
+namespace vireloc::sim {
+
+// `file` names the source in errors, `field` the mapping's dotted path
+// ("primary_localizer"). *options keeps its values for absent keys.
+Status ReadGridLocalizerOptions(const YAML::Node& node, const std::string& file,
+                                const std::string& field, GridLocalizerOptions2D* options);
+Status ReadOccupancyGridOptions(const YAML::Node& node, const std::string& file,
+                                const std::string& field, OccupancyGridOptions2D* options);
+
+}  // namespace vireloc::sim
