@@ -45,6 +45,18 @@ Status ValidateMesh(const SceneGeometry& scene, std::size_t m) {
                  mesh.positions_W[v].transpose(), "must be finite");
     }
   }
+  for (std::size_t v = 0; v < mesh.normals_W.size(); ++v) {
+    if (!mesh.normals_W[v].allFinite()) {
+      return Bad(name + ".normals_W[" + std::to_string(v) + "]", mesh.normals_W[v].transpose(),
+                 "must be finite");
+    }
+  }
+  for (std::size_t v = 0; v < mesh.uvs.size(); ++v) {
+    if (!mesh.uvs[v].allFinite()) {
+      return Bad(name + ".uvs[" + std::to_string(v) + "]", mesh.uvs[v].transpose(),
+                 "must be finite");
+    }
+  }
   if (mesh.material < 0 || static_cast<std::size_t>(mesh.material) >= scene.materials.size()) {
     return Bad(name + ".material", mesh.material,
                "must index materials (size " + std::to_string(scene.materials.size()) + ")");

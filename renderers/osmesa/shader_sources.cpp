@@ -135,8 +135,10 @@ vec3 Shade(ivec2 pixel, float depth_m) {
                             (float(pixel.y) - u_intrinsics.w) / u_intrinsics.y, 1.0);
   vec3 p_W = u_R_WC * p_C + u_camera_W;
   vec4 normal_material = texelFetch(u_normal_material, pixel, 0);
-  vec3 n = normalize(normal_material.xyz * 2.0 - 1.0);
   vec3 to_eye = normalize(u_camera_W - p_W);
+  // Degenerate (zero) normals from assets face the viewer instead of becoming NaN.
+  vec3 n = normal_material.xyz * 2.0 - 1.0;
+  n = dot(n, n) > 1e-6 ? normalize(n) : to_eye;
   // Assets are not consistently wound or closed: light the side we look at.
   if (dot(n, to_eye) < 0.0) n = -n;
   int material = int(normal_material.w * 65535.0 + 0.5);

@@ -222,5 +222,21 @@ TEST_CASE("bad scenes and pinholes are rejected with the field named", "[osmesa]
              Catch::Contains("pinhole.far_m = 0.05"));
 }
 
+TEST_CASE("an empty scene renders only sky", "[osmesa]") {
+  const PinholeModel pinhole = testing::TestPinhole();
+  OsmesaCamera camera = MakeCamera(SceneGeometry{}, pinhole);
+  Lighting lighting = testing::FlatLighting();
+  lighting.sky_rgb = {0.5f, 0.5f, 0.5f};
+  const CameraFrame frame =
+      camera.Render(testing::LookAlongX({0.0, 0.0, 0.0}, 0.0, 0.0), lighting, 0);
+  std::size_t not_sky = 0;
+  for (std::size_t i = 0; i < frame.instance_ids.size(); ++i) {
+    not_sky += frame.instance_ids[i] != kNoInstance || frame.depth_m[i] != 0.0f ||
+               frame.rgb[3 * i] != frame.rgb[0];
+  }
+  CHECK(not_sky == 0);
+  CHECK(std::abs(frame.rgb[0] - 255.0 * std::pow(0.5, 1.0 / 2.2)) <= 1.0);
+}
+
 }  // namespace
 }  // namespace vireloc::render
