@@ -78,9 +78,8 @@ void SkipOptionalRosMatrices(StrictYamlMap& root) {
 CameraCalibration ParseOrThrow(const YAML::Node& node, const std::string& file,
                                const std::string& field_prefix) {
   StrictYamlMap root(node, file, field_prefix);
-  root.AllowOnly({"image_width", "image_height", "camera_name", "camera_matrix",
-                  "distortion_model", "distortion_coefficients", "rectification_matrix",
-                  "projection_matrix"});
+  root.AllowOnly({"image_width", "image_height", "camera_name", "camera_matrix", "distortion_model",
+                  "distortion_coefficients", "rectification_matrix", "projection_matrix"});
   CameraCalibration calibration;
   calibration.camera_name = root.StringOr("camera_name", "");
   ReadImageSize(root, calibration);

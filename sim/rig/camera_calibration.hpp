@@ -5,10 +5,10 @@
 // Mounting (X_BC) is the rig's business (rig_config.hpp), not this file's.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "renderers/common/camera_frame.hpp"
 #include "vireloc/image.hpp"
@@ -23,7 +23,7 @@ struct CameraCalibration {
   // From `camera_matrix` (row-major [fx 0 cx; 0 fy cy; 0 0 1]), pixel (0, 0) the
   // centre of the top-left pixel, as in ROS and OpenCV.
   double fx_px = 0, fy_px = 0, cx_px = 0, cy_px = 0;
-  std::string distortion_model = "plumb_bob";  // the only model accepted
+  std::string distortion_model = "plumb_bob";     // the only model accepted
   std::vector<double> distortion{0, 0, 0, 0, 0};  // k1 k2 p1 p2 k3
 
   bool HasDistortion() const;

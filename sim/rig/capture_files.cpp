@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -40,7 +39,8 @@ Status WriteCameraFiles(const CameraCapture& camera, const std::string& dir,
     cv::Mat ids(h, w, CV_16UC1);
     for (std::size_t i = 0; i < pixels; ++i) {
       // Scene ids are < 65536 by contract (SceneGeometry::Mesh::instance_id).
-      ids.at<std::uint16_t>(static_cast<int>(i)) = static_cast<std::uint16_t>(frame.instance_ids[i]);
+      ids.at<std::uint16_t>(static_cast<int>(i)) =
+          static_cast<std::uint16_t>(frame.instance_ids[i]);
     }
     if (Status s = WritePng(ids, base + "_ids.png"); !s.ok()) return s;
     written.push_back(base + "_ids.png");

@@ -16,7 +16,7 @@ struct PlanarState {
 struct Segment {
   PlanarState start;
   double duration_s = 0.0;
-  double linear_speed_mps = 0.0;   // signed speeds; one of the two is zero
+  double linear_speed_mps = 0.0;  // signed speeds; one of the two is zero
   double angular_speed_radps = 0.0;
 };
 
@@ -33,8 +33,8 @@ class SegmentBuilder {
     const double delta_rad = WrapAngle(yaw_rad - state_.yaw_rad);
     if (std::abs(delta_rad) < 1e-12) return;
     const double speed = std::copysign(options_.max_angular_speed_radps, delta_rad);
-    segments_.push_back({state_, std::abs(delta_rad) / options_.max_angular_speed_radps, 0.0,
-                         speed});
+    segments_.push_back(
+        {state_, std::abs(delta_rad) / options_.max_angular_speed_radps, 0.0, speed});
     state_.yaw_rad = WrapAngle(state_.yaw_rad + delta_rad);
   }
 
@@ -87,7 +87,8 @@ Status CheckPath(const std::vector<Waypoint>& path) {
   if (path.empty()) return Status::Error("path: empty: needs at least one waypoint");
   for (std::size_t i = 0; i < path.size(); ++i) {
     const Waypoint& w = path[i];
-    if (!std::isfinite(w.x_m) || !std::isfinite(w.y_m) || (w.yaw_rad && !std::isfinite(*w.yaw_rad))) {
+    if (!std::isfinite(w.x_m) || !std::isfinite(w.y_m) ||
+        (w.yaw_rad && !std::isfinite(*w.yaw_rad))) {
       return Status::Error("path[" + std::to_string(i) + "]: coordinates must be finite");
     }
   }
@@ -135,8 +136,8 @@ Result<std::vector<RobotState>> FollowPath(const std::vector<Waypoint>& path,
   for (const Segment& segment : segments) total_s += segment.duration_s;
   const double frame_count = std::ceil(total_s * options.frame_rate_hz - 1e-9) + 1.0;
   if (frame_count > options.max_frames) {
-    return Status::Error("path: takes " + std::to_string(total_s) + " s = " +
-                         std::to_string(static_cast<long long>(frame_count)) +
+    return Status::Error("path: takes " + std::to_string(total_s) +
+                         " s = " + std::to_string(static_cast<long long>(frame_count)) +
                          " frames: more than max_frames = " + std::to_string(options.max_frames));
   }
 

@@ -32,7 +32,7 @@ struct DifferentialDriveOptions {
 struct RobotState {
   int frame_index = 0;
   double time_s = 0.0;
-  Pose X_WB = Pose::Identity();  // ground truth, base on the floor (z = 0)
+  Pose X_WB = Pose::Identity();   // ground truth, base on the floor (z = 0)
   double linear_speed_mps = 0.0;  // commanded at this instant
   double angular_speed_radps = 0.0;
 };

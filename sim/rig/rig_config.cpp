@@ -79,8 +79,9 @@ CameraCalibration ReadCameraInfo(StrictYamlMap& map, const std::string& base_dir
   }
   if (!calibration.ok()) throw ConfigError(calibration.message());
   if (calibration->HasDistortion()) {
-    map.Fail("camera_info", "distortion_coefficients must all be 0: the simulator renders "
-                            "ideal pinhole images");
+    map.Fail("camera_info",
+             "distortion_coefficients must all be 0: the simulator renders "
+             "ideal pinhole images");
   }
   return *calibration;
 }

@@ -24,10 +24,10 @@
 // rpy_deg [-90, 0, -90]; tilting it up by t degrees makes roll -90 + t.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "renderers/embree/lidar_model.hpp"
 #include "sim/rig/camera_calibration.hpp"

@@ -9,8 +9,8 @@ namespace {
 
 bool SamePinhole(const render::PinholeModel& a, const render::PinholeModel& b) {
   return a.width_px == b.width_px && a.height_px == b.height_px && a.fx_px == b.fx_px &&
-         a.fy_px == b.fy_px && a.cx_px == b.cx_px && a.cy_px == b.cy_px &&
-         a.near_m == b.near_m && a.far_m == b.far_m;
+         a.fy_px == b.fy_px && a.cx_px == b.cx_px && a.cy_px == b.cy_px && a.near_m == b.near_m &&
+         a.far_m == b.far_m;
 }
 
 }  // namespace
@@ -43,8 +43,8 @@ Result<SensorRig> SensorRig::Create(RigConfig config, const render::SceneGeometr
     if (shared < 0) {
       auto renderer = render::OsmesaCamera::Create(geometry, pinhole, options.camera);
       if (!renderer.ok()) {
-        return Status::Error(config.source + ": camera '" + camera.name + "': " +
-                             renderer.message());
+        return Status::Error(config.source + ": camera '" + camera.name +
+                             "': " + renderer.message());
       }
       shared = static_cast<int>(models.size());
       models.push_back(pinhole);
@@ -88,8 +88,8 @@ Result<CameraCapture> SensorRig::CaptureCamera(int camera_index, const Pose& X_W
   capture.name = mount.name;
   capture.camera_index = camera_index;
   capture.X_WC = X_WB * mount.X_BC;
-  const std::uint64_t seed =
-      DeriveSeed(scenario_seed, frame_index, static_cast<std::uint64_t>(CameraSensorIndex(camera_index)));
+  const std::uint64_t seed = DeriveSeed(
+      scenario_seed, frame_index, static_cast<std::uint64_t>(CameraSensorIndex(camera_index)));
   render::OsmesaCamera& renderer = impl_->renderers[impl_->renderer_of_camera[camera_index]];
   capture.frame = renderer.Render(capture.X_WC, lighting, seed);
   return capture;
@@ -119,11 +119,12 @@ Result<LidarCapture> SensorRig::ScanLidar(int lidar_index, const Pose& X_WB,
   capture.name = mount.name;
   capture.lidar_index = lidar_index;
   capture.X_WL = X_WB * mount.X_BL;
-  const std::uint64_t seed =
-      DeriveSeed(scenario_seed, frame_index, static_cast<std::uint64_t>(LidarSensorIndex(lidar_index)));
+  const std::uint64_t seed = DeriveSeed(scenario_seed, frame_index,
+                                        static_cast<std::uint64_t>(LidarSensorIndex(lidar_index)));
   std::string error;
   capture.scan = impl_->lidar->Scan(mount.model, capture.X_WL, seed, &error);
-  if (!error.empty()) return Status::Error(impl_->config.source + ": lidar '" + mount.name + "': " + error);
+  if (!error.empty())
+    return Status::Error(impl_->config.source + ": lidar '" + mount.name + "': " + error);
   return capture;
 }
 

@@ -31,20 +31,20 @@ struct SensorRigOptions {
 
 struct CameraCapture {
   std::string name;
-  int camera_index = 0;        // index in RigConfig::cameras (= SDK camera_id)
+  int camera_index = 0;          // index in RigConfig::cameras (= SDK camera_id)
   Pose X_WC = Pose::Identity();  // X_WB * X_BC at capture time
   render::CameraFrame frame;
 };
 
 struct LidarCapture {
   std::string name;
-  int lidar_index = 0;         // index in RigConfig::lidars
+  int lidar_index = 0;           // index in RigConfig::lidars
   Pose X_WL = Pose::Identity();  // X_WB * X_BL at capture time
-  render::LidarScan scan;      // points in L
+  render::LidarScan scan;        // points in L
 };
 
 struct RigCapture {
-  Pose X_WB = Pose::Identity();  // the ground-truth base pose it was taken from
+  Pose X_WB = Pose::Identity();        // the ground-truth base pose it was taken from
   std::vector<CameraCapture> cameras;  // in RigConfig order
   std::vector<LidarCapture> lidars;
 };
@@ -74,8 +74,8 @@ class SensorRig {
                              std::uint64_t scenario_seed, std::uint64_t frame_index);
   // One camera: RGB, ids and depth. Fails on an out-of-range index.
   Result<CameraCapture> CaptureCamera(int camera_index, const Pose& X_WB,
-                                      const render::Lighting& lighting,
-                                      std::uint64_t scenario_seed, std::uint64_t frame_index);
+                                      const render::Lighting& lighting, std::uint64_t scenario_seed,
+                                      std::uint64_t frame_index);
   // One camera's ids and depth only (frame.rgb empty): for the simulated detector.
   Result<CameraCapture> CaptureCameraIdsAndDepth(int camera_index, const Pose& X_WB);
   // One LiDAR. Fails on an out-of-range index.

@@ -10,8 +10,14 @@
 namespace vireloc::sim {
 
 // Streams: sensor i of a rig uses stream i (cameras first, then LiDARs, as in
-// SensorRig::SensorIndex); the primary-SLAM pose noise uses kSlamPoseStream.
+// SensorRig::CameraSensorIndex / LidarSensorIndex); the primary-SLAM pose noise
+// uses kSlamPoseStream.
 inline constexpr std::uint64_t kSlamPoseStream = 0xFFFF'0001ULL;
+// The simulated detector of camera i draws from its own stream, so detections do
+// not reuse the camera's image-noise seed.
+constexpr std::uint64_t DetectorStream(std::uint64_t camera_sensor_index) {
+  return 0x1'0000ULL + camera_sensor_index;
+}
 
 // SplitMix64's finalizer: a bijective mix with good avalanche, so neighbouring
 // inputs give unrelated outputs.

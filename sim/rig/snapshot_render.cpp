@@ -3,9 +3,8 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "sim/rig/capture_files.hpp"
 #include "sim/rig/rig_config.hpp"
@@ -102,6 +101,13 @@ SnapshotOutcome RenderSnapshot(const SnapshotRequest& request,
   if (Status status = world->CheckLighting(spec); !status.ok()) return Failed(2, status.message());
   if (!world->IsFree(request.x_m, request.y_m, request.robot_radius_m)) {
     return Failed(2, PoseOutsideMessage(request));
+  }
+  // Only valid input makes a folder; an unusable one is found before rendering.
+  std::error_code error;
+  std::filesystem::create_directories(request.out_dir, error);
+  if (error) {
+    return Failed(
+        2, "out_dir = " + request.out_dir + ": cannot create the folder: " + error.message());
   }
 
   note("scene loaded, " + std::to_string(world->geometry().TriangleCount()) +

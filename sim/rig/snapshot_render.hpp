@@ -15,16 +15,16 @@ namespace vireloc::sim {
 struct SnapshotRequest {
   std::string scene_path;
   double x_m = 0.0, y_m = 0.0, yaw_deg = 0.0;  // robot base B on the floor of W
-  std::string rig_path;                         // empty: kDefaultRigPath
-  std::string lighting = "day";                 // preset name
+  std::string rig_path;                        // empty: kDefaultRigPath
+  std::string lighting = "day";                // preset name
   std::uint64_t seed = 0;
   std::string out_dir;
   double robot_radius_m = 0.25;  // footprint that must be free around (x_m, y_m)
 };
 
 struct SnapshotOutcome {
-  int exit_code = 0;     // 0 ok, 1 render/write failure, 2 bad input
-  std::string message;   // empty when ok
+  int exit_code = 0;               // 0 ok, 1 render/write failure, 2 bad input
+  std::string message;             // empty when ok
   std::vector<std::string> files;  // written, when ok
 };
 

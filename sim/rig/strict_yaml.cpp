@@ -11,8 +11,8 @@ std::string Join(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
 
-[[noreturn]] void Throw(const std::string& file, const std::string& field,
-                        const std::string& value, const std::string& rule) {
+[[noreturn]] void Throw(const std::string& file, const std::string& field, const std::string& value,
+                        const std::string& rule) {
   throw ConfigError(file + ": " + field + " = " + value + ": " + rule);
 }
 
@@ -50,7 +50,8 @@ std::string StrictYamlMap::FieldName(const std::string& key) const { return Join
 YAML::Node StrictYamlMap::Take(const std::string& key) {
   used_.push_back(key);
   YAML::Node value = node_[key];
-  if (!value.IsDefined() || value.IsNull()) Throw(file_, FieldName(key), "(missing)", "is required");
+  if (!value.IsDefined() || value.IsNull())
+    Throw(file_, FieldName(key), "(missing)", "is required");
   return value;
 }
 
@@ -61,7 +62,8 @@ void StrictYamlMap::Fail(const std::string& key, const std::string& rule) const 
 double StrictYamlMap::Double(const std::string& key) {
   const YAML::Node value = Take(key);
   double number = 0.0;
-  if (!value.IsScalar() || !YAML::convert<double>::decode(value, number) || !std::isfinite(number)) {
+  if (!value.IsScalar() || !YAML::convert<double>::decode(value, number) ||
+      !std::isfinite(number)) {
     Fail(key, "must be a finite number");
   }
   return number;

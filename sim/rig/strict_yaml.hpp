@@ -6,11 +6,11 @@
 // catch them and return Status values.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 namespace vireloc::sim::rig_yaml {
 

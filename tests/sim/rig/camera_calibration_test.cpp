@@ -56,8 +56,8 @@ TEST_CASE("camera_info YAML parses into calibration, pinhole and SDK intrinsics"
 }
 
 TEST_CASE("the shipped camera file loads from disk") {
-  const auto calibration =
-      LoadCameraCalibration(std::string(VIRELOC_SOURCE_DIR) + "/scenarios/rigs/cameras/vga_525.yaml");
+  const auto calibration = LoadCameraCalibration(std::string(VIRELOC_SOURCE_DIR) +
+                                                 "/scenarios/rigs/cameras/vga_525.yaml");
   REQUIRE(calibration.ok());
   CHECK(calibration->width_px == 640);
   CHECK(calibration->fx_px == 525.0);
@@ -105,9 +105,9 @@ TEST_CASE("a missing field and a missing file are named") {
 }
 
 TEST_CASE("inline intrinsics label errors with the caller's field prefix") {
-  const auto calibration = ParseCameraCalibration(
-      YAML::Load(Mutated("image_width: 800", "image_width: -5")), "rig.yaml",
-      "cameras[1].camera_info");
+  const auto calibration =
+      ParseCameraCalibration(YAML::Load(Mutated("image_width: 800", "image_width: -5")), "rig.yaml",
+                             "cameras[1].camera_info");
   REQUIRE_FALSE(calibration.ok());
   CHECK(calibration.message().find("rig.yaml: cameras[1].camera_info.image_width = -5") !=
         std::string::npos);

@@ -13,7 +13,8 @@ constexpr double kPi = 3.14159265358979323846;
 double ClosestApproach_m(const std::vector<RobotState>& states, double x_m, double y_m) {
   double best_m = 1e9;
   for (const RobotState& state : states) {
-    best_m = std::min(best_m, (state.X_WB.translation().head<2>() - Eigen::Vector2d(x_m, y_m)).norm());
+    best_m =
+        std::min(best_m, (state.X_WB.translation().head<2>() - Eigen::Vector2d(x_m, y_m)).norm());
   }
   return best_m;
 }
@@ -48,7 +49,8 @@ TEST_CASE("the robot drives a square, visiting every waypoint at the frame rate"
       CHECK(AngleBetween(state.X_WB, previous.X_WB) <= 1.0 / 15.0 + 1e-9);
     }
   }
-  for (const Waypoint& w : square) CHECK(ClosestApproach_m(*states, w.x_m, w.y_m) < 0.5 * 0.7 / 15.0 + 1e-9);
+  for (const Waypoint& w : square)
+    CHECK(ClosestApproach_m(*states, w.x_m, w.y_m) < 0.5 * 0.7 / 15.0 + 1e-9);
   const Eigen::Vector3d end = states->back().X_WB.translation();
   CHECK(end.head<2>().norm() < 1e-9);
   // Last leg drives from (0, 3) to (0, 0): heading -y.

@@ -71,9 +71,9 @@ TEST_CASE("forward_upward rig: forward optical axis is +x_W when the robot faces
   const Pose X_WB = PlanarPose(2.0, -1.0, 0.0);
   const Pose X_WC = X_WB * forward.X_BC;
   const Eigen::Matrix3d R_WC = X_WC.linear();
-  CHECK((R_WC.col(2) - Eigen::Vector3d::UnitX()).norm() < 1e-9);   // optical axis z_C
-  CHECK((R_WC.col(0) + Eigen::Vector3d::UnitY()).norm() < 1e-9);   // image right = robot right
-  CHECK((R_WC.col(1) + Eigen::Vector3d::UnitZ()).norm() < 1e-9);   // image down = world down
+  CHECK((R_WC.col(2) - Eigen::Vector3d::UnitX()).norm() < 1e-9);  // optical axis z_C
+  CHECK((R_WC.col(0) + Eigen::Vector3d::UnitY()).norm() < 1e-9);  // image right = robot right
+  CHECK((R_WC.col(1) + Eigen::Vector3d::UnitZ()).norm() < 1e-9);  // image down = world down
   CHECK(X_WC.translation().isApprox(Eigen::Vector3d(2.2, -1.0, 1.0), 1e-12));
 
   // Facing +y, the same camera looks along +y_W.
@@ -150,8 +150,9 @@ TEST_CASE("bad rig fields are errors naming file and field") {
       {Mutated("data: [0, 0, 0, 0, 0]", "data: [0.1, 0, 0, 0, 0]"), "cameras[0].camera_info"},
       {Mutated("image_width: 320", "image_width: 0"), "cameras[0].camera_info.image_width = 0"},
       {Mutated("    X_BC:", "    near_m: -1\n    X_BC:"), "cameras[0].near_m = -1"},
-      {Mutated("multi_beam:", "planar: {fov_deg: 360, step_deg: 1, min_range_m: 0, max_range_m: 9}\n"
-                              "    multi_beam:"),
+      {Mutated("multi_beam:",
+               "planar: {fov_deg: 360, step_deg: 1, min_range_m: 0, max_range_m: 9}\n"
+               "    multi_beam:"),
        "lidars[0]"},
       {std::string(kInlineRig) + "extra: 1\n", "extra = 1"},
       {"cameras: []\n", "at least one sensor"},

@@ -3,7 +3,6 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numeric>
-
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -86,7 +85,8 @@ TEST_CASE("rig extrinsics put depths and ranges where the box room's walls are")
     const CameraCapture& forward = capture->cameras[0];
     CHECK(forward.X_WC.isApprox(c.X_WB * config.cameras[0].X_BC, 1e-12));
     // A wall square to the optical axis has the same z-depth at every pixel on it.
-    for (const auto& [u, v] : std::vector<std::pair<int, int>>{{320, 240}, {100, 200}, {600, 300}}) {
+    for (const auto& [u, v] :
+         std::vector<std::pair<int, int>>{{320, 240}, {100, 200}, {600, 300}}) {
       CHECK(DepthAt(forward.frame, u, v) == Approx(c.forward_depth_m).margin(0.01));
     }
     const LidarCapture& lidar = capture->lidars[0];
@@ -144,7 +144,8 @@ TEST_CASE("office from its centre: real texture for ORB, dark darker than day") 
   auto day = rig.CaptureCamera(0, X_WB, world.Lighting(day_spec), 1, 0);
   REQUIRE(day.ok());
   const render::CameraFrame& frame = day->frame;
-  cv::Mat rgb(frame.height_px, frame.width_px, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
+  cv::Mat rgb(frame.height_px, frame.width_px, CV_8UC3,
+              const_cast<std::uint8_t*>(frame.rgb.data()));
   cv::Mat grey;
   cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
   std::vector<cv::KeyPoint> keypoints;

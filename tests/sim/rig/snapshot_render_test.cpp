@@ -3,9 +3,8 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
 #include "sim/rig/capture_files.hpp"
 
@@ -101,8 +100,9 @@ TEST_CASE("bad snapshot input exits 2 naming the file and the field") {
   request = BoxRequest(dir + "/out");
   request.scene_path = WriteScene(
       dir, "missing_asset.yaml",
-      box + "objects:\n  - {name: ghost, asset: \"BlendSwap-CC-0#no_such_model\", label: chair, "
-            "position_m: [1, 1]}\n");
+      box +
+          "objects:\n  - {name: ghost, asset: \"BlendSwap-CC-0#no_such_model\", label: chair, "
+          "position_m: [1, 1]}\n");
   add("missing asset", request, {"missing_asset.yaml", "no_such_model"});
 
   request = BoxRequest(dir + "/out");
@@ -125,6 +125,9 @@ TEST_CASE("bad snapshot input exits 2 naming the file and the field") {
   request.rig_path = dir + "/bad_rig.yaml";
   std::ofstream(request.rig_path) << "cameras:\n  - name: cam\n    X_BC: {xyz: [0, 0, 1]}\n";
   add("bad rig", request, {"bad_rig.yaml", "cameras[0].camera_info"});
+
+  request = BoxRequest("/proc/no_such_dir/out");
+  add("output folder that cannot be made", request, {"out_dir = /proc/no_such_dir/out"});
 
   for (const Case& c : cases) {
     INFO(c.what);
