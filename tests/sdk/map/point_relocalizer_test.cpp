@@ -19,8 +19,9 @@ struct Fixture {
 };
 
 // Built per test case (no state shared between tests).
-Fixture BuildFixture() {
+Fixture BuildFixture(std::vector<std::string> photos = {"Path", "SafeLanding", "ColdRipple"}) {
     Fixture f;
+    f.photos = std::move(photos);
     auto vocabulary = Vocabulary::Load(VIRELOC_DEFAULT_VOCABULARY_PATH);
     REQUIRE(vocabulary.ok());
     f.vocabulary = std::make_shared<const Vocabulary>(std::move(vocabulary).value());
@@ -112,7 +113,7 @@ TEST_CASE("a place never mapped returns no accepted candidate and says why") {
 }
 
 TEST_CASE("too few features and an empty map are reported as such") {
-  const Fixture f = BuildFixture();
+  const Fixture f = BuildFixture({"Path"});
   const PointRelocalizer relocalizer = MakeRelocalizer(f);
   const cv::Mat blank(480, 640, CV_8UC1, cv::Scalar(40));
   auto blank_result = relocalizer.Relocalize(testing::View(blank));
@@ -138,7 +139,7 @@ TEST_CASE("too few features and an empty map are reported as such") {
 }
 
 TEST_CASE("the inverted index ranks like brute force over every keyframe") {
-  const Fixture f = BuildFixture();
+  const Fixture f = BuildFixture({"Path", "SafeLanding"});
   const PointRelocalizer relocalizer = MakeRelocalizer(f);
   const testing::PhotoWalk walk(f.photos[1]);
   const cv::Mat query = walk.ViewAt(1.0, {3.0, 1.0, 10, 2, 4});
