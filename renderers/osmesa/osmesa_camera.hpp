@@ -1,13 +1,17 @@
 // A simulated pinhole camera drawn with OpenGL on Mesa's software rasterizer
 // (llvmpipe through OSMesa). It uploads a SceneGeometry once and then renders, per
-// call, one geometry pass into three targets: the lit RGB image (Phong with ambient,
-// a shadowed directional sun, up to kMaxLamps point/spot lamps, emissive materials,
-// textures x diffuse), the exact instance id of every pixel and metric z-depth. The
-// sensor model (exposure, gain, seeded read noise, 8-bit clamp) runs in the same pass.
+// call, ONE geometry pass into a G-buffer whose targets include the exact instance id
+// (R32UI) and metric z-depth (R32F) of every pixel, followed by one screen pass that
+// lights each pixel once: Phong with ambient, a shadowed directional sun, up to
+// kMaxLamps point/spot lamps with range falloff, emissive materials, textures x
+// diffuse, the sky where nothing was drawn, and the sensor model (exposure, gain,
+// tone curve, seeded read noise, 8-bit rounding). The three images are read back
+// with glReadPixels, no per-pixel CPU work.
 //
 // What it leaves to others: loading scenes and assets (sim/world), rig extrinsics
 // and timing (sim/rig), detections from the id image (the detector). No GL or OSMesa
-// type appears in this header; everything GL lives in .cpp files of this folder.
+// type appears in this header; everything GL lives in .cpp files of this folder, and
+// only offscreen_gl_context.cpp knows the context comes from OSMesa.
 #pragma once
 
 #include <cstdint>
