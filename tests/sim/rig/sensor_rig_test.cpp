@@ -109,7 +109,7 @@ TEST_CASE("rig extrinsics put depths and ranges where the box room's walls are")
   CHECK_FALSE(rig.ScanLidar(-1, PlanarPose(0, 0, 0), 1, 0).ok());
 }
 
-TEST_CASE("same seed and frame give identical images and scans; others differ") {
+TEST_CASE("same seed and frame give identical images and scans, other seeds differ") {
   const World world = LoadWorld("tests/sim/rig/data/tiny_box.yaml");
   SensorRig rig = MakeRig(ForwardUpwardRig(/*lidar_noise=*/true), world);
   render::Lighting lighting = world.Lighting(LightingSpec{});
