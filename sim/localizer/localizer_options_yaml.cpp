@@ -50,6 +50,43 @@ Status ReadGridLocalizerOptions(const YAML::Node& node, const std::string& file,
   }
 }
 
+Status ReadNdtLocalizerOptions(const YAML::Node& node, const std::string& file,
+                               const std::string& field, NdtLocalizerOptions3D* options) {
+  try {
+    rig_yaml::StrictYamlMap map(node, file, field);
+    map.AllowOnly({"voxel_sizes_m", "min_points_per_voxel", "iterations_per_level",
+                   "scan_voxel_size_m", "max_point_range_m", "min_inlier_ratio",
+                   "max_correction_m", "min_points"});
+    NdtLocalizerOptions3D o = *options;
+    if (map.Has("voxel_sizes_m")) o.voxel_sizes_m = map.Doubles("voxel_sizes_m", -1);
+    o.min_points_per_voxel = map.IntOr("min_points_per_voxel", o.min_points_per_voxel);
+    o.iterations_per_level = map.IntOr("iterations_per_level", o.iterations_per_level);
+    o.scan_voxel_size_m = map.DoubleOr("scan_voxel_size_m", o.scan_voxel_size_m);
+    o.max_point_range_m = map.DoubleOr("max_point_range_m", o.max_point_range_m);
+    o.min_inlier_ratio = map.DoubleOr("min_inlier_ratio", o.min_inlier_ratio);
+    o.max_correction_m = map.DoubleOr("max_correction_m", o.max_correction_m);
+    o.min_points = map.IntOr("min_points", o.min_points);
+    if (o.voxel_sizes_m.empty()) map.Fail("voxel_sizes_m", "needs at least one size");
+    for (double size_m : o.voxel_sizes_m) {
+      if (!(size_m >= 0.05 && size_m <= 100.0)) map.Fail("voxel_sizes_m", "each must be in [0.05, 100]");
+    }
+    if (o.min_points_per_voxel < 4) map.Fail("min_points_per_voxel", "must be >= 4");
+    if (o.iterations_per_level < 1) map.Fail("iterations_per_level", "must be >= 1");
+    if (!(o.scan_voxel_size_m > 0.0)) map.Fail("scan_voxel_size_m", "must be > 0");
+    if (!(o.max_point_range_m > 0.0)) map.Fail("max_point_range_m", "must be > 0");
+    if (!(o.min_inlier_ratio > 0.0 && o.min_inlier_ratio <= 1.0)) {
+      map.Fail("min_inlier_ratio", "must be in (0, 1]");
+    }
+    if (!(o.max_correction_m >= 0.0)) map.Fail("max_correction_m", "must be >= 0");
+    if (o.min_points < 1) map.Fail("min_points", "must be >= 1");
+    map.RejectUnknownKeys();
+    *options = o;
+    return Status::Ok();
+  } catch (const rig_yaml::ConfigError& error) {
+    return Status::Error(error.what());
+  }
+}
+
 Status ReadOccupancyGridOptions(const YAML::Node& node, const std::string& file,
                                 const std::string& field, OccupancyGridOptions2D* options) {
   try {

@@ -10,6 +10,10 @@
 //     refine_voxel_size_m: 0.05        max_point_range_m: 30
 //     min_points: 20                   translation_weight: 0.1
 //     rotation_weight: 0.1
+//   ndt_localizer:   (3D)
+//     voxel_sizes_m: [2.0, 1.0]  min_points_per_voxel: 6  iterations_per_level: 8
+//     scan_voxel_size_m: 0.3     max_point_range_m: 60    min_inlier_ratio: 0.6
+//     max_correction_m: 5.0      min_points: 50
 //   occupancy_grid:
 //     resolution_m: 0.05  hit_probability: 0.7  miss_probability: 0.4
 //     max_range_m: 30     margin_m: 1.0
@@ -20,6 +24,7 @@
 #include <string>
 
 #include "sim/localizer/grid_localizer_2d.hpp"
+#include "sim/localizer/ndt_localizer_3d.hpp"
 #include "sim/localizer/occupancy_grid_builder_2d.hpp"
 #include "vireloc/status.hpp"
 
@@ -29,6 +34,8 @@ namespace vireloc::sim {
 // ("primary_localizer"). *options keeps its values for absent keys.
 Status ReadGridLocalizerOptions(const YAML::Node& node, const std::string& file,
                                 const std::string& field, GridLocalizerOptions2D* options);
+Status ReadNdtLocalizerOptions(const YAML::Node& node, const std::string& file,
+                               const std::string& field, NdtLocalizerOptions3D* options);
 Status ReadOccupancyGridOptions(const YAML::Node& node, const std::string& file,
                                 const std::string& field, OccupancyGridOptions2D* options);
 

@@ -46,4 +46,23 @@ TEST_CASE("localizer options: unknown keys and bad values are errors", "[localiz
   CHECK(grid.margin_m == 2.0);
 }
 
+TEST_CASE("NDT options read from YAML, strictly", "[localizer_options_yaml]") {
+  NdtLocalizerOptions3D options;
+  Status status = ReadNdtLocalizerOptions(
+      YAML::Load("{voxel_sizes_m: [3.0, 1.5, 0.75], min_inlier_ratio: 0.7}"), "s.yaml",
+      "ndt_localizer", &options);
+  INFO(status.message());
+  REQUIRE(status.ok());
+  CHECK(options.voxel_sizes_m == std::vector<double>{3.0, 1.5, 0.75});
+  CHECK(options.min_inlier_ratio == 0.7);
+  status = ReadNdtLocalizerOptions(YAML::Load("{voxel_sizes_m: [0.01]}"), "s.yaml",
+                                   "ndt_localizer", &options);
+  REQUIRE_FALSE(status.ok());
+  CHECK_THAT(status.message(), Catch::Contains("ndt_localizer.voxel_sizes_m"));
+  status = ReadNdtLocalizerOptions(YAML::Load("{min_inliers: 3}"), "s.yaml", "ndt_localizer",
+                                   &options);
+  REQUIRE_FALSE(status.ok());
+  CHECK_THAT(status.message(), Catch::Contains("min_inliers"));
+}
+
 }  // namespace vireloc::sim
