@@ -245,6 +245,7 @@ Result<MappingPath> PlanCoveragePath(const InflationLayer& layer, const Coverage
   CoverageRun run(layer, grid, std::move(cells), options, distance_block);
   MappingPath path = run.Run(coverage.start_W);
   if (path.poses.empty()) return Status::Error("coverage: no lane could be reached");
+  if (Status s = CheckPathSafe(layer, path); !s.ok()) return s;
   const double radius_m = coverage.coverage_radius_m > 0.0 ? coverage.coverage_radius_m
                                                            : 0.5 * coverage.spacing_m;
   path.metrics = ComputePathMetrics(layer, path, radius_m);

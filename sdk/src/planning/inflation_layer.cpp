@@ -1,6 +1,7 @@
 #include "planning/inflation_layer.hpp"
 
 #include <cmath>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 
 namespace vireloc::internal {
@@ -64,16 +65,52 @@ double InflationLayer::Cost(const Eigen::Vector2d& p_W) const {
   return cell ? cost_[map_.Index(*cell)] : 1.0;
 }
 
+// Exact grid traversal (Amanatides & Woo): every cell the segment touches is checked, so
+// any piece of a safe segment is safe too (sampling could miss a clipped corner). When
+// the segment passes exactly through a cell corner both side cells are checked.
 bool InflationLayer::SegmentSafe(const Eigen::Vector2d& a_W, const Eigen::Vector2d& b_W) const {
-  const double step_m = 0.25 * map_.resolution_m();
-  const double length_m = (b_W - a_W).norm();
-  const int steps = std::max(1, static_cast<int>(std::ceil(length_m / step_m)));
-  for (int i = 0; i <= steps; ++i) {
-    if (!IsSafe(Eigen::Vector2d(a_W + (b_W - a_W) * (static_cast<double>(i) / steps)))) {
-      return false;
+  if (!IsSafe(a_W) || !IsSafe(b_W)) return false;
+  auto to_grid = [&](const Eigen::Vector2d& p) {
+    const double dx = p.x() - map_.origin_x_m(), dy = p.y() - map_.origin_y_m();
+    return Eigen::Vector2d((cos_ * dx + sin_ * dy) * inverse_resolution_,
+                           (-sin_ * dx + cos_ * dy) * inverse_resolution_);
+  };
+  const Eigen::Vector2d a = to_grid(a_W), b = to_grid(b_W);
+  int col = static_cast<int>(std::floor(a.x())), row = static_cast<int>(std::floor(a.y()));
+  const int end_col = static_cast<int>(std::floor(b.x())), end_row = static_cast<int>(std::floor(b.y()));
+  const double dx = b.x() - a.x(), dy = b.y() - a.y();
+  const int step_col = dx > 0 ? 1 : -1, step_row = dy > 0 ? 1 : -1;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double t_max_x = dx != 0 ? (step_col > 0 ? col + 1 - a.x() : a.x() - col) / std::abs(dx) : kInf;
+  double t_max_y = dy != 0 ? (step_row > 0 ? row + 1 - a.y() : a.y() - row) / std::abs(dy) : kInf;
+  const double t_delta_x = dx != 0 ? 1.0 / std::abs(dx) : kInf;
+  const double t_delta_y = dy != 0 ? 1.0 / std::abs(dy) : kInf;
+  const int max_steps = std::abs(end_col - col) + std::abs(end_row - row) + 1;
+  // Passing within 1e-6 cells of a corner counts as through it, so a segment and any
+  // piece of it (whose rounding differs) always see the same cells.
+  const double corner_tolerance_t = 1e-6 / std::max(1e-12, std::hypot(dx, dy));
+  for (int i = 0; i <= max_steps; ++i) {
+    if (!IsSafe(GridCell{col, row})) return false;
+    if (col == end_col && row == end_row) return true;
+    if (t_max_x < t_max_y - corner_tolerance_t) {
+      col += step_col;
+      t_max_x += t_delta_x;
+    } else if (t_max_y < t_max_x - corner_tolerance_t) {
+      row += step_row;
+      t_max_y += t_delta_y;
+    } else {  // through a corner
+      if (!IsSafe(GridCell{col + step_col, row}) || !IsSafe(GridCell{col, row + step_row})) return false;
+      col += step_col;
+      row += step_row;
+      t_max_x += t_delta_x;
+      t_max_y += t_delta_y;
+    }
+    if (t_max_x > 1.0 + 1e-12 && t_max_y > 1.0 + 1e-12 && (col != end_col || row != end_row)) {
+      // Rounding left us beside the end cell: check it and stop.
+      return IsSafe(GridCell{end_col, end_row}) && IsSafe(GridCell{col, row});
     }
   }
-  return true;
+  return IsSafe(GridCell{end_col, end_row});
 }
 
 int InflationLayer::Component(const Eigen::Vector2d& p_W) const {

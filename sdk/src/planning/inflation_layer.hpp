@@ -38,7 +38,7 @@ class InflationLayer {
   bool IsSafe(const Eigen::Vector2d& p_W) const;
   // 1 in the lethal zone, exp(-(d - radius) / decay) beyond it.
   double Cost(const Eigen::Vector2d& p_W) const;
-  // Every point of the segment a -> b, sampled at a quarter cell, is safe.
+  // Every cell the segment a -> b passes through is safe (exact traversal).
   bool SegmentSafe(const Eigen::Vector2d& a_W, const Eigen::Vector2d& b_W) const;
 
   // Connected component (8-neighbour) of safe cells; -1 for unsafe cells.

@@ -83,6 +83,7 @@ Result<MappingPath> MappingPlanner::PlanLane(const Eigen::Vector2d& from_W,
   builder.AppendPolyline(*polyline, SegmentReason::kCorridor,
                          FormatPoint(from_W) + " -> " + FormatPoint(to_W));
   MappingPath path = builder.Finish();
+  if (Status s = internal::CheckPathSafe(impl_->layer, path); !s.ok()) return Status::Error("lane planner: " + s.message());
   path.metrics = Evaluate(path, impl_->options.coverage_radius_m);
   path.metrics.compute_time_ms = ElapsedMs(start);
   return path;
@@ -138,6 +139,9 @@ Result<MappingPath> MappingPlanner::PlanKeyPoints(const std::vector<Eigen::Vecto
                            name);
   }
   MappingPath path = builder.Finish();
+  if (Status s = internal::CheckPathSafe(impl_->layer, path); !s.ok()) {
+    return Status::Error("key-point planner: " + s.message());
+  }
   path.keypoint_adjustments = std::move(adjustments);
   path.metrics = Evaluate(path, impl_->options.coverage_radius_m);
   path.metrics.compute_time_ms = ElapsedMs(start);

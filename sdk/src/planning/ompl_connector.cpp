@@ -69,6 +69,33 @@ class InflationObjective : public ob::StateCostIntegralObjective {
   double weight_;
 };
 
+// OMPL motions checked with the same exact grid traversal as the final path check, so
+// whatever OMPL accepts passes it.
+class LayerMotionValidator : public ob::MotionValidator {
+ public:
+  LayerMotionValidator(const ob::SpaceInformationPtr& si, const InflationLayer& layer)
+      : ob::MotionValidator(si), layer_(layer) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const bool ok = layer_.SegmentSafe(ToPoint(s1), ToPoint(s2));
+    (ok ? valid_ : invalid_)++;
+    return ok;
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& last_valid) const override {
+    if (checkMotion(s1, s2)) return true;
+    const Eigen::Vector2d a = ToPoint(s1), b = ToPoint(s2);
+    const double step = 0.25 * layer_.map().resolution_m() / std::max(1e-9, (b - a).norm());
+    double t = 0.0;
+    while (t + step < 1.0 && layer_.SegmentSafe(a, a + (b - a) * (t + step))) t += step;
+    if (last_valid.first != nullptr) si_->getStateSpace()->interpolate(s1, s2, t, last_valid.first);
+    last_valid.second = t;
+    return false;
+  }
+
+ private:
+  const InflationLayer& layer_;
+};
+
 ob::SpaceInformationPtr MakeSpaceInformation(const InflationLayer& layer) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
@@ -85,6 +112,7 @@ ob::SpaceInformationPtr MakeSpaceInformation(const InflationLayer& layer) {
   space->setBounds(bounds);
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<LayerValidityChecker>(si, layer));
+  si->setMotionValidator(std::make_shared<LayerMotionValidator>(si, layer));
   // Check motions every quarter cell, like InflationLayer::SegmentSafe.
   si->setStateValidityCheckingResolution(0.25 * layer.map().resolution_m() /
                                          space->getMaximumExtent());

@@ -122,4 +122,24 @@ PathMetrics ComputePathMetrics(const InflationLayer& layer, const MappingPath& p
   return metrics;
 }
 
+Status CheckPathSafe(const InflationLayer& layer, const MappingPath& path) {
+  for (std::size_t i = 0; i < path.poses.size(); ++i) {
+    const Eigen::Vector2d p = path.poses[i].p_W();
+    const Eigen::Vector2d q = i + 1 < path.poses.size() ? path.poses[i + 1].p_W() : p;
+    if (!layer.SegmentSafe(p, q)) {
+      std::string where;
+      for (const PathSegment& segment : path.segments) {
+        if (i >= segment.first_pose && i <= segment.last_pose) {
+          where = std::string(" (") + SegmentReasonName(segment.reason) + " " + segment.detail + ")";
+        }
+      }
+      return Status::Error("internal check: path step " + std::to_string(i) + " from (" +
+                           std::to_string(p.x()) + ", " + std::to_string(p.y()) + ") to (" +
+                           std::to_string(q.x()) + ", " + std::to_string(q.y()) + ")" + where +
+                           " enters the inflated obstacles");
+    }
+  }
+  return Status::Ok();
+}
+
 }  // namespace vireloc::internal

@@ -11,4 +11,8 @@ namespace vireloc::internal {
 PathMetrics ComputePathMetrics(const InflationLayer& layer, const MappingPath& path,
                                double coverage_radius_m);
 
+// Final guard every planner runs before returning: Ok when every pose and every straight
+// step between consecutive poses is safe on the fine grid, else an error naming the pose.
+Status CheckPathSafe(const InflationLayer& layer, const MappingPath& path);
+
 }  // namespace vireloc::internal

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <random>
+
 #include "planning/inflation_layer.hpp"
 #include "synthetic_maps.hpp"
 
@@ -42,4 +44,31 @@ TEST_CASE("InflationLayer finds components and the nearest safe cell") {
   CHECK(layer.IsSafe(moved));
   CHECK(vireloc::test::NearestObstacleM(map, moved, 2.0) >= 0.3);
   CHECK((moved - Eigen::Vector2d(2.95, 2.0)).norm() < 0.6);
+}
+
+TEST_CASE("SegmentSafe agrees with dense sampling and is consistent for sub-segments") {
+  vireloc::GridMap map = vireloc::test::Room(8.0, 8.0, 0.05);
+  vireloc::test::FillDisc(&map, 3.0, 3.0, 0.7);
+  vireloc::test::FillBox(&map, 5.0, 1.0, 5.3, 6.0);
+  const InflationLayer layer(map, InflationOptions{0.3, 0.5, true});
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> coord(0.2, 7.8);
+  int safe_count = 0, unsafe_count = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const Eigen::Vector2d a(coord(rng), coord(rng)), b(coord(rng), coord(rng));
+    const bool safe = layer.SegmentSafe(a, b);
+    bool sampled_safe = true;
+    for (int k = 0; k <= 2000; ++k) sampled_safe &= layer.IsSafe(Eigen::Vector2d(a + (b - a) * (k / 2000.0)));
+    if (!sampled_safe) CHECK_FALSE(safe);  // sampling found a bad point: traversal must too
+    if (safe) {
+      ++safe_count;
+      const Eigen::Vector2d m = a + (b - a) * 0.37;
+      CHECK(layer.SegmentSafe(a, m));
+      CHECK(layer.SegmentSafe(m, b));
+    } else {
+      ++unsafe_count;
+    }
+  }
+  CHECK(safe_count > 20);
+  CHECK(unsafe_count > 20);
 }
