@@ -8,6 +8,7 @@ int RunVocabCommand(const Args& args);
 int RunMapCommand(const Args& args);
 int RunRelocalizeCommand(const Args& args);
 int RunRunCommand(const Args& args);
+int RunSweepCommand(const Args& args);
 int RunRenderCommand(const Args& args);
 int RunPlanCommand(const Args& args);
 
@@ -18,6 +19,7 @@ const std::vector<Command>& AllCommands() {
       {"map", "build a visual map from timestamped images and TUM poses", RunMapCommand},
       {"relocalize", "rank pose guesses for one image against a visual map (JSON)", RunRelocalizeCommand},
       {"run", "run one scenario headless: map, relocalize, evaluate, report", RunRunCommand},
+      {"sweep", "run a scenario over the cross product of varied values (sweep.csv, sweep.html)", RunSweepCommand},
       {"render", "render every sensor of a rig from one pose in a scene", RunRenderCommand},
       {"plan", "plan a mapping path (lane, key points, coverage) on a grid map", RunPlanCommand},
   };

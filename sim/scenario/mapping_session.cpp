@@ -7,6 +7,7 @@
 #include "sim/localizer/occupancy_grid_builder_2d.hpp"
 #include "sim/rig/primary_slam_pose.hpp"
 #include "sim/scenario/camera_images.hpp"
+#include "sim/scenario/scenario_detector.hpp"
 #include "vireloc/mapping_planner.hpp"
 #include "vireloc/object_mapper.hpp"
 
@@ -92,8 +93,13 @@ Status CheckWaypoints(const ScenarioSpec& spec, const World& world, const Polyli
 class FrameMapper {
  public:
   FrameMapper(const MappingContext& context, MappingOutput* out, OccupancyGridBuilder2D* grid_builder,
-              ObjectMapper* object_mapper, int lidar)
-      : context_(context), out_(out), grid_builder_(grid_builder), object_mapper_(object_mapper), lidar_(lidar) {}
+              ObjectMapper* object_mapper, const SimulatedDetector* detector, int lidar)
+      : context_(context),
+        out_(out),
+        grid_builder_(grid_builder),
+        object_mapper_(object_mapper),
+        detector_(detector),
+        lidar_(lidar) {}
 
   Status Map(const RobotState& state, const Pose& X_WB_slam, const render::Lighting& lighting) {
     const ScenarioSpec& spec = *context_.spec;
@@ -139,13 +145,23 @@ class FrameMapper {
   MappingOutput* out_;
   OccupancyGridBuilder2D* grid_builder_;
   ObjectMapper* object_mapper_;
+  const SimulatedDetector* detector_;
   int lidar_;
 };
 
 Status FrameMapper::MapObjects(const RigCapture& capture, const std::vector<CameraInfo>& cameras,
                                const Pose& X_WB_slam, const RobotState& state) {
-  return Status::Error("features: objects needs the simulated detector (sim/rig/simulated_detector.hpp), "
-                       "which is not available in this build");
+  for (const CameraCapture& camera : capture.cameras) {
+    const render::PinholeModel pinhole = context_.rig->config().cameras[camera.camera_index].Pinhole();
+    const std::vector<Detection> detections =
+        detector_->Detect(camera.frame, pinhole, camera.camera_index, state.time_s,
+                          DetectorSeed(context_.spec->seed, state.frame_index, camera.camera_index));
+    auto added = object_mapper_->AddFrame(cameras[camera.camera_index], X_WB_slam, detections);
+    if (!added.ok()) {
+      return Status::Error("object mapping, frame " + std::to_string(state.frame_index) + ": " + added.message());
+    }
+  }
+  return Status::Ok();
 }
 
 Result<Polyline2d> MappingPath(const MappingContext& context, const GridMap& grid, std::vector<std::string>* notes) {
@@ -211,8 +227,10 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context) {
   out.visual_map = std::make_shared<VisualMap>(std::move(*visual_map));
   auto object_mapper = ObjectMapper::Create(ObjectMapperOptions{});
   if (!object_mapper.ok()) return Status::Error("object mapper: " + object_mapper.message());
+  auto detector = MakeScenarioDetector(spec.detector, *context.world);
+  if (!detector.ok()) return Status::Error(spec.file + ": detector: " + detector.message());
   const render::Lighting lighting = context.world->Lighting(spec.mapping.lighting);
-  FrameMapper mapper(context, &out, &grid_builder, object_mapper->get(), *lidar);
+  FrameMapper mapper(context, &out, &grid_builder, object_mapper->get(), &*detector, *lidar);
   for (std::size_t i = 0; i < out.states.size(); ++i) {
     const Status mapped = mapper.Map(out.states[i], out.slam_poses_X_WB[i], lighting);
     if (!mapped.ok()) return mapped;

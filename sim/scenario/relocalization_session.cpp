@@ -6,6 +6,8 @@
 #include "sim/localizer/lidar_points_from_scan.hpp"
 #include "sim/rig/sensor_seeds.hpp"
 #include "sim/scenario/camera_images.hpp"
+#include "sim/scenario/scenario_detector.hpp"
+#include "vireloc/object_relocalizer.hpp"
 #include "vireloc/point_relocalizer.hpp"
 
 namespace vireloc::sim {
@@ -36,6 +38,14 @@ class AttemptRunner {
       if (!relocalizer.ok()) return Status::Error("point relocalizer: " + relocalizer.message());
       points_ = std::make_unique<PointRelocalizer>(std::move(*relocalizer));
     }
+    if (spec.features != FeatureMode::kPoints) {
+      auto detector = MakeScenarioDetector(spec.detector, *context_.world);
+      if (!detector.ok()) return Status::Error(spec.file + ": detector: " + detector.message());
+      detector_ = std::make_unique<SimulatedDetector>(std::move(*detector));
+      auto relocalizer = ObjectRelocalizer::Create(context_.object_map);
+      if (!relocalizer.ok()) return Status::Error("object relocalizer: " + relocalizer.message());
+      objects_ = std::move(*relocalizer);
+    }
     lidar_ = PlanarLidarIndex(context_.rig->config()).value_or(0);
     const MappingOutput& mapping = *context_.mapping;
     last_known_X_WB_ = mapping.slam_poses_X_WB.empty() ? Pose::Identity() : mapping.slam_poses_X_WB.back();
@@ -61,7 +71,7 @@ class AttemptRunner {
     }
     if (spec.features != FeatureMode::kPoints) {
       start = Clock::now();
-      out.notes.push_back("objects: the simulated detector is not available in this build");
+      ObjectGuesses(*capture, index, &out);
       out.objects_ms = MsSince(start);
     }
     out.guesses = spec.features == FeatureMode::kPoints    ? out.point_guesses
@@ -103,6 +113,27 @@ class AttemptRunner {
     return Status::Ok();
   }
 
+  // Detector -> object relocalizer per camera; too few detections is a note, not a failure.
+  void ObjectGuesses(const RigCapture& capture, int index, AttemptOutput* out) const {
+    std::vector<RankedGuess> all;
+    for (const CameraCapture& camera : capture.cameras) {
+      const CameraInfo info = context_.rig->config().CameraInfos()[camera.camera_index];
+      const std::vector<Detection> detections = detector_->Detect(
+          camera.frame, context_.rig->config().cameras[camera.camera_index].Pinhole(), camera.camera_index,
+          out->time_s, DetectorSeed(context_.spec->seed, kRelocalizationFrameBase + index, camera.camera_index));
+      auto result = objects_->Relocalize(info, detections);
+      if (!result.ok()) {
+        out->notes.push_back("objects (" + camera.name + "): " + result.message());
+        continue;
+      }
+      if (result->hypotheses.empty()) out->notes.push_back("objects (" + camera.name + "): " + result->note);
+      for (const ObjectPoseHypothesis& hypothesis : result->hypotheses) {
+        all.push_back({hypothesis.X_WB, GuessSource::kObjects, hypothesis.score, camera.camera_index});
+      }
+    }
+    out->object_guesses = Deduplicate(SortObjectGuesses(std::move(all)), context_.spec->top_k);
+  }
+
   LidarPoints Scan(const RigCapture& capture) const {
     for (const LidarCapture& lidar : capture.lidars) {
       if (lidar.lidar_index == lidar_) {
@@ -114,6 +145,8 @@ class AttemptRunner {
 
   const RelocalizationContext& context_;
   std::unique_ptr<PointRelocalizer> points_;
+  std::unique_ptr<SimulatedDetector> detector_;
+  std::unique_ptr<ObjectRelocalizer> objects_;
   int lidar_ = 0;
   Pose last_known_X_WB_ = Pose::Identity();
   render::Lighting lighting_;

@@ -39,6 +39,7 @@ struct RelocalizationContext {
   const MappingOutput* mapping = nullptr;
   const PrimaryLocalizer* localizer = nullptr;
   std::shared_ptr<const VisualMap> visual_map;
+  ObjectMap object_map;  // as loaded from the saved map
   ProgressCallback progress;
 };
 

@@ -209,8 +209,9 @@ DetectorNoiseSpec ReadDetector(StrictMap& root) {
   map.OptionalNumber("false_positive_rate", &detector.false_positive_rate);
   map.Check(detector.false_positive_rate >= 0.0 && detector.false_positive_rate <= 10.0, "false_positive_rate",
             "must be in [0, 10]");
-  map.OptionalNumber("min_box_px", &detector.min_box_px);
-  map.Check(detector.min_box_px >= 0.0 && detector.min_box_px <= 1000.0, "min_box_px", "must be in [0, 1000]");
+  map.OptionalNumber("min_visible_px", &detector.min_visible_px);
+  map.Check(detector.min_visible_px >= 0.0 && detector.min_visible_px <= 1e6, "min_visible_px",
+            "must be in [0, 1000000]");
   map.RejectUnknownKeys();
   return detector;
 }

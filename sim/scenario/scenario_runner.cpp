@@ -1,5 +1,6 @@
 #include "sim/scenario/scenario_runner.hpp"
 
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 
@@ -92,16 +93,23 @@ void AddTiming(const MappingOutput& mapping, const std::vector<AttemptOutput>& o
   }
 }
 
-// Distinct notes of the attempts (e.g. "points (upward): too few features"), counted.
+// Distinct notes of the attempts (e.g. "points (upward): too few features"), counted:
+// notes that differ only in their numbers are one note, shown as first seen.
 void AddAttemptNotes(const std::vector<AttemptOutput>& outputs, RunResult* result) {
-  std::map<std::string, int> counts;
+  std::map<std::string, std::pair<std::string, int>> counts;
+  std::vector<std::string> order;
   for (const AttemptOutput& output : outputs) {
     for (const std::string& note : output.notes) {
-      // Reasons carry numbers; the text before the first digit groups them.
-      counts[note.substr(0, note.find_first_of("0123456789"))]++;
+      std::string key;
+      for (char c : note) key += std::isdigit(static_cast<unsigned char>(c)) ? '#' : c;
+      auto [entry, inserted] = counts.try_emplace(key, note, 0);
+      if (inserted) order.push_back(key);
+      ++entry->second.second;
     }
   }
-  for (const auto& [note, count] : counts) result->notes.push_back(note + "... (" + std::to_string(count) + " attempts)");
+  for (const std::string& key : order) {
+    result->notes.push_back(counts[key].first + " (" + std::to_string(counts[key].second) + " attempts)");
+  }
 }
 
 }  // namespace
@@ -168,8 +176,8 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
     changed_rig.emplace(std::move(*created));
     reloc_rig = &*changed_rig;
   }
-  RelocalizationContext reloc{&spec, &*world, reloc_rig, &*mapping, localizer->get(), maps->visual_map,
-                              options.progress};
+  RelocalizationContext reloc{&spec,           &*world,           reloc_rig,       &*mapping, localizer->get(),
+                              maps->visual_map, maps->object_map, options.progress};
   auto outputs = RunRelocalizationSession(reloc, *attempt_poses);
   if (!outputs.ok()) return outputs.status();
 

@@ -71,11 +71,13 @@ struct RelocalizationSpec {
   std::vector<SceneChange> scene_changes;
 };
 
+// The simulated detector's degradation (sim/rig/simulated_detector.hpp adds occlusion,
+// distance and image-quality effects on top).
 struct DetectorNoiseSpec {
-  double box_noise_px = 2.0;         // std-dev of each box edge
-  double miss_rate = 0.05;           // probability an object visible in the frame is missed
-  double false_positive_rate = 0.0;  // expected spurious boxes per frame
-  double min_box_px = 12.0;          // smaller visible boxes are not reported
+  double box_noise_px = 1.5;         // std-dev of each box edge at good image quality
+  double miss_rate = 0.03;           // misses of a clear, close, unoccluded object
+  double false_positive_rate = 0.05; // expected spurious boxes per frame
+  double min_visible_px = 120.0;     // objects with fewer visible pixels are never found
 };
 
 // One regression threshold: `metric comparator limit`, metric a name from

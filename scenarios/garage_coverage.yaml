@@ -1,0 +1,21 @@
+# The dark underground garage, mapping path from the complete-coverage planner
+# (boustrophedon, the paper's Figure 16), night lamps, objects and points.
+name: garage_coverage
+scene: ../scenes/garage.yaml
+rig: rigs/forward_upward.yaml
+seed: 1
+features: both
+top_k: 5
+primary_localizer: {type: 2d, search_window_m: 5, search_window_deg: 30, min_score: 0.55}
+mapping:
+  path: {planner: coverage, lane_spacing_m: 8, inflation_m: 0.4}
+  speed_mps: 1.0
+  frame_rate_hz: 0.5
+  lighting: night_lamps
+relocalization:
+  kidnap: {count: 16, clearance_m: 0.6}
+  lighting: night_lamps
+detector: {box_noise_px: 2, miss_rate: 0.05, false_positive_rate: 0.05}
+thresholds:
+  - {metric: success_rate, comparator: ">=", limit: 0.5}
+  - {metric: success_gain_over_baseline, comparator: ">=", limit: 0.2}

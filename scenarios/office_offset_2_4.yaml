@@ -1,0 +1,25 @@
+# The office with the relocalization path 2.4 m beside the mapping path (the paper's
+# Figure 10 middle case), points and objects both. Point guesses are recorded
+# keyframe poses, so their error cannot fall much below the 2.4 m gap; object guesses
+# are metric poses from P3P on the reconstructed ellipsoids.
+# Acceptance: objects' median guess error <= 0.6 m, points' median >= 1.5 m.
+name: office_offset_2_4
+scene: ../scenes/office.yaml
+rig: rigs/forward_upward.yaml
+seed: 1
+features: both
+top_k: 5
+primary_localizer: {type: 2d, search_window_m: 5, search_window_deg: 30, min_score: 0.55}
+mapping:
+  path: [[-10, 0], [5, 0], [-10, 0]]
+  speed_mps: 0.5
+  frame_rate_hz: 1
+  lighting: day
+relocalization:
+  offset_m: 2.4
+  attempts: 16
+  lighting: day
+detector: {box_noise_px: 1.5, miss_rate: 0.03, false_positive_rate: 0.05}
+thresholds:
+  - {metric: objects.guess_error_m.p50, comparator: "<=", limit: 0.6}
+  - {metric: points.guess_error_m.p50, comparator: ">=", limit: 1.5}

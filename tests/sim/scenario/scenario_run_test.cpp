@@ -1,0 +1,190 @@
+// End-to-end runs of small scenarios (scenarios/fast/): exit codes and messages of
+// `vireloc run` on bad input, determinism, a corrupted map file, an interrupted run.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "sim/scenario/scenario_loader.hpp"
+#include "sim/scenario/scenario_runner.hpp"
+
+namespace vireloc::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSource = VIRELOC_SOURCE_DIR;
+const std::string kCli = std::string(VIRELOC_BINARY_DIR) + "/vireloc";
+
+fs::path ScratchDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("vireloc_scenario_run_" + std::to_string(::getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct CliResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+// Runs the CLI with `args`, waiting for it; output captured through a file.
+CliResult RunCli(const std::vector<std::string>& args, const fs::path& log) {
+  std::string command = "'" + kCli + "'";
+  for (const std::string& arg : args) command += " '" + arg + "'";
+  command += " > '" + log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadText(log)};
+}
+
+// A copy of a fast scenario with one line replaced, written next to the original so
+// its relative paths still resolve.
+fs::path VariantOf(const std::string& scenario, const std::string& from, const std::string& to, const std::string& name) {
+  std::string text = ReadText(kSource + "/scenarios/fast/" + scenario);
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+  const fs::path path = fs::path(kSource) / "scenarios/fast" / ("tmp_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST_CASE("vireloc run: bad input exits 2 naming file, key and value", "[scenario][run]") {
+  REQUIRE(fs::exists(kCli));
+  const fs::path dir = ScratchDir("bad_input");
+  struct Case {
+    std::string from, to, expect;
+  };
+  const std::vector<Case> cases = {
+      {"top_k: 3", "top_k: 3\ntop_kk: 4", "top_kk = 4: unknown key"},
+      {"speed_mps: 1.0", "speed_mps: quick", "mapping.speed_mps = quick: must be a number"},
+      {"scene: ../../scenes/office.yaml", "scene: ../../scenes/nowhere.yaml", "scene = ../../scenes/nowhere.yaml: file not found"},
+      // The office is 20 m deep: a 15 m offset from the aisle leaves it.
+      {"offset_m: 0.5", "offset_m: 15", "relocalization.offset_m = 15: the offset path leaves the map"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const fs::path scenario = VariantOf("office_points_fast.yaml", cases[i].from, cases[i].to, std::to_string(i) + ".yaml");
+    const CliResult result = RunCli({"run", scenario.string(), "--out", (dir / std::to_string(i)).string()}, dir / "log");
+    fs::remove(scenario);
+    INFO(result.output);
+    CHECK(result.exit_code == 2);
+    CHECK_THAT(result.output, Catch::Contains(scenario.string()));
+    CHECK_THAT(result.output, Catch::Contains(cases[i].expect));
+  }
+  const CliResult bad_set = RunCli({"run", kSource + "/scenarios/fast/office_points_fast.yaml", "--out",
+                                    (dir / "set").string(), "--set", "relocalization.offset=1"},
+                                   dir / "log");
+  CHECK(bad_set.exit_code == 2);
+  CHECK_THAT(bad_set.output, Catch::Contains("relocalization.offset = 1: unknown key"));
+  CHECK(RunCli({"run"}, dir / "log").exit_code == 2);
+}
+
+nlohmann::json WithoutTiming(nlohmann::json summary) {
+  summary.erase(kTimingKey);
+  return summary;
+}
+
+TEST_CASE("same seed, same summary; the saved map is checked on load", "[scenario][run]") {
+  auto spec = LoadScenario(kSource + "/scenarios/fast/office_kidnap_fast.yaml");
+  REQUIRE(spec.ok());
+  const fs::path first = ScratchDir("determinism_1"), second = ScratchDir("determinism_2");
+  auto run_a = RunScenario(*spec, {first.string(), "", nullptr});
+  REQUIRE(run_a.ok());
+  auto run_b = RunScenario(*spec, {second.string(), "", nullptr});
+  REQUIRE(run_b.ok());
+  const auto summary_a = nlohmann::json::parse(ReadText(first / "summary.json"));
+  const auto summary_b = nlohmann::json::parse(ReadText(second / "summary.json"));
+  CHECK(WithoutTiming(summary_a).dump() == WithoutTiming(summary_b).dump());
+  CHECK(summary_a.contains(kTimingKey));
+  CHECK(ReadText(first / "groundtruth.tum") == ReadText(second / "groundtruth.tum"));
+  CHECK(ReadText(first / "estimate.tum") == ReadText(second / "estimate.tum"));
+  // The kidnap run carries the no-add-on baseline and its attempts.
+  CHECK(summary_a["attempts"] == 4);
+  CHECK(summary_a.contains("baseline"));
+  CHECK(summary_a["mapping"]["keyframes"].get<int>() > 0);
+  for (const char* file : {"summary.json", "attempts.csv", "groundtruth.tum", "estimate.tum", "report.html",
+                           kVisualMapFile, kGridMapFile}) {
+    INFO(file);
+    CHECK(fs::exists(first / file));
+  }
+  // A different seed changes the kidnap spots.
+  auto other = LoadScenario(kSource + "/scenarios/fast/office_kidnap_fast.yaml", {{"seed", "8"}});
+  REQUIRE(other.ok());
+  CHECK(other->seed == 8);
+
+  SECTION("a corrupted or truncated map file is an error naming the file") {
+    auto vocabulary = Vocabulary::Load(VIRELOC_DEFAULT_VOCABULARY_PATH);
+    REQUIRE(vocabulary.ok());
+    auto shared = std::make_shared<const Vocabulary>(std::move(*vocabulary));
+    REQUIRE(LoadSavedMaps(first.string(), shared).ok());
+    const fs::path map_file = first / kVisualMapFile;
+    std::string bytes = ReadText(map_file);
+    REQUIRE(bytes.size() > 1000);
+    bytes[bytes.size() / 2] ^= 0x5a;
+    std::ofstream(map_file, std::ios::binary | std::ios::trunc) << bytes;
+    auto corrupted = LoadSavedMaps(first.string(), shared);
+    REQUIRE_FALSE(corrupted.ok());
+    CHECK_THAT(corrupted.message(), Catch::Contains(map_file.string()));
+    std::ofstream(map_file, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 3);
+    auto truncated = LoadSavedMaps(first.string(), shared);
+    REQUIRE_FALSE(truncated.ok());
+    CHECK_THAT(truncated.message(), Catch::Contains(map_file.string()));
+  }
+}
+
+TEST_CASE("an interrupted run leaves no half-written map", "[scenario][run]") {
+  REQUIRE(fs::exists(kCli));
+  const fs::path dir = ScratchDir("interrupted");
+  const fs::path log = dir / "run.log";
+  const std::string scenario = kSource + "/scenarios/fast/office_points_fast.yaml";
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, STDERR_FILENO);
+    dup2(fd, STDOUT_FILENO);
+    execl(kCli.c_str(), "vireloc", "run", scenario.c_str(), "--out", (dir / "out").c_str(), nullptr);
+    _exit(127);
+  }
+  // Kill it the moment it announces the map save: the write is then in flight or done.
+  bool killed = false;
+  for (int i = 0; i < 6000 && !killed; ++i) {
+    if (ReadText(log).find("[saving maps]") != std::string::npos) {
+      kill(child, SIGKILL);
+      killed = true;
+    } else {
+      usleep(10'000);
+    }
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  REQUIRE(killed);
+  CHECK(WIFSIGNALED(status));
+  // Either the map is not there yet, or it is whole: never a truncated target file.
+  const fs::path map_file = dir / "out" / kVisualMapFile;
+  if (fs::exists(map_file)) {
+    auto vocabulary = Vocabulary::Load(VIRELOC_DEFAULT_VOCABULARY_PATH);
+    REQUIRE(vocabulary.ok());
+    auto loaded = LoadSavedMaps((dir / "out").string(), std::make_shared<const Vocabulary>(std::move(*vocabulary)));
+    CHECK(loaded.ok());
+  }
+  CHECK_FALSE(fs::exists(dir / "out" / "summary.json"));
+}
+
+}  // namespace
+}  // namespace vireloc::sim
