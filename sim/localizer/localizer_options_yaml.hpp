@@ -11,7 +11,7 @@
 //     min_points: 20                   translation_weight: 0.1
 //     rotation_weight: 0.1
 //   ndt_localizer:   (3D)
-//     voxel_sizes_m: [2.0, 1.0]  min_points_per_voxel: 6  iterations_per_level: 8
+//     voxel_sizes_m: [4.0, 2.0, 1.0]  min_points_per_voxel: 6  iterations_per_level: 8
 //     scan_voxel_size_m: 0.3     max_point_range_m: 60    min_inlier_ratio: 0.6
 //     max_correction_m: 5.0      min_points: 50
 //   occupancy_grid:

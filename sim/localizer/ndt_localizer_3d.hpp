@@ -15,7 +15,7 @@
 namespace vireloc::sim {
 
 struct NdtLocalizerOptions3D {
-  std::vector<double> voxel_sizes_m{2.0, 1.0};  // coarse to fine
+  std::vector<double> voxel_sizes_m{4.0, 2.0, 1.0};  // coarse to fine
   int min_points_per_voxel = 6;
   int iterations_per_level = 8;     // re-association rounds
   double scan_voxel_size_m = 0.3;   // scan thinning

@@ -15,6 +15,7 @@
 #include "renderers/embree/embree_lidar.hpp"
 #include "sim/localizer/grid_localizer_2d.hpp"
 #include "sim/localizer/lidar_points_from_scan.hpp"
+#include "sim/localizer/ndt_localizer_3d.hpp"
 #include "sim/localizer/occupancy_grid_builder_2d.hpp"
 #include "sim/world/world.hpp"
 
@@ -168,5 +169,59 @@ int main() {
   vireloc::bench::PrintJson("grid2d_build_ms", build_ms,
                             "\"scans\": " + std::to_string(builder.ScanCount()) +
                                 ", \"precompute_ms\": " + std::to_string(precompute_ms));
+
+  // 3D: NDT map from 16-beam scans every 2 m; localize from a guess 2 m off.
+  Office office3d{office.world, std::move(office.lidar)};
+  office3d.model = vireloc::render::LidarModel::MultiBeam(16, -15.0, 15.0, 0.4, 0.1, 60.0);
+  office3d.model.range_noise_sigma_m = 0.01;
+  office3d.X_BL.translation() = Eigen::Vector3d(0.0, 0.0, 0.6);
+  start = std::chrono::steady_clock::now();
+  vireloc::sim::NdtMapBuilder3D cloud;
+  for (double x = bounds.min_m.x() + 1.0; x < bounds.max_m.x(); x += 2.0) {
+    for (double y = bounds.min_m.y() + 1.0; y < bounds.max_m.y(); y += 2.0) {
+      if (office3d.world.IsFree(x, y, 0.35)) cloud.AddScan(PlanarPose(x, y, 0.0), office3d.ScanAt(PlanarPose(x, y, 0.0), seed++));
+    }
+  }
+  auto ndt = vireloc::sim::NdtLocalizer3D::Create(cloud.points_W(), {});
+  const double ndt_build_ms = ElapsedMs(start);
+  if (!ndt.ok()) {
+    std::fprintf(stderr, "%s\n", ndt.message().c_str());
+    return 1;
+  }
+  std::vector<double> ndt_ms;
+  int ndt_ok = 0, ndt_refused = 0;
+  const int ndt_attempts = attempts / 2;
+  for (int a = 0; a < ndt_attempts; ++a) {
+    const Pose X_WB = office3d.RandomFreePose(rng);
+    const LidarPoints scan = office3d.ScanAt(X_WB, 9000 + a);
+    const double heading = 2.0 * kPi * unit(rng);
+    const Pose near = PlanarPose(X_WB.translation().x() + 2.0 * std::cos(heading),
+                                 X_WB.translation().y() + 2.0 * std::sin(heading),
+                                 vireloc::YawOf(X_WB) + (unit(rng) - 0.5) * 20.0 * kPi / 180.0);
+    start = std::chrono::steady_clock::now();
+    auto r = (*ndt)->Localize({near}, scan);
+    ndt_ms.push_back(ElapsedMs(start));
+    ndt_ok += r.ok() && r->found &&
+                      (r->X_WB.translation() - X_WB.translation()).norm() < 0.10 &&
+                      vireloc::AngleBetween(r->X_WB, X_WB) < 2.0 * kPi / 180.0
+                  ? 1
+                  : 0;
+    Pose far = office3d.RandomFreePose(rng);
+    while ((far.translation() - X_WB.translation()).norm() < 9.0) far = office3d.RandomFreePose(rng);
+    auto w = (*ndt)->Localize({far}, scan);
+    ndt_refused += w.ok() && !w->found ? 1 : 0;
+    std::fprintf(stderr, "ndt attempt %d: %s score %.3f %.0f ms; far seed %s %.3f\n", a,
+                 r.ok() && r->found ? "found" : "not found", r.ok() ? r->score : 0.0,
+                 ndt_ms.back(), w.ok() && !w->found ? "refused" : "ACCEPTED",
+                 w.ok() ? w->score : 0.0);
+  }
+  vireloc::bench::PrintJson("localize3d_ndt_1guess_ms", Median(ndt_ms),
+                            "\"scene\": \"office\", \"attempts\": " + std::to_string(ndt_attempts) +
+                                ", \"success_rate\": " +
+                                std::to_string(static_cast<double>(ndt_ok) / ndt_attempts) +
+                                ", \"far_seed_refused_rate\": " +
+                                std::to_string(static_cast<double>(ndt_refused) / ndt_attempts) +
+                                ", \"map_points\": " + std::to_string(cloud.points_W().size()) +
+                                ", \"build_ms\": " + std::to_string(ndt_build_ms));
   return 0;
 }
