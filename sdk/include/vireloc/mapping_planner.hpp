@@ -102,7 +102,10 @@ class MappingPlanner {
 Result<std::vector<Eigen::Vector2d>> LoadKeyPointsJson(const std::string& json_path);
 
 // One call for callers that pick the planner by name (the scenario runner's
-// `mapping.path: {planner: coverage, spacing_m: 1.5}`, the CLI).
+// `mapping.path: {planner: coverage, spacing_m: 1.5}`, the CLI). To cover a scene's grid
+// map: auto map = LoadGridMap("lidar_map.yaml"); request.planner = kCoverage;
+// request.coverage.spacing_m = 1.5; PlanMappingPath(*map, {}, request) — or
+// `vireloc plan lidar_map.yaml --mode coverage --spacing 1.5 --out path.json`.
 enum class MappingPlannerKind { kLane, kKeyPoints, kCoverage };
 struct MappingPathRequest {
   MappingPlannerKind planner = MappingPlannerKind::kCoverage;
