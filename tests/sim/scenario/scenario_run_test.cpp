@@ -52,15 +52,19 @@ CliResult RunCli(const std::vector<std::string>& args, const fs::path& log) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadText(log)};
 }
 
-// A copy of a fast scenario with one line replaced, written next to the original so
-// its relative paths still resolve.
-fs::path VariantOf(const std::string& scenario, const std::string& from, const std::string& to, const std::string& name) {
-  std::string text = ReadText(kSource + "/scenarios/fast/" + scenario);
+std::string Replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
   REQUIRE(at != std::string::npos);
-  text.replace(at, from.size(), to);
-  const fs::path path = fs::path(kSource) / "scenarios/fast" / ("tmp_" + std::to_string(::getpid()) + "_" + name);
-  std::ofstream(path) << text;
+  return text.replace(at, from.size(), to);
+}
+
+// A copy of a fast scenario in `dir` with one line replaced; scene and rig paths are
+// made absolute so the copy lives outside the source tree.
+fs::path VariantOf(const std::string& scenario, const std::string& from, const std::string& to, const fs::path& path) {
+  std::string text = ReadText(kSource + "/scenarios/fast/" + scenario);
+  text = Replaced(text, "scene: ../../scenes/", "scene: " + kSource + "/scenes/");
+  text = Replaced(text, "rig: ../rigs/", "rig: " + kSource + "/scenarios/rigs/");
+  std::ofstream(path) << Replaced(text, from, to);
   return path;
 }
 
@@ -73,14 +77,14 @@ TEST_CASE("vireloc run: bad input exits 2 naming file, key and value", "[scenari
   const std::vector<Case> cases = {
       {"top_k: 3", "top_k: 3\ntop_kk: 4", "top_kk = 4: unknown key"},
       {"speed_mps: 1.0", "speed_mps: quick", "mapping.speed_mps = quick: must be a number"},
-      {"scene: ../../scenes/office.yaml", "scene: ../../scenes/nowhere.yaml", "scene = ../../scenes/nowhere.yaml: file not found"},
+      {"/scenes/office.yaml", "/scenes/nowhere.yaml", "/scenes/nowhere.yaml: file not found"},
       // The office is 20 m deep: a 15 m offset from the aisle leaves it.
       {"offset_m: 0.5", "offset_m: 15", "relocalization.offset_m = 15: the offset path leaves the map"},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    const fs::path scenario = VariantOf("office_points_fast.yaml", cases[i].from, cases[i].to, std::to_string(i) + ".yaml");
+    const fs::path scenario =
+        VariantOf("office_points_fast.yaml", cases[i].from, cases[i].to, dir / (std::to_string(i) + ".yaml"));
     const CliResult result = RunCli({"run", scenario.string(), "--out", (dir / std::to_string(i)).string()}, dir / "log");
-    fs::remove(scenario);
     INFO(result.output);
     CHECK(result.exit_code == 2);
     CHECK_THAT(result.output, Catch::Contains(scenario.string()));
