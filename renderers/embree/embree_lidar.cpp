@@ -286,14 +286,20 @@ std::unique_ptr<EmbreeLidar> EmbreeLidar::Create(const SceneGeometry& geometry,
 LidarScan EmbreeLidar::Scan(const LidarModel& model, const Eigen::Isometry3d& X_WL,
                             std::uint64_t seed, std::string* error) const {
   LidarScan scan;
-  if (std::string problem = model.Validate(); !problem.empty()) {
+  ScanInto(model, X_WL, seed, &scan, error);
+  return scan;
+}
+
+bool EmbreeLidar::ScanInto(const LidarModel& model, const Eigen::Isometry3d& X_WL,
+                           std::uint64_t seed, LidarScan* out, std::string* error) const {
+  LidarScan& scan = *out;
+  auto fail = [&](const std::string& problem) {
     if (error != nullptr) *error = problem;
-    return scan;
-  }
-  if (!X_WL.matrix().allFinite()) {
-    if (error != nullptr) *error = "lidar pose X_WL: not finite";
-    return scan;
-  }
+    scan = LidarScan();
+    return false;
+  };
+  if (std::string problem = model.Validate(); !problem.empty()) return fail(problem);
+  if (!X_WL.matrix().allFinite()) return fail("lidar pose X_WL: not finite");
   const int ray_count = model.RayCount();
   scan.ring_count = model.RingCount();
   scan.azimuth_count = model.azimuth_count;
@@ -317,7 +323,7 @@ LidarScan EmbreeLidar::Scan(const LidarModel& model, const Eigen::Isometry3d& X_
   impl_->TraceRange(model, setup, seed, 0, std::min(ray_count, packets_per_thread * kPacketSize),
                     &scan);
   for (std::thread& helper : helpers) helper.join();
-  return scan;
+  return true;
 }
 
 std::size_t EmbreeLidar::TriangleCount() const { return impl_->triangle_count; }

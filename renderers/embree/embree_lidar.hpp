@@ -41,6 +41,12 @@ class EmbreeLidar {
   LidarScan Scan(const LidarModel& model, const Eigen::Isometry3d& X_WL, std::uint64_t seed,
                  std::string* error = nullptr) const;
 
+  // The same into *scan, reusing its buffers (no allocation once sized): for
+  // simulation loops that scan every frame. Returns false (and sets *error) on an
+  // invalid model or pose, leaving *scan empty.
+  bool ScanInto(const LidarModel& model, const Eigen::Isometry3d& X_WL, std::uint64_t seed,
+                LidarScan* scan, std::string* error = nullptr) const;
+
   std::size_t TriangleCount() const;
 
  private:

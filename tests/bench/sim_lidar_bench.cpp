@@ -252,7 +252,11 @@ int main() {
     }
     std::uint64_t seed = 0;
     std::vector<RTCRayHit> work(world_rays.size());
+    vireloc::render::LidarScan reused;  // a rig loop keeps its scan buffer
     const std::vector<Timing> ms = InterleavedMedians(kRepeats, {
+        [&] {
+          if (!lidar->ScanInto(model, X_WL, ++seed, &reused)) std::abort();
+        },
         [&] {
           const auto scan = lidar->Scan(model, X_WL, ++seed);
           if (scan.RayCount() != model.RayCount()) std::abort();
@@ -260,9 +264,10 @@ int main() {
         [&] { RawStream(raw_scene, world_rays, threads, work); },
         [&] { RawPacket(raw_scene, world_rays, threads); }});
     const double ours_ms = ms[0].wall_ms;
-    const double stream_ms = ms[1].wall_ms;
-    const double packet_ms = ms[2].wall_ms;
-    const double cpu_ratio = std::min(ms[1].cpu_ms, ms[2].cpu_ms) / ms[0].cpu_ms;
+    const double allocating_ms = ms[1].wall_ms;
+    const double stream_ms = ms[2].wall_ms;
+    const double packet_ms = ms[3].wall_ms;
+    const double cpu_ratio = std::min(ms[2].cpu_ms, ms[3].cpu_ms) / ms[0].cpu_ms;
     // The faster of the two bare paths is the ceiling we compare against.
     const double raw_ms = std::min(stream_ms, packet_ms);
     const double ours = rays / ours_ms / 1e3;
@@ -272,7 +277,9 @@ int main() {
                               ", \"rays\": " + std::to_string(model.RayCount()) +
                               ", \"scene\": \"" + scene_name + "\", \"triangles\": " +
                               std::to_string(geometry.TriangleCount());
-    vireloc::bench::PrintJson("lidar3d_mrays_per_s" + suffix, ours, extra);
+    vireloc::bench::PrintJson("lidar3d_mrays_per_s" + suffix, ours,
+                              extra + ", \"api\": \"ScanInto\", \"scan_alloc_mrays_per_s\": " +
+                                  std::to_string(rays / allocating_ms / 1e3));
     vireloc::bench::PrintJson("embree_raw_mrays_per_s" + suffix, raw,
                               extra + ", \"stream_1m_mrays_per_s\": " +
                                   std::to_string(rays / stream_ms / 1e3) +
