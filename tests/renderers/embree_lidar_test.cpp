@@ -179,6 +179,8 @@ TEST_CASE("noise is seeded: same seed same scan, other seed differs", "[embree_l
   const LidarScan b = lidar->Scan(model, X_WL, 42);
   const LidarScan threaded = lidar_two_threads->Scan(model, X_WL, 42);
   const LidarScan c = lidar->Scan(model, X_WL, 43);
+  LidarScan reused = c;  // ScanInto must overwrite every entry of a used buffer
+  REQUIRE(lidar->ScanInto(model, X_WL, 42, &reused));
   int differing = 0;
   double sum_sq = 0.0;
   int returns = 0;
@@ -187,6 +189,8 @@ TEST_CASE("noise is seeded: same seed same scan, other seed differs", "[embree_l
     REQUIRE((same_nan || a.ranges_m[i] == b.ranges_m[i]));
     REQUIRE((same_nan || a.ranges_m[i] == threaded.ranges_m[i]));
     REQUIRE(a.instance_ids[i] == threaded.instance_ids[i]);
+    REQUIRE((same_nan || a.ranges_m[i] == reused.ranges_m[i]));
+    REQUIRE(std::isnan(a.ranges_m[i]) == std::isnan(reused.ranges_m[i]));
     const bool c_nan = std::isnan(c.ranges_m[i]);
     if (std::isnan(a.ranges_m[i]) != c_nan || (!c_nan && a.ranges_m[i] != c.ranges_m[i])) {
       ++differing;
