@@ -17,6 +17,7 @@ namespace {
 constexpr int kGBufferFirstUnit = 0;
 constexpr int kShadowUnit = 4;
 constexpr int kMaterialTableUnit = 5;
+constexpr int kLampTilesUnit = 6;
 
 // Spots fade from full light at this fraction of the cone half angle to none at it.
 constexpr float kSpotInnerFraction = 0.8f;
@@ -69,7 +70,8 @@ Result<LightingPass> LightingPass::Create(const std::vector<Material>& materials
                          ": must be <= 16384 (the material table is one texture row)");
   }
   Result<std::uint32_t> program =
-      BuildGlProgram("lighting", shaders::ScreenVertex(), shaders::LightingFragment(max_lamps));
+      BuildGlProgram("lighting", shaders::ScreenVertex(),
+                     shaders::LightingFragment(max_lamps, kLampTilePx));
   if (!program.ok()) return program.status();
   LightingPass pass;
   pass.inv_gamma_ = 1.0f / output_gamma;
@@ -86,7 +88,6 @@ Result<LightingPass> LightingPass::Create(const std::vector<Material>& materials
   l.shadows = at("u_shadows");
   l.shadow_from_world = at("u_shadow_from_world");
   l.shadow_offset_m = at("u_shadow_offset_m");
-  l.lamp_count = at("u_lamp_count");
   l.lamp_position_range = at("u_lamp_position_range");
   l.lamp_axis_cos_outer = at("u_lamp_axis_cos_outer");
   l.lamp_rgb_cos_inner = at("u_lamp_rgb_cos_inner");
@@ -102,8 +103,16 @@ Result<LightingPass> LightingPass::Create(const std::vector<Material>& materials
   glUniform1i(at("u_instance_ids"), kGBufferFirstUnit + 3);
   glUniform1i(at("u_shadow_map"), kShadowUnit);
   glUniform1i(at("u_materials"), kMaterialTableUnit);
+  glUniform1i(at("u_lamp_tiles"), kLampTilesUnit);
   glUseProgram(0);
   pass.material_table_ = UploadMaterialTable(materials);
+  GLuint lamp_tiles = 0;
+  glGenTextures(1, &lamp_tiles);
+  glBindTexture(GL_TEXTURE_2D, lamp_tiles);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  pass.lamp_tiles_ = lamp_tiles;
   GLuint vertex_array = 0;
   glGenVertexArrays(1, &vertex_array);  // core profile: drawing needs some VAO bound
   pass.empty_vertex_array_ = vertex_array;
@@ -150,7 +159,6 @@ void LightingPass::SetLampUniforms(const Lighting& lighting,
                           std::cos(kSpotInnerFraction * lamp.cone_half_angle_rad)});
   }
   const auto count = static_cast<GLsizei>(lamps.size());
-  glUniform1i(at_.lamp_count, count);
   if (count > 0) {
     glUniform4fv(at_.lamp_position_range, count, position_range.data());
     glUniform4fv(at_.lamp_axis_cos_outer, count, axis_cos_outer.data());
@@ -158,10 +166,18 @@ void LightingPass::SetLampUniforms(const Lighting& lighting,
   }
 }
 
+void LightingPass::UploadLampTiles(const LampTiles& tiles) const {
+  glActiveTexture(GL_TEXTURE0 + kLampTilesUnit);
+  glBindTexture(GL_TEXTURE_2D, lamp_tiles_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R32I, tiles.tiles_x * tiles.stride, tiles.tiles_y, 0,
+               GL_RED_INTEGER, GL_INT, tiles.entries.data());
+}
+
 void LightingPass::Draw(const RenderTargets& targets, const SunShadowMap& shadow_map,
                         const PinholeModel& pinhole, const Eigen::Isometry3d& X_WC,
                         const Lighting& lighting, const std::vector<int>& lamps,
-                        std::uint64_t noise_seed) const {
+                        const LampTiles& tiles, std::uint64_t noise_seed) const {
   targets.BeginLighting(kGBufferFirstUnit);
   glUseProgram(program_);
   glUniform4f(at_.intrinsics, static_cast<float>(pinhole.fx_px),
@@ -180,6 +196,7 @@ void LightingPass::Draw(const RenderTargets& targets, const SunShadowMap& shadow
   glUniform1ui(at_.seed_key, SeedKey(noise_seed));
   glActiveTexture(GL_TEXTURE0 + kMaterialTableUnit);
   glBindTexture(GL_TEXTURE_2D, material_table_);
+  UploadLampTiles(tiles);
 
   glDisable(GL_DEPTH_TEST);
   glBindVertexArray(empty_vertex_array_);

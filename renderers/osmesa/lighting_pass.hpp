@@ -11,6 +11,7 @@
 
 #include "renderers/common/camera_frame.hpp"
 #include "renderers/common/scene_geometry.hpp"
+#include "renderers/osmesa/lamp_tiles.hpp"
 #include "renderers/osmesa/render_targets.hpp"
 #include "renderers/osmesa/sun_shadow_map.hpp"
 #include "vireloc/status.hpp"
@@ -23,10 +24,12 @@ class LightingPass {
                                      float output_gamma);
 
   // Draws into the output framebuffer of `targets`. `lamps` index lighting.lamps (see
-  // SelectVisibleLamps); `shadow_map` must be up to date when the sun casts shadows.
+  // SelectVisibleLamps) and `tiles` lists, per screen tile, which of them to evaluate
+  // (ComputeLampTiles on the same lamps); `shadow_map` must be up to date when the
+  // sun casts shadows.
   void Draw(const RenderTargets& targets, const SunShadowMap& shadow_map,
             const PinholeModel& pinhole, const Eigen::Isometry3d& X_WC,
-            const Lighting& lighting, const std::vector<int>& lamps,
+            const Lighting& lighting, const std::vector<int>& lamps, const LampTiles& tiles,
             std::uint64_t noise_seed) const;
 
  private:
@@ -34,16 +37,18 @@ class LightingPass {
     int intrinsics = -1, R_WC = -1, camera_W = -1, sky_rgb = -1;
     int ambient_rgb = -1, sun_rgb = -1, to_sun_W = -1;
     int shadows = -1, shadow_from_world = -1, shadow_offset_m = -1;
-    int lamp_count = -1, lamp_position_range = -1, lamp_axis_cos_outer = -1,
+    int lamp_position_range = -1, lamp_axis_cos_outer = -1,
         lamp_rgb_cos_inner = -1;
     int exposure_gain = -1, inv_gamma = -1, noise_levels = -1, seed_key = -1;
   };
   void SetSunUniforms(const SunShadowMap& shadow_map, const Lighting& lighting) const;
   void SetLampUniforms(const Lighting& lighting, const std::vector<int>& lamps) const;
+  void UploadLampTiles(const LampTiles& tiles) const;
 
   float inv_gamma_ = 1.0f;
   std::uint32_t program_ = 0;
   std::uint32_t material_table_ = 0;
+  std::uint32_t lamp_tiles_ = 0;  // R32I, refilled every frame
   std::uint32_t empty_vertex_array_ = 0;
   Locations at_;
 };

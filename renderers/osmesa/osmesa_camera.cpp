@@ -10,6 +10,7 @@
 #include "renderers/osmesa/gpu_scene.hpp"
 #include "renderers/osmesa/id_depth_pass.hpp"
 #include "renderers/osmesa/lamp_selection.hpp"
+#include "renderers/osmesa/lamp_tiles.hpp"
 #include "renderers/osmesa/lighting_pass.hpp"
 #include "renderers/osmesa/offscreen_gl_context.hpp"
 #include "renderers/osmesa/render_targets.hpp"
@@ -93,10 +94,15 @@ CameraFrame OsmesaCamera::Render(const Eigen::Isometry3d& X_WC, const Lighting& 
       SelectVisibleLamps(lighting.lamps, impl.pinhole, X_WC, kMaxLamps);
   impl.targets.BeginGeometry(/*with_rgb=*/true);
   impl.geometry_pass.Draw(impl.scene, impl.pinhole, X_WC);
-  impl.lighting_pass.Draw(impl.targets, impl.shadow_map, impl.pinhole, X_WC, lighting, lamps,
-                          noise_seed);
+  // Depth is read before lighting: the frame needs it anyway, and it tells which
+  // lamps can reach each screen tile.
   CameraFrame frame;
-  impl.targets.ReadBack(/*with_rgb=*/true, frame);
+  impl.targets.ReadIdsAndDepth(frame);
+  const LampTiles tiles =
+      ComputeLampTiles(frame.depth_m, impl.pinhole, X_WC, lighting.lamps, lamps, kMaxLamps);
+  impl.lighting_pass.Draw(impl.targets, impl.shadow_map, impl.pinhole, X_WC, lighting, lamps,
+                          tiles, noise_seed);
+  impl.targets.ReadRgb(frame);
   return frame;
 }
 
@@ -106,7 +112,7 @@ CameraFrame OsmesaCamera::RenderIdsAndDepth(const Eigen::Isometry3d& X_WC) {
   impl.targets.BeginGeometry(/*with_rgb=*/false);
   impl.id_depth_pass.Draw(impl.scene, impl.pinhole, X_WC);
   CameraFrame frame;
-  impl.targets.ReadBack(/*with_rgb=*/false, frame);
+  impl.targets.ReadIdsAndDepth(frame);
   return frame;
 }
 

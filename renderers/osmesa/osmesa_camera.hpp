@@ -5,8 +5,10 @@
 // lights each pixel once: Phong with ambient, a shadowed directional sun, up to
 // kMaxLamps point/spot lamps with range falloff, emissive materials, textures x
 // diffuse, the sky where nothing was drawn, and the sensor model (exposure, gain,
-// tone curve, seeded read noise, 8-bit rounding). The three images are read back
-// with glReadPixels, no per-pixel CPU work.
+// tone curve, seeded read noise, 8-bit rounding). Ids and depth are read back right
+// after the geometry pass; the depth image gives each 16 x 16 px tile the list of
+// lamps that can reach it (lamp_tiles.hpp), so the lighting pass evaluates only
+// those; then RGB is read back.
 //
 // What it leaves to others: loading scenes and assets (sim/world), rig extrinsics
 // and timing (sim/rig), detections from the id image (the detector). No GL or OSMesa

@@ -103,19 +103,20 @@ void RenderTargets::BeginLighting(int first_unit) const {
   }
 }
 
-void RenderTargets::ReadBack(bool with_rgb, CameraFrame& frame) const {
+void RenderTargets::ReadRgb(CameraFrame& frame) const {
+  frame.rgb.resize(static_cast<std::size_t>(width_px_) * height_px_ * 3);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, output_framebuffer_);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, width_px_, height_px_, GL_RGB, GL_UNSIGNED_BYTE, frame.rgb.data());
+}
+
+void RenderTargets::ReadIdsAndDepth(CameraFrame& frame) const {
   const std::size_t pixels = static_cast<std::size_t>(width_px_) * height_px_;
   frame.width_px = width_px_;
   frame.height_px = height_px_;
+  frame.rgb.clear();
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  if (with_rgb) {
-    frame.rgb.resize(pixels * 3);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, output_framebuffer_);
-    glReadBuffer(GL_COLOR_ATTACHMENT0);
-    glReadPixels(0, 0, width_px_, height_px_, GL_RGB, GL_UNSIGNED_BYTE, frame.rgb.data());
-  } else {
-    frame.rgb.clear();
-  }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, geometry_framebuffer_);
   frame.instance_ids.resize(pixels);
   glReadBuffer(GL_COLOR_ATTACHMENT1);

@@ -1,7 +1,7 @@
 // The camera's framebuffers. The geometry framebuffer holds the G-buffer the one
 // geometry pass writes: albedo (sRGB8), instance id (R32UI), depth_m (R32F) and
 // normal + material (RGBA16), with a float depth buffer for the depth test. The
-// output framebuffer holds the final RGB8 the lighting pass writes. ReadBack copies
+// output framebuffer holds the final RGB8 the lighting pass writes. The reads copy
 // them straight into a CameraFrame: GL's first row is the image top because the
 // projection flips y, so no per-pixel CPU work is needed.
 #pragma once
@@ -23,8 +23,11 @@ class RenderTargets {
   // Binds the output framebuffer and the G-buffer textures to units first_unit + 0..3
   // (albedo, normal + material, depth_m, instance ids).
   void BeginLighting(int first_unit) const;
-  // Reads the targets drawn into `frame` (resized as needed).
-  void ReadBack(bool with_rgb, CameraFrame& frame) const;
+  // Reads ids and depth from the G-buffer into `frame` (resized as needed) and
+  // clears frame.rgb; valid as soon as the geometry pass is drawn.
+  void ReadIdsAndDepth(CameraFrame& frame) const;
+  // Reads the lighting pass's RGB output into frame.rgb (resized as needed).
+  void ReadRgb(CameraFrame& frame) const;
 
  private:
   int width_px_ = 0;

@@ -100,9 +100,9 @@ void main() {
 )";
 }
 
-std::string LightingFragment(int max_lamps) {
+std::string LightingFragment(int max_lamps, int lamp_tile_px) {
   return std::string("#version 330 core\n#define MAX_LAMPS ") + std::to_string(max_lamps) +
-         "\n" + kSensorGlsl + R"(
+         "\n#define LAMP_TILE_PX " + std::to_string(lamp_tile_px) + "\n" + kSensorGlsl + R"(
 layout(location = 0) out vec4 o_rgb;
 
 uniform sampler2D u_albedo;           // rgb sqrt(albedo), a shininess / 255
@@ -124,7 +124,9 @@ uniform sampler2DShadow u_shadow_map;
 uniform mat4 u_shadow_from_world;  // world -> shadow texture coordinates
 uniform float u_shadow_offset_m;   // normal offset against shadow acne
 
-uniform int u_lamp_count;
+// Per LAMP_TILE_PX tile (texel x = tile x * (MAX_LAMPS + 1), y = tile y): the number
+// of lamps that can reach the tile, then their slots in increasing order.
+uniform isampler2D u_lamp_tiles;
 uniform vec4 u_lamp_position_range[MAX_LAMPS];  // xyz position_W, w range_m
 uniform vec4 u_lamp_axis_cos_outer[MAX_LAMPS];  // xyz spot axis, w cos(half angle); -2 = point
 uniform vec4 u_lamp_rgb_cos_inner[MAX_LAMPS];   // rgb colour * intensity, w cos(inner angle)
@@ -163,7 +165,13 @@ vec3 Shade(ivec2 pixel, float depth_m) {
                                           shininess));
     }
   }
-  for (int i = 0; i < u_lamp_count; ++i) {
+  // The loop runs only over the tile's lamps: llvmpipe shades 4 x 4 blocks in lock
+  // step, so a per-pixel `continue` alone saves no work.
+  ivec2 tile = pixel / LAMP_TILE_PX;
+  int tile_base = tile.x * (MAX_LAMPS + 1);
+  int tile_lamps = texelFetch(u_lamp_tiles, ivec2(tile_base, tile.y), 0).r;
+  for (int k = 0; k < tile_lamps; ++k) {
+    int i = texelFetch(u_lamp_tiles, ivec2(tile_base + 1 + k, tile.y), 0).r;
     vec3 to_lamp = u_lamp_position_range[i].xyz - p_W;
     float range_m = u_lamp_position_range[i].w;
     float d2 = dot(to_lamp, to_lamp);

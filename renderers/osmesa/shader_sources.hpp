@@ -16,9 +16,10 @@ namespace vireloc::render::shaders {
 // Geometry pass: albedo (diffuse x texture), ids, depth, normal and material.
 std::string GeometryVertex();
 std::string GeometryFragment();
-// Screen pass: Phong, shadowed sun, lamps, emissive, sky, sensor model.
+// Screen pass: Phong, shadowed sun, lamps (from per-tile lists, see lamp_tiles.hpp),
+// emissive, sky, sensor model.
 std::string ScreenVertex();
-std::string LightingFragment(int max_lamps);
+std::string LightingFragment(int max_lamps, int lamp_tile_px);
 // Ids and depth only.
 std::string IdDepthVertex();
 std::string IdDepthFragment();

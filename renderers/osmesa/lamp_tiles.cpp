@@ -1,0 +1,78 @@
+#include "renderers/osmesa/lamp_tiles.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace vireloc::render {
+namespace {
+
+// Camera-frame bounding box of the points drawn in one tile; empty if none.
+struct TileBox {
+  Eigen::Vector3f min_C = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+  Eigen::Vector3f max_C = Eigen::Vector3f::Constant(-std::numeric_limits<float>::max());
+  bool empty() const { return min_C.z() > max_C.z(); }
+  void Add(const Eigen::Vector3f& p_C) {
+    min_C = min_C.cwiseMin(p_C);
+    max_C = max_C.cwiseMax(p_C);
+  }
+};
+
+std::vector<TileBox> TileBoxes(const std::vector<float>& depth_m, const PinholeModel& pinhole,
+                               int tiles_x, int tiles_y) {
+  std::vector<TileBox> boxes(static_cast<std::size_t>(tiles_x) * tiles_y);
+  const float fx = static_cast<float>(pinhole.fx_px), fy = static_cast<float>(pinhole.fy_px);
+  const float cx = static_cast<float>(pinhole.cx_px), cy = static_cast<float>(pinhole.cy_px);
+  for (int v = 0; v < pinhole.height_px; ++v) {
+    const float y_per_z = (static_cast<float>(v) - cy) / fy;
+    const float* row = &depth_m[static_cast<std::size_t>(v) * pinhole.width_px];
+    TileBox* box_row = &boxes[static_cast<std::size_t>(v / kLampTilePx) * tiles_x];
+    for (int u = 0; u < pinhole.width_px; ++u) {
+      const float z = row[u];
+      if (!(z > 0.0f)) continue;  // sky: not lit
+      box_row[u / kLampTilePx].Add(
+          Eigen::Vector3f(z * (static_cast<float>(u) - cx) / fx, z * y_per_z, z));
+    }
+  }
+  return boxes;
+}
+
+// True unless every point of `box` is clearly beyond `range_m` from `p_C`. The
+// margin covers the float rounding of the shader's own (world-frame) distances, so
+// a lamp is never dropped from a tile where it lights a pixel.
+bool SphereReachesBox(const Eigen::Vector3f& p_C, float range_m, const TileBox& box) {
+  const Eigen::Vector3f nearest_C = p_C.cwiseMax(box.min_C).cwiseMin(box.max_C);
+  const float reach_m = range_m * 1.001f + 0.01f;
+  return (nearest_C - p_C).squaredNorm() < reach_m * reach_m;
+}
+
+}  // namespace
+
+LampTiles ComputeLampTiles(const std::vector<float>& depth_m, const PinholeModel& pinhole,
+                           const Eigen::Isometry3d& X_WC, const std::vector<Lamp>& lamps,
+                           const std::vector<int>& selected, int max_lamps) {
+  LampTiles tiles;
+  tiles.tiles_x = (pinhole.width_px + kLampTilePx - 1) / kLampTilePx;
+  tiles.tiles_y = (pinhole.height_px + kLampTilePx - 1) / kLampTilePx;
+  tiles.stride = max_lamps + 1;
+  tiles.entries.assign(static_cast<std::size_t>(tiles.tiles_x) * tiles.tiles_y * tiles.stride,
+                       0);
+  const std::vector<TileBox> boxes = TileBoxes(depth_m, pinhole, tiles.tiles_x, tiles.tiles_y);
+  const Eigen::Isometry3d X_CW = X_WC.inverse();
+  const int count = std::min<int>(max_lamps, static_cast<int>(selected.size()));
+  std::vector<Eigen::Vector3f> lamps_C(count);
+  for (int k = 0; k < count; ++k) {
+    lamps_C[k] = (X_CW * lamps[selected[k]].position_W.cast<double>()).cast<float>();
+  }
+  for (std::size_t t = 0; t < boxes.size(); ++t) {
+    if (boxes[t].empty()) continue;
+    std::int32_t* entry = &tiles.entries[t * tiles.stride];
+    for (int k = 0; k < count; ++k) {
+      if (SphereReachesBox(lamps_C[k], lamps[selected[k]].range_m, boxes[t])) {
+        entry[1 + entry[0]++] = k;
+      }
+    }
+  }
+  return tiles;
+}
+
+}  // namespace vireloc::render
