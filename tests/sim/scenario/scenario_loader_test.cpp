@@ -152,7 +152,7 @@ TEST_CASE("planner paths are read with their options", "[scenario]") {
   CHECK_THAT(spec.message(), Catch::Contains("needs `start` and `goal`"));
 }
 
-TEST_CASE("--set overrides are applied and validated like file values", "[scenario]") {
+TEST_CASE("set overrides are applied and validated like file values", "[scenario]") {
   ScratchDir dir;
   auto spec = Parse(dir, kValid, {{"relocalization.offset_m", "0.8"}, {"seed", "9"}, {"relocalization.lighting", "day"}});
   REQUIRE(spec.ok());
