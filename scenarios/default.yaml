@@ -11,7 +11,7 @@ mapping:
   # Down the central aisle and back, so every object is seen from both sides.
   path: [[-10, 0], [5, 0], [-10, 0]]
   speed_mps: 0.5
-  frame_rate_hz: 1
+  frame_rate_hz: 3  # objects need >= 10 observations each to be reconstructed
   lighting: day
 relocalization:
   offset_m: 0.8

@@ -11,7 +11,7 @@ primary_localizer: {type: 2d, search_window_m: 5, search_window_deg: 30, min_sco
 mapping:
   path: [[-10, 0], [5, 0], [5, 2], [-10, 2], [-10, -2], [5, -2]]
   speed_mps: 0.5
-  frame_rate_hz: 1
+  frame_rate_hz: 3  # objects need >= 10 observations each to be reconstructed
   lighting: day
 relocalization:
   kidnap: {count: 20, clearance_m: 0.5}

@@ -13,7 +13,7 @@ primary_localizer: {type: 2d, search_window_m: 5, search_window_deg: 30, min_sco
 mapping:
   path: [[-10, 0], [5, 0], [-10, 0]]
   speed_mps: 0.5
-  frame_rate_hz: 1
+  frame_rate_hz: 3  # objects need >= 10 observations each to be reconstructed
   lighting: day
 relocalization:
   offset_m: 0.8
