@@ -195,8 +195,10 @@ int main() {
   });
   const double camera_cpu_ms = (ProcessCpuMs() - cpu_start_ms) / kRepeats;
   frame = 0;
+  cpu_start_ms = ProcessCpuMs();
   const double ids_ms =
       MedianMs(kRepeats, [&] { camera->RenderIdsAndDepth(View(frame++ % kViews)); });
+  const double ids_cpu_ms = (ProcessCpuMs() - cpu_start_ms) / kRepeats;
 
   const std::string extra = "\"scene\": \"" + scene_name + "\", \"triangles\": " +
                             std::to_string(scene.TriangleCount()) + ", \"width_px\": " +
@@ -211,6 +213,8 @@ int main() {
                 timing(camera_ms, camera_cpu_ms));
   PrintJson("osmesa_raw_fps", 1000.0 / raw_ms, extra + timing(raw_ms, raw_cpu_ms));
   PrintJson("camera_to_raw_ratio", raw_ms / camera_ms, "\"acceptance\": \">= 0.7\"");
-  PrintJson("camera_ids_depth_fps", 1000.0 / ids_ms, extra);
+  // Ids + depth alone is the geometry pass without albedo and normals: the part of
+  // camera_fps's CPU time that is not lighting, RGB G-buffer or RGB readback.
+  PrintJson("camera_ids_depth_fps", 1000.0 / ids_ms, extra + timing(ids_ms, ids_cpu_ms));
   return 0;
 }
