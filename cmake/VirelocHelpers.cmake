@@ -40,5 +40,8 @@ function(vireloc_test_folder folder)
     VIRELOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VIRELOC_BINARY_DIR="${PROJECT_BINARY_DIR}")
   vireloc_warnings(${name})
-  catch_discover_tests(${name} TEST_PREFIX "${folder}/" PROPERTIES TIMEOUT 600)
+  # --warn NoTests: a ctest entry whose name matches no test case fails instead of
+  # passing silently (Catch2 splits test specs on commas and brackets).
+  catch_discover_tests(${name} TEST_PREFIX "${folder}/" EXTRA_ARGS --warn NoTests
+    PROPERTIES TIMEOUT 600)
 endfunction()

@@ -177,8 +177,11 @@ Result<std::vector<Pose>> KidnapPoses(const ScenarioSpec& spec, const World& wor
 Result<std::vector<Pose>> AttemptPoses(const ScenarioSpec& spec, const World& world, const Polyline2d& mapping_path_W) {
   if (spec.relocalization.kidnap_count) return KidnapPoses(spec, world);
   const double offset_m = *spec.relocalization.offset_m;
-  const std::vector<Pose> poses =
+  std::vector<Pose> poses =
       SamplePosesAlong(OffsetPath(mapping_path_W, offset_m), spec.relocalization.attempts);
+  // A heading offset turns the robot about its own z axis: X_WB' = X_WB * Rz(offset).
+  const double heading_offset_rad = spec.relocalization.heading_offset_deg * M_PI / 180.0;
+  for (Pose& X_WB : poses) X_WB = X_WB * PlanarPose(0.0, 0.0, heading_offset_rad);
   const Bounds2d& world_bounds = world.bounds();
   const MapBounds bounds{world_bounds.min_m, world_bounds.max_m};
   const Status inside = CheckOffsetPathInsideMap(

@@ -20,7 +20,8 @@ nlohmann::json SharesJson(const Shares& shares) {
   return {{"within_0_25m_2deg", shares.within_0_25m_2deg},
           {"within_0_5m_5deg", shares.within_0_5m_5deg},
           {"within_5m_10deg", shares.within_5m_10deg},
-          {"within_5m", shares.within_5m}};
+          {"within_5m", shares.within_5m},
+          {"within_1m", shares.within_1m}};
 }
 
 std::string Cell(double value) {

@@ -151,6 +151,9 @@ RelocalizationSpec ReadRelocalization(StrictMap& root) {
   if (map.Has("offset_m")) {
     reloc.offset_m = map.RequiredNumber("offset_m");
     map.Check(std::abs(*reloc.offset_m) <= 20.0, "offset_m", "must be in [-20, 20]");
+    map.OptionalNumber("heading_offset_deg", &reloc.heading_offset_deg);
+    map.Check(std::abs(reloc.heading_offset_deg) <= 180.0, "heading_offset_deg",
+              "must be in [-180, 180]");
   } else {
     StrictMap kidnap = map.ChildMap("kidnap");
     int count = 0;

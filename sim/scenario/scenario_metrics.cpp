@@ -40,6 +40,7 @@ void AddShares(std::map<std::string, MetricGetter>* table, const std::string& pr
   (*table)[prefix + ".within_0_5m_5deg"] = [get](const RunMetrics& m) { auto s = get(m); return s ? s->within_0_5m_5deg : NAN; };
   (*table)[prefix + ".within_5m_10deg"] = [get](const RunMetrics& m) { auto s = get(m); return s ? s->within_5m_10deg : NAN; };
   (*table)[prefix + ".within_5m"] = [get](const RunMetrics& m) { auto s = get(m); return s ? s->within_5m : NAN; };
+  (*table)[prefix + ".within_1m"] = [get](const RunMetrics& m) { auto s = get(m); return s ? s->within_1m : NAN; };
 }
 
 // Built on each call (no mutable statics); small, and only used at load and evaluation.
@@ -103,6 +104,7 @@ Shares ComputeShares(const std::vector<PoseError>& errors) {
     shares.within_0_5m_5deg += error.within(0.5, 5.0) / n;
     shares.within_5m_10deg += error.within(5.0, 10.0) / n;
     shares.within_5m += (error.position_m <= 5.0) / n;
+    shares.within_1m += (error.position_m <= 1.0) / n;
   }
   return shares;
 }

@@ -71,6 +71,7 @@ Distribution Summarize(const std::vector<double>& values);
 
 struct Shares {
   double within_0_25m_2deg = 0, within_0_5m_5deg = 0, within_5m_10deg = 0, within_5m = 0;
+  double within_1m = 0;  // position only: issue 3's top-1 keyframe acceptance
 };
 Shares ComputeShares(const std::vector<PoseError>& errors);
 

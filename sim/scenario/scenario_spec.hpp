@@ -64,6 +64,7 @@ struct RelocalizationSpec {
   // Exactly one of offset_m (a path parallel to the mapping path at this lateral
   // distance, left positive) and kidnap_count (random free spots) is set.
   std::optional<double> offset_m;
+  double heading_offset_deg = 0.0;  // offset mode: each attempt's heading turned by this much
   std::optional<int> kidnap_count;
   double kidnap_clearance_m = 0.4;  // kidnap spots are at least this far from obstacles
   int attempts = 20;                // offset mode: attempts spaced evenly along the path

@@ -57,7 +57,7 @@ TEST_CASE("keyframe policy keeps the first frame, then on motion, turn or new wo
   CHECK(internal::NewWordFraction({1, 2, 3, 4}, {2, 4, 9}) == Approx(0.5));
 }
 
-TEST_CASE("mapping a walk keeps keyframes by the policy; blank frames are not indexed") {
+TEST_CASE("mapping a walk keeps keyframes by the policy, and blank frames are not indexed") {
   auto vocabulary = DefaultVocabulary();
   auto map = VisualMap::Create(vocabulary);
   REQUIRE(map.ok());

@@ -47,6 +47,7 @@ TEST_CASE("shares within the paper's bands", "[scenario][metrics]") {
   CHECK(shares.within_0_5m_5deg == Approx(2.0 / 6));
   CHECK(shares.within_5m_10deg == Approx(4.0 / 6));
   CHECK(shares.within_5m == Approx(4.0 / 6));
+  CHECK(shares.within_1m == Approx(3.0 / 6));
 }
 
 TEST_CASE("run metrics from attempts", "[scenario][metrics]") {

@@ -103,7 +103,7 @@ nlohmann::json WithoutTiming(nlohmann::json summary) {
   return summary;
 }
 
-TEST_CASE("same seed, same summary; the saved map is checked on load", "[scenario][run]") {
+TEST_CASE("same seed, same summary, and the saved map is checked on load", "[scenario][run]") {
   auto spec = LoadScenario(kSource + "/scenarios/fast/office_kidnap_fast.yaml");
   REQUIRE(spec.ok());
   const fs::path first = ScratchDir("determinism_1"), second = ScratchDir("determinism_2");

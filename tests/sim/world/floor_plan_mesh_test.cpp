@@ -99,7 +99,7 @@ TEST_CASE("a doorway splits the wall into two pieces and a lintel") {
   CHECK(e.high.z() == Approx(3.0).margin(1e-5));
 }
 
-TEST_CASE("an L-shaped floor triangulates to its area, facing up; a ceiling faces down") {
+TEST_CASE("an L-shaped floor triangulates to its area, facing up, and a ceiling faces down") {
   const std::vector<Eigen::Vector2d> l_shape = {{-15, -10}, {15, -10}, {15, 2}, {3, 2}, {3, 10}, {-15, 10}};
   const double area_m2 = 30.0 * 20.0 - 12.0 * 8.0;
   CHECK(SignedArea2(l_shape) / 2 == Approx(area_m2));
