@@ -8,7 +8,7 @@ features: both
 top_k: 5
 primary_localizer: {type: 2d, search_window_m: 5, search_window_deg: 30, min_score: 0.55}
 mapping:
-  path: {planner: coverage, lane_spacing_m: 8, inflation_m: 0.4}
+  path: {planner: coverage, spacing_m: 8, inflation_m: 0.4}
   speed_mps: 1.0
   frame_rate_hz: 0.5
   lighting: night_lamps

@@ -61,7 +61,7 @@ Result<Polyline2d> PlannedPath(const ScenarioSpec& spec, const GridMap& grid, st
     request.keypoints_W = *keypoints;
   } else {
     request.planner = MappingPlannerKind::kCoverage;
-    request.coverage.spacing_m = path.lane_spacing_m;
+    request.coverage.spacing_m = path.spacing_m;
     if (path.start_W) request.coverage.start_W = *path.start_W;
   }
   auto planned = PlanMappingPath(grid, options, request);

@@ -101,8 +101,8 @@ PathSpec ReadPath(StrictMap& mapping, const fs::path& base_dir) {
   if (path.source == PathSpec::Source::kKeypoints) {
     path.keypoints_file = ResolveExistingFile(map, "keypoints_file", base_dir);
   }
-  map.OptionalNumber("lane_spacing_m", &path.lane_spacing_m);
-  map.Check(path.lane_spacing_m >= 0.2 && path.lane_spacing_m <= 20.0, "lane_spacing_m", "must be in [0.2, 20]");
+  map.OptionalNumber("spacing_m", &path.spacing_m);
+  map.Check(path.spacing_m >= 0.2 && path.spacing_m <= 20.0, "spacing_m", "must be in [0.2, 20]");
   map.OptionalNumber("inflation_m", &path.inflation_m);
   map.Check(path.inflation_m >= 0.0 && path.inflation_m <= 3.0, "inflation_m", "must be in [0, 3]");
   map.RejectUnknownKeys();

@@ -39,7 +39,7 @@ struct PathSpec {
   std::optional<Eigen::Vector2d> start_W;
   std::optional<Eigen::Vector2d> goal_W;
   std::string keypoints_file;
-  double lane_spacing_m = 1.5;   // coverage: distance between boustrophedon lanes
+  double spacing_m = 1.5;   // coverage: distance between boustrophedon lanes
   double inflation_m = 0.35;     // obstacle inflation for planning
 };
 
