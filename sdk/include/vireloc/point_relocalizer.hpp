@@ -59,7 +59,7 @@ struct PointGuess {
   double timestamp_s = 0;
   int camera_id = 0;
   Pose X_WB = Pose::Identity();  // the primary SLAM's pose when the keyframe was taken
-  int matches = 0;               // matched ORB features (the ranking key)
+  int matches = 0;               // matched ORB features seen at the same octave (the ranking key)
   double bow_score = 0;          // DBoW2 L1 score in [0, 1]
   int shared_words = 0;
 };

@@ -150,8 +150,13 @@ Result<PointRelocalization> PointRelocalizer::Run(const OrbFeatures& features,
   std::vector<PointGuess> accepted;
   for (const internal::QueryCandidate& candidate : candidates) {
     const internal::StoredKeyframe& k = map.database.keyframe(candidate.keyframe);
-    const int matches = static_cast<int>(
-        internal::MatchByDirectIndex(query, ViewOfKeyframe(k), match).size());
+    // Only matches seen at the same pyramid octave count: a feature matched across
+    // octaves was seen from a different distance, i.e. the keyframe stood nearer or
+    // farther along the view direction (what separates neighbours down a corridor).
+    int matches = 0;
+    for (const internal::FeatureMatch& m : internal::MatchByDirectIndex(query, ViewOfKeyframe(k), match)) {
+      matches += features.keypoints[m.query].octave == k.keypoints[m.keyframe].octave;
+    }
     ++out.candidates_matched;
     out.best_matches = std::max(out.best_matches, matches);
     if (matches < options_.min_matches) continue;
