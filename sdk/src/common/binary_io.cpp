@@ -5,22 +5,41 @@
 namespace vireloc::internal {
 namespace {
 
-constexpr std::array<std::uint32_t, 256> MakeCrcTable() {
-  std::array<std::uint32_t, 256> table{};
+// Slicing-by-8 tables: eight bytes per step, several times faster than one lookup per
+// byte, which matters for multi-megabyte vocabulary and map payloads.
+using CrcTables = std::array<std::array<std::uint32_t, 256>, 8>;
+
+constexpr CrcTables MakeCrcTables() {
+  CrcTables t{};
   for (std::uint32_t i = 0; i < 256; ++i) {
     std::uint32_t c = i;
     for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-    table[i] = c;
+    t[0][i] = c;
   }
-  return table;
+  for (std::uint32_t i = 0; i < 256; ++i) {
+    for (int s = 1; s < 8; ++s) t[s][i] = (t[s - 1][i] >> 8) ^ t[0][t[s - 1][i] & 0xFF];
+  }
+  return t;
 }
-constexpr auto kCrcTable = MakeCrcTable();
+constexpr CrcTables kCrcTables = MakeCrcTables();
 
 }  // namespace
 
 std::uint32_t Crc32(const std::uint8_t* data, std::size_t size, std::uint32_t crc) {
   crc = ~crc;
-  for (std::size_t i = 0; i < size; ++i) crc = kCrcTable[(crc ^ data[i]) & 0xFF] ^ (crc >> 8);
+  while (size >= 8) {
+    std::uint32_t low = 0, high = 0;
+    std::memcpy(&low, data, 4);  // little-endian host (x86-64, aarch64)
+    std::memcpy(&high, data + 4, 4);
+    low ^= crc;
+    crc = kCrcTables[7][low & 0xFF] ^ kCrcTables[6][(low >> 8) & 0xFF] ^
+          kCrcTables[5][(low >> 16) & 0xFF] ^ kCrcTables[4][low >> 24] ^
+          kCrcTables[3][high & 0xFF] ^ kCrcTables[2][(high >> 8) & 0xFF] ^
+          kCrcTables[1][(high >> 16) & 0xFF] ^ kCrcTables[0][high >> 24];
+    data += 8;
+    size -= 8;
+  }
+  while (size-- > 0) crc = kCrcTables[0][(crc ^ *data++) & 0xFF] ^ (crc >> 8);
   return ~crc;
 }
 

@@ -19,7 +19,6 @@
 #include <cstring>
 
 #include "common/binary_io.hpp"
-#include "points/crc32_slicing.hpp"
 #include "points/vocabulary_tree.hpp"
 #include "vireloc/vocabulary.hpp"
 
@@ -92,7 +91,7 @@ std::vector<std::uint8_t> SerializeTree(const TreeArrays& tree) {
   header.Put(static_cast<std::uint32_t>(tree.descriptors.size()));
   header.Put(static_cast<std::uint32_t>(tree.word_weight.size()));
   header.Put(static_cast<std::uint64_t>(payload.size()));
-  header.Put(Crc32Slicing8(payload.data(), payload.size()));
+  header.Put(Crc32(payload.data(), payload.size()));
   header.Put(Crc32(header.bytes().data(), kHeaderCrcOffset));
   header.bytes().resize(kHeaderBytes, 0);
 
@@ -146,7 +145,7 @@ Status ParseTree(TreeBuffer* buffer, const std::string& what) {
                          std::to_string(buffer->size_bytes - kHeaderBytes));
   }
   const std::uint8_t* payload = bytes + kHeaderBytes;
-  if (Crc32Slicing8(payload, payload_bytes) != payload_crc) {
+  if (Crc32(payload, payload_bytes) != payload_crc) {
     return Status::Error(what + ": payload checksum mismatch (corrupted file)");
   }
   view.node_count = node_count;

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <random>
 
 #include "common/atomic_file.hpp"
 #include "common/binary_io.hpp"
@@ -12,6 +13,33 @@ using vireloc::internal::ByteWriter;
 TEST_CASE("Crc32 matches the IEEE check value") {
   const char* text = "123456789";
   CHECK(vireloc::internal::Crc32(reinterpret_cast<const std::uint8_t*>(text), 9) == 0xCBF43926u);
+}
+
+namespace {
+
+// Bit-at-a-time CRC-32: slow, obviously right, independent of the tables.
+std::uint32_t ReferenceCrc32(const std::uint8_t* data, std::size_t size) {
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (std::size_t i = 0; i < size; ++i) {
+    crc ^= data[i];
+    for (int k = 0; k < 8; ++k) crc = (crc & 1) ? 0xEDB88320u ^ (crc >> 1) : crc >> 1;
+  }
+  return ~crc;
+}
+
+}  // namespace
+
+TEST_CASE("Crc32 equals a bit-wise reference at every length and when chained") {
+  std::mt19937_64 rng(5);
+  for (std::size_t size : {0, 1, 7, 8, 9, 63, 64, 1000, 4097}) {
+    std::vector<std::uint8_t> bytes(size);
+    for (auto& b : bytes) b = static_cast<std::uint8_t>(rng());
+    const std::uint32_t expected = ReferenceCrc32(bytes.data(), size);
+    CHECK(vireloc::internal::Crc32(bytes.data(), size) == expected);
+    const std::size_t half = size / 2;
+    CHECK(vireloc::internal::Crc32(bytes.data() + half, size - half,
+                                   vireloc::internal::Crc32(bytes.data(), half)) == expected);
+  }
 }
 
 TEST_CASE("ByteReader reads back what ByteWriter wrote and reports truncation") {

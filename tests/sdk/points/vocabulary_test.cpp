@@ -223,24 +223,3 @@ TEST_CASE("BoW vectors are normalised and the L1 score matches brute force over 
 }
 
 }  // namespace vireloc
-
-#include "common/binary_io.hpp"
-#include "points/crc32_slicing.hpp"
-
-namespace vireloc {
-
-TEST_CASE("slicing-by-8 CRC-32 equals the byte-wise CRC-32 of common/") {
-  std::mt19937_64 rng(5);
-  for (std::size_t size : {0, 1, 7, 8, 9, 63, 64, 1000, 4097}) {
-    std::vector<std::uint8_t> bytes(size);
-    for (auto& b : bytes) b = static_cast<std::uint8_t>(rng());
-    CHECK(internal::Crc32Slicing8(bytes.data(), size) == internal::Crc32(bytes.data(), size));
-    // Chained over two pieces too.
-    const std::size_t half = size / 2;
-    CHECK(internal::Crc32Slicing8(bytes.data() + half, size - half,
-                                  internal::Crc32Slicing8(bytes.data(), half)) ==
-          internal::Crc32(bytes.data(), size));
-  }
-}
-
-}  // namespace vireloc
