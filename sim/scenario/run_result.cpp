@@ -63,6 +63,15 @@ nlohmann::json SummaryJson(const RunResult& result) {
     summary["objects"] = {{"guess_error_m", DistributionJson(*m.objects_guess_error_m)},
                           {"shares", SharesJson(*m.objects_guess_shares)}};
   }
+  if (m.object_reconstruction) {
+    const ReconstructionMetrics& r = *m.object_reconstruction;
+    summary["objects"]["reconstruction"] = {{"eligible", r.eligible},
+                                            {"within", r.within},
+                                            {"within_share", r.within_share},
+                                            {"map_objects", r.map_objects},
+                                            {"ghosts", r.ghosts},
+                                            {"center_error_m_p50", Number(r.center_error_m_p50)}};
+  }
   if (m.baseline_success_rate) {
     summary["baseline"] = {{"seeded_from", result.baseline_seeding},
                            {"success_rate", *m.baseline_success_rate},

@@ -63,6 +63,15 @@ std::map<std::string, MetricGetter> MetricTable() {
   AddShares(&table, "shares", [](const RunMetrics& m) { return std::optional(m.guess_shares); });
   AddShares(&table, "points.shares", [](const RunMetrics& m) { return m.points_guess_shares; });
   AddShares(&table, "objects.shares", [](const RunMetrics& m) { return m.objects_guess_shares; });
+  table["objects.reconstruction.within_share"] = [](const RunMetrics& m) {
+    return m.object_reconstruction ? m.object_reconstruction->within_share : NAN;
+  };
+  table["objects.reconstruction.eligible"] = [](const RunMetrics& m) {
+    return m.object_reconstruction ? m.object_reconstruction->eligible : NAN;
+  };
+  table["objects.reconstruction.ghosts"] = [](const RunMetrics& m) {
+    return m.object_reconstruction ? m.object_reconstruction->ghosts : NAN;
+  };
   return table;
 }
 

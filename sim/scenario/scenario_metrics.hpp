@@ -75,6 +75,17 @@ struct Shares {
 };
 Shares ComputeShares(const std::vector<PoseError>& errors);
 
+// How well the mapping session reconstructed the scene's objects (see
+// object_reconstruction_eval.hpp); present when the run mapped objects.
+struct ReconstructionMetrics {
+  int eligible = 0;     // true objects detected in enough mapping frames
+  int within = 0;       // ... reconstructed close enough to the true centre
+  int map_objects = 0;
+  int ghosts = 0;       // map objects near no true object of their label
+  double within_share = 0;
+  double center_error_m_p50 = kMissing;  // over eligible objects (unmatched: missing)
+};
+
 // Everything summary.json holds except timing and identification.
 struct RunMetrics {
   int attempts = 0;
@@ -86,6 +97,7 @@ struct RunMetrics {
   std::optional<double> baseline_success_rate;
   std::optional<Distribution> baseline_final_error_m;
   double mean_accepted_rank = kMissing;  // over accepted attempts
+  std::optional<ReconstructionMetrics> object_reconstruction;  // set by the runner
 };
 
 RunMetrics ComputeMetrics(const std::vector<AttemptRecord>& attempts, FeatureMode mode);
