@@ -12,6 +12,11 @@ if(VIRELOC_BUILD_SIM)
   vireloc_test_folder(sim/rig DEPS vireloc_sim_rig)
   vireloc_test_folder(sim/localizer DEPS vireloc_sim_localizer)
   vireloc_test_folder(sim/scenario DEPS vireloc_sim_scenario)
+  # Issue 5: a fast scenario's report.html opens in headless Chromium and shows its plots.
+  add_test(NAME ci/report_screenshot
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/report_screenshot_test.sh $<TARGET_FILE:vireloc_cli>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_screenshot)
+  set_tests_properties(ci/report_screenshot PROPERTIES TIMEOUT 300)
 endif()
 if(VIRELOC_BUILD_BENCH)
   add_subdirectory(bench)
