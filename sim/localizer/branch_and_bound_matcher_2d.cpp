@@ -10,7 +10,8 @@ struct Candidate {
   int angle = 0;  // index into the rotated scans
   int dx = 0;     // cell offset of the block's first column
   int dy = 0;
-  double score = 0.0;
+  double score = 0.0;      // upper bound with the prior; at a leaf, the exact prior score
+  double raw_score = 0.0;  // the same without the prior
 };
 
 // The scan rotated by one search angle and rasterised at the guess translation.
@@ -20,7 +21,17 @@ struct SearchSpace {
   std::vector<DiscreteScan> scans;
   std::vector<double> yaws_rad;
   int linear_cells = 0;  // offsets run over [-linear_cells, linear_cells]
+  // Prior weight per squared cell of offset and the prior factor per angle index.
+  double cell_cost = 0.0;
+  std::vector<double> angle_factors;
 };
+
+// The smallest |offset| over the block [lo, lo + size) of one axis, in cells.
+int NearestOffset(int lo, int size) {
+  const int hi = lo + size - 1;
+  if (lo <= 0 && hi >= 0) return 0;
+  return lo > 0 ? lo : -hi;
+}
 
 SearchSpace MakeSearchSpace(double resolution_m, const std::vector<Eigen::Vector2d>& points_B,
                             const GridPose2D& guess_GB, const BranchAndBoundOptions2D& options) {
@@ -50,7 +61,11 @@ SearchSpace MakeSearchSpace(double resolution_m, const std::vector<Eigen::Vector
     }
     space.scans.push_back(std::move(scan));
     space.yaws_rad.push_back(yaw_rad);
+    const double dyaw_rad = k * step_rad;
+    space.angle_factors.push_back(
+        std::exp(-options.rotation_delta_cost_weight * dyaw_rad * dyaw_rad));
   }
+  space.cell_cost = options.translation_delta_cost_weight * resolution_m * resolution_m;
   return space;
 }
 
@@ -70,7 +85,7 @@ class Search {
   Candidate Run(std::vector<Candidate> candidates, int level, double min_score) {
     std::sort(candidates.begin(), candidates.end(),
               [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
-    Candidate best{-1, 0, 0, min_score};
+    Candidate best{-1, 0, 0, min_score, 0.0};
     for (const Candidate& candidate : candidates) {
       if (candidate.score <= best.score) break;
       if (level == 0) return candidate;  // sorted: the first above the bar is the best
@@ -86,8 +101,8 @@ class Search {
     for (int a = 0; a < static_cast<int>(space_.scans.size()); ++a) {
       for (int dx = -space_.linear_cells; dx <= space_.linear_cells; dx += stride) {
         for (int dy = -space_.linear_cells; dy <= space_.linear_cells; dy += stride) {
-          candidates.push_back({a, dx, dy, Bound(level, a, dx, dy)});
-          if (level == 0) best_leaf_score_ = std::max(best_leaf_score_, candidates.back().score);
+          candidates.push_back(MakeCandidate(level, a, dx, dy));
+          if (level == 0) best_leaf_score_ = std::max(best_leaf_score_, candidates.back().raw_score);
         }
       }
     }
@@ -106,16 +121,24 @@ class Search {
         const int dx = parent.dx + ix * half;
         const int dy = parent.dy + iy * half;
         if (dx > space_.linear_cells || dy > space_.linear_cells) continue;
-        children.push_back({parent.angle, dx, dy, Bound(level - 1, parent.angle, dx, dy)});
-        if (level == 1) best_leaf_score_ = std::max(best_leaf_score_, children.back().score);
+        children.push_back(MakeCandidate(level - 1, parent.angle, dx, dy));
+        if (level == 1) best_leaf_score_ = std::max(best_leaf_score_, children.back().raw_score);
       }
     }
     return children;
   }
 
-  double Bound(int level, int angle, int dx, int dy) {
+  // The max-grid bound times the largest prior factor any offset of the block
+  // has (its offset nearest the guess): still an upper bound of every leaf below.
+  Candidate MakeCandidate(int level, int angle, int dx, int dy) {
     ++scored_;
-    return Score(pyramid_, level, space_.scans[angle], dx, dy);
+    const double raw = Score(pyramid_, level, space_.scans[angle], dx, dy);
+    const int size = 1 << level;
+    const double nx = NearestOffset(dx, size);
+    const double ny = NearestOffset(dy, size);
+    const double factor =
+        space_.angle_factors[angle] * std::exp(-space_.cell_cost * (nx * nx + ny * ny));
+    return {angle, dx, dy, raw * factor, raw};
   }
 
   const MaxGridPyramid2D& pyramid_;
@@ -136,12 +159,20 @@ BranchAndBoundResult2D MatchBranchAndBound2D(const MaxGridPyramid2D& pyramid,
   const SearchSpace space = MakeSearchSpace(resolution_m, points_B, guess_GB, options);
   Search search(pyramid, space);
   const int top = pyramid.levels() - 1;
-  const Candidate best = search.Run(search.TopLevel(top), top, options.prune_score);
+  // The bar is on prior scores: lowered by the smallest prior factor in the window,
+  // so the prior never hides a leaf whose own score clears prune_score.
+  const double window_cells = space.linear_cells;
+  const double min_factor =
+      *std::min_element(space.angle_factors.begin(), space.angle_factors.end()) *
+      std::exp(-space.cell_cost * 2.0 * window_cells * window_cells);
+  const Candidate best =
+      search.Run(search.TopLevel(top), top, options.prune_score * min_factor);
   result.candidates_scored = search.scored();
   result.best_leaf_score = search.best_leaf_score();
-  if (best.angle < 0) return result;
+  if (best.angle < 0 || best.raw_score < options.prune_score) return result;
   result.found = true;
-  result.score = best.score;
+  result.score = best.raw_score;
+  result.prior_score = best.score;
   result.pose_GB = {guess_GB.x_m + best.dx * resolution_m, guess_GB.y_m + best.dy * resolution_m,
                     space.yaws_rad[best.angle]};
   return result;

@@ -4,6 +4,16 @@
 // upper bounds of the max-grid pyramid (multi-resolution branch-and-bound, as in
 // Cartographer's fast correlative scan matcher). Returns the best cell-exact
 // candidate; sub-cell refinement is ceres_scan_refiner_2d's job.
+//
+// The score it maximises carries a prior on the distance from the guess,
+// score * exp(-(w_t * d_m^2 + w_r * dyaw_rad^2)), the form of Cartographer's
+// real-time correlative matcher (translation/rotation_delta_cost_weight). Why: a
+// seeded matcher is told "the robot is near here"; without the prior, a scan down
+// a featureless corridor matches almost equally well anywhere along its axis and
+// the plain maximum picks an aliased pose metres away from a good guess (issue 5:
+// corridor attempt 2, 5.26 m off from a 0.39 m guess). The default weights are
+// small (about -10 % at the 5 m window edge) so a real match anywhere in the
+// window still wins against a worse one near the guess.
 #pragma once
 
 #include <vector>
@@ -24,6 +34,9 @@ struct BranchAndBoundOptions2D {
   // would otherwise force hundreds of extra angles that refinement does not need.
   double min_angular_step_rad = 0.0017453292519943296;  // 0.1 deg
   double max_angular_step_rad = 0.0174532925199432958;  // 1 deg
+  // The prior (see the file comment); 0 switches it off. Per m^2 and per rad^2.
+  double translation_delta_cost_weight = 0.004;
+  double rotation_delta_cost_weight = 0.1;
 };
 
 struct GridPose2D {
@@ -35,8 +48,9 @@ struct GridPose2D {
 struct BranchAndBoundResult2D {
   bool found = false;       // a leaf beat prune_score
   GridPose2D pose_GB;       // the best leaf (found only)
-  double score = 0.0;       // its score
-  double best_leaf_score = 0.0;  // best cell-exact score evaluated, found or not
+  double score = 0.0;       // its score, without the prior
+  double prior_score = 0.0;  // its score with the prior (what the search maximised)
+  double best_leaf_score = 0.0;  // best cell-exact score (no prior) evaluated, found or not
   long long candidates_scored = 0;  // work done, for benchmarks and tests
 };
 

@@ -37,6 +37,16 @@ std::string ValidateGridLocalizerOptions(const GridLocalizerOptions2D& o) {
   if (!(o.search.prune_score >= 0.0 && o.search.prune_score < 1.0)) {
     return Broken("search.prune_score", o.search.prune_score, "must be in [0, 1)");
   }
+  if (!(o.search.translation_delta_cost_weight >= 0.0 &&
+        o.search.translation_delta_cost_weight <= 100.0)) {
+    return Broken("search.translation_delta_cost_weight", o.search.translation_delta_cost_weight,
+                  "must be in [0, 100]");
+  }
+  if (!(o.search.rotation_delta_cost_weight >= 0.0 &&
+        o.search.rotation_delta_cost_weight <= 100.0)) {
+    return Broken("search.rotation_delta_cost_weight", o.search.rotation_delta_cost_weight,
+                  "must be in [0, 100]");
+  }
   if (!(o.min_score > 0.0 && o.min_score <= 1.0)) {
     return Broken("min_score", o.min_score, "must be in (0, 1]");
   }

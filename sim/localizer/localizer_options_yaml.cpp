@@ -21,7 +21,8 @@ Status ReadGridLocalizerOptions(const YAML::Node& node, const std::string& file,
     map.AllowOnly({"linear_search_window_m", "angular_search_window_deg", "min_score",
                    "prune_score", "pyramid_levels", "search_voxel_size_m",
                    "refine_voxel_size_m", "max_point_range_m", "min_points",
-                   "translation_weight", "rotation_weight"});
+                   "translation_weight", "rotation_weight", "translation_delta_cost_weight",
+                   "rotation_delta_cost_weight"});
     GridLocalizerOptions2D o = *options;
     o.search.linear_window_m = map.DoubleOr("linear_search_window_m", o.search.linear_window_m);
     o.search.angular_window_rad =
@@ -36,6 +37,10 @@ Status ReadGridLocalizerOptions(const YAML::Node& node, const std::string& file,
     o.min_points = map.IntOr("min_points", o.min_points);
     o.refine.translation_weight = map.DoubleOr("translation_weight", o.refine.translation_weight);
     o.refine.rotation_weight = map.DoubleOr("rotation_weight", o.refine.rotation_weight);
+    o.search.translation_delta_cost_weight =
+        map.DoubleOr("translation_delta_cost_weight", o.search.translation_delta_cost_weight);
+    o.search.rotation_delta_cost_weight =
+        map.DoubleOr("rotation_delta_cost_weight", o.search.rotation_delta_cost_weight);
     map.RejectUnknownKeys();
     if (std::string problem = ValidateGridLocalizerOptions(o); !problem.empty()) {
       return InFile(file, field + " (as " + problem + ")");

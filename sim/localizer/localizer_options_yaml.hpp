@@ -9,7 +9,8 @@
 //     pyramid_levels: 7                search_voxel_size_m: 0.15
 //     refine_voxel_size_m: 0.05        max_point_range_m: 30
 //     min_points: 20                   translation_weight: 0.1
-//     rotation_weight: 0.1
+//     rotation_weight: 0.1             translation_delta_cost_weight: 0.004
+//     rotation_delta_cost_weight: 0.1  (the matcher's prior on distance from the guess)
 //   ndt_localizer:   (3D)
 //     voxel_sizes_m: [4.0, 2.0, 1.0]  min_points_per_voxel: 6  iterations_per_level: 8
 //     scan_voxel_size_m: 0.3     max_point_range_m: 60    min_inlier_ratio: 0.6

@@ -21,6 +21,23 @@ TEST_CASE("localizer options read from YAML", "[localizer_options_yaml]") {
   CHECK(options.search.prune_score == GridLocalizerOptions2D{}.search.prune_score);
 }
 
+TEST_CASE("localizer options: the matcher's prior on distance from the guess",
+          "[localizer_options_yaml]") {
+  GridLocalizerOptions2D options;
+  Status status = ReadGridLocalizerOptions(
+      YAML::Load("{translation_delta_cost_weight: 0.02, rotation_delta_cost_weight: 0}"),
+      "s.yaml", "primary_localizer", &options);
+  INFO(status.message());
+  REQUIRE(status.ok());
+  CHECK(options.search.translation_delta_cost_weight == 0.02);
+  CHECK(options.search.rotation_delta_cost_weight == 0.0);
+  status = ReadGridLocalizerOptions(YAML::Load("{translation_delta_cost_weight: -1}"), "s.yaml",
+                                    "primary_localizer", &options);
+  REQUIRE_FALSE(status.ok());
+  CHECK_THAT(status.message(),
+             Catch::Contains("s.yaml") && Catch::Contains("translation_delta_cost_weight = -1"));
+}
+
 TEST_CASE("localizer options: unknown keys and bad values are errors", "[localizer_options_yaml]") {
   GridLocalizerOptions2D options;
   Status status = ReadGridLocalizerOptions(YAML::Load("{linear_window_m: 3}"), "s.yaml",
