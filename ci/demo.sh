@@ -18,3 +18,7 @@ fi
 [ "$status" -eq 1 ] && echo "demo: a threshold of the default scenario failed (see the report)" >&2
 echo "camera images: $(cd "$OUT/render" && pwd)"
 echo "report: $(cd "$OUT/default" && pwd)/report.html"
+# The report as headless Chromium shows it, checked to really show its plots.
+ci/screenshot_report.sh "$OUT/default/report.html" "$OUT/default/report.png" > /dev/null
+python3 tests/ci/check_report_screenshot.py "$OUT/default/report.png" --report "$OUT/default/report.html" > /dev/null
+echo "report screenshot: $(cd "$OUT/default" && pwd)/report.png"
