@@ -12,7 +12,8 @@ and looks for the two kinds of plot the report draws (sim/scenario/svg_plot.cpp)
   inside it (occupied cells, the mapping path, attempt dots), some of it coloured.
 
 With --report, the number of plots found must equal the number of <svg> elements in
-the HTML, so a plot that failed to render or was cut off the screenshot is noticed.
+the HTML, so a plot that failed to render or fell outside the window is noticed; a plot
+touching the bottom of the image was cut off by the window and fails too.
 
 Exit codes: 0 the screenshot shows the plots, 1 it does not (the reason is printed),
 2 bad input (missing or unreadable file, unsupported PNG, bad arguments).
@@ -305,6 +306,10 @@ def check(png_path, expect_size, report_path):
         if content < MIN_MAP_CONTENT_PIXELS or colour < MIN_MAP_COLOUR_PIXELS:
             problems.append(f"the map panel at x {x0}-{x1}, y {top}-{bottom} is empty ({content} drawn px, "
                             f"{colour} coloured px; need {MIN_MAP_CONTENT_PIXELS} and {MIN_MAP_COLOUR_PIXELS})")
+    for x0, x1, top, bottom in frames + panels:
+        if bottom >= height - 2:
+            problems.append(f"the plot at x {x0}-{x1}, y {top}-{bottom} reaches the bottom of the image: the "
+                            "window cut it off (take a taller screenshot)")
     plots = len(frames) + len(panels)
     if not frames:
         problems.append("no CDF plot (axes frame with grid lines) found")
