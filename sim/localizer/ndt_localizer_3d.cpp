@@ -11,6 +11,9 @@ namespace vireloc::sim {
 namespace {
 
 constexpr double kChi2Inlier3Dof = 7.815;  // 95% of a 3-dof chi-square
+// A re-association round that moves the pose less than this ends its pyramid level.
+constexpr double kConvergedStepM = 2e-3;
+constexpr double kConvergedStepRad = 2e-4;
 
 // Point-to-distribution residual: L (R p_B + t - mean), Mahalanobis in the voxel.
 struct PointToDistributionCost {
@@ -159,7 +162,15 @@ Result<PrimaryLocalization> NdtLocalizer3D::Localize(const std::vector<Pose>& gu
                              guess.translation().z()};
     for (const NdtMap3D& map : impl_->maps) {
       for (int k = 0; k < options.iterations_per_level; ++k) {
+        const Pose before = ToPose(rotation, translation);
         RegisterOnce(map, points_B, rotation, translation);
+        // Converged at this level: the associations will not change, more rounds
+        // only cost time.
+        const Pose after = ToPose(rotation, translation);
+        if ((after.translation() - before.translation()).norm() < kConvergedStepM &&
+            Eigen::AngleAxisd(before.linear().transpose() * after.linear()).angle() < kConvergedStepRad) {
+          break;
+        }
       }
     }
     const Pose X_WB = ToPose(rotation, translation);

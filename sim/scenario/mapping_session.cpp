@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/localizer/lidar_points_from_scan.hpp"
+#include "sim/localizer/ndt_point_cloud_3d.hpp"
 #include "sim/localizer/occupancy_grid_builder_2d.hpp"
 #include "sim/rig/primary_slam_pose.hpp"
 #include "sim/scenario/camera_images.hpp"
@@ -92,11 +93,14 @@ Status CheckWaypoints(const ScenarioSpec& spec, const World& world, const Polyli
 // Everything per mapping frame: render, SDK points, SDK objects, LiDAR.
 class FrameMapper {
  public:
+  // Exactly one of grid_builder (2d) and cloud_builder (3d) is set.
   FrameMapper(const MappingContext& context, MappingOutput* out, OccupancyGridBuilder2D* grid_builder,
-              ObjectMapper* object_mapper, const SimulatedDetector* detector, int lidar)
+              VoxelCloudBuilder3D* cloud_builder, ObjectMapper* object_mapper, const SimulatedDetector* detector,
+              int lidar)
       : context_(context),
         out_(out),
         grid_builder_(grid_builder),
+        cloud_builder_(cloud_builder),
         object_mapper_(object_mapper),
         detector_(detector),
         lidar_(lidar) {}
@@ -131,7 +135,10 @@ class FrameMapper {
     start = Clock::now();
     for (const LidarCapture& scan : capture->lidars) {
       if (scan.lidar_index != lidar_) continue;
-      grid_builder_->AddScan(state.X_WB, ToLidarPoints(scan.scan, context_.rig->config().lidars[lidar_].X_BL, state.time_s));
+      const LidarPoints points = ToLidarPoints(scan.scan, context_.rig->config().lidars[lidar_].X_BL, state.time_s);
+      // The 3D map is what the robot's LiDAR SLAM would accumulate: at its own poses.
+      if (cloud_builder_) cloud_builder_->AddScan(X_WB_slam, points);
+      if (grid_builder_) grid_builder_->AddScan(state.X_WB, points);
     }
     out_->grid_ms += MsSince(start);
     return Status::Ok();
@@ -144,6 +151,7 @@ class FrameMapper {
   const MappingContext& context_;
   MappingOutput* out_;
   OccupancyGridBuilder2D* grid_builder_;
+  VoxelCloudBuilder3D* cloud_builder_;
   ObjectMapper* object_mapper_;
   const SimulatedDetector* detector_;
   int lidar_;
@@ -153,9 +161,13 @@ Status FrameMapper::MapObjects(const RigCapture& capture, const std::vector<Came
                                const Pose& X_WB_slam, const RobotState& state) {
   for (const CameraCapture& camera : capture.cameras) {
     const render::PinholeModel pinhole = context_.rig->config().cameras[camera.camera_index].Pinhole();
+    std::vector<SimulatedDetectionTrace> trace;
     const std::vector<Detection> detections =
         detector_->Detect(camera.frame, pinhole, camera.camera_index, state.time_s,
-                          DetectorSeed(context_.spec->seed, state.frame_index, camera.camera_index));
+                          DetectorSeed(context_.spec->seed, state.frame_index, camera.camera_index), &trace);
+    for (const SimulatedDetectionTrace& object : trace) {
+      if (object.detected) ++out_->detected_frames[object.instance_id];
+    }
     auto added = object_mapper_->AddFrame(cameras[camera.camera_index], X_WB_slam, detections);
     if (!added.ok()) {
       return Status::Error("object mapping, frame " + std::to_string(state.frame_index) + ": " + added.message());
@@ -174,35 +186,64 @@ Result<Polyline2d> MappingPath(const MappingContext& context, const GridMap& gri
   return PlannedPath(spec, grid, notes);
 }
 
+// 1. The robot's existing LiDAR map (2d): a survey of free-space scans.
+Result<GridMap> SurveyGrid(const MappingContext& context, int lidar, OccupancyGridBuilder2D* grid_builder) {
+  const ScenarioSpec& spec = *context.spec;
+  const std::vector<Pose> survey = SurveyPoses(*context.world);
+  for (std::size_t i = 0; i < survey.size(); ++i) {
+    const Status scanned = AddScan(*context.rig, lidar, survey[i], spec.seed, kSurveyFrameBase + i, 0.0, grid_builder);
+    if (!scanned.ok()) return scanned;
+  }
+  auto survey_grid = grid_builder->Build();
+  if (!survey_grid.ok()) return Status::Error("LiDAR survey: " + survey_grid.message());
+  return survey_grid;
+}
+
+Status CheckLidar(const ScenarioSpec& spec, std::optional<int> lidar) {
+  if (lidar) return Status::Ok();
+  if (spec.primary_localizer.kind == LocalizerKind::k3D) {
+    return Status::Error(spec.rig_file + ": lidars: the 3d primary localizer needs a multi-beam (3D) LiDAR in the rig");
+  }
+  return Status::Error(spec.rig_file + ": lidars: the 2d primary localizer needs a planar LiDAR in the rig");
+}
+
 }  // namespace
 
 Result<MappingOutput> RunMappingSession(const MappingContext& context) {
   const ScenarioSpec& spec = *context.spec;
   SensorRig& rig = *context.rig;
   MappingOutput out;
-  const std::optional<int> lidar = PlanarLidarIndex(rig.config());
-  if (!lidar) {
-    return Status::Error(spec.rig_file + ": lidars: the 2d primary localizer needs a planar LiDAR in the rig");
+  const bool is_3d = spec.primary_localizer.kind == LocalizerKind::k3D;
+  const std::optional<int> lidar = PrimaryLidarIndex(spec.primary_localizer.kind, rig.config());
+  const Status has_lidar = CheckLidar(spec, lidar);
+  if (!has_lidar.ok()) return has_lidar;
+  if (is_3d && spec.mapping.path.source != PathSpec::Source::kWaypoints) {
+    return Status::Error(spec.file + ": mapping.path: the mapping planners plan on the 2D survey grid, which the 3d "
+                         "primary localizer does not build; give the path as waypoints");
   }
   OccupancyGridOptions2D grid_options;
   grid_options.resolution_m = spec.primary_localizer.grid_resolution_m;
   grid_options.max_range_m = rig.config().lidars[*lidar].model.max_range_m;
-  OccupancyGridBuilder2D grid_builder(grid_options);
-
-  // 1. The robot's existing LiDAR map: a survey of free-space scans.
-  auto start = Clock::now();
-  const std::vector<Pose> survey = SurveyPoses(*context.world);
-  for (std::size_t i = 0; i < survey.size(); ++i) {
-    const Status scanned = AddScan(rig, *lidar, survey[i], spec.seed, kSurveyFrameBase + i, 0.0, &grid_builder);
-    if (!scanned.ok()) return scanned;
+  std::optional<OccupancyGridBuilder2D> grid_builder;
+  std::optional<VoxelCloudBuilder3D> cloud_builder;
+  if (is_3d) {
+    cloud_builder.emplace(spec.primary_localizer.ndt.map_voxel_size_m, spec.primary_localizer.ndt.max_point_range_m);
+  } else {
+    grid_builder.emplace(grid_options);
   }
-  auto survey_grid = grid_builder.Build();
-  if (!survey_grid.ok()) return Status::Error("LiDAR survey: " + survey_grid.message());
+
+  auto start = Clock::now();
+  GridMap survey_grid;
+  if (grid_builder) {
+    auto surveyed = SurveyGrid(context, *lidar, &*grid_builder);
+    if (!surveyed.ok()) return surveyed.status();
+    survey_grid = std::move(*surveyed);
+  }
   out.survey_ms = MsSince(start);
 
   // 2. The mapping path.
   start = Clock::now();
-  auto path = MappingPath(context, *survey_grid, &out.notes);
+  auto path = MappingPath(context, survey_grid, &out.notes);
   if (!path.ok()) return path.status();
   out.path_W = *path;
   out.planning_ms = MsSince(start);
@@ -230,7 +271,8 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context) {
   auto detector = MakeScenarioDetector(spec.detector, *context.world);
   if (!detector.ok()) return Status::Error(spec.file + ": detector: " + detector.message());
   const render::Lighting lighting = context.world->Lighting(spec.mapping.lighting);
-  FrameMapper mapper(context, &out, &grid_builder, object_mapper->get(), &*detector, *lidar);
+  FrameMapper mapper(context, &out, grid_builder ? &*grid_builder : nullptr,
+                     cloud_builder ? &*cloud_builder : nullptr, object_mapper->get(), &*detector, *lidar);
   for (std::size_t i = 0; i < out.states.size(); ++i) {
     const Status mapped = mapper.Map(out.states[i], out.slam_poses_X_WB[i], lighting);
     if (!mapped.ok()) return mapped;
@@ -239,13 +281,29 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context) {
   out.object_map = (*object_mapper)->BuildMap();
   out.object_tracks = static_cast<int>((*object_mapper)->Tracks().size());
 
-  // 5. The final LiDAR map: survey plus mapping scans.
+  // 5. The final LiDAR map: survey plus mapping scans (2d), or the mapping cloud (3d).
   start = Clock::now();
-  auto grid = grid_builder.Build();
+  if (cloud_builder) {
+    out.cloud_W = cloud_builder->Points();
+    out.grid_ms += MsSince(start);
+    return out;
+  }
+  auto grid = grid_builder->Build();
   if (!grid.ok()) return Status::Error("LiDAR map: " + grid.message());
   out.grid = std::move(*grid);
   out.grid_ms += MsSince(start);
   return out;
+}
+
+std::optional<int> MultiBeamLidarIndex(const RigConfig& rig) {
+  for (std::size_t i = 0; i < rig.lidars.size(); ++i) {
+    if (rig.lidars[i].model.RingCount() > 1) return static_cast<int>(i);
+  }
+  return std::nullopt;
+}
+
+std::optional<int> PrimaryLidarIndex(LocalizerKind kind, const RigConfig& rig) {
+  return kind == LocalizerKind::k3D ? MultiBeamLidarIndex(rig) : PlanarLidarIndex(rig);
 }
 
 std::optional<int> PlanarLidarIndex(const RigConfig& rig) {

@@ -8,9 +8,14 @@
 // The LiDAR map stands for the map the robot's own LiDAR SLAM already has: 2D scans
 // from a lattice of free spots (every `survey_spacing_m`) plus every mapping frame,
 // rasterised at their ground-truth poses (W *is* the LiDAR SLAM map frame).
+// With `primary_localizer.type: 3d` the LiDAR map is instead a point cloud: the 3D
+// LiDAR's scans of every mapping frame at the primary SLAM's poses, one centroid per
+// `map_voxel_size_m` voxel (no survey, so the path must be waypoints).
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,13 +36,17 @@ namespace vireloc::sim {
 using ProgressCallback = std::function<void(const std::string& stage, int done, int total)>;
 
 struct MappingOutput {
-  GridMap grid;                       // the LiDAR map (ROS map_server values)
+  GridMap grid;                       // the LiDAR map (ROS map_server values); 2d only
+  std::vector<Eigen::Vector3d> cloud_W;  // the 3D LiDAR map (voxel centroids); 3d only
   Polyline2d path_W;                  // the mapping path as driven (waypoints)
   std::vector<RobotState> states;     // ground truth per frame: evaluation/report only
   std::vector<Pose> slam_poses_X_WB;  // what the SDK was told, per frame
   std::shared_ptr<VisualMap> visual_map;  // points (empty map for `objects`)
   ObjectMap object_map;
   int object_tracks = 0;
+  // Per instance id, the camera frames in which the simulated detector found it
+  // (detector ground truth: evaluation only).
+  std::map<std::uint32_t, int> detected_frames;
   std::vector<std::string> notes;
   double survey_ms = 0, planning_ms = 0, capture_ms = 0, points_ms = 0, objects_ms = 0, grid_ms = 0;
 };
@@ -61,5 +70,9 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context);
 
 // The 2D LiDAR of the rig: index of the first planar LiDAR, or nullopt.
 std::optional<int> PlanarLidarIndex(const RigConfig& rig);
+// The 3D LiDAR of the rig: index of the first multi-beam LiDAR, or nullopt.
+std::optional<int> MultiBeamLidarIndex(const RigConfig& rig);
+// The LiDAR the primary localizer of `kind` uses.
+std::optional<int> PrimaryLidarIndex(LocalizerKind kind, const RigConfig& rig);
 
 }  // namespace vireloc::sim

@@ -46,7 +46,7 @@ class AttemptRunner {
       if (!relocalizer.ok()) return Status::Error("object relocalizer: " + relocalizer.message());
       objects_ = std::move(*relocalizer);
     }
-    lidar_ = PlanarLidarIndex(context_.rig->config()).value_or(0);
+    lidar_ = PrimaryLidarIndex(spec.primary_localizer.kind, context_.rig->config()).value_or(0);
     const MappingOutput& mapping = *context_.mapping;
     last_known_X_WB_ = mapping.slam_poses_X_WB.empty() ? Pose::Identity() : mapping.slam_poses_X_WB.back();
     return Status::Ok();

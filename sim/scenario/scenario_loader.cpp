@@ -181,22 +181,83 @@ RelocalizationSpec ReadRelocalization(StrictMap& root) {
   return reloc;
 }
 
+void ReadLocalizer2D(StrictMap& map, PrimaryLocalizerSpec* localizer) {
+  map.OptionalNumber("search_window_m", &localizer->search_window_m);
+  map.Check(localizer->search_window_m > 0.0 && localizer->search_window_m <= 50.0, "search_window_m",
+            "must be in (0, 50]");
+  map.OptionalNumber("search_window_deg", &localizer->search_window_deg);
+  map.Check(localizer->search_window_deg > 0.0 && localizer->search_window_deg <= 180.0, "search_window_deg",
+            "must be in (0, 180]");
+  map.OptionalNumber("min_score", &localizer->min_score);
+  map.Check(localizer->min_score >= 0.0 && localizer->min_score <= 1.0, "min_score", "must be in [0, 1]");
+  map.OptionalNumber("grid_resolution_m", &localizer->grid_resolution_m);
+  map.Check(localizer->grid_resolution_m >= 0.01 && localizer->grid_resolution_m <= 1.0, "grid_resolution_m",
+            "must be in [0.01, 1]");
+}
+
+// `primary_localizer: {type: 3d, voxel_sizes_m: [4, 2, 1], min_inlier_ratio: 0.6, ...}`.
+void ReadLocalizer3D(StrictMap& map, PrimaryLocalizerSpec::Ndt* ndt) {
+  if (map.Has("voxel_sizes_m")) {
+    const YAML::Node list = map.Child("voxel_sizes_m");
+    if (!list.IsSequence() || list.size() == 0 || list.size() > 6) {
+      map.Fail("voxel_sizes_m", "must be a list of 1 to 6 sizes, coarse to fine");
+    }
+    ndt->voxel_sizes_m.clear();
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string key_path = map.KeyPath("voxel_sizes_m") + "[" + std::to_string(i) + "]";
+      const double size_m = ReadNumber(list[i], map.file(), key_path);
+      if (!(size_m >= 0.2 && size_m <= 20.0)) {
+        throw StrictYamlError(map.file() + ": " + key_path + " = " + DescribeNode(list[i]) + ": must be in [0.2, 20]");
+      }
+      if (!ndt->voxel_sizes_m.empty() && size_m > ndt->voxel_sizes_m.back()) {
+        throw StrictYamlError(map.file() + ": " + key_path + " = " + DescribeNode(list[i]) +
+                              ": sizes must not grow (coarse to fine)");
+      }
+      ndt->voxel_sizes_m.push_back(size_m);
+    }
+  }
+  map.OptionalNumber("min_inlier_ratio", &ndt->min_inlier_ratio);
+  map.Check(ndt->min_inlier_ratio > 0.0 && ndt->min_inlier_ratio <= 1.0, "min_inlier_ratio", "must be in (0, 1]");
+  map.OptionalNumber("max_correction_m", &ndt->max_correction_m);
+  map.Check(ndt->max_correction_m >= 0.0 && ndt->max_correction_m <= 50.0, "max_correction_m", "must be in [0, 50]");
+  map.OptionalInt("iterations_per_level", &ndt->iterations_per_level);
+  map.Check(ndt->iterations_per_level >= 1 && ndt->iterations_per_level <= 100, "iterations_per_level",
+            "must be in [1, 100]");
+  map.OptionalInt("min_points_per_voxel", &ndt->min_points_per_voxel);
+  map.Check(ndt->min_points_per_voxel >= 4 && ndt->min_points_per_voxel <= 1000, "min_points_per_voxel",
+            "must be in [4, 1000]");
+  map.OptionalNumber("scan_voxel_size_m", &ndt->scan_voxel_size_m);
+  map.Check(ndt->scan_voxel_size_m >= 0.05 && ndt->scan_voxel_size_m <= 5.0, "scan_voxel_size_m",
+            "must be in [0.05, 5]");
+  map.OptionalNumber("max_point_range_m", &ndt->max_point_range_m);
+  map.Check(ndt->max_point_range_m >= 1.0 && ndt->max_point_range_m <= 500.0, "max_point_range_m",
+            "must be in [1, 500]");
+  map.OptionalNumber("map_voxel_size_m", &ndt->map_voxel_size_m);
+  map.Check(ndt->map_voxel_size_m >= 0.05 && ndt->map_voxel_size_m <= 2.0, "map_voxel_size_m",
+            "must be in [0.05, 2]");
+}
+
+// Keys of the other type are errors too: a 2d window in a 3d scenario would be ignored.
+void RejectKeysOfOtherType(StrictMap& map, const std::vector<std::string>& keys, const std::string& type) {
+  for (const std::string& key : keys) {
+    if (map.Has(key)) map.Fail(key, "only for primary_localizer.type " + type);
+  }
+}
+
 PrimaryLocalizerSpec ReadLocalizer(StrictMap& root) {
   PrimaryLocalizerSpec localizer;
   if (!root.Has("primary_localizer")) return localizer;
   StrictMap map = root.ChildMap("primary_localizer");
   localizer.kind = map.Choice("type", {"2d", "3d"}, "2d") == "3d" ? LocalizerKind::k3D : LocalizerKind::k2D;
-  map.OptionalNumber("search_window_m", &localizer.search_window_m);
-  map.Check(localizer.search_window_m > 0.0 && localizer.search_window_m <= 50.0, "search_window_m",
-            "must be in (0, 50]");
-  map.OptionalNumber("search_window_deg", &localizer.search_window_deg);
-  map.Check(localizer.search_window_deg > 0.0 && localizer.search_window_deg <= 180.0, "search_window_deg",
-            "must be in (0, 180]");
-  map.OptionalNumber("min_score", &localizer.min_score);
-  map.Check(localizer.min_score >= 0.0 && localizer.min_score <= 1.0, "min_score", "must be in [0, 1]");
-  map.OptionalNumber("grid_resolution_m", &localizer.grid_resolution_m);
-  map.Check(localizer.grid_resolution_m >= 0.01 && localizer.grid_resolution_m <= 1.0, "grid_resolution_m",
-            "must be in [0.01, 1]");
+  if (localizer.kind == LocalizerKind::k2D) {
+    RejectKeysOfOtherType(map, {"voxel_sizes_m", "min_inlier_ratio", "max_correction_m", "iterations_per_level",
+                                "min_points_per_voxel", "scan_voxel_size_m", "max_point_range_m", "map_voxel_size_m"},
+                          "3d");
+    ReadLocalizer2D(map, &localizer);
+  } else {
+    RejectKeysOfOtherType(map, {"search_window_m", "search_window_deg", "min_score", "grid_resolution_m"}, "2d");
+    ReadLocalizer3D(map, &localizer.ndt);
+  }
   map.RejectUnknownKeys();
   return localizer;
 }

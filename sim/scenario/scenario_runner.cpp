@@ -1,11 +1,16 @@
 #include "sim/scenario/scenario_runner.hpp"
 
 #include <cctype>
+#include <cstdio>
 #include <chrono>
 #include <filesystem>
 
 #include "sim/localizer/grid_localizer_2d.hpp"
+#include "sim/localizer/ndt_localizer_3d.hpp"
+#include "sim/localizer/ndt_point_cloud_3d.hpp"
+#include "sim/scenario/cloud_top_view.hpp"
 #include "sim/rig/rig_config.hpp"
+#include "sim/scenario/object_reconstruction_eval.hpp"
 #include "sim/scenario/relocalization_session.hpp"
 #include "sim/scenario/scenario_evaluation.hpp"
 #include "sim/scenario/scene_changes.hpp"
@@ -26,10 +31,6 @@ void Report(const RunOptions& options, const std::string& stage) {
 }
 
 Status CheckInputs(const ScenarioSpec& spec, const World& world) {
-  if (spec.primary_localizer.kind == LocalizerKind::k3D) {
-    return Status::Error(spec.file + ": primary_localizer.type = 3d: the 3D (NDT) localizer stand-in is not "
-                         "available in this build; use 2d");
-  }
   const Status mapping = world.CheckLighting(spec.mapping.lighting);
   if (!mapping.ok()) return Status::Error(spec.file + ": mapping.lighting: " + mapping.message());
   const Status reloc = world.CheckLighting(spec.relocalization.lighting);
@@ -37,14 +38,39 @@ Status CheckInputs(const ScenarioSpec& spec, const World& world) {
   return Status::Ok();
 }
 
-Result<std::unique_ptr<GridLocalizer2D>> MakeLocalizer(const ScenarioSpec& spec, const std::string& grid_yaml) {
+NdtLocalizerOptions3D NdtOptions(const PrimaryLocalizerSpec::Ndt& ndt) {
+  NdtLocalizerOptions3D options;
+  options.voxel_sizes_m = ndt.voxel_sizes_m;
+  options.min_inlier_ratio = ndt.min_inlier_ratio;
+  options.max_correction_m = ndt.max_correction_m;
+  options.iterations_per_level = ndt.iterations_per_level;
+  options.min_points_per_voxel = ndt.min_points_per_voxel;
+  options.scan_voxel_size_m = ndt.scan_voxel_size_m;
+  options.max_point_range_m = ndt.max_point_range_m;
+  return options;
+}
+
+// The 3d stand-in from the saved cloud, as a restarted robot would load it.
+Result<std::unique_ptr<PrimaryLocalizer>> MakeLocalizer3D(const ScenarioSpec& spec, const std::string& cloud_pcd) {
+  auto cloud = LoadPointCloudPcd(cloud_pcd);
+  if (!cloud.ok()) return cloud.status();
+  auto localizer = NdtLocalizer3D::Create(*cloud, NdtOptions(spec.primary_localizer.ndt));
+  if (!localizer.ok()) return Status::Error(cloud_pcd + ": " + localizer.message());
+  return std::unique_ptr<PrimaryLocalizer>(std::move(*localizer));
+}
+
+Result<std::unique_ptr<PrimaryLocalizer>> MakeLocalizer(const ScenarioSpec& spec, const std::string& out_dir) {
+  if (spec.primary_localizer.kind == LocalizerKind::k3D) {
+    return MakeLocalizer3D(spec, (fs::path(out_dir) / kPointCloudMapFile).string());
+  }
+  const std::string grid_yaml = (fs::path(out_dir) / kGridMapFile).string();
   GridLocalizerOptions2D options;
   options.search.linear_window_m = spec.primary_localizer.search_window_m;
   options.search.angular_window_rad = spec.primary_localizer.search_window_deg * M_PI / 180.0;
   options.min_score = spec.primary_localizer.min_score;
   auto localizer = GridLocalizer2D::Load(grid_yaml, options);
   if (!localizer.ok()) return Status::Error(grid_yaml + ": " + localizer.message());
-  return localizer;
+  return std::unique_ptr<PrimaryLocalizer>(std::move(*localizer));
 }
 
 Status SaveMaps(const std::string& out_dir, MappingOutput* mapping) {
@@ -53,10 +79,27 @@ Status SaveMaps(const std::string& out_dir, MappingOutput* mapping) {
   // VisualMap::Save and SaveGridMap write atomically (temporary file + rename).
   const Status saved = mapping->visual_map->Save((fs::path(out_dir) / kVisualMapFile).string());
   if (!saved.ok()) return saved;
+  if (!mapping->cloud_W.empty()) return SavePointCloudPcd((fs::path(out_dir) / kPointCloudMapFile).string(), mapping->cloud_W);
   return SaveGridMap(mapping->grid, (fs::path(out_dir) / kGridMapFile).string());
 }
 
-RunResult Evaluate(const ScenarioSpec& spec, const MappingOutput& mapping, const std::vector<AttemptOutput>& outputs) {
+ReconstructionMetrics ReconstructionSummary(const ObjectReconstructionStats& stats) {
+  ReconstructionMetrics metrics;
+  metrics.eligible = stats.eligible;
+  metrics.within = stats.within;
+  metrics.map_objects = stats.map_objects;
+  metrics.ghosts = stats.ghosts;
+  metrics.within_share = stats.within_share();
+  std::vector<double> errors;
+  for (const ObjectReconstructionEntry& entry : stats.entries) {
+    errors.push_back(entry.center_error_m >= 0 ? entry.center_error_m : kMissing);
+  }
+  metrics.center_error_m_p50 = Percentile(errors, 0.5);
+  return metrics;
+}
+
+RunResult Evaluate(const ScenarioSpec& spec, const World& world, const MappingOutput& mapping,
+                   const std::vector<AttemptOutput>& outputs) {
   RunResult result;
   result.scenario = spec.name;
   result.seed = spec.seed;
@@ -65,15 +108,27 @@ RunResult Evaluate(const ScenarioSpec& spec, const MappingOutput& mapping, const
   result.baseline_seeding = result.kidnap ? kBaselineSeeding : "";
   for (const AttemptOutput& output : outputs) result.attempts.push_back(EvaluateAttempt(output));
   result.metrics = ComputeMetrics(result.attempts, spec.features);
+  if (spec.features != FeatureMode::kPoints) {
+    result.metrics.object_reconstruction = ReconstructionSummary(
+        EvaluateObjectReconstruction(world, mapping.detected_frames, mapping.object_map));
+  }
   result.thresholds = EvaluateThresholds(result.metrics, spec.thresholds);
   result.mapping.frames = static_cast<int>(mapping.states.size());
   result.mapping.keyframes = static_cast<int>(mapping.visual_map->keyframe_count());
   result.mapping.objects = static_cast<int>(mapping.object_map.size());
   result.mapping.path_length_m = PathLength(mapping.path_W);
   result.mapping.visual_map_file = kVisualMapFile;
-  result.mapping.grid_map_file = kGridMapFile;
+  const bool is_3d = spec.primary_localizer.kind == LocalizerKind::k3D;
+  result.mapping.grid_map_file = is_3d ? kPointCloudMapFile : kGridMapFile;
   result.mapping_path_W = mapping.path_W;
   result.notes = mapping.notes;
+  if (is_3d) {
+    char voxel[32];
+    std::snprintf(voxel, sizeof(voxel), "%g", spec.primary_localizer.ndt.map_voxel_size_m);
+    result.notes.push_back("LiDAR map: " + std::to_string(mapping.cloud_W.size()) +
+                           " points (3D LiDAR at the SLAM poses, one per " + voxel +
+                           " m voxel); the top view shows its points 0.3-4 m above the floor in 0.5 m cells");
+  }
   return result;
 }
 
@@ -162,8 +217,10 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
   // Relocalize as a restarted robot would: from the files.
   auto maps = LoadSavedMaps(options.out_dir, shared_vocabulary);
   if (!maps.ok()) return maps.status();
-  auto localizer = MakeLocalizer(spec, (fs::path(options.out_dir) / kGridMapFile).string());
+  auto start = Clock::now();
+  auto localizer = MakeLocalizer(spec, options.out_dir);
   if (!localizer.ok()) return localizer.status();
+  const double localizer_load_ms = MsSince(start);
   auto attempt_poses = AttemptPoses(spec, *world, mapping->path_W);
   if (!attempt_poses.ok()) return attempt_poses.status();
   SensorRig* reloc_rig = &*rig;
@@ -181,11 +238,15 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
   auto outputs = RunRelocalizationSession(reloc, *attempt_poses);
   if (!outputs.ok()) return outputs.status();
 
-  RunResult result = Evaluate(spec, *mapping, *outputs);
+  RunResult result = Evaluate(spec, *world, *mapping, *outputs);
   AddTiming(*mapping, *outputs, &result);
+  result.timing_ms["lidar_map_load"] = localizer_load_ms;
   AddAttemptNotes(*outputs, &result);
   Report(options, "writing outputs");
-  const Status written = WriteRunOutputs(options.out_dir, result, &mapping->grid, maps->object_map, mapping->path_W);
+  // 3d: the report's map is the cloud's top view.
+  const GridMap top_view = mapping->cloud_W.empty() ? GridMap() : CloudTopView(mapping->cloud_W);
+  const Status written = WriteRunOutputs(options.out_dir, result, mapping->cloud_W.empty() ? &mapping->grid : &top_view,
+                                         maps->object_map, mapping->path_W);
   if (!written.ok()) return written;
   return result;
 }

@@ -3,7 +3,8 @@
 // reloads them from disk as a robot would after a restart, runs the relocalization
 // session against them, evaluates against ground truth and writes the outputs
 // ARCHITECTURE.md lists: summary.json, attempts.csv, groundtruth.tum, estimate.tum,
-// report.html (plus the maps: visual_map.vmap, lidar_map.yaml/.pgm).
+// report.html (plus the maps: visual_map.vmap, and lidar_map.yaml/.pgm for the 2d
+// localizer or lidar_map.pcd for the 3d one).
 #pragma once
 
 #include <string>
@@ -25,6 +26,7 @@ struct RunOptions {
 // File names inside the output folder.
 inline constexpr const char* kVisualMapFile = "visual_map.vmap";
 inline constexpr const char* kGridMapFile = "lidar_map.yaml";
+inline constexpr const char* kPointCloudMapFile = "lidar_map.pcd";  // 3d (ndt_point_cloud_3d.hpp)
 inline constexpr const char* kObjectSectionTag = "OBJM";
 
 // Runs the scenario. An error means the run could not happen (bad scene, rig,
