@@ -7,6 +7,7 @@
 #include "sim/rig/sensor_seeds.hpp"
 #include "sim/scenario/camera_images.hpp"
 #include "sim/scenario/scenario_detector.hpp"
+#include "sim/scenario/seed_headings.hpp"
 #include "vireloc/object_relocalizer.hpp"
 #include "vireloc/point_relocalizer.hpp"
 
@@ -79,12 +80,15 @@ class AttemptRunner {
                                                            : MergeGuesses(out.point_guesses, out.object_guesses,
                                                                           spec.object_trust_score, spec.top_k);
     const LidarPoints scan = Scan(*capture);
-    std::vector<Pose> seeds;
-    for (const RankedGuess& guess : out.guesses) seeds.push_back(guess.X_WB);
+    // Upward-camera guesses become seeds in several headings (seed_headings.hpp says why).
+    std::vector<Pose> cameras_X_BC;
+    for (const CameraInfo& camera : context_.rig->config().CameraInfos()) cameras_X_BC.push_back(camera.X_BC);
+    const LocalizerSeeds seeds = SeedsFromGuesses(out.guesses, cameras_X_BC, spec.primary_localizer.search_window_deg);
     start = Clock::now();
-    auto final = context_.localizer->Localize(seeds, scan);
+    auto final = context_.localizer->Localize(seeds.seeds_X_WB, scan);
     if (!final.ok()) return Status::Error("primary localizer: " + final.message());
     out.final = *final;
+    if (out.final.guess_index >= 0) out.final.guess_index = seeds.guess_rank[out.final.guess_index];
     out.localizer_ms = MsSince(start);
     if (spec.relocalization.kidnap_count) {
       auto baseline = context_.localizer->Localize({last_known_X_WB_, Pose::Identity()}, scan);

@@ -1,0 +1,51 @@
+#include "sim/scenario/seed_headings.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vireloc::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+bool FromUpwardCamera(const RankedGuess& guess, const std::vector<Pose>& camera_X_BC,
+                      double min_elevation_deg) {
+  if (guess.source != GuessSource::kPoints || guess.camera_id < 0 ||
+      guess.camera_id >= static_cast<int>(camera_X_BC.size())) {
+    return false;
+  }
+  const double axis_z = camera_X_BC[guess.camera_id].rotation().col(2).z();
+  return std::asin(std::clamp(axis_z, -1.0, 1.0)) >= min_elevation_deg * kPi / 180.0;
+}
+
+// 0, +step, -step, +2 step, ...: nearest the keyframe's heading first.
+std::vector<double> HeadingOffsetsRad(double window_deg) {
+  const int headings = static_cast<int>(std::ceil(360.0 / (2.0 * std::max(window_deg, 1.0)) - 1e-9));
+  std::vector<double> offsets_rad = {0.0};
+  for (int k = 1; k < headings; ++k) {
+    const int steps = (k + 1) / 2 * (k % 2 ? 1 : -1);
+    offsets_rad.push_back(steps * 2.0 * kPi / headings);
+  }
+  return offsets_rad;
+}
+
+}  // namespace
+
+LocalizerSeeds SeedsFromGuesses(const std::vector<RankedGuess>& guesses,
+                                const std::vector<Pose>& camera_X_BC, double window_deg,
+                                double min_elevation_deg) {
+  LocalizerSeeds out;
+  const std::vector<double> all_headings_rad = HeadingOffsetsRad(window_deg);
+  const std::vector<double> own_heading_rad = {0.0};
+  for (std::size_t i = 0; i < guesses.size(); ++i) {
+    const bool upward = FromUpwardCamera(guesses[i], camera_X_BC, min_elevation_deg);
+    for (double offset_rad : upward ? all_headings_rad : own_heading_rad) {
+      // Turned about the base's own z axis: same position, another heading.
+      out.seeds_X_WB.push_back(guesses[i].X_WB * PlanarPose(0.0, 0.0, offset_rad));
+      out.guess_rank.push_back(static_cast<int>(i));
+    }
+  }
+  return out;
+}
+
+}  // namespace vireloc::sim
