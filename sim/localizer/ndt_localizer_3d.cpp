@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <unordered_set>
@@ -90,17 +91,35 @@ Pose ToPose(const double rotation[3], const double translation[3]) {
   return X;
 }
 
-double InlierRatio(const NdtMap3D& map, const std::vector<Eigen::Vector3d>& points_B,
-                   const Pose& X_WB) {
-  int inliers = 0;
+// Inlier ratios of all points and of the structure points (p_B.z above the floor).
+struct InlierRatios {
+  double all = 0.0;
+  double structure = 0.0;
+};
+
+InlierRatios ComputeInlierRatios(const NdtMap3D& map, const std::vector<Eigen::Vector3d>& points_B,
+                                 const Pose& X_WB, double structure_min_height_m) {
+  int inliers = 0, structure = 0, structure_inliers = 0;
   for (const Eigen::Vector3d& p_B : points_B) {
+    const bool is_structure = p_B.z() > structure_min_height_m;
+    structure += is_structure ? 1 : 0;
     const Eigen::Vector3d p_W = X_WB * p_B;
     const NdtMap3D::Cell* cell = map.Find(p_W);
     if (cell == nullptr) continue;
     const Eigen::Vector3d d = p_W - cell->mean_W;
-    inliers += d.dot(cell->information * d) < kChi2Inlier3Dof ? 1 : 0;
+    const bool inlier = d.dot(cell->information * d) < kChi2Inlier3Dof;
+    inliers += inlier ? 1 : 0;
+    structure_inliers += inlier && is_structure ? 1 : 0;
   }
-  return static_cast<double>(inliers) / static_cast<double>(points_B.size());
+  InlierRatios ratios;
+  ratios.all = static_cast<double>(inliers) / static_cast<double>(points_B.size());
+  ratios.structure = structure > 0 ? static_cast<double>(structure_inliers) / structure : 0.0;
+  return ratios;
+}
+
+int StructurePointCount(const std::vector<Eigen::Vector3d>& points_B, double structure_min_height_m) {
+  return static_cast<int>(std::count_if(points_B.begin(), points_B.end(),
+                                        [&](const Eigen::Vector3d& p_B) { return p_B.z() > structure_min_height_m; }));
 }
 
 }  // namespace
@@ -152,6 +171,12 @@ Result<PrimaryLocalization> NdtLocalizer3D::Localize(const std::vector<Pose>& gu
                     " usable points, needs >= " + std::to_string(options.min_points);
     return result;
   }
+  const int structure_points = StructurePointCount(points_B, options.structure_min_height_m);
+  if (structure_points < options.min_structure_points) {
+    result.reason = "scan has " + std::to_string(structure_points) + " points above the floor, needs >= " +
+                    std::to_string(options.min_structure_points) + " to verify a pose";
+    return result;
+  }
   for (std::size_t i = 0; i < guesses_X_WB.size(); ++i) {
     ++result.guesses_tried;
     const Pose& guess = guesses_X_WB[i];
@@ -175,7 +200,9 @@ Result<PrimaryLocalization> NdtLocalizer3D::Localize(const std::vector<Pose>& gu
     }
     const Pose X_WB = ToPose(rotation, translation);
     const double correction_m = (X_WB.translation() - guess.translation()).norm();
-    const double ratio = InlierRatio(impl_->maps.back(), points_B, X_WB);
+    const InlierRatios ratios =
+        ComputeInlierRatios(impl_->maps.back(), points_B, X_WB, options.structure_min_height_m);
+    const double ratio = std::min(ratios.all, ratios.structure);
     result.score = std::max(result.score, ratio);
     if (ratio >= options.min_inlier_ratio && correction_m <= options.max_correction_m) {
       result.found = true;
@@ -186,7 +213,7 @@ Result<PrimaryLocalization> NdtLocalizer3D::Localize(const std::vector<Pose>& gu
     }
   }
   std::ostringstream reason;
-  reason << "no guess of " << guesses_X_WB.size() << " reached inlier ratio "
+  reason << "no guess of " << guesses_X_WB.size() << " reached inlier ratio (all and structure points) "
          << options.min_inlier_ratio << " within " << options.max_correction_m
          << " m (best " << result.score << ")";
   result.reason = reason.str();

@@ -26,6 +26,12 @@ struct NdtLocalizerOptions3D {
   // ... and registration moved the guess by at most this much.
   double max_correction_m = 5.0;
   int min_points = 50;
+  // The floor matches the floor anywhere: on an open lawn almost every return is
+  // ground, and a seed 70 m away would pass the ratio above. So the ratio must also
+  // hold for the structure points alone (higher than this above the base, B's z up),
+  // and a scan needs this many of them to be verified at all.
+  double structure_min_height_m = 0.3;
+  int min_structure_points = 50;
 };
 
 class NdtLocalizer3D final : public PrimaryLocalizer {
@@ -35,7 +41,8 @@ class NdtLocalizer3D final : public PrimaryLocalizer {
                                                         const NdtLocalizerOptions3D& options);
   ~NdtLocalizer3D() override;
 
-  // See PrimaryLocalizer; score = inlier ratio. Thread-safe (const, no state).
+  // See PrimaryLocalizer; score = the smaller of the inlier ratios of all points and
+  // of the structure points. Thread-safe (const, no state).
   Result<PrimaryLocalization> Localize(const std::vector<Pose>& guesses_X_WB,
                                        const LidarPoints& scan) const override;
   std::string Name() const override { return "ndt_3d"; }

@@ -145,6 +145,20 @@ TEST_CASE("park NDT: refuses a seed on the wrong side of the map, accepts the ne
   CHECK((ranked->X_WB.translation() - X_WB.translation()).norm() < 0.10);
 }
 
+TEST_CASE("park NDT: a scan that is mostly lawn does not verify a seed far away", "[ndt_park]") {
+  const ParkFixture& f = Park();
+  REQUIRE(f.localizer != nullptr);
+  // South of the depot, 50 m from the mapped road: nearly every return is grass, which
+  // matches the road's ground anywhere. The seeds a robot without the add-on would try
+  // (the map origin, the end of the mapping run) must not be accepted.
+  const LidarPoints scan = f.ScanAt(PlanarPose(-50.0, -50.0, -1.6), 300);
+  auto result = f.localizer->Localize({PlanarPose(0.0, 0.0, 0.0), PlanarPose(48.0, -1.5, 0.0)}, scan);
+  REQUIRE(result.ok());
+  INFO(result->reason << " score " << result->score);
+  CHECK_FALSE(result->found);
+  CHECK(result->score < result->min_score);
+}
+
 TEST_CASE("park NDT: the cloud's top view marks walls and cars, not the lawn", "[ndt_park]") {
   const ParkFixture& f = Park();
   REQUIRE_FALSE(f.cloud_W.empty());

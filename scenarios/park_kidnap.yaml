@@ -1,0 +1,25 @@
+# Outdoor park, kidnap: the robot maps the main road in both directions, then is put
+# at random free spots (random headings) anywhere in the park. Points seed the 3D
+# NDT localizer; the baseline seeds it like a robot without the add-on (last known
+# pose, then the map origin).
+name: park_kidnap
+scene: ../scenes/park.yaml
+rig: rigs/outdoor.yaml
+seed: 3
+features: points
+top_k: 3
+primary_localizer:
+  type: 3d
+  voxel_sizes_m: [6, 3, 1.5, 0.75]
+  min_inlier_ratio: 0.6
+  max_correction_m: 5
+mapping:
+  path: [[-60, -1.5], [60, -1.5], [60, 1.5], [-60, 1.5]]
+  speed_mps: 1.5
+  frame_rate_hz: 1
+  lighting: day
+relocalization:
+  kidnap: {count: 12, clearance_m: 1.0}
+  lighting: day
+thresholds:
+  - {metric: success_gain_over_baseline, comparator: ">", limit: 0.0}
