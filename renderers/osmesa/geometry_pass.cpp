@@ -42,6 +42,7 @@ void GeometryPass::Draw(const GpuScene& scene, const PinholeModel& pinhole,
   glUniformMatrix4fv(clip_from_world_, 1, GL_FALSE, clip_from_world.data());
   glActiveTexture(GL_TEXTURE0 + kMaterialTextureUnit);
   scene.Bind();
+  const ViewFrustum frustum(pinhole, X_WC);
   for (const GpuBatch& batch : scene.batches()) {
     const Material& material = scene.materials()[batch.material];
     glUniform3f(diffuse_rgb_, material.diffuse_rgb.x(), material.diffuse_rgb.y(),
@@ -50,7 +51,7 @@ void GeometryPass::Draw(const GpuScene& scene, const PinholeModel& pinhole,
     if (batch.texture != 0) glBindTexture(GL_TEXTURE_2D, batch.texture);
     glUniform1f(material_code_, static_cast<float>(batch.material) / 65535.0f);
     glUniform1f(shininess_code_, std::clamp(material.shininess, 1.0f, 255.0f) / 255.0f);
-    scene.Draw(batch);
+    scene.DrawVisible(batch, frustum);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <GL/glext.h>
 
 #include <cstddef>
+#include <vector>
 
 #include "renderers/osmesa/gl_program.hpp"
 
@@ -95,7 +96,19 @@ Result<GpuScene> GpuScene::Upload(const SceneGeometry& scene) {
     batch.texture = texture >= 0 ? textures[texture] : 0;
     batch.first_index = indices.size();
     for (const Mesh& mesh : scene.meshes) {
-      if (mesh.material == m) AppendMesh(mesh, vertices, indices);
+      if (mesh.material != m) continue;
+      GpuMeshRange range;
+      range.first_index = indices.size();
+      AppendMesh(mesh, vertices, indices);
+      range.index_count = indices.size() - range.first_index;
+      if (range.index_count == 0) continue;
+      range.min_W = Eigen::Vector3f::Constant(1e30f);
+      range.max_W = -range.min_W;
+      for (const Eigen::Vector3f& p_W : mesh.positions_W) {
+        range.min_W = range.min_W.cwiseMin(p_W);
+        range.max_W = range.max_W.cwiseMax(p_W);
+      }
+      batch.meshes.push_back(range);
     }
     batch.index_count = indices.size() - batch.first_index;
     if (batch.index_count > 0) gpu.batches_.push_back(batch);
@@ -149,6 +162,29 @@ void GpuScene::Bind() const { glBindVertexArray(vertex_array_); }
 void GpuScene::Draw(const GpuBatch& batch) const {
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(batch.index_count), GL_UNSIGNED_INT,
                  reinterpret_cast<const void*>(batch.first_index * sizeof(std::uint32_t)));
+}
+
+void GpuScene::DrawVisible(const GpuBatch& batch, const ViewFrustum& frustum) const {
+  std::vector<GLsizei> counts;
+  std::vector<const void*> offsets;
+  std::size_t run_first = 0, run_end = 0;  // the current run of adjacent visible meshes
+  const auto flush = [&] {
+    if (run_end == run_first) return;
+    counts.push_back(static_cast<GLsizei>(run_end - run_first));
+    offsets.push_back(reinterpret_cast<const void*>(run_first * sizeof(std::uint32_t)));
+  };
+  for (const GpuMeshRange& mesh : batch.meshes) {
+    if (!frustum.MayIntersectBox(mesh.min_W, mesh.max_W)) continue;
+    if (mesh.first_index != run_end) {
+      flush();
+      run_first = mesh.first_index;
+    }
+    run_end = mesh.first_index + mesh.index_count;
+  }
+  flush();
+  if (counts.empty()) return;
+  glMultiDrawElements(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(),
+                      static_cast<GLsizei>(counts.size()));
 }
 
 }  // namespace vireloc::render

@@ -1,6 +1,8 @@
 // A SceneGeometry uploaded to GL once: one interleaved vertex buffer, one index
 // buffer, and one draw batch per material (meshes sharing a material are merged and
 // tell themselves apart by a per-vertex instance id), plus mipmapped textures.
+// Each batch also keeps its meshes' index ranges and world bounding boxes, so a
+// camera can draw only the meshes its view frustum may see (DrawVisible).
 // Needs the context that was current at Upload to be current when drawing.
 #pragma once
 
@@ -10,15 +12,25 @@
 #include <Eigen/Core>
 
 #include "renderers/common/scene_geometry.hpp"
+#include "renderers/osmesa/view_frustum.hpp"
 #include "vireloc/status.hpp"
 
 namespace vireloc::render {
+
+// One mesh's slice of its batch's indices and its world-frame bounds.
+struct GpuMeshRange {
+  std::size_t first_index = 0;
+  std::size_t index_count = 0;
+  Eigen::Vector3f min_W = Eigen::Vector3f::Zero();
+  Eigen::Vector3f max_W = Eigen::Vector3f::Zero();
+};
 
 struct GpuBatch {
   int material = 0;
   std::uint32_t texture = 0;  // GL texture name, 0 = untextured
   std::size_t first_index = 0;
   std::size_t index_count = 0;
+  std::vector<GpuMeshRange> meshes;  // in index order, covering the batch
 };
 
 class GpuScene {
@@ -30,6 +42,10 @@ class GpuScene {
   void Bind() const;
   // Issues the draw call of one batch (textures and uniforms are the caller's).
   void Draw(const GpuBatch& batch) const;
+  // Draws only the batch's meshes whose boxes `frustum` may see, in their usual
+  // order (so depth ties resolve as in Draw), with one multi-draw call; adjacent
+  // visible meshes are merged into one range. The picture equals Draw's.
+  void DrawVisible(const GpuBatch& batch, const ViewFrustum& frustum) const;
 
   const std::vector<GpuBatch>& batches() const { return batches_; }
   const std::vector<Material>& materials() const { return materials_; }

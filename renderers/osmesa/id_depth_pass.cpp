@@ -26,7 +26,8 @@ void IdDepthPass::Draw(const GpuScene& scene, const PinholeModel& pinhole,
   const Eigen::Matrix4f clip_from_world = ToFloat(ClipFromWorld(pinhole, X_WC));
   glUniformMatrix4fv(clip_from_world_location_, 1, GL_FALSE, clip_from_world.data());
   scene.Bind();
-  for (const GpuBatch& batch : scene.batches()) scene.Draw(batch);
+  const ViewFrustum frustum(pinhole, X_WC);
+  for (const GpuBatch& batch : scene.batches()) scene.DrawVisible(batch, frustum);
 }
 
 }  // namespace vireloc::render

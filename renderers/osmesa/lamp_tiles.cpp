@@ -75,4 +75,17 @@ LampTiles ComputeLampTiles(const std::vector<float>& depth_m, const PinholeModel
   return tiles;
 }
 
+void MarkGlossyTiles(const std::vector<std::uint32_t>& instance_ids, const PinholeModel& pinhole,
+                     const std::vector<std::uint8_t>& glossy_by_id, LampTiles& tiles) {
+  tiles.glossy.assign(static_cast<std::size_t>(tiles.tiles_x) * tiles.tiles_y, 0);
+  for (int v = 0; v < pinhole.height_px; ++v) {
+    const std::uint32_t* row = &instance_ids[static_cast<std::size_t>(v) * pinhole.width_px];
+    std::uint8_t* flag_row = &tiles.glossy[static_cast<std::size_t>(v / kLampTilePx) * tiles.tiles_x];
+    for (int u = 0; u < pinhole.width_px; ++u) {
+      const std::uint32_t id = row[u];
+      if (id < glossy_by_id.size() && glossy_by_id[id] != 0) flag_row[u / kLampTilePx] = 1;
+    }
+  }
+}
+
 }  // namespace vireloc::render

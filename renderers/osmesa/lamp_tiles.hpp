@@ -29,6 +29,9 @@ struct LampTiles {
   // (slot k is lamps_selected[k]), so lamps are summed in the same order as before.
   int stride = 0;
   std::vector<std::int32_t> entries;
+  // Per tile (same order), 1 if some pixel drawn there may be glossy (see
+  // MarkGlossyTiles), else 0; empty until marked, which means "all matte".
+  std::vector<std::uint8_t> glossy;
 };
 
 // `depth_m` is the camera's depth image (width x height, row 0 = image row v = 0,
@@ -38,5 +41,14 @@ struct LampTiles {
 LampTiles ComputeLampTiles(const std::vector<float>& depth_m, const PinholeModel& pinhole,
                            const Eigen::Isometry3d& X_WC, const std::vector<Lamp>& lamps,
                            const std::vector<int>& selected, int max_lamps);
+
+// Fills tiles.glossy from the id image (width x height, row 0 = image row v = 0):
+// a tile is glossy if any of its pixels carries an id i with glossy_by_id[i] != 0
+// (ids outside the table count as matte). Why: llvmpipe runs both sides of a
+// per-pixel `if`, so the lighting pass paid a specular pow per lamp on every matte
+// pixel; with a per-tile flag it runs the lamp loop without highlights wherever a
+// tile holds no glossy surface, and the picture stays the same.
+void MarkGlossyTiles(const std::vector<std::uint32_t>& instance_ids, const PinholeModel& pinhole,
+                     const std::vector<std::uint8_t>& glossy_by_id, LampTiles& tiles);
 
 }  // namespace vireloc::render

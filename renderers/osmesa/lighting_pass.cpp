@@ -19,6 +19,9 @@ constexpr int kShadowUnit = 4;
 constexpr int kMaterialTableUnit = 5;
 constexpr int kLampTilesUnit = 6;
 
+// The lamp mask texel has one bit per shader lamp slot.
+constexpr int kLampMaskBits = 32;
+
 // Spots fade from full light at this fraction of the cone half angle to none at it.
 constexpr float kSpotInnerFraction = 0.8f;
 
@@ -65,6 +68,10 @@ Result<LightingPass> LightingPass::Create(const std::vector<Material>& materials
     return Status::Error("options.output_gamma = " + std::to_string(output_gamma) +
                          ": must be finite and > 0");
   }
+  if (max_lamps > kLampMaskBits) {
+    return Status::Error("max_lamps = " + std::to_string(max_lamps) + ": must be <= " +
+                         std::to_string(kLampMaskBits) + " (one bit per lamp in a tile mask)");
+  }
   if (materials.size() > 16384) {
     return Status::Error("materials.size() = " + std::to_string(materials.size()) +
                          ": must be <= 16384 (the material table is one texture row)");
@@ -88,9 +95,9 @@ Result<LightingPass> LightingPass::Create(const std::vector<Material>& materials
   l.shadows = at("u_shadows");
   l.shadow_from_world = at("u_shadow_from_world");
   l.shadow_offset_m = at("u_shadow_offset_m");
-  l.lamp_position_range = at("u_lamp_position_range");
-  l.lamp_axis_cos_outer = at("u_lamp_axis_cos_outer");
-  l.lamp_rgb_cos_inner = at("u_lamp_rgb_cos_inner");
+  l.lamp_position_inv_range2 = at("u_lamp_position_inv_range2");
+  l.lamp_axis_spot_start = at("u_lamp_axis_spot_start");
+  l.lamp_rgb_spot_scale = at("u_lamp_rgb_spot_scale");
   l.exposure_gain = at("u_exposure_gain");
   l.inv_gamma = at("u_inv_gamma");
   l.noise_levels = at("u_noise_levels");
@@ -100,7 +107,6 @@ Result<LightingPass> LightingPass::Create(const std::vector<Material>& materials
   glUniform1i(at("u_albedo"), kGBufferFirstUnit + 0);
   glUniform1i(at("u_normal_material"), kGBufferFirstUnit + 1);
   glUniform1i(at("u_depth_m"), kGBufferFirstUnit + 2);
-  glUniform1i(at("u_instance_ids"), kGBufferFirstUnit + 3);
   glUniform1i(at("u_shadow_map"), kShadowUnit);
   glUniform1i(at("u_materials"), kMaterialTableUnit);
   glUniform1i(at("u_lamp_tiles"), kLampTilesUnit);
@@ -141,7 +147,11 @@ void LightingPass::SetSunUniforms(const SunShadowMap& shadow_map,
 
 void LightingPass::SetLampUniforms(const Lighting& lighting,
                                    const std::vector<int>& lamps) const {
-  std::vector<float> position_range, axis_cos_outer, rgb_cos_inner;
+  // Why per-lamp constants: the shader evaluates every listed lamp at every pixel,
+  // so 1 / range^2 and the spot ramp's start and 1 / width are computed here once
+  // instead of as divisions per pixel. A point lamp gets a ramp that is 1 for every
+  // cosine in [-1, 1] (start -3, scale 1), so the shader needs no per-kind branch.
+  std::vector<float> position_inv_range2, axis_spot_start, rgb_spot_scale;
   for (int index : lamps) {
     const Lamp& lamp = lighting.lamps[index];
     const Eigen::Vector3f axis_W = lamp.direction_W.squaredNorm() > 0.0f
@@ -149,29 +159,42 @@ void LightingPass::SetLampUniforms(const Lighting& lighting,
                                        : Eigen::Vector3f(0.0f, 0.0f, -1.0f);
     const bool spot = lamp.kind == LampKind::kSpot;
     const Eigen::Vector3f rgb = lamp.color_rgb * lamp.intensity;
-    position_range.insert(position_range.end(), {lamp.position_W.x(), lamp.position_W.y(),
-                                                 lamp.position_W.z(), lamp.range_m});
-    axis_cos_outer.insert(axis_cos_outer.end(),
-                          {axis_W.x(), axis_W.y(), axis_W.z(),
-                           spot ? std::cos(lamp.cone_half_angle_rad) : -2.0f});
-    rgb_cos_inner.insert(rgb_cos_inner.end(),
-                         {rgb.x(), rgb.y(), rgb.z(),
-                          std::cos(kSpotInnerFraction * lamp.cone_half_angle_rad)});
+    const float cos_outer = std::cos(lamp.cone_half_angle_rad);
+    const float cos_inner = std::cos(kSpotInnerFraction * lamp.cone_half_angle_rad);
+    const float spot_start = spot ? cos_outer : -3.0f;
+    const float spot_scale = spot ? 1.0f / std::max(cos_inner - cos_outer, 1e-6f) : 1.0f;
+    position_inv_range2.insert(position_inv_range2.end(),
+                               {lamp.position_W.x(), lamp.position_W.y(), lamp.position_W.z(),
+                                1.0f / (lamp.range_m * lamp.range_m)});
+    axis_spot_start.insert(axis_spot_start.end(), {axis_W.x(), axis_W.y(), axis_W.z(), spot_start});
+    rgb_spot_scale.insert(rgb_spot_scale.end(), {rgb.x(), rgb.y(), rgb.z(), spot_scale});
   }
   const auto count = static_cast<GLsizei>(lamps.size());
   if (count > 0) {
-    glUniform4fv(at_.lamp_position_range, count, position_range.data());
-    glUniform4fv(at_.lamp_axis_cos_outer, count, axis_cos_outer.data());
-    glUniform4fv(at_.lamp_rgb_cos_inner, count, rgb_cos_inner.data());
+    glUniform4fv(at_.lamp_position_inv_range2, count, position_inv_range2.data());
+    glUniform4fv(at_.lamp_axis_spot_start, count, axis_spot_start.data());
+    glUniform4fv(at_.lamp_rgb_spot_scale, count, rgb_spot_scale.data());
   }
 }
 
 void LightingPass::UploadLampTiles(const LampTiles& tiles) const {
+  // Why a mask: the shader used to fetch the count and then one texel per listed
+  // lamp; one 32-bit mask per tile (bit k = slot k) is a single fetch per pixel, and
+  // walking its set bits from the lowest visits the same slots in the same order.
+  // The second channel is the tile's glossy flag.
+  static_assert(kLampMaskBits == 32, "one bit per lamp slot in a 32-bit texel");
+  const std::size_t tile_count = static_cast<std::size_t>(tiles.tiles_x) * tiles.tiles_y;
+  std::vector<std::uint32_t> texels(tile_count * 2, 0u);
+  for (std::size_t t = 0; t < tile_count; ++t) {
+    const std::int32_t* entry = &tiles.entries[t * tiles.stride];
+    for (int k = 0; k < entry[0]; ++k) texels[2 * t] |= 1u << entry[1 + k];
+    texels[2 * t + 1] = tiles.glossy.empty() ? 0u : tiles.glossy[t];
+  }
   glActiveTexture(GL_TEXTURE0 + kLampTilesUnit);
   glBindTexture(GL_TEXTURE_2D, lamp_tiles_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_R32I, tiles.tiles_x * tiles.stride, tiles.tiles_y, 0,
-               GL_RED_INTEGER, GL_INT, tiles.entries.data());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32UI, tiles.tiles_x, tiles.tiles_y, 0, GL_RG_INTEGER,
+               GL_UNSIGNED_INT, texels.data());
 }
 
 void LightingPass::Draw(const RenderTargets& targets, const SunShadowMap& shadow_map,

@@ -37,8 +37,7 @@ class LightingPass {
     int intrinsics = -1, R_WC = -1, camera_W = -1, sky_rgb = -1;
     int ambient_rgb = -1, sun_rgb = -1, to_sun_W = -1;
     int shadows = -1, shadow_from_world = -1, shadow_offset_m = -1;
-    int lamp_position_range = -1, lamp_axis_cos_outer = -1,
-        lamp_rgb_cos_inner = -1;
+    int lamp_position_inv_range2 = -1, lamp_axis_spot_start = -1, lamp_rgb_spot_scale = -1;
     int exposure_gain = -1, inv_gamma = -1, noise_levels = -1, seed_key = -1;
   };
   void SetSunUniforms(const SunShadowMap& shadow_map, const Lighting& lighting) const;
@@ -48,7 +47,7 @@ class LightingPass {
   float inv_gamma_ = 1.0f;
   std::uint32_t program_ = 0;
   std::uint32_t material_table_ = 0;
-  std::uint32_t lamp_tiles_ = 0;  // R32I, refilled every frame
+  std::uint32_t lamp_tiles_ = 0;  // RG32UI lamp mask + glossy flag per tile, refilled every frame
   std::uint32_t empty_vertex_array_ = 0;
   Locations at_;
 };

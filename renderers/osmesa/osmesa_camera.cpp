@@ -30,6 +30,8 @@ struct OsmesaCamera::Impl {
   GeometryPass geometry_pass;
   LightingPass lighting_pass;
   IdDepthPass id_depth_pass;
+  // Per instance id: 1 if a mesh with that id has a specular material.
+  std::vector<std::uint8_t> glossy_by_id;
 
   void MakeCurrentOrDie() {
     // Only fails if the driver is broken after Create succeeded: a bug, not input.
@@ -42,6 +44,16 @@ namespace {
 // The context's own framebuffer is never drawn to (everything goes to framebuffer
 // objects), so it is kept tiny.
 constexpr int kDefaultFramebufferSidePx = 16;
+
+std::vector<std::uint8_t> GlossyById(const SceneGeometry& scene) {
+  std::vector<std::uint8_t> glossy_by_id;
+  for (const Mesh& mesh : scene.meshes) {
+    if (!(scene.materials[mesh.material].specular > 0.0f)) continue;
+    if (mesh.instance_id >= glossy_by_id.size()) glossy_by_id.resize(mesh.instance_id + 1, 0);
+    glossy_by_id[mesh.instance_id] = 1;
+  }
+  return glossy_by_id;
+}
 
 }  // namespace
 
@@ -73,7 +85,7 @@ Result<OsmesaCamera> OsmesaCamera::Create(const SceneGeometry& scene, const Pinh
   return OsmesaCamera(std::make_unique<Impl>(
       Impl{pinhole, std::move(*context), std::move(*gpu_scene), std::move(*targets),
            std::move(*shadow_map), std::move(*geometry_pass), std::move(*lighting_pass),
-           std::move(*id_depth_pass)}));
+           std::move(*id_depth_pass), GlossyById(scene)}));
 }
 
 OsmesaCamera::OsmesaCamera(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -98,8 +110,9 @@ CameraFrame OsmesaCamera::Render(const Eigen::Isometry3d& X_WC, const Lighting& 
   // lamps can reach each screen tile.
   CameraFrame frame;
   impl.targets.ReadIdsAndDepth(frame);
-  const LampTiles tiles =
+  LampTiles tiles =
       ComputeLampTiles(frame.depth_m, impl.pinhole, X_WC, lighting.lamps, lamps, kMaxLamps);
+  MarkGlossyTiles(frame.instance_ids, impl.pinhole, impl.glossy_by_id, tiles);
   impl.lighting_pass.Draw(impl.targets, impl.shadow_map, impl.pinhole, X_WC, lighting, lamps,
                           tiles, noise_seed);
   impl.targets.ReadRgb(frame);

@@ -1,6 +1,7 @@
 // A simulated pinhole camera drawn with OpenGL on Mesa's software rasterizer
 // (llvmpipe through OSMesa). It uploads a SceneGeometry once and then renders, per
-// call, ONE geometry pass into a G-buffer whose targets include the exact instance id
+// call, ONE geometry pass (meshes whose bounding box lies outside the view frustum are
+// skipped on the CPU first) into a G-buffer whose targets include the exact instance id
 // (R32UI) and metric z-depth (R32F) of every pixel, followed by one screen pass that
 // lights each pixel once: Phong with ambient, a shadowed directional sun, up to
 // kMaxLamps point/spot lamps with range falloff, emissive materials, textures x
@@ -8,7 +9,8 @@
 // tone curve, seeded read noise, 8-bit rounding). Ids and depth are read back right
 // after the geometry pass; the depth image gives each 16 x 16 px tile the list of
 // lamps that can reach it (lamp_tiles.hpp), so the lighting pass evaluates only
-// those; then RGB is read back.
+// those, and the id image marks the tiles that hold glossy surfaces, so matte tiles
+// skip the specular terms; then RGB is read back.
 //
 // What it leaves to others: loading scenes and assets (sim/world), rig extrinsics
 // and timing (sim/rig), detections from the id image (the detector). No GL or OSMesa

@@ -12,8 +12,19 @@
 #include "renderers/osmesa/offscreen_gl_context.hpp"
 #include "renderers/osmesa/scene_validation.hpp"
 #include "renderers/osmesa/shader_sources.hpp"
+#include "renderers/osmesa/view_frustum.hpp"
 
 namespace vireloc::render {
+
+namespace {
+
+struct MeshRange {
+  GLsizei first_index = 0;
+  GLsizei index_count = 0;
+  Eigen::Vector3f min_W, max_W;
+};
+
+}  // namespace
 
 struct RawRenderBaseline::Impl {
   PinholeModel pinhole;
@@ -21,6 +32,15 @@ struct RawRenderBaseline::Impl {
   GLuint program = 0;
   GLint clip_from_world_location = -1;
   GLsizei index_count = 0;
+  std::vector<MeshRange> meshes;  // only RenderOnceCulled reads these
+
+  void Begin(const Eigen::Isometry3d& X_WC) const {
+    glClearColor(0.5f, 0.7f, 0.9f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glUseProgram(program);
+    const Eigen::Matrix4f clip_from_world = ToFloat(ClipFromWorld(pinhole, X_WC));
+    glUniformMatrix4fv(clip_from_world_location, 1, GL_FALSE, clip_from_world.data());
+  }
 };
 
 Result<RawRenderBaseline> RawRenderBaseline::Create(const SceneGeometry& scene,
@@ -36,10 +56,19 @@ Result<RawRenderBaseline> RawRenderBaseline::Create(const SceneGeometry& scene,
 
   std::vector<float> positions;
   std::vector<std::uint32_t> indices;
+  std::vector<MeshRange> meshes;
   for (const Mesh& mesh : scene.meshes) {
     const auto base = static_cast<std::uint32_t>(positions.size() / 3);
-    for (const Eigen::Vector3f& p : mesh.positions_W) positions.insert(positions.end(), {p.x(), p.y(), p.z()});
+    MeshRange range{static_cast<GLsizei>(indices.size()),
+                    static_cast<GLsizei>(mesh.indices.size()), Eigen::Vector3f::Constant(1e30f),
+                    Eigen::Vector3f::Constant(-1e30f)};
+    for (const Eigen::Vector3f& p : mesh.positions_W) {
+      positions.insert(positions.end(), {p.x(), p.y(), p.z()});
+      range.min_W = range.min_W.cwiseMin(p);
+      range.max_W = range.max_W.cwiseMax(p);
+    }
     for (std::uint32_t i : mesh.indices) indices.push_back(base + i);
+    if (range.index_count > 0) meshes.push_back(range);
   }
   GLuint vertex_array = 0, buffers[2] = {0, 0};
   glGenVertexArrays(1, &vertex_array);
@@ -60,7 +89,8 @@ Result<RawRenderBaseline> RawRenderBaseline::Create(const SceneGeometry& scene,
     return Status::Error("raw baseline setup failed: " + error);
   }
   auto impl = std::make_unique<Impl>(Impl{pinhole, std::move(*context), *program, -1,
-                                          static_cast<GLsizei>(indices.size())});
+                                          static_cast<GLsizei>(indices.size()),
+                                          std::move(meshes)});
   impl->clip_from_world_location = glGetUniformLocation(impl->program, "u_clip_from_world");
   return RawRenderBaseline(std::move(impl));
 }
@@ -72,12 +102,27 @@ RawRenderBaseline::~RawRenderBaseline() = default;
 
 void RawRenderBaseline::RenderOnce(const Eigen::Isometry3d& X_WC) {
   if (!impl_->context.MakeCurrent()) std::abort();  // worked in Create: a driver bug
-  glClearColor(0.5f, 0.7f, 0.9f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glUseProgram(impl_->program);
-  const Eigen::Matrix4f clip_from_world = ToFloat(ClipFromWorld(impl_->pinhole, X_WC));
-  glUniformMatrix4fv(impl_->clip_from_world_location, 1, GL_FALSE, clip_from_world.data());
+  impl_->Begin(X_WC);
   glDrawElements(GL_TRIANGLES, impl_->index_count, GL_UNSIGNED_INT, nullptr);
+  glFinish();
+}
+
+void RawRenderBaseline::RenderOnceCulled(const Eigen::Isometry3d& X_WC) {
+  if (!impl_->context.MakeCurrent()) std::abort();  // worked in Create: a driver bug
+  impl_->Begin(X_WC);
+  const ViewFrustum frustum(impl_->pinhole, X_WC);
+  std::vector<GLsizei> counts;
+  std::vector<const void*> offsets;
+  for (const MeshRange& mesh : impl_->meshes) {
+    if (!frustum.MayIntersectBox(mesh.min_W, mesh.max_W)) continue;
+    counts.push_back(mesh.index_count);
+    offsets.push_back(
+        reinterpret_cast<const void*>(static_cast<std::size_t>(mesh.first_index) * 4));
+  }
+  if (!counts.empty()) {
+    glMultiDrawElements(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(),
+                        static_cast<GLsizei>(counts.size()));
+  }
   glFinish();
 }
 

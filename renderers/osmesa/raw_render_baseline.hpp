@@ -22,6 +22,10 @@ class RawRenderBaseline {
 
   // Clears, draws every triangle from X_WC and waits for the rasterizer (glFinish).
   void RenderOnce(const Eigen::Isometry3d& X_WC);
+  // The same, but first drops every mesh whose bounding box lies outside the view
+  // frustum (the per-mesh culling OsmesaCamera does), in one multi-draw call. The
+  // bench reports both, so the camera's ratio can be read against either ceiling.
+  void RenderOnceCulled(const Eigen::Isometry3d& X_WC);
 
  private:
   struct Impl;

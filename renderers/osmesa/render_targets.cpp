@@ -103,12 +103,24 @@ void RenderTargets::BeginLighting(int first_unit) const {
   }
 }
 
-void RenderTargets::ReadRgb(CameraFrame& frame) const {
-  frame.rgb.resize(static_cast<std::size_t>(width_px_) * height_px_ * 3);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+void RenderTargets::ReadRgb(CameraFrame& frame) {
+  // Why RGBA: it is the renderbuffer's own layout, so Mesa copies rows as they are;
+  // asking for GL_RGB sent every pixel through its generic format converter, which
+  // is slower than dropping the fourth byte here.
+  const std::size_t pixels = static_cast<std::size_t>(width_px_) * height_px_;
+  rgba_.resize(pixels * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, output_framebuffer_);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, width_px_, height_px_, GL_RGB, GL_UNSIGNED_BYTE, frame.rgb.data());
+  glReadPixels(0, 0, width_px_, height_px_, GL_RGBA, GL_UNSIGNED_BYTE, rgba_.data());
+  frame.rgb.resize(pixels * 3);
+  const std::uint8_t* from = rgba_.data();
+  std::uint8_t* to = frame.rgb.data();
+  for (std::size_t i = 0; i < pixels; ++i, from += 4, to += 3) {
+    to[0] = from[0];
+    to[1] = from[1];
+    to[2] = from[2];
+  }
 }
 
 void RenderTargets::ReadIdsAndDepth(CameraFrame& frame) const {

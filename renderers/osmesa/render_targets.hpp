@@ -3,10 +3,12 @@
 // normal + material (RGBA16), with a float depth buffer for the depth test. The
 // output framebuffer holds the final RGB8 the lighting pass writes. The reads copy
 // them straight into a CameraFrame: GL's first row is the image top because the
-// projection flips y, so no per-pixel CPU work is needed.
+// projection flips y, so no row flipping is needed (RGB is read as RGBA, the
+// target's own layout, and the fourth byte dropped).
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "renderers/common/camera_frame.hpp"
 #include "vireloc/status.hpp"
@@ -27,7 +29,7 @@ class RenderTargets {
   // clears frame.rgb; valid as soon as the geometry pass is drawn.
   void ReadIdsAndDepth(CameraFrame& frame) const;
   // Reads the lighting pass's RGB output into frame.rgb (resized as needed).
-  void ReadRgb(CameraFrame& frame) const;
+  void ReadRgb(CameraFrame& frame);
 
  private:
   int width_px_ = 0;
@@ -35,6 +37,7 @@ class RenderTargets {
   std::uint32_t geometry_framebuffer_ = 0;
   std::uint32_t output_framebuffer_ = 0;
   std::uint32_t albedo_ = 0, ids_ = 0, depth_ = 0, normal_material_ = 0;
+  std::vector<std::uint8_t> rgba_;  // ReadRgb's native-format copy, reused every frame
 };
 
 }  // namespace vireloc::render

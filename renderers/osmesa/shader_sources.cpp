@@ -101,14 +101,15 @@ void main() {
 }
 
 std::string LightingFragment(int max_lamps, int lamp_tile_px) {
-  return std::string("#version 330 core\n#define MAX_LAMPS ") + std::to_string(max_lamps) +
+  // findLSB (GL 4.0, ARB_gpu_shader5, which llvmpipe has) walks the lamp mask.
+  return std::string("#version 330 core\n#extension GL_ARB_gpu_shader5 : require\n"
+                     "#define MAX_LAMPS ") + std::to_string(max_lamps) +
          "\n#define LAMP_TILE_PX " + std::to_string(lamp_tile_px) + "\n" + kSensorGlsl + R"(
 layout(location = 0) out vec4 o_rgb;
 
 uniform sampler2D u_albedo;           // rgb sqrt(albedo), a shininess / 255
 uniform sampler2D u_normal_material;  // xyz normal * 0.5 + 0.5, w material code
-uniform sampler2D u_depth_m;
-uniform usampler2D u_instance_ids;
+uniform sampler2D u_depth_m;             // 0 where nothing was drawn
 uniform sampler2D u_materials;        // per material: emissive rgb, specular
 
 uniform vec4 u_intrinsics;  // fx, fy, cx, cy in pixels
@@ -124,12 +125,37 @@ uniform sampler2DShadow u_shadow_map;
 uniform mat4 u_shadow_from_world;  // world -> shadow texture coordinates
 uniform float u_shadow_offset_m;   // normal offset against shadow acne
 
-// Per LAMP_TILE_PX tile (texel x = tile x * (MAX_LAMPS + 1), y = tile y): the number
-// of lamps that can reach the tile, then their slots in increasing order.
-uniform isampler2D u_lamp_tiles;
-uniform vec4 u_lamp_position_range[MAX_LAMPS];  // xyz position_W, w range_m
-uniform vec4 u_lamp_axis_cos_outer[MAX_LAMPS];  // xyz spot axis, w cos(half angle); -2 = point
-uniform vec4 u_lamp_rgb_cos_inner[MAX_LAMPS];   // rgb colour * intensity, w cos(inner angle)
+// Per LAMP_TILE_PX tile (texel = tile): r has bit k set if lamp slot k can reach the
+// tile, g is 1 if the tile may hold a glossy pixel.
+uniform usampler2D u_lamp_tiles;
+uniform vec4 u_lamp_position_inv_range2[MAX_LAMPS];  // xyz position_W, w 1 / range_m^2
+uniform vec4 u_lamp_axis_spot_start[MAX_LAMPS];  // xyz spot axis, w cos(outer angle); -3 = point
+uniform vec4 u_lamp_rgb_spot_scale[MAX_LAMPS];   // rgb colour * intensity, w 1 / ramp width
+
+// Adds lamp slot i's light at p_W. with_highlight is a constant at every call, so
+// the matte variant carries no pow at all.
+void AddLamp(int i, vec3 p_W, vec3 n, vec3 to_eye, float shininess, bool glossy,
+             bool with_highlight, inout vec3 irradiance, inout vec3 highlight) {
+  vec3 to_lamp = u_lamp_position_inv_range2[i].xyz - p_W;
+  float d2 = dot(to_lamp, to_lamp);
+  float r2 = d2 * u_lamp_position_inv_range2[i].w;
+  if (r2 >= 1.0) return;  // exactly no light beyond the range
+  float inv_d = inversesqrt(d2);
+  vec3 l = to_lamp * inv_d;
+  float lamp_cos = dot(n, l);
+  if (lamp_cos <= 0.0) return;
+  float window = 1.0 - r2 * r2;
+  float falloff = window * window * min(inv_d * inv_d, 100.0);  // 1 / max(d2, 0.01)
+  // smoothstep from the outer to the inner cone; 1 for point lamps.
+  float t = clamp((dot(-l, u_lamp_axis_spot_start[i].xyz) - u_lamp_axis_spot_start[i].w) *
+                  u_lamp_rgb_spot_scale[i].w, 0.0, 1.0);
+  falloff *= t * t * (3.0 - 2.0 * t);
+  vec3 e = u_lamp_rgb_spot_scale[i].rgb * falloff;
+  irradiance += e * lamp_cos;
+  if (with_highlight && glossy) {
+    highlight += e * pow(max(dot(n, normalize(l + to_eye)), 0.0), shininess);
+  }
+}
 
 vec3 Shade(ivec2 pixel, float depth_m) {
   // Window row j is image row v = j (the projection flips y), so the pixel is (u, v).
@@ -165,31 +191,28 @@ vec3 Shade(ivec2 pixel, float depth_m) {
                                           shininess));
     }
   }
-  // The loop runs only over the tile's lamps: llvmpipe shades 4 x 4 blocks in lock
-  // step, so a per-pixel `continue` alone saves no work.
-  ivec2 tile = pixel / LAMP_TILE_PX;
-  int tile_base = tile.x * (MAX_LAMPS + 1);
-  int tile_lamps = texelFetch(u_lamp_tiles, ivec2(tile_base, tile.y), 0).r;
-  for (int k = 0; k < tile_lamps; ++k) {
-    int i = texelFetch(u_lamp_tiles, ivec2(tile_base + 1 + k, tile.y), 0).r;
-    vec3 to_lamp = u_lamp_position_range[i].xyz - p_W;
-    float range_m = u_lamp_position_range[i].w;
-    float d2 = dot(to_lamp, to_lamp);
-    if (d2 >= range_m * range_m) continue;  // exactly no light beyond the range
-    vec3 l = to_lamp * inversesqrt(d2);
-    float lamp_cos = dot(n, l);
-    if (lamp_cos <= 0.0) continue;
-    float r2 = d2 / (range_m * range_m);
-    float window = 1.0 - r2 * r2;
-    float falloff = window * window / max(d2, 0.01);
-    float cos_outer = u_lamp_axis_cos_outer[i].w;
-    if (cos_outer > -1.5) {
-      falloff *= smoothstep(cos_outer, u_lamp_rgb_cos_inner[i].w,
-                            dot(-l, u_lamp_axis_cos_outer[i].xyz));
+  // The loops run only over the tile's lamps: llvmpipe shades 4 x 4 blocks in lock
+  // step, and runs both sides of every `if` and one pass of every loop whatever the
+  // pixels decide, so only a loop's trip count saves work. The tile's mask is one
+  // fetch; its set bits are visited lowest first, the slot order. do-while runs
+  // exactly one pass per lamp (a while loop runs one more, to find it is done).
+  // Tiles without glossy pixels take the loop without highlights.
+  uvec2 tile = texelFetch(u_lamp_tiles, pixel / LAMP_TILE_PX, 0).rg;
+  uint lamp_mask = tile.r;
+  if (tile.g != 0u) {
+    if (lamp_mask != 0u) {
+      do {
+        int i = max(findLSB(lamp_mask), 0);
+        lamp_mask &= lamp_mask - 1u;
+        AddLamp(i, p_W, n, to_eye, shininess, glossy, true, irradiance, highlight);
+      } while (lamp_mask != 0u);
     }
-    vec3 e = u_lamp_rgb_cos_inner[i].rgb * falloff;
-    irradiance += e * lamp_cos;
-    if (glossy) highlight += e * pow(max(dot(n, normalize(l + to_eye)), 0.0), shininess);
+  } else if (lamp_mask != 0u) {
+    do {
+      int i = max(findLSB(lamp_mask), 0);
+      lamp_mask &= lamp_mask - 1u;
+      AddLamp(i, p_W, n, to_eye, shininess, glossy, false, irradiance, highlight);
+    } while (lamp_mask != 0u);
   }
   vec3 albedo = albedo_shininess.rgb * albedo_shininess.rgb;
   return albedo * irradiance + emissive_specular.w * highlight + emissive_specular.rgb;
@@ -197,8 +220,10 @@ vec3 Shade(ivec2 pixel, float depth_m) {
 
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
-  bool sky = texelFetch(u_instance_ids, pixel, 0).r == 0u;
-  vec3 radiance = sky ? u_sky_rgb : Shade(pixel, texelFetch(u_depth_m, pixel, 0).r);
+  // Drawn pixels have depth >= near_m > 0 and the target is cleared to 0, so depth
+  // alone tells the sky apart (one fetch fewer than reading the id too).
+  float depth_m = texelFetch(u_depth_m, pixel, 0).r;
+  vec3 radiance = depth_m > 0.0 ? Shade(pixel, depth_m) : u_sky_rgb;
   o_rgb = vec4(SensorEncode(radiance, uvec2(pixel)), 1.0);
 }
 )";

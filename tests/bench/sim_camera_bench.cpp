@@ -189,6 +189,11 @@ int main() {
   const double raw_cpu_ms = (ProcessCpuMs() - cpu_start_ms) / kRepeats;
   frame = 0;
   cpu_start_ms = ProcessCpuMs();
+  const double raw_culled_ms =
+      MedianMs(kRepeats, [&] { raw->RenderOnceCulled(View(frame++ % kViews)); });
+  const double raw_culled_cpu_ms = (ProcessCpuMs() - cpu_start_ms) / kRepeats;
+  frame = 0;
+  cpu_start_ms = ProcessCpuMs();
   const double camera_ms = MedianMs(kRepeats, [&] {
     const CameraFrame f = camera->Render(View(frame % kViews), lighting, frame);
     ++frame;
@@ -213,6 +218,11 @@ int main() {
                 timing(camera_ms, camera_cpu_ms));
   PrintJson("osmesa_raw_fps", 1000.0 / raw_ms, extra + timing(raw_ms, raw_cpu_ms));
   PrintJson("camera_to_raw_ratio", raw_ms / camera_ms, "\"acceptance\": \">= 0.7\"");
+  // The camera culls meshes outside its view frustum; this is the bare loop given the
+  // same culling, so the reader sees the camera against both ceilings.
+  PrintJson("osmesa_raw_culled_fps", 1000.0 / raw_culled_ms,
+            extra + timing(raw_culled_ms, raw_culled_cpu_ms));
+  PrintJson("camera_to_raw_culled_ratio", raw_culled_ms / camera_ms, "\"informative\": true");
   // Ids + depth alone is the geometry pass without albedo and normals: the part of
   // camera_fps's CPU time that is not lighting, RGB G-buffer or RGB readback.
   PrintJson("camera_ids_depth_fps", 1000.0 / ids_ms, extra + timing(ids_ms, ids_cpu_ms));

@@ -1,6 +1,7 @@
 // Per-tile lamp lists: every lamp that reaches a drawn pixel is in that pixel's
 // tile list (so culling changes no pixel), lists are in slot order, sky tiles are
-// empty, and lamps far from a tile's points are dropped from it.
+// empty, and lamps far from a tile's points are dropped from it; a tile is marked
+// glossy exactly when one of its pixels carries a glossy id.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -110,6 +111,29 @@ TEST_CASE("lamp tiles use the camera pose", "[osmesa]") {
   for (int t = 0; t < moved.tiles_x * moved.tiles_y; ++t) {
     CHECK(moved.entries[static_cast<std::size_t>(t) * moved.stride] == 0);
   }
+}
+
+TEST_CASE("a tile is glossy exactly when one of its pixels has a glossy id", "[osmesa]") {
+  PinholeModel pinhole;
+  pinhole.width_px = 40;  // 3 x 2 tiles, the last column and row partly outside
+  pinhole.height_px = 20;
+  pinhole.cx_px = 19.5;
+  pinhole.cy_px = 9.5;
+  const std::vector<float> depth_m(40 * 20, 3.0f);
+  LampTiles tiles = ComputeLampTiles(depth_m, pinhole, Eigen::Isometry3d::Identity(), {}, {}, 4);
+  REQUIRE(tiles.tiles_x == 3);
+  REQUIRE(tiles.tiles_y == 2);
+  std::vector<std::uint32_t> ids(40 * 20, 1);  // id 1: matte
+  ids[5 * 40 + 20] = 2;                          // tile (1, 0): glossy id 2
+  ids[19 * 40 + 39] = 2;                         // tile (2, 1), its last pixel
+  ids[17 * 40 + 3] = 9;                          // tile (0, 1): id beyond the table
+  const std::vector<std::uint8_t> glossy_by_id = {0, 0, 1};
+  MarkGlossyTiles(ids, pinhole, glossy_by_id, tiles);
+  REQUIRE(tiles.glossy.size() == 6u);
+  CHECK(tiles.glossy == std::vector<std::uint8_t>{0, 1, 0, 0, 0, 1});
+  // All matte: nothing marked.
+  MarkGlossyTiles(std::vector<std::uint32_t>(40 * 20, 1), pinhole, glossy_by_id, tiles);
+  CHECK(tiles.glossy == std::vector<std::uint8_t>(6, 0));
 }
 
 }  // namespace
