@@ -1,16 +1,23 @@
 # Kidnap test: the robot is put down at random free spots with random headings.
 # The LiDAR localizer seeded the way a robot without the add-on would be (last
 # known pose, then the map origin) against the same localizer seeded by the add-on.
+# The robot may be put down anywhere, facing anywhere, so mapping tours every aisle of
+# the office (central, both desk aisles, both wall lanes, the east area and the gap
+# between the desk blocks), most of them in both x directions plus north-south legs:
+# the first version mapped only the central 15 x 4 m strip, and kidnaps outside it had
+# no keyframe near them. top_k 10: with keyframes all over the office the repeated
+# ceiling lamps and desks put look-alike places at the top of the ranking more often,
+# and the LiDAR check is what tells them apart (cheap next to a failed attempt).
 name: office_kidnap
 scene: ../scenes/office.yaml
 rig: rigs/forward_upward.yaml
 seed: 3
 features: both
-top_k: 5
+top_k: 10
 primary_localizer: {type: 2d, search_window_m: 5, search_window_deg: 30, min_score: 0.55}
 mapping:
-  path: [[-10, 0], [5, 0], [5, 2], [-10, 2], [-10, -2], [5, -2]]
-  speed_mps: 0.5
+  path: {planner: keypoints, keypoints_file: paths/office_kidnap_keypoints.json, inflation_m: 0.4}
+  speed_mps: 1.0
   frame_rate_hz: 3  # objects need >= 10 observations each to be reconstructed
   lighting: day
 relocalization:
