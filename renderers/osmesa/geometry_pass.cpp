@@ -43,7 +43,11 @@ void GeometryPass::Draw(const GpuScene& scene, const PinholeModel& pinhole,
   glActiveTexture(GL_TEXTURE0 + kMaterialTextureUnit);
   scene.Bind();
   const ViewFrustum frustum(pinhole, X_WC);
+  GpuScene::VisibleRanges ranges;
   for (const GpuBatch& batch : scene.batches()) {
+    // Batches with nothing in view cost no uniform or texture changes either.
+    scene.CollectVisible(batch, frustum, ranges);
+    if (ranges.empty()) continue;
     const Material& material = scene.materials()[batch.material];
     glUniform3f(diffuse_rgb_, material.diffuse_rgb.x(), material.diffuse_rgb.y(),
                 material.diffuse_rgb.z());
@@ -51,7 +55,7 @@ void GeometryPass::Draw(const GpuScene& scene, const PinholeModel& pinhole,
     if (batch.texture != 0) glBindTexture(GL_TEXTURE_2D, batch.texture);
     glUniform1f(material_code_, static_cast<float>(batch.material) / 65535.0f);
     glUniform1f(shininess_code_, std::clamp(material.shininess, 1.0f, 255.0f) / 255.0f);
-    scene.DrawVisible(batch, frustum);
+    scene.DrawRanges(ranges);
   }
 }
 

@@ -164,14 +164,16 @@ void GpuScene::Draw(const GpuBatch& batch) const {
                  reinterpret_cast<const void*>(batch.first_index * sizeof(std::uint32_t)));
 }
 
-void GpuScene::DrawVisible(const GpuBatch& batch, const ViewFrustum& frustum) const {
-  std::vector<GLsizei> counts;
-  std::vector<const void*> offsets;
+void GpuScene::CollectVisible(const GpuBatch& batch, const ViewFrustum& frustum,
+                              VisibleRanges& ranges) const {
+  static_assert(sizeof(GLsizei) == sizeof(int));
+  ranges.counts.clear();
+  ranges.offsets.clear();
   std::size_t run_first = 0, run_end = 0;  // the current run of adjacent visible meshes
   const auto flush = [&] {
     if (run_end == run_first) return;
-    counts.push_back(static_cast<GLsizei>(run_end - run_first));
-    offsets.push_back(reinterpret_cast<const void*>(run_first * sizeof(std::uint32_t)));
+    ranges.counts.push_back(static_cast<int>(run_end - run_first));
+    ranges.offsets.push_back(reinterpret_cast<const void*>(run_first * sizeof(std::uint32_t)));
   };
   for (const GpuMeshRange& mesh : batch.meshes) {
     if (!frustum.MayIntersectBox(mesh.min_W, mesh.max_W)) continue;
@@ -182,9 +184,18 @@ void GpuScene::DrawVisible(const GpuBatch& batch, const ViewFrustum& frustum) co
     run_end = mesh.first_index + mesh.index_count;
   }
   flush();
-  if (counts.empty()) return;
-  glMultiDrawElements(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(),
-                      static_cast<GLsizei>(counts.size()));
+}
+
+void GpuScene::DrawRanges(const VisibleRanges& ranges) const {
+  if (ranges.empty()) return;
+  glMultiDrawElements(GL_TRIANGLES, ranges.counts.data(), GL_UNSIGNED_INT,
+                      ranges.offsets.data(), static_cast<GLsizei>(ranges.counts.size()));
+}
+
+void GpuScene::DrawVisible(const GpuBatch& batch, const ViewFrustum& frustum) const {
+  VisibleRanges ranges;
+  CollectVisible(batch, frustum, ranges);
+  DrawRanges(ranges);
 }
 
 }  // namespace vireloc::render

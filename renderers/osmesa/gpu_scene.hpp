@@ -42,9 +42,18 @@ class GpuScene {
   void Bind() const;
   // Issues the draw call of one batch (textures and uniforms are the caller's).
   void Draw(const GpuBatch& batch) const;
-  // Draws only the batch's meshes whose boxes `frustum` may see, in their usual
-  // order (so depth ties resolve as in Draw), with one multi-draw call; adjacent
-  // visible meshes are merged into one range. The picture equals Draw's.
+  // The index ranges of the batch's meshes whose boxes `frustum` may see, in their
+  // usual order (so depth ties resolve as in Draw), adjacent meshes merged.
+  struct VisibleRanges {
+    std::vector<int> counts;            // GLsizei
+    std::vector<const void*> offsets;   // byte offsets into the index buffer
+    bool empty() const { return counts.empty(); }
+  };
+  void CollectVisible(const GpuBatch& batch, const ViewFrustum& frustum,
+                      VisibleRanges& ranges) const;
+  // One multi-draw call over `ranges` (nothing if empty).
+  void DrawRanges(const VisibleRanges& ranges) const;
+  // CollectVisible then DrawRanges: the picture equals Draw's.
   void DrawVisible(const GpuBatch& batch, const ViewFrustum& frustum) const;
 
   const std::vector<GpuBatch>& batches() const { return batches_; }
