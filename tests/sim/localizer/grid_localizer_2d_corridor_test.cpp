@@ -6,6 +6,8 @@
 #include <catch2/catch.hpp>
 
 #include "sim/localizer/grid_localizer_2d.hpp"
+#include "sim/localizer/planar_scan_points.hpp"
+#include "sim/localizer/probability_grid_2d.hpp"
 #include "sim/localizer/test_layout_2d.hpp"
 
 namespace vireloc::sim {
@@ -121,6 +123,43 @@ TEST_CASE("corridor: without the prior the same scans alias", "[grid_localizer_2
     if (AlongAxisErrorM(result->X_WB, cases[i].X_WB_true) > kPillarPeriodM - 0.5) ++aliased;
   }
   CHECK(aliased >= 1);
+}
+
+TEST_CASE("corridor: the prior keeps branch-and-bound exact", "[grid_localizer_2d]") {
+  // The pruned search must find the same prior-weighted maximum as scoring every
+  // leaf (a one-level pyramid): the block bounds times the block's best prior factor
+  // stay upper bounds. A strong prior makes the factor matter within a small window.
+  auto lidar = CorridorLidar();
+  const GridMap map = CorridorMap(*lidar);
+  const GridLocalizerOptions2D defaults;
+  const ProbabilityGrid2D grid(map, defaults.floor_probability, defaults.ceiling_probability,
+                               defaults.unknown_probability);
+  const MaxGridPyramid2D pyramid(grid, 6);
+  const MaxGridPyramid2D leaves_only(grid, 1);
+  BranchAndBoundOptions2D options;
+  options.linear_window_m = 1.5;
+  options.angular_window_rad = 0.1;
+  options.translation_delta_cost_weight = 0.5;
+  options.rotation_delta_cost_weight = 5.0;
+  const std::vector<CorridorCase> cases = CorridorCases();
+  for (std::size_t i = 0; i < 3; ++i) {
+    const LidarPoints scan =
+        testing::ScanAt(*lidar, testing::TestLidar(0.01, 0.0), cases[i].X_WB_true, 70 + i);
+    const std::vector<Eigen::Vector2d> points_B = PlanarPointsInBase(scan, 30.0, 0.15);
+    const Pose& guess = cases[i].guess_X_WB;
+    const GridPose2D guess_GB{guess.translation().x() - map.origin_x_m(),
+                              guess.translation().y() - map.origin_y_m(), YawOf(guess)};
+    const auto pruned =
+        MatchBranchAndBound2D(pyramid, map.resolution_m(), points_B, guess_GB, options);
+    const auto exhaustive =
+        MatchBranchAndBound2D(leaves_only, map.resolution_m(), points_B, guess_GB, options);
+    INFO("case " << i);
+    REQUIRE(exhaustive.found);
+    REQUIRE(pruned.found);
+    CHECK(pruned.prior_score == Approx(exhaustive.prior_score).epsilon(1e-6));
+    CHECK(pruned.prior_score < pruned.score);  // the prior did cost something
+    CHECK(pruned.candidates_scored < exhaustive.candidates_scored / 10);
+  }
 }
 
 TEST_CASE("negative prior weights are rejected with the field name", "[grid_localizer_2d]") {
