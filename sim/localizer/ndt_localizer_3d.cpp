@@ -54,6 +54,22 @@ std::vector<Eigen::Vector3d> ThinnedPointsInBase(const LidarPoints& scan, double
   return points_B;
 }
 
+// One point per voxel of `voxel_m` (the first seen), for the coarse pyramid levels:
+// a 6 m voxel's Gaussian gains nothing from a scan point every 0.3 m, and the fit
+// costs time per point.
+std::vector<Eigen::Vector3d> Thinned(const std::vector<Eigen::Vector3d>& points_B, double voxel_m) {
+  std::vector<Eigen::Vector3d> thinned;
+  std::unordered_set<std::uint64_t> seen;
+  const auto key = [&](double v) {
+    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / voxel_m)) + (1 << 20)) &
+           ((1u << 21) - 1);
+  };
+  for (const Eigen::Vector3d& p_B : points_B) {
+    if (seen.insert((key(p_B.x()) << 42) | (key(p_B.y()) << 21) | key(p_B.z())).second) thinned.push_back(p_B);
+  }
+  return thinned;
+}
+
 // One Ceres fit with the voxel associations of the current pose.
 void RegisterOnce(const NdtMap3D& map, const std::vector<Eigen::Vector3d>& points_B,
                   double rotation[3], double translation[3]) {
@@ -177,6 +193,13 @@ Result<PrimaryLocalization> NdtLocalizer3D::Localize(const std::vector<Pose>& gu
                     std::to_string(options.min_structure_points) + " to verify a pose";
     return result;
   }
+  // Per pyramid level: the scan at a quarter of the level's voxel size (never finer
+  // than scan_voxel_size_m).
+  std::vector<std::vector<Eigen::Vector3d>> level_points_B;
+  for (const NdtMap3D& map : impl_->maps) {
+    const double voxel_m = map.voxel_size_m() / 4.0;
+    level_points_B.push_back(voxel_m > options.scan_voxel_size_m ? Thinned(points_B, voxel_m) : points_B);
+  }
   for (std::size_t i = 0; i < guesses_X_WB.size(); ++i) {
     ++result.guesses_tried;
     const Pose& guess = guesses_X_WB[i];
@@ -185,10 +208,10 @@ Result<PrimaryLocalization> NdtLocalizer3D::Localize(const std::vector<Pose>& gu
     double rotation[3] = {r.x(), r.y(), r.z()};
     double translation[3] = {guess.translation().x(), guess.translation().y(),
                              guess.translation().z()};
-    for (const NdtMap3D& map : impl_->maps) {
+    for (std::size_t level = 0; level < impl_->maps.size(); ++level) {
       for (int k = 0; k < options.iterations_per_level; ++k) {
         const Pose before = ToPose(rotation, translation);
-        RegisterOnce(map, points_B, rotation, translation);
+        RegisterOnce(impl_->maps[level], level_points_B[level], rotation, translation);
         // Converged at this level: the associations will not change, more rounds
         // only cost time.
         const Pose after = ToPose(rotation, translation);

@@ -93,6 +93,7 @@ int main() {
     for (double distance_m : {1.0, 2.0, 3.0, 4.0, 6.0}) {
       std::fprintf(stderr, "pyramid %s, seeds %.0f m off\n", Pyramid(sizes).c_str(), distance_m);
       int converged = 0, wrong = 0;
+      double worst_wrong_m = 0.0;  // position error of the worst wrongly accepted pose
       std::vector<double> samples;
       for (std::size_t i = 0; i < truths.size(); ++i) {
         const double direction = angle(random);
@@ -106,13 +107,17 @@ int main() {
         const bool close = (result->X_WB.translation() - truths[i].translation()).norm() <= 0.10 &&
                            AngleBetween(result->X_WB, truths[i]) <= 2.0 * kDeg;
         (close ? converged : wrong) += 1;
+        if (!close) {
+          worst_wrong_m = std::max(worst_wrong_m, (result->X_WB.translation() - truths[i].translation()).norm());
+        }
       }
       std::sort(samples.begin(), samples.end());
       const double n = static_cast<double>(truths.size());
       bench::PrintJson("ndt_park_registration_ms", samples[samples.size() / 2],
                        pyramid + ", \"seed_distance_m\": " + std::to_string(distance_m) +
                            ", \"converged_share\": " + std::to_string(converged / n) +
-                           ", \"wrong_accept_share\": " + std::to_string(wrong / n));
+                           ", \"wrong_accept_share\": " + std::to_string(wrong / n) +
+                           ", \"wrong_accept_max_error_m\": " + std::to_string(worst_wrong_m));
     }
     // The wrong side: seeded at the mirror image along the road (x -> -x).
     int refused = 0;
