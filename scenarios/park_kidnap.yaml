@@ -1,12 +1,13 @@
 # Outdoor park, kidnap: the robot maps the main road in both directions, then is put
-# at random free spots (random headings) anywhere in the park. Points seed the 3D
+# at random free spots (random headings) anywhere in the park. Points and objects
+# (cars, trucks, trees; a detector that reaches 20 m before misses grow) seed the 3D
 # NDT localizer; the baseline seeds it like a robot without the add-on (last known
 # pose, then the map origin).
 name: park_kidnap
 scene: ../scenes/park.yaml
 rig: rigs/outdoor.yaml
 seed: 3
-features: points
+features: both
 top_k: 3
 primary_localizer:
   type: 3d
@@ -18,6 +19,7 @@ mapping:
   speed_mps: 1.5
   frame_rate_hz: 1
   lighting: day
+detector: {miss_start_distance_m: 20, miss_per_m: 0.02}
 relocalization:
   kidnap: {count: 12, clearance_m: 1.0}
   lighting: day

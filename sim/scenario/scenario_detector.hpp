@@ -17,6 +17,8 @@ inline Result<SimulatedDetector> MakeScenarioDetector(const DetectorNoiseSpec& n
   options.base_miss_rate = noise.miss_rate;
   options.false_positives_per_frame = noise.false_positive_rate;
   options.min_visible_px = noise.min_visible_px;
+  options.miss_start_distance_m = noise.miss_start_distance_m;
+  options.miss_per_m = noise.miss_per_m;
   return SimulatedDetector::Create(options, world);
 }
 

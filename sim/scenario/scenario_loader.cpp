@@ -276,6 +276,11 @@ DetectorNoiseSpec ReadDetector(StrictMap& root) {
   map.OptionalNumber("min_visible_px", &detector.min_visible_px);
   map.Check(detector.min_visible_px >= 0.0 && detector.min_visible_px <= 1e6, "min_visible_px",
             "must be in [0, 1000000]");
+  map.OptionalNumber("miss_start_distance_m", &detector.miss_start_distance_m);
+  map.Check(detector.miss_start_distance_m >= 0.0 && detector.miss_start_distance_m <= 500.0,
+            "miss_start_distance_m", "must be in [0, 500]");
+  map.OptionalNumber("miss_per_m", &detector.miss_per_m);
+  map.Check(detector.miss_per_m >= 0.0 && detector.miss_per_m <= 1.0, "miss_per_m", "must be in [0, 1]");
   map.RejectUnknownKeys();
   return detector;
 }

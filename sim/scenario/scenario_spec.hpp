@@ -90,6 +90,10 @@ struct DetectorNoiseSpec {
   double miss_rate = 0.03;           // misses of a clear, close, unoccluded object
   double false_positive_rate = 0.05; // expected spurious boxes per frame
   double min_visible_px = 120.0;     // objects with fewer visible pixels are never found
+  // Misses grow with depth beyond miss_start_distance_m by miss_per_m per metre: the
+  // defaults suit a room; outdoors (cars at 20-40 m) a detector reaches farther.
+  double miss_start_distance_m = 6.0;
+  double miss_per_m = 0.08;
 };
 
 // One regression threshold: `metric comparator limit`, metric a name from

@@ -105,3 +105,23 @@ TEST_CASE("bad 3d primary localizer options name file, key and value", "[scenari
 }
 
 }  // namespace vireloc::sim
+
+namespace vireloc::sim {
+
+TEST_CASE("outdoor detector reach: miss_start_distance_m and miss_per_m", "[scenario][loader]") {
+  const ScratchDir dir;
+  const std::string file = dir.file("park.yaml");
+  auto spec = ParseScenario(kPark, file, {{"detector", "{miss_start_distance_m: 20, miss_per_m: 0.02}"}});
+  REQUIRE(spec.ok());
+  CHECK(spec->detector.miss_start_distance_m == 20.0);
+  CHECK(spec->detector.miss_per_m == 0.02);
+  auto defaults = ParseScenario(kPark, file);
+  REQUIRE(defaults.ok());
+  CHECK(defaults->detector.miss_start_distance_m == 6.0);
+  CHECK(defaults->detector.miss_per_m == 0.08);
+  auto bad = ParseScenario(kPark, file, {{"detector.miss_per_m", "-0.1"}});
+  REQUIRE_FALSE(bad.ok());
+  CHECK_THAT(bad.message(), Catch::Contains("detector.miss_per_m = -0.1: must be in [0, 1]"));
+}
+
+}  // namespace vireloc::sim
