@@ -1,6 +1,7 @@
 // The 3D path end to end: `vireloc run scenarios/fast/park_points_fast.yaml` maps the
 // park with the 32-beam LiDAR, saves lidar_map.pcd, relocalizes with NDT from it and
-// reports; and the 3d-specific bad input exits 2 naming file and key.
+// reports, twice with the same result; and the 3d-specific bad input exits 2 naming
+// file and key.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -97,6 +98,16 @@ TEST_CASE("vireloc run: park with the 3D LiDAR and NDT", "[scenario][run][ndt]")
   const std::string report = ReadText(out / "report.html");
   CHECK_THAT(report, Catch::Contains("<svg"));
   CHECK_THAT(report, Catch::Contains("LiDAR map:"));
+
+  // Same seed, same summary (timing aside) and the same saved cloud, byte for byte.
+  const CliResult again = RunCli({"run", kScenario, "--out", (dir / "again").string()}, dir / "log_again");
+  REQUIRE(again.exit_code == run.exit_code);
+  auto summary_again = nlohmann::json::parse(ReadText(dir / "again" / "summary.json"));
+  auto summary_first = summary;
+  summary_first.erase(kTimingKey);
+  summary_again.erase(kTimingKey);
+  CHECK(summary_first.dump() == summary_again.dump());
+  CHECK(ReadText(out / kPointCloudMapFile) == ReadText(dir / "again" / kPointCloudMapFile));
 }
 
 TEST_CASE("vireloc run: a 3d scenario with a planner path or without a 3D LiDAR exits 2", "[scenario][run][ndt]") {
