@@ -1,9 +1,9 @@
 # Kidnap test: the robot is put down at random free spots with random headings.
 # The LiDAR localizer seeded the way a robot without the add-on would be (last
 # known pose, then the map origin) against the same localizer seeded by the add-on.
-# The robot may be put down anywhere, facing anywhere, so mapping tours every aisle of
-# the office (central, both desk aisles, both wall lanes, the east area and the gap
-# between the desk blocks), most of them in both x directions plus north-south legs:
+# The robot may be put down anywhere, facing anywhere, so mapping tours the office's
+# aisles (central, both desk aisles, both wall lanes, the east area and the gap
+# between the desk blocks), in alternating x directions plus north-south legs:
 # the first version mapped only the central 15 x 4 m strip, and kidnaps outside it had
 # no keyframe near them. top_k 10: with keyframes all over the office the repeated
 # ceiling lamps and desks put look-alike places at the top of the ranking more often,
@@ -16,7 +16,14 @@ features: both
 top_k: 10
 primary_localizer: {type: 2d, search_window_m: 5, search_window_deg: 30, min_score: 0.55}
 mapping:
-  path: {planner: keypoints, keypoints_file: paths/office_kidnap_keypoints.json, inflation_m: 0.4}
+  # Waypoints from `vireloc plan <this run's lidar_map.yaml> --mode keypoints
+  # --robot-radius 0.4` through the aisles' key points, simplified (0.08 m): fixed
+  # waypoints, because OMPL on the coarser survey grid fails the narrow north lane
+  # for some seeds.
+  path: [[-10.5, 0], [5, 0], [6.12, -2], [6.43, -3.08], [6, -5.25], [-11, -5.25],
+         [-11.22, -7.14], [-11.06, -7.8], [-10.5, -8.5], [10.5, -8.5], [8, -5.5], [8, 3.2],
+         [6.66, 3.76], [6, 5.25], [-11, 5.25], [-11.41, 6.69], [-11, 8.6], [-1.2, 8.6],
+         [-1.2, -8.5]]
   speed_mps: 1.0
   frame_rate_hz: 3  # objects need >= 10 observations each to be reconstructed
   lighting: day
