@@ -71,6 +71,15 @@ nlohmann::json SummaryJson(const RunResult& result) {
                                             {"map_objects", r.map_objects},
                                             {"ghosts", r.ghosts},
                                             {"center_error_m_p50", Number(r.center_error_m_p50)}};
+    nlohmann::json entries = nlohmann::json::array();
+    for (const ReconstructionMetrics::Entry& e : r.entries) {
+      entries.push_back({{"name", e.name},
+                         {"label", e.label},
+                         {"detected_frames", e.detected_frames},
+                         {"map_object", e.map_object_id},
+                         {"center_error_m", Number(e.center_error_m)}});
+    }
+    summary["objects"]["reconstruction"]["objects"] = std::move(entries);
   }
   if (m.baseline_success_rate) {
     summary["baseline"] = {{"seeded_from", result.baseline_seeding},

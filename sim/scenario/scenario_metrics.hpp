@@ -84,6 +84,13 @@ struct ReconstructionMetrics {
   int ghosts = 0;       // map objects near no true object of their label
   double within_share = 0;
   double center_error_m_p50 = kMissing;  // over eligible objects (unmatched: missing)
+  struct Entry {
+    std::string name, label;  // the scene's object
+    int detected_frames = 0;
+    int map_object_id = -1;          // -1: no map object matched
+    double center_error_m = kMissing;
+  };
+  std::vector<Entry> entries;  // one per eligible object, by instance id
 };
 
 // Everything summary.json holds except timing and identification.

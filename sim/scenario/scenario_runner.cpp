@@ -83,7 +83,7 @@ Status SaveMaps(const std::string& out_dir, MappingOutput* mapping) {
   return SaveGridMap(mapping->grid, (fs::path(out_dir) / kGridMapFile).string());
 }
 
-ReconstructionMetrics ReconstructionSummary(const ObjectReconstructionStats& stats) {
+ReconstructionMetrics ReconstructionSummary(const World& world, const ObjectReconstructionStats& stats) {
   ReconstructionMetrics metrics;
   metrics.eligible = stats.eligible;
   metrics.within = stats.within;
@@ -92,7 +92,10 @@ ReconstructionMetrics ReconstructionSummary(const ObjectReconstructionStats& sta
   metrics.within_share = stats.within_share();
   std::vector<double> errors;
   for (const ObjectReconstructionEntry& entry : stats.entries) {
-    errors.push_back(entry.center_error_m >= 0 ? entry.center_error_m : kMissing);
+    const double error_m = entry.center_error_m >= 0 ? entry.center_error_m : kMissing;
+    errors.push_back(error_m);
+    metrics.entries.push_back({world.objects()[entry.instance_id - 1].name, entry.label, entry.detected_frames,
+                               entry.map_object_id, error_m});
   }
   metrics.center_error_m_p50 = Percentile(errors, 0.5);
   return metrics;
@@ -110,7 +113,7 @@ RunResult Evaluate(const ScenarioSpec& spec, const World& world, const MappingOu
   result.metrics = ComputeMetrics(result.attempts, spec.features);
   if (spec.features != FeatureMode::kPoints) {
     result.metrics.object_reconstruction = ReconstructionSummary(
-        EvaluateObjectReconstruction(world, mapping.detected_frames, mapping.object_map));
+        world, EvaluateObjectReconstruction(world, mapping.detected_frames, mapping.object_map));
   }
   result.thresholds = EvaluateThresholds(result.metrics, spec.thresholds);
   result.mapping.frames = static_cast<int>(mapping.states.size());

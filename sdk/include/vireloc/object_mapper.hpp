@@ -21,7 +21,8 @@ namespace vireloc {
 
 struct ObjectMapperOptions {
   double min_confidence = 0.3;         // weaker detections are ignored
-  double min_association_iou = 0.1;    // below this a detection starts a new track
+  double min_association_iou = 0.1;    // with a projected ellipsoid; below: a new track
+  double min_track_iou = 0.1;          // with a track's last box (see object_association.hpp)
   int max_missed_frames = 10;          // last-box association only within this many frames
   int min_init_observations = 10;      // before a track is triangulated
   double min_view_span_deg = 10.0;     // spread of viewing directions at the object
@@ -33,6 +34,9 @@ struct ObjectMapperOptions {
   int min_map_observations = 10;       // objects with fewer stay out of BuildMap()
   double merge_center_ratio = 0.5;     // same-label objects closer than this x the
                                        // larger mean semi-axis are merged into one
+  double min_join_iou = 0.5;           // two tracks are one object when an ellipsoid
+                                       // fitted to both explains each track's boxes
+                                       // at this mean IoU (see object_mapper.cpp)
 };
 
 // Range checks; the message names the field, the value and the rule.

@@ -48,6 +48,21 @@ struct BoxBoundsResidual {
   double target[4];
 };
 
+// Pulls the log semi-axes towards their starting values, weakly: data wins wherever
+// the boxes constrain an axis.
+struct AxisPriorResidual {
+  AxisPriorResidual(const double* start_log_axes, double weight) : weight(weight) {
+    for (int k = 0; k < 3; ++k) start[k] = start_log_axes[k];
+  }
+  template <typename T>
+  bool operator()(const T* log_axes, T* residuals) const {
+    for (int k = 0; k < 3; ++k) residuals[k] = T(weight) * (log_axes[k] - T(start[k]));
+    return true;
+  }
+  double start[3];
+  double weight;
+};
+
 Eigen::Matrix<double, 3, 4> ProjectionOf(const ObjectObservation& v) {
   const Pose X_CW = v.X_WC.inverse();
   return ProjectionMatrix(v.intrinsics.fx_px, v.intrinsics.fy_px, v.intrinsics.cx_px,
@@ -83,6 +98,15 @@ Result<Ellipsoid> RefineEllipsoid(const Ellipsoid& initial,
                              log_axes);
     ++used;
     edges += mask.count();
+  }
+  if (options.axis_prior_px > 0) {
+    double prior_log_axes[3];
+    for (int k = 0; k < 3; ++k) {
+      prior_log_axes[k] = options.prior_radius_m > 0 ? std::log(options.prior_radius_m) : log_axes[k];
+    }
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<AxisPriorResidual, 3, 3>(
+                                 new AxisPriorResidual(prior_log_axes, options.axis_prior_px)),
+                             nullptr, log_axes);
   }
   if (used < 3) {
     return Status::Error("ellipsoid refine: " + std::to_string(used) +

@@ -25,6 +25,13 @@ struct EllipsoidRefineOptions {
   double huber_px = 4.0;          // residuals above this count linearly
   int max_iterations = 40;
   double max_axis_m = 20.0;       // an ellipsoid growing beyond this is rejected
+  // Weight (px per unit of log-axis change) of a weak pull of each semi-axis towards
+  // the starting size. Views from one side leave the depth extent unobserved, and
+  // without this the solver flattens that axis to zero, dragging the centre with it.
+  double axis_prior_px = 2.0;
+  // The size the prior pulls towards (e.g. the first sphere's radius, so refits do
+  // not ratchet an axis down); 0 = the starting ellipsoid's own axes.
+  double prior_radius_m = 0.0;
 };
 
 struct EllipsoidRefineSummary {

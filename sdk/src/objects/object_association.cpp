@@ -8,7 +8,7 @@ namespace vireloc::internal {
 
 std::vector<int> AssociateDetections(const std::vector<Detection>& detections,
                                      const std::vector<AssociationCandidate>& candidates,
-                                     double min_iou) {
+                                     double min_last_box_iou, double min_projected_iou) {
   constexpr double kForbidden = 1e9;
   Eigen::MatrixXd cost = Eigen::MatrixXd::Constant(
       static_cast<Eigen::Index>(detections.size()), static_cast<Eigen::Index>(candidates.size()),
@@ -18,9 +18,15 @@ std::vector<int> AssociateDetections(const std::vector<Detection>& detections,
       const AssociationCandidate& c = candidates[j];
       if (c.label != detections[i].label) continue;
       double iou = 0.0;
-      if (c.last_box) iou = std::max(iou, IoU(*c.last_box, detections[i].box));
-      if (c.projected_box) iou = std::max(iou, IoU(*c.projected_box, detections[i].box));
-      if (iou >= min_iou) cost(i, j) = 1.0 - iou;
+      if (c.last_box) {
+        const double last = IoU(*c.last_box, detections[i].box);
+        if (last >= min_last_box_iou) iou = last;
+      }
+      if (c.projected_box) {
+        const double projected = IoU(*c.projected_box, detections[i].box);
+        if (projected >= min_projected_iou) iou = std::max(iou, projected);
+      }
+      if (iou > 0.0) cost(i, j) = 1.0 - iou;
     }
   }
   return SolveAssignment(cost, kForbidden);

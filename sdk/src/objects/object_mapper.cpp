@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <map>
+#include <set>
+#include <utility>
 #include <sstream>
 
 #include "objects/ellipsoid_refiner.hpp"
@@ -26,6 +28,8 @@ struct Landmark {
   std::string label;
   std::vector<ObjectObservation> views;
   std::map<int, LastSeen> last_seen;  // by camera id
+  std::set<std::pair<int, long>> frames;  // (camera id, frame index) of every view
+  double init_radius_m = 0.0;             // the first sphere's: the refiner's size prior
   bool reconstructed = false;
   Ellipsoid ellipsoid;
   std::size_t views_at_last_fit = 0;
@@ -78,6 +82,8 @@ Status Validate(const ObjectMapperOptions& o) {
     return RangeError("min_confidence", o.min_confidence, "must be in [0, 1]");
   if (!(o.min_association_iou > 0 && o.min_association_iou <= 1))
     return RangeError("min_association_iou", o.min_association_iou, "must be in (0, 1]");
+  if (!(o.min_track_iou > 0 && o.min_track_iou <= 1))
+    return RangeError("min_track_iou", o.min_track_iou, "must be in (0, 1]");
   if (o.max_missed_frames < 0)
     return RangeError("max_missed_frames", o.max_missed_frames, "must be >= 0");
   if (o.min_init_observations < 3)
@@ -98,6 +104,8 @@ Status Validate(const ObjectMapperOptions& o) {
     return RangeError("min_map_observations", o.min_map_observations, "must be >= 0");
   if (!(o.merge_center_ratio >= 0))
     return RangeError("merge_center_ratio", o.merge_center_ratio, "must be >= 0");
+  if (!(o.min_join_iou > 0 && o.min_join_iou <= 1))
+    return RangeError("min_join_iou", o.min_join_iou, "must be in (0, 1]");
   return Status::Ok();
 }
 
@@ -111,7 +119,44 @@ struct ObjectMapper::Impl {
                                                          std::vector<int>* ids) const;
   void Fit(Landmark& l);
   void MergeDuplicates(Landmark& l);
+  void Fold(Landmark& keep, Landmark& fold);
+  bool JoinCompatibleTrack(Landmark& l);
+  void AbsorbOrphanTracks(Landmark& l);
 };
+
+namespace {
+
+// Two tracks seen in one image are two objects.
+bool SeenTogether(const Landmark& a, const Landmark& b) {
+  const auto& small = a.frames.size() < b.frames.size() ? a.frames : b.frames;
+  const auto& large = a.frames.size() < b.frames.size() ? b.frames : a.frames;
+  for (const auto& frame : small) {
+    if (large.count(frame) > 0) return true;
+  }
+  return false;
+}
+
+// How well an ellipsoid explains a set of boxes: mean IoU of its clipped image box
+// with each detection (0 for a view it does not project into).
+double MeanProjectedIoU(const Ellipsoid& e, const std::vector<ObjectObservation>& views) {
+  if (views.empty()) return 0.0;
+  double sum = 0.0;
+  for (const ObjectObservation& v : views) {
+    const auto projected = ProjectEllipsoid(e, v.intrinsics, v.X_WC);
+    if (!projected.ok()) continue;
+    sum += IoU(ClipToImage(projected->box, v.intrinsics.width_px, v.intrinsics.height_px), v.box);
+  }
+  return sum / static_cast<double>(views.size());
+}
+
+std::vector<ObjectObservation> Concatenated(const std::vector<ObjectObservation>& a,
+                                            const std::vector<ObjectObservation>& b) {
+  std::vector<ObjectObservation> out = a;
+  out.insert(out.end(), b.begin(), b.end());
+  return out;
+}
+
+}  // namespace
 
 std::vector<internal::AssociationCandidate> ObjectMapper::Impl::Candidates(
     const CameraInfo& camera, const Pose& X_WC, long frame, std::vector<int>* ids) const {
@@ -156,7 +201,9 @@ void ObjectMapper::Impl::Fit(Landmark& l) {
       return;
     }
     start = *sphere;
+    l.init_radius_m = sphere->semi_axes_m.mean();
   }
+  refine.prior_radius_m = l.init_radius_m;
   auto refined = internal::RefineEllipsoid(start, views, refine);
   if (!refined.ok()) {  // keep what we had (or stay a track)
     l.last_fit_error = refined.message();
@@ -177,17 +224,88 @@ void ObjectMapper::Impl::MergeDuplicates(Landmark& l) {
     if ((l.ellipsoid.center_W - other.ellipsoid.center_W).norm() >= options.merge_center_ratio * size_m)
       continue;
     Landmark& keep = other.id < l.id ? other : l;
-    Landmark& fold = other.id < l.id ? l : other;
-    keep.views.insert(keep.views.end(), fold.views.begin(), fold.views.end());
-    for (const auto& [camera_id, seen] : fold.last_seen) {
-      auto& mine = keep.last_seen[camera_id];
-      if (seen.frame_index > mine.frame_index) mine = seen;
-    }
-    fold.merged_into = keep.id;
-    fold.views.clear();
+    Fold(keep, other.id < l.id ? l : other);
     Fit(keep);
     return;
   }
+}
+
+void ObjectMapper::Impl::Fold(Landmark& keep, Landmark& fold) {
+  keep.views.insert(keep.views.end(), fold.views.begin(), fold.views.end());
+  keep.frames.insert(fold.frames.begin(), fold.frames.end());
+  for (const auto& [camera_id, seen] : fold.last_seen) {
+    auto& mine = keep.last_seen[camera_id];
+    if (seen.frame_index > mine.frame_index) mine = seen;
+  }
+  if (keep.init_radius_m <= 0) keep.init_radius_m = fold.init_radius_m;
+  fold.merged_into = keep.id;
+  fold.views.clear();
+  fold.frames.clear();
+}
+
+// A track that cannot be triangulated on its own (too little parallax: an object
+// passed on one side) is often the same object as another such track from a later
+// pass, seen from elsewhere. Box-IoU association cannot link them (they are far apart
+// in time), so the link is made in 3D: the two are one object when their views,
+// pooled, triangulate and refine into an ellipsoid that explains both tracks' boxes.
+// Tracks seen together in one image are never joined. Returns true when l was folded.
+bool ObjectMapper::Impl::JoinCompatibleTrack(Landmark& l) {
+  int best = -1;
+  double best_iou = options.min_join_iou;
+  Ellipsoid best_ellipsoid;
+  internal::SphereInitOptions init;
+  init.min_view_span_deg = options.min_view_span_deg;
+  init.max_reprojection_px = options.max_init_reprojection_px;
+  init.min_depth_m = options.min_init_depth_m;
+  internal::EllipsoidRefineOptions refine;
+  refine.border_margin_px = options.border_margin_px;
+  for (Landmark& other : landmarks) {
+    if (&other == &l || other.merged() || other.reconstructed || other.label != l.label ||
+        static_cast<int>(other.views.size()) < 3 || SeenTogether(l, other)) {
+      continue;
+    }
+    const std::vector<ObjectObservation> pooled =
+        Subsample(Concatenated(l.views, other.views), options.max_refine_observations);
+    auto sphere = internal::InitializeSphere(pooled, init);
+    if (!sphere.ok()) continue;
+    refine.prior_radius_m = sphere->semi_axes_m.mean();
+    auto refined = internal::RefineEllipsoid(*sphere, pooled, refine);
+    if (!refined.ok()) continue;
+    // Both tracks must be explained, not just the larger one.
+    const double iou = std::min(MeanProjectedIoU(*refined, l.views), MeanProjectedIoU(*refined, other.views));
+    if (iou > best_iou) {
+      best_iou = iou;
+      best = other.id;
+      best_ellipsoid = *refined;
+    }
+  }
+  if (best < 0) return false;
+  Landmark& other = landmarks[best];
+  Landmark& keep = other.id < l.id ? other : l;
+  Fold(keep, other.id < l.id ? l : other);
+  keep.ellipsoid = best_ellipsoid;
+  keep.init_radius_m = best_ellipsoid.semi_axes_m.mean();
+  keep.reconstructed = true;
+  keep.last_fit_error.clear();
+  keep.views_at_last_fit = keep.views.size();
+  return true;
+}
+
+// Once an object exists in 3D, older tracks of its label that never triangulated and
+// whose boxes its ellipsoid explains are folded into it.
+void ObjectMapper::Impl::AbsorbOrphanTracks(Landmark& l) {
+  if (!l.reconstructed) return;
+  bool absorbed = false;
+  for (Landmark& other : landmarks) {
+    if (&other == &l || other.merged() || other.reconstructed || other.label != l.label ||
+        static_cast<int>(other.views.size()) < 3 || SeenTogether(l, other)) {
+      continue;
+    }
+    if (MeanProjectedIoU(l.ellipsoid, other.views) < options.min_join_iou) continue;
+    Fold(l, other);  // l keeps its id here: it holds the ellipsoid
+    absorbed = true;
+  }
+  if (absorbed) Fit(l);
 }
 
 Result<std::unique_ptr<ObjectMapper>> ObjectMapper::Create(const ObjectMapperOptions& options) {
@@ -217,7 +335,8 @@ Result<std::vector<int>> ObjectMapper::AddFrame(const CameraInfo& camera, const 
   std::vector<int> candidate_ids;
   const auto candidates = m.Candidates(camera, X_WC, frame, &candidate_ids);
   const std::vector<int> assigned =
-      internal::AssociateDetections(usable, candidates, m.options.min_association_iou);
+      internal::AssociateDetections(usable, candidates, m.options.min_track_iou,
+                                    m.options.min_association_iou);
 
   std::vector<int> result(detections.size(), -1);
   std::vector<int> touched;
@@ -232,6 +351,7 @@ Result<std::vector<int>> ObjectMapper::AddFrame(const CameraInfo& camera, const 
     }
     Landmark& l = m.landmarks[id];
     l.views.push_back(ObjectObservation{X_WC, camera.intrinsics, usable[u].box});
+    l.frames.insert({camera.camera_id, frame});
     l.last_seen[camera.camera_id] = LastSeen{usable[u].box, frame};
     result[usable_index[u]] = id;
     touched.push_back(id);
@@ -244,8 +364,14 @@ Result<std::vector<int>> ObjectMapper::AddFrame(const CameraInfo& camera, const 
                        static_cast<int>(l.views.size()) >= m.options.min_init_observations &&
                        (l.views_at_last_fit == 0 || l.views.size() >= due);
     if (first || (l.reconstructed && l.views.size() >= due)) {
+      const bool was_reconstructed = l.reconstructed;
       m.Fit(l);
-      m.MergeDuplicates(l);
+      if (!l.reconstructed) {
+        m.JoinCompatibleTrack(l);
+        continue;
+      }
+      if (!was_reconstructed) m.AbsorbOrphanTracks(l);
+      if (!l.merged()) m.MergeDuplicates(l);
     }
   }
   // A merge may have folded a detection's landmark into another.

@@ -176,5 +176,66 @@ TEST_CASE("mapper rejects bad input with a status") {
   CHECK_THAT(r.message(), Catch::Contains("min_init_observations = 1"));
 }
 
+
+// Two passes far from an object, one from each side: each pass alone spans too few
+// viewing directions to triangulate (about 4 degrees), the two are 30 s apart so box
+// IoU cannot link them, and only the 3D join makes one object of them.
+std::vector<Frame> TwoFarPasses(const std::vector<TrueObject>& scene, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const CameraInfo camera = ForwardCamera();
+  std::vector<Frame> frames;
+  double t_s = 0;
+  for (int i = 0; i <= 20; ++i, t_s += 0.2) {  // heading +x from x = -16 to -12
+    frames.push_back(Render(scene, camera, PlanarPose(-16.0 + 0.2 * i, 0.0, 0.0), t_s, 1.0, rng));
+  }
+  for (int i = 0; i < 60; ++i, t_s += 0.5) {  // a long stretch looking away
+    frames.push_back(Render(scene, camera, PlanarPose(0.0, -8.0, -M_PI / 2), t_s, 1.0, rng));
+  }
+  for (int i = 0; i <= 20; ++i, t_s += 0.2) {  // heading -x from x = 16 to 12
+    frames.push_back(Render(scene, camera, PlanarPose(16.0 - 0.2 * i, 0.0, M_PI), t_s, 1.0, rng));
+  }
+  return frames;
+}
+
+TEST_CASE("mapper joins two one-sided tracks of one object in 3D") {
+  const std::vector<TrueObject> scene = {{"desk", test::MakeEllipsoid({0.0, 3.0, 0.5}, {0.8, 0.4, 0.4}, 0.3)}};
+  auto mapper = ObjectMapper::Create(ObjectMapperOptions{});
+  REQUIRE(mapper.ok());
+  int detections = 0;
+  for (const Frame& f : TwoFarPasses(scene, 11)) {
+    detections += static_cast<int>(f.detections.size());
+    REQUIRE((*mapper)->AddFrame(ForwardCamera(), f.X_WB, f.detections).ok());
+  }
+  REQUIRE(detections >= 30);
+  const ObjectMap map = (*mapper)->BuildMap();
+  REQUIRE(map.size() == 1);
+  const MapObject& object = map.objects()[0];
+  CHECK(object.observation_count == detections);
+  CHECK((object.ellipsoid.center_W - scene[0].ellipsoid.center_W).norm() < 0.1);
+}
+
+TEST_CASE("mapper does not join one-sided tracks of two objects of one label") {
+  // Pass one sees only the first desk, pass two only the second: no ellipsoid explains both.
+  const std::vector<TrueObject> first = {{"desk", test::MakeEllipsoid({0.0, 3.0, 0.5}, {0.8, 0.4, 0.4}, 0.3)}};
+  const std::vector<TrueObject> second = {{"desk", test::MakeEllipsoid({2.0, -3.0, 0.5}, {0.8, 0.4, 0.4}, 0.3)}};
+  const std::vector<Frame> pass_one = TwoFarPasses(first, 12);
+  const std::vector<Frame> pass_two = TwoFarPasses(second, 13);
+  auto mapper = ObjectMapper::Create(ObjectMapperOptions{});
+  REQUIRE(mapper.ok());
+  for (std::size_t i = 0; i < pass_one.size(); ++i) {
+    const bool first_half = i < pass_one.size() / 2;
+    const Frame& f = first_half ? pass_one[i] : pass_two[i];
+    REQUIRE((*mapper)->AddFrame(ForwardCamera(), f.X_WB, f.detections).ok());
+  }
+  const auto tracks = (*mapper)->Tracks();
+  int with_views = 0;
+  for (const ObjectTrackInfo& t : tracks) {
+    with_views += t.observation_count >= 10;
+    CHECK_FALSE(t.reconstructed);
+  }
+  CHECK(with_views == 2);
+  CHECK((*mapper)->BuildMap().empty());
+}
+
 }  // namespace
 }  // namespace vireloc
