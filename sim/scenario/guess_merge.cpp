@@ -14,6 +14,19 @@ bool SamePlace(const RankedGuess& a, const RankedGuess& b) {
          AngleBetween(a.X_WB, b.X_WB) < kDuplicateAngleRad;
 }
 
+// The LiDAR localizer's default search window: a point guess this near makes an
+// object guess land in the same basin.
+constexpr double kAgreementDistanceM = 5.0;
+constexpr double kAgreementAngleRad = 30.0 * M_PI / 180.0;
+
+bool Corroborated(const RankedGuess& object, const std::vector<RankedGuess>& points) {
+  if (object.inliers >= kMinCorroboratingInliers) return true;
+  return std::any_of(points.begin(), points.end(), [&](const RankedGuess& point) {
+    return (point.X_WB.translation() - object.X_WB.translation()).norm() <= kAgreementDistanceM &&
+           AngleBetween(point.X_WB, object.X_WB) <= kAgreementAngleRad;
+  });
+}
+
 }  // namespace
 
 std::vector<RankedGuess> SortPointGuesses(std::vector<RankedGuess> guesses) {
@@ -43,14 +56,15 @@ std::vector<RankedGuess> MergeGuesses(const std::vector<RankedGuess>& points,
                                       const std::vector<RankedGuess>& objects, double object_trust_score,
                                       int top_k) {
   std::vector<RankedGuess> merged;
-  std::size_t next_object = 0;
-  while (next_object < objects.size() && objects[next_object].score <= object_trust_score) {
-    merged.push_back(objects[next_object++]);
+  std::vector<RankedGuess> other_objects;
+  for (const RankedGuess& object : objects) {
+    const bool trusted = object.score <= object_trust_score && Corroborated(object, points);
+    (trusted ? merged : other_objects).push_back(object);
   }
-  std::size_t next_point = 0;
-  while (next_point < points.size() || next_object < objects.size()) {
+  std::size_t next_point = 0, next_object = 0;
+  while (next_point < points.size() || next_object < other_objects.size()) {
     if (next_point < points.size()) merged.push_back(points[next_point++]);
-    if (next_object < objects.size()) merged.push_back(objects[next_object++]);
+    if (next_object < other_objects.size()) merged.push_back(other_objects[next_object++]);
   }
   return Deduplicate(merged, top_k);
 }

@@ -5,9 +5,13 @@
 // The rule for `both` (also in docs/scenarios.md):
 //   * Object guesses are metric camera poses (P3P, refined on the IoU of projected
 //     ellipsoids); point guesses are recorded keyframe poses, which carry the distance
-//     between the mapping and the relocalization path. So when the best object guess
-//     is trustworthy — its IoU score (mean of 1 - IoU, lower is better) is at most
-//     `object_trust_score` — every object guess with a score that good comes first.
+//     between the mapping and the relocalization path. So a trustworthy object guess
+//     comes first: its IoU score (mean of 1 - IoU, lower is better) is at most
+//     `object_trust_score`, and it is corroborated — it explains at least
+//     kMinCorroboratingInliers detections (more than the three P3P consumed), or it
+//     lies within the LiDAR search window (5 m, 30 deg) of a point guess. A good
+//     score alone is not enough: with three detections and repeated objects (desks
+//     in rows) a wrong place can fit its own three boxes perfectly.
 //   * The rest are interleaved by rank, starting with points (the more reliable
 //     pipeline when objects are weak): P1, O1, P2, O2, ...
 //   * A guess within 0.3 m and 5 deg of an earlier one is a duplicate and dropped;
@@ -27,7 +31,11 @@ struct RankedGuess {
   GuessSource source = GuessSource::kPoints;
   double score = 0;  // points: matched features (higher better); objects: 1 - IoU mean (lower better)
   int camera_id = 0;
+  int inliers = 0;   // objects: detections the pose explains; points: unused
 };
+
+// Object guesses explaining this many detections need no point guess to agree.
+constexpr int kMinCorroboratingInliers = 4;
 
 // Points from several cameras: by matched features, descending (stable: camera order
 // breaks ties). Objects: by score, ascending.
