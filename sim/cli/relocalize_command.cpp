@@ -91,6 +91,7 @@ int RunRelocalizeCommand(const Args& args) {
                                  {"pose", {{"x", t.x()}, {"y", t.y()}, {"z", t.z()}, {"qx", q.x()},
                                            {"qy", q.y()}, {"qz", q.z()}, {"qw", q.w()}}},
                                  {"matches", guess.matches},
+                                 {"all_matches", guess.all_matches},
                                  {"score", guess.bow_score}});
   }
   std::printf("%s\n", out.dump().c_str());

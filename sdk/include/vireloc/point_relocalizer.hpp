@@ -60,6 +60,7 @@ struct PointGuess {
   int camera_id = 0;
   Pose X_WB = Pose::Identity();  // the primary SLAM's pose when the keyframe was taken
   int matches = 0;               // matched ORB features seen at the same octave (the ranking key)
+  int all_matches = 0;           // every match, any octave (what min_matches gates on)
   double bow_score = 0;          // DBoW2 L1 score in [0, 1]
   int shared_words = 0;
 };

@@ -150,22 +150,28 @@ Result<PointRelocalization> PointRelocalizer::Run(const OrbFeatures& features,
   std::vector<PointGuess> accepted;
   for (const internal::QueryCandidate& candidate : candidates) {
     const internal::StoredKeyframe& k = map.database.keyframe(candidate.keyframe);
-    // Only matches seen at the same pyramid octave count: a feature matched across
-    // octaves was seen from a different distance, i.e. the keyframe stood nearer or
-    // farther along the view direction (what separates neighbours down a corridor).
+    // The ranking counts only matches seen at the same pyramid octave: a feature
+    // matched across octaves was seen from a different distance, i.e. the keyframe
+    // stood nearer or farther along the view direction (what separates neighbours down
+    // a corridor). Whether the place is recognized at all is decided on every match:
+    // a robot put down elsewhere sees the place from other distances, and gating on
+    // same-octave matches rejected true places (the garage kidnaps).
+    const std::vector<internal::FeatureMatch> found = internal::MatchByDirectIndex(query, ViewOfKeyframe(k), match);
     int matches = 0;
-    for (const internal::FeatureMatch& m : internal::MatchByDirectIndex(query, ViewOfKeyframe(k), match)) {
+    for (const internal::FeatureMatch& m : found) {
       matches += features.keypoints[m.query].octave == k.keypoints[m.keyframe].octave;
     }
+    const int all_matches = static_cast<int>(found.size());
     ++out.candidates_matched;
-    out.best_matches = std::max(out.best_matches, matches);
-    if (matches < options_.min_matches) continue;
-    accepted.push_back({candidate.keyframe, k.timestamp_s, k.camera_id, k.X_WB, matches,
+    out.best_matches = std::max(out.best_matches, all_matches);
+    if (all_matches < options_.min_matches) continue;
+    accepted.push_back({candidate.keyframe, k.timestamp_s, k.camera_id, k.X_WB, matches, all_matches,
                         candidate.score, static_cast<int>(candidate.shared_words)});
   }
   out.match_ms = MsSince(start);
   std::sort(accepted.begin(), accepted.end(), [](const PointGuess& a, const PointGuess& b) {
     if (a.matches != b.matches) return a.matches > b.matches;
+    if (a.all_matches != b.all_matches) return a.all_matches > b.all_matches;
     if (a.bow_score != b.bow_score) return a.bow_score > b.bow_score;
     return a.keyframe_id < b.keyframe_id;
   });

@@ -192,3 +192,45 @@ TEST_CASE("relocalization runs while another thread extends the map") {
 }
 
 }  // namespace vireloc
+
+namespace vireloc {
+namespace {
+
+// The view from nearer the wall: the central part of the image enlarged by `zoom`,
+// so its features are found about log(zoom)/log(1.2) pyramid octaves from the map's.
+cv::Mat Zoomed(const cv::Mat& view, double zoom) {
+  const int w = static_cast<int>(view.cols / zoom), h = static_cast<int>(view.rows / zoom);
+  cv::Mat enlarged;
+  cv::resize(view(cv::Rect((view.cols - w) / 2, (view.rows - h) / 2, w, h)), enlarged, view.size(), 0, 0,
+             cv::INTER_LINEAR);
+  return enlarged;
+}
+
+}  // namespace
+
+TEST_CASE("a place seen from another distance is recognized on matches across octaves") {
+  const Fixture f = BuildFixture();
+  const PointRelocalizer relocalizer = MakeRelocalizer(f);
+  int found = 0, queries = 0, cross_octave = 0;
+  for (std::uint32_t id = 1; id < f.keyframe_place.size(); id += 3) {
+    const auto [photo, x] = f.keyframe_place[id];
+    const cv::Mat query = Zoomed(testing::PhotoWalk(f.photos[photo]).ViewAt(x, {0, 1.0, 25, 3, id + 7u}), 1.44);
+    auto result = relocalizer.Relocalize(testing::View(query));
+    REQUIRE(result.ok());
+    ++queries;
+    if (result->status != PointRelocalizationStatus::kFound) continue;
+    const PointGuess& best = result->guesses[0];
+    INFO("keyframe " << id << ": " << result->reason << ", all matches " << best.all_matches);
+    CHECK(best.all_matches >= PointRelocalizerOptions{}.min_matches);
+    CHECK(best.all_matches >= best.matches);
+    CHECK(std::abs(best.X_WB.translation().y() - 10.0 * photo) < 1e-9);  // the right corridor
+    cross_octave += best.matches < PointRelocalizerOptions{}.min_matches;
+    ++found;
+  }
+  INFO(found << " of " << queries << " found, " << cross_octave << " on mostly cross-octave matches");
+  CHECK(found >= 0.8 * queries);
+  // The case the all-match gate exists for: too few same-octave matches on their own.
+  CHECK(cross_octave >= 1);
+}
+
+}  // namespace vireloc
