@@ -11,6 +11,8 @@
 #include <string>
 
 #include <catch2/catch.hpp>
+
+#include "scratch_files.hpp"
 #include <nlohmann/json.hpp>
 
 #include "sim/localizer/ndt_point_cloud_3d.hpp"
@@ -21,36 +23,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kSource = VIRELOC_SOURCE_DIR;
-const std::string kCli = std::string(VIRELOC_BINARY_DIR) + "/vireloc";
+using testing::CliResult;
+using testing::kCli;
+using testing::kSource;
+using testing::ReadText;
+using testing::RunCli;
 const std::string kScenario = kSource + "/scenarios/fast/park_points_fast.yaml";
 
-fs::path ScratchDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("vireloc_park_run_" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-struct CliResult {
-  int exit_code = -1;
-  std::string output;
-};
-
-CliResult RunCli(const std::vector<std::string>& args, const fs::path& log) {
-  std::string command = "'" + kCli + "'";
-  for (const std::string& arg : args) command += " '" + arg + "'";
-  command += " > '" + log.string() + "' 2>&1";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadText(log)};
-}
+fs::path ScratchDir(const std::string& name) { return testing::FreshDir("vireloc_park_run_", name); }
 
 }  // namespace
 

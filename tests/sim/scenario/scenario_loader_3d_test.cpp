@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "scratch_files.hpp"
+
 #include "sim/scenario/scenario_loader.hpp"
 
 namespace vireloc::sim {
@@ -14,19 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class ScratchDir {
- public:
-  ScratchDir() {
-    path_ = fs::temp_directory_path() / ("vireloc_scenario_loader_3d_" + std::to_string(::getpid()));
-    fs::create_directories(path_);
-    std::ofstream(path_ / "scene.yaml") << "# placeholder\n";
-    std::ofstream(path_ / "rig.yaml") << "# placeholder\n";
-  }
-  ~ScratchDir() { fs::remove_all(path_); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
+struct ScratchDir : testing::LoaderScratchDir {
+  ScratchDir() : LoaderScratchDir("vireloc_scenario_loader_3d_") {}
 };
 
 const char* kPark = R"(

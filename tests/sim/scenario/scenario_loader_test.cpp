@@ -7,27 +7,14 @@
 
 #include <catch2/catch.hpp>
 
+#include "scratch_files.hpp"
+
 namespace vireloc::sim {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A scratch folder with placeholder scene and rig files (the loader only checks that
-// they exist; their contents belong to the world and rig loaders).
-class ScratchDir {
- public:
-  ScratchDir() {
-    path_ = fs::temp_directory_path() / ("vireloc_scenario_loader_" + std::to_string(::getpid()));
-    fs::create_directories(path_);
-    std::ofstream(path_ / "scene.yaml") << "# placeholder\n";
-    std::ofstream(path_ / "rig.yaml") << "# placeholder\n";
-  }
-  ~ScratchDir() { fs::remove_all(path_); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
+using ScratchDir = testing::LoaderScratchDir;
 
 const char* kValid = R"(
 name: test
