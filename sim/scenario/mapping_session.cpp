@@ -266,7 +266,9 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context) {
   auto visual_map = VisualMap::Create(context.vocabulary);
   if (!visual_map.ok()) return Status::Error("visual map: " + visual_map.message());
   out.visual_map = std::make_shared<VisualMap>(std::move(*visual_map));
-  auto object_mapper = ObjectMapper::Create(ObjectMapperOptions{});
+  ObjectMapperOptions object_options;
+  object_options.upright_objects = spec.upright_objects;
+  auto object_mapper = ObjectMapper::Create(object_options);
   if (!object_mapper.ok()) return Status::Error("object mapper: " + object_mapper.message());
   auto detector = MakeScenarioDetector(spec.detector, *context.world);
   if (!detector.ok()) return Status::Error(spec.file + ": detector: " + detector.message());

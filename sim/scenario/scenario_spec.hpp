@@ -115,6 +115,9 @@ struct ScenarioSpec {
   // `both`: object guesses with an IoU score (mean 1 - IoU) at most this go first
   // (guess_merge.hpp).
   double object_trust_score = 0.5;
+  // Object mapping fits upright ellipsoids (yaw only): the simulated robots are ground
+  // robots among standing furniture and cars (ObjectMapperOptions::upright_objects).
+  bool upright_objects = true;
   PrimaryLocalizerSpec primary_localizer;
   MappingSpec mapping;
   RelocalizationSpec relocalization;

@@ -34,6 +34,8 @@ struct ObjectMapperOptions {
   int min_map_observations = 10;       // objects with fewer stay out of BuildMap()
   double merge_center_ratio = 0.5;     // same-label objects closer than this x the
                                        // larger mean semi-axis are merged into one
+  bool upright_objects = false;        // fit yaw-only ellipsoids (objects stand on the
+                                       // floor); false: the full 9 parameters
   double min_join_iou = 0.5;           // two tracks are one object when an ellipsoid
                                        // fitted to both explains each track's boxes
                                        // at this mean IoU (see object_mapper.cpp)

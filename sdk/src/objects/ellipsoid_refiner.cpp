@@ -79,6 +79,10 @@ Result<Ellipsoid> RefineEllipsoid(const Ellipsoid& initial,
   double rotation[3];
   const Eigen::Matrix3d R0 = initial.R_WO;
   ceres::RotationMatrixToAngleAxis(ceres::ColumnMajorAdapter3x3(R0.data()), rotation);
+  if (options.upright) {  // an angle-axis (0, 0, yaw) is a pure yaw; keep x, y at zero
+    rotation[2] = std::atan2(R0(1, 0), R0(0, 0));
+    rotation[0] = rotation[1] = 0.0;
+  }
   double log_axes[3];
   for (int k = 0; k < 3; ++k) log_axes[k] = std::log(initial.semi_axes_m[k]);
 
@@ -98,6 +102,9 @@ Result<Ellipsoid> RefineEllipsoid(const Ellipsoid& initial,
                              log_axes);
     ++used;
     edges += mask.count();
+  }
+  if (options.upright && problem.HasParameterBlock(rotation)) {
+    problem.SetManifold(rotation, new ceres::SubsetManifold(3, {0, 1}));
   }
   if (options.axis_prior_px > 0) {
     double prior_log_axes[3];

@@ -32,6 +32,10 @@ struct EllipsoidRefineOptions {
   // The size the prior pulls towards (e.g. the first sphere's radius, so refits do
   // not ratchet an axis down); 0 = the starting ellipsoid's own axes.
   double prior_radius_m = 0.0;
+  // Objects stand upright (ground robots, furniture): only the yaw of the ellipsoid is
+  // free, one of its axes stays vertical. Seven parameters instead of nine; the
+  // starting rotation's tilt is dropped.
+  bool upright = false;
 };
 
 struct EllipsoidRefineSummary {

@@ -188,6 +188,7 @@ void ObjectMapper::Impl::Fit(Landmark& l) {
   const std::vector<ObjectObservation> views = Subsample(l.views, options.max_refine_observations);
   internal::EllipsoidRefineOptions refine;
   refine.border_margin_px = options.border_margin_px;
+  refine.upright = options.upright_objects;
   l.views_at_last_fit = l.views.size();
   Ellipsoid start = l.ellipsoid;
   if (!l.reconstructed) {
@@ -259,6 +260,7 @@ bool ObjectMapper::Impl::JoinCompatibleTrack(Landmark& l) {
   init.min_depth_m = options.min_init_depth_m;
   internal::EllipsoidRefineOptions refine;
   refine.border_margin_px = options.border_margin_px;
+  refine.upright = options.upright_objects;
   for (Landmark& other : landmarks) {
     if (&other == &l || other.merged() || other.reconstructed || other.label != l.label ||
         static_cast<int>(other.views.size()) < 3 || SeenTogether(l, other)) {

@@ -81,6 +81,20 @@ TEST_CASE("boxes with 2 px noise recover the ellipsoid within 5 cm and 10 percen
   }
 }
 
+TEST_CASE("upright refinement keeps an axis vertical and recovers an upright object") {
+  internal::EllipsoidRefineOptions options;
+  options.upright = true;
+  const auto views = ArcViews(kTruth, 0.0, 1);
+  // Start tilted by 0.3 rad: the tilt is dropped, only the yaw is fitted.
+  Ellipsoid start = test::MakeEllipsoid(kTruth.center_W + Eigen::Vector3d(0.1, -0.1, 0.05), {0.35, 0.35, 0.35}, 0.2, 0.3);
+  const auto e = internal::RefineEllipsoid(start, views, options);
+  REQUIRE(e.ok());
+  INFO("centre error " << (e->center_W - kTruth.center_W).norm() << " m, axes " << e->semi_axes_m.transpose());
+  CHECK(e->R_WO.col(2).isApprox(Eigen::Vector3d::UnitZ(), 1e-9));
+  CHECK((e->center_W - kTruth.center_W).norm() < 0.01);
+  CHECK(MaxRelativeAxisError(*e, kTruth) < 0.03);
+}
+
 TEST_CASE("degenerate views are rejected with a reason") {
   auto views = ArcViews(kTruth, 0.0, 1);
   SECTION("one view") {

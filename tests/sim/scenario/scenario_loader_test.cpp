@@ -93,6 +93,19 @@ TEST_CASE("a wrong type names file, key path and value", "[scenario]") {
   CHECK_THAT(spec.message(), Catch::Contains("test.yaml: mapping.frame_rate_hz = fast: must be a number"));
 }
 
+TEST_CASE("upright_objects is a boolean, true unless set", "[scenario]") {
+  ScratchDir dir;
+  const auto by_default = Parse(dir, kValid);
+  REQUIRE(by_default.ok());
+  CHECK(by_default->upright_objects);
+  const auto off = Parse(dir, Replace(kValid, "top_k: 3", "top_k: 3\nupright_objects: false"));
+  REQUIRE(off.ok());
+  CHECK_FALSE(off->upright_objects);
+  const auto wrong = Parse(dir, Replace(kValid, "top_k: 3", "top_k: 3\nupright_objects: sometimes"));
+  REQUIRE_FALSE(wrong.ok());
+  CHECK_THAT(wrong.message(), Catch::Contains("upright_objects = sometimes: must be true or false"));
+}
+
 TEST_CASE("out-of-range values and bad choices are rejected", "[scenario]") {
   ScratchDir dir;
   auto spec = Parse(dir, Replace(kValid, "speed_mps: 0.8", "speed_mps: -1"));
