@@ -20,7 +20,6 @@ constexpr double kAgreementDistanceM = 5.0;
 constexpr double kAgreementAngleRad = 30.0 * M_PI / 180.0;
 
 bool Corroborated(const RankedGuess& object, const std::vector<RankedGuess>& points) {
-  if (object.inliers >= kMinCorroboratingInliers) return true;
   return std::any_of(points.begin(), points.end(), [&](const RankedGuess& point) {
     return (point.X_WB.translation() - object.X_WB.translation()).norm() <= kAgreementDistanceM &&
            AngleBetween(point.X_WB, object.X_WB) <= kAgreementAngleRad;

@@ -7,11 +7,11 @@
 //     ellipsoids); point guesses are recorded keyframe poses, which carry the distance
 //     between the mapping and the relocalization path. So a trustworthy object guess
 //     comes first: its IoU score (mean of 1 - IoU, lower is better) is at most
-//     `object_trust_score`, and it is corroborated — it explains at least
-//     kMinCorroboratingInliers detections (more than the three P3P consumed), or it
-//     lies within the LiDAR search window (5 m, 30 deg) of a point guess. A good
-//     score alone is not enough: with three detections and repeated objects (desks
-//     in rows) a wrong place can fit its own three boxes perfectly.
+//     `object_trust_score`, and a point guess lies within the LiDAR search window
+//     (5 m, 30 deg) of it. A good score alone is not enough: with repeated objects
+//     (desks in rows) a wrong place fits its own few boxes well, even four or five of
+//     them at the relocalizer's loose inlier IoU; place recognition is what the
+//     points are good at, metric precision what the objects add.
 //   * The rest are interleaved by rank, starting with points (the more reliable
 //     pipeline when objects are weak): P1, O1, P2, O2, ...
 //   * A guess within 0.3 m and 5 deg of an earlier one is a duplicate and dropped;
@@ -31,11 +31,7 @@ struct RankedGuess {
   GuessSource source = GuessSource::kPoints;
   double score = 0;  // points: matched features (higher better); objects: 1 - IoU mean (lower better)
   int camera_id = 0;
-  int inliers = 0;   // objects: detections the pose explains; points: unused
 };
-
-// Object guesses explaining this many detections need no point guess to agree.
-constexpr int kMinCorroboratingInliers = 4;
 
 // Points from several cameras: by matched features, descending (stable: camera order
 // breaks ties). Objects: by score, ascending.

@@ -5,8 +5,8 @@
 namespace vireloc::sim {
 namespace {
 
-RankedGuess Guess(double x_m, GuessSource source, double score, int inliers = 0) {
-  return {PlanarPose(x_m, 0, 0), source, score, 0, inliers};
+RankedGuess Guess(double x_m, GuessSource source, double score) {
+  return {PlanarPose(x_m, 0, 0), source, score, 0};
 }
 
 std::vector<double> Xs(const std::vector<RankedGuess>& guesses) {
@@ -19,31 +19,29 @@ TEST_CASE("trusted object guesses come first, the rest interleave from points", 
   const auto points = SortPointGuesses({Guess(2, GuessSource::kPoints, 40), Guess(1, GuessSource::kPoints, 80),
                                         Guess(3, GuessSource::kPoints, 30)});
   const auto objects =
-      SortObjectGuesses({Guess(20, GuessSource::kObjects, 0.7, 5), Guess(10, GuessSource::kObjects, 0.4, 4)});
+      SortObjectGuesses({Guess(20, GuessSource::kObjects, 0.7), Guess(4.5, GuessSource::kObjects, 0.4)});
   CHECK(Xs(points) == std::vector<double>{1, 2, 3});
-  CHECK(Xs(MergeGuesses(points, objects, 0.5, 10)) == std::vector<double>{10, 1, 20, 2, 3});
+  // 4.5 is well scored and within 5 m of point guess 3: first.
+  CHECK(Xs(MergeGuesses(points, objects, 0.5, 10)) == std::vector<double>{4.5, 1, 20, 2, 3});
   // No object is trusted: plain interleave starting with points.
-  CHECK(Xs(MergeGuesses(points, objects, 0.3, 10)) == std::vector<double>{1, 10, 2, 20, 3});
-  CHECK(Xs(MergeGuesses(points, objects, 0.3, 2)) == std::vector<double>{1, 10});
-  CHECK(Xs(MergeGuesses({}, objects, 0.3, 5)) == std::vector<double>{10, 20});
+  CHECK(Xs(MergeGuesses(points, objects, 0.3, 10)) == std::vector<double>{1, 4.5, 2, 20, 3});
+  CHECK(Xs(MergeGuesses(points, objects, 0.3, 2)) == std::vector<double>{1, 4.5});
+  CHECK(Xs(MergeGuesses({}, objects, 0.3, 5)) == std::vector<double>{4.5, 20});
   CHECK(MergeGuesses({}, {}, 0.3, 5).empty());
 }
 
-TEST_CASE("a well-scored object guess goes first only when corroborated", "[scenario][merge]") {
+TEST_CASE("a well-scored object guess goes first only when a point guess agrees", "[scenario][merge]") {
   const auto points = SortPointGuesses({Guess(1, GuessSource::kPoints, 80), Guess(2, GuessSource::kPoints, 40)});
-  // Three inliers (just the P3P triple) and nowhere near a point guess: interleaved.
-  CHECK(Xs(MergeGuesses(points, {Guess(30, GuessSource::kObjects, 0.1, 3)}, 0.5, 10)) ==
+  // Nowhere near a point guess: interleaved, however good its score.
+  CHECK(Xs(MergeGuesses(points, {Guess(30, GuessSource::kObjects, 0.05)}, 0.5, 10)) ==
         std::vector<double>{1, 30, 2});
   // The same score within 5 m of a point guess: first.
-  CHECK(Xs(MergeGuesses(points, {Guess(5.5, GuessSource::kObjects, 0.1, 3)}, 0.5, 10)) ==
+  CHECK(Xs(MergeGuesses(points, {Guess(5.5, GuessSource::kObjects, 0.05)}, 0.5, 10)) ==
         std::vector<double>{5.5, 1, 2});
-  // A point guess in the window but turned 90 degrees does not corroborate.
-  RankedGuess turned = Guess(5.5, GuessSource::kObjects, 0.1, 3);
+  // A point guess in the window but turned 90 degrees does not agree.
+  RankedGuess turned = Guess(5.5, GuessSource::kObjects, 0.05);
   turned.X_WB = PlanarPose(5.5, 0, M_PI / 2);
   CHECK(Xs(MergeGuesses(points, {turned}, 0.5, 10)) == std::vector<double>{1, 5.5, 2});
-  // Four inliers need no point guess.
-  CHECK(Xs(MergeGuesses(points, {Guess(30, GuessSource::kObjects, 0.1, 4)}, 0.5, 10)) ==
-        std::vector<double>{30, 1, 2});
 }
 
 TEST_CASE("duplicates are dropped before cutting to top-K", "[scenario][merge]") {
