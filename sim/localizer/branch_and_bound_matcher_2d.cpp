@@ -78,8 +78,9 @@ double Score(const MaxGridPyramid2D& pyramid, int level, const DiscreteScan& sca
 
 class Search {
  public:
-  Search(const MaxGridPyramid2D& pyramid, const SearchSpace& space)
-      : pyramid_(pyramid), space_(space) {}
+  // Leaves whose own (prior-free) score is below `prune_raw_score` are never returned.
+  Search(const MaxGridPyramid2D& pyramid, const SearchSpace& space, double prune_raw_score)
+      : pyramid_(pyramid), space_(space), prune_raw_score_(prune_raw_score) {}
 
   // Depth-first: best bounds first, so good leaves arrive early and raise the bar.
   Candidate Run(std::vector<Candidate> candidates, int level, double min_score) {
@@ -88,7 +89,12 @@ class Search {
     Candidate best{-1, 0, 0, min_score, 0.0};
     for (const Candidate& candidate : candidates) {
       if (candidate.score <= best.score) break;
-      if (level == 0) return candidate;  // sorted: the first above the bar is the best
+      if (level == 0) {
+        // Sorted: the first above the bar that matches well enough on its own is the
+        // best; a nearer leaf with a weak raw score must not shadow a good one.
+        if (candidate.raw_score < prune_raw_score_) continue;
+        return candidate;
+      }
       const Candidate child_best = Run(Children(candidate, level), level - 1, best.score);
       if (child_best.angle >= 0 && child_best.score > best.score) best = child_best;
     }
@@ -143,6 +149,7 @@ class Search {
 
   const MaxGridPyramid2D& pyramid_;
   const SearchSpace& space_;
+  double prune_raw_score_;
   long long scored_ = 0;
   double best_leaf_score_ = 0.0;
 };
@@ -157,7 +164,7 @@ BranchAndBoundResult2D MatchBranchAndBound2D(const MaxGridPyramid2D& pyramid,
   BranchAndBoundResult2D result;
   if (points_B.empty() || pyramid.levels() < 1) return result;
   const SearchSpace space = MakeSearchSpace(resolution_m, points_B, guess_GB, options);
-  Search search(pyramid, space);
+  Search search(pyramid, space, options.prune_score);
   const int top = pyramid.levels() - 1;
   // The bar is on prior scores: lowered by the smallest prior factor in the window,
   // so the prior never hides a leaf whose own score clears prune_score.

@@ -174,3 +174,51 @@ TEST_CASE("negative prior weights are rejected with the field name", "[grid_loca
 }
 
 }  // namespace vireloc::sim
+
+namespace vireloc::sim {
+namespace {
+
+// An L of scan points (body frame) and the same L drawn into a grid at `at_m` with
+// occupancy `value` (0..100).
+std::vector<Eigen::Vector2d> LPoints() {
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i < 20; ++i) points.emplace_back(0.5 + 0.05 * i, 0.0);
+  for (int i = 1; i < 20; ++i) points.emplace_back(0.5, 0.05 * i);
+  return points;
+}
+
+void DrawL(GridMap& map, const Eigen::Vector2d& at_m, std::int8_t value) {
+  for (const Eigen::Vector2d& p : LPoints()) {
+    const auto cell = map.WorldToCell(at_m + p);
+    REQUIRE(cell.has_value());
+    map.set_value(*cell, value);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a weak leaf near the guess does not hide a good match farther off", "[grid_localizer_2d]") {
+  // At the guess the L matches at probability ~0.56 (below prune_score); 1 m away it
+  // matches fully. A strong prior ranks the weak leaf first; it must be skipped.
+  GridMap map(160, 160, 0.05, -4.0, -4.0, 0.0, GridMap::kFree);
+  DrawL(map, {0.0, 0.0}, 56);
+  DrawL(map, {1.0, 0.0}, 100);
+  const GridLocalizerOptions2D defaults;
+  const ProbabilityGrid2D grid(map, defaults.floor_probability, defaults.ceiling_probability,
+                               defaults.unknown_probability);
+  const MaxGridPyramid2D pyramid(grid, 5);
+  BranchAndBoundOptions2D options;
+  options.linear_window_m = 1.5;
+  options.angular_window_rad = 0.0;
+  options.prune_score = 0.7;
+  options.translation_delta_cost_weight = 1.0;
+  const GridPose2D guess_GB{4.0, 4.0, 0.0};  // the map origin in grid coordinates
+  const auto result = MatchBranchAndBound2D(pyramid, map.resolution_m(), LPoints(), guess_GB, options);
+  INFO("best leaf " << result.best_leaf_score << " score " << result.score);
+  REQUIRE(result.found);
+  CHECK(result.score >= options.prune_score);
+  CHECK(result.pose_GB.x_m == Approx(5.0).margin(0.051));
+  CHECK(result.pose_GB.y_m == Approx(4.0).margin(0.051));
+}
+
+}  // namespace vireloc::sim
