@@ -19,6 +19,7 @@ printf '%-28s %-18s %8s  %s\n' scenario result wall_s failed_thresholds
 for scenario in "${scenarios[@]}"; do
   name=$(basename "$scenario" .yaml)
   out="$OUT_ROOT/$name"
+  rm -rf "$out"  # never read a stale summary.json after a crash
   start=$(date +%s%N)
   set +e
   "$BUILD_DIR/vireloc" run "$scenario" --out "$out" > "$OUT_ROOT/$name.log" 2>&1

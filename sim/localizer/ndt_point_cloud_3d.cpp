@@ -166,6 +166,11 @@ Result<std::vector<Eigen::Vector3d>> LoadPointCloudPcd(const std::string& path) 
   if (!bytes.ok()) return Status::Error(path + ": " + bytes.message());
   auto header = ParseHeader(path, *bytes);
   if (!header.ok()) return header.status();
+  const std::size_t data_bytes = bytes->size() - header->data_offset;
+  if (static_cast<unsigned long long>(header->points) > data_bytes / 12 + 1) {  // also keeps * 12 from wrapping
+    return Status::Error(path + ": POINTS " + std::to_string(header->points) + " needs more data than the file's " +
+                         std::to_string(data_bytes) + " bytes (truncated)");
+  }
   const std::size_t expected = static_cast<std::size_t>(header->points) * 12;
   const std::size_t actual = bytes->size() - header->data_offset;
   if (actual != expected) {

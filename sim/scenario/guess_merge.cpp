@@ -14,15 +14,10 @@ bool SamePlace(const RankedGuess& a, const RankedGuess& b) {
          AngleBetween(a.X_WB, b.X_WB) < kDuplicateAngleRad;
 }
 
-// The LiDAR localizer's default search window: a point guess this near makes an
-// object guess land in the same basin.
-constexpr double kAgreementDistanceM = 5.0;
-constexpr double kAgreementAngleRad = 30.0 * M_PI / 180.0;
-
-bool Corroborated(const RankedGuess& object, const std::vector<RankedGuess>& points) {
+bool Corroborated(const RankedGuess& object, const std::vector<RankedGuess>& points, const AgreementWindow& window) {
   return std::any_of(points.begin(), points.end(), [&](const RankedGuess& point) {
-    return (point.X_WB.translation() - object.X_WB.translation()).norm() <= kAgreementDistanceM &&
-           AngleBetween(point.X_WB, object.X_WB) <= kAgreementAngleRad;
+    return (point.X_WB.translation() - object.X_WB.translation()).norm() <= window.distance_m &&
+           AngleBetween(point.X_WB, object.X_WB) <= window.angle_rad;
   });
 }
 
@@ -53,11 +48,11 @@ std::vector<RankedGuess> Deduplicate(const std::vector<RankedGuess>& guesses, in
 
 std::vector<RankedGuess> MergeGuesses(const std::vector<RankedGuess>& points,
                                       const std::vector<RankedGuess>& objects, double object_trust_score,
-                                      int top_k) {
+                                      int top_k, const AgreementWindow& window) {
   std::vector<RankedGuess> merged;
   std::vector<RankedGuess> other_objects;
   for (const RankedGuess& object : objects) {
-    const bool trusted = object.score <= object_trust_score && Corroborated(object, points);
+    const bool trusted = object.score <= object_trust_score && Corroborated(object, points, window);
     (trusted ? merged : other_objects).push_back(object);
   }
   std::size_t next_point = 0, next_object = 0;

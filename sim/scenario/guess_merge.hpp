@@ -7,8 +7,8 @@
 //     ellipsoids); point guesses are recorded keyframe poses, which carry the distance
 //     between the mapping and the relocalization path. So a trustworthy object guess
 //     comes first: its IoU score (mean of 1 - IoU, lower is better) is at most
-//     `object_trust_score`, and a point guess lies within the LiDAR search window
-//     (5 m, 30 deg) of it. A good score alone is not enough: with repeated objects
+//     `object_trust_score`, and a point guess lies within the primary localizer's
+//     search window of it (AgreementWindow; by default 5 m, 30 deg). A good score alone is not enough: with repeated objects
 //     (desks in rows) a wrong place fits its own few boxes well, even four or five of
 //     them at the relocalizer's loose inlier IoU; place recognition is what the
 //     points are good at, metric precision what the objects add.
@@ -18,6 +18,7 @@
 //     the list is cut to top_k.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "vireloc/frames.hpp"
@@ -38,10 +39,17 @@ struct RankedGuess {
 std::vector<RankedGuess> SortPointGuesses(std::vector<RankedGuess> guesses);
 std::vector<RankedGuess> SortObjectGuesses(std::vector<RankedGuess> guesses);
 
+// How near a point guess must be for an object guess to count as corroborated: the
+// primary localizer's search window (a guess that near converges to the same pose).
+struct AgreementWindow {
+  double distance_m = 5.0;
+  double angle_rad = 30.0 * M_PI / 180.0;
+};
+
 // Both lists must be sorted already. Either may be empty.
 std::vector<RankedGuess> MergeGuesses(const std::vector<RankedGuess>& points,
                                       const std::vector<RankedGuess>& objects, double object_trust_score,
-                                      int top_k);
+                                      int top_k, const AgreementWindow& window = {});
 
 // Drops duplicates (0.3 m, 5 deg) keeping the first, then cuts to top_k.
 std::vector<RankedGuess> Deduplicate(const std::vector<RankedGuess>& guesses, int top_k);

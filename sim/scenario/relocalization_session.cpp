@@ -14,6 +14,18 @@
 namespace vireloc::sim {
 namespace {
 
+// The primary localizer's convergence window, for the `both` merge rule.
+AgreementWindow LocalizerWindow(const PrimaryLocalizerSpec& localizer) {
+  AgreementWindow window;
+  if (localizer.kind == LocalizerKind::k3D) {
+    window.distance_m = localizer.ndt.max_correction_m;  // NDT has no angular window: keep 30 deg
+  } else {
+    window.distance_m = localizer.search_window_m;
+    window.angle_rad = localizer.search_window_deg * M_PI / 180.0;
+  }
+  return window;
+}
+
 using Clock = std::chrono::steady_clock;
 
 double MsSince(Clock::time_point start) {
@@ -78,7 +90,8 @@ class AttemptRunner {
     out.guesses = spec.features == FeatureMode::kPoints    ? out.point_guesses
                   : spec.features == FeatureMode::kObjects ? out.object_guesses
                                                            : MergeGuesses(out.point_guesses, out.object_guesses,
-                                                                          spec.object_trust_score, spec.top_k);
+                                                                          spec.object_trust_score, spec.top_k,
+                                                                          LocalizerWindow(spec.primary_localizer));
     const LidarPoints scan = Scan(*capture);
     // Upward-camera guesses become seeds in several headings (seed_headings.hpp says why).
     std::vector<Pose> cameras_X_BC;

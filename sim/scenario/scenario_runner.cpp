@@ -1,6 +1,7 @@
 #include "sim/scenario/scenario_runner.hpp"
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <chrono>
 #include <filesystem>
@@ -73,13 +74,15 @@ Result<std::unique_ptr<PrimaryLocalizer>> MakeLocalizer(const ScenarioSpec& spec
   return std::unique_ptr<PrimaryLocalizer>(std::move(*localizer));
 }
 
-Status SaveMaps(const std::string& out_dir, MappingOutput* mapping) {
+Status SaveMaps(const ScenarioSpec& spec, const std::string& out_dir, MappingOutput* mapping) {
   const Status section = mapping->visual_map->SetSection(kObjectSectionTag, mapping->object_map.Serialize());
   if (!section.ok()) return section;
   // VisualMap::Save and SaveGridMap write atomically (temporary file + rename).
   const Status saved = mapping->visual_map->Save((fs::path(out_dir) / kVisualMapFile).string());
   if (!saved.ok()) return saved;
-  if (!mapping->cloud_W.empty()) return SavePointCloudPcd((fs::path(out_dir) / kPointCloudMapFile).string(), mapping->cloud_W);
+  // The localizer type decides, not the data: an empty 3D cloud is SavePointCloudPcd's
+  // error to report, never a reason to write an empty grid instead.
+  if (spec.primary_localizer.kind == LocalizerKind::k3D) return SavePointCloudPcd((fs::path(out_dir) / kPointCloudMapFile).string(), mapping->cloud_W);
   return SaveGridMap(mapping->grid, (fs::path(out_dir) / kGridMapFile).string());
 }
 
@@ -89,13 +92,15 @@ ReconstructionMetrics ReconstructionSummary(const World& world, const ObjectReco
   metrics.within = stats.within;
   metrics.map_objects = stats.map_objects;
   metrics.ghosts = stats.ghosts;
-  metrics.within_share = stats.within_share();
+  // No eligible object: no share (NaN, reported as null; a threshold on it fails).
+  metrics.within_share = stats.eligible > 0 ? stats.within_share() : NAN;
   std::vector<double> errors;
   for (const ObjectReconstructionEntry& entry : stats.entries) {
     const double error_m = entry.center_error_m >= 0 ? entry.center_error_m : kMissing;
     errors.push_back(error_m);
-    metrics.entries.push_back({world.objects()[entry.instance_id - 1].name, entry.label, entry.detected_frames,
-                               entry.map_object_id, error_m});
+    const SceneObject* object = world.FindObject(entry.instance_id);
+    metrics.entries.push_back({object ? object->name : std::to_string(entry.instance_id), entry.label,
+                               entry.detected_frames, entry.map_object_id, error_m});
   }
   metrics.center_error_m_p50 = Percentile(errors, 0.5);
   return metrics;
@@ -214,7 +219,7 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
   auto mapping = RunMappingSession({&spec, &*world, &*rig, shared_vocabulary, options.progress});
   if (!mapping.ok()) return mapping.status();
   Report(options, "saving maps");
-  const Status saved = SaveMaps(options.out_dir, &*mapping);
+  const Status saved = SaveMaps(spec, options.out_dir, &*mapping);
   if (!saved.ok()) return saved;
 
   // Relocalize as a restarted robot would: from the files.
@@ -247,8 +252,9 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
   AddAttemptNotes(*outputs, &result);
   Report(options, "writing outputs");
   // 3d: the report's map is the cloud's top view.
-  const GridMap top_view = mapping->cloud_W.empty() ? GridMap() : CloudTopView(mapping->cloud_W);
-  const Status written = WriteRunOutputs(options.out_dir, result, mapping->cloud_W.empty() ? &mapping->grid : &top_view,
+  const bool is_3d = spec.primary_localizer.kind == LocalizerKind::k3D;
+  const GridMap top_view = is_3d ? CloudTopView(mapping->cloud_W) : GridMap();
+  const Status written = WriteRunOutputs(options.out_dir, result, is_3d ? &top_view : &mapping->grid,
                                          maps->object_map, mapping->path_W);
   if (!written.ok()) return written;
   return result;

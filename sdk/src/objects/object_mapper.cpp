@@ -120,7 +120,7 @@ struct ObjectMapper::Impl {
   void Fit(Landmark& l);
   void MergeDuplicates(Landmark& l);
   void Fold(Landmark& keep, Landmark& fold);
-  bool JoinCompatibleTrack(Landmark& l);
+  int JoinCompatibleTrack(Landmark& l);
   void AbsorbOrphanTracks(Landmark& l);
 };
 
@@ -249,8 +249,9 @@ void ObjectMapper::Impl::Fold(Landmark& keep, Landmark& fold) {
 // pass, seen from elsewhere. Box-IoU association cannot link them (they are far apart
 // in time), so the link is made in 3D: the two are one object when their views,
 // pooled, triangulate and refine into an ellipsoid that explains both tracks' boxes.
-// Tracks seen together in one image are never joined. Returns true when l was folded.
-bool ObjectMapper::Impl::JoinCompatibleTrack(Landmark& l) {
+// Tracks seen together in one image are never joined. Returns the id of the joined
+// object, or -1.
+int ObjectMapper::Impl::JoinCompatibleTrack(Landmark& l) {
   int best = -1;
   double best_iou = options.min_join_iou;
   Ellipsoid best_ellipsoid;
@@ -281,7 +282,7 @@ bool ObjectMapper::Impl::JoinCompatibleTrack(Landmark& l) {
       best_ellipsoid = *refined;
     }
   }
-  if (best < 0) return false;
+  if (best < 0) return -1;
   Landmark& other = landmarks[best];
   Landmark& keep = other.id < l.id ? other : l;
   Fold(keep, other.id < l.id ? l : other);
@@ -290,7 +291,7 @@ bool ObjectMapper::Impl::JoinCompatibleTrack(Landmark& l) {
   keep.reconstructed = true;
   keep.last_fit_error.clear();
   keep.views_at_last_fit = keep.views.size();
-  return true;
+  return keep.id;
 }
 
 // Once an object exists in 3D, older tracks of its label that never triangulated and
@@ -369,7 +370,13 @@ Result<std::vector<int>> ObjectMapper::AddFrame(const CameraInfo& camera, const 
       const bool was_reconstructed = l.reconstructed;
       m.Fit(l);
       if (!l.reconstructed) {
-        m.JoinCompatibleTrack(l);
+        // A joined object is new in 3D like a first fit: let it absorb and merge too.
+        const int joined = m.JoinCompatibleTrack(l);
+        if (joined >= 0) {
+          Landmark& keep = m.landmarks[joined];
+          m.AbsorbOrphanTracks(keep);
+          if (!keep.merged()) m.MergeDuplicates(keep);
+        }
         continue;
       }
       if (!was_reconstructed) m.AbsorbOrphanTracks(l);

@@ -228,6 +228,7 @@ TEST_CASE("a place seen from another distance is recognized on matches across oc
     ++found;
   }
   INFO(found << " of " << queries << " found, " << cross_octave << " on mostly cross-octave matches");
+  REQUIRE(queries >= 5);
   CHECK(found >= 0.8 * queries);
   // The case the all-match gate exists for: too few same-octave matches on their own.
   CHECK(cross_octave >= 1);
