@@ -8,6 +8,8 @@
 #include <sstream>
 #include <unordered_set>
 
+#include "sim/localizer/voxel_key_3d.hpp"
+
 namespace vireloc::sim {
 namespace {
 
@@ -44,11 +46,7 @@ std::vector<Eigen::Vector3d> ThinnedPointsInBase(const LidarPoints& scan, double
   for (const Eigen::Vector3d& p_L : scan.points_L) {
     if (!p_L.allFinite() || p_L.norm() > max_range_m) continue;
     const Eigen::Vector3d p_B = scan.X_BL * p_L;
-    const auto key = [&](double v) {
-      return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / voxel_m)) + (1 << 20)) &
-             ((1u << 21) - 1);
-    };
-    if (!seen.insert((key(p_B.x()) << 42) | (key(p_B.y()) << 21) | key(p_B.z())).second) continue;
+    if (!seen.insert(VoxelKey3D(p_B, voxel_m)).second) continue;
     points_B.push_back(p_B);
   }
   return points_B;
@@ -60,12 +58,8 @@ std::vector<Eigen::Vector3d> ThinnedPointsInBase(const LidarPoints& scan, double
 std::vector<Eigen::Vector3d> Thinned(const std::vector<Eigen::Vector3d>& points_B, double voxel_m) {
   std::vector<Eigen::Vector3d> thinned;
   std::unordered_set<std::uint64_t> seen;
-  const auto key = [&](double v) {
-    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / voxel_m)) + (1 << 20)) &
-           ((1u << 21) - 1);
-  };
   for (const Eigen::Vector3d& p_B : points_B) {
-    if (seen.insert((key(p_B.x()) << 42) | (key(p_B.y()) << 21) | key(p_B.z())).second) thinned.push_back(p_B);
+    if (seen.insert(VoxelKey3D(p_B, voxel_m)).second) thinned.push_back(p_B);
   }
   return thinned;
 }

@@ -1,19 +1,12 @@
 #include "sim/localizer/ndt_map_3d.hpp"
 
+#include "sim/localizer/voxel_key_3d.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
 namespace vireloc::sim {
 namespace {
-
-// 21 bits per axis, offset so negative indices pack too.
-std::uint64_t PackKey(std::int64_t x, std::int64_t y, std::int64_t z) {
-  constexpr std::int64_t kOffset = 1 << 20;
-  constexpr std::uint64_t kMask = (1u << 21) - 1;
-  return ((static_cast<std::uint64_t>(x + kOffset) & kMask) << 42) |
-         ((static_cast<std::uint64_t>(y + kOffset) & kMask) << 21) |
-         (static_cast<std::uint64_t>(z + kOffset) & kMask);
-}
 
 struct Accumulator {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -24,9 +17,7 @@ struct Accumulator {
 }  // namespace
 
 std::uint64_t NdtMap3D::Key(const Eigen::Vector3d& p_W) const {
-  return PackKey(static_cast<std::int64_t>(std::floor(p_W.x() / voxel_size_m_)),
-                 static_cast<std::int64_t>(std::floor(p_W.y() / voxel_size_m_)),
-                 static_cast<std::int64_t>(std::floor(p_W.z() / voxel_size_m_)));
+  return VoxelKey3D(p_W, voxel_size_m_);
 }
 
 Result<NdtMap3D> NdtMap3D::Build(const std::vector<Eigen::Vector3d>& points_W,

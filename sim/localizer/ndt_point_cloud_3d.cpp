@@ -8,19 +8,10 @@
 
 #include "common/atomic_file.hpp"
 #include "common/binary_io.hpp"
+#include "sim/localizer/voxel_key_3d.hpp"
 
 namespace vireloc::sim {
 namespace {
-
-// 21 bits per axis, offset so negative indices pack too (+-2^20 voxels).
-std::uint64_t PackVoxel(const Eigen::Vector3d& p_W, double voxel_size_m) {
-  constexpr std::int64_t kOffset = 1 << 20;
-  constexpr std::uint64_t kMask = (1u << 21) - 1;
-  const auto index = [&](double v) {
-    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / voxel_size_m)) + kOffset) & kMask;
-  };
-  return (index(p_W.x()) << 42) | (index(p_W.y()) << 21) | index(p_W.z());
-}
 
 constexpr const char* kMagicComment = "# vireloc lidar_map version";
 
@@ -127,7 +118,7 @@ void VoxelCloudBuilder3D::AddScan(const Pose& X_WB, const LidarPoints& scan) {
   for (const Eigen::Vector3d& p_L : scan.points_L) {
     if (!p_L.allFinite() || p_L.norm() > max_range_m_) continue;
     const Eigen::Vector3d p_W = X_WL * p_L;
-    Sum& voxel = voxels_[PackVoxel(p_W, voxel_size_m_)];
+    Sum& voxel = voxels_[VoxelKey3D(p_W, voxel_size_m_)];
     voxel.sum_W += p_W;
     ++voxel.count;
   }
