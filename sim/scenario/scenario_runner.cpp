@@ -39,23 +39,11 @@ Status CheckInputs(const ScenarioSpec& spec, const World& world) {
   return Status::Ok();
 }
 
-NdtLocalizerOptions3D NdtOptions(const PrimaryLocalizerSpec::Ndt& ndt) {
-  NdtLocalizerOptions3D options;
-  options.voxel_sizes_m = ndt.voxel_sizes_m;
-  options.min_inlier_ratio = ndt.min_inlier_ratio;
-  options.max_correction_m = ndt.max_correction_m;
-  options.iterations_per_level = ndt.iterations_per_level;
-  options.min_points_per_voxel = ndt.min_points_per_voxel;
-  options.scan_voxel_size_m = ndt.scan_voxel_size_m;
-  options.max_point_range_m = ndt.max_point_range_m;
-  return options;
-}
-
 // The 3d stand-in from the saved cloud, as a restarted robot would load it.
 Result<std::unique_ptr<PrimaryLocalizer>> MakeLocalizer3D(const ScenarioSpec& spec, const std::string& cloud_pcd) {
   auto cloud = LoadPointCloudPcd(cloud_pcd);
   if (!cloud.ok()) return cloud.status();
-  auto localizer = NdtLocalizer3D::Create(*cloud, NdtOptions(spec.primary_localizer.ndt));
+  auto localizer = NdtLocalizer3D::Create(*cloud, spec.primary_localizer.ndt);  // its NDT options part
   if (!localizer.ok()) return Status::Error(cloud_pcd + ": " + localizer.message());
   return std::unique_ptr<PrimaryLocalizer>(std::move(*localizer));
 }

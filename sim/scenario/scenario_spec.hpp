@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "sim/localizer/ndt_localizer_3d.hpp"
 #include "sim/world/lighting_presets.hpp"  // LightingSpec: preset + overrides
 
 namespace vireloc::sim {
@@ -27,15 +28,9 @@ struct PrimaryLocalizerSpec {
   double search_window_deg = 30.0;   // half-size of the angular search window
   double min_score = 0.55;           // acceptance threshold of the match score, in [0, 1]
   double grid_resolution_m = 0.05;   // occupancy grid cell size (2d)
-  // 3d only (NDT stand-in, sim/localizer/ndt_localizer_3d.hpp); same defaults there.
-  struct Ndt {
-    std::vector<double> voxel_sizes_m{4.0, 2.0, 1.0};  // NDT pyramid, coarse to fine
-    double min_inlier_ratio = 0.6;     // acceptance: share of scan points inside their voxel's 95% ellipsoid
-    double max_correction_m = 5.0;     // acceptance: registration moved the guess at most this far
-    int iterations_per_level = 8;      // re-association rounds per pyramid level
-    int min_points_per_voxel = 6;
-    double scan_voxel_size_m = 0.3;    // current scan thinning
-    double max_point_range_m = 60.0;   // scan and map returns farther than this are dropped
+  // 3d only: the NDT stand-in's own options (their defaults live there; the scenario
+  // file sets some of them, docs/scenarios.md), plus how the map is built.
+  struct Ndt : NdtLocalizerOptions3D {
     double map_voxel_size_m = 0.25;    // the saved point-cloud map: one centroid per voxel
   } ndt;
 };
