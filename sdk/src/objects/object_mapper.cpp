@@ -117,6 +117,9 @@ struct ObjectMapper::Impl {
   std::vector<internal::AssociationCandidate> Candidates(const CameraInfo& camera,
                                                          const Pose& X_WC, long frame,
                                                          std::vector<int>* ids) const;
+  internal::SphereInitOptions InitOptions() const;
+  internal::EllipsoidRefineOptions RefineOptions(double prior_radius_m) const;
+  bool MayJoin(const Landmark& l, const Landmark& other) const;
   void Fit(Landmark& l);
   void MergeDuplicates(Landmark& l);
   void Fold(Landmark& keep, Landmark& fold);
@@ -184,19 +187,35 @@ std::vector<internal::AssociationCandidate> ObjectMapper::Impl::Candidates(
   return out;
 }
 
-void ObjectMapper::Impl::Fit(Landmark& l) {
-  const std::vector<ObjectObservation> views = Subsample(l.views, options.max_refine_observations);
+internal::SphereInitOptions ObjectMapper::Impl::InitOptions() const {
+  internal::SphereInitOptions init;
+  init.min_view_span_deg = options.min_view_span_deg;
+  init.max_reprojection_px = options.max_init_reprojection_px;
+  init.min_depth_m = options.min_init_depth_m;
+  return init;
+}
+
+internal::EllipsoidRefineOptions ObjectMapper::Impl::RefineOptions(double prior_radius_m) const {
   internal::EllipsoidRefineOptions refine;
   refine.border_margin_px = options.border_margin_px;
   refine.upright = options.upright_objects;
+  refine.prior_radius_m = prior_radius_m;
+  return refine;
+}
+
+// An untriangulated track `other` that could be the same object as `l`: same label,
+// a few views, and never in one image with it.
+bool ObjectMapper::Impl::MayJoin(const Landmark& l, const Landmark& other) const {
+  return &other != &l && !other.merged() && !other.reconstructed && other.label == l.label &&
+         static_cast<int>(other.views.size()) >= 3 && !SeenTogether(l, other);
+}
+
+void ObjectMapper::Impl::Fit(Landmark& l) {
+  const std::vector<ObjectObservation> views = Subsample(l.views, options.max_refine_observations);
   l.views_at_last_fit = l.views.size();
   Ellipsoid start = l.ellipsoid;
   if (!l.reconstructed) {
-    internal::SphereInitOptions init;
-    init.min_view_span_deg = options.min_view_span_deg;
-    init.max_reprojection_px = options.max_init_reprojection_px;
-    init.min_depth_m = options.min_init_depth_m;
-    auto sphere = internal::InitializeSphere(views, init);
+    auto sphere = internal::InitializeSphere(views, InitOptions());
     if (!sphere.ok()) {  // not yet: retried after more observations
       l.last_fit_error = sphere.message();
       return;
@@ -204,8 +223,7 @@ void ObjectMapper::Impl::Fit(Landmark& l) {
     start = *sphere;
     l.init_radius_m = sphere->semi_axes_m.mean();
   }
-  refine.prior_radius_m = l.init_radius_m;
-  auto refined = internal::RefineEllipsoid(start, views, refine);
+  auto refined = internal::RefineEllipsoid(start, views, RefineOptions(l.init_radius_m));
   if (!refined.ok()) {  // keep what we had (or stay a track)
     l.last_fit_error = refined.message();
     return;
@@ -255,24 +273,13 @@ int ObjectMapper::Impl::JoinCompatibleTrack(Landmark& l) {
   int best = -1;
   double best_iou = options.min_join_iou;
   Ellipsoid best_ellipsoid;
-  internal::SphereInitOptions init;
-  init.min_view_span_deg = options.min_view_span_deg;
-  init.max_reprojection_px = options.max_init_reprojection_px;
-  init.min_depth_m = options.min_init_depth_m;
-  internal::EllipsoidRefineOptions refine;
-  refine.border_margin_px = options.border_margin_px;
-  refine.upright = options.upright_objects;
   for (Landmark& other : landmarks) {
-    if (&other == &l || other.merged() || other.reconstructed || other.label != l.label ||
-        static_cast<int>(other.views.size()) < 3 || SeenTogether(l, other)) {
-      continue;
-    }
+    if (!MayJoin(l, other)) continue;
     const std::vector<ObjectObservation> pooled =
         Subsample(Concatenated(l.views, other.views), options.max_refine_observations);
-    auto sphere = internal::InitializeSphere(pooled, init);
+    auto sphere = internal::InitializeSphere(pooled, InitOptions());
     if (!sphere.ok()) continue;
-    refine.prior_radius_m = sphere->semi_axes_m.mean();
-    auto refined = internal::RefineEllipsoid(*sphere, pooled, refine);
+    auto refined = internal::RefineEllipsoid(*sphere, pooled, RefineOptions(sphere->semi_axes_m.mean()));
     if (!refined.ok()) continue;
     // Both tracks must be explained, not just the larger one.
     const double iou = std::min(MeanProjectedIoU(*refined, l.views), MeanProjectedIoU(*refined, other.views));
@@ -300,10 +307,7 @@ void ObjectMapper::Impl::AbsorbOrphanTracks(Landmark& l) {
   if (!l.reconstructed) return;
   bool absorbed = false;
   for (Landmark& other : landmarks) {
-    if (&other == &l || other.merged() || other.reconstructed || other.label != l.label ||
-        static_cast<int>(other.views.size()) < 3 || SeenTogether(l, other)) {
-      continue;
-    }
+    if (!MayJoin(l, other)) continue;
     if (MeanProjectedIoU(l.ellipsoid, other.views) < options.min_join_iou) continue;
     Fold(l, other);  // l keeps its id here: it holds the ellipsoid
     absorbed = true;
