@@ -11,6 +11,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "scratch_files.hpp"
+
 #include "sim/localizer/lidar_points_from_scan.hpp"
 #include "sim/localizer/ndt_localizer_3d.hpp"
 #include "sim/localizer/ndt_point_cloud_3d.hpp"
@@ -25,7 +27,8 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
-const std::string kSource = VIRELOC_SOURCE_DIR;
+using testing::kSource;
+using testing::ReadText;
 
 fs::path ScratchDir() {
   const fs::path dir = fs::temp_directory_path() / ("vireloc_ndt_park_" + std::to_string(::getpid()));
@@ -90,13 +93,6 @@ const ParkFixture& Park() {
     return f;
   }();
   return fixture;
-}
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 }  // namespace
