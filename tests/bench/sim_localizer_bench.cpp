@@ -32,6 +32,16 @@ double ElapsedMs(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
+// A seed `distance_m` from the truth in a random direction, its heading off by up to
+// +-max_heading_deg / 2: what a guess of the add-on looks like to the localizer.
+Pose SeedNear(const Pose& X_WB, double distance_m, double max_heading_deg, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double heading = 2.0 * kPi * unit(rng);
+  return PlanarPose(X_WB.translation().x() + distance_m * std::cos(heading),
+                    X_WB.translation().y() + distance_m * std::sin(heading),
+                    vireloc::YawOf(X_WB) + (unit(rng) - 0.5) * max_heading_deg * kPi / 180.0);
+}
+
 double CpuMs() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
@@ -111,17 +121,13 @@ int main() {
                map->width_cells(), map->height_cells());
 
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<double> five_ms, one_ms, wrong_ms, five_cpu_ms;
   int five_ok = 0, one_ok = 0, wrong_refused = 0;
   const int attempts = std::getenv("VIRELOC_BENCH_QUICK") ? 5 : 20;
   for (int a = 0; a < attempts; ++a) {
     const Pose X_WB = office.RandomFreePose(rng);
     const LidarPoints scan = office.ScanAt(X_WB, 5000 + a);
-    const double heading = 2.0 * kPi * unit(rng);
-    const Pose near = PlanarPose(X_WB.translation().x() + 3.0 * std::cos(heading),
-                                 X_WB.translation().y() + 3.0 * std::sin(heading),
-                                 vireloc::YawOf(X_WB) + (unit(rng) - 0.5) * 30.0 * kPi / 180.0);
+    const Pose near = SeedNear(X_WB, 3.0, 30.0, rng);
     std::vector<Pose> wrong;
     while (wrong.size() < 5) {
       const Pose candidate = office.RandomFreePose(rng);
@@ -194,10 +200,7 @@ int main() {
   for (int a = 0; a < ndt_attempts; ++a) {
     const Pose X_WB = office3d.RandomFreePose(rng);
     const LidarPoints scan = office3d.ScanAt(X_WB, 9000 + a);
-    const double heading = 2.0 * kPi * unit(rng);
-    const Pose near = PlanarPose(X_WB.translation().x() + 2.0 * std::cos(heading),
-                                 X_WB.translation().y() + 2.0 * std::sin(heading),
-                                 vireloc::YawOf(X_WB) + (unit(rng) - 0.5) * 20.0 * kPi / 180.0);
+    const Pose near = SeedNear(X_WB, 2.0, 20.0, rng);
     start = std::chrono::steady_clock::now();
     auto r = (*ndt)->Localize({near}, scan);
     ndt_ms.push_back(ElapsedMs(start));
