@@ -11,6 +11,7 @@ int RunRunCommand(const Args& args);
 int RunSweepCommand(const Args& args);
 int RunRenderCommand(const Args& args);
 int RunPlanCommand(const Args& args);
+int RunInspectCommand(const Args& args);
 
 const std::vector<Command>& AllCommands() {
   static const std::vector<Command> commands = {
@@ -22,6 +23,7 @@ const std::vector<Command>& AllCommands() {
       {"sweep", "run a scenario over the cross product of varied values (sweep.csv, sweep.html)", RunSweepCommand},
       {"render", "render every sensor of a rig from one pose in a scene", RunRenderCommand},
       {"plan", "plan a mapping path (lane, key points, coverage) on a grid map", RunPlanCommand},
+      {"inspect", "print what a visual map holds: keyframes per camera, sections, objects (JSON)", RunInspectCommand},
   };
   return commands;
 }

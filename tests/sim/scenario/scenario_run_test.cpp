@@ -110,6 +110,16 @@ TEST_CASE("same seed, same summary, and the saved map is checked on load", "[sce
   REQUIRE(other.ok());
   CHECK(other->seed == 8);
 
+  // `vireloc inspect` reads the saved map back: the same keyframes the summary counts.
+  const CliResult inspected = RunCli({"inspect", (first / kVisualMapFile).string()}, first / "inspect.json");
+  REQUIRE(inspected.exit_code == 0);
+  const auto contents = nlohmann::json::parse(inspected.output);
+  CHECK(contents["keyframes"]["count"] == summary_a["mapping"]["keyframes"]);
+  CHECK(contents["objects"].is_array());
+  const CliResult missing = RunCli({"inspect", (first / "no_such.vmap").string()}, first / "inspect.log");
+  CHECK(missing.exit_code == 2);
+  CHECK_THAT(missing.output, Catch::Contains("no_such.vmap"));
+
   SECTION("a corrupted or truncated map file is an error naming the file") {
     auto vocabulary = Vocabulary::Load(VIRELOC_DEFAULT_VOCABULARY_PATH);
     REQUIRE(vocabulary.ok());
