@@ -1,4 +1,5 @@
-// DLT triangulation in normalised image coordinates (better conditioned than pixels).
+// DLT triangulation in normalised image coordinates (better conditioned than pixels);
+// with whole boxes, sized_triangulation.hpp adds their sizes.
 #include "objects/sphere_initializer.hpp"
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <Eigen/SVD>
 
 #include "objects/conic_projection.hpp"
+#include "objects/sized_triangulation.hpp"
 
 namespace vireloc::internal {
 namespace {
@@ -35,7 +37,7 @@ double MaxViewSpanRad(const std::vector<ObjectObservation>& views, const Eigen::
 
 
 // Linear DLT over the box-centre rays of `views`; fails for a centre at infinity.
-Result<Eigen::Vector3d> Triangulate(const std::vector<ObjectObservation>& views) {
+Result<Eigen::Vector3d> TriangulateRays(const std::vector<ObjectObservation>& views) {
   const int n = static_cast<int>(views.size());
   Eigen::MatrixXd A(2 * n, 4);
   for (int i = 0; i < n; ++i) {
@@ -65,6 +67,25 @@ double ReprojectionPx(const ObjectObservation& v, const Eigen::Vector3d& c_W, do
                     v.intrinsics.fy_px * p_C.y() / p_C.z() + v.intrinsics.cy_px - v.box.center_y_px());
 }
 
+// Rays and sizes together when two or more boxes are whole; else the rays alone.
+Result<SizedSphere> Triangulate(const std::vector<ObjectObservation>& views,
+                                const SphereInitOptions& options) {
+  const Result<Eigen::Vector3d> rays_only = TriangulateRays(views);
+  Result<SizedSphere> sized = TriangulateWithSizes(views, options.noise);
+  if (sized.ok() || !rays_only.ok()) return sized;
+  // No two whole boxes: the rays alone, radius from the box sizes at that depth.
+  SizedSphere sphere;
+  sphere.center_W = *rays_only;
+  sphere.center_sigma_m = std::numeric_limits<double>::infinity();
+  double radius_sum_m = 0;
+  for (const ObjectObservation& v : views) {
+    const double depth_m = (v.X_WC.inverse() * sphere.center_W).z();
+    radius_sum_m += 0.5 * depth_m * 0.5 * (v.box.width_px() / v.intrinsics.fx_px + v.box.height_px() / v.intrinsics.fy_px);
+  }
+  sphere.radius_m = radius_sum_m / static_cast<double>(views.size());
+  return sphere;
+}
+
 }  // namespace
 
 Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& all_views,
@@ -80,23 +101,21 @@ Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& all_vie
     }
   }
   if (static_cast<int>(views.size()) < std::max(3, n_all / 3)) views = all_views;
-  auto centre = Triangulate(views);
-  if (!centre.ok()) return centre.status();
+  auto sphere = Triangulate(views, options);
+  if (!sphere.ok()) return sphere.status();
   // One robust pass: drop the views reprojecting too far off and triangulate again,
   // when most views agree; otherwise the track is rejected.
   std::vector<ObjectObservation> inliers;
   double depth_m = 0;
   for (const ObjectObservation& v : views) {
-    if (ReprojectionPx(v, *centre, &depth_m) <= options.max_reprojection_px) inliers.push_back(v);
+    if (ReprojectionPx(v, sphere->center_W, &depth_m) <= options.max_reprojection_px) inliers.push_back(v);
   }
   if (inliers.size() != views.size() && inliers.size() >= std::max<std::size_t>(3, (2 * views.size() + 2) / 3)) {
     views = std::move(inliers);
-    centre = Triangulate(views);
-    if (!centre.ok()) return centre.status();
+    sphere = Triangulate(views, options);
+    if (!sphere.ok()) return sphere.status();
   }
-  const Eigen::Vector3d c_W = *centre;
-  const int n = static_cast<int>(views.size());
-  double radius_sum_m = 0.0;
+  const Eigen::Vector3d c_W = sphere->center_W;
   for (const ObjectObservation& v : views) {
     const double error_px = ReprojectionPx(v, c_W, &depth_m);
     if (depth_m < options.min_depth_m) {
@@ -107,25 +126,24 @@ Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& all_vie
       return Status::Error("sphere init: a box centre reprojects " + Fmt(error_px) +
                            " px off, must be <= " + Fmt(options.max_reprojection_px));
     }
-    radius_sum_m += 0.5 * depth_m *
-                    0.5 * (v.box.width_px() / v.intrinsics.fx_px +
-                           v.box.height_px() / v.intrinsics.fy_px);
   }
   const double span_deg = MaxViewSpanRad(views, c_W) * 180.0 / M_PI;
-  if (span_deg < options.min_view_span_deg) {
+  if (span_deg < options.min_view_span_deg && !(sphere->center_sigma_m <= options.max_center_sigma_m)) {
     return Status::Error("sphere init: views span " + Fmt(span_deg) + " deg, need >= " +
-                         Fmt(options.min_view_span_deg));
+                         Fmt(options.min_view_span_deg) + " (or box sizes fixing the centre to " +
+                         Fmt(options.max_center_sigma_m) + " m; they give " +
+                         Fmt(sphere->center_sigma_m) + " m)");
   }
-  Ellipsoid sphere;
-  sphere.center_W = c_W;
-  const double r = radius_sum_m / n;
-  sphere.semi_axes_m = Eigen::Vector3d::Constant(r);
+  Ellipsoid result;
+  result.center_W = c_W;
+  const double r = sphere->radius_m;
+  result.semi_axes_m = Eigen::Vector3d::Constant(r);
   for (const ObjectObservation& v : all_views) {
     if ((v.X_WC.translation() - c_W).norm() <= r) {
       return Status::Error("sphere init: a camera is inside the sphere of radius " + Fmt(r) + " m");
     }
   }
-  return sphere;
+  return result;
 }
 
 }  // namespace vireloc::internal

@@ -1,6 +1,6 @@
-// First 3D guess of an object: a sphere whose centre triangulates the box-centre rays
-// of all its views (linear DLT) and whose radius follows from box size and depth,
-// r = 0.5 * mean(z_i * 0.5 * (w_i / fx + h_i / fy)). Refined later into an ellipsoid.
+// First 3D guess of an object: a sphere from the box-centre rays and box sizes of its
+// views (sized_triangulation.hpp; the rays' DLT alone when no two boxes are whole).
+// Refined later into an ellipsoid.
 // Boxes cut by the image border are left out while enough whole ones remain (their
 // centre is not the object's), and one robust pass drops views reprojecting beyond
 // max_reprojection_px when at least two thirds agree.
@@ -9,13 +9,16 @@
 #include <vector>
 
 #include "objects/object_observation.hpp"
+#include "objects/sized_triangulation.hpp"
 #include "vireloc/ellipsoid.hpp"
 #include "vireloc/status.hpp"
 
 namespace vireloc::internal {
 
 struct SphereInitOptions {
-  double min_view_span_deg = 10.0;     // widest angle between two views, at the centre
+  double min_view_span_deg = 10.0;     // widest angle between two views, at the centre,
+  double max_center_sigma_m = 0.2;     // unless rays and sizes fix the centre this well
+  SizeTriangulationNoise noise;
   double max_reprojection_px = 100.0;  // any view's box centre vs the projected centre
   double min_depth_m = 0.1;            // in front of every camera by at least this
 };

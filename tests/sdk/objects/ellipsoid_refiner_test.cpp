@@ -34,6 +34,26 @@ std::vector<ObjectObservation> ArcViews(const Ellipsoid& truth, double noise_px,
   return views;
 }
 
+// A robot driving straight at the object, camera level with its centre: every
+// box-centre ray is the same line, so only the growth of the boxes tells the depth.
+std::vector<ObjectObservation> HeadOnViews(const Ellipsoid& truth, double noise_px,
+                                           std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<ObjectObservation> views;
+  for (int i = 0; i < 50; ++i) {
+    const double range_m = 12.0 - 0.2 * i;  // 12 m down to 2.2 m: 0.5 m/s at 2.5 Hz
+    const Eigen::Vector3d eye = truth.center_W - Eigen::Vector3d(range_m, 0, 0);
+    ObjectObservation v;
+    v.intrinsics = test::TestIntrinsics();
+    v.X_WC = test::LookAt(eye, eye + Eigen::Vector3d::UnitX());
+    const auto projected = ProjectEllipsoid(truth, v.intrinsics, v.X_WC);
+    REQUIRE(projected.ok());
+    v.box = noise_px > 0 ? test::Jitter(projected->box, noise_px, rng) : projected->box;
+    views.push_back(v);
+  }
+  return views;
+}
+
 Eigen::Vector3d Sorted(Eigen::Vector3d v) {
   std::sort(v.data(), v.data() + 3);
   return v;
@@ -112,6 +132,7 @@ TEST_CASE("degenerate views are rejected with a reason") {
     views.resize(3);  // about 10 degrees of arc
     internal::SphereInitOptions options;
     options.min_view_span_deg = 30.0;
+    options.max_center_sigma_m = 0.0;  // the span rule alone (sizes could vouch for it)
     const auto s = internal::InitializeSphere(views, options);
     REQUIRE_FALSE(s.ok());
     CHECK_THAT(s.message(), Catch::Contains("span"));
@@ -127,6 +148,36 @@ TEST_CASE("degenerate views are rejected with a reason") {
     REQUIRE_FALSE(e.ok());
     CHECK_THAT(e.message(), Catch::Contains("need >= 3"));
   }
+}
+
+TEST_CASE("an object driven straight at is placed by the growth of its boxes") {
+  const Ellipsoid ball = test::MakeEllipsoid({6.0, 0.0, 0.5}, {0.4, 0.4, 0.4}, 0.0, 0.0);
+  for (double noise_px : {0.0, 1.5}) {
+    const auto views = HeadOnViews(ball, noise_px, 21);
+    const auto sphere = internal::InitializeSphere(views, internal::SphereInitOptions{});
+    INFO("box noise " << noise_px << " px: " << (sphere.ok() ? "" : sphere.message()));
+    REQUIRE(sphere.ok());
+    INFO("centre " << sphere->center_W.transpose() << ", radius " << sphere->semi_axes_m.x());
+    CHECK((sphere->center_W - ball.center_W).norm() < 0.1);
+    CHECK(sphere->semi_axes_m.x() == Approx(0.4).epsilon(0.1));
+  }
+  SECTION("rays alone cannot: with sizes ignored it is rejected for its span") {
+    internal::SphereInitOptions rays_only;
+    rays_only.max_center_sigma_m = 0.0;
+    const auto sphere = internal::InitializeSphere(HeadOnViews(ball, 0.0, 21), rays_only);
+    REQUIRE_FALSE(sphere.ok());
+    CHECK_THAT(sphere.message(), Catch::Contains("span"));
+  }
+}
+
+TEST_CASE("a stray box of another object does not move the head-on estimate") {
+  const Ellipsoid ball = test::MakeEllipsoid({6.0, 0.0, 0.5}, {0.4, 0.4, 0.4}, 0.0, 0.0);
+  auto views = HeadOnViews(ball, 1.0, 22);
+  // A small far box well off to the side, as a wrong association at a turn gives.
+  views[0].box = BoxPx{420, 230, 432, 242};
+  const auto sphere = internal::InitializeSphere(views, internal::SphereInitOptions{});
+  REQUIRE(sphere.ok());
+  CHECK((sphere->center_W - ball.center_W).norm() < 0.15);
 }
 
 }  // namespace
