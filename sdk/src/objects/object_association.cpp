@@ -17,14 +17,13 @@ std::vector<int> AssociateDetections(const std::vector<Detection>& detections,
     for (std::size_t j = 0; j < candidates.size(); ++j) {
       const AssociationCandidate& c = candidates[j];
       if (c.label != detections[i].label) continue;
-      double iou = 0.0;
+      const double projected = c.projected_box ? IoU(*c.projected_box, detections[i].box) : 0.0;
+      const bool agrees_with_3d = projected >= min_projected_iou;
+      if (c.has_3d_estimate && !agrees_with_3d) continue;
+      double iou = agrees_with_3d ? projected : 0.0;
       if (c.last_box) {
         const double last = IoU(*c.last_box, detections[i].box);
-        if (last >= min_last_box_iou) iou = last;
-      }
-      if (c.projected_box) {
-        const double projected = IoU(*c.projected_box, detections[i].box);
-        if (projected >= min_projected_iou) iou = std::max(iou, projected);
+        if (last >= min_last_box_iou) iou = std::max(iou, last);
       }
       if (iou > 0.0) cost(i, j) = 1.0 - iou;
     }

@@ -19,11 +19,17 @@ namespace vireloc::internal {
 struct AssociationCandidate {
   std::string label;
   std::optional<BoxPx> last_box;       // this camera's last box, when recent
-  std::optional<BoxPx> projected_box;  // the ellipsoid's image box, clipped to the image
+  std::optional<BoxPx> projected_box;  // the 3D estimate's image box, clipped to the image
+  // The candidate has a 3D estimate (a fitted ellipsoid, or a provisional sphere): then
+  // a detection must agree with where it projects, and the last box alone never
+  // carries it. Otherwise, when the object leaves the view or is missed, the track
+  // hops to a like object that steps into its last box (the desk behind it).
+  bool has_3d_estimate = false;
 };
 
 // For each detection, the index of its candidate, or -1 (a new object). A last box
-// counts from `min_last_box_iou`, a projected ellipsoid from `min_projected_iou`.
+// counts from `min_last_box_iou`, a projected estimate from `min_projected_iou`; with
+// a 3D estimate, the projected IoU must pass for the last box to count.
 std::vector<int> AssociateDetections(const std::vector<Detection>& detections,
                                      const std::vector<AssociationCandidate>& candidates,
                                      double min_last_box_iou, double min_projected_iou);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <utility>
 #include <sstream>
@@ -32,6 +33,10 @@ struct Landmark {
   double init_radius_m = 0.0;             // the first sphere's: the refiner's size prior
   bool reconstructed = false;
   Ellipsoid ellipsoid;
+  // Before it is reconstructed: a sphere from views too close in direction to map
+  // it, still good enough to say where the object will be in the next image.
+  std::optional<Ellipsoid> provisional;
+  const Ellipsoid* estimate() const { return reconstructed ? &ellipsoid : provisional ? &*provisional : nullptr; }
   std::size_t views_at_last_fit = 0;
   std::string last_fit_error;
   int merged_into = -1;  // folded into that landmark; kept so ids stay stable
@@ -173,8 +178,9 @@ std::vector<internal::AssociationCandidate> ObjectMapper::Impl::Candidates(
     if (seen != l.last_seen.end() && frame - seen->second.frame_index <= options.max_missed_frames + 1) {
       c.last_box = seen->second.box;
     }
-    if (l.reconstructed) {
-      const auto projected = ProjectEllipsoid(l.ellipsoid, k, X_WC);
+    if (const Ellipsoid* estimate = l.estimate()) {
+      c.has_3d_estimate = true;
+      const auto projected = ProjectEllipsoid(*estimate, k, X_WC);
       if (projected.ok()) {
         const BoxPx clipped = ClipToImage(projected->box, k.width_px, k.height_px);
         if (clipped.valid()) c.projected_box = clipped;
@@ -215,7 +221,7 @@ void ObjectMapper::Impl::Fit(Landmark& l) {
   l.views_at_last_fit = l.views.size();
   Ellipsoid start = l.ellipsoid;
   if (!l.reconstructed) {
-    auto sphere = internal::InitializeSphere(views, InitOptions());
+    auto sphere = internal::InitializeSphere(views, InitOptions(), &l.provisional);
     if (!sphere.ok()) {  // not yet: retried after more observations
       l.last_fit_error = sphere.message();
       return;

@@ -89,7 +89,9 @@ Result<SizedSphere> Triangulate(const std::vector<ObjectObservation>& views,
 }  // namespace
 
 Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& all_views,
-                                   const SphereInitOptions& options) {
+                                   const SphereInitOptions& options,
+                                   std::optional<Ellipsoid>* too_narrow) {
+  if (too_narrow) too_narrow->reset();
   const int n_all = static_cast<int>(all_views.size());
   if (n_all < 2) return Status::Error("sphere init: " + std::to_string(n_all) + " views, need >= 2");
   // Boxes cut by the image border have their centre off the object's: leave them out
@@ -129,6 +131,12 @@ Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& all_vie
   }
   const double span_deg = MaxViewSpanRad(views, c_W) * 180.0 / M_PI;
   if (span_deg < options.min_view_span_deg && !(sphere->center_sigma_m <= options.max_center_sigma_m)) {
+    if (too_narrow && sphere->radius_m > 0) {
+      Ellipsoid provisional;
+      provisional.center_W = c_W;
+      provisional.semi_axes_m = Eigen::Vector3d::Constant(sphere->radius_m);
+      *too_narrow = provisional;
+    }
     return Status::Error("sphere init: views span " + Fmt(span_deg) + " deg, need >= " +
                          Fmt(options.min_view_span_deg) + " (or box sizes fixing the centre to " +
                          Fmt(options.max_center_sigma_m) + " m; they give " +

@@ -6,6 +6,7 @@
 // max_reprojection_px when at least two thirds agree.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "objects/object_observation.hpp"
@@ -26,7 +27,11 @@ struct SphereInitOptions {
 // Fails (saying which rule) with fewer than 2 views, a centre at infinity (parallel
 // rays), behind or too close to a camera, reprojecting too far off, too narrow a span
 // of viewing directions, or a camera inside the sphere.
+// `too_narrow`, if given, is set to the sphere when the only rule it breaks is the
+// span (it is in front of every camera and reprojects well), and reset otherwise: a
+// track can predict from it where its object goes next, though it is no map object.
 Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& views,
-                                   const SphereInitOptions& options);
+                                   const SphereInitOptions& options,
+                                   std::optional<Ellipsoid>* too_narrow = nullptr);
 
 }  // namespace vireloc::internal
