@@ -10,7 +10,10 @@
 // after the geometry pass; the depth image gives each 16 x 16 px tile the list of
 // lamps that can reach it (lamp_tiles.hpp), so the lighting pass evaluates only
 // those, and the id image marks the tiles that hold glossy surfaces, so matte tiles
-// skip the specular terms; then RGB is read back.
+// skip the specular terms. Tiles with the same list are lit by one draw whose
+// program is compiled for that many lamps (lamp_tile_groups.hpp; programs are
+// built on first use, so a new lamp count costs one compile once); then RGB is
+// read back.
 //
 // What it leaves to others: loading scenes and assets (sim/world), rig extrinsics
 // and timing (sim/rig), detections from the id image (the detector). No GL or OSMesa

@@ -30,13 +30,17 @@ float UnitNoise(uint key) {
 vec3 SensorEncode(vec3 radiance, uvec2 pixel) {
   vec3 linear = clamp(radiance * u_exposure_gain, 0.0, 1.0);
   vec3 level = pow(linear, vec3(u_inv_gamma)) * 255.0;
-  if (u_noise_levels > 0.0) {
-    uint key = Hash32(pixel.x ^ Hash32(pixel.y ^ u_seed_key)) * 3u;
-    level += u_noise_levels * vec3(UnitNoise(key), UnitNoise(key + 1u), UnitNoise(key + 2u));
-  }
+#if NOISE
+  uint key = Hash32(pixel.x ^ Hash32(pixel.y ^ u_seed_key)) * 3u;
+  level += u_noise_levels * vec3(UnitNoise(key), UnitNoise(key + 1u), UnitNoise(key + 2u));
+#endif
   return clamp(floor(level + 0.5), 0.0, 255.0) * (1.0 / 255.0);
 }
 )";
+
+std::string Define(const char* name, int value) {
+  return std::string("#define ") + name + " " + std::to_string(value) + "\n";
+}
 
 }  // namespace
 
@@ -90,26 +94,24 @@ void main() {
 )";
 }
 
-std::string ScreenVertex() {
+std::string TileVertex() {
   return R"(#version 330 core
-void main() {
-  // One triangle covering the screen.
-  vec2 p = vec2(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID >> 1) * 4 - 1));
-  gl_Position = vec4(p, 0.0, 1.0);
-}
+layout(location = 0) in vec2 a_window_px;  // a tile's centre (points) or corner (triangles)
+uniform vec2 u_ndc_per_px;                 // 2 / viewport size
+void main() { gl_Position = vec4(a_window_px * u_ndc_per_px - 1.0, 0.0, 1.0); }
 )";
 }
 
-std::string LightingFragment(int max_lamps, int lamp_tile_px) {
-  // findLSB (GL 4.0, ARB_gpu_shader5, which llvmpipe has) walks the lamp mask.
-  return std::string("#version 330 core\n#extension GL_ARB_gpu_shader5 : require\n"
-                     "#define MAX_LAMPS ") + std::to_string(max_lamps) +
-         "\n#define LAMP_TILE_PX " + std::to_string(lamp_tile_px) + "\n" + kSensorGlsl + R"(
+std::string LightingFragment(const LightingVariant& variant) {
+  return std::string("#version 330 core\n") + Define("LAMP_COUNT", variant.lamp_count) +
+         Define("SPOTS", variant.spots) + Define("GLOSSY", variant.glossy) +
+         Define("SUN", variant.sun) + Define("SHADOWS", variant.shadows) +
+         Define("NOISE", variant.noise) + kSensorGlsl + R"(
 layout(location = 0) out vec4 o_rgb;
 
 uniform sampler2D u_albedo;           // rgb sqrt(albedo), a shininess / 255
 uniform sampler2D u_normal_material;  // xyz normal * 0.5 + 0.5, w material code
-uniform sampler2D u_depth_m;             // 0 where nothing was drawn
+uniform sampler2D u_depth_m;          // 0 where nothing was drawn
 uniform sampler2D u_materials;        // per material: emissive rgb, specular
 
 uniform vec4 u_intrinsics;  // fx, fy, cx, cy in pixels
@@ -118,24 +120,23 @@ uniform vec3 u_camera_W;
 uniform vec3 u_sky_rgb;
 
 uniform vec3 u_ambient_rgb;
-uniform vec3 u_sun_rgb;   // colour * intensity; zero when the sun is off
+uniform vec3 u_sun_rgb;   // colour * intensity
 uniform vec3 u_to_sun_W;  // unit vector towards the sun
-uniform bool u_shadows;
 uniform sampler2DShadow u_shadow_map;
 uniform mat4 u_shadow_from_world;  // world -> shadow texture coordinates
 uniform float u_shadow_offset_m;   // normal offset against shadow acne
 
-// Per LAMP_TILE_PX tile (texel = tile): r has bit k set if lamp slot k can reach the
-// tile, g is 1 if the tile may hold a glossy pixel.
-uniform usampler2D u_lamp_tiles;
-uniform vec4 u_lamp_position_inv_range2[MAX_LAMPS];  // xyz position_W, w 1 / range_m^2
-uniform vec4 u_lamp_axis_spot_start[MAX_LAMPS];  // xyz spot axis, w cos(outer angle); -3 = point
-uniform vec4 u_lamp_rgb_spot_scale[MAX_LAMPS];   // rgb colour * intensity, w 1 / ramp width
+#if LAMP_COUNT > 0
+uniform vec4 u_lamp_position_inv_range2[LAMP_COUNT];  // xyz position_W, w 1 / range_m^2
+uniform vec4 u_lamp_axis_spot_start[LAMP_COUNT];  // xyz spot axis, w cos(outer angle); -3 = point
+uniform vec4 u_lamp_rgb_spot_scale[LAMP_COUNT];   // rgb colour * intensity, w 1 / ramp width
+#endif
 
-// Adds lamp slot i's light at p_W. with_highlight is a constant at every call, so
-// the matte variant carries no pow at all.
+// Adds lamp slot i's light at p_W; i is a constant after unrolling, so the lamp's
+// uniforms are plain loads.
 void AddLamp(int i, vec3 p_W, vec3 n, vec3 to_eye, float shininess, bool glossy,
-             bool with_highlight, inout vec3 irradiance, inout vec3 highlight) {
+             inout vec3 irradiance, inout vec3 highlight) {
+#if LAMP_COUNT > 0
   vec3 to_lamp = u_lamp_position_inv_range2[i].xyz - p_W;
   float d2 = dot(to_lamp, to_lamp);
   float r2 = d2 * u_lamp_position_inv_range2[i].w;
@@ -146,15 +147,19 @@ void AddLamp(int i, vec3 p_W, vec3 n, vec3 to_eye, float shininess, bool glossy,
   if (lamp_cos <= 0.0) return;
   float window = 1.0 - r2 * r2;
   float falloff = window * window * min(inv_d * inv_d, 100.0);  // 1 / max(d2, 0.01)
-  // smoothstep from the outer to the inner cone; 1 for point lamps.
+#if SPOTS
+  // smoothstep from the outer to the inner cone; exactly 1 for point lamps, which
+  // is why groups of point lamps leave it out.
   float t = clamp((dot(-l, u_lamp_axis_spot_start[i].xyz) - u_lamp_axis_spot_start[i].w) *
                   u_lamp_rgb_spot_scale[i].w, 0.0, 1.0);
   falloff *= t * t * (3.0 - 2.0 * t);
+#endif
   vec3 e = u_lamp_rgb_spot_scale[i].rgb * falloff;
   irradiance += e * lamp_cos;
-  if (with_highlight && glossy) {
-    highlight += e * pow(max(dot(n, normalize(l + to_eye)), 0.0), shininess);
-  }
+#if GLOSSY
+  if (glossy) highlight += e * pow(max(dot(n, normalize(l + to_eye)), 0.0), shininess);
+#endif
+#endif
 }
 
 vec3 Shade(ivec2 pixel, float depth_m) {
@@ -174,45 +179,29 @@ vec3 Shade(ivec2 pixel, float depth_m) {
   vec4 albedo_shininess = texelFetch(u_albedo, pixel, 0);
   float shininess = albedo_shininess.a * 255.0;
 
-  // Most surfaces are matte: skipping their highlights saves a pow per light.
   bool glossy = emissive_specular.w > 0.0;
   vec3 irradiance = u_ambient_rgb;
   vec3 highlight = vec3(0.0);
+#if SUN
   float sun_cos = dot(n, u_to_sun_W);
-  if (sun_cos > 0.0 && u_sun_rgb != vec3(0.0)) {
+  if (sun_cos > 0.0) {
     float lit = 1.0;
-    if (u_shadows) {
-      vec4 s = u_shadow_from_world * vec4(p_W + n * u_shadow_offset_m, 1.0);
-      lit = texture(u_shadow_map, s.xyz);
-    }
+#if SHADOWS
+    vec4 s = u_shadow_from_world * vec4(p_W + n * u_shadow_offset_m, 1.0);
+    lit = texture(u_shadow_map, s.xyz);
+#endif
     irradiance += u_sun_rgb * (sun_cos * lit);
+#if GLOSSY
     if (glossy) {
       highlight += u_sun_rgb * (lit * pow(max(dot(n, normalize(u_to_sun_W + to_eye)), 0.0),
                                           shininess));
     }
+#endif
   }
-  // The loops run only over the tile's lamps: llvmpipe shades 4 x 4 blocks in lock
-  // step, and runs both sides of every `if` and one pass of every loop whatever the
-  // pixels decide, so only a loop's trip count saves work. The tile's mask is one
-  // fetch; its set bits are visited lowest first, the slot order. do-while runs
-  // exactly one pass per lamp (a while loop runs one more, to find it is done).
-  // Tiles without glossy pixels take the loop without highlights.
-  uvec2 tile = texelFetch(u_lamp_tiles, pixel / LAMP_TILE_PX, 0).rg;
-  uint lamp_mask = tile.r;
-  if (tile.g != 0u) {
-    if (lamp_mask != 0u) {
-      do {
-        int i = max(findLSB(lamp_mask), 0);
-        lamp_mask &= lamp_mask - 1u;
-        AddLamp(i, p_W, n, to_eye, shininess, glossy, true, irradiance, highlight);
-      } while (lamp_mask != 0u);
-    }
-  } else if (lamp_mask != 0u) {
-    do {
-      int i = max(findLSB(lamp_mask), 0);
-      lamp_mask &= lamp_mask - 1u;
-      AddLamp(i, p_W, n, to_eye, shininess, glossy, false, irradiance, highlight);
-    } while (lamp_mask != 0u);
+#endif
+  // A constant trip count: the compiler unrolls it, slot order is summing order.
+  for (int i = 0; i < LAMP_COUNT; ++i) {
+    AddLamp(i, p_W, n, to_eye, shininess, glossy, irradiance, highlight);
   }
   vec3 albedo = albedo_shininess.rgb * albedo_shininess.rgb;
   return albedo * irradiance + emissive_specular.w * highlight + emissive_specular.rgb;

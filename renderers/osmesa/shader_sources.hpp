@@ -16,10 +16,22 @@ namespace vireloc::render::shaders {
 // Geometry pass: albedo (diffuse x texture), ids, depth, normal and material.
 std::string GeometryVertex();
 std::string GeometryFragment();
-// Screen pass: Phong, shadowed sun, lamps (from per-tile lists, see lamp_tiles.hpp),
-// emissive, sky, sensor model.
-std::string ScreenVertex();
-std::string LightingFragment(int max_lamps, int lamp_tile_px);
+// What one lighting program is made for. Each is a compile-time constant in the
+// shader, because llvmpipe runs both sides of every `if` (and every pass of a
+// loop) whatever the pixels decide: only work the source leaves out is saved.
+struct LightingVariant {
+  int lamp_count = 0;    // lamps summed at every pixel: uniform slots 0..lamp_count-1
+  bool spots = false;    // some of them are spots (else the cone factor is exactly 1)
+  bool glossy = false;   // some pixel drawn may be glossy (else no highlight terms)
+  bool sun = false;      // the sun lights the frame
+  bool shadows = false;  // and casts shadows (a shadow map lookup per pixel)
+  bool noise = false;    // read noise is on
+};
+
+// Screen pass: Phong, shadowed sun, lamps, emissive, sky, sensor model; drawn per
+// group of screen tiles (lamp_tile_groups.hpp) with TileVertex.
+std::string TileVertex();
+std::string LightingFragment(const LightingVariant& variant);
 // Ids and depth only.
 std::string IdDepthVertex();
 std::string IdDepthFragment();

@@ -3,6 +3,7 @@
 // analytic quads built here.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "renderers/osmesa/osmesa_camera.hpp"
@@ -194,6 +195,39 @@ TEST_CASE("a spot lamp lights its cone and nothing outside its range", "[osmesa]
   REQUIRE(on.instance_ids[beside] == kFloorId);
   CHECK(on.rgb[3 * below] > off.rgb[3 * below] + 50);
   CHECK(on.rgb[3 * beside] == off.rgb[3 * beside]);
+}
+
+TEST_CASE("the lighting pass writes every pixel of an image not made of whole tiles",
+          "[osmesa]") {
+  // 150 x 97 px: the last tile column and row are cut by the border and drawn as
+  // triangles, the others as tile-sized points. A pixel the pass skipped would keep
+  // the previous frame's value (0 in a fresh camera), so the bright frame must be
+  // bright everywhere and a dark frame after it equal the one of a fresh camera.
+  PinholeModel pinhole = testing::TestPinhole();
+  pinhole.width_px = 150;
+  pinhole.height_px = 97;
+  pinhole.cx_px = 74.5;
+  pinhole.cy_px = 48.0;
+  OsmesaCameraOptions options;
+  options.shadow_map_size_px = 512;
+  Result<OsmesaCamera> used = OsmesaCamera::Create(RoomScene(), pinhole, options);
+  Result<OsmesaCamera> fresh = OsmesaCamera::Create(RoomScene(), pinhole, options);
+  REQUIRE(used.ok());
+  REQUIRE(fresh.ok());
+  Lighting bright = Day();
+  bright.ambient_rgb = {0.8f, 0.8f, 0.8f};
+  Lamp lamp;
+  lamp.position_W = {3.0f, 0.0f, 1.0f};
+  lamp.range_m = 2.0f;
+  Lighting dark = Dark();
+  dark.lamps = {lamp};  // lamps in some tiles only: several programs per frame
+  const CameraFrame first = used->Render(RoomView(), bright, 1);
+  const CameraFrame after_bright = used->Render(RoomView(), dark, 2);
+  const CameraFrame alone = fresh->Render(RoomView(), dark, 2);
+  REQUIRE(after_bright.rgb.size() == 150u * 97u * 3u);
+  // Bright everywhere, the border included (an unwritten pixel reads 0).
+  CHECK(*std::min_element(first.rgb.begin(), first.rgb.end()) > 20);
+  CHECK(after_bright.rgb == alone.rgb);
 }
 
 TEST_CASE("the same seed gives identical images, another seed different noise", "[osmesa]") {
