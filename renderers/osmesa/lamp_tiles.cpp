@@ -17,20 +17,45 @@ struct TileBox {
   }
 };
 
+// Adds the drawn pixels u in [u_begin, u_end) of one image row to `box`.
+void AddRowSegment(const float* row, const float* x_per_z, float y_per_z, int u_begin,
+                   int u_end, TileBox& box) {
+  float min_x = box.min_C.x(), max_x = box.max_C.x();
+  float min_z = box.min_C.z(), max_z = box.max_C.z();
+  bool any = false;
+  for (int u = u_begin; u < u_end; ++u) {
+    const float z = row[u];
+    if (!(z > 0.0f)) continue;  // sky: not lit
+    const float x = z * x_per_z[u];
+    min_x = std::min(min_x, x);
+    max_x = std::max(max_x, x);
+    min_z = std::min(min_z, z);
+    max_z = std::max(max_z, z);
+    any = true;
+  }
+  if (!any) return;
+  // y = z * y_per_z is monotonic in z along a row, so its extremes are at z's.
+  box.Add(Eigen::Vector3f(min_x, min_z * y_per_z, min_z));
+  box.Add(Eigen::Vector3f(max_x, max_z * y_per_z, max_z));
+}
+
 std::vector<TileBox> TileBoxes(const std::vector<float>& depth_m, const PinholeModel& pinhole,
                                int tiles_x, int tiles_y) {
+  // Why per-column factors and one box per tile row segment: this runs on the main
+  // thread while llvmpipe's rasterizer threads wait for it, once per pixel, so it
+  // multiplies instead of dividing and folds a whole run of pixels into each box.
   std::vector<TileBox> boxes(static_cast<std::size_t>(tiles_x) * tiles_y);
-  const float fx = static_cast<float>(pinhole.fx_px), fy = static_cast<float>(pinhole.fy_px);
-  const float cx = static_cast<float>(pinhole.cx_px), cy = static_cast<float>(pinhole.cy_px);
+  std::vector<float> x_per_z(pinhole.width_px);
+  for (int u = 0; u < pinhole.width_px; ++u) {
+    x_per_z[u] = static_cast<float>((u - pinhole.cx_px) / pinhole.fx_px);
+  }
   for (int v = 0; v < pinhole.height_px; ++v) {
-    const float y_per_z = (static_cast<float>(v) - cy) / fy;
+    const float y_per_z = static_cast<float>((v - pinhole.cy_px) / pinhole.fy_px);
     const float* row = &depth_m[static_cast<std::size_t>(v) * pinhole.width_px];
     TileBox* box_row = &boxes[static_cast<std::size_t>(v / kLampTilePx) * tiles_x];
-    for (int u = 0; u < pinhole.width_px; ++u) {
-      const float z = row[u];
-      if (!(z > 0.0f)) continue;  // sky: not lit
-      box_row[u / kLampTilePx].Add(
-          Eigen::Vector3f(z * (static_cast<float>(u) - cx) / fx, z * y_per_z, z));
+    for (int tx = 0; tx < tiles_x; ++tx) {
+      const int u_end = std::min(pinhole.width_px, (tx + 1) * kLampTilePx);
+      AddRowSegment(row, x_per_z.data(), y_per_z, tx * kLampTilePx, u_end, box_row[tx]);
     }
   }
   return boxes;
