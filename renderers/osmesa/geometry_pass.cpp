@@ -17,44 +17,60 @@ constexpr int kMaterialTextureUnit = 0;
 
 }  // namespace
 
-Result<GeometryPass> GeometryPass::Create() {
-  Result<std::uint32_t> program =
-      BuildGlProgram("geometry", shaders::GeometryVertex(), shaders::GeometryFragment());
-  if (!program.ok()) return program.status();
-  GeometryPass pass;
-  pass.program_ = *program;
-  pass.clip_from_world_ = UniformLocation(pass.program_, "u_clip_from_world");
-  pass.diffuse_rgb_ = UniformLocation(pass.program_, "u_diffuse_rgb");
-  pass.textured_ = UniformLocation(pass.program_, "u_textured");
-  pass.texture_ = UniformLocation(pass.program_, "u_texture");
-  pass.material_code_ = UniformLocation(pass.program_, "u_material_code");
-  pass.shininess_code_ = UniformLocation(pass.program_, "u_shininess_code");
-  glUseProgram(pass.program_);
-  glUniform1i(pass.texture_, kMaterialTextureUnit);
+Result<GeometryPass::Program> GeometryPass::BuildProgram(bool textured) {
+  Result<std::uint32_t> built =
+      BuildGlProgram(textured ? "geometry (textured)" : "geometry", shaders::GeometryVertex(),
+                     shaders::GeometryFragment(textured));
+  if (!built.ok()) return built.status();
+  Program program;
+  program.name = *built;
+  program.clip_from_world = UniformLocation(program.name, "u_clip_from_world");
+  program.diffuse_rgb = UniformLocation(program.name, "u_diffuse_rgb");
+  program.material_code = UniformLocation(program.name, "u_material_code");
+  program.shininess_code = UniformLocation(program.name, "u_shininess_code");
+  glUseProgram(program.name);
+  glUniform1i(UniformLocation(program.name, "u_texture"), kMaterialTextureUnit);
   glUseProgram(0);
+  return program;
+}
+
+Result<GeometryPass> GeometryPass::Create() {
+  Result<Program> untextured = BuildProgram(false);
+  if (!untextured.ok()) return untextured.status();
+  Result<Program> textured = BuildProgram(true);
+  if (!textured.ok()) return textured.status();
+  GeometryPass pass;
+  pass.untextured_ = *untextured;
+  pass.textured_ = *textured;
   return pass;
 }
 
 void GeometryPass::Draw(const GpuScene& scene, const PinholeModel& pinhole,
                         const Eigen::Isometry3d& X_WC) const {
-  glUseProgram(program_);
   const Eigen::Matrix4f clip_from_world = ToFloat(ClipFromWorld(pinhole, X_WC));
-  glUniformMatrix4fv(clip_from_world_, 1, GL_FALSE, clip_from_world.data());
+  for (const Program* program : {&untextured_, &textured_}) {
+    glUseProgram(program->name);
+    glUniformMatrix4fv(program->clip_from_world, 1, GL_FALSE, clip_from_world.data());
+  }
   glActiveTexture(GL_TEXTURE0 + kMaterialTextureUnit);
   scene.Bind();
   const ViewFrustum frustum(pinhole, X_WC);
   GpuScene::VisibleRanges ranges;
+  const Program* current = &textured_;  // the one the loop above left in use
   for (const GpuBatch& batch : scene.batches()) {
     // Batches with nothing in view cost no uniform or texture changes either.
     scene.CollectVisible(batch, frustum, ranges);
     if (ranges.empty()) continue;
+    const Program* program = batch.texture != 0 ? &textured_ : &untextured_;
+    if (program != current) glUseProgram(program->name);
+    current = program;
     const Material& material = scene.materials()[batch.material];
-    glUniform3f(diffuse_rgb_, material.diffuse_rgb.x(), material.diffuse_rgb.y(),
+    glUniform3f(program->diffuse_rgb, material.diffuse_rgb.x(), material.diffuse_rgb.y(),
                 material.diffuse_rgb.z());
-    glUniform1i(textured_, batch.texture != 0 ? 1 : 0);
     if (batch.texture != 0) glBindTexture(GL_TEXTURE_2D, batch.texture);
-    glUniform1f(material_code_, static_cast<float>(batch.material) / 65535.0f);
-    glUniform1f(shininess_code_, std::clamp(material.shininess, 1.0f, 255.0f) / 255.0f);
+    glUniform1f(program->material_code, static_cast<float>(batch.material) / 65535.0f);
+    glUniform1f(program->shininess_code,
+                std::clamp(material.shininess, 1.0f, 255.0f) / 255.0f);
     scene.DrawRanges(ranges);
   }
 }

@@ -21,9 +21,13 @@ class GeometryPass {
             const Eigen::Isometry3d& X_WC) const;
 
  private:
-  std::uint32_t program_ = 0;
-  int clip_from_world_ = -1, diffuse_rgb_ = -1, textured_ = -1, texture_ = -1,
-      material_code_ = -1, shininess_code_ = -1;
+  struct Program {
+    std::uint32_t name = 0;
+    int clip_from_world = -1, diffuse_rgb = -1, material_code = -1, shininess_code = -1;
+  };
+  static Result<Program> BuildProgram(bool textured);
+
+  Program untextured_, textured_;
 };
 
 }  // namespace vireloc::render

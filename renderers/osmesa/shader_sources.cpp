@@ -65,8 +65,8 @@ void main() {
 )";
 }
 
-std::string GeometryFragment() {
-  return R"(#version 330 core
+std::string GeometryFragment(bool textured) {
+  return std::string("#version 330 core\n") + Define("TEXTURED", textured) + R"(
 in vec3 v_normal_W;
 in vec2 v_uv;
 in float v_depth_m;
@@ -76,13 +76,14 @@ layout(location = 1) out uint o_instance_id;
 layout(location = 2) out float o_depth_m;
 layout(location = 3) out vec4 o_normal_material;
 uniform vec3 u_diffuse_rgb;
-uniform bool u_textured;
 uniform sampler2D u_texture;
 uniform float u_material_code;  // material index / 65535, exact in a 16-bit channel
 uniform float u_shininess_code;  // shininess / 255
 void main() {
   vec3 albedo = u_diffuse_rgb;
-  if (u_textured) albedo *= texture(u_texture, v_uv).rgb;
+#if TEXTURED
+  albedo *= texture(u_texture, v_uv).rgb;
+#endif
   // sqrt keeps 8-bit precision in the darks and is cheap to undo (x * x).
   o_albedo = vec4(sqrt(albedo), u_shininess_code);
   o_instance_id = v_instance_id;

@@ -13,9 +13,11 @@
 
 namespace vireloc::render::shaders {
 
-// Geometry pass: albedo (diffuse x texture), ids, depth, normal and material.
+// Geometry pass: albedo (diffuse x texture), ids, depth, normal and material. The
+// untextured variant leaves the texture lookup out: llvmpipe would sample it even
+// under an `if` that is false.
 std::string GeometryVertex();
-std::string GeometryFragment();
+std::string GeometryFragment(bool textured);
 // What one lighting program is made for. Each is a compile-time constant in the
 // shader, because llvmpipe runs both sides of every `if` (and every pass of a
 // loop) whatever the pixels decide: only work the source leaves out is saved.
