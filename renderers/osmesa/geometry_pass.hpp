@@ -1,6 +1,7 @@
 // The camera's one geometry pass: every batch drawn once into the G-buffer (albedo,
-// instance id, depth_m, normal + material). Cheap per fragment on purpose; the
-// lighting runs afterwards once per pixel (see shader_sources.hpp for why).
+// instance id, depth_m, normal + material), in the scene's batch order, with one
+// program for textured and one for untextured batches. Cheap per fragment on
+// purpose; the lighting runs afterwards once per pixel (see shader_sources.hpp).
 #pragma once
 
 #include <cstdint>
