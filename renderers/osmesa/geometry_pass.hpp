@@ -1,6 +1,7 @@
 // The camera's one geometry pass: every batch drawn once into the G-buffer (albedo,
-// instance id, depth_m, normal + material). Cheap per fragment on purpose; the
-// lighting runs afterwards once per pixel (see shader_sources.hpp for why).
+// instance id, depth_m, normal + material), in the scene's batch order, with one
+// program for textured and one for untextured batches. Cheap per fragment on
+// purpose; the lighting runs afterwards once per pixel (see shader_sources.hpp).
 #pragma once
 
 #include <cstdint>
@@ -21,9 +22,13 @@ class GeometryPass {
             const Eigen::Isometry3d& X_WC) const;
 
  private:
-  std::uint32_t program_ = 0;
-  int clip_from_world_ = -1, diffuse_rgb_ = -1, textured_ = -1, texture_ = -1,
-      material_code_ = -1, shininess_code_ = -1;
+  struct Program {
+    std::uint32_t name = 0;
+    int clip_from_world = -1, diffuse_rgb = -1, material_code = -1, shininess_code = -1;
+  };
+  static Result<Program> BuildProgram(bool textured);
+
+  Program untextured_, textured_;
 };
 
 }  // namespace vireloc::render
