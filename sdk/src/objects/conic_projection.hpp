@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "vireloc/detection.hpp"
+#include "vireloc/image.hpp"
 
 namespace vireloc::internal {
 
@@ -61,6 +62,11 @@ inline Eigen::Matrix<double, 3, 4> ProjectionMatrix(double fx, double fy, double
   Eigen::Matrix<double, 3, 4> Rt;
   Rt << R_CW, t_CW;
   return K * Rt;
+}
+
+// Unit ray in the camera frame C (x right, y down, z forward) through pixel (u, v).
+inline Eigen::Vector3d PixelRayC(const CameraIntrinsics& k, double u_px, double v_px) {
+  return Eigen::Vector3d((u_px - k.cx_px) / k.fx_px, (v_px - k.cy_px) / k.fy_px, 1.0).normalized();
 }
 
 // Which box edges of a detection are real object boundaries: an edge within

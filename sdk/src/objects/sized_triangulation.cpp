@@ -1,99 +1,173 @@
 // The linear solve, one robust step and the Ceres refinement of (centre, radius).
 #include "objects/sized_triangulation.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include <ceres/ceres.h>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "objects/conic_projection.hpp"
 
 namespace vireloc::internal {
 namespace {
 
-// Unit ray through pixel (u, v) of `v`'s camera, in W.
-Eigen::Vector3d RayW(const ObjectObservation& v, double u_px, double v_px) {
-  const Eigen::Vector3d ray_C((u_px - v.intrinsics.cx_px) / v.intrinsics.fx_px,
-                              (v_px - v.intrinsics.cy_px) / v.intrinsics.fy_px, 1.0);
-  return v.X_WC.linear() * ray_C.normalized();
-}
+// What one view says, in W: camera centre t, unit box-centre ray b with two unit
+// directions e1, e2 across it, and k = 1 / sin(angular radius of the box), 0 for a box
+// cut by the image border (its size is not the object's).
+struct ViewRay {
+  Eigen::Vector3d t, b, e1, e2;
+  double k = 0;
+};
 
 // Angular radius of the box as seen from the camera: the mean of half the angles
 // between its opposite edges, through the box centre.
 double BoxAngularRadiusRad(const ObjectObservation& v) {
   const BoxPx& b = v.box;
-  const double across = std::acos(std::clamp(
-      RayW(v, b.x_min_px, b.center_y_px()).dot(RayW(v, b.x_max_px, b.center_y_px())), -1.0, 1.0));
-  const double down = std::acos(std::clamp(
-      RayW(v, b.center_x_px(), b.y_min_px).dot(RayW(v, b.center_x_px(), b.y_max_px)), -1.0, 1.0));
-  return 0.25 * (across + down);
+  const auto angle = [&](double u0, double v0, double u1, double v1) {
+    const double c = PixelRayC(v.intrinsics, u0, v0).dot(PixelRayC(v.intrinsics, u1, v1));
+    return std::acos(std::clamp(c, -1.0, 1.0));
+  };
+  return 0.25 * (angle(b.x_min_px, b.center_y_px(), b.x_max_px, b.center_y_px()) +
+                 angle(b.center_x_px(), b.y_min_px, b.center_x_px(), b.y_max_px));
 }
 
-// How far view v is from `sphere`, in standard deviations of the worse of its two
-// constraints (direction; distance through size when `sized`).
-double NormalizedResidual(const ObjectObservation& v, bool sized, const SizedSphere& sphere,
-                          const SizeTriangulationNoise& noise) {
-  const Eigen::Vector3d t = v.X_WC.translation();
-  const Eigen::Vector3d b = RayW(v, v.box.center_x_px(), v.box.center_y_px());
-  const Eigen::Vector3d offset = sphere.center_W - t;
-  const double distance_m = std::max(offset.norm(), 0.1);
-  const double across = (offset - b * b.dot(offset)).norm() / (distance_m * noise.bearing_sigma_rad);
-  if (!sized) return across;
-  const double k = 1.0 / std::sin(std::max(BoxAngularRadiusRad(v), 1e-4));
-  const double along = std::abs(b.dot(offset) - k * sphere.radius_m) / (distance_m * noise.relative_size_sigma);
-  return std::max(across, along);
-}
-
-// One robust step: views beyond 3 standard deviations (a box of another object
-// taken into the track, an occluded one) are dropped while half the views stay.
-void DropInconsistentViews(const std::vector<ObjectObservation>& views, const std::vector<char>& sized,
-                           const SizedSphere& sphere, const SizeTriangulationNoise& noise,
-                           std::vector<char>& used) {
-  std::vector<char> keep(views.size(), 0);
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < views.size(); ++i) {
-    keep[i] = NormalizedResidual(views[i], sized[i] != 0, sphere, noise) <= 3.0;
-    kept += keep[i];
+std::vector<ViewRay> ViewRays(const std::vector<ObjectObservation>& views) {
+  std::vector<ViewRay> rays;
+  rays.reserve(views.size());
+  for (const ObjectObservation& v : views) {
+    ViewRay r;
+    r.t = v.X_WC.translation();
+    r.b = v.X_WC.linear() * PixelRayC(v.intrinsics, v.box.center_x_px(), v.box.center_y_px());
+    r.e1 = r.b.unitOrthogonal();
+    r.e2 = r.b.cross(r.e1);
+    const bool whole =
+        UncutEdges(v.box, v.intrinsics.width_px, v.intrinsics.height_px, 2.0).count() == 4;
+    if (whole) r.k = 1.0 / std::sin(std::max(BoxAngularRadiusRad(v), 1e-4));
+    rays.push_back(r);
   }
-  if (2 * kept >= views.size()) used = std::move(keep);
+  return rays;
 }
 
-// One view's residuals for a sphere (centre, log radius): the angle between its
-// box-centre ray and the centre, in bearing sigmas, and (for a whole box) the log of
-// the distance over the distance its size implies, in size sigmas. Angles, unlike
-// the linear rows' distances across the ray, do not shrink as the centre slides
-// towards the cameras.
+// Which constraints take part: a view's ray and its size are judged apart, since an
+// elongated object's box size changes with the viewing direction while its centre
+// ray stays good.
+struct Used {
+  std::vector<char> ray, size;
+};
+
+double DistanceM(const ViewRay& r, const SizedSphere& s) {
+  return std::max((s.center_W - r.t).norm(), 0.1);
+}
+
+// In standard deviations: the centre's distance across the ray, and the distance
+// along it against the one the box size implies.
+double AcrossSigmas(const ViewRay& r, const SizedSphere& s, const SizeTriangulationNoise& noise) {
+  const Eigen::Vector3d offset = s.center_W - r.t;
+  return (offset - r.b * r.b.dot(offset)).norm() / (DistanceM(r, s) * noise.bearing_sigma_rad);
+}
+
+double AlongSigmas(const ViewRay& r, const SizedSphere& s, const SizeTriangulationNoise& noise) {
+  return std::abs(r.b.dot(s.center_W - r.t) - r.k * s.radius_m) /
+         (DistanceM(r, s) * noise.relative_size_sigma);
+}
+
+// One robust step: rays and sizes beyond 3 standard deviations (a box of another
+// object taken into the track, an occluded one) are dropped while half of each stay.
+void DropInconsistent(const std::vector<ViewRay>& rays, const SizedSphere& s,
+                      const SizeTriangulationNoise& noise, Used& used) {
+  Used keep{std::vector<char>(rays.size(), 0), std::vector<char>(rays.size(), 0)};
+  std::size_t rays_kept = 0, sizes_kept = 0, sizes = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    keep.ray[i] = used.ray[i] && AcrossSigmas(rays[i], s, noise) <= 3.0;
+    rays_kept += keep.ray[i];
+    if (!used.size[i]) continue;
+    ++sizes;
+    keep.size[i] = AlongSigmas(rays[i], s, noise) <= 3.0;
+    sizes_kept += keep.size[i];
+  }
+  if (2 * rays_kept >= rays.size()) used.ray = std::move(keep.ray);
+  if (2 * sizes_kept >= sizes && sizes_kept >= 2) used.size = std::move(keep.size);
+}
+
+// The normal equations of the linear rows in (c, r), each row divided by the view's
+// distance (from `s`, or in proportion to k when `s` is not known yet: the scale
+// cancels, and no guess from coinciding rays can skew the weights).
+Eigen::Matrix4d NormalEquations(const std::vector<ViewRay>& rays, const Used& used,
+                                const SizedSphere* s, const SizeTriangulationNoise& noise,
+                                Eigen::Vector4d* rhs) {
+  Eigen::Matrix4d normal = Eigen::Matrix4d::Zero();
+  rhs->setZero();
+  const auto add_row = [&](const Eigen::Vector4d& row, double target, double weight) {
+    normal += weight * row * row.transpose();
+    *rhs += weight * target * row;
+  };
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const ViewRay& r = rays[i];
+    const double distance_m = s ? DistanceM(r, *s) : std::max(r.k, 1.0);
+    if (used.ray[i]) {
+      const double w = 1.0 / std::pow(distance_m * noise.bearing_sigma_rad, 2);
+      add_row((Eigen::Vector4d() << r.e1, 0.0).finished(), r.e1.dot(r.t), w);
+      add_row((Eigen::Vector4d() << r.e2, 0.0).finished(), r.e2.dot(r.t), w);
+    }
+    if (used.size[i]) {
+      const double w = 1.0 / std::pow(distance_m * noise.relative_size_sigma, 2);
+      add_row((Eigen::Vector4d() << r.b, -r.k).finished(), r.b.dot(r.t), w);
+    }
+  }
+  return normal;
+}
+
+Status SolveLinear(const std::vector<ViewRay>& rays, const Used& used, bool first,
+                   const SizeTriangulationNoise& noise, SizedSphere& s) {
+  Eigen::Vector4d rhs;
+  const Eigen::Matrix4d normal = NormalEquations(rays, used, first ? nullptr : &s, noise, &rhs);
+  const Eigen::LDLT<Eigen::Matrix4d> solver(normal);
+  const Eigen::Vector4d x = solver.solve(rhs);
+  if (solver.info() != Eigen::Success || !(solver.rcond() > 1e-12) || !x.allFinite()) {
+    return Status::Error("sphere init: rays and box sizes do not fix the centre");
+  }
+  s.center_W = x.head<3>();
+  s.radius_m = x(3);
+  return Status::Ok();
+}
+
+// One view's residuals for a sphere (centre, log radius): the angles between its
+// box-centre ray and the centre, across the ray in two directions, in bearing sigmas,
+// and the log of the distance over the distance its size implies, in size sigmas (0
+// without a size). Angles, unlike the linear rows' distances across the ray, do not
+// shrink as the centre slides towards the cameras.
 struct SphereViewCost {
-  Eigen::Vector3d t, b;
-  double k;  // 1 / sin(angular radius); 0 = no size
+  ViewRay r;
+  bool use_size = false;
   SizeTriangulationNoise noise;
   template <typename T>
   bool operator()(const T* center, const T* log_radius, T* residual) const {
-    const Eigen::Matrix<T, 3, 1> offset(center[0] - T(t.x()), center[1] - T(t.y()), center[2] - T(t.z()));
-    const T distance = offset.norm();
-    const Eigen::Matrix<T, 3, 1> bT = b.cast<T>();
-    const T along = bT.dot(offset);
-    const T across = bT.cross(offset).norm();
-    residual[0] = ceres::atan2(across, along) / T(noise.bearing_sigma_rad);
-    residual[1] = k > 0 ? (ceres::log(distance) - log_radius[0] - T(std::log(k))) / T(noise.relative_size_sigma)
-                        : T(0);
+    const Eigen::Matrix<T, 3, 1> offset =
+        Eigen::Map<const Eigen::Matrix<T, 3, 1>>(center) - r.t.cast<T>();
+    const T along = r.b.cast<T>().dot(offset);
+    residual[0] = ceres::atan2(r.e1.cast<T>().dot(offset), along) / T(noise.bearing_sigma_rad);
+    residual[1] = ceres::atan2(r.e2.cast<T>().dot(offset), along) / T(noise.bearing_sigma_rad);
+    residual[2] = use_size ? (ceres::log(offset.norm()) - log_radius[0] - T(std::log(r.k))) /
+                                 T(noise.relative_size_sigma)
+                           : T(0);
     return true;
   }
 };
 
-// Nonlinear least squares from the linear solution, robust (Cauchy) to a stray box.
-void RefineSphere(const std::vector<ObjectObservation>& views, const std::vector<char>& sized,
-                  const SizeTriangulationNoise& noise, SizedSphere& sphere) {
-  double center[3] = {sphere.center_W.x(), sphere.center_W.y(), sphere.center_W.z()};
-  double log_radius = std::log(sphere.radius_m);
+// Nonlinear least squares from the linear solution over the constraints still used,
+// robust (Cauchy) to what the 3-sigma step left.
+void RefineSphere(const std::vector<ViewRay>& rays, const Used& used,
+                  const SizeTriangulationNoise& noise, SizedSphere& s) {
+  double center[3] = {s.center_W.x(), s.center_W.y(), s.center_W.z()};
+  double log_radius = std::log(s.radius_m);
   ceres::Problem problem;
-  for (std::size_t i = 0; i < views.size(); ++i) {
-    const ObjectObservation& v = views[i];
-    const double k = sized[i] ? 1.0 / std::sin(std::max(BoxAngularRadiusRad(v), 1e-4)) : 0.0;
-    auto* cost = new ceres::AutoDiffCostFunction<SphereViewCost, 2, 3, 1>(
-        new SphereViewCost{v.X_WC.translation(), RayW(v, v.box.center_x_px(), v.box.center_y_px()), k, noise});
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    if (!used.ray[i]) continue;
+    auto* cost = new ceres::AutoDiffCostFunction<SphereViewCost, 3, 3, 1>(
+        new SphereViewCost{rays[i], used.size[i] != 0, noise});
     problem.AddResidualBlock(cost, new ceres::CauchyLoss(2.0), center, &log_radius);
   }
   ceres::Solver::Options options;
@@ -102,67 +176,46 @@ void RefineSphere(const std::vector<ObjectObservation>& views, const std::vector
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   if (!summary.IsSolutionUsable()) return;
-  sphere.center_W = Eigen::Vector3d(center[0], center[1], center[2]);
-  sphere.radius_m = std::exp(log_radius);
+  s.center_W = Eigen::Vector3d(center[0], center[1], center[2]);
+  s.radius_m = std::exp(log_radius);
+}
+
+// Largest standard deviation of the centre under the linear model, at `s`. It takes
+// the views' errors as independent; errors shared along a track (an occluder, a slow
+// drift of the SLAM pose) make it optimistic.
+double CenterSigmaM(const std::vector<ViewRay>& rays, const Used& used,
+                    const SizeTriangulationNoise& noise, const SizedSphere& s) {
+  Eigen::Vector4d rhs;
+  const Eigen::Matrix4d normal = NormalEquations(rays, used, &s, noise, &rhs);
+  const Eigen::Matrix3d covariance = normal.inverse().topLeftCorner<3, 3>();
+  const double largest =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues().maxCoeff();
+  return std::isfinite(largest) ? std::sqrt(std::max(0.0, largest))
+                                : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace
 
 Result<SizedSphere> TriangulateWithSizes(const std::vector<ObjectObservation>& views,
                                          const SizeTriangulationNoise& noise) {
-  std::vector<char> sized(views.size(), 0);
-  int sized_count = 0;
-  for (std::size_t i = 0; i < views.size(); ++i) {
-    const ObjectObservation& v = views[i];
-    sized[i] = UncutEdges(v.box, v.intrinsics.width_px, v.intrinsics.height_px, 2.0).count() == 4;
-    sized_count += sized[i];
+  const std::vector<ViewRay> rays = ViewRays(views);
+  Used used{std::vector<char>(rays.size(), 1), std::vector<char>(rays.size(), 0)};
+  int sized = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    used.size[i] = rays[i].k > 0;
+    sized += used.size[i];
   }
-  if (sized_count < 2) return Status::Error("sphere init: fewer than 2 whole boxes give a size");
-  SizedSphere sphere;
-  Eigen::Matrix4d normal;
-  std::vector<char> used(views.size(), 1);
-  for (int iteration = 0; iteration < 4; ++iteration) {
-    if (iteration == 2) DropInconsistentViews(views, sized, sphere, noise, used);
-    normal.setZero();
-    Eigen::Vector4d rhs = Eigen::Vector4d::Zero();
-    const auto add_row = [&](const Eigen::Vector4d& row, double target, double weight) {
-      normal += weight * row * row.transpose();
-      rhs += weight * target * row;
-    };
-    for (std::size_t i = 0; i < views.size(); ++i) {
-      if (!used[i]) continue;
-      const ObjectObservation& v = views[i];
-      const Eigen::Vector3d t = v.X_WC.translation();
-      const Eigen::Vector3d b = RayW(v, v.box.center_x_px(), v.box.center_y_px());
-      // First pass: distances in proportion to 1 / sin(a_i) (the scale cancels), so
-      // no guess from coinciding rays can skew the weights.
-      const double k = 1.0 / std::sin(std::max(BoxAngularRadiusRad(v), 1e-4));
-      const double distance_m = iteration == 0 ? k : std::max((sphere.center_W - t).norm(), 0.1);
-      // Two directions across the ray: a basis of (I - b b^T).
-      const Eigen::Vector3d e1 = b.unitOrthogonal(), e2 = b.cross(e1);
-      const double across_weight = 1.0 / std::pow(distance_m * noise.bearing_sigma_rad, 2);
-      for (const Eigen::Vector3d& e : {e1, e2}) {
-        add_row((Eigen::Vector4d() << e, 0.0).finished(), e.dot(t), across_weight);
-      }
-      if (!sized[i]) continue;
-      const double range_weight = 1.0 / std::pow(distance_m * noise.relative_size_sigma, 2);
-      add_row((Eigen::Vector4d() << b, -k).finished(), b.dot(t), range_weight);
-    }
-    const Eigen::LDLT<Eigen::Matrix4d> solver(normal);
-    if (solver.info() != Eigen::Success || !(solver.rcond() > 1e-12)) {
-      return Status::Error("sphere init: rays and box sizes do not fix the centre");
-    }
-    const Eigen::Vector4d x = solver.solve(rhs);
-    if (!x.allFinite()) return Status::Error("sphere init: rays and box sizes do not fix the centre");
-    sphere.center_W = x.head<3>();
-    sphere.radius_m = x(3);
+  if (sized < 2) return Status::Error("sphere init: fewer than 2 whole boxes give a size");
+  SizedSphere s;
+  // Reweight once with the distances found, judge every constraint, solve again.
+  for (int pass = 0; pass < 4; ++pass) {
+    if (pass == 2) DropInconsistent(rays, s, noise, used);
+    if (Status solved = SolveLinear(rays, used, pass == 0, noise, s); !solved.ok()) return solved;
   }
-  if (!(sphere.radius_m > 0)) return Status::Error("sphere init: box sizes give no positive radius");
-  RefineSphere(views, sized, noise, sphere);
-  const Eigen::Matrix3d covariance = normal.inverse().topLeftCorner<3, 3>();
-  sphere.center_sigma_m =
-      std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues().maxCoeff()));
-  return sphere;
+  if (!(s.radius_m > 0)) return Status::Error("sphere init: box sizes give no positive radius");
+  RefineSphere(rays, used, noise, s);
+  s.center_sigma_m = CenterSigmaM(rays, used, noise, s);
+  return s;
 }
 
 }  // namespace vireloc::internal

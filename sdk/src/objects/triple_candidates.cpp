@@ -58,9 +58,7 @@ std::vector<Triple> CandidateTriples(const std::vector<Detection>& detections,
   std::vector<std::vector<PairPrior>> priors(n);
   for (int i = 0; i < n; ++i) {
     const Detection& d = detections[i];
-    rays[i] = Eigen::Vector3d((d.box.center_x_px() - k.cx_px) / k.fx_px,
-                              (d.box.center_y_px() - k.cy_px) / k.fy_px, 1.0)
-                  .normalized();
+    rays[i] = PixelRayC(k, d.box.center_x_px(), d.box.center_y_px());
     for (int a = 0; a < static_cast<int>(objects.size()); ++a) {
       if (objects[a].label != d.label) continue;
       double z_min, z_max, z_hat;
