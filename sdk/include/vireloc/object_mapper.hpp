@@ -1,11 +1,13 @@
 // ObjectMapper: builds the object map during a mapping session. Each frame brings a
 // camera's detections and the robot pose X_WB from the primary (LiDAR) SLAM; there is
 // no visual odometry. Detections are associated per camera with the object tracks by
-// label and IoU (Hungarian assignment) — against the track's last box and, once the
-// object exists in 3D, against its projected ellipsoid, which survives fast turns and
-// objects leaving and re-entering a narrow field of view. A track seen often enough
-// over a wide enough span of viewing directions becomes a sphere (triangulated box
-// centres) and is then refined into an ellipsoid with Ceres as observations arrive.
+// label and IoU (Hungarian assignment): against the track's last box and, once the
+// object has a 3D estimate, against where that estimate projects, which survives fast
+// turns and objects leaving and re-entering a narrow field of view, and keeps a track
+// from hopping to a like object that steps into its last box. A track seen often
+// enough, from directions far enough apart or coming close enough that the growth of
+// its boxes fixes the depth, becomes a sphere (box-centre rays and box sizes) and is
+// then refined into an ellipsoid with Ceres as observations arrive.
 // Not thread-safe: call from one thread; BuildMap() copies, so the map it returns can
 // be used elsewhere while mapping goes on.
 #pragma once
@@ -25,7 +27,10 @@ struct ObjectMapperOptions {
   double min_track_iou = 0.1;          // with a track's last box (see object_association.hpp)
   int max_missed_frames = 10;          // last-box association only within this many frames
   int min_init_observations = 10;      // before a track is triangulated
-  double min_view_span_deg = 10.0;     // spread of viewing directions at the object
+  double min_view_span_deg = 10.0;     // spread of viewing directions at the object,
+  double max_init_center_sigma_m = 0.2;  // unless rays and box sizes (an object driven
+                                       // at grows in the image) fix its centre to this
+                                       // standard deviation; 0 = the span alone
   double max_init_reprojection_px = 100.0;  // box centres vs triangulated centre
   double min_init_depth_m = 0.1;       // the centre must lie this far in front of every view
   int refine_every_observations = 5;   // re-run Ceres after this many new observations

@@ -1,11 +1,12 @@
 // Per-camera data association of a frame's detections with object candidates: label
-// must match; the affinity is the best of the IoU with the candidate's last box in
-// this camera (if seen within a few frames) and the IoU with its projected ellipsoid
-// (once reconstructed). The Hungarian method picks the assignment of least total
+// must match; the affinity is the IoU with the candidate's last box in this camera (if
+// seen within a few frames) or with where its 3D estimate projects, whichever is
+// higher, except that a candidate with a 3D estimate takes only detections that
+// overlap its projection. The Hungarian method picks the assignment of least total
 // (1 - IoU); pairs below the minimum IoU are never assigned. The last box needs the
 // higher minimum: objects of one label stand side by side (desks in a row), and a
 // loose last-box gate lets a track hop to the neighbour when its own object is
-// missed for a frame, while the projected ellipsoid already knows where it is.
+// missed for a frame, while the projected estimate already knows where it is.
 #pragma once
 
 #include <optional>

@@ -6,8 +6,8 @@
 #include <map>
 #include <optional>
 #include <set>
-#include <utility>
 #include <sstream>
+#include <utility>
 
 #include "objects/ellipsoid_refiner.hpp"
 #include "objects/object_association.hpp"
@@ -36,7 +36,6 @@ struct Landmark {
   // Before it is reconstructed: a sphere from views too close in direction to map
   // it, still good enough to say where the object will be in the next image.
   std::optional<Ellipsoid> provisional;
-  const Ellipsoid* estimate() const { return reconstructed ? &ellipsoid : provisional ? &*provisional : nullptr; }
   std::size_t views_at_last_fit = 0;
   std::string last_fit_error;
   int merged_into = -1;  // folded into that landmark; kept so ids stay stable
@@ -95,6 +94,8 @@ Status Validate(const ObjectMapperOptions& o) {
     return RangeError("min_init_observations", o.min_init_observations, "must be >= 3");
   if (!(o.min_view_span_deg >= 0 && o.min_view_span_deg < 180))
     return RangeError("min_view_span_deg", o.min_view_span_deg, "must be in [0, 180)");
+  if (!(o.max_init_center_sigma_m >= 0))
+    return RangeError("max_init_center_sigma_m", o.max_init_center_sigma_m, "must be >= 0");
   if (!(o.max_init_reprojection_px > 0))
     return RangeError("max_init_reprojection_px", o.max_init_reprojection_px, "must be > 0");
   if (!(o.min_init_depth_m > 0))
@@ -178,7 +179,12 @@ std::vector<internal::AssociationCandidate> ObjectMapper::Impl::Candidates(
     if (seen != l.last_seen.end() && frame - seen->second.frame_index <= options.max_missed_frames + 1) {
       c.last_box = seen->second.box;
     }
-    if (const Ellipsoid* estimate = l.estimate()) {
+    // A provisional sphere is loose in depth: it speaks only for a track still being
+    // followed in this camera, so a wrong one cannot lock its object out for good.
+    const Ellipsoid* estimate = l.reconstructed               ? &l.ellipsoid
+                                : c.last_box && l.provisional ? &*l.provisional
+                                                              : nullptr;
+    if (estimate) {
       c.has_3d_estimate = true;
       const auto projected = ProjectEllipsoid(*estimate, k, X_WC);
       if (projected.ok()) {
@@ -196,6 +202,7 @@ std::vector<internal::AssociationCandidate> ObjectMapper::Impl::Candidates(
 internal::SphereInitOptions ObjectMapper::Impl::InitOptions() const {
   internal::SphereInitOptions init;
   init.min_view_span_deg = options.min_view_span_deg;
+  init.max_center_sigma_m = options.max_init_center_sigma_m;
   init.max_reprojection_px = options.max_init_reprojection_px;
   init.min_depth_m = options.min_init_depth_m;
   return init;

@@ -2,12 +2,11 @@
 // with whole boxes, sized_triangulation.hpp adds their sizes.
 #include "objects/sphere_initializer.hpp"
 
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
-
-#include <Eigen/SVD>
 
 #include "objects/conic_projection.hpp"
 #include "objects/sized_triangulation.hpp"
@@ -80,46 +79,53 @@ Result<SizedSphere> Triangulate(const std::vector<ObjectObservation>& views,
   double radius_sum_m = 0;
   for (const ObjectObservation& v : views) {
     const double depth_m = (v.X_WC.inverse() * sphere.center_W).z();
-    radius_sum_m += 0.5 * depth_m * 0.5 * (v.box.width_px() / v.intrinsics.fx_px + v.box.height_px() / v.intrinsics.fy_px);
+    radius_sum_m +=
+        0.5 * depth_m * 0.5 *
+        (v.box.width_px() / v.intrinsics.fx_px + v.box.height_px() / v.intrinsics.fy_px);
   }
   sphere.radius_m = radius_sum_m / static_cast<double>(views.size());
   return sphere;
 }
 
-}  // namespace
-
-Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& all_views,
-                                   const SphereInitOptions& options,
-                                   std::optional<Ellipsoid>* too_narrow) {
-  if (too_narrow) too_narrow->reset();
-  const int n_all = static_cast<int>(all_views.size());
-  if (n_all < 2) return Status::Error("sphere init: " + std::to_string(n_all) + " views, need >= 2");
-  // Boxes cut by the image border have their centre off the object's: leave them out
-  // of the triangulation while enough whole boxes remain.
+// Boxes cut by the image border have their centre off the object's: they are left
+// out of the triangulation while enough whole boxes remain.
+std::vector<ObjectObservation> WholeBoxViews(const std::vector<ObjectObservation>& all_views) {
   std::vector<ObjectObservation> views;
   for (const ObjectObservation& v : all_views) {
     if (UncutEdges(v.box, v.intrinsics.width_px, v.intrinsics.height_px, 2.0).count() == 4) {
       views.push_back(v);
     }
   }
-  if (static_cast<int>(views.size()) < std::max(3, n_all / 3)) views = all_views;
+  const int n_all = static_cast<int>(all_views.size());
+  return static_cast<int>(views.size()) < std::max(3, n_all / 3) ? all_views : views;
+}
+
+// Triangulates, then once more without the views reprojecting beyond the limit when
+// at least two thirds agree. `views` ends as the views used.
+Result<SizedSphere> RobustSphere(std::vector<ObjectObservation>& views,
+                                 const SphereInitOptions& options) {
   auto sphere = Triangulate(views, options);
-  if (!sphere.ok()) return sphere.status();
-  // One robust pass: drop the views reprojecting too far off and triangulate again,
-  // when most views agree; otherwise the track is rejected.
+  if (!sphere.ok()) return sphere;
   std::vector<ObjectObservation> inliers;
   double depth_m = 0;
   for (const ObjectObservation& v : views) {
-    if (ReprojectionPx(v, sphere->center_W, &depth_m) <= options.max_reprojection_px) inliers.push_back(v);
+    if (ReprojectionPx(v, sphere->center_W, &depth_m) <= options.max_reprojection_px)
+      inliers.push_back(v);
   }
-  if (inliers.size() != views.size() && inliers.size() >= std::max<std::size_t>(3, (2 * views.size() + 2) / 3)) {
-    views = std::move(inliers);
-    sphere = Triangulate(views, options);
-    if (!sphere.ok()) return sphere.status();
-  }
-  const Eigen::Vector3d c_W = sphere->center_W;
+  const std::size_t agree = std::max<std::size_t>(3, (2 * views.size() + 2) / 3);
+  if (inliers.size() == views.size() || inliers.size() < agree) return sphere;
+  views = std::move(inliers);
+  return Triangulate(views, options);
+}
+
+// Every rule but the span: in front of every view, reprojecting within the limit,
+// no camera inside.
+Status CheckSphere(const SizedSphere& sphere, const std::vector<ObjectObservation>& views,
+                   const std::vector<ObjectObservation>& all_views,
+                   const SphereInitOptions& options) {
+  double depth_m = 0;
   for (const ObjectObservation& v : views) {
-    const double error_px = ReprojectionPx(v, c_W, &depth_m);
+    const double error_px = ReprojectionPx(v, sphere.center_W, &depth_m);
     if (depth_m < options.min_depth_m) {
       return Status::Error("sphere init: the centre is " + Fmt(depth_m) +
                            " m deep in a view, must be >= " + Fmt(options.min_depth_m));
@@ -129,27 +135,40 @@ Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& all_vie
                            " px off, must be <= " + Fmt(options.max_reprojection_px));
     }
   }
-  const double span_deg = MaxViewSpanRad(views, c_W) * 180.0 / M_PI;
-  if (span_deg < options.min_view_span_deg && !(sphere->center_sigma_m <= options.max_center_sigma_m)) {
-    if (too_narrow && sphere->radius_m > 0) {
-      Ellipsoid provisional;
-      provisional.center_W = c_W;
-      provisional.semi_axes_m = Eigen::Vector3d::Constant(sphere->radius_m);
-      *too_narrow = provisional;
-    }
-    return Status::Error("sphere init: views span " + Fmt(span_deg) + " deg, need >= " +
-                         Fmt(options.min_view_span_deg) + " (or box sizes fixing the centre to " +
-                         Fmt(options.max_center_sigma_m) + " m; they give " +
-                         Fmt(sphere->center_sigma_m) + " m)");
-  }
-  Ellipsoid result;
-  result.center_W = c_W;
-  const double r = sphere->radius_m;
-  result.semi_axes_m = Eigen::Vector3d::Constant(r);
+  if (!(sphere.radius_m > 0)) return Status::Error("sphere init: no positive radius");
   for (const ObjectObservation& v : all_views) {
-    if ((v.X_WC.translation() - c_W).norm() <= r) {
-      return Status::Error("sphere init: a camera is inside the sphere of radius " + Fmt(r) + " m");
+    if ((v.X_WC.translation() - sphere.center_W).norm() <= sphere.radius_m) {
+      return Status::Error("sphere init: a camera is inside the sphere of radius " +
+                           Fmt(sphere.radius_m) + " m");
     }
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& all_views,
+                                   const SphereInitOptions& options,
+                                   std::optional<Ellipsoid>* too_narrow) {
+  if (too_narrow) too_narrow->reset();
+  const int n_all = static_cast<int>(all_views.size());
+  if (n_all < 2)
+    return Status::Error("sphere init: " + std::to_string(n_all) + " views, need >= 2");
+  std::vector<ObjectObservation> views = WholeBoxViews(all_views);
+  const auto sphere = RobustSphere(views, options);
+  if (!sphere.ok()) return sphere.status();
+  if (Status s = CheckSphere(*sphere, views, all_views, options); !s.ok()) return s;
+  Ellipsoid result;
+  result.center_W = sphere->center_W;
+  result.semi_axes_m = Eigen::Vector3d::Constant(sphere->radius_m);
+  const double span_deg = MaxViewSpanRad(views, sphere->center_W) * 180.0 / M_PI;
+  if (span_deg < options.min_view_span_deg &&
+      !(sphere->center_sigma_m <= options.max_center_sigma_m)) {
+    if (too_narrow) *too_narrow = result;
+    return Status::Error("sphere init: views span " + Fmt(span_deg) +
+                         " deg, need >= " + Fmt(options.min_view_span_deg) +
+                         " (or box sizes fixing the centre to " + Fmt(options.max_center_sigma_m) +
+                         " m; they give " + Fmt(sphere->center_sigma_m) + " m)");
   }
   return result;
 }

@@ -17,16 +17,17 @@
 namespace vireloc::internal {
 
 struct SphereInitOptions {
-  double min_view_span_deg = 10.0;     // widest angle between two views, at the centre,
-  double max_center_sigma_m = 0.2;     // unless rays and sizes fix the centre this well
+  double min_view_span_deg = 10.0;  // widest angle between two views, at the centre,
+  double max_center_sigma_m = 0.2;  // unless rays and sizes fix the centre this well
   SizeTriangulationNoise noise;
   double max_reprojection_px = 100.0;  // any view's box centre vs the projected centre
   double min_depth_m = 0.1;            // in front of every camera by at least this
 };
 
 // Fails (saying which rule) with fewer than 2 views, a centre at infinity (parallel
-// rays), behind or too close to a camera, reprojecting too far off, too narrow a span
-// of viewing directions, or a camera inside the sphere.
+// rays), behind or too close to a camera, reprojecting too far off, a camera inside
+// the sphere, or too narrow a span of viewing directions unless the centre's standard
+// deviation (sized_triangulation.hpp) is at most max_center_sigma_m.
 // `too_narrow`, if given, is set to the sphere when the only rule it breaks is the
 // span (it is in front of every camera and reprojects well), and reset otherwise: a
 // track can predict from it where its object goes next, though it is no map object.

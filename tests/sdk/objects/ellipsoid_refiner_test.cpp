@@ -1,9 +1,10 @@
 // Sphere initialization and Ceres ellipsoid refinement on synthetic boxes from 20 poses.
-#include <catch2/catch.hpp>
+#include "objects/ellipsoid_refiner.hpp"
 
 #include <algorithm>
+#include <catch2/catch.hpp>
+#include <optional>
 
-#include "objects/ellipsoid_refiner.hpp"
 #include "objects/sphere_initializer.hpp"
 #include "synthetic_objects.hpp"
 
@@ -161,7 +162,7 @@ TEST_CASE("an object driven straight at is placed by the growth of its boxes") {
     CHECK((sphere->center_W - ball.center_W).norm() < 0.1);
     CHECK(sphere->semi_axes_m.x() == Approx(0.4).epsilon(0.1));
   }
-  SECTION("rays alone cannot: with sizes ignored it is rejected for its span") {
+  SECTION("without the sizes' say (max_center_sigma_m = 0) it is rejected for its span") {
     internal::SphereInitOptions rays_only;
     rays_only.max_center_sigma_m = 0.0;
     const auto sphere = internal::InitializeSphere(HeadOnViews(ball, 0.0, 21), rays_only);
@@ -170,11 +171,30 @@ TEST_CASE("an object driven straight at is placed by the growth of its boxes") {
   }
 }
 
+TEST_CASE("a sphere too narrow in views to map is still given as a provisional estimate") {
+  const Ellipsoid ball = test::MakeEllipsoid({6.0, 0.0, 0.5}, {0.4, 0.4, 0.4}, 0.0, 0.0);
+  internal::SphereInitOptions span_only;
+  span_only.max_center_sigma_m = 0.0;
+  std::optional<Ellipsoid> provisional;
+  const auto views = HeadOnViews(ball, 0.0, 23);
+  REQUIRE_FALSE(internal::InitializeSphere(views, span_only, &provisional).ok());
+  REQUIRE(provisional.has_value());
+  CHECK((provisional->center_W - ball.center_W).norm() < 0.1);
+  SECTION("and reset when another rule fails") {
+    auto behind = views;
+    for (auto& v : behind)
+      v.X_WC.linear() = -v.X_WC.linear() * Eigen::Vector3d(1, -1, 1).asDiagonal().toDenseMatrix();
+    REQUIRE_FALSE(internal::InitializeSphere(behind, span_only, &provisional).ok());
+    CHECK_FALSE(provisional.has_value());
+  }
+}
+
 TEST_CASE("a stray box of another object does not move the head-on estimate") {
   const Ellipsoid ball = test::MakeEllipsoid({6.0, 0.0, 0.5}, {0.4, 0.4, 0.4}, 0.0, 0.0);
   auto views = HeadOnViews(ball, 1.0, 22);
-  // A small far box well off to the side, as a wrong association at a turn gives.
-  views[0].box = BoxPx{420, 230, 432, 242};
+  // A small far box off to the side, as a wrong association at a turn gives; within
+  // the 100 px the reprojection pass allows, so only the sized fit can reject it.
+  views[0].box = BoxPx{350, 232, 362, 244};
   const auto sphere = internal::InitializeSphere(views, internal::SphereInitOptions{});
   REQUIRE(sphere.ok());
   CHECK((sphere->center_W - ball.center_W).norm() < 0.15);

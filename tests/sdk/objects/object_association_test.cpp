@@ -1,7 +1,7 @@
 // Per-camera association of detections with object candidates.
-#include <catch2/catch.hpp>
-
 #include "objects/object_association.hpp"
+
+#include <catch2/catch.hpp>
 
 namespace vireloc {
 namespace {
@@ -42,9 +42,9 @@ TEST_CASE("labels must match and the best total overlap wins") {
       {"chair", BoxPx{100, 200, 200, 300}, std::nullopt, false},
       {"desk", BoxPx{300, 200, 400, 300}, std::nullopt, false},
       {"desk", BoxPx{320, 200, 420, 300}, std::nullopt, false}};
-  const auto assigned =
-      AssociateDetections({Desk({100, 200, 200, 300}), Desk({322, 200, 421, 300}), Desk({298, 200, 398, 300})},
-                          candidates, 0.3, 0.1);
+  const auto assigned = AssociateDetections(
+      {Desk({100, 200, 200, 300}), Desk({322, 200, 421, 300}), Desk({298, 200, 398, 300})},
+      candidates, 0.3, 0.1);
   CHECK(assigned == std::vector<int>{-1, 2, 1});
 }
 
