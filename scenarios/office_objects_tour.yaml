@@ -1,5 +1,5 @@
 # The office mapped on a tour through all its aisles (central aisle out and back,
-# the wall aisles both sides, the cross aisle at the east end), so most objects are
+# the wall aisles both sides, the cross aisles at both ends), so most objects are
 # seen from more than one side. This is where issue 4's reconstruction line is
 # measured: objects seen in >= 15 frames should lie within 0.15 m of the truth for
 # >= 90 % of them (objects.reconstruction.within_share).

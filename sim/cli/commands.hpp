@@ -3,8 +3,12 @@
 // (0 ok, 1 a threshold or expectation failed, 2 bad input).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "vireloc/status.hpp"
+#include "vireloc/vocabulary.hpp"
 
 namespace vireloc::cli {
 
@@ -18,5 +22,9 @@ struct Command {
 
 // Every subcommand, in the order `vireloc --help` lists them. Add new ones here.
 const std::vector<Command>& AllCommands();
+
+// For the commands that read maps: the vocabulary at `path`, or the build's default
+// when `path` is empty (map_command.cpp).
+Result<std::shared_ptr<const Vocabulary>> LoadCliVocabulary(const std::string& path);
 
 }  // namespace vireloc::cli

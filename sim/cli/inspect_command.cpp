@@ -2,9 +2,9 @@
 // keyframes per camera, its sections and every object landmark (label, centre,
 // semi-axes, observations) — so a map can be checked without writing code.
 // Exit 0, or 2 when the map cannot be read (the message says why).
-#include <nlohmann/json.hpp>
 #include <cstdio>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "sim/cli/commands.hpp"
@@ -12,8 +12,6 @@
 #include "vireloc/visual_map.hpp"
 
 namespace vireloc::cli {
-
-Result<std::shared_ptr<const Vocabulary>> LoadCliVocabulary(const std::string& path);  // map_command.cpp
 
 namespace {
 

@@ -82,7 +82,6 @@ Result<std::vector<TimedImage>> ListTimedImages(const std::string& folder) {
 
 }  // namespace
 
-// Shared with `vireloc relocalize`: the vocabulary at `path`, or the build's default.
 Result<std::shared_ptr<const Vocabulary>> LoadCliVocabulary(const std::string& path) {
   auto vocabulary = Vocabulary::Load(path.empty() ? std::string(VIRELOC_DEFAULT_VOCABULARY_PATH) : path);
   if (!vocabulary.ok()) return vocabulary.status();

@@ -14,8 +14,6 @@
 
 namespace vireloc::cli {
 
-Result<std::shared_ptr<const Vocabulary>> LoadCliVocabulary(const std::string& path);  // map_command.cpp
-
 namespace {
 
 void PrintRelocalizeUsage() {

@@ -115,7 +115,7 @@ TEST_CASE("same seed, same summary, and the saved map is checked on load", "[sce
   REQUIRE(inspected.exit_code == 0);
   const auto contents = nlohmann::json::parse(inspected.output);
   CHECK(contents["keyframes"]["count"] == summary_a["mapping"]["keyframes"]);
-  CHECK(contents["objects"].is_array());
+  CHECK(contents["objects"].size() == summary_a["mapping"]["objects"].get<std::size_t>());
   const CliResult missing = RunCli({"inspect", (first / "no_such.vmap").string()}, first / "inspect.log");
   CHECK(missing.exit_code == 2);
   CHECK_THAT(missing.output, Catch::Contains("no_such.vmap"));
