@@ -205,6 +205,7 @@ internal::SphereInitOptions ObjectMapper::Impl::InitOptions() const {
   init.max_center_sigma_m = options.max_init_center_sigma_m;
   init.max_reprojection_px = options.max_init_reprojection_px;
   init.min_depth_m = options.min_init_depth_m;
+  init.border_margin_px = options.border_margin_px;
   return init;
 }
 

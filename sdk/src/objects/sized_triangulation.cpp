@@ -34,7 +34,7 @@ double BoxAngularRadiusRad(const ObjectObservation& v) {
                  angle(b.center_x_px(), b.y_min_px, b.center_x_px(), b.y_max_px));
 }
 
-std::vector<ViewRay> ViewRays(const std::vector<ObjectObservation>& views) {
+std::vector<ViewRay> ViewRays(const std::vector<ObjectObservation>& views, double border_margin_px) {
   std::vector<ViewRay> rays;
   rays.reserve(views.size());
   for (const ObjectObservation& v : views) {
@@ -44,7 +44,7 @@ std::vector<ViewRay> ViewRays(const std::vector<ObjectObservation>& views) {
     r.e1 = r.b.unitOrthogonal();
     r.e2 = r.b.cross(r.e1);
     const bool whole =
-        UncutEdges(v.box, v.intrinsics.width_px, v.intrinsics.height_px, 2.0).count() == 4;
+        UncutEdges(v.box, v.intrinsics.width_px, v.intrinsics.height_px, border_margin_px).count() == 4;
     if (whole) r.k = 1.0 / std::sin(std::max(BoxAngularRadiusRad(v), 1e-4));
     rays.push_back(r);
   }
@@ -197,8 +197,9 @@ double CenterSigmaM(const std::vector<ViewRay>& rays, const Used& used,
 }  // namespace
 
 Result<SizedSphere> TriangulateWithSizes(const std::vector<ObjectObservation>& views,
-                                         const SizeTriangulationNoise& noise) {
-  const std::vector<ViewRay> rays = ViewRays(views);
+                                         const SizeTriangulationNoise& noise,
+                                         double border_margin_px) {
+  const std::vector<ViewRay> rays = ViewRays(views, border_margin_px);
   Used used{std::vector<char>(rays.size(), 1), std::vector<char>(rays.size(), 0)};
   int sized = 0;
   for (std::size_t i = 0; i < rays.size(); ++i) {

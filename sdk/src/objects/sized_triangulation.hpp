@@ -28,10 +28,12 @@ struct SizedSphere {
   double center_sigma_m = 0;  // largest standard deviation of the centre (linear model)
 };
 
-// Uses the whole boxes' sizes (boxes touching the image border give none) and every
+// Uses the whole boxes' sizes (a box edge within `border_margin_px` of the image
+// border may be the border cutting the object off: such a box gives no size) and every
 // view's ray. Fails with fewer than 2 whole boxes, or when rays and sizes leave the
 // centre undetermined or the radius non-positive.
 Result<SizedSphere> TriangulateWithSizes(const std::vector<ObjectObservation>& views,
-                                         const SizeTriangulationNoise& noise);
+                                         const SizeTriangulationNoise& noise,
+                                         double border_margin_px = 2.0);
 
 }  // namespace vireloc::internal

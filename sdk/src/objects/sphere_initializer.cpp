@@ -70,7 +70,7 @@ double ReprojectionPx(const ObjectObservation& v, const Eigen::Vector3d& c_W, do
 Result<SizedSphere> Triangulate(const std::vector<ObjectObservation>& views,
                                 const SphereInitOptions& options) {
   const Result<Eigen::Vector3d> rays_only = TriangulateRays(views);
-  Result<SizedSphere> sized = TriangulateWithSizes(views, options.noise);
+  Result<SizedSphere> sized = TriangulateWithSizes(views, options.noise, options.border_margin_px);
   if (sized.ok() || !rays_only.ok()) return sized;
   // No two whole boxes: the rays alone, radius from the box sizes at that depth.
   SizedSphere sphere;
@@ -89,10 +89,11 @@ Result<SizedSphere> Triangulate(const std::vector<ObjectObservation>& views,
 
 // Boxes cut by the image border have their centre off the object's: they are left
 // out of the triangulation while enough whole boxes remain.
-std::vector<ObjectObservation> WholeBoxViews(const std::vector<ObjectObservation>& all_views) {
+std::vector<ObjectObservation> WholeBoxViews(const std::vector<ObjectObservation>& all_views,
+                                             double border_margin_px) {
   std::vector<ObjectObservation> views;
   for (const ObjectObservation& v : all_views) {
-    if (UncutEdges(v.box, v.intrinsics.width_px, v.intrinsics.height_px, 2.0).count() == 4) {
+    if (UncutEdges(v.box, v.intrinsics.width_px, v.intrinsics.height_px, border_margin_px).count() == 4) {
       views.push_back(v);
     }
   }
@@ -154,7 +155,7 @@ Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& all_vie
   const int n_all = static_cast<int>(all_views.size());
   if (n_all < 2)
     return Status::Error("sphere init: " + std::to_string(n_all) + " views, need >= 2");
-  std::vector<ObjectObservation> views = WholeBoxViews(all_views);
+  std::vector<ObjectObservation> views = WholeBoxViews(all_views, options.border_margin_px);
   const auto sphere = RobustSphere(views, options);
   if (!sphere.ok()) return sphere.status();
   if (Status s = CheckSphere(*sphere, views, all_views, options); !s.ok()) return s;

@@ -22,6 +22,7 @@ struct SphereInitOptions {
   SizeTriangulationNoise noise;
   double max_reprojection_px = 100.0;  // any view's box centre vs the projected centre
   double min_depth_m = 0.1;            // in front of every camera by at least this
+  double border_margin_px = 2.0;       // box edges this close to the image border are cut
 };
 
 // Fails (saying which rule) with fewer than 2 views, a centre at infinity (parallel
