@@ -69,9 +69,10 @@ double ReprojectionPx(const ObjectObservation& v, const Eigen::Vector3d& c_W, do
 // Rays and sizes together when two or more boxes are whole; else the rays alone.
 Result<SizedSphere> Triangulate(const std::vector<ObjectObservation>& views,
                                 const SphereInitOptions& options) {
-  const Result<Eigen::Vector3d> rays_only = TriangulateRays(views);
   Result<SizedSphere> sized = TriangulateWithSizes(views, options.noise, options.border_margin_px);
-  if (sized.ok() || !rays_only.ok()) return sized;
+  if (sized.ok()) return sized;
+  const Result<Eigen::Vector3d> rays_only = TriangulateRays(views);
+  if (!rays_only.ok()) return sized;
   // No two whole boxes: the rays alone, radius from the box sizes at that depth.
   SizedSphere sphere;
   sphere.center_W = *rays_only;
