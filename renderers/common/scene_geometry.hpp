@@ -76,9 +76,17 @@ struct Lighting {
   float sun_intensity = 0.8f;
   bool sun_shadows = true;
   std::vector<Lamp> lamps;
-  float exposure = 1.0f;     // scales scene radiance before the sensor
-  float gain = 1.0f;         // sensor gain: scales signal and noise
-  float noise_sigma = 1.0f;  // read noise in 8-bit grey levels before gain
+  // The sensor. A pixel collects photo-electrons in proportion to radiance x exposure
+  // (radiance 1 fills the well at exposure 1), with shot noise (Poisson, sigma =
+  // sqrt(electrons)) and read noise; the gain then scales signal and noise alike.
+  // So a dark scene brought up by exposure keeps its SNR, brought up by gain it
+  // does not: that is what makes low light cost image quality. The simulator's
+  // auto-exposure (sim/rig/auto_exposure.hpp) sets exposure and gain per frame.
+  float exposure = 1.0f;                  // relative exposure time
+  float gain = 1.0f;                      // analog gain after the well
+  float full_well_electrons = 10000.0f;   // electrons at saturation (small CMOS pixel)
+  float read_noise_electrons = 5.0f;      // read noise sigma, electrons
+  bool sensor_noise = true;               // false: an ideal, noise-free sensor (tests)
 };
 
 }  // namespace vireloc::render

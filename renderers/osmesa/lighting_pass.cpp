@@ -162,7 +162,8 @@ struct LightingPass::FrameState {
   Eigen::Matrix3f R_WC;
   Eigen::Vector3f camera_W, sky_rgb, ambient_rgb, sun_rgb, to_sun_W;
   Eigen::Matrix4f shadow_from_world;
-  float shadow_offset_m = 0.0f, exposure_gain = 1.0f, noise_levels = 0.0f;
+  float shadow_offset_m = 0.0f, exposure = 1.0f, full_well_e = 1.0f, gain_per_e = 1.0f,
+        read_noise_e2 = 0.0f;
   std::uint32_t seed_key = 0;
   Eigen::Vector2f ndc_per_px;
   shaders::LightingVariant variant;  // sun, shadows, noise; lamps are per group
@@ -189,9 +190,11 @@ Result<LightingPass::Program> LightingPass::BuildProgram(const shaders::Lighting
   l.lamp_position_inv_range2 = at("u_lamp_position_inv_range2");
   l.lamp_axis_spot_start = at("u_lamp_axis_spot_start");
   l.lamp_rgb_spot_scale = at("u_lamp_rgb_spot_scale");
-  l.exposure_gain = at("u_exposure_gain");
+  l.exposure = at("u_exposure");
+  l.full_well_e = at("u_full_well_e");
+  l.gain_per_e = at("u_gain_per_e");
+  l.read_noise_e2 = at("u_read_noise_e2");
   l.inv_gamma = at("u_inv_gamma");
-  l.noise_levels = at("u_noise_levels");
   l.seed_key = at("u_seed_key");
   glUseProgram(program.name);
   glUniform1i(at("u_albedo"), kGBufferFirstUnit + 0);
@@ -271,14 +274,20 @@ LightingPass::FrameState LightingPass::MakeFrameState(const SunShadowMap& shadow
                           : Eigen::Vector3f::UnitZ();
   frame.shadow_from_world = shadow_map.texture_from_world().cast<float>();
   frame.shadow_offset_m = static_cast<float>(1.5 * shadow_map.texel_m());
-  frame.exposure_gain = lighting.exposure * lighting.gain;
-  frame.noise_levels = std::max(0.0f, lighting.gain * lighting.noise_sigma);
+  // Non-finite or negative settings would turn every pixel into NaN: read them as 0
+  // (black), and a well of less than one electron as one.
+  const auto non_negative = [](float v) { return std::isfinite(v) ? std::max(0.0f, v) : 0.0f; };
+  frame.exposure = non_negative(lighting.exposure);
+  frame.full_well_e = std::max(1.0f, non_negative(lighting.full_well_electrons));
+  frame.gain_per_e = non_negative(lighting.gain) / frame.full_well_e;
+  const float read_noise_e = non_negative(lighting.read_noise_electrons);
+  frame.read_noise_e2 = read_noise_e * read_noise_e;
   frame.seed_key = SeedKey(noise_seed);
   frame.ndc_per_px = Eigen::Vector2f(2.0f / pinhole.width_px, 2.0f / pinhole.height_px);
   // A sun of zero colour adds exactly nothing, like no sun.
   frame.variant.sun = sun_on && frame.sun_rgb != Eigen::Vector3f::Zero();
   frame.variant.shadows = frame.variant.sun && lighting.sun_shadows;
-  frame.variant.noise = frame.noise_levels > 0.0f;
+  frame.variant.noise = lighting.sensor_noise;
   return frame;
 }
 
@@ -294,9 +303,11 @@ void LightingPass::SetFrameUniforms(const Program& program, const FrameState& fr
   SetVector3(at.to_sun_W, frame.to_sun_W);
   glUniformMatrix4fv(at.shadow_from_world, 1, GL_FALSE, frame.shadow_from_world.data());
   glUniform1f(at.shadow_offset_m, frame.shadow_offset_m);
-  glUniform1f(at.exposure_gain, frame.exposure_gain);
+  glUniform1f(at.exposure, frame.exposure);
+  glUniform1f(at.full_well_e, frame.full_well_e);
+  glUniform1f(at.gain_per_e, frame.gain_per_e);
+  glUniform1f(at.read_noise_e2, frame.read_noise_e2);
   glUniform1f(at.inv_gamma, inv_gamma_);
-  glUniform1f(at.noise_levels, frame.noise_levels);
   glUniform1ui(at.seed_key, frame.seed_key);
 }
 

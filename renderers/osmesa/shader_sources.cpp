@@ -3,14 +3,18 @@
 namespace vireloc::render::shaders {
 namespace {
 
-// The sensor: exposure and gain on linear radiance, the tone curve, then read noise
-// in 8-bit levels and rounding. The noise is a counter-based hash of (seed, pixel,
-// channel), so it is the same for any rasterizer thread count or draw order.
-// Irwin-Hall of four uniform bytes approximates a unit Gaussian closely enough.
+// The sensor (scene_geometry.hpp, Lighting): radiance x exposure fills the well in
+// electrons, shot noise (sigma = sqrt(electrons), Gaussian at these counts) and read
+// noise are added there, the gain scales signal and noise to the linear output,
+// then the tone curve and rounding to 8 bits. The noise is a counter-based hash of
+// (seed, pixel, channel), so it is the same for any rasterizer thread count or draw
+// order. Irwin-Hall of four uniform bytes approximates a unit Gaussian closely enough.
 constexpr const char* kSensorGlsl = R"(
-uniform float u_exposure_gain;
+uniform float u_exposure;
+uniform float u_full_well_e;
+uniform float u_gain_per_e;      // gain / full well: electrons to linear output
+uniform float u_read_noise_e2;   // read noise variance, electrons^2
 uniform float u_inv_gamma;
-uniform float u_noise_levels;  // gain * read noise sigma, in 8-bit levels
 uniform uint u_seed_key;
 
 uint Hash32(uint x) {
@@ -28,12 +32,14 @@ float UnitNoise(uint key) {
 }
 
 vec3 SensorEncode(vec3 radiance, uvec2 pixel) {
-  vec3 linear = clamp(radiance * u_exposure_gain, 0.0, 1.0);
-  vec3 level = pow(linear, vec3(u_inv_gamma)) * 255.0;
+  vec3 electrons = clamp(radiance * u_exposure, 0.0, 1.0) * u_full_well_e;
 #if NOISE
   uint key = Hash32(pixel.x ^ Hash32(pixel.y ^ u_seed_key)) * 3u;
-  level += u_noise_levels * vec3(UnitNoise(key), UnitNoise(key + 1u), UnitNoise(key + 2u));
+  vec3 sigma_e = sqrt(electrons + u_read_noise_e2);
+  electrons += sigma_e * vec3(UnitNoise(key), UnitNoise(key + 1u), UnitNoise(key + 2u));
 #endif
+  vec3 linear = clamp(electrons * u_gain_per_e, 0.0, 1.0);
+  vec3 level = pow(linear, vec3(u_inv_gamma)) * 255.0;
   return clamp(floor(level + 0.5), 0.0, 255.0) * (1.0 / 255.0);
 }
 )";

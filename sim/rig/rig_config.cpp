@@ -86,10 +86,32 @@ CameraCalibration ReadCameraInfo(StrictYamlMap& map, const std::string& base_dir
   return *calibration;
 }
 
+void ReadSensor(StrictYamlMap map, CameraMount& camera) {
+  map.AllowOnly({"full_well_electrons", "read_noise_electrons"});
+  camera.full_well_electrons = map.DoubleOr("full_well_electrons", camera.full_well_electrons);
+  if (!(camera.full_well_electrons >= 100.0 && camera.full_well_electrons <= 1e6))
+    map.Fail("full_well_electrons", "must be in [100, 1e6]");
+  camera.read_noise_electrons = map.DoubleOr("read_noise_electrons", camera.read_noise_electrons);
+  if (!(camera.read_noise_electrons >= 0.0 && camera.read_noise_electrons <= 1000.0))
+    map.Fail("read_noise_electrons", "must be in [0, 1000]");
+  map.RejectUnknownKeys();
+}
+
+void ReadAutoExposure(StrictYamlMap map, AutoExposureOptions& options) {
+  map.AllowOnly({"enabled", "target_level", "min_exposure", "max_exposure", "max_gain"});
+  options.enabled = map.BoolOr("enabled", options.enabled);
+  options.target_level = map.DoubleOr("target_level", options.target_level);
+  options.min_exposure = map.DoubleOr("min_exposure", options.min_exposure);
+  options.max_exposure = map.DoubleOr("max_exposure", options.max_exposure);
+  options.max_gain = map.DoubleOr("max_gain", options.max_gain);
+  if (const FieldRule bad = InvalidField(options); !bad.field.empty()) map.Fail(bad.field, bad.rule);
+  map.RejectUnknownKeys();
+}
+
 CameraMount ReadCamera(const YAML::Node& node, const std::string& file, const std::string& field,
                        const std::string& base_dir, std::set<std::string>& names) {
   StrictYamlMap map(node, file, field);
-  map.AllowOnly({"name", "camera_info", "X_BC", "near_m", "far_m"});
+  map.AllowOnly({"name", "camera_info", "X_BC", "near_m", "far_m", "sensor", "auto_exposure"});
   CameraMount camera;
   camera.name = ReadSensorName(map, names);
   for (const char* suffix : {"_ids", "_depth"}) {
@@ -104,6 +126,8 @@ CameraMount ReadCamera(const YAML::Node& node, const std::string& file, const st
   if (!(camera.near_m > 0.0)) map.Fail("near_m", "must be > 0");
   camera.far_m = map.DoubleOr("far_m", camera.far_m);
   if (!(camera.far_m > camera.near_m)) map.Fail("far_m", "must be > near_m");
+  if (map.Has("sensor")) ReadSensor(map.Map("sensor"), camera);
+  if (map.Has("auto_exposure")) ReadAutoExposure(map.Map("auto_exposure"), camera.auto_exposure);
   map.RejectUnknownKeys();
   return camera;
 }

@@ -10,6 +10,9 @@
 //       X_BC: {xyz: [0.2, 0, 1.0], rpy_deg: [-90, 0, -90]}   # or quaternion_wxyz: [w,x,y,z]
 //       near_m: 0.05                       # optional clipping planes
 //       far_m: 200
+//       sensor: {full_well_electrons: 10000, read_noise_electrons: 5}   # optional
+//       auto_exposure: {enabled: true, target_level: 118, min_exposure: 0.015625,
+//                       max_exposure: 4, max_gain: 16}                  # optional
 //   lidars:
 //     - name: lidar2d
 //       X_BL: {xyz: [0.25, 0, 0.3], rpy_deg: [0, 0, 0]}
@@ -30,6 +33,7 @@
 #include <vector>
 
 #include "renderers/embree/lidar_model.hpp"
+#include "sim/rig/auto_exposure.hpp"
 #include "sim/rig/camera_calibration.hpp"
 #include "vireloc/frames.hpp"
 #include "vireloc/image.hpp"
@@ -43,6 +47,9 @@ struct CameraMount {
   Pose X_BC = Pose::Identity();   // camera C (OpenCV frame) in the base B
   double near_m = 0.05;
   double far_m = 200.0;
+  double full_well_electrons = 10000.0;  // render::Lighting's sensor model
+  double read_noise_electrons = 5.0;
+  AutoExposureOptions auto_exposure;     // off: the lighting's exposure and gain as given
 
   render::PinholeModel Pinhole() const { return ToPinholeModel(calibration, near_m, far_m); }
 };

@@ -20,6 +20,33 @@ struct SensorRig::Impl {
   std::vector<render::OsmesaCamera> renderers;  // one per distinct pinhole model
   std::vector<int> renderer_of_camera;          // camera index -> renderers index
   std::unique_ptr<render::EmbreeLidar> lidar;   // null when the rig has no LiDAR
+  std::vector<ExposureSetting> exposure_of_camera;  // auto-exposure state
+
+  // The lighting camera `i` renders with: its own sensor, and its exposure state
+  // when it has auto-exposure (lighting.exposure then compensates).
+  render::Lighting CameraLighting(int i, const render::Lighting& lighting) const {
+    const CameraMount& mount = config.cameras[i];
+    render::Lighting out = lighting;
+    out.full_well_electrons = static_cast<float>(mount.full_well_electrons);
+    out.read_noise_electrons = static_cast<float>(mount.read_noise_electrons);
+    if (mount.auto_exposure.enabled) {
+      out.exposure = static_cast<float>(exposure_of_camera[i].exposure);
+      out.gain = static_cast<float>(exposure_of_camera[i].gain);
+    }
+    return out;
+  }
+
+  // Auto-exposure's step after camera `i` produced `frame`. A settled camera keeps
+  // its state (the controller's dead band), so a still scene gives still frames.
+  void StepExposure(int i, const render::CameraFrame& frame, const render::Lighting& lighting) {
+    const AutoExposureOptions& options = config.cameras[i].auto_exposure;
+    if (!options.enabled) return;
+    const double level = MeteredLevel(frame.rgb, frame.width_px, frame.height_px);
+    ExposureSetting& state = exposure_of_camera[i];
+    if (!ExposureSettled(state, level, options, lighting.exposure)) {
+      state = NextExposure(state, level, options, lighting.exposure);
+    }
+  }
 
   Status CheckCamera(int camera_index) const {
     if (camera_index < 0 || camera_index >= static_cast<int>(config.cameras.size())) {
@@ -52,6 +79,12 @@ Result<SensorRig> SensorRig::Create(RigConfig config, const render::SceneGeometr
     }
     impl->renderer_of_camera.push_back(shared);
   }
+  for (const CameraMount& camera : config.cameras) {
+    if (Status valid = Validate(camera.auto_exposure); !valid.ok()) {
+      return Status::Error(config.source + ": camera '" + camera.name + "': " + valid.message());
+    }
+  }
+  impl->exposure_of_camera.assign(config.cameras.size(), ExposureSetting{});
   for (const LidarMount& lidar : config.lidars) {
     const std::string broken = lidar.model.Validate();
     if (!broken.empty()) {
@@ -91,8 +124,34 @@ Result<CameraCapture> SensorRig::CaptureCamera(int camera_index, const Pose& X_W
   const std::uint64_t seed = DeriveSeed(
       scenario_seed, frame_index, static_cast<std::uint64_t>(CameraSensorIndex(camera_index)));
   render::OsmesaCamera& renderer = impl_->renderers[impl_->renderer_of_camera[camera_index]];
-  capture.frame = renderer.Render(capture.X_WC, lighting, seed);
+  capture.exposure = impl_->exposure_of_camera[camera_index];
+  capture.frame = renderer.Render(capture.X_WC, impl_->CameraLighting(camera_index, lighting), seed);
+  impl_->StepExposure(camera_index, capture.frame, lighting);
   return capture;
+}
+
+Status SensorRig::SettleExposure(const Pose& X_WB, const render::Lighting& lighting,
+                                 std::uint64_t scenario_seed, std::uint64_t frame_index) {
+  // From any start, 8x steps reach the 1/64..64 range in three frames and a
+  // clipped scene needs one or two more.
+  constexpr int kMaxFrames = 6;
+  for (int i = 0; i < camera_count(); ++i) {
+    if (!impl_->config.cameras[i].auto_exposure.enabled) continue;
+    for (int k = 0; k < kMaxFrames; ++k) {
+      auto frame = CaptureCamera(i, X_WB, lighting, scenario_seed, frame_index);
+      if (!frame.ok()) return frame.status();
+      if (impl_->exposure_of_camera[i].exposure == frame->exposure.exposure &&
+          impl_->exposure_of_camera[i].gain == frame->exposure.gain) {
+        break;  // the frame left the state alone: settled
+      }
+    }
+  }
+  return Status::Ok();
+}
+
+ExposureSetting SensorRig::Exposure(int camera_index) const {
+  if (camera_index < 0 || camera_index >= camera_count()) return ExposureSetting{};
+  return impl_->exposure_of_camera[camera_index];
 }
 
 Result<CameraCapture> SensorRig::CaptureCameraIdsAndDepth(int camera_index, const Pose& X_WB) {

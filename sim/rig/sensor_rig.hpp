@@ -2,7 +2,10 @@
 // capture from a base pose X_WB. Cameras with the same pinhole model share one
 // OsmesaCamera (the scene is uploaded once per distinct model); all LiDARs share one
 // Embree BVH. Noise seeds come from (scenario seed, frame index, sensor index) via
-// DeriveSeed, so a frame is reproducible on its own.
+// DeriveSeed. Cameras with auto-exposure (rig_config.hpp) carry its state from
+// frame to frame, as a real camera does: a frame is reproducible from the same
+// state, and SettleExposure gives every camera the state it would reach standing
+// at a pose (a robot just put down, a render from nowhere).
 //
 // What it leaves to others: the robot's motion (differential_drive.hpp), the pose
 // the SDK is told (primary_slam_pose.hpp), detections (simulated_detector.hpp),
@@ -33,6 +36,7 @@ struct CameraCapture {
   std::string name;
   int camera_index = 0;          // index in RigConfig::cameras (= SDK camera_id)
   Pose X_WC = Pose::Identity();  // X_WB * X_BC at capture time
+  ExposureSetting exposure;      // what the frame was taken with
   render::CameraFrame frame;
 };
 
@@ -69,6 +73,8 @@ class SensorRig {
   int LidarSensorIndex(int lidar_index) const { return camera_count() + lidar_index; }
 
   // Every sensor from base pose X_WB (robot base B in world W) under `lighting`.
+  // An auto-exposed camera reads lighting.exposure as exposure compensation and
+  // sets exposure and gain itself; the sensor constants are the camera's own.
   // Fails only on a broken rig (never for a valid config); captures in rig order.
   Result<RigCapture> Capture(const Pose& X_WB, const render::Lighting& lighting,
                              std::uint64_t scenario_seed, std::uint64_t frame_index);
@@ -76,6 +82,12 @@ class SensorRig {
   Result<CameraCapture> CaptureCamera(int camera_index, const Pose& X_WB,
                                       const render::Lighting& lighting, std::uint64_t scenario_seed,
                                       std::uint64_t frame_index);
+  // Renders each auto-exposed camera at X_WB until its exposure settles (at most
+  // a few frames; nothing is returned): call it where a camera starts looking.
+  Status SettleExposure(const Pose& X_WB, const render::Lighting& lighting,
+                        std::uint64_t scenario_seed, std::uint64_t frame_index);
+  // The setting camera `camera_index`'s next frame will use.
+  ExposureSetting Exposure(int camera_index) const;
   // One camera's ids and depth only (frame.rgb empty): for the simulated detector.
   Result<CameraCapture> CaptureCameraIdsAndDepth(int camera_index, const Pose& X_WB);
   // One LiDAR. Fails on an out-of-range index.

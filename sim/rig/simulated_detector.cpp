@@ -23,9 +23,39 @@ struct PixelStats {
   int saturated = 0;
   double depth_sum_m = 0;
   int depth_count = 0;
+  std::vector<float> noise_responses;  // |Laplacian-like response| at interior pixels
 };
 
+// Per-channel pixel noise sigma (levels) from the luma responses of the mask
+// [1 -2 1; -2 4 -2; 1 -2 1], which cancels smooth shading (Immerkaer 1996): for
+// white noise the response has sigma 6 x the pixel's, and the median keeps edges
+// and texture from inflating it. Luma averages three independently noisy
+// channels, so its noise is sqrt(0.299^2 + 0.587^2 + 0.114^2) = 0.668 of theirs.
+double NoiseSigmaLevels(std::vector<float>& responses) {
+  if (responses.size() < 16) return 0.0;
+  const auto mid = responses.begin() + static_cast<std::ptrdiff_t>(responses.size() / 2);
+  std::nth_element(responses.begin(), mid, responses.end());
+  constexpr double kLumaOfChannelNoise = 0.668;
+  return *mid / (6.0 * 0.6745) / kLumaOfChannelNoise;
+}
+
 double Luma(const std::uint8_t* rgb) { return 0.299 * rgb[0] + 0.587 * rgb[1] + 0.114 * rgb[2]; }
+
+// The noise mask's response at (x, y) when its 3x3 neighbourhood is all of `id`
+// (so no object edge is in it); negative when it is not, or at the image border.
+float NoiseResponse(const render::CameraFrame& f, int x, int y, std::uint32_t id) {
+  if (x < 1 || y < 1 || x >= f.width_px - 1 || y >= f.height_px - 1) return -1.0f;
+  static constexpr int kMask[3][3] = {{1, -2, 1}, {-2, 4, -2}, {1, -2, 1}};
+  double response = 0.0;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const std::size_t j = static_cast<std::size_t>(y + dy) * f.width_px + (x + dx);
+      if (f.instance_ids[j] != id) return -1.0f;
+      response += kMask[dy + 1][dx + 1] * Luma(&f.rgb[3 * j]);
+    }
+  }
+  return static_cast<float>(std::abs(response));
+}
 
 Status RangeError(const std::string& field, double value, const std::string& rule) {
   std::ostringstream m;
@@ -84,6 +114,8 @@ Status Validate(const SimulatedDetectorOptions& o) {
   if (!(o.saturated_luma > 0 && o.saturated_luma <= 255))
     return RangeError("saturated_luma", o.saturated_luma, "must be in (0, 255]");
   if (!(o.good_contrast > 0)) return RangeError("good_contrast", o.good_contrast, "must be > 0");
+  if (!(o.noise_half_quality > 0))
+    return RangeError("noise_half_quality", o.noise_half_quality, "must be > 0");
   return Status::Ok();
 }
 
@@ -152,6 +184,10 @@ std::vector<Detection> SimulatedDetector::Detect(const render::CameraFrame& f,
     s.luma_sum += l;
     s.luma_sq_sum += l * l;
     s.saturated += l >= o.saturated_luma;
+    if (has_rgb && ((x ^ y) & 1) == 0) {  // half the pixels are plenty for a median
+      const float response = NoiseResponse(f, x, y, id);
+      if (response >= 0.0f) s.noise_responses.push_back(response);
+    }
     if (has_depth && f.depth_m[i] > 0) {
       s.depth_sum_m += f.depth_m[i];
       ++s.depth_count;
@@ -161,7 +197,7 @@ std::vector<Detection> SimulatedDetector::Detect(const render::CameraFrame& f,
   SeededRandom rng(seed);
   for (std::size_t slot = 0; slot < ids_.size(); ++slot) {
     const std::uint32_t id = ids_[slot];
-    const PixelStats& s = stats[slot];
+    PixelStats& s = stats[slot];
     if (s.count == 0) continue;
     const DetectableObject& object = objects_.at(id);
     SimulatedDetectionTrace t;
@@ -177,15 +213,19 @@ std::vector<Detection> SimulatedDetector::Detect(const render::CameraFrame& f,
       t.occlusion = Clamp01(1.0 - s.count / std::max(expected_px, 1.0));
     }
     // Image quality in the box: brightness, glare (blown-out pixels), contrast with the
-    // surroundings plus the object's own texture.
+    // surroundings plus the object's own texture (not counting the noise), and noise.
+    t.noise_levels = NoiseSigmaLevels(s.noise_responses);
     const double mean = s.luma_sum / s.count;
-    const double texture = std::sqrt(std::max(0.0, s.luma_sq_sum / s.count - mean * mean));
+    const double variance = s.luma_sq_sum / s.count - mean * mean;
+    const double texture = std::sqrt(std::max(0.0, variance - t.noise_levels * t.noise_levels));
     const double contrast =
         has_rgb ? std::abs(mean - SurroundingLuma(f, s, id)) + 0.5 * texture : o.good_contrast;
     const double q_dark = Clamp01((mean - o.black_luma) / (o.dark_luma - o.black_luma));
     const double q_glare = Clamp01(1.0 - (static_cast<double>(s.saturated) / s.count - 0.1) / 0.6);
     const double q_contrast = Clamp01(contrast / o.good_contrast);
-    t.quality = has_rgb ? q_dark * q_glare * (0.2 + 0.8 * q_contrast) : 1.0;
+    const double noise_ratio = t.noise_levels / o.noise_half_quality;
+    const double q_noise = 1.0 / (1.0 + noise_ratio * noise_ratio);
+    t.quality = has_rgb ? q_dark * q_glare * (0.2 + 0.8 * q_contrast) * q_noise : 1.0;
     const double distance_factor =
         Clamp01(1.0 - o.miss_per_m * std::max(0.0, t.depth_m - o.miss_start_distance_m));
     t.detect_probability = s.count < o.min_visible_px

@@ -5,9 +5,11 @@
 //   - objects with too few visible pixels are never found;
 //   - misses grow with occlusion (visible pixels vs the object's expected full image
 //     area from its size and depth) and with distance;
-//   - the rendered image decides too: the object's brightness and its contrast with
-//     its surroundings in the box region drive the detection probability, the box
-//     noise and the confidence, so darkness and glare hurt as they do in reality;
+//   - the rendered image decides too: the object's brightness, its contrast with
+//     its surroundings and the pixel noise in the box region (estimated from the
+//     image, as the robot's own image would show it) drive the detection
+//     probability, the box noise and the confidence, so darkness, sensor noise at
+//     high gain and glare hurt as they do in reality;
 //   - false positives appear at a rate, with random labels, boxes and low confidence.
 // All randomness comes from the seed passed per call (derive it from the scenario
 // seed, the frame index and the camera's stream: sensor_seeds.hpp), so one frame
@@ -44,6 +46,10 @@ struct SimulatedDetectorOptions {
   double black_luma = 6.0;             // ... to zero here
   double saturated_luma = 250.0;       // a pixel this bright is blown out (glare)
   double good_contrast = 25.0;         // luma difference / texture for full quality
+  // Pixel noise (sigma in levels, estimated from the object's own pixels) at which
+  // quality halves. Detectors lose about half their AP under Gaussian noise of
+  // sigma ~0.15 (COCO-C, Michaelis et al. 2019): ~35 levels.
+  double noise_half_quality = 35.0;
 };
 
 // Range checks; the message names the field, the value and the rule.
@@ -61,7 +67,8 @@ struct SimulatedDetectionTrace {
   int visible_px = 0;
   double depth_m = 0.0;
   double occlusion = 0.0;  // 0 = fully visible, 1 = hidden
-  double quality = 0.0;    // image quality in [0, 1] (brightness x contrast x glare)
+  double quality = 0.0;    // image quality in [0, 1] (brightness x contrast x glare x noise)
+  double noise_levels = 0.0;  // estimated pixel noise sigma per channel in the object, levels
   double detect_probability = 0.0;
   bool detected = false;
 };

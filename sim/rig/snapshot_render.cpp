@@ -53,7 +53,9 @@ nlohmann::json DescribeCapture(const SnapshotRequest& request, const RigCapture&
                                {"fx_px", c.fx_px},
                                {"fy_px", c.fy_px},
                                {"cx_px", c.cx_px},
-                               {"cy_px", c.cy_px}});
+                               {"cy_px", c.cy_px},
+                               {"exposure", camera.exposure.exposure},
+                               {"gain", camera.exposure.gain}});
   }
   for (const LidarCapture& lidar : capture.lidars) {
     json["lidars"].push_back({{"name", lidar.name},
@@ -116,7 +118,11 @@ SnapshotOutcome RenderSnapshot(const SnapshotRequest& request,
   if (!sensors.ok()) return Failed(1, sensors.message());
   const Pose X_WB = PlanarPose(request.x_m, request.y_m, request.yaw_deg * kPi / 180.0);
   note("rendering");
-  auto capture = sensors->Capture(X_WB, world->Lighting(spec), request.seed, 0);
+  const render::Lighting lighting = world->Lighting(spec);
+  if (Status settled = sensors->SettleExposure(X_WB, lighting, request.seed, 0); !settled.ok()) {
+    return Failed(1, settled.message());
+  }
+  auto capture = sensors->Capture(X_WB, lighting, request.seed, 0);
   if (!capture.ok()) return Failed(1, capture.message());
 
   auto written = WriteCaptureFiles(*capture, request.out_dir);

@@ -107,6 +107,11 @@ class FrameMapper {
 
   Status Map(const RobotState& state, const Pose& X_WB_slam, const render::Lighting& lighting) {
     const ScenarioSpec& spec = *context_.spec;
+    if (!exposure_settled_) {  // the cameras were on before the robot set off
+      Status settled = context_.rig->SettleExposure(state.X_WB, lighting, spec.seed, state.frame_index);
+      if (!settled.ok()) return settled;
+      exposure_settled_ = true;
+    }
     auto start = Clock::now();
     auto capture = context_.rig->Capture(state.X_WB, lighting, spec.seed, state.frame_index);
     if (!capture.ok()) return capture.status();
@@ -155,6 +160,7 @@ class FrameMapper {
   ObjectMapper* object_mapper_;
   const SimulatedDetector* detector_;
   int lidar_;
+  bool exposure_settled_ = false;
 };
 
 Status FrameMapper::MapObjects(const RigCapture& capture, const std::vector<CameraInfo>& cameras,

@@ -77,7 +77,7 @@ double MeanIntensity(const CameraFrame& frame) {
 
 Lighting Day() {
   Lighting lighting;  // ambient, shadowed sun, sky
-  lighting.noise_sigma = 0.0f;
+  lighting.sensor_noise = false;
   return lighting;
 }
 
@@ -86,7 +86,7 @@ Lighting Dark() {
   lighting.ambient_rgb = {0.02f, 0.02f, 0.02f};
   lighting.sky_rgb = {0.01f, 0.01f, 0.02f};
   lighting.sun_enabled = false;
-  lighting.noise_sigma = 0.0f;
+  lighting.sensor_noise = false;
   return lighting;
 }
 
@@ -233,35 +233,91 @@ TEST_CASE("the lighting pass writes every pixel of an image not made of whole ti
 TEST_CASE("the same seed gives identical images, another seed different noise", "[osmesa]") {
   OsmesaCamera camera = MakeCamera(RoomScene());
   Lighting lighting = Day();
-  lighting.noise_sigma = 2.0f;
+  lighting.sensor_noise = true;
   const CameraFrame a = camera.Render(RoomView(), lighting, 42);
   const CameraFrame b = camera.Render(RoomView(), lighting, 42);
   const CameraFrame c = camera.Render(RoomView(), lighting, 43);
-  lighting.noise_sigma = 0.0f;
-  const CameraFrame clean = camera.Render(RoomView(), lighting, 42);
   CHECK(a.rgb == b.rgb);
-  std::size_t differ = 0, unclamped = 0;
-  double sum_noise = 0.0, sum_noise2 = 0.0;
-  for (std::size_t i = 0; i < a.rgb.size(); ++i) {
-    differ += a.rgb[i] != c.rgb[i];
-    if (clean.rgb[i] > 10 && clean.rgb[i] < 245) {  // away from the clamp
-      const double noise = double(a.rgb[i]) - clean.rgb[i];
-      sum_noise += noise;
-      sum_noise2 += noise * noise;
-      ++unclamped;
-    }
-  }
-  CHECK(differ > a.rgb.size() / 2);
-  // The noise has the requested spread (sigma 2 levels, plus rounding) and no bias
-  // beyond what rounding the clean image leaves (< 0.5 level) on flat surfaces.
-  REQUIRE(unclamped > a.rgb.size() / 2);
-  const double n = static_cast<double>(unclamped);
-  INFO("noise mean " << sum_noise / n << ", rms " << std::sqrt(sum_noise2 / n));
-  CHECK(std::abs(sum_noise / n) < 0.5);
-  CHECK(std::sqrt(sum_noise2 / n) == Approx(2.0).margin(0.3));
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) differ += a.rgb[i] != c.rgb[i];
+  CHECK(differ > a.rgb.size() / 4);
   // Noise never touches ids or depth.
   CHECK(a.instance_ids == c.instance_ids);
   CHECK(a.depth_m == c.depth_m);
+}
+
+// Noise of `noisy` against `clean`, in units of the sigma the sensor model predicts
+// at each pixel's clean level: shot noise sqrt(electrons) and read noise in the
+// well, scaled by the gain, through the gamma 2.2 tone curve. Returns the rms (1 =
+// as predicted) and the mean in levels, over pixels away from the clamp.
+struct NoiseCheck {
+  double rms_over_predicted = 0.0, mean_levels = 0.0;
+  std::size_t pixels = 0;
+};
+NoiseCheck CompareNoise(const CameraFrame& noisy, const CameraFrame& clean, const Lighting& l) {
+  double sum_ratio2 = 0.0, sum_noise = 0.0;
+  NoiseCheck out;
+  for (std::size_t i = 0; i < clean.rgb.size(); ++i) {
+    if (clean.rgb[i] < 40 || clean.rgb[i] > 215) continue;
+    const double linear = std::pow(clean.rgb[i] / 255.0, 2.2);
+    const double electrons = linear / l.gain * l.full_well_electrons;
+    const double sigma_linear = l.gain *
+        std::sqrt(electrons + l.read_noise_electrons * l.read_noise_electrons) / l.full_well_electrons;
+    const double levels_per_linear = 255.0 / 2.2 * std::pow(linear, 1.0 / 2.2 - 1.0);
+    const double sigma_levels = std::hypot(levels_per_linear * sigma_linear, 0.29);  // + rounding
+    const double noise = double(noisy.rgb[i]) - clean.rgb[i];
+    sum_ratio2 += (noise / sigma_levels) * (noise / sigma_levels);
+    sum_noise += noise;
+    ++out.pixels;
+  }
+  if (out.pixels == 0) return out;
+  out.rms_over_predicted = std::sqrt(sum_ratio2 / out.pixels);
+  out.mean_levels = sum_noise / out.pixels;
+  return out;
+}
+
+TEST_CASE("sensor noise is shot noise plus read noise, amplified by the gain", "[osmesa]") {
+  OsmesaCamera camera = MakeCamera(RoomScene());
+  Lighting lighting = Day();
+  lighting.full_well_electrons = 2000.0f;  // a small well, so the noise is well above rounding
+  lighting.read_noise_electrons = 8.0f;
+  const CameraFrame clean = camera.Render(RoomView(), lighting, 42);
+  lighting.sensor_noise = true;
+  const NoiseCheck day = CompareNoise(camera.Render(RoomView(), lighting, 42), clean, lighting);
+  INFO("exposure 1 gain 1: rms/predicted " << day.rms_over_predicted << ", mean " << day.mean_levels);
+  REQUIRE(day.pixels > clean.rgb.size() / 4);
+  CHECK(day.rms_over_predicted == Approx(1.0).margin(0.15));
+  CHECK(std::abs(day.mean_levels) < 0.5);
+
+  // The same output brightness from a quarter of the light: exposure cannot make up
+  // for it, the gain does, and the gain amplifies the noise of fewer electrons.
+  Lighting dim = lighting;
+  dim.ambient_rgb *= 0.25f;
+  dim.sun_intensity *= 0.25f;
+  dim.sky_rgb *= 0.25f;
+  dim.gain = 4.0f;
+  dim.sensor_noise = false;
+  const CameraFrame dim_clean = camera.Render(RoomView(), dim, 42);
+  dim.sensor_noise = true;
+  const CameraFrame dim_noisy = camera.Render(RoomView(), dim, 42);
+  const NoiseCheck gained = CompareNoise(dim_noisy, dim_clean, dim);
+  INFO("exposure 1 gain 4: rms/predicted " << gained.rms_over_predicted);
+  CHECK(gained.rms_over_predicted == Approx(1.0).margin(0.15));
+  // Noisier in absolute levels: shot noise alone would make it twice (4x fewer
+  // electrons, 4x gain); the read noise, now a larger share, adds to that.
+  double day_rms = 0.0, dim_rms = 0.0;
+  std::size_t n = 0;
+  const CameraFrame day_noisy = camera.Render(RoomView(), lighting, 42);
+  for (std::size_t i = 0; i < clean.rgb.size(); ++i) {
+    if (clean.rgb[i] < 60 || clean.rgb[i] > 200 || std::abs(clean.rgb[i] - dim_clean.rgb[i]) > 2) continue;
+    day_rms += std::pow(double(day_noisy.rgb[i]) - clean.rgb[i], 2);
+    dim_rms += std::pow(double(dim_noisy.rgb[i]) - dim_clean.rgb[i], 2);
+    ++n;
+  }
+  REQUIRE(n > 1000);
+  INFO("rms levels, gain 1: " << std::sqrt(day_rms / n) << ", gain 4: " << std::sqrt(dim_rms / n));
+  CHECK(std::sqrt(dim_rms / day_rms) > 1.9);
+  CHECK(std::sqrt(dim_rms / day_rms) < 3.0);
 }
 
 // Expected 8-bit output for an sRGB texel under ambient 1 (albedo = texel), with the

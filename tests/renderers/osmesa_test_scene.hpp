@@ -118,7 +118,7 @@ inline Lighting FlatLighting() {
   Lighting lighting;
   lighting.ambient_rgb = {1.0f, 1.0f, 1.0f};
   lighting.sun_enabled = false;
-  lighting.noise_sigma = 0.0f;
+  lighting.sensor_noise = false;
   return lighting;
 }
 

@@ -113,15 +113,22 @@ TEST_CASE("same seed and frame give identical images and scans, other seeds diff
   const World world = LoadWorld("tests/sim/rig/data/tiny_box.yaml");
   SensorRig rig = MakeRig(ForwardUpwardRig(/*lidar_noise=*/true), world);
   render::Lighting lighting = world.Lighting(LightingSpec{});
-  REQUIRE(lighting.noise_sigma > 0.0f);
+  REQUIRE(lighting.sensor_noise);
   const Pose X_WB = PlanarPose(0.3, -0.2, 0.4);
+  REQUIRE(rig.SettleExposure(X_WB, lighting, 42, 7).ok());
   auto a = rig.Capture(X_WB, lighting, 42, 7);
   auto b = rig.Capture(X_WB, lighting, 42, 7);
   auto other_frame = rig.Capture(X_WB, lighting, 42, 8);
   auto other_seed = rig.Capture(X_WB, lighting, 43, 7);
   REQUIRE((a.ok() && b.ok() && other_frame.ok() && other_seed.ok()));
+  // A rig of its own, settled at the same pose, takes the same frame.
+  SensorRig fresh = MakeRig(ForwardUpwardRig(/*lidar_noise=*/true), world);
+  REQUIRE(fresh.SettleExposure(X_WB, lighting, 42, 7).ok());
+  auto again = fresh.Capture(X_WB, lighting, 42, 7);
+  REQUIRE(again.ok());
   for (std::size_t i = 0; i < a->cameras.size(); ++i) {
     CHECK(a->cameras[i].frame.rgb == b->cameras[i].frame.rgb);
+    CHECK(a->cameras[i].frame.rgb == again->cameras[i].frame.rgb);
     CHECK(a->cameras[i].frame.instance_ids == b->cameras[i].frame.instance_ids);
     CHECK(a->cameras[i].frame.depth_m == b->cameras[i].frame.depth_m);
     CHECK(a->cameras[i].frame.rgb != other_frame->cameras[i].frame.rgb);
@@ -135,13 +142,28 @@ TEST_CASE("same seed and frame give identical images and scans, other seeds diff
   CHECK(scan.ranges_m != other_seed->lidars[0].scan.ranges_m);
 }
 
-TEST_CASE("office from its centre: real texture for ORB, dark darker than day") {
+// RMS pixel noise (levels) of camera 0 at X_WB: two frames that differ only in
+// their noise seed differ by sqrt(2) x the noise.
+double NoiseLevels(SensorRig& rig, const Pose& X_WB, const render::Lighting& lighting) {
+  auto a = rig.CaptureCamera(0, X_WB, lighting, 1, 0);
+  auto b = rig.CaptureCamera(0, X_WB, lighting, 2, 0);
+  REQUIRE((a.ok() && b.ok()));
+  double sum2 = 0.0;
+  for (std::size_t i = 0; i < a->frame.rgb.size(); ++i) {
+    sum2 += std::pow(double(a->frame.rgb[i]) - b->frame.rgb[i], 2);
+  }
+  return std::sqrt(sum2 / a->frame.rgb.size() / 2.0);
+}
+
+TEST_CASE("office from its centre: real texture for ORB, and dark is darker (fixed exposure) or noisier (auto-exposure)") {
   const World world = LoadWorld("scenes/office.yaml");
   SensorRig rig = MakeRig(ForwardUpwardRig(/*lidar_noise=*/true), world);
   const Pose X_WB = PlanarPose(0, 0, 0);
 
   LightingSpec day_spec;
-  auto day = rig.CaptureCamera(0, X_WB, world.Lighting(day_spec), 1, 0);
+  const render::Lighting day_lighting = world.Lighting(day_spec);
+  REQUIRE(rig.SettleExposure(X_WB, day_lighting, 1, 0).ok());
+  auto day = rig.CaptureCamera(0, X_WB, day_lighting, 1, 0);
   REQUIRE(day.ok());
   const render::CameraFrame& frame = day->frame;
   cv::Mat rgb(frame.height_px, frame.width_px, CV_8UC3,
@@ -152,13 +174,35 @@ TEST_CASE("office from its centre: real texture for ORB, dark darker than day") 
   cv::ORB::create(1000)->detect(grey, keypoints);
   INFO("ORB keypoints in the forward camera: " << keypoints.size());
   CHECK(keypoints.size() >= 500);
+  const double day_noise = NoiseLevels(rig, X_WB, day_lighting);
 
+  // Auto-exposure brings the dark office up to a usable brightness with gain, and
+  // the gain brings the noise of the few electrons with it.
   LightingSpec dark_spec;
   dark_spec.preset = LightingPreset::kDark;
-  auto dark = rig.CaptureCamera(0, X_WB, world.Lighting(dark_spec), 1, 0);
+  const render::Lighting dark_lighting = world.Lighting(dark_spec);
+  REQUIRE(rig.SettleExposure(X_WB, dark_lighting, 1, 0).ok());
+  auto dark = rig.CaptureCamera(0, X_WB, dark_lighting, 1, 0);
   REQUIRE(dark.ok());
-  INFO("mean grey day " << MeanGrey(frame) << ", dark " << MeanGrey(dark->frame));
-  CHECK(MeanGrey(dark->frame) < 0.7 * MeanGrey(frame));
+  const double dark_noise = NoiseLevels(rig, X_WB, dark_lighting);
+  INFO("day: exposure " << day->exposure.exposure << " gain " << day->exposure.gain << " mean "
+                        << MeanGrey(frame) << " noise " << day_noise);
+  INFO("dark: exposure " << dark->exposure.exposure << " gain " << dark->exposure.gain << " mean "
+                         << MeanGrey(dark->frame) << " noise " << dark_noise);
+  CHECK(dark->exposure.exposure * dark->exposure.gain > 10.0 * day->exposure.exposure * day->exposure.gain);
+  CHECK(dark->exposure.gain > 2.0);
+  CHECK(MeanGrey(dark->frame) > 0.6 * MeanGrey(frame));
+  CHECK(dark_noise > 2.0 * day_noise);
+
+  // With the exposure fixed, dark is simply darker.
+  RigConfig manual = ForwardUpwardRig(/*lidar_noise=*/true);
+  for (CameraMount& camera : manual.cameras) camera.auto_exposure.enabled = false;
+  SensorRig fixed = MakeRig(manual, world);
+  auto fixed_day = fixed.CaptureCamera(0, X_WB, day_lighting, 1, 0);
+  auto fixed_dark = fixed.CaptureCamera(0, X_WB, dark_lighting, 1, 0);
+  REQUIRE((fixed_day.ok() && fixed_dark.ok()));
+  INFO("fixed exposure: mean grey day " << MeanGrey(fixed_day->frame) << ", dark " << MeanGrey(fixed_dark->frame));
+  CHECK(MeanGrey(fixed_dark->frame) < 0.7 * MeanGrey(fixed_day->frame));
 
   auto scan = rig.ScanLidar(0, X_WB, 1, 0);
   REQUIRE(scan.ok());

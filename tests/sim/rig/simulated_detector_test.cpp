@@ -3,9 +3,11 @@
 // output is a pure function of the seed.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "renderers/common/scene_geometry.hpp"
+#include "sim/rig/sensor_seeds.hpp"
 #include "sim/rig/simulated_detector.hpp"
 
 namespace vireloc::sim {
@@ -92,6 +94,40 @@ TEST_CASE("a dark frame gives more misses and lower confidence than a bright one
   CHECK(dark.detections < dim.detections);
   CHECK(dark.mean_confidence() < bright.mean_confidence() - 0.1);
   CHECK(glare.detections < 0.7 * bright.detections);
+}
+
+// `frame` with zero-mean Gaussian pixel noise of `sigma_levels`, seeded.
+render::CameraFrame WithNoise(render::CameraFrame f, double sigma_levels, std::uint64_t seed) {
+  SeededRandom rng(seed);
+  for (std::uint8_t& v : f.rgb) {
+    v = static_cast<std::uint8_t>(std::clamp(std::lround(v + sigma_levels * rng.Normal()), 0L, 255L));
+  }
+  return f;
+}
+
+TEST_CASE("pixel noise is estimated from the object's pixels and costs detections") {
+  const SimulatedDetector detector = MakeDetector();
+  std::vector<SimulatedDetectionTrace> trace;
+  detector.Detect(MakeFrame(1.0), Camera(), 0, 0.0, 1, &trace);
+  REQUIRE(trace.size() == 8u);
+  // The textured objects alone read as (almost) noise-free.
+  for (const SimulatedDetectionTrace& t : trace) CHECK(t.noise_levels < 2.0);
+  const double clean_quality = trace[0].quality;
+
+  for (double sigma : {10.0, 35.0}) {
+    detector.Detect(WithNoise(MakeFrame(1.0), sigma, 5), Camera(), 0, 0.0, 1, &trace);
+    REQUIRE(trace.size() == 8u);
+    INFO("sigma " << sigma << ": estimated " << trace[0].noise_levels << ", quality "
+                  << trace[0].quality << " (clean " << clean_quality << ")");
+    CHECK(trace[0].noise_levels == Approx(sigma).epsilon(0.2));
+    // Quality halves at noise_half_quality (35 levels), slightly less at 10.
+    CHECK(trace[0].quality < clean_quality);
+    if (sigma > 30) CHECK(trace[0].quality == Approx(0.5 * clean_quality).epsilon(0.2));
+  }
+  Tally clean = Run(detector, MakeFrame(1.0));
+  Tally noisy = Run(detector, WithNoise(MakeFrame(1.0), 60.0, 9));
+  INFO("detections clean " << clean.detections << ", sigma 60 " << noisy.detections);
+  CHECK(noisy.detections < 0.6 * clean.detections);
 }
 
 TEST_CASE("bright detections box the objects within a few pixels, with labels") {

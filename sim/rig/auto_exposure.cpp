@@ -1,0 +1,81 @@
+#include "sim/rig/auto_exposure.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace vireloc::sim {
+namespace {
+
+constexpr double kGamma = 2.2;  // the renderer's tone curve
+constexpr double kMaxStep = 8.0;  // per frame: a dark first frame is not read as pitch black
+
+double Linear(double level) { return std::pow(std::clamp(level, 0.0, 255.0) / 255.0, kGamma); }
+
+double TargetLinear(const AutoExposureOptions& o, double compensation) {
+  return std::min(Linear(o.target_level) * std::max(compensation, 1e-3), Linear(250.0));
+}
+
+}  // namespace
+
+FieldRule InvalidField(const AutoExposureOptions& o) {
+  if (!(o.target_level >= 10.0 && o.target_level <= 240.0)) return {"target_level", "must be in [10, 240]"};
+  if (!(o.min_exposure > 0.0 && o.min_exposure <= 1.0)) return {"min_exposure", "must be in (0, 1]"};
+  if (!(o.max_exposure >= 1.0 && o.max_exposure <= 64.0)) return {"max_exposure", "must be in [1, 64]"};
+  if (!(o.max_gain >= 1.0 && o.max_gain <= 256.0)) return {"max_gain", "must be in [1, 256]"};
+  return {};
+}
+
+Status Validate(const AutoExposureOptions& o) {
+  const FieldRule bad = InvalidField(o);
+  if (bad.field.empty()) return Status::Ok();
+  const double value = bad.field == "target_level"   ? o.target_level
+                       : bad.field == "min_exposure" ? o.min_exposure
+                       : bad.field == "max_exposure" ? o.max_exposure
+                                                     : o.max_gain;
+  std::ostringstream m;
+  m << "auto_exposure." << bad.field << " = " << value << ": " << bad.rule;
+  return Status::Error(m.str());
+}
+
+double MeteredLevel(const std::vector<std::uint8_t>& rgb, int width_px, int height_px) {
+  if (width_px <= 0 || height_px <= 0 ||
+      rgb.size() != 3u * static_cast<std::size_t>(width_px) * height_px) {
+    return 0.0;
+  }
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (int y = 2; y < height_px; y += 4) {
+    for (int x = 2; x < width_px; x += 4) {
+      const std::uint8_t* p = &rgb[3 * (static_cast<std::size_t>(y) * width_px + x)];
+      sum += 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+      ++n;
+    }
+  }
+  return n > 0 ? sum / n : 0.0;
+}
+
+ExposureSetting NextExposure(const ExposureSetting& current, double metered_level,
+                             const AutoExposureOptions& o, double compensation) {
+  // Unclipped pixels are linear in exposure x gain, so the step is the ratio of
+  // linear brightnesses; clipping makes it an underestimate, the next frame corrects.
+  const double measured = std::max(Linear(metered_level), 1e-6);
+  const double step = std::clamp(TargetLinear(o, compensation) / measured, 1.0 / kMaxStep, kMaxStep);
+  const double total = std::clamp(current.exposure * current.gain * step, o.min_exposure,
+                                  o.max_exposure * o.max_gain);
+  ExposureSetting next;
+  next.exposure = std::clamp(total, o.min_exposure, o.max_exposure);
+  next.gain = std::clamp(total / next.exposure, 1.0, o.max_gain);
+  return next;
+}
+
+bool ExposureSettled(const ExposureSetting& current, double metered_level,
+                     const AutoExposureOptions& o, double compensation) {
+  const double ratio = Linear(metered_level) / TargetLinear(o, compensation);
+  if (std::abs(ratio - 1.0) <= 0.05) return true;
+  const bool at_max = current.exposure >= o.max_exposure && current.gain >= o.max_gain;
+  const bool at_min = current.exposure <= o.min_exposure && current.gain <= 1.0;
+  return (ratio < 1.0 && at_max) || (ratio > 1.0 && at_min);
+}
+
+}  // namespace vireloc::sim
