@@ -19,6 +19,10 @@ using Polyline2d = std::vector<Eigen::Vector2d>;
 
 double PathLength(const Polyline2d& path_W);
 
+// Distance from p_W to the nearest point of the polyline (a single vertex is a
+// point; an empty path is infinitely far).
+double DistanceToPath(const Polyline2d& path_W, const Eigen::Vector2d& p_W);
+
 // The polyline shifted by `offset_m` to its left (negative: right), vertex by vertex
 // along the bisector of the adjacent segments' normals (so parallel segments stay
 // `offset_m` apart). Fewer than two vertices are returned unchanged.

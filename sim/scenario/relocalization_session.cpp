@@ -71,8 +71,15 @@ class AttemptRunner {
     out.index = index;
     out.time_s = index * kAttemptSpacingS;
     out.X_WB_true = X_WB_true;
+    const std::uint64_t frame_index = kRelocalizationFrameBase + index;
+    // The robot was put down here and its cameras have been running: their
+    // auto-exposure has settled by the time it asks where it is.
+    if (Status settled = context_.rig->SettleExposure(X_WB_true, lighting_, spec.seed, frame_index);
+        !settled.ok()) {
+      return settled;
+    }
     auto start = Clock::now();
-    auto capture = context_.rig->Capture(X_WB_true, lighting_, spec.seed, kRelocalizationFrameBase + index);
+    auto capture = context_.rig->Capture(X_WB_true, lighting_, spec.seed, frame_index);
     if (!capture.ok()) return capture.status();
     out.capture_ms = MsSince(start);
     // From here on only sensor data: images, detections, the scan.
@@ -169,22 +176,43 @@ class AttemptRunner {
   render::Lighting lighting_;
 };
 
-Result<std::vector<Pose>> KidnapPoses(const ScenarioSpec& spec, const World& world) {
-  const int count = *spec.relocalization.kidnap_count;
+Result<std::vector<Pose>> KidnapPoses(const ScenarioSpec& spec, const World& world,
+                                      const Polyline2d& mapping_path_W) {
+  const RelocalizationSpec& reloc = spec.relocalization;
+  const int count = *reloc.kidnap_count;
   SeededRandom random(DeriveSeed(spec.seed, 0, kKidnapStream));
-  const Bounds2d& bounds = world.bounds();
+  // Spots are uniform over the free area (near the path, when limited to it).
+  Eigen::Vector2d min_m = world.bounds().min_m, max_m = world.bounds().max_m;
+  if (reloc.kidnap_max_path_distance_m && !mapping_path_W.empty()) {
+    Eigen::Vector2d path_min = mapping_path_W[0], path_max = mapping_path_W[0];
+    for (const Eigen::Vector2d& p : mapping_path_W) {
+      path_min = path_min.cwiseMin(p);
+      path_max = path_max.cwiseMax(p);
+    }
+    const Eigen::Vector2d margin = Eigen::Vector2d::Constant(*reloc.kidnap_max_path_distance_m);
+    min_m = min_m.cwiseMax(path_min - margin);
+    max_m = max_m.cwiseMin(path_max + margin);
+  }
+  const auto near_path = [&](double x, double y) {
+    return !reloc.kidnap_max_path_distance_m ||
+           DistanceToPath(mapping_path_W, {x, y}) <= *reloc.kidnap_max_path_distance_m;
+  };
   std::vector<Pose> poses;
   const int max_tries = 1000 * count;
   for (int tries = 0; static_cast<int>(poses.size()) < count && tries < max_tries; ++tries) {
-    const double x = bounds.min_m.x() + random.Uniform() * (bounds.max_m.x() - bounds.min_m.x());
-    const double y = bounds.min_m.y() + random.Uniform() * (bounds.max_m.y() - bounds.min_m.y());
+    const double x = min_m.x() + random.Uniform() * (max_m.x() - min_m.x());
+    const double y = min_m.y() + random.Uniform() * (max_m.y() - min_m.y());
     const double yaw = (2.0 * random.Uniform() - 1.0) * M_PI;
-    if (world.IsFree(x, y, spec.relocalization.kidnap_clearance_m)) poses.push_back(PlanarPose(x, y, yaw));
+    if (near_path(x, y) && world.IsFree(x, y, reloc.kidnap_clearance_m)) poses.push_back(PlanarPose(x, y, yaw));
   }
   if (static_cast<int>(poses.size()) < count) {
+    std::string rule = ": found too few free spots with this clearance";
+    if (reloc.kidnap_max_path_distance_m) {
+      rule += " within max_path_distance_m = " + std::to_string(*reloc.kidnap_max_path_distance_m) +
+              " of the mapping path";
+    }
     return Status::Error(spec.file + ": relocalization.kidnap.clearance_m = " +
-                         std::to_string(spec.relocalization.kidnap_clearance_m) +
-                         ": found too few free spots with this clearance");
+                         std::to_string(reloc.kidnap_clearance_m) + rule);
   }
   return poses;
 }
@@ -192,7 +220,7 @@ Result<std::vector<Pose>> KidnapPoses(const ScenarioSpec& spec, const World& wor
 }  // namespace
 
 Result<std::vector<Pose>> AttemptPoses(const ScenarioSpec& spec, const World& world, const Polyline2d& mapping_path_W) {
-  if (spec.relocalization.kidnap_count) return KidnapPoses(spec, world);
+  if (spec.relocalization.kidnap_count) return KidnapPoses(spec, world, mapping_path_W);
   const double offset_m = *spec.relocalization.offset_m;
   std::vector<Pose> poses =
       SamplePosesAlong(OffsetPath(mapping_path_W, offset_m), spec.relocalization.attempts);

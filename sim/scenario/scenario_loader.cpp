@@ -164,6 +164,11 @@ RelocalizationSpec ReadRelocalization(StrictMap& root) {
     kidnap.OptionalNumber("clearance_m", &reloc.kidnap_clearance_m);
     kidnap.Check(reloc.kidnap_clearance_m >= 0.0 && reloc.kidnap_clearance_m <= 5.0, "clearance_m",
                  "must be in [0, 5]");
+    if (kidnap.Has("max_path_distance_m")) {
+      reloc.kidnap_max_path_distance_m = kidnap.RequiredNumber("max_path_distance_m");
+      kidnap.Check(*reloc.kidnap_max_path_distance_m > 0.0 && *reloc.kidnap_max_path_distance_m <= 1000.0,
+                   "max_path_distance_m", "must be in (0, 1000]");
+    }
     kidnap.RejectUnknownKeys();
   }
   map.OptionalInt("attempts", &reloc.attempts);

@@ -73,6 +73,9 @@ struct RelocalizationSpec {
   double heading_offset_deg = 0.0;  // offset mode: each attempt's heading turned by this much
   std::optional<int> kidnap_count;
   double kidnap_clearance_m = 0.4;  // kidnap spots are at least this far from obstacles
+  // ... and, when set, at most this far from the mapping path: the robot is moved
+  // within the area it works in (and was mapped), not anywhere in the scene.
+  std::optional<double> kidnap_max_path_distance_m;
   int attempts = 20;                // offset mode: attempts spaced evenly along the path
   LightingSpec lighting;
   std::vector<SceneChange> scene_changes;

@@ -138,6 +138,13 @@ TEST_CASE("offset and kidnap are mutually exclusive and one is required", "[scen
   REQUIRE(spec.ok());
   CHECK(spec->relocalization.kidnap_count == 5);
   CHECK_FALSE(spec->relocalization.offset_m.has_value());
+  CHECK_FALSE(spec->relocalization.kidnap_max_path_distance_m.has_value());
+  spec = Parse(dir, Replace(kValid, "offset_m: 2.4", "kidnap: {count: 5, max_path_distance_m: 4}"));
+  REQUIRE(spec.ok());
+  CHECK(spec->relocalization.kidnap_max_path_distance_m == 4.0);
+  spec = Parse(dir, Replace(kValid, "offset_m: 2.4", "kidnap: {count: 5, max_path_distance_m: -1}"));
+  REQUIRE_FALSE(spec.ok());
+  CHECK_THAT(spec.message(), Catch::Contains("relocalization.kidnap.max_path_distance_m = -1"));
 }
 
 TEST_CASE("planner paths are read with their options", "[scenario]") {
