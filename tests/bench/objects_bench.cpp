@@ -149,13 +149,26 @@ void BenchEllipsoidRefine(const ObjectMap& map, std::mt19937_64& rng) {
     result = *internal::InitializeSphere(views, internal::SphereInitOptions{});
   });
   const Ellipsoid sphere = result;
-  const double refine_ms = bench::MedianMs(51, [&] {
-    result = *internal::RefineEllipsoid(sphere, views, internal::EllipsoidRefineOptions{});
-  });
-  char extra[256];
+  // What the mapper runs (both silhouette models, the better kept), and each alone.
+  const auto refine_ms_with = [&](internal::SilhouetteModel model, int* iterations) {
+    internal::EllipsoidRefineOptions options;
+    options.silhouette = model;
+    internal::EllipsoidRefineSummary summary;
+    const double ms = bench::MedianMs(51, [&] { result = *internal::RefineEllipsoid(sphere, views, options, &summary); });
+    *iterations = summary.iterations;
+    return ms;
+  };
+  int round_iterations = 0, cuboid_iterations = 0, auto_iterations = 0;
+  const double round_ms = refine_ms_with(internal::SilhouetteModel::kEllipsoid, &round_iterations);
+  const double cuboid_ms = refine_ms_with(internal::SilhouetteModel::kCuboid, &cuboid_iterations);
+  const double refine_ms = refine_ms_with(internal::SilhouetteModel::kAuto, &auto_iterations);
+  char extra[384];
   std::snprintf(extra, sizeof(extra),
-                "\"unit\": \"ms\", \"views\": 30, \"sphere_init_ms\": %.4f, \"centre_error_m\": %.4f",
-                init_ms, (result.center_W - truth.center_W).norm());
+                "\"unit\": \"ms\", \"views\": 30, \"sphere_init_ms\": %.4f, \"centre_error_m\": %.4f, "
+                "\"ellipsoid_silhouette_ms\": %.4f, \"ellipsoid_iterations\": %d, \"cuboid_silhouette_ms\": %.4f, "
+                "\"cuboid_iterations\": %d",
+                init_ms, (result.center_W - truth.center_W).norm(), round_ms, round_iterations, cuboid_ms,
+                cuboid_iterations);
   bench::PrintJson("ellipsoid_refine_ms", refine_ms, extra);
 }
 

@@ -1,5 +1,7 @@
 // Ceres problem: parameters centre_W (3), angle-axis of R_WO (3), log semi-axes (3).
-// Log axes keep the axes positive without bounds constraints.
+// Log axes keep the axes positive without bounds constraints. Two silhouette models
+// share the parameters: the ellipsoid's own (C* = P Q* P^T) and the cuboid it is
+// inscribed in.
 #include "objects/ellipsoid_refiner.hpp"
 
 #include <cmath>
@@ -48,6 +50,58 @@ struct BoxBoundsResidual {
   double target[4];
 };
 
+// The same box-bounds residual for a box-shaped object: the tight image box of the
+// cuboid the ellipsoid is inscribed in (half extents = semi-axes, same pose), i.e.
+// of its eight projected corners. Furniture is box-shaped: from one side and a
+// narrow spread of views, an ellipsoid's silhouette cannot match a desk's boxes
+// (its extremes are the desk's near-bottom and far-top corners) and the fit drags
+// the centre towards the camera by a fifth of the depth; the cuboid matches them
+// exactly. Fails when a corner is behind the camera.
+struct CuboidBoxBoundsResidual {
+  CuboidBoxBoundsResidual(const Eigen::Matrix<double, 3, 4>& P, const BoxPx& box, EdgeMask mask)
+      : P(P), mask(mask) {
+    target[0] = box.x_min_px;
+    target[1] = box.y_min_px;
+    target[2] = box.x_max_px;
+    target[3] = box.y_max_px;
+  }
+
+  template <typename T>
+  bool operator()(const T* center, const T* rotation, const T* log_axes, T* residuals) const {
+    using std::exp;
+    T R[9];  // column-major
+    ceres::AngleAxisToRotationMatrix(rotation, R);
+    // The image of centre + R diag(half) s for the eight sign vectors s: the centre's
+    // and each scaled axis's homogeneous images, added with signs.
+    const Eigen::Matrix<T, 3, 3> P3 = P.leftCols<3>().cast<T>();
+    const Eigen::Matrix<T, 3, 1> c(center[0], center[1], center[2]);
+    const Eigen::Matrix<T, 3, 1> x0 = P3 * c + P.col(3).cast<T>();
+    Eigen::Matrix<T, 3, 1> axis_image[3];
+    for (int a = 0; a < 3; ++a) {
+      const Eigen::Matrix<T, 3, 1> axis(R[3 * a], R[3 * a + 1], R[3 * a + 2]);
+      axis_image[a] = P3 * (axis * exp(log_axes[a]));
+    }
+    T box[4];
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Matrix<T, 3, 1> x = x0 + (k & 1 ? T(1) : T(-1)) * axis_image[0] +
+                                       (k & 2 ? T(1) : T(-1)) * axis_image[1] +
+                                       (k & 4 ? T(1) : T(-1)) * axis_image[2];
+      if (!(x[2] > T(1e-6))) return false;
+      const T u = x[0] / x[2], v = x[1] / x[2];
+      if (k == 0 || u < box[0]) box[0] = u;
+      if (k == 0 || v < box[1]) box[1] = v;
+      if (k == 0 || u > box[2]) box[2] = u;
+      if (k == 0 || v > box[3]) box[3] = v;
+    }
+    for (int e = 0; e < 4; ++e) residuals[e] = mask.use[e] ? box[e] - T(target[e]) : T(0.0);
+    return true;
+  }
+
+  Eigen::Matrix<double, 3, 4> P;
+  EdgeMask mask;
+  double target[4];
+};
+
 // Pulls the log semi-axes towards their starting values, weakly: data wins wherever
 // the boxes constrain an axis.
 struct AxisPriorResidual {
@@ -71,10 +125,12 @@ Eigen::Matrix<double, 3, 4> ProjectionOf(const ObjectObservation& v) {
 
 }  // namespace
 
-Result<Ellipsoid> RefineEllipsoid(const Ellipsoid& initial,
-                                  const std::vector<ObjectObservation>& views,
-                                  const EllipsoidRefineOptions& options,
-                                  EllipsoidRefineSummary* summary) {
+namespace {
+
+// One fit with the silhouette model `Residual`.
+template <typename Residual>
+Result<Ellipsoid> RefineWith(const Ellipsoid& initial, const std::vector<ObjectObservation>& views,
+                             const EllipsoidRefineOptions& options, EllipsoidRefineSummary* summary) {
   double center[3] = {initial.center_W.x(), initial.center_W.y(), initial.center_W.z()};
   double rotation[3];
   const Eigen::Matrix3d R0 = initial.R_WO;
@@ -96,8 +152,8 @@ Result<Ellipsoid> RefineEllipsoid(const Ellipsoid& initial,
     const EdgeMask mask =
         UncutEdges(v.box, v.intrinsics.width_px, v.intrinsics.height_px, options.border_margin_px);
     if (mask.count() == 0) continue;
-    auto* cost = new ceres::AutoDiffCostFunction<BoxBoundsResidual, 4, 3, 3, 3>(
-        new BoxBoundsResidual(ProjectionOf(v), v.box, mask));
+    auto* cost = new ceres::AutoDiffCostFunction<Residual, 4, 3, 3, 3>(
+        new Residual(ProjectionOf(v), v.box, mask));
     problem.AddResidualBlock(cost, new ceres::HuberLoss(options.huber_px), center, rotation,
                              log_axes);
     ++used;
@@ -150,6 +206,35 @@ Result<Ellipsoid> RefineEllipsoid(const Ellipsoid& initial,
     summary->final_rms_px = std::sqrt(2.0 * solver_summary.final_cost / edges);
   }
   return out;
+}
+
+}  // namespace
+
+Result<Ellipsoid> RefineEllipsoid(const Ellipsoid& initial,
+                                  const std::vector<ObjectObservation>& views,
+                                  const EllipsoidRefineOptions& options,
+                                  EllipsoidRefineSummary* summary) {
+  EllipsoidRefineSummary round, boxy;
+  if (options.silhouette == SilhouetteModel::kEllipsoid) {
+    auto fit = RefineWith<BoxBoundsResidual>(initial, views, options, &round);
+    if (fit.ok() && summary != nullptr) *summary = round;
+    return fit;
+  }
+  if (options.silhouette == SilhouetteModel::kCuboid) {
+    auto fit = RefineWith<CuboidBoxBoundsResidual>(initial, views, options, &boxy);
+    boxy.cuboid = true;
+    if (fit.ok() && summary != nullptr) *summary = boxy;
+    return fit;
+  }
+  // kAuto: the model whose silhouettes explain the boxes better (a round object's
+  // boxes fit its ellipsoid, a box-shaped one's its cuboid; both see the same edges).
+  auto round_fit = RefineWith<BoxBoundsResidual>(initial, views, options, &round);
+  auto boxy_fit = RefineWith<CuboidBoxBoundsResidual>(initial, views, options, &boxy);
+  const bool take_cuboid =
+      boxy_fit.ok() && (!round_fit.ok() || boxy.final_rms_px < round.final_rms_px);
+  boxy.cuboid = true;
+  if (summary != nullptr && (take_cuboid || round_fit.ok())) *summary = take_cuboid ? boxy : round;
+  return take_cuboid ? boxy_fit : round_fit;
 }
 
 }  // namespace vireloc::internal

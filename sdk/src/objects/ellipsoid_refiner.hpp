@@ -10,6 +10,15 @@
 // construction; box edges are also what the image border cuts, so a cut edge can
 // simply be left out, which an ellipse distance cannot do. A Huber loss caps the pull
 // of a bad box.
+//
+// Whose silhouette: the ellipsoid's own (C* = P Q* P^T), or that of the cuboid it is
+// inscribed in (half extents = semi-axes). Desks, cabinets and cars are box-shaped:
+// seen from one side over a narrow spread of views their boxes are bounded by a near
+// and a far corner, which no ellipsoid's silhouette reproduces, and the ellipsoid fit
+// then moves the centre towards the camera (0.22 m for a 1.4 x 0.7 m desk seen over
+// 32 deg from 3.5 m, noise-free; the cuboid: 0). Plants and chairs are rounder. By
+// default both are fitted and the one with the smaller residual is kept; the result
+// is the ellipsoid either way (the map and relocalization use ellipsoids).
 #pragma once
 
 #include <vector>
@@ -20,7 +29,10 @@
 
 namespace vireloc::internal {
 
+enum class SilhouetteModel { kEllipsoid, kCuboid, kAuto };
+
 struct EllipsoidRefineOptions {
+  SilhouetteModel silhouette = SilhouetteModel::kAuto;
   double border_margin_px = 2.0;  // edges this close to the image border are left out
   double huber_px = 4.0;          // residuals above this count linearly
   int max_iterations = 40;
@@ -43,6 +55,7 @@ struct EllipsoidRefineSummary {
   int iterations = 0;
   double initial_rms_px = 0.0;
   double final_rms_px = 0.0;
+  bool cuboid = false;  // the cuboid's silhouette explained the boxes better
 };
 
 // Starts from `initial` (a sphere from InitializeSphere, or the last refinement).

@@ -116,6 +116,68 @@ TEST_CASE("upright refinement keeps an axis vertical and recovers an upright obj
   CHECK(MaxRelativeAxisError(*e, kTruth) < 0.03);
 }
 
+// The exact image box of a box-shaped object (a desk: its eight corners projected)
+// from 21 views along a line beside it, camera above the desk top, as a robot sees
+// a desk it drives past: one side only, a 32 deg spread of bearings.
+std::vector<ObjectObservation> DeskDriveBy(const Eigen::Vector3d& center, const Eigen::Vector3d& half_m) {
+  std::vector<ObjectObservation> views;
+  for (int i = 0; i <= 20; ++i) {
+    const Eigen::Vector3d eye = center + Eigen::Vector3d(-1.0 + 0.1 * i, -3.5, 1.0 - center.z());
+    ObjectObservation v;
+    v.intrinsics = test::TestIntrinsics();
+    v.X_WC = test::LookAt(eye, Eigen::Vector3d(center.x(), center.y(), eye.z()));
+    BoxPx box{1e9, 1e9, -1e9, -1e9};
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector3d corner_W =
+          center + Eigen::Vector3d(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1).cwiseProduct(half_m);
+      const Eigen::Vector3d p_C = v.X_WC.inverse() * corner_W;
+      const double u = v.intrinsics.fx_px * p_C.x() / p_C.z() + v.intrinsics.cx_px;
+      const double w = v.intrinsics.fy_px * p_C.y() / p_C.z() + v.intrinsics.cy_px;
+      box = BoxPx{std::min(box.x_min_px, u), std::min(box.y_min_px, w), std::max(box.x_max_px, u),
+                  std::max(box.y_max_px, w)};
+    }
+    v.box = box;
+    views.push_back(v);
+  }
+  return views;
+}
+
+TEST_CASE("a box-shaped object seen from one side is placed by its cuboid's silhouette") {
+  const Eigen::Vector3d center(0.0, 0.0, 0.375), half_m(0.7, 0.35, 0.375);  // a 1.4 x 0.7 m desk
+  const auto views = DeskDriveBy(center, half_m);
+  Ellipsoid start = test::MakeEllipsoid(center + Eigen::Vector3d(0.05, -0.1, 0.0), {0.7, 0.7, 0.7}, 0.0, 0.0);
+  internal::EllipsoidRefineOptions options;
+  options.upright = true;
+  options.silhouette = internal::SilhouetteModel::kEllipsoid;
+  internal::EllipsoidRefineSummary round, chosen;
+  const auto ellipsoid_only = internal::RefineEllipsoid(start, views, options, &round);
+  options.silhouette = internal::SilhouetteModel::kAuto;
+  const auto automatic = internal::RefineEllipsoid(start, views, options, &chosen);
+  REQUIRE((ellipsoid_only.ok() && automatic.ok()));
+  INFO("ellipsoid silhouette: centre error " << (ellipsoid_only->center_W - center).norm() << " m, rms "
+                                             << round.final_rms_px << " px");
+  INFO("chosen (" << (chosen.cuboid ? "cuboid" : "ellipsoid") << "): centre error "
+                  << (automatic->center_W - center).norm() << " m, axes " << automatic->semi_axes_m.transpose()
+                  << ", rms " << chosen.final_rms_px << " px");
+  // The ellipsoid's own silhouette cannot match a desk's corners: its centre moves
+  // towards the camera. The cuboid's matches, and the residual says so.
+  CHECK((ellipsoid_only->center_W - center).norm() > 0.1);
+  CHECK(chosen.cuboid);
+  CHECK(chosen.final_rms_px < 0.5 * round.final_rms_px);
+  CHECK((automatic->center_W - center).norm() < 0.02);
+  CHECK((Sorted(automatic->semi_axes_m) - Sorted(half_m)).cwiseAbs().maxCoeff() < 0.02);
+}
+
+TEST_CASE("a round object keeps the ellipsoid's silhouette") {
+  internal::EllipsoidRefineSummary summary;
+  const auto e = internal::RefineEllipsoid(test::MakeEllipsoid(kTruth.center_W + Eigen::Vector3d(0.1, 0, 0),
+                                                               {0.35, 0.35, 0.35}, 0.0, 0.0),
+                                           ArcViews(kTruth, 0.0, 1), {}, &summary);
+  REQUIRE(e.ok());
+  CHECK_FALSE(summary.cuboid);
+  CHECK((e->center_W - kTruth.center_W).norm() < 0.01);
+}
+
 TEST_CASE("degenerate views are rejected with a reason") {
   auto views = ArcViews(kTruth, 0.0, 1);
   SECTION("one view") {
