@@ -103,12 +103,25 @@ LampTiles ComputeLampTiles(const std::vector<float>& depth_m, const PinholeModel
 void MarkGlossyTiles(const std::vector<std::uint32_t>& instance_ids, const PinholeModel& pinhole,
                      const std::vector<std::uint8_t>& glossy_by_id, LampTiles& tiles) {
   tiles.glossy.assign(static_cast<std::size_t>(tiles.tiles_x) * tiles.tiles_y, 0);
+  const auto glossy = [&](std::uint32_t id) {
+    return id < glossy_by_id.size() && glossy_by_id[id] != 0;
+  };
   for (int v = 0; v < pinhole.height_px; ++v) {
     const std::uint32_t* row = &instance_ids[static_cast<std::size_t>(v) * pinhole.width_px];
-    std::uint8_t* flag_row = &tiles.glossy[static_cast<std::size_t>(v / kLampTilePx) * tiles.tiles_x];
-    for (int u = 0; u < pinhole.width_px; ++u) {
-      const std::uint32_t id = row[u];
-      if (id < glossy_by_id.size() && glossy_by_id[id] != 0) flag_row[u / kLampTilePx] = 1;
+    std::uint8_t* flag_row =
+        &tiles.glossy[static_cast<std::size_t>(v / kLampTilePx) * tiles.tiles_x];
+    for (int tx = 0; tx < tiles.tiles_x; ++tx) {
+      // Why per tile segment: once a tile is marked, the rest of its pixels cannot
+      // change the flag, and in scenes where most surfaces are glossy that is
+      // almost every pixel after a tile's first row.
+      if (flag_row[tx] != 0) continue;
+      const int u_end = std::min(pinhole.width_px, (tx + 1) * kLampTilePx);
+      for (int u = tx * kLampTilePx; u < u_end; ++u) {
+        if (glossy(row[u])) {
+          flag_row[tx] = 1;
+          break;
+        }
+      }
     }
   }
 }
