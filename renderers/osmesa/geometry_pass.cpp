@@ -71,7 +71,10 @@ void GeometryPass::Draw(const GpuScene& scene, const PinholeModel& pinhole,
     glUniform1f(program->material_code, static_cast<float>(batch.material) / 65535.0f);
     glUniform1f(program->shininess_code,
                 std::clamp(material.shininess, 1.0f, 255.0f) / 255.0f);
-    scene.DrawRanges(ranges);
+    // Back faces of closed meshes seen from outside are always hidden by the mesh's
+    // own front faces (closed_mesh.hpp), yet llvmpipe rasterized, interpolated and
+    // depth-tested them like any other; skipping them leaves every pixel as it was.
+    scene.DrawRangesSkippingBackFaces(ranges);
   }
 }
 

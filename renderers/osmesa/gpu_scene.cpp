@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "renderers/osmesa/closed_mesh.hpp"
 #include "renderers/osmesa/gl_program.hpp"
 
 namespace vireloc::render {
@@ -102,6 +103,7 @@ Result<GpuScene> GpuScene::Upload(const SceneGeometry& scene) {
       AppendMesh(mesh, vertices, indices);
       range.index_count = indices.size() - range.first_index;
       if (range.index_count == 0) continue;
+      range.closed_outward = IsClosedOutwardMesh(mesh);
       range.min_W = Eigen::Vector3f::Constant(1e30f);
       range.max_W = -range.min_W;
       for (const Eigen::Vector3f& p_W : mesh.positions_W) {
@@ -169,17 +171,24 @@ void GpuScene::CollectVisible(const GpuBatch& batch, const ViewFrustum& frustum,
   static_assert(sizeof(GLsizei) == sizeof(int));
   ranges.counts.clear();
   ranges.offsets.clear();
-  std::size_t run_first = 0, run_end = 0;  // the current run of adjacent visible meshes
+  ranges.skip_back_faces.clear();
+  // The current run of adjacent visible meshes with equal skip flags.
+  std::size_t run_first = 0, run_end = 0;
+  bool run_skip = false;
   const auto flush = [&] {
     if (run_end == run_first) return;
     ranges.counts.push_back(static_cast<int>(run_end - run_first));
     ranges.offsets.push_back(reinterpret_cast<const void*>(run_first * sizeof(std::uint32_t)));
+    ranges.skip_back_faces.push_back(run_skip ? 1 : 0);
   };
   for (const GpuMeshRange& mesh : batch.meshes) {
     if (!frustum.MayIntersectBox(mesh.min_W, mesh.max_W)) continue;
-    if (mesh.first_index != run_end) {
+    const bool skip =
+        mesh.closed_outward && frustum.BoxBeyondNearPlane(mesh.min_W, mesh.max_W);
+    if (mesh.first_index != run_end || skip != run_skip) {
       flush();
       run_first = mesh.first_index;
+      run_skip = skip;
     }
     run_end = mesh.first_index + mesh.index_count;
   }
@@ -190,6 +199,31 @@ void GpuScene::DrawRanges(const VisibleRanges& ranges) const {
   if (ranges.empty()) return;
   glMultiDrawElements(GL_TRIANGLES, ranges.counts.data(), GL_UNSIGNED_INT,
                       ranges.offsets.data(), static_cast<GLsizei>(ranges.counts.size()));
+}
+
+void GpuScene::DrawRangesSkippingBackFaces(const VisibleRanges& ranges) const {
+  // Why GL_CW is the front: ClipFromWorld flips y (image rows grow downwards), so a
+  // triangle counter-clockwise seen from outside is clockwise in window coordinates.
+  glFrontFace(GL_CW);
+  glCullFace(GL_BACK);
+  std::size_t first = 0;
+  while (first < ranges.counts.size()) {
+    std::size_t end = first + 1;
+    while (end < ranges.counts.size() &&
+           ranges.skip_back_faces[end] == ranges.skip_back_faces[first]) {
+      ++end;
+    }
+    if (ranges.skip_back_faces[first] != 0) {
+      glEnable(GL_CULL_FACE);
+    } else {
+      glDisable(GL_CULL_FACE);
+    }
+    glMultiDrawElements(GL_TRIANGLES, ranges.counts.data() + first, GL_UNSIGNED_INT,
+                        ranges.offsets.data() + first, static_cast<GLsizei>(end - first));
+    first = end;
+  }
+  glDisable(GL_CULL_FACE);
+  glFrontFace(GL_CCW);
 }
 
 void GpuScene::DrawVisible(const GpuBatch& batch, const ViewFrustum& frustum) const {

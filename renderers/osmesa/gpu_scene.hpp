@@ -23,6 +23,7 @@ struct GpuMeshRange {
   std::size_t index_count = 0;
   Eigen::Vector3f min_W = Eigen::Vector3f::Zero();
   Eigen::Vector3f max_W = Eigen::Vector3f::Zero();
+  bool closed_outward = false;  // IsClosedOutwardMesh (closed_mesh.hpp)
 };
 
 struct GpuBatch {
@@ -43,16 +44,22 @@ class GpuScene {
   // Issues the draw call of one batch (textures and uniforms are the caller's).
   void Draw(const GpuBatch& batch) const;
   // The index ranges of the batch's meshes whose boxes `frustum` may see, in their
-  // usual order (so depth ties resolve as in Draw), adjacent meshes merged.
+  // usual order (so depth ties resolve as in Draw), adjacent meshes merged when they
+  // agree on whether their back faces may be skipped: a closed outward mesh whose box
+  // lies wholly beyond the near plane (ViewFrustum::BoxBeyondNearPlane).
   struct VisibleRanges {
     std::vector<int> counts;            // GLsizei
     std::vector<const void*> offsets;   // byte offsets into the index buffer
+    std::vector<char> skip_back_faces;  // per range
     bool empty() const { return counts.empty(); }
   };
   void CollectVisible(const GpuBatch& batch, const ViewFrustum& frustum,
                       VisibleRanges& ranges) const;
-  // One multi-draw call over `ranges` (nothing if empty).
+  // One multi-draw call over `ranges` (nothing if empty), every face drawn.
   void DrawRanges(const VisibleRanges& ranges) const;
+  // The same triangles in the same order, but back faces culled in the ranges that
+  // allow it (one multi-draw per run of equal flags); leaves face culling off.
+  void DrawRangesSkippingBackFaces(const VisibleRanges& ranges) const;
   // CollectVisible then DrawRanges: the picture equals Draw's.
   void DrawVisible(const GpuBatch& batch, const ViewFrustum& frustum) const;
 

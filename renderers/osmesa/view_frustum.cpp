@@ -19,6 +19,8 @@ Eigen::Vector4f PlaneInWorld(const Eigen::Vector3d& n_C, double offset_m,
 
 }  // namespace
 
+constexpr int kNearPlane = 4;  // index in planes_W_
+
 ViewFrustum::ViewFrustum(const PinholeModel& pinhole, const Eigen::Isometry3d& X_WC) {
   const double left = (-0.5 - pinhole.cx_px) / pinhole.fx_px;  // x/z on the left edge
   const double right = (pinhole.width_px - 0.5 - pinhole.cx_px) / pinhole.fx_px;
@@ -28,7 +30,7 @@ ViewFrustum::ViewFrustum(const PinholeModel& pinhole, const Eigen::Isometry3d& X
                PlaneInWorld({-1.0, 0.0, right}, 0.0, X_WC),
                PlaneInWorld({0.0, 1.0, -top}, 0.0, X_WC),
                PlaneInWorld({0.0, -1.0, bottom}, 0.0, X_WC),
-               PlaneInWorld({0.0, 0.0, 1.0}, -pinhole.near_m, X_WC),
+               PlaneInWorld({0.0, 0.0, 1.0}, -pinhole.near_m, X_WC),  // kNearPlane
                PlaneInWorld({0.0, 0.0, -1.0}, pinhole.far_m, X_WC)};
 }
 
@@ -42,6 +44,17 @@ bool ViewFrustum::MayIntersectBox(const Eigen::Vector3f& min_W,
     if (plane.head<3>().dot(corner) + plane.w() < 0.0f) return false;
   }
   return true;
+}
+
+bool ViewFrustum::BoxBeyondNearPlane(const Eigen::Vector3f& min_W,
+                                     const Eigen::Vector3f& max_W) const {
+  const Eigen::Vector4f& plane = planes_W_[kNearPlane];
+  // The corner nearest the camera along the plane normal; the plane's offset holds
+  // the margin once in the keeping direction, so it is taken off twice here.
+  const Eigen::Vector3f corner((plane.x() >= 0.0f) ? min_W.x() : max_W.x(),
+                               (plane.y() >= 0.0f) ? min_W.y() : max_W.y(),
+                               (plane.z() >= 0.0f) ? min_W.z() : max_W.z());
+  return plane.head<3>().dot(corner) + plane.w() > static_cast<float>(2.0 * kMarginM);
 }
 
 }  // namespace vireloc::render

@@ -26,6 +26,10 @@ class ViewFrustum {
   // False only if the axis-aligned world box [min_W, max_W] lies entirely outside
   // the volume (beyond a small margin for float rounding).
   bool MayIntersectBox(const Eigen::Vector3f& min_W, const Eigen::Vector3f& max_W) const;
+  // True only if every point of the box lies in front of the near plane (by more than
+  // the margin): then GL clips nothing of it at the near plane and the camera is
+  // outside it, which is what skipping a closed mesh's back faces needs.
+  bool BoxBeyondNearPlane(const Eigen::Vector3f& min_W, const Eigen::Vector3f& max_W) const;
 
  private:
   // Inward unit normals and offsets: a point p_W is inside when n.dot(p_W) + d >= 0.
