@@ -27,7 +27,13 @@ void IdDepthPass::Draw(const GpuScene& scene, const PinholeModel& pinhole,
   glUniformMatrix4fv(clip_from_world_location_, 1, GL_FALSE, clip_from_world.data());
   scene.Bind();
   const ViewFrustum frustum(pinhole, X_WC);
-  for (const GpuBatch& batch : scene.batches()) scene.DrawVisible(batch, frustum);
+  // Back faces skipped exactly as in GeometryPass::Draw, so both passes keep the
+  // same fragment at every pixel.
+  GpuScene::VisibleRanges ranges;
+  for (const GpuBatch& batch : scene.batches()) {
+    scene.CollectVisible(batch, frustum, ranges);
+    scene.DrawRangesSkippingBackFaces(ranges);
+  }
 }
 
 }  // namespace vireloc::render
