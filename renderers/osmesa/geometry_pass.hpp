@@ -1,7 +1,10 @@
 // The camera's one geometry pass: every batch drawn once into the G-buffer (albedo,
 // instance id, depth_m, normal + material), in the scene's batch order, with one
-// program for textured and one for untextured batches. Cheap per fragment on
-// purpose; the lighting runs afterwards once per pixel (see shader_sources.hpp).
+// program for textured and one for untextured batches; back faces of closed meshes
+// the camera is outside of are culled (closed_mesh.hpp), which changes no pixel but
+// those where a back face tied with its own front face at a silhouette. Cheap per
+// fragment on purpose; the lighting runs afterwards once per pixel (see
+// shader_sources.hpp).
 #pragma once
 
 #include <cstdint>
