@@ -229,7 +229,10 @@ Result<Ellipsoid> RefineEllipsoid(const Ellipsoid& initial,
   // kAuto: the model whose silhouettes explain the boxes better (a round object's
   // boxes fit its ellipsoid, a box-shaped one's its cuboid; both see the same edges).
   auto round_fit = RefineWith<BoxBoundsResidual>(initial, views, options, &round);
-  auto boxy_fit = RefineWith<CuboidBoxBoundsResidual>(initial, views, options, &boxy);
+  // The cuboid starts where the ellipsoid ended: its corners' min/max make a bumpier
+  // cost, and the ellipsoid's fit is already near (same centre and yaw, axes a little
+  // larger than the cuboid's half extents).
+  auto boxy_fit = RefineWith<CuboidBoxBoundsResidual>(round_fit.ok() ? *round_fit : initial, views, options, &boxy);
   const bool take_cuboid =
       boxy_fit.ok() && (!round_fit.ok() || boxy.final_rms_px < round.final_rms_px);
   boxy.cuboid = true;
