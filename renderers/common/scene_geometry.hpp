@@ -82,11 +82,11 @@ struct Lighting {
   // So a dark scene brought up by exposure keeps its SNR, brought up by gain it
   // does not: that is what makes low light cost image quality. The simulator's
   // auto-exposure (sim/rig/auto_exposure.hpp) sets exposure and gain per frame.
-  float exposure = 1.0f;                  // relative exposure time
-  float gain = 1.0f;                      // analog gain after the well
-  float full_well_electrons = 10000.0f;   // electrons at saturation (small CMOS pixel)
-  float read_noise_electrons = 5.0f;      // read noise sigma, electrons
-  bool sensor_noise = true;               // false: an ideal, noise-free sensor (tests)
+  float exposure = 1.0f;                 // relative exposure time
+  float gain = 1.0f;                     // analog gain after the well
+  float full_well_electrons = 10000.0f;  // electrons at saturation (small CMOS pixel)
+  float read_noise_electrons = 5.0f;     // read noise sigma, electrons
+  bool sensor_noise = true;              // false: an ideal, noise-free sensor (tests)
 };
 
 }  // namespace vireloc::render

@@ -162,8 +162,8 @@ struct LightingPass::FrameState {
   Eigen::Matrix3f R_WC;
   Eigen::Vector3f camera_W, sky_rgb, ambient_rgb, sun_rgb, to_sun_W;
   Eigen::Matrix4f shadow_from_world;
-  float shadow_offset_m = 0.0f, exposure = 1.0f, full_well_e = 1.0f, gain_per_e = 1.0f,
-        read_noise_e2 = 0.0f;
+  float shadow_offset_m = 0.0f, exposure = 1.0f, full_well_electrons = 1.0f,
+        gain_per_electron = 1.0f, read_noise_variance = 0.0f;
   std::uint32_t seed_key = 0;
   Eigen::Vector2f ndc_per_px;
   shaders::LightingVariant variant;  // sun, shadows, noise; lamps are per group
@@ -191,9 +191,9 @@ Result<LightingPass::Program> LightingPass::BuildProgram(const shaders::Lighting
   l.lamp_axis_spot_start = at("u_lamp_axis_spot_start");
   l.lamp_rgb_spot_scale = at("u_lamp_rgb_spot_scale");
   l.exposure = at("u_exposure");
-  l.full_well_e = at("u_full_well_e");
-  l.gain_per_e = at("u_gain_per_e");
-  l.read_noise_e2 = at("u_read_noise_e2");
+  l.full_well_electrons = at("u_full_well_electrons");
+  l.gain_per_electron = at("u_gain_per_electron");
+  l.read_noise_variance = at("u_read_noise_variance");
   l.inv_gamma = at("u_inv_gamma");
   l.seed_key = at("u_seed_key");
   glUseProgram(program.name);
@@ -278,10 +278,10 @@ LightingPass::FrameState LightingPass::MakeFrameState(const SunShadowMap& shadow
   // (black), and a well of less than one electron as one.
   const auto non_negative = [](float v) { return std::isfinite(v) ? std::max(0.0f, v) : 0.0f; };
   frame.exposure = non_negative(lighting.exposure);
-  frame.full_well_e = std::max(1.0f, non_negative(lighting.full_well_electrons));
-  frame.gain_per_e = non_negative(lighting.gain) / frame.full_well_e;
-  const float read_noise_e = non_negative(lighting.read_noise_electrons);
-  frame.read_noise_e2 = read_noise_e * read_noise_e;
+  frame.full_well_electrons = std::max(1.0f, non_negative(lighting.full_well_electrons));
+  frame.gain_per_electron = non_negative(lighting.gain) / frame.full_well_electrons;
+  const float read_noise_electrons = non_negative(lighting.read_noise_electrons);
+  frame.read_noise_variance = read_noise_electrons * read_noise_electrons;
   frame.seed_key = SeedKey(noise_seed);
   frame.ndc_per_px = Eigen::Vector2f(2.0f / pinhole.width_px, 2.0f / pinhole.height_px);
   // A sun of zero colour adds exactly nothing, like no sun.
@@ -304,9 +304,9 @@ void LightingPass::SetFrameUniforms(const Program& program, const FrameState& fr
   glUniformMatrix4fv(at.shadow_from_world, 1, GL_FALSE, frame.shadow_from_world.data());
   glUniform1f(at.shadow_offset_m, frame.shadow_offset_m);
   glUniform1f(at.exposure, frame.exposure);
-  glUniform1f(at.full_well_e, frame.full_well_e);
-  glUniform1f(at.gain_per_e, frame.gain_per_e);
-  glUniform1f(at.read_noise_e2, frame.read_noise_e2);
+  glUniform1f(at.full_well_electrons, frame.full_well_electrons);
+  glUniform1f(at.gain_per_electron, frame.gain_per_electron);
+  glUniform1f(at.read_noise_variance, frame.read_noise_variance);
   glUniform1f(at.inv_gamma, inv_gamma_);
   glUniform1ui(at.seed_key, frame.seed_key);
 }

@@ -47,8 +47,8 @@ class LightingPass {
     int ambient_rgb = -1, sun_rgb = -1, to_sun_W = -1;
     int shadow_from_world = -1, shadow_offset_m = -1;
     int lamp_position_inv_range2 = -1, lamp_axis_spot_start = -1, lamp_rgb_spot_scale = -1;
-    int exposure = -1, full_well_e = -1, gain_per_e = -1, read_noise_e2 = -1, inv_gamma = -1,
-        seed_key = -1;
+    int exposure = -1, full_well_electrons = -1, gain_per_electron = -1, read_noise_variance = -1,
+        inv_gamma = -1, seed_key = -1;
   };
   struct Program {
     std::uint32_t name = 0;

@@ -11,9 +11,9 @@ namespace {
 // order. Irwin-Hall of four uniform bytes approximates a unit Gaussian closely enough.
 constexpr const char* kSensorGlsl = R"(
 uniform float u_exposure;
-uniform float u_full_well_e;
-uniform float u_gain_per_e;      // gain / full well: electrons to linear output
-uniform float u_read_noise_e2;   // read noise variance, electrons^2
+uniform float u_full_well_electrons;
+uniform float u_gain_per_electron;  // gain / full well: electrons to linear output
+uniform float u_read_noise_variance;  // read noise variance, electrons^2
 uniform float u_inv_gamma;
 uniform uint u_seed_key;
 
@@ -32,13 +32,15 @@ float UnitNoise(uint key) {
 }
 
 vec3 SensorEncode(vec3 radiance, uvec2 pixel) {
-  vec3 electrons = clamp(radiance * u_exposure, 0.0, 1.0) * u_full_well_e;
+  // Light beyond twice the well only saturates it harder; the cap keeps sqrt sane.
+  vec3 electrons = clamp(radiance * u_exposure, 0.0, 2.0) * u_full_well_electrons;
 #if NOISE
   uint key = Hash32(pixel.x ^ Hash32(pixel.y ^ u_seed_key)) * 3u;
-  vec3 sigma_e = sqrt(electrons + u_read_noise_e2);
-  electrons += sigma_e * vec3(UnitNoise(key), UnitNoise(key + 1u), UnitNoise(key + 2u));
+  vec3 sigma_electrons = sqrt(electrons + u_read_noise_variance);
+  electrons += sigma_electrons * vec3(UnitNoise(key), UnitNoise(key + 1u), UnitNoise(key + 2u));
 #endif
-  vec3 linear = clamp(electrons * u_gain_per_e, 0.0, 1.0);
+  electrons = clamp(electrons, 0.0, u_full_well_electrons);  // the well clips after the noise
+  vec3 linear = clamp(electrons * u_gain_per_electron, 0.0, 1.0);
   vec3 level = pow(linear, vec3(u_inv_gamma)) * 255.0;
   return clamp(floor(level + 0.5), 0.0, 255.0) * (1.0 / 255.0);
 }

@@ -104,7 +104,8 @@ void ReadAutoExposure(StrictYamlMap map, AutoExposureOptions& options) {
   options.min_exposure = map.DoubleOr("min_exposure", options.min_exposure);
   options.max_exposure = map.DoubleOr("max_exposure", options.max_exposure);
   options.max_gain = map.DoubleOr("max_gain", options.max_gain);
-  if (const FieldRule bad = InvalidField(options); !bad.field.empty()) map.Fail(bad.field, bad.rule);
+  if (const FieldRule bad = InvalidField(options); !bad.field.empty())
+    map.Fail(bad.field, bad.rule);
   map.RejectUnknownKeys();
 }
 

@@ -49,7 +49,7 @@ struct CameraMount {
   double far_m = 200.0;
   double full_well_electrons = 10000.0;  // render::Lighting's sensor model
   double read_noise_electrons = 5.0;
-  AutoExposureOptions auto_exposure;     // off: the lighting's exposure and gain as given
+  AutoExposureOptions auto_exposure;  // off: the lighting's exposure and gain as given
 
   render::PinholeModel Pinhole() const { return ToPinholeModel(calibration, near_m, far_m); }
 };

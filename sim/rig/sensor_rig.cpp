@@ -79,9 +79,18 @@ Result<SensorRig> SensorRig::Create(RigConfig config, const render::SceneGeometr
     }
     impl->renderer_of_camera.push_back(shared);
   }
-  for (const CameraMount& camera : config.cameras) {
+  for (CameraMount& camera : config.cameras) {
+    camera.auto_exposure.gamma = options.camera.output_gamma;  // the controller meters this curve
     if (Status valid = Validate(camera.auto_exposure); !valid.ok()) {
       return Status::Error(config.source + ": camera '" + camera.name + "': " + valid.message());
+    }
+    const bool well_ok = camera.full_well_electrons >= 100.0 && camera.full_well_electrons <= 1e6;
+    const bool read_ok =
+        camera.read_noise_electrons >= 0.0 && camera.read_noise_electrons <= 1000.0;
+    if (!well_ok || !read_ok) {
+      return Status::Error(config.source + ": camera '" + camera.name +
+                           "': sensor: full_well_electrons must be in [100, 1e6] and "
+                           "read_noise_electrons in [0, 1000]");
     }
   }
   impl->exposure_of_camera.assign(config.cameras.size(), ExposureSetting{});
@@ -125,18 +134,21 @@ Result<CameraCapture> SensorRig::CaptureCamera(int camera_index, const Pose& X_W
       scenario_seed, frame_index, static_cast<std::uint64_t>(CameraSensorIndex(camera_index)));
   render::OsmesaCamera& renderer = impl_->renderers[impl_->renderer_of_camera[camera_index]];
   capture.exposure = impl_->exposure_of_camera[camera_index];
-  capture.frame = renderer.Render(capture.X_WC, impl_->CameraLighting(camera_index, lighting), seed);
+  capture.frame =
+      renderer.Render(capture.X_WC, impl_->CameraLighting(camera_index, lighting), seed);
   impl_->StepExposure(camera_index, capture.frame, lighting);
   return capture;
 }
 
 Status SensorRig::SettleExposure(const Pose& X_WB, const render::Lighting& lighting,
                                  std::uint64_t scenario_seed, std::uint64_t frame_index) {
-  // From any start, 8x steps reach the 1/64..64 range in three frames and a
-  // clipped scene needs one or two more.
-  constexpr int kMaxFrames = 6;
+  // From the reference setting, 8x steps reach any of 1/64..64 x 16 in three frames;
+  // a clipped scene needs a few more. Starting from the reference (not from wherever
+  // the last frame left it) makes the settled setting a function of the pose alone.
+  constexpr int kMaxFrames = 8;
   for (int i = 0; i < camera_count(); ++i) {
     if (!impl_->config.cameras[i].auto_exposure.enabled) continue;
+    impl_->exposure_of_camera[i] = ExposureSetting{};
     for (int k = 0; k < kMaxFrames; ++k) {
       auto frame = CaptureCamera(i, X_WB, lighting, scenario_seed, frame_index);
       if (!frame.ok()) return frame.status();

@@ -4,8 +4,9 @@
 // Embree BVH. Noise seeds come from (scenario seed, frame index, sensor index) via
 // DeriveSeed. Cameras with auto-exposure (rig_config.hpp) carry its state from
 // frame to frame, as a real camera does: a frame is reproducible from the same
-// state, and SettleExposure gives every camera the state it would reach standing
-// at a pose (a robot just put down, a render from nowhere).
+// state, and SettleExposure gives every camera, from the reference setting, the
+// state it reaches standing at a pose (a robot just put down, a render from nowhere),
+// whatever it captured before.
 //
 // What it leaves to others: the robot's motion (differential_drive.hpp), the pose
 // the SDK is told (primary_slam_pose.hpp), detections (simulated_detector.hpp),
@@ -82,8 +83,9 @@ class SensorRig {
   Result<CameraCapture> CaptureCamera(int camera_index, const Pose& X_WB,
                                       const render::Lighting& lighting, std::uint64_t scenario_seed,
                                       std::uint64_t frame_index);
-  // Renders each auto-exposed camera at X_WB until its exposure settles (at most
-  // a few frames; nothing is returned): call it where a camera starts looking.
+  // Renders each auto-exposed camera at X_WB from the reference setting until its
+  // exposure settles (at most 8 frames: then it stays at the last step; nothing is
+  // returned): call it where a camera starts looking.
   Status SettleExposure(const Pose& X_WB, const render::Lighting& lighting,
                         std::uint64_t scenario_seed, std::uint64_t frame_index);
   // The setting camera `camera_index`'s next frame will use.

@@ -31,11 +31,12 @@ struct PixelStats {
 // white noise the response has sigma 6 x the pixel's, and the median keeps edges
 // and texture from inflating it. Luma averages three independently noisy
 // channels, so its noise is sqrt(0.299^2 + 0.587^2 + 0.114^2) = 0.668 of theirs.
+constexpr double kLumaOfChannelNoise = 0.668;
+
 double NoiseSigmaLevels(std::vector<float>& responses) {
   if (responses.size() < 16) return 0.0;
   const auto mid = responses.begin() + static_cast<std::ptrdiff_t>(responses.size() / 2);
   std::nth_element(responses.begin(), mid, responses.end());
-  constexpr double kLumaOfChannelNoise = 0.668;
   return *mid / (6.0 * 0.6745) / kLumaOfChannelNoise;
 }
 
@@ -217,7 +218,8 @@ std::vector<Detection> SimulatedDetector::Detect(const render::CameraFrame& f,
     t.noise_levels = NoiseSigmaLevels(s.noise_responses);
     const double mean = s.luma_sum / s.count;
     const double variance = s.luma_sq_sum / s.count - mean * mean;
-    const double texture = std::sqrt(std::max(0.0, variance - t.noise_levels * t.noise_levels));
+    const double luma_noise = kLumaOfChannelNoise * t.noise_levels;
+    const double texture = std::sqrt(std::max(0.0, variance - luma_noise * luma_noise));
     const double contrast =
         has_rgb ? std::abs(mean - SurroundingLuma(f, s, id)) + 0.5 * texture : o.good_contrast;
     const double q_dark = Clamp01((mean - o.black_luma) / (o.dark_luma - o.black_luma));

@@ -40,10 +40,12 @@ double PathLength(const Polyline2d& path_W) {
 }
 
 double DistanceToPath(const Polyline2d& path_W, const Eigen::Vector2d& p_W) {
-  double best_m = path_W.empty() ? std::numeric_limits<double>::infinity() : (p_W - path_W[0]).norm();
+  double best_m =
+      path_W.empty() ? std::numeric_limits<double>::infinity() : (p_W - path_W[0]).norm();
   for (std::size_t i = 0; i + 1 < path_W.size(); ++i) {
     const Eigen::Vector2d a = path_W[i], ab = path_W[i + 1] - a;
-    const double t = ab.squaredNorm() > 0.0 ? std::clamp((p_W - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    const double t =
+        ab.squaredNorm() > 0.0 ? std::clamp((p_W - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
     best_m = std::min(best_m, (p_W - (a + t * ab)).norm());
   }
   return best_m;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "sim/localizer/lidar_points_from_scan.hpp"
 #include "sim/rig/sensor_seeds.hpp"
@@ -203,16 +204,23 @@ Result<std::vector<Pose>> KidnapPoses(const ScenarioSpec& spec, const World& wor
     const double x = min_m.x() + random.Uniform() * (max_m.x() - min_m.x());
     const double y = min_m.y() + random.Uniform() * (max_m.y() - min_m.y());
     const double yaw = (2.0 * random.Uniform() - 1.0) * M_PI;
-    if (near_path(x, y) && world.IsFree(x, y, reloc.kidnap_clearance_m)) poses.push_back(PlanarPose(x, y, yaw));
+    if (near_path(x, y) && world.IsFree(x, y, reloc.kidnap_clearance_m))
+      poses.push_back(PlanarPose(x, y, yaw));
   }
   if (static_cast<int>(poses.size()) < count) {
-    std::string rule = ": found too few free spots with this clearance";
+    char message[256];
     if (reloc.kidnap_max_path_distance_m) {
-      rule += " within max_path_distance_m = " + std::to_string(*reloc.kidnap_max_path_distance_m) +
-              " of the mapping path";
+      std::snprintf(message, sizeof(message),
+                    ": relocalization.kidnap.max_path_distance_m = %g: found too few free spots "
+                    "(clearance_m = %g) this close to the mapping path",
+                    *reloc.kidnap_max_path_distance_m, reloc.kidnap_clearance_m);
+    } else {
+      std::snprintf(
+          message, sizeof(message),
+          ": relocalization.kidnap.clearance_m = %g: found too few free spots with this clearance",
+          reloc.kidnap_clearance_m);
     }
-    return Status::Error(spec.file + ": relocalization.kidnap.clearance_m = " +
-                         std::to_string(reloc.kidnap_clearance_m) + rule);
+    return Status::Error(spec.file + message);
   }
   return poses;
 }

@@ -166,8 +166,9 @@ RelocalizationSpec ReadRelocalization(StrictMap& root) {
                  "must be in [0, 5]");
     if (kidnap.Has("max_path_distance_m")) {
       reloc.kidnap_max_path_distance_m = kidnap.RequiredNumber("max_path_distance_m");
-      kidnap.Check(*reloc.kidnap_max_path_distance_m > 0.0 && *reloc.kidnap_max_path_distance_m <= 1000.0,
-                   "max_path_distance_m", "must be in (0, 1000]");
+      kidnap.Check(
+          *reloc.kidnap_max_path_distance_m > 0.0 && *reloc.kidnap_max_path_distance_m <= 1000.0,
+          "max_path_distance_m", "must be in (0, 1000]");
     }
     kidnap.RejectUnknownKeys();
   }

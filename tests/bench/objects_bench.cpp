@@ -154,7 +154,8 @@ void BenchEllipsoidRefine(const ObjectMap& map, std::mt19937_64& rng) {
     internal::EllipsoidRefineOptions options;
     options.silhouette = model;
     internal::EllipsoidRefineSummary summary;
-    const double ms = bench::MedianMs(51, [&] { result = *internal::RefineEllipsoid(sphere, views, options, &summary); });
+    const double ms = bench::MedianMs(
+        51, [&] { result = *internal::RefineEllipsoid(sphere, views, options, &summary); });
     *iterations = summary.iterations;
     return ms;
   };
@@ -163,12 +164,14 @@ void BenchEllipsoidRefine(const ObjectMap& map, std::mt19937_64& rng) {
   const double cuboid_ms = refine_ms_with(internal::SilhouetteModel::kCuboid, &cuboid_iterations);
   const double refine_ms = refine_ms_with(internal::SilhouetteModel::kAuto, &auto_iterations);
   char extra[384];
-  std::snprintf(extra, sizeof(extra),
-                "\"unit\": \"ms\", \"views\": 30, \"sphere_init_ms\": %.4f, \"centre_error_m\": %.4f, "
-                "\"ellipsoid_silhouette_ms\": %.4f, \"ellipsoid_iterations\": %d, \"cuboid_silhouette_ms\": %.4f, "
-                "\"cuboid_iterations\": %d",
-                init_ms, (result.center_W - truth.center_W).norm(), round_ms, round_iterations, cuboid_ms,
-                cuboid_iterations);
+  std::snprintf(
+      extra, sizeof(extra),
+      "\"unit\": \"ms\", \"views\": 30, \"sphere_init_ms\": %.4f, \"centre_error_m\": %.4f, "
+      "\"ellipsoid_silhouette_ms\": %.4f, \"ellipsoid_iterations\": %d, \"cuboid_silhouette_ms\": "
+      "%.4f, "
+      "\"cuboid_iterations\": %d",
+      init_ms, (result.center_W - truth.center_W).norm(), round_ms, round_iterations, cuboid_ms,
+      cuboid_iterations);
   bench::PrintJson("ellipsoid_refine_ms", refine_ms, extra);
 }
 

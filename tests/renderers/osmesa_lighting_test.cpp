@@ -261,8 +261,9 @@ NoiseCheck CompareNoise(const CameraFrame& noisy, const CameraFrame& clean, cons
     if (clean.rgb[i] < 40 || clean.rgb[i] > 215) continue;
     const double linear = std::pow(clean.rgb[i] / 255.0, 2.2);
     const double electrons = linear / l.gain * l.full_well_electrons;
-    const double sigma_linear = l.gain *
-        std::sqrt(electrons + l.read_noise_electrons * l.read_noise_electrons) / l.full_well_electrons;
+    const double sigma_linear =
+        l.gain * std::sqrt(electrons + l.read_noise_electrons * l.read_noise_electrons) /
+        l.full_well_electrons;
     const double levels_per_linear = 255.0 / 2.2 * std::pow(linear, 1.0 / 2.2 - 1.0);
     const double sigma_levels = std::hypot(levels_per_linear * sigma_linear, 0.29);  // + rounding
     const double noise = double(noisy.rgb[i]) - clean.rgb[i];
@@ -284,7 +285,8 @@ TEST_CASE("sensor noise is shot noise plus read noise, amplified by the gain", "
   const CameraFrame clean = camera.Render(RoomView(), lighting, 42);
   lighting.sensor_noise = true;
   const NoiseCheck day = CompareNoise(camera.Render(RoomView(), lighting, 42), clean, lighting);
-  INFO("exposure 1 gain 1: rms/predicted " << day.rms_over_predicted << ", mean " << day.mean_levels);
+  INFO("exposure 1 gain 1: rms/predicted " << day.rms_over_predicted << ", mean "
+                                           << day.mean_levels);
   REQUIRE(day.pixels > clean.rgb.size() / 4);
   CHECK(day.rms_over_predicted == Approx(1.0).margin(0.15));
   CHECK(std::abs(day.mean_levels) < 0.5);
@@ -309,7 +311,8 @@ TEST_CASE("sensor noise is shot noise plus read noise, amplified by the gain", "
   std::size_t n = 0;
   const CameraFrame day_noisy = camera.Render(RoomView(), lighting, 42);
   for (std::size_t i = 0; i < clean.rgb.size(); ++i) {
-    if (clean.rgb[i] < 60 || clean.rgb[i] > 200 || std::abs(clean.rgb[i] - dim_clean.rgb[i]) > 2) continue;
+    if (clean.rgb[i] < 60 || clean.rgb[i] > 200 || std::abs(clean.rgb[i] - dim_clean.rgb[i]) > 2)
+      continue;
     day_rms += std::pow(double(day_noisy.rgb[i]) - clean.rgb[i], 2);
     dim_rms += std::pow(double(dim_noisy.rgb[i]) - dim_clean.rgb[i], 2);
     ++n;

@@ -4,11 +4,12 @@
 // inscribed in.
 #include "objects/ellipsoid_refiner.hpp"
 
-#include <cmath>
-#include <string>
-
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
 
 #include "objects/conic_projection.hpp"
 
@@ -123,14 +124,23 @@ Eigen::Matrix<double, 3, 4> ProjectionOf(const ObjectObservation& v) {
                           v.intrinsics.cy_px, X_CW.linear(), X_CW.translation());
 }
 
-}  // namespace
+// The robustified cost of `blocks` at the current parameters.
+double CostOf(ceres::Problem& problem, const std::vector<ceres::ResidualBlockId>& blocks) {
+  ceres::Problem::EvaluateOptions evaluate;
+  evaluate.residual_blocks = blocks;
+  double cost = 0.0;
+  problem.Evaluate(evaluate, &cost, nullptr, nullptr, nullptr);
+  return cost;
+}
 
-namespace {
-
-// One fit with the silhouette model `Residual`.
+// One fit with the silhouette model `Residual`, from `initial`; the size prior pulls
+// towards `prior_from`'s axes (unless options.prior_radius_m sets it). The summary's
+// rms counts the boxes' residuals only, so two models' fits compare on the data.
 template <typename Residual>
-Result<Ellipsoid> RefineWith(const Ellipsoid& initial, const std::vector<ObjectObservation>& views,
-                             const EllipsoidRefineOptions& options, EllipsoidRefineSummary* summary) {
+Result<Ellipsoid> RefineWith(const Ellipsoid& initial, const Ellipsoid& prior_from,
+                             const std::vector<ObjectObservation>& views,
+                             const EllipsoidRefineOptions& options,
+                             EllipsoidRefineSummary* summary) {
   double center[3] = {initial.center_W.x(), initial.center_W.y(), initial.center_W.z()};
   double rotation[3];
   const Eigen::Matrix3d R0 = initial.R_WO;
@@ -147,15 +157,18 @@ Result<Ellipsoid> RefineWith(const Ellipsoid& initial, const std::vector<ObjectO
   ceres::Problem problem(problem_options);
   int used = 0;
   int edges = 0;
+  std::vector<ceres::ResidualBlockId> box_blocks;
   for (const ObjectObservation& v : views) {
     if (!ProjectEllipsoid(initial, v.intrinsics, v.X_WC).ok()) continue;
     const EdgeMask mask =
         UncutEdges(v.box, v.intrinsics.width_px, v.intrinsics.height_px, options.border_margin_px);
     if (mask.count() == 0) continue;
-    auto* cost = new ceres::AutoDiffCostFunction<Residual, 4, 3, 3, 3>(
-        new Residual(ProjectionOf(v), v.box, mask));
-    problem.AddResidualBlock(cost, new ceres::HuberLoss(options.huber_px), center, rotation,
-                             log_axes);
+    auto residual = std::make_unique<Residual>(ProjectionOf(v), v.box, mask);
+    double at_start[4];
+    if (!(*residual)(center, rotation, log_axes, at_start)) continue;  // e.g. a corner behind
+    auto* cost = new ceres::AutoDiffCostFunction<Residual, 4, 3, 3, 3>(residual.release());
+    box_blocks.push_back(problem.AddResidualBlock(cost, new ceres::HuberLoss(options.huber_px),
+                                                  center, rotation, log_axes));
     ++used;
     edges += mask.count();
   }
@@ -165,7 +178,8 @@ Result<Ellipsoid> RefineWith(const Ellipsoid& initial, const std::vector<ObjectO
   if (options.axis_prior_px > 0) {
     double prior_log_axes[3];
     for (int k = 0; k < 3; ++k) {
-      prior_log_axes[k] = options.prior_radius_m > 0 ? std::log(options.prior_radius_m) : log_axes[k];
+      prior_log_axes[k] = options.prior_radius_m > 0 ? std::log(options.prior_radius_m)
+                                                     : std::log(prior_from.semi_axes_m[k]);
     }
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<AxisPriorResidual, 3, 3>(
                                  new AxisPriorResidual(prior_log_axes, options.axis_prior_px)),
@@ -181,6 +195,7 @@ Result<Ellipsoid> RefineWith(const Ellipsoid& initial, const std::vector<ObjectO
   solver_options.num_threads = 1;
   solver_options.logging_type = ceres::SILENT;
   solver_options.minimizer_progress_to_stdout = false;
+  const double initial_box_cost = CostOf(problem, box_blocks);
   ceres::Solver::Summary solver_summary;
   ceres::Solve(solver_options, &problem, &solver_summary);
   if (!solver_summary.IsSolutionUsable()) {
@@ -202,8 +217,8 @@ Result<Ellipsoid> RefineWith(const Ellipsoid& initial, const std::vector<ObjectO
   if (summary != nullptr) {
     summary->views_used = used;
     summary->iterations = static_cast<int>(solver_summary.iterations.size());
-    summary->initial_rms_px = std::sqrt(2.0 * solver_summary.initial_cost / edges);
-    summary->final_rms_px = std::sqrt(2.0 * solver_summary.final_cost / edges);
+    summary->initial_rms_px = std::sqrt(2.0 * initial_box_cost / edges);
+    summary->final_rms_px = std::sqrt(2.0 * CostOf(problem, box_blocks) / edges);
   }
   return out;
 }
@@ -216,23 +231,24 @@ Result<Ellipsoid> RefineEllipsoid(const Ellipsoid& initial,
                                   EllipsoidRefineSummary* summary) {
   EllipsoidRefineSummary round, boxy;
   if (options.silhouette == SilhouetteModel::kEllipsoid) {
-    auto fit = RefineWith<BoxBoundsResidual>(initial, views, options, &round);
+    auto fit = RefineWith<BoxBoundsResidual>(initial, initial, views, options, &round);
     if (fit.ok() && summary != nullptr) *summary = round;
     return fit;
   }
   if (options.silhouette == SilhouetteModel::kCuboid) {
-    auto fit = RefineWith<CuboidBoxBoundsResidual>(initial, views, options, &boxy);
+    auto fit = RefineWith<CuboidBoxBoundsResidual>(initial, initial, views, options, &boxy);
     boxy.cuboid = true;
     if (fit.ok() && summary != nullptr) *summary = boxy;
     return fit;
   }
   // kAuto: the model whose silhouettes explain the boxes better (a round object's
   // boxes fit its ellipsoid, a box-shaped one's its cuboid; both see the same edges).
-  auto round_fit = RefineWith<BoxBoundsResidual>(initial, views, options, &round);
+  auto round_fit = RefineWith<BoxBoundsResidual>(initial, initial, views, options, &round);
   // The cuboid starts where the ellipsoid ended: its corners' min/max make a bumpier
   // cost, and the ellipsoid's fit is already near (same centre and yaw, axes a little
   // larger than the cuboid's half extents).
-  auto boxy_fit = RefineWith<CuboidBoxBoundsResidual>(round_fit.ok() ? *round_fit : initial, views, options, &boxy);
+  auto boxy_fit = RefineWith<CuboidBoxBoundsResidual>(round_fit.ok() ? *round_fit : initial,
+                                                      initial, views, options, &boxy);
   const bool take_cuboid =
       boxy_fit.ok() && (!round_fit.ok() || boxy.final_rms_px < round.final_rms_px);
   boxy.cuboid = true;

@@ -119,7 +119,8 @@ TEST_CASE("upright refinement keeps an axis vertical and recovers an upright obj
 // The exact image box of a box-shaped object (a desk: its eight corners projected)
 // from 21 views along a line beside it, camera above the desk top, as a robot sees
 // a desk it drives past: one side only, a 32 deg spread of bearings.
-std::vector<ObjectObservation> DeskDriveBy(const Eigen::Vector3d& center, const Eigen::Vector3d& half_m) {
+std::vector<ObjectObservation> DeskDriveBy(const Eigen::Vector3d& center,
+                                           const Eigen::Vector3d& half_m) {
   std::vector<ObjectObservation> views;
   for (int i = 0; i <= 20; ++i) {
     const Eigen::Vector3d eye = center + Eigen::Vector3d(-1.0 + 0.1 * i, -3.5, 1.0 - center.z());
@@ -129,7 +130,8 @@ std::vector<ObjectObservation> DeskDriveBy(const Eigen::Vector3d& center, const 
     BoxPx box{1e9, 1e9, -1e9, -1e9};
     for (int k = 0; k < 8; ++k) {
       const Eigen::Vector3d corner_W =
-          center + Eigen::Vector3d(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1).cwiseProduct(half_m);
+          center +
+          Eigen::Vector3d(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1).cwiseProduct(half_m);
       const Eigen::Vector3d p_C = v.X_WC.inverse() * corner_W;
       const double u = v.intrinsics.fx_px * p_C.x() / p_C.z() + v.intrinsics.cx_px;
       const double w = v.intrinsics.fy_px * p_C.y() / p_C.z() + v.intrinsics.cy_px;
@@ -145,7 +147,8 @@ std::vector<ObjectObservation> DeskDriveBy(const Eigen::Vector3d& center, const 
 TEST_CASE("a box-shaped object seen from one side is placed by its cuboid's silhouette") {
   const Eigen::Vector3d center(0.0, 0.0, 0.375), half_m(0.7, 0.35, 0.375);  // a 1.4 x 0.7 m desk
   const auto views = DeskDriveBy(center, half_m);
-  Ellipsoid start = test::MakeEllipsoid(center + Eigen::Vector3d(0.05, -0.1, 0.0), {0.7, 0.7, 0.7}, 0.0, 0.0);
+  Ellipsoid start =
+      test::MakeEllipsoid(center + Eigen::Vector3d(0.05, -0.1, 0.0), {0.7, 0.7, 0.7}, 0.0, 0.0);
   internal::EllipsoidRefineOptions options;
   options.upright = true;
   options.silhouette = internal::SilhouetteModel::kEllipsoid;
@@ -154,11 +157,12 @@ TEST_CASE("a box-shaped object seen from one side is placed by its cuboid's silh
   options.silhouette = internal::SilhouetteModel::kAuto;
   const auto automatic = internal::RefineEllipsoid(start, views, options, &chosen);
   REQUIRE((ellipsoid_only.ok() && automatic.ok()));
-  INFO("ellipsoid silhouette: centre error " << (ellipsoid_only->center_W - center).norm() << " m, rms "
-                                             << round.final_rms_px << " px");
+  INFO("ellipsoid silhouette: centre error " << (ellipsoid_only->center_W - center).norm()
+                                             << " m, rms " << round.final_rms_px << " px");
   INFO("chosen (" << (chosen.cuboid ? "cuboid" : "ellipsoid") << "): centre error "
-                  << (automatic->center_W - center).norm() << " m, axes " << automatic->semi_axes_m.transpose()
-                  << ", rms " << chosen.final_rms_px << " px");
+                  << (automatic->center_W - center).norm() << " m, axes "
+                  << automatic->semi_axes_m.transpose() << ", rms " << chosen.final_rms_px
+                  << " px");
   // The ellipsoid's own silhouette cannot match a desk's corners: its centre moves
   // towards the camera. The cuboid's matches, and the residual says so.
   CHECK((ellipsoid_only->center_W - center).norm() > 0.1);
@@ -170,9 +174,10 @@ TEST_CASE("a box-shaped object seen from one side is placed by its cuboid's silh
 
 TEST_CASE("a round object keeps the ellipsoid's silhouette") {
   internal::EllipsoidRefineSummary summary;
-  const auto e = internal::RefineEllipsoid(test::MakeEllipsoid(kTruth.center_W + Eigen::Vector3d(0.1, 0, 0),
-                                                               {0.35, 0.35, 0.35}, 0.0, 0.0),
-                                           ArcViews(kTruth, 0.0, 1), {}, &summary);
+  const auto e =
+      internal::RefineEllipsoid(test::MakeEllipsoid(kTruth.center_W + Eigen::Vector3d(0.1, 0, 0),
+                                                    {0.35, 0.35, 0.35}, 0.0, 0.0),
+                                ArcViews(kTruth, 0.0, 1), {}, &summary);
   REQUIRE(e.ok());
   CHECK_FALSE(summary.cuboid);
   CHECK((e->center_W - kTruth.center_W).norm() < 0.01);

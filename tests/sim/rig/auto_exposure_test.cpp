@@ -34,8 +34,8 @@ TEST_CASE("auto-exposure settles a bright, a normal and a dim scene at the targe
       s = NextExposure(s, LevelOf(radiance, s), options);
       ++frames;
     }
-    INFO("radiance " << radiance << ": exposure " << s.exposure << " gain " << s.gain
-                     << " after " << frames << " frames");
+    INFO("radiance " << radiance << ": exposure " << s.exposure << " gain " << s.gain << " after "
+                     << frames << " frames");
     CHECK(frames <= 4);
     CHECK(LevelOf(radiance, s) == Approx(options.target_level).epsilon(0.03));
     // Exposure time first; gain only once the exposure is at its limit.
@@ -58,7 +58,8 @@ TEST_CASE("auto-exposure stops at its limits and compensates when asked") {
     plain = NextExposure(plain, LevelOf(0.3, plain), options);
     brighter = NextExposure(brighter, LevelOf(0.3, brighter), options, 2.0);
   }
-  CHECK(brighter.exposure * brighter.gain == Approx(2.0 * plain.exposure * plain.gain).epsilon(0.05));
+  CHECK(brighter.exposure * brighter.gain ==
+        Approx(2.0 * plain.exposure * plain.gain).epsilon(0.05));
 }
 
 TEST_CASE("auto-exposure options out of range are named") {

@@ -167,6 +167,29 @@ TEST_CASE("bad rig fields are errors naming file and field") {
   }
 }
 
+TEST_CASE("a camera's sensor and auto-exposure are read, checked and named") {
+  const std::string with_sensor =
+      Mutated("X_BC:",
+              "sensor: {full_well_electrons: 6000, read_noise_electrons: 3}\n    "
+              "auto_exposure: {enabled: false, max_gain: 8}\n    X_BC:");
+  auto rig = Parse(with_sensor);
+  INFO(rig.message());
+  REQUIRE(rig.ok());
+  CHECK(rig->cameras[0].full_well_electrons == 6000.0);
+  CHECK(rig->cameras[0].read_noise_electrons == 3.0);
+  CHECK_FALSE(rig->cameras[0].auto_exposure.enabled);
+  CHECK(rig->cameras[0].auto_exposure.max_gain == 8.0);
+  auto bad_gain = Parse(Mutated("X_BC:", "auto_exposure: {max_gain: 0.5}\n    X_BC:"));
+  REQUIRE_FALSE(bad_gain.ok());
+  CHECK(bad_gain.message().find("cameras[0].auto_exposure.max_gain = 0.5") != std::string::npos);
+  auto bad_well = Parse(Mutated("X_BC:", "sensor: {full_well_electrons: 5}\n    X_BC:"));
+  REQUIRE_FALSE(bad_well.ok());
+  CHECK(bad_well.message().find("cameras[0].sensor.full_well_electrons = 5") != std::string::npos);
+  auto unknown = Parse(Mutated("X_BC:", "auto_exposure: {speed: 2}\n    X_BC:"));
+  REQUIRE_FALSE(unknown.ok());
+  CHECK(unknown.message().find("auto_exposure.speed") != std::string::npos);
+}
+
 TEST_CASE("a rig naming a missing camera file says which file") {
   const auto rig = Parse(R"(
 cameras:

@@ -115,6 +115,12 @@ TEST_CASE("same seed and frame give identical images and scans, other seeds diff
   render::Lighting lighting = world.Lighting(LightingSpec{});
   REQUIRE(lighting.sensor_noise);
   const Pose X_WB = PlanarPose(0.3, -0.2, 0.4);
+  // The rig has been somewhere much darker before: settling starts afresh.
+  render::Lighting dim = lighting;
+  dim.ambient_rgb *= 0.02f;
+  dim.sun_intensity *= 0.02f;
+  REQUIRE(rig.SettleExposure(X_WB, dim, 42, 7).ok());
+  REQUIRE(rig.Exposure(0).gain > 1.0);
   REQUIRE(rig.SettleExposure(X_WB, lighting, 42, 7).ok());
   auto a = rig.Capture(X_WB, lighting, 42, 7);
   auto b = rig.Capture(X_WB, lighting, 42, 7);
@@ -155,7 +161,9 @@ double NoiseLevels(SensorRig& rig, const Pose& X_WB, const render::Lighting& lig
   return std::sqrt(sum2 / a->frame.rgb.size() / 2.0);
 }
 
-TEST_CASE("office from its centre: real texture for ORB, and dark is darker (fixed exposure) or noisier (auto-exposure)") {
+TEST_CASE(
+    "office from its centre: real texture for ORB, and dark is darker (fixed exposure) or noisier "
+    "(auto-exposure)") {
   const World world = LoadWorld("scenes/office.yaml");
   SensorRig rig = MakeRig(ForwardUpwardRig(/*lidar_noise=*/true), world);
   const Pose X_WB = PlanarPose(0, 0, 0);
@@ -189,7 +197,8 @@ TEST_CASE("office from its centre: real texture for ORB, and dark is darker (fix
                         << MeanGrey(frame) << " noise " << day_noise);
   INFO("dark: exposure " << dark->exposure.exposure << " gain " << dark->exposure.gain << " mean "
                          << MeanGrey(dark->frame) << " noise " << dark_noise);
-  CHECK(dark->exposure.exposure * dark->exposure.gain > 10.0 * day->exposure.exposure * day->exposure.gain);
+  CHECK(dark->exposure.exposure * dark->exposure.gain >
+        10.0 * day->exposure.exposure * day->exposure.gain);
   CHECK(dark->exposure.gain > 2.0);
   CHECK(MeanGrey(dark->frame) > 0.6 * MeanGrey(frame));
   CHECK(dark_noise > 2.0 * day_noise);
@@ -201,7 +210,8 @@ TEST_CASE("office from its centre: real texture for ORB, and dark is darker (fix
   auto fixed_day = fixed.CaptureCamera(0, X_WB, day_lighting, 1, 0);
   auto fixed_dark = fixed.CaptureCamera(0, X_WB, dark_lighting, 1, 0);
   REQUIRE((fixed_day.ok() && fixed_dark.ok()));
-  INFO("fixed exposure: mean grey day " << MeanGrey(fixed_day->frame) << ", dark " << MeanGrey(fixed_dark->frame));
+  INFO("fixed exposure: mean grey day " << MeanGrey(fixed_day->frame) << ", dark "
+                                        << MeanGrey(fixed_dark->frame));
   CHECK(MeanGrey(fixed_dark->frame) < 0.7 * MeanGrey(fixed_day->frame));
 
   auto scan = rig.ScanLidar(0, X_WB, 1, 0);

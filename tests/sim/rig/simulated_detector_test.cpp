@@ -1,14 +1,14 @@
 // SimulatedDetector on hand-made camera frames: lighting (dark, bright, glare)
 // changes misses and confidence, occlusion and tiny objects are handled, and the
 // output is a pure function of the seed.
-#include <catch2/catch.hpp>
+#include "sim/rig/simulated_detector.hpp"
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "renderers/common/scene_geometry.hpp"
 #include "sim/rig/sensor_seeds.hpp"
-#include "sim/rig/simulated_detector.hpp"
 
 namespace vireloc::sim {
 namespace {
@@ -100,7 +100,8 @@ TEST_CASE("a dark frame gives more misses and lower confidence than a bright one
 render::CameraFrame WithNoise(render::CameraFrame f, double sigma_levels, std::uint64_t seed) {
   SeededRandom rng(seed);
   for (std::uint8_t& v : f.rgb) {
-    v = static_cast<std::uint8_t>(std::clamp(std::lround(v + sigma_levels * rng.Normal()), 0L, 255L));
+    v = static_cast<std::uint8_t>(
+        std::clamp(std::lround(v + sigma_levels * rng.Normal()), 0L, 255L));
   }
   return f;
 }

@@ -27,7 +27,8 @@ ScenarioSpec KidnapSpec(int count) {
 
 }  // namespace
 
-TEST_CASE("kidnap spots are free, seeded, and stay near the mapping path when limited", "[scenario]") {
+TEST_CASE("kidnap spots are free, seeded, and stay near the mapping path when limited",
+          "[scenario]") {
   const World world = TinyBox();
   const Polyline2d path{{-2.0, 0.0}, {2.0, 0.0}};
   ScenarioSpec spec = KidnapSpec(40);
@@ -49,7 +50,8 @@ TEST_CASE("kidnap spots are free, seeded, and stay near the mapping path when li
   for (const Pose& X_WB : *near) CHECK(DistanceToPath(path, X_WB.translation().head<2>()) <= 0.5);
   auto again = AttemptPoses(spec, world, path);
   REQUIRE(again.ok());
-  CHECK((*again)[7].isApprox((*near)[7]));
+  REQUIRE(again->size() == near->size());
+  for (std::size_t i = 0; i < near->size(); ++i) CHECK((*again)[i].isApprox((*near)[i]));
 
   // A corridor with no free spot in it is an error naming the key, not a hang.
   spec.relocalization.kidnap_max_path_distance_m = 0.1;

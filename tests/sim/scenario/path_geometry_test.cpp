@@ -51,12 +51,11 @@ TEST_CASE("an offset path leaving the map names file, key and value", "[scenario
   CHECK_THAT(blocked.message(), Catch::Contains("inside an obstacle"));
 }
 
-
 TEST_CASE("distance to a path is to its nearest segment point", "[scenario][path]") {
   const Polyline2d path{{0, 0}, {10, 0}, {10, 5}};
   CHECK(DistanceToPath(path, {5, 2}) == Approx(2.0));
-  CHECK(DistanceToPath(path, {-3, 4}) == Approx(5.0));   // beyond the first vertex
-  CHECK(DistanceToPath(path, {12, 3}) == Approx(2.0));   // beside the second segment
+  CHECK(DistanceToPath(path, {-3, 4}) == Approx(5.0));  // beyond the first vertex
+  CHECK(DistanceToPath(path, {12, 3}) == Approx(2.0));  // beside the second segment
   CHECK(DistanceToPath(path, {10, 0}) == Approx(0.0));
   CHECK(DistanceToPath({{1, 1}}, {4, 5}) == Approx(5.0));  // one vertex: a point
   CHECK(std::isinf(DistanceToPath({}, {0, 0})));

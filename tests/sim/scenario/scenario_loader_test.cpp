@@ -142,7 +142,8 @@ TEST_CASE("offset and kidnap are mutually exclusive and one is required", "[scen
   spec = Parse(dir, Replace(kValid, "offset_m: 2.4", "kidnap: {count: 5, max_path_distance_m: 4}"));
   REQUIRE(spec.ok());
   CHECK(spec->relocalization.kidnap_max_path_distance_m == 4.0);
-  spec = Parse(dir, Replace(kValid, "offset_m: 2.4", "kidnap: {count: 5, max_path_distance_m: -1}"));
+  spec =
+      Parse(dir, Replace(kValid, "offset_m: 2.4", "kidnap: {count: 5, max_path_distance_m: -1}"));
   REQUIRE_FALSE(spec.ok());
   CHECK_THAT(spec.message(), Catch::Contains("relocalization.kidnap.max_path_distance_m = -1"));
 }
