@@ -16,14 +16,27 @@
 namespace vireloc::internal {
 namespace {
 
-struct BoxBoundsResidual {
-  BoxBoundsResidual(const Eigen::Matrix<double, 3, 4>& P, const BoxPx& box, EdgeMask mask)
-      : P(P), mask(mask) {
+// What both silhouette residuals compare with: one view's projection matrix and its
+// detection box, less the edges the image border cut.
+struct ViewBox {
+  ViewBox(const Eigen::Matrix<double, 3, 4>& P, const BoxPx& box, EdgeMask mask) : P(P), mask(mask) {
     target[0] = box.x_min_px;
     target[1] = box.y_min_px;
     target[2] = box.x_max_px;
     target[3] = box.y_max_px;
   }
+  template <typename T>
+  void EdgeResiduals(const T box[4], T* residuals) const {
+    for (int e = 0; e < 4; ++e) residuals[e] = mask.use[e] ? box[e] - T(target[e]) : T(0.0);
+  }
+
+  Eigen::Matrix<double, 3, 4> P;
+  EdgeMask mask;
+  double target[4];
+};
+
+struct BoxBoundsResidual : ViewBox {
+  using ViewBox::ViewBox;
 
   template <typename T>
   bool operator()(const T* center, const T* rotation, const T* log_axes, T* residuals) const {
@@ -42,13 +55,9 @@ struct BoxBoundsResidual {
         DualConicOf<T>(M, exp(log_axes[0]), exp(log_axes[1]), exp(log_axes[2]));
     T box[4];
     if (!BoxOfDualConic<T>(C, box)) return false;
-    for (int e = 0; e < 4; ++e) residuals[e] = mask.use[e] ? box[e] - T(target[e]) : T(0.0);
+    EdgeResiduals(box, residuals);
     return true;
   }
-
-  Eigen::Matrix<double, 3, 4> P;
-  EdgeMask mask;
-  double target[4];
 };
 
 // The same box-bounds residual for a box-shaped object: the tight image box of the
@@ -58,14 +67,8 @@ struct BoxBoundsResidual {
 // (its extremes are the desk's near-bottom and far-top corners) and the fit drags
 // the centre towards the camera by a fifth of the depth; the cuboid matches them
 // exactly. Fails when a corner is behind the camera.
-struct CuboidBoxBoundsResidual {
-  CuboidBoxBoundsResidual(const Eigen::Matrix<double, 3, 4>& P, const BoxPx& box, EdgeMask mask)
-      : P(P), mask(mask) {
-    target[0] = box.x_min_px;
-    target[1] = box.y_min_px;
-    target[2] = box.x_max_px;
-    target[3] = box.y_max_px;
-  }
+struct CuboidBoxBoundsResidual : ViewBox {
+  using ViewBox::ViewBox;
 
   template <typename T>
   bool operator()(const T* center, const T* rotation, const T* log_axes, T* residuals) const {
@@ -94,13 +97,9 @@ struct CuboidBoxBoundsResidual {
       if (k == 0 || u > box[2]) box[2] = u;
       if (k == 0 || v > box[3]) box[3] = v;
     }
-    for (int e = 0; e < 4; ++e) residuals[e] = mask.use[e] ? box[e] - T(target[e]) : T(0.0);
+    EdgeResiduals(box, residuals);
     return true;
   }
-
-  Eigen::Matrix<double, 3, 4> P;
-  EdgeMask mask;
-  double target[4];
 };
 
 // Pulls the log semi-axes towards their starting values, weakly: data wins wherever
