@@ -13,7 +13,9 @@ mapping:
   frame_rate_hz: 0.5
   lighting: night_lamps
 relocalization:
-  kidnap: {count: 16, clearance_m: 0.6}
+  # 48 spots: with 16 the success rate's standard error (about 12 %) is too wide to
+  # judge a 0.5 threshold (16-spot runs gave 0.375-0.5, 48 spots 0.58).
+  kidnap: {count: 48, clearance_m: 0.6}
   lighting: night_lamps
 detector: {box_noise_px: 2, miss_rate: 0.05, false_positive_rate: 0.05}
 thresholds:
