@@ -51,29 +51,28 @@ double DistanceToPath(const Polyline2d& path_W, const Eigen::Vector2d& p_W) {
   return best_m;
 }
 
-Polyline2d OffsetPath(const Polyline2d& path_W, double offset_m) {
-  if (path_W.size() < 2) return path_W;
-  Polyline2d shifted;
-  shifted.reserve(path_W.size());
-  for (std::size_t i = 0; i < path_W.size(); ++i) {
-    const bool first = i == 0, last = i + 1 == path_W.size();
-    if (first || last) {
-      const Eigen::Vector2d normal =
-          first ? LeftNormal(path_W[0], path_W[1]) : LeftNormal(path_W[i - 1], path_W[i]);
-      shifted.push_back(path_W[i] + offset_m * normal);
-      continue;
-    }
+std::vector<Polyline2d> OffsetPieces(const Polyline2d& path_W, double offset_m) {
+  if (path_W.size() < 2) return {path_W};
+  std::vector<Polyline2d> pieces;
+  Polyline2d piece{path_W[0] + offset_m * LeftNormal(path_W[0], path_W[1])};
+  for (std::size_t i = 1; i + 1 < path_W.size(); ++i) {
     const Eigen::Vector2d n_in = LeftNormal(path_W[i - 1], path_W[i]);
     const Eigen::Vector2d n_out = LeftNormal(path_W[i], path_W[i + 1]);
-    Eigen::Vector2d bisector = n_in + n_out;
-    // A U-turn has no bisector; keep the incoming normal there.
-    if (bisector.norm() < 1e-9) bisector = n_in;
-    bisector.normalize();
-    // Mitre length so both neighbouring segments end up exactly offset_m away.
-    const double cos_half = std::max(bisector.dot(n_in), 0.2);
-    shifted.push_back(path_W[i] + (offset_m / cos_half) * bisector);
+    if (n_in.dot(n_out) < 0.0) {  // sharper than 90 deg: one piece per side
+      piece.push_back(path_W[i] + offset_m * n_in);
+      pieces.push_back(std::move(piece));
+      piece = {path_W[i] + offset_m * n_out};
+      continue;
+    }
+    const Eigen::Vector2d bisector = (n_in + n_out).normalized();
+    // Mitre length so both neighbouring segments end up exactly offset_m away
+    // (cos of half the turn is at least cos 45 deg here).
+    piece.push_back(path_W[i] + (offset_m / bisector.dot(n_in)) * bisector);
   }
-  return shifted;
+  const std::size_t last = path_W.size() - 1;
+  piece.push_back(path_W[last] + offset_m * LeftNormal(path_W[last - 1], path_W[last]));
+  pieces.push_back(std::move(piece));
+  return pieces;
 }
 
 std::vector<Pose> SamplePosesAlong(const Polyline2d& path_W, int count) {
@@ -83,6 +82,20 @@ std::vector<Pose> SamplePosesAlong(const Polyline2d& path_W, int count) {
   for (int i = 0; i < count; ++i) {
     const double s_m = count == 1 ? 0.5 * length_m : length_m * i / (count - 1);
     poses.push_back(PoseAt(path_W, s_m));
+  }
+  return poses;
+}
+
+std::vector<Pose> SamplePosesAlong(const std::vector<Polyline2d>& pieces_W, int count) {
+  std::vector<Pose> poses;
+  double total_m = 0.0;
+  for (const Polyline2d& piece : pieces_W) total_m += PathLength(piece);
+  if (pieces_W.empty() || count <= 0) return poses;
+  for (int i = 0; i < count; ++i) {
+    double s_m = count == 1 ? 0.5 * total_m : total_m * i / (count - 1);
+    std::size_t k = 0;
+    while (k + 1 < pieces_W.size() && s_m > PathLength(pieces_W[k])) s_m -= PathLength(pieces_W[k++]);
+    poses.push_back(PoseAt(pieces_W[k], s_m));
   }
   return poses;
 }

@@ -23,14 +23,19 @@ double PathLength(const Polyline2d& path_W);
 // point; an empty path is infinitely far).
 double DistanceToPath(const Polyline2d& path_W, const Eigen::Vector2d& p_W);
 
-// The polyline shifted by `offset_m` to its left (negative: right), vertex by vertex
-// along the bisector of the adjacent segments' normals (so parallel segments stay
-// `offset_m` apart). Fewer than two vertices are returned unchanged.
-Polyline2d OffsetPath(const Polyline2d& path_W, double offset_m);
+// The polyline shifted by `offset_m` to its left (negative: right), in pieces. At a
+// turn of up to 90 deg the vertex moves along the bisector of the two segments'
+// normals, mitred so both stay `offset_m` away; a sharper turn (an out-and-back
+// path's U-turn) ends the piece there and starts the next on the new segment's side,
+// because any connector between the two sides would pass closer to the path than
+// `offset_m`. Fewer than two vertices are returned unchanged, as one piece.
+std::vector<Polyline2d> OffsetPieces(const Polyline2d& path_W, double offset_m);
 
 // `count` planar poses X_WB evenly spaced along the path (both ends included when
 // count > 1), heading along the segment they lie on.
 std::vector<Pose> SamplePosesAlong(const Polyline2d& path_W, int count);
+// The same along pieces walked one after the other (nothing between them).
+std::vector<Pose> SamplePosesAlong(const std::vector<Polyline2d>& pieces_W, int count);
 
 // Poses every `spacing_m` along the path, heading along it (the mapping frames).
 std::vector<Pose> PosesEvery(const Polyline2d& path_W, double spacing_m);

@@ -231,7 +231,7 @@ Result<std::vector<Pose>> AttemptPoses(const ScenarioSpec& spec, const World& wo
   if (spec.relocalization.kidnap_count) return KidnapPoses(spec, world, mapping_path_W);
   const double offset_m = *spec.relocalization.offset_m;
   std::vector<Pose> poses =
-      SamplePosesAlong(OffsetPath(mapping_path_W, offset_m), spec.relocalization.attempts);
+      SamplePosesAlong(OffsetPieces(mapping_path_W, offset_m), spec.relocalization.attempts);
   // A heading offset turns the robot about its own z axis: X_WB' = X_WB * Rz(offset).
   const double heading_offset_rad = spec.relocalization.heading_offset_deg * M_PI / 180.0;
   for (Pose& X_WB : poses) X_WB = X_WB * PlanarPose(0.0, 0.0, heading_offset_rad);
