@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "sim/rig/luma.hpp"
+
 namespace vireloc::sim {
 namespace {
 
@@ -53,8 +55,7 @@ double MeteredLevel(const std::vector<std::uint8_t>& rgb, int width_px, int heig
   std::size_t n = 0;
   for (int y = 2; y < height_px; y += 4) {
     for (int x = 2; x < width_px; x += 4) {
-      const std::uint8_t* p = &rgb[3 * (static_cast<std::size_t>(y) * width_px + x)];
-      sum += 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+      sum += Luma(&rgb[3 * (static_cast<std::size_t>(y) * width_px + x)]);
       ++n;
     }
   }

@@ -89,11 +89,9 @@ CameraCalibration ReadCameraInfo(StrictYamlMap& map, const std::string& base_dir
 void ReadSensor(StrictYamlMap map, CameraMount& camera) {
   map.AllowOnly({"full_well_electrons", "read_noise_electrons"});
   camera.full_well_electrons = map.DoubleOr("full_well_electrons", camera.full_well_electrons);
-  if (!(camera.full_well_electrons >= 100.0 && camera.full_well_electrons <= 1e6))
-    map.Fail("full_well_electrons", "must be in [100, 1e6]");
   camera.read_noise_electrons = map.DoubleOr("read_noise_electrons", camera.read_noise_electrons);
-  if (!(camera.read_noise_electrons >= 0.0 && camera.read_noise_electrons <= 1000.0))
-    map.Fail("read_noise_electrons", "must be in [0, 1000]");
+  if (const FieldRule bad = InvalidSensorField(camera); !bad.field.empty())
+    map.Fail(bad.field, bad.rule);
   map.RejectUnknownKeys();
 }
 
@@ -241,6 +239,14 @@ RigConfig ParseOrThrow(const YAML::Node& node, const std::string& file,
 }
 
 }  // namespace
+
+FieldRule InvalidSensorField(const CameraMount& camera) {
+  if (!(camera.full_well_electrons >= 100.0 && camera.full_well_electrons <= 1e6))
+    return {"full_well_electrons", "must be in [100, 1e6]", camera.full_well_electrons};
+  if (!(camera.read_noise_electrons >= 0.0 && camera.read_noise_electrons <= 1000.0))
+    return {"read_noise_electrons", "must be in [0, 1000]", camera.read_noise_electrons};
+  return {};
+}
 
 std::vector<CameraInfo> RigConfig::CameraInfos() const {
   std::vector<CameraInfo> infos;

@@ -69,6 +69,11 @@ struct RigConfig {
   std::vector<CameraInfo> CameraInfos() const;
 };
 
+// The sensor constants' ranges (full well 100..1e6 e-, read noise 0..1000 e-): the
+// first bad field and its rule, an empty field when both are good. The rig file
+// reader and SensorRig::Create (for rigs built in code) both apply it.
+FieldRule InvalidSensorField(const CameraMount& camera);
+
 // Reads and validates a rig file; camera_info paths resolve relative to its folder.
 // Errors: "<file>: <field> = <value>: <rule>", e.g.
 // "rigs/a.yaml: lidars[0].planar.step_deg = 0: must be > 0".

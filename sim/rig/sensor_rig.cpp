@@ -1,5 +1,6 @@
 #include "sim/rig/sensor_rig.hpp"
 
+#include <string>
 #include <utility>
 
 #include "sim/rig/sensor_seeds.hpp"
@@ -84,13 +85,9 @@ Result<SensorRig> SensorRig::Create(RigConfig config, const render::SceneGeometr
     if (Status valid = Validate(camera.auto_exposure); !valid.ok()) {
       return Status::Error(config.source + ": camera '" + camera.name + "': " + valid.message());
     }
-    const bool well_ok = camera.full_well_electrons >= 100.0 && camera.full_well_electrons <= 1e6;
-    const bool read_ok =
-        camera.read_noise_electrons >= 0.0 && camera.read_noise_electrons <= 1000.0;
-    if (!well_ok || !read_ok) {
-      return Status::Error(config.source + ": camera '" + camera.name +
-                           "': sensor: full_well_electrons must be in [100, 1e6] and "
-                           "read_noise_electrons in [0, 1000]");
+    if (const FieldRule bad = InvalidSensorField(camera); !bad.field.empty()) {
+      return Status::Error(config.source + ": camera '" + camera.name + "': sensor." + bad.field +
+                           " = " + std::to_string(bad.value) + ": " + bad.rule);
     }
   }
   impl->exposure_of_camera.assign(config.cameras.size(), ExposureSetting{});

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "sim/rig/luma.hpp"
 #include "sim/rig/sensor_seeds.hpp"
 #include "sim/world/world.hpp"
 
@@ -39,8 +40,6 @@ double NoiseSigmaLevels(std::vector<float>& responses) {
   std::nth_element(responses.begin(), mid, responses.end());
   return *mid / (6.0 * 0.6745) / kLumaOfChannelNoise;
 }
-
-double Luma(const std::uint8_t* rgb) { return 0.299 * rgb[0] + 0.587 * rgb[1] + 0.114 * rgb[2]; }
 
 // The noise mask's response at (x, y) when its 3x3 neighbourhood is all of `id`
 // (so no object edge is in it); negative when it is not, or at the image border.

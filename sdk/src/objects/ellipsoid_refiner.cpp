@@ -10,6 +10,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <type_traits>
 
 #include "objects/conic_projection.hpp"
 
@@ -218,6 +219,7 @@ Result<Ellipsoid> RefineWith(const Ellipsoid& initial, const Ellipsoid& prior_fr
     summary->iterations = static_cast<int>(solver_summary.iterations.size());
     summary->initial_rms_px = std::sqrt(2.0 * initial_box_cost / edges);
     summary->final_rms_px = std::sqrt(2.0 * CostOf(problem, box_blocks) / edges);
+    summary->cuboid = std::is_same_v<Residual, CuboidBoxBoundsResidual>;
   }
   return out;
 }
@@ -228,18 +230,13 @@ Result<Ellipsoid> RefineEllipsoid(const Ellipsoid& initial,
                                   const std::vector<ObjectObservation>& views,
                                   const EllipsoidRefineOptions& options,
                                   EllipsoidRefineSummary* summary) {
-  EllipsoidRefineSummary round, boxy;
   if (options.silhouette == SilhouetteModel::kEllipsoid) {
-    auto fit = RefineWith<BoxBoundsResidual>(initial, initial, views, options, &round);
-    if (fit.ok() && summary != nullptr) *summary = round;
-    return fit;
+    return RefineWith<BoxBoundsResidual>(initial, initial, views, options, summary);
   }
   if (options.silhouette == SilhouetteModel::kCuboid) {
-    auto fit = RefineWith<CuboidBoxBoundsResidual>(initial, initial, views, options, &boxy);
-    boxy.cuboid = true;
-    if (fit.ok() && summary != nullptr) *summary = boxy;
-    return fit;
+    return RefineWith<CuboidBoxBoundsResidual>(initial, initial, views, options, summary);
   }
+  EllipsoidRefineSummary round, boxy;
   // kAuto: the model whose silhouettes explain the boxes better (a round object's
   // boxes fit its ellipsoid, a box-shaped one's its cuboid; both see the same edges).
   auto round_fit = RefineWith<BoxBoundsResidual>(initial, initial, views, options, &round);
@@ -250,7 +247,6 @@ Result<Ellipsoid> RefineEllipsoid(const Ellipsoid& initial,
                                                       initial, views, options, &boxy);
   const bool take_cuboid =
       boxy_fit.ok() && (!round_fit.ok() || boxy.final_rms_px < round.final_rms_px);
-  boxy.cuboid = true;
   if (summary != nullptr && (take_cuboid || round_fit.ok())) *summary = take_cuboid ? boxy : round;
   return take_cuboid ? boxy_fit : round_fit;
 }
