@@ -34,15 +34,6 @@ SceneGeometry SceneOf(const std::vector<Quad>& quads) {
   return scene;
 }
 
-OsmesaCamera MakeCamera(const SceneGeometry& scene, const PinholeModel& pinhole) {
-  OsmesaCameraOptions options;
-  options.shadow_map_size_px = 512;
-  Result<OsmesaCamera> camera = OsmesaCamera::Create(scene, pinhole, options);
-  INFO(camera.message());
-  REQUIRE(camera.ok());
-  return std::move(camera).value();
-}
-
 std::size_t At(const PinholeModel& pinhole, int u, int v) {
   return static_cast<std::size_t>(v) * pinhole.width_px + u;
 }
@@ -64,7 +55,7 @@ bool AwayFromEdges(const std::vector<std::uint32_t>& truth, const PinholeModel& 
 TEST_CASE("ids and depth equal analytic ray casting of every pixel", "[osmesa]") {
   const PinholeModel pinhole = testing::TestPinhole();
   const std::vector<Quad> quads = TestQuads();
-  OsmesaCamera camera = MakeCamera(SceneOf(quads), pinhole);
+  OsmesaCamera camera = testing::MakeCamera(SceneOf(quads), pinhole);
   const Eigen::Isometry3d X_WC = testing::LookAlongX({0.2, 0.1, 0.3}, 0.12, 0.08);
   const CameraFrame frame = camera.Render(X_WC, testing::FlatLighting(), 1);
   const CameraFrame cheap = camera.RenderIdsAndDepth(X_WC);
@@ -163,7 +154,7 @@ TEST_CASE("the marker covers exactly the pixel centres the pinhole model puts in
           "[osmesa]") {
   const PinholeModel pinhole = testing::TestPinhole();
   const std::vector<Quad> quads = TestQuads();
-  OsmesaCamera camera = MakeCamera(SceneOf(quads), pinhole);
+  OsmesaCamera camera = testing::MakeCamera(SceneOf(quads), pinhole);
   // Sub-pixel camera shifts sweep the marker's edges across pixel centres, so an
   // error of half a pixel (or less) in the projection cannot hide.
   const double pixel_at_marker_m = 2.5 / pinhole.fx_px;
@@ -183,7 +174,7 @@ TEST_CASE("the marker covers exactly the pixel centres the pinhole model puts in
 
 TEST_CASE("sky pixels get id 0, depth 0 and the sky colour", "[osmesa]") {
   const PinholeModel pinhole = testing::TestPinhole();
-  OsmesaCamera camera = MakeCamera(SceneOf(TestQuads()), pinhole);
+  OsmesaCamera camera = testing::MakeCamera(SceneOf(TestQuads()), pinhole);
   Lighting lighting = testing::FlatLighting();
   lighting.sky_rgb = {0.2f, 0.5f, 0.9f};
   const CameraFrame frame =
@@ -224,7 +215,7 @@ TEST_CASE("bad scenes and pinholes are rejected with the field named", "[osmesa]
 
 TEST_CASE("an empty scene renders only sky", "[osmesa]") {
   const PinholeModel pinhole = testing::TestPinhole();
-  OsmesaCamera camera = MakeCamera(SceneGeometry{}, pinhole);
+  OsmesaCamera camera = testing::MakeCamera(SceneGeometry{}, pinhole);
   Lighting lighting = testing::FlatLighting();
   lighting.sky_rgb = {0.5f, 0.5f, 0.5f};
   const CameraFrame frame =

@@ -78,22 +78,13 @@ SceneGeometry SceneOfMesh(Mesh mesh) {
   return scene;
 }
 
-OsmesaCamera MakeCamera(const SceneGeometry& scene, const PinholeModel& pinhole) {
-  OsmesaCameraOptions options;
-  options.shadow_map_size_px = 512;
-  Result<OsmesaCamera> camera = OsmesaCamera::Create(scene, pinhole, options);
-  INFO(camera.message());
-  REQUIRE(camera.ok());
-  return std::move(camera).value();
-}
-
 TEST_CASE("a closed box seen from outside keeps exactly the ray-cast ids and depths",
           "[osmesa]") {
   const std::vector<Quad> faces = BoxFaces({2.0, -0.6, -0.4}, {1.2, 1.0, 0.9}, 7);
   const Mesh box = MeshOf(faces, 7);
   REQUIRE(IsClosedOutwardMesh(box));
   const PinholeModel pinhole = testing::TestPinhole();
-  OsmesaCamera camera = MakeCamera(SceneOfMesh(box), pinhole);
+  OsmesaCamera camera = testing::MakeCamera(SceneOfMesh(box), pinhole);
   // From above and to the side, so three faces and the box's silhouette are in view.
   const Eigen::Isometry3d X_WC = testing::LookAlongX({0.0, -0.8, 1.2}, 0.3, 0.45);
   const CameraFrame frame = camera.Render(X_WC, testing::FlatLighting(), 1);
@@ -118,7 +109,7 @@ TEST_CASE("a camera inside a closed box sees its inside, not the sky", "[osmesa]
   const Mesh room = MeshOf(faces, 9);
   REQUIRE(IsClosedOutwardMesh(room));
   const PinholeModel pinhole = testing::TestPinhole();
-  OsmesaCamera camera = MakeCamera(SceneOfMesh(room), pinhole);
+  OsmesaCamera camera = testing::MakeCamera(SceneOfMesh(room), pinhole);
   const CameraFrame frame =
       camera.Render(testing::LookAlongX({0.0, 0.0, 0.0}, 0.4, 0.2), testing::FlatLighting(), 2);
   for (std::size_t i = 0; i < frame.instance_ids.size(); ++i) {

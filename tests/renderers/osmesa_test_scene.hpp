@@ -1,17 +1,20 @@
 // Analytic test geometry for the OsmesaCamera tests: planar quads built in the test,
 // a ray caster over them (the ground truth the rendered ids and depths are compared
-// with), and the camera pose used throughout.
+// with), the camera pose used throughout, and the camera made on them.
 #pragma once
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
 
 #include "renderers/common/camera_frame.hpp"
 #include "renderers/common/scene_geometry.hpp"
+#include "renderers/osmesa/osmesa_camera.hpp"
 
 namespace vireloc::render::testing {
 
@@ -120,6 +123,16 @@ inline Lighting FlatLighting() {
   lighting.sun_enabled = false;
   lighting.sensor_noise = false;
   return lighting;
+}
+
+// A camera on `scene` with a small shadow map (the tests' scenes are a few metres).
+inline OsmesaCamera MakeCamera(const SceneGeometry& scene, const PinholeModel& pinhole) {
+  OsmesaCameraOptions options;
+  options.shadow_map_size_px = 512;
+  Result<OsmesaCamera> camera = OsmesaCamera::Create(scene, pinhole, options);
+  INFO(camera.message());
+  REQUIRE(camera.ok());
+  return std::move(camera).value();
 }
 
 }  // namespace vireloc::render::testing
