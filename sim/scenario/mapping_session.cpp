@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 #include "sim/localizer/lidar_points_from_scan.hpp"
 #include "sim/localizer/ndt_point_cloud_3d.hpp"
@@ -11,6 +13,7 @@
 #include "sim/scenario/scenario_detector.hpp"
 #include "vireloc/mapping_planner.hpp"
 #include "vireloc/object_mapper.hpp"
+#include "vireloc/wall_direction.hpp"
 
 namespace vireloc::sim {
 namespace {
@@ -192,6 +195,27 @@ Result<Polyline2d> MappingPath(const MappingContext& context, const GridMap& gri
   return PlannedPath(spec, grid, notes);
 }
 
+// Below this DominantWallDirection strength the building is not Manhattan enough for
+// the objects' wall prior: rooms whose outline mostly follows two directions at right
+// angles score 0.6 and more (the office with its furniture: 0.60), a round room 0.1.
+constexpr double kMinWallStrength = 0.4;
+
+// The walls' yaw for the object mapper's prior, from the grid the robot already has;
+// NaN (no prior) when the grid shows no dominant direction.
+double WallYawForObjects(const GridMap& grid, std::vector<std::string>* notes) {
+  auto direction = DominantWallDirection(grid);
+  if (!direction.ok()) {
+    notes->push_back("objects: no wall prior: " + direction.message());
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  const bool strong = direction->strength >= kMinWallStrength;
+  char text[160];
+  std::snprintf(text, sizeof(text), "objects: walls at %.1f deg (strength %.2f)%s",
+                direction->yaw_rad * 180.0 / M_PI, direction->strength, strong ? "" : ", too weak for a wall prior");
+  notes->push_back(text);
+  return strong ? direction->yaw_rad : std::numeric_limits<double>::quiet_NaN();
+}
+
 // 1. The robot's existing LiDAR map (2d): a survey of free-space scans.
 Result<GridMap> SurveyGrid(const MappingContext& context, int lidar, OccupancyGridBuilder2D* grid_builder) {
   const ScenarioSpec& spec = *context.spec;
@@ -274,6 +298,9 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context) {
   out.visual_map = std::make_shared<VisualMap>(std::move(*visual_map));
   ObjectMapperOptions object_options;
   object_options.upright_objects = spec.upright_objects;
+  if (spec.align_objects_to_walls && spec.upright_objects && grid_builder) {
+    object_options.wall_yaw_rad = WallYawForObjects(survey_grid, &out.notes);
+  }
   auto object_mapper = ObjectMapper::Create(object_options);
   if (!object_mapper.ok()) return Status::Error("object mapper: " + object_mapper.message());
   auto detector = MakeScenarioDetector(spec.detector, *context.world);

@@ -12,6 +12,12 @@ nlohmann::json Number(double value) {
   return value;
 }
 
+// A vector with a missing (non-finite) component is missing as a whole.
+nlohmann::json VectorJson(const Eigen::Vector3d& v) {
+  if (!v.allFinite()) return nullptr;
+  return {v.x(), v.y(), v.z()};
+}
+
 nlohmann::json DistributionJson(const Distribution& distribution) {
   return {{"p50", Number(distribution.p50)}, {"p90", Number(distribution.p90)}, {"max", Number(distribution.max)}};
 }
@@ -77,7 +83,9 @@ nlohmann::json SummaryJson(const RunResult& result) {
                          {"label", e.label},
                          {"detected_frames", e.detected_frames},
                          {"map_object", e.map_object_id},
-                         {"center_error_m", Number(e.center_error_m)}});
+                         {"center_error_m", Number(e.center_error_m)},
+                         {"center_error_W_m", VectorJson(e.center_error_W_m)},
+                         {"true_size_W_m", VectorJson(e.true_size_W_m)}});
     }
     summary["objects"]["reconstruction"]["objects"] = std::move(entries);
   }

@@ -116,6 +116,10 @@ struct ScenarioSpec {
   // Object mapping fits upright ellipsoids (yaw only): the simulated robots are ground
   // robots among standing furniture and cars (ObjectMapperOptions::upright_objects).
   bool upright_objects = true;
+  // Upright objects get a prior to stand along the walls (ObjectMapperOptions::
+  // wall_yaw_rad), the walls' direction taken from the robot's 2D survey grid when it
+  // has one (DominantWallDirection, strength >= kMinWallStrength in mapping_session).
+  bool align_objects_to_walls = true;
   PrimaryLocalizerSpec primary_localizer;
   MappingSpec mapping;
   RelocalizationSpec relocalization;

@@ -12,6 +12,7 @@
 // be used elsewhere while mapping goes on.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -41,6 +42,13 @@ struct ObjectMapperOptions {
                                        // larger mean semi-axis are merged into one
   bool upright_objects = false;        // fit yaw-only ellipsoids (objects stand on the
                                        // floor); false: the full 9 parameters
+  // Upright objects only: the building's wall direction in W (DominantWallDirection on
+  // the robot's grid map), a prior that objects stand along the walls or at right
+  // angles to them, for those whose boxes leave the yaw open; NaN: no prior. The
+  // weight is the prior's pull in box-edge pixels at 45 deg off (robust: boxes that
+  // show an object turned against the walls win).
+  double wall_yaw_rad = std::numeric_limits<double>::quiet_NaN();
+  double wall_alignment_px = 50.0;
   double min_join_iou = 0.5;           // two tracks are one object when an ellipsoid
                                        // fitted to both explains each track's boxes
                                        // at this mean IoU (see object_mapper.cpp)

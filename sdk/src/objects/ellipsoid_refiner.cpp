@@ -118,6 +118,23 @@ struct AxisPriorResidual {
   double weight;
 };
 
+// The Manhattan yaw prior (EllipsoidRefineOptions::wall_yaw_rad): zero when the
+// object's axes are parallel or at right angles to the walls, which for a box or an
+// ellipsoid is the same footprint with its axes swapped.
+struct WallAlignmentResidual {
+  double wall_yaw_rad;
+  double weight_px;
+  template <typename T>
+  bool operator()(const T* rotation, T* residual) const {
+    using std::sin;
+    residual[0] = T(weight_px) * sin(T(2.0) * (rotation[2] - T(wall_yaw_rad)));
+    return true;
+  }
+};
+
+// Residuals below this many px count fully, far above it about logarithmically.
+constexpr double kWallAlignmentScalePx = 10.0;
+
 Eigen::Matrix<double, 3, 4> ProjectionOf(const ObjectObservation& v) {
   const Pose X_CW = v.X_WC.inverse();
   return ProjectionMatrix(v.intrinsics.fx_px, v.intrinsics.fy_px, v.intrinsics.cx_px,
@@ -174,6 +191,11 @@ Result<Ellipsoid> RefineWith(const Ellipsoid& initial, const Ellipsoid& prior_fr
   }
   if (options.upright && problem.HasParameterBlock(rotation)) {
     problem.SetManifold(rotation, new ceres::SubsetManifold(3, {0, 1}));
+    if (std::isfinite(options.wall_yaw_rad) && options.wall_alignment_px > 0) {
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<WallAlignmentResidual, 1, 3>(
+                                   new WallAlignmentResidual{options.wall_yaw_rad, options.wall_alignment_px}),
+                               new ceres::CauchyLoss(kWallAlignmentScalePx), rotation);
+    }
   }
   if (options.axis_prior_px > 0) {
     double prior_log_axes[3];

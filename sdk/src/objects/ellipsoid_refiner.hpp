@@ -21,6 +21,7 @@
 // is the ellipsoid either way (the map and relocalization use ellipsoids).
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "objects/object_observation.hpp"
@@ -48,6 +49,14 @@ struct EllipsoidRefineOptions {
   // free, one of its axes stays vertical. Seven parameters instead of nine; the
   // starting rotation's tilt is dropped.
   bool upright = false;
+  // Manhattan prior, upright fits only: the walls' direction in W (wall_direction.hpp)
+  // or NaN for none. The yaw is pulled towards it or a right angle to it, with
+  // residual wall_alignment_px * sin(2 * (yaw - wall_yaw_rad)) under a Cauchy loss of
+  // kWallAlignmentScalePx: decisive where the boxes leave the yaw open (views from
+  // one straight stretch fit a family of turned and resized footprints equally
+  // well), negligible against boxes that turn an object to stand at an angle.
+  double wall_yaw_rad = std::numeric_limits<double>::quiet_NaN();
+  double wall_alignment_px = 50.0;
 };
 
 struct EllipsoidRefineSummary {

@@ -110,6 +110,10 @@ Status Validate(const ObjectMapperOptions& o) {
     return RangeError("min_map_observations", o.min_map_observations, "must be >= 0");
   if (!(o.merge_center_ratio >= 0))
     return RangeError("merge_center_ratio", o.merge_center_ratio, "must be >= 0");
+  if (std::isinf(o.wall_yaw_rad))
+    return RangeError("wall_yaw_rad", o.wall_yaw_rad, "must be finite, or NaN for no wall prior");
+  if (!(o.wall_alignment_px >= 0))
+    return RangeError("wall_alignment_px", o.wall_alignment_px, "must be >= 0");
   if (!(o.min_join_iou > 0 && o.min_join_iou <= 1))
     return RangeError("min_join_iou", o.min_join_iou, "must be in (0, 1]");
   return Status::Ok();
@@ -213,6 +217,8 @@ internal::EllipsoidRefineOptions ObjectMapper::Impl::RefineOptions(double prior_
   internal::EllipsoidRefineOptions refine;
   refine.border_margin_px = options.border_margin_px;
   refine.upright = options.upright_objects;
+  refine.wall_yaw_rad = options.wall_yaw_rad;
+  refine.wall_alignment_px = options.wall_alignment_px;
   refine.prior_radius_m = prior_radius_m;
   return refine;
 }

@@ -269,3 +269,96 @@ TEST_CASE("a stray box of another object does not move the head-on estimate") {
 
 }  // namespace
 }  // namespace vireloc
+
+namespace vireloc {
+namespace {
+
+// Boxes of a cuboid (half extents `half_m`, turned by `yaw_rad`) from a forward
+// camera at 1.2 m driving along +x on the line y = `lane_y_m`, as long as the whole
+// cuboid is in view: a cabinet against a wall passed by in an aisle.
+std::vector<ObjectObservation> AisleViews(const Eigen::Vector3d& center, const Eigen::Vector3d& half_m,
+                                          double yaw_rad, double lane_y_m, double noise_px = 0.0,
+                                          std::uint64_t seed = 1) {
+  std::mt19937_64 rng(seed);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  std::vector<ObjectObservation> views;
+  for (double x = center.x() - 12.0; x < center.x(); x += 0.17) {
+    const Eigen::Vector3d eye(x, lane_y_m, 1.2);
+    ObjectObservation v;
+    v.intrinsics = test::TestIntrinsics();
+    v.X_WC = test::LookAt(eye, eye + Eigen::Vector3d::UnitX());
+    BoxPx box{1e9, 1e9, -1e9, -1e9};
+    bool in_view = true;
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector3d corner_O =
+          Eigen::Vector3d(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1).cwiseProduct(half_m);
+      const Eigen::Vector3d p_C = v.X_WC.inverse() * (center + R * corner_O);
+      const double u = v.intrinsics.fx_px * p_C.x() / p_C.z() + v.intrinsics.cx_px;
+      const double w = v.intrinsics.fy_px * p_C.y() / p_C.z() + v.intrinsics.cy_px;
+      in_view = in_view && p_C.z() > 0.3 && u > 5 && u < v.intrinsics.width_px - 5;
+      box = BoxPx{std::min(box.x_min_px, u), std::min(box.y_min_px, w), std::max(box.x_max_px, u),
+                  std::max(box.y_max_px, w)};
+    }
+    v.box = noise_px > 0 ? test::Jitter(box, noise_px, rng) : box;
+    if (in_view) views.push_back(v);
+  }
+  return views;
+}
+
+// The yaw of `e` against `yaw_rad`, modulo the quarter turn that swaps a footprint's axes.
+double YawErrorDeg(const Ellipsoid& e, double yaw_rad) {
+  const double yaw = std::atan2(e.R_WO(1, 0), e.R_WO(0, 0));
+  return std::abs(std::remainder(yaw - yaw_rad, M_PI / 2.0)) * 180.0 / M_PI;
+}
+
+TEST_CASE("the wall prior sets the yaw that boxes from one aisle leave open") {
+  // A 0.6 x 0.6 x 0.9 m cabinet whose back is 1.15 m beside the aisle, boxes with
+  // 1.5 px noise: from one straight pass the yaw is barely observable.
+  const Eigen::Vector3d center(0.0, -0.85, 0.45), half_m(0.3, 0.3, 0.45);
+  double free_yaw_deg = 0.0, prior_yaw_deg = 0.0, prior_center_m = 0.0;
+  constexpr int kSeeds = 8;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    const auto views = AisleViews(center, half_m, 0.0, 0.0, 1.5, seed);
+    REQUIRE(views.size() >= 20);
+    const Ellipsoid start =
+        test::MakeEllipsoid(center + Eigen::Vector3d(-0.2, 0.15, 0.05), {0.4, 0.4, 0.4}, 0.3, 0.0);
+    internal::EllipsoidRefineOptions options;
+    options.upright = true;
+    const auto free_yaw = internal::RefineEllipsoid(start, views, options);
+    options.wall_yaw_rad = 0.0;
+    const auto along_walls = internal::RefineEllipsoid(start, views, options);
+    REQUIRE((free_yaw.ok() && along_walls.ok()));
+    free_yaw_deg += YawErrorDeg(*free_yaw, 0.0) / kSeeds;
+    prior_yaw_deg += YawErrorDeg(*along_walls, 0.0) / kSeeds;
+    prior_center_m += (along_walls->center_W - center).norm() / kSeeds;
+  }
+  INFO("mean yaw error: free " << free_yaw_deg << " deg, wall prior " << prior_yaw_deg
+                               << " deg; mean centre error with the prior " << prior_center_m << " m");
+  CHECK(free_yaw_deg > 1.5);
+  CHECK(prior_yaw_deg < 0.5);
+  CHECK(prior_center_m < 0.03);
+}
+
+TEST_CASE("the wall prior does not turn an object whose boxes show it standing at an angle") {
+  // Seen from all round, a desk turned 30 deg against the walls keeps its yaw.
+  const Eigen::Vector3d center(0.0, 0.0, 0.375), half_m(0.7, 0.35, 0.375);
+  const double yaw_rad = 30.0 * M_PI / 180.0;
+  std::vector<ObjectObservation> views;
+  for (double lane_y_m : {-3.0, 3.0}) {
+    for (const ObjectObservation& v : AisleViews(center, half_m, yaw_rad, lane_y_m)) views.push_back(v);
+  }
+  REQUIRE(views.size() >= 20);
+  const Ellipsoid start = test::MakeEllipsoid(center + Eigen::Vector3d(0.1, 0.1, 0.0), {0.5, 0.5, 0.5}, 0.0, 0.0);
+  internal::EllipsoidRefineOptions options;
+  options.upright = true;
+  options.wall_yaw_rad = 0.0;
+  const auto fit = internal::RefineEllipsoid(start, views, options);
+  REQUIRE(fit.ok());
+  INFO("centre error " << (fit->center_W - center).norm() << " m, yaw off " << YawErrorDeg(*fit, yaw_rad)
+                       << " deg, axes " << fit->semi_axes_m.transpose());
+  CHECK(YawErrorDeg(*fit, yaw_rad) < 2.0);
+  CHECK((fit->center_W - center).norm() < 0.03);
+}
+
+}  // namespace
+}  // namespace vireloc

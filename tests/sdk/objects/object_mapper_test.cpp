@@ -2,6 +2,7 @@
 // object ids kept through a 30 deg/s turn (10 Hz camera, 3 degrees between frames)
 // and across leaving and re-entering the view, plus bad input.
 #include <catch2/catch.hpp>
+#include <limits>
 
 #include <map>
 #include <set>
@@ -174,6 +175,14 @@ TEST_CASE("mapper rejects bad input with a status") {
   const auto r = ObjectMapper::Create(o);
   REQUIRE_FALSE(r.ok());
   CHECK_THAT(r.message(), Catch::Contains("min_init_observations = 1"));
+  ObjectMapperOptions wall;
+  wall.wall_yaw_rad = std::numeric_limits<double>::infinity();
+  const auto infinite_wall = ObjectMapper::Create(wall);
+  REQUIRE_FALSE(infinite_wall.ok());
+  CHECK_THAT(infinite_wall.message(), Catch::Contains("wall_yaw_rad = inf"));
+  wall = ObjectMapperOptions{};
+  wall.wall_alignment_px = -1;
+  CHECK_THAT(ObjectMapper::Create(wall).message(), Catch::Contains("wall_alignment_px = -1: must be >= 0"));
 }
 
 

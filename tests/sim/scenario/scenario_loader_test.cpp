@@ -106,6 +106,19 @@ TEST_CASE("upright_objects is a boolean, true unless set", "[scenario]") {
   CHECK_THAT(wrong.message(), Catch::Contains("upright_objects = sometimes: must be true or false"));
 }
 
+TEST_CASE("align_objects_to_walls is a boolean, true unless set", "[scenario]") {
+  ScratchDir dir;
+  const auto by_default = Parse(dir, kValid);
+  REQUIRE(by_default.ok());
+  CHECK(by_default->align_objects_to_walls);
+  const auto off = Parse(dir, Replace(kValid, "top_k: 3", "top_k: 3\nalign_objects_to_walls: false"));
+  REQUIRE(off.ok());
+  CHECK_FALSE(off->align_objects_to_walls);
+  const auto wrong = Parse(dir, Replace(kValid, "top_k: 3", "top_k: 3\nalign_objects_to_walls: 2"));
+  REQUIRE_FALSE(wrong.ok());
+  CHECK_THAT(wrong.message(), Catch::Contains("align_objects_to_walls = 2: must be true or false"));
+}
+
 TEST_CASE("out-of-range values and bad choices are rejected", "[scenario]") {
   ScratchDir dir;
   auto spec = Parse(dir, Replace(kValid, "speed_mps: 0.8", "speed_mps: -1"));
