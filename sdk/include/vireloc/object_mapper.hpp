@@ -35,6 +35,8 @@ struct ObjectMapperOptions {
   double max_init_reprojection_px = 100.0;  // box centres vs triangulated centre
   double min_init_depth_m = 0.1;       // the centre must lie this far in front of every view
   int refine_every_observations = 5;   // re-run Ceres after this many new observations
+  double min_refit_view_iou = 0.40;    // refits leave out views the last estimate explains
+                                       // worse (a like neighbour's boxes); 0 = keep all
   int max_refine_observations = 60;    // evenly subsampled beyond this (bounds the cost)
   double border_margin_px = 2.0;       // box edges this close to the image edge are cut
   int min_map_observations = 10;       // objects with fewer stay out of BuildMap()

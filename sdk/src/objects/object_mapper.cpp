@@ -2,6 +2,7 @@
 // "track -> sphere -> ellipsoid", refitted every few observations.
 #include "vireloc/object_mapper.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -100,6 +101,8 @@ Status Validate(const ObjectMapperOptions& o) {
     return RangeError("max_init_reprojection_px", o.max_init_reprojection_px, "must be > 0");
   if (!(o.min_init_depth_m > 0))
     return RangeError("min_init_depth_m", o.min_init_depth_m, "must be > 0");
+  if (!(o.min_refit_view_iou >= 0 && o.min_refit_view_iou < 1))
+    return RangeError("min_refit_view_iou", o.min_refit_view_iou, "must be in [0, 1)");
   if (o.refine_every_observations < 1)
     return RangeError("refine_every_observations", o.refine_every_observations, "must be >= 1");
   if (o.max_refine_observations < 3)
@@ -230,8 +233,30 @@ bool ObjectMapper::Impl::MayJoin(const Landmark& l, const Landmark& other) const
          static_cast<int>(other.views.size()) >= 3 && !SeenTogether(l, other);
 }
 
+// The views whose boxes `e` explains at IoU >= min_iou (clipped to the image), or all
+// views when fewer than `min_kept` would remain (then the estimate itself is in doubt).
+std::vector<ObjectObservation> ExplainedViews(const Ellipsoid& e, const std::vector<ObjectObservation>& views,
+                                              double min_iou, std::size_t min_kept) {
+  std::vector<ObjectObservation> kept;
+  for (const ObjectObservation& v : views) {
+    const auto projected = ProjectEllipsoid(e, v.intrinsics, v.X_WC);
+    if (!projected.ok()) continue;
+    const BoxPx box = ClipToImage(projected->box, v.intrinsics.width_px, v.intrinsics.height_px);
+    if (IoU(box, v.box) >= min_iou) kept.push_back(v);
+  }
+  return kept.size() >= min_kept ? kept : views;
+}
+
 void ObjectMapper::Impl::Fit(Landmark& l) {
-  const std::vector<ObjectObservation> views = Subsample(l.views, options.max_refine_observations);
+  // A refit leaves out the views its last estimate does not explain: in a row of like
+  // objects along the line of sight (desks seen down an aisle) box IoU tracking picks
+  // up a neighbour's detections, whose boxes pull the fit between the two.
+  const std::size_t min_kept = std::max<std::size_t>(options.min_init_observations, l.views.size() / 2);
+  const std::vector<ObjectObservation> views = Subsample(
+      l.reconstructed && options.min_refit_view_iou > 0
+          ? ExplainedViews(l.ellipsoid, l.views, options.min_refit_view_iou, min_kept)
+          : l.views,
+      options.max_refine_observations);
   l.views_at_last_fit = l.views.size();
   Ellipsoid start = l.ellipsoid;
   if (!l.reconstructed) {

@@ -246,5 +246,67 @@ TEST_CASE("mapper does not join one-sided tracks of two objects of one label") {
   CHECK((*mapper)->BuildMap().empty());
 }
 
+// A desk with a like desk behind it on nearly the same line of sight. Every fourth
+// frame the detector misses the near desk and finds only the far one, at about the
+// same place in the image: box IoU tracking gives those boxes to the near desk's track.
+struct RowDrive {
+  std::vector<Frame> frames;
+  std::vector<TrueObject> scene;
+};
+
+RowDrive DeskRowDrive(std::uint64_t seed) {
+  RowDrive drive;
+  drive.scene = {{"desk", test::MakeEllipsoid({7.0, 1.6, 0.4}, {0.7, 0.35, 0.4}, 0.0)},
+                 {"desk", test::MakeEllipsoid({9.2, 2.1, 0.4}, {0.7, 0.35, 0.4}, 0.0)}};
+  std::mt19937_64 rng(seed);
+  const CameraInfo camera = ForwardCamera();
+  for (int i = 0; i <= 40; ++i) {
+    const double y = 0.6 * std::sin(0.15 * i);
+    Frame all = Render(drive.scene, camera, PlanarPose(0.1 * i, y, 0.0), 0.2 * i, 1.0, rng);
+    Frame shown{all.X_WB, {}, {}};
+    const int wanted = i > 12 && i % 4 == 0 ? 1 : 0;  // the far desk only when the near one is missed
+    for (std::size_t d = 0; d < all.detections.size(); ++d) {
+      if (all.truth[d] != wanted) continue;
+      shown.detections.push_back(all.detections[d]);
+      shown.truth.push_back(all.truth[d]);
+    }
+    drive.frames.push_back(shown);
+  }
+  return drive;
+}
+
+TEST_CASE("refits leave out the boxes of a like neighbour the track picked up") {
+  const RowDrive drive = DeskRowDrive(21);
+  double error_m[2] = {0, 0};
+  int picked_up = 0;
+  for (const double min_refit_view_iou : {0.0, ObjectMapperOptions{}.min_refit_view_iou}) {
+    ObjectMapperOptions options;
+    options.upright_objects = true;
+    options.min_refit_view_iou = min_refit_view_iou;
+    auto mapper = ObjectMapper::Create(options);
+    REQUIRE(mapper.ok());
+    int near_id = -1;
+    picked_up = 0;
+    for (const Frame& f : drive.frames) {
+      const auto ids = (*mapper)->AddFrame(ForwardCamera(), f.X_WB, f.detections);
+      REQUIRE(ids.ok());
+      for (std::size_t d = 0; d < ids->size(); ++d) {
+        if (f.truth[d] == 0 && near_id < 0) near_id = (*ids)[d];
+        picked_up += f.truth[d] == 1 && (*ids)[d] == near_id;
+      }
+    }
+    double best_m = 1e9;
+    for (const MapObject& o : (*mapper)->BuildMap().objects()) {
+      best_m = std::min(best_m, (o.ellipsoid.center_W - drive.scene[0].ellipsoid.center_W).norm());
+    }
+    error_m[min_refit_view_iou > 0] = best_m;
+  }
+  INFO("far-desk boxes in the near desk's track: " << picked_up << "; near desk's centre error: all views "
+                                                   << error_m[0] << " m, explained views " << error_m[1] << " m");
+  REQUIRE(picked_up >= 4);  // the situation this is about
+  CHECK(error_m[1] < 0.1);
+  CHECK(error_m[1] < 0.5 * error_m[0]);
+}
+
 }  // namespace
 }  // namespace vireloc
