@@ -298,6 +298,7 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context) {
   out.visual_map = std::make_shared<VisualMap>(std::move(*visual_map));
   ObjectMapperOptions object_options;
   object_options.upright_objects = spec.upright_objects;
+  object_options.objects_on_floor = spec.objects_on_floor;
   if (spec.align_objects_to_walls && spec.upright_objects && grid_builder) {
     object_options.wall_yaw_rad = WallYawForObjects(survey_grid, &out.notes);
   }

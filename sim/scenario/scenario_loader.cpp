@@ -339,6 +339,7 @@ ScenarioSpec ReadScenario(const YAML::Node& root_node, const std::string& file) 
   root.Check(spec.top_k >= 1 && spec.top_k <= 100, "top_k", "must be in [1, 100]");
   root.OptionalBool("upright_objects", &spec.upright_objects);
   root.OptionalBool("align_objects_to_walls", &spec.align_objects_to_walls);
+  root.OptionalBool("objects_on_floor", &spec.objects_on_floor);
   root.OptionalNumber("object_trust_score", &spec.object_trust_score);
   root.Check(spec.object_trust_score >= 0.0 && spec.object_trust_score <= 1.0, "object_trust_score",
              "must be in [0, 1]");

@@ -120,6 +120,9 @@ struct ScenarioSpec {
   // wall_yaw_rad), the walls' direction taken from the robot's 2D survey grid when it
   // has one (DominantWallDirection, strength >= kMinWallStrength in mapping_session).
   bool align_objects_to_walls = true;
+  // Upright objects stand on the floor (ObjectMapperOptions::objects_on_floor): true
+  // for the shipped scenes, whose detectable objects are furniture, plants and cars.
+  bool objects_on_floor = true;
   PrimaryLocalizerSpec primary_localizer;
   MappingSpec mapping;
   RelocalizationSpec relocalization;

@@ -51,6 +51,12 @@ struct ObjectMapperOptions {
   // show an object turned against the walls win).
   double wall_yaw_rad = std::numeric_limits<double>::quiet_NaN();
   double wall_alignment_px = 50.0;
+  // Upright objects only: they stand on the floor, the floor being where the robot
+  // base's origin is (X_WB, the ROS base_footprint convention). The lower box edge
+  // then marks the floor contact, which fixes the depth of objects seen from one
+  // direction. Weight: px-equivalent residual per metre of gap.
+  bool objects_on_floor = false;
+  double floor_contact_px_per_m = 100.0;
   double min_join_iou = 0.5;           // two tracks are one object when an ellipsoid
                                        // fitted to both explains each track's boxes
                                        // at this mean IoU (see object_mapper.cpp)

@@ -8,6 +8,7 @@
 #include <ceres/rotation.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -132,6 +133,31 @@ struct WallAlignmentResidual {
   }
 };
 
+// The gap between the ellipsoid's lowest point and the floor (upright fits: axis 2
+// is vertical), in px-equivalents.
+struct FloorContactResidual {
+  double floor_z_m;
+  double weight_px_per_m;
+  template <typename T>
+  bool operator()(const T* center, const T* log_axes, T* residual) const {
+    using std::exp;
+    residual[0] = T(weight_px_per_m) * (center[2] - exp(log_axes[2]) - T(floor_z_m));
+    return true;
+  }
+};
+
+// The mean floor height of the views that know it, or NaN.
+double MeanFloorZ(const std::vector<ObjectObservation>& views) {
+  double sum_m = 0.0;
+  int count = 0;
+  for (const ObjectObservation& v : views) {
+    if (!std::isfinite(v.floor_z_m)) continue;
+    sum_m += v.floor_z_m;
+    ++count;
+  }
+  return count > 0 ? sum_m / count : std::numeric_limits<double>::quiet_NaN();
+}
+
 // Residuals below this many px count fully, far above it about logarithmically.
 constexpr double kWallAlignmentScalePx = 10.0;
 
@@ -195,6 +221,12 @@ Result<Ellipsoid> RefineWith(const Ellipsoid& initial, const Ellipsoid& prior_fr
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<WallAlignmentResidual, 1, 3>(
                                    new WallAlignmentResidual{options.wall_yaw_rad, options.wall_alignment_px}),
                                new ceres::CauchyLoss(kWallAlignmentScalePx), rotation);
+    }
+    const double floor_z_m = options.on_floor ? MeanFloorZ(views) : std::numeric_limits<double>::quiet_NaN();
+    if (std::isfinite(floor_z_m) && options.floor_contact_px_per_m > 0) {
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<FloorContactResidual, 1, 3, 3>(
+                                   new FloorContactResidual{floor_z_m, options.floor_contact_px_per_m}),
+                               nullptr, center, log_axes);
     }
   }
   if (options.axis_prior_px > 0) {

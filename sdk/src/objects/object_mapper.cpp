@@ -117,6 +117,8 @@ Status Validate(const ObjectMapperOptions& o) {
     return RangeError("wall_yaw_rad", o.wall_yaw_rad, "must be finite, or NaN for no wall prior");
   if (!(o.wall_alignment_px >= 0))
     return RangeError("wall_alignment_px", o.wall_alignment_px, "must be >= 0");
+  if (!(o.floor_contact_px_per_m >= 0))
+    return RangeError("floor_contact_px_per_m", o.floor_contact_px_per_m, "must be >= 0");
   if (!(o.min_join_iou > 0 && o.min_join_iou <= 1))
     return RangeError("min_join_iou", o.min_join_iou, "must be in (0, 1]");
   return Status::Ok();
@@ -222,6 +224,8 @@ internal::EllipsoidRefineOptions ObjectMapper::Impl::RefineOptions(double prior_
   refine.upright = options.upright_objects;
   refine.wall_yaw_rad = options.wall_yaw_rad;
   refine.wall_alignment_px = options.wall_alignment_px;
+  refine.on_floor = options.objects_on_floor;
+  refine.floor_contact_px_per_m = options.floor_contact_px_per_m;
   refine.prior_radius_m = prior_radius_m;
   return refine;
 }
@@ -402,7 +406,7 @@ Result<std::vector<int>> ObjectMapper::AddFrame(const CameraInfo& camera, const 
       id = m.landmarks.back().id;
     }
     Landmark& l = m.landmarks[id];
-    l.views.push_back(ObjectObservation{X_WC, camera.intrinsics, usable[u].box});
+    l.views.push_back(ObjectObservation{X_WC, camera.intrinsics, usable[u].box, X_WB.translation().z()});
     l.frames.insert({camera.camera_id, frame});
     l.last_seen[camera.camera_id] = LastSeen{usable[u].box, frame};
     result[usable_index[u]] = id;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <limits>
 #include <optional>
 
 #include "objects/sphere_initializer.hpp"
@@ -358,6 +359,34 @@ TEST_CASE("the wall prior does not turn an object whose boxes show it standing a
                        << " deg, axes " << fit->semi_axes_m.transpose());
   CHECK(YawErrorDeg(*fit, yaw_rad) < 2.0);
   CHECK((fit->center_W - center).norm() < 0.03);
+}
+
+TEST_CASE("an object on the floor is fitted standing on it, a floorless view does not count") {
+  // The cabinet of the wall-prior test seen from 12 m to 8 m away with its top edges
+  // cut (as by the image border) and 1.5 px noise: without the floor its height and
+  // depth trade along the rays; with it the lowest point sits on the floor.
+  const Eigen::Vector3d center(0.0, -0.85, 0.45), half_m(0.3, 0.3, 0.45);
+  for (int seed = 1; seed <= 4; ++seed) {
+    std::vector<ObjectObservation> views;
+    for (ObjectObservation v : AisleViews(center, half_m, 0.0, 0.0, 1.5, seed)) {
+      if (v.X_WC.translation().x() > center.x() - 8.0) continue;
+      v.floor_z_m = views.size() % 5 == 0 ? std::numeric_limits<double>::quiet_NaN() : 0.02;
+      v.box.y_min_px = 0.0;
+      views.push_back(v);
+    }
+    REQUIRE(views.size() >= 15);
+    const Ellipsoid start =
+        test::MakeEllipsoid(center + Eigen::Vector3d(-1.0, 0.05, 0.3), {0.4, 0.4, 0.4}, 0.0, 0.0);
+    internal::EllipsoidRefineOptions options;
+    options.upright = true;
+    options.on_floor = true;
+    const auto fit = internal::RefineEllipsoid(start, views, options);
+    REQUIRE(fit.ok());
+    INFO("seed " << seed << ": centre error " << (fit->center_W - center).transpose() << ", axes "
+                 << fit->semi_axes_m.transpose());
+    CHECK(std::abs(fit->center_W.z() - fit->semi_axes_m.z() - 0.02) < 0.01);  // on the floor
+    CHECK((fit->center_W - center).norm() < 0.5);
+  }
 }
 
 }  // namespace

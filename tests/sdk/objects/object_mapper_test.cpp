@@ -183,6 +183,9 @@ TEST_CASE("mapper rejects bad input with a status") {
   wall = ObjectMapperOptions{};
   wall.wall_alignment_px = -1;
   CHECK_THAT(ObjectMapper::Create(wall).message(), Catch::Contains("wall_alignment_px = -1: must be >= 0"));
+  ObjectMapperOptions floor;
+  floor.floor_contact_px_per_m = std::nan("");
+  CHECK_THAT(ObjectMapper::Create(floor).message(), Catch::Contains("floor_contact_px_per_m = nan: must be >= 0"));
 }
 
 

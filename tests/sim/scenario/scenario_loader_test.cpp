@@ -117,6 +117,10 @@ TEST_CASE("align_objects_to_walls is a boolean, true unless set", "[scenario]") 
   const auto wrong = Parse(dir, Replace(kValid, "top_k: 3", "top_k: 3\nalign_objects_to_walls: 2"));
   REQUIRE_FALSE(wrong.ok());
   CHECK_THAT(wrong.message(), Catch::Contains("align_objects_to_walls = 2: must be true or false"));
+  CHECK(by_default->objects_on_floor);
+  const auto floating = Parse(dir, Replace(kValid, "top_k: 3", "top_k: 3\nobjects_on_floor: false"));
+  REQUIRE(floating.ok());
+  CHECK_FALSE(floating->objects_on_floor);
 }
 
 TEST_CASE("out-of-range values and bad choices are rejected", "[scenario]") {
