@@ -26,7 +26,7 @@ Result<GeometryPass::Program> GeometryPass::BuildProgram(bool textured) {
   program.name = *built;
   program.clip_from_world = UniformLocation(program.name, "u_clip_from_world");
   program.diffuse_rgb = UniformLocation(program.name, "u_diffuse_rgb");
-  program.material_code = UniformLocation(program.name, "u_material_code");
+  program.material_index = UniformLocation(program.name, "u_material_index");
   program.shininess_code = UniformLocation(program.name, "u_shininess_code");
   glUseProgram(program.name);
   glUniform1i(UniformLocation(program.name, "u_texture"), kMaterialTextureUnit);
@@ -68,7 +68,7 @@ void GeometryPass::Draw(const GpuScene& scene, const PinholeModel& pinhole,
     glUniform3f(program->diffuse_rgb, material.diffuse_rgb.x(), material.diffuse_rgb.y(),
                 material.diffuse_rgb.z());
     if (batch.texture != 0) glBindTexture(GL_TEXTURE_2D, batch.texture);
-    glUniform1f(program->material_code, static_cast<float>(batch.material) / 65535.0f);
+    glUniform1ui(program->material_index, static_cast<GLuint>(batch.material));
     glUniform1f(program->shininess_code,
                 std::clamp(material.shininess, 1.0f, 255.0f) / 255.0f);
     // Back faces of closed meshes seen from outside are always hidden by the mesh's

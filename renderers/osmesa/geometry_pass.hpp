@@ -27,7 +27,7 @@ class GeometryPass {
  private:
   struct Program {
     std::uint32_t name = 0;
-    int clip_from_world = -1, diffuse_rgb = -1, material_code = -1, shininess_code = -1;
+    int clip_from_world = -1, diffuse_rgb = -1, material_index = -1, shininess_code = -1;
   };
   static Result<Program> BuildProgram(bool textured);
 

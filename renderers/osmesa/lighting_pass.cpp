@@ -15,8 +15,8 @@
 namespace vireloc::render {
 namespace {
 
-// Texture units: the G-buffer takes 0-3 (RenderTargets::BeginLighting), then these.
-constexpr int kGBufferFirstUnit = 0;
+// Texture units: the packed surface (RenderTargets::BeginLighting), then these.
+constexpr int kSurfaceUnit = 0;
 constexpr int kShadowUnit = 4;
 constexpr int kMaterialTableUnit = 5;
 
@@ -197,9 +197,7 @@ Result<LightingPass::Program> LightingPass::BuildProgram(const shaders::Lighting
   l.inv_gamma = at("u_inv_gamma");
   l.seed_key = at("u_seed_key");
   glUseProgram(program.name);
-  glUniform1i(at("u_albedo"), kGBufferFirstUnit + 0);
-  glUniform1i(at("u_normal_material"), kGBufferFirstUnit + 1);
-  glUniform1i(at("u_depth_m"), kGBufferFirstUnit + 2);
+  glUniform1i(at("u_surface"), kSurfaceUnit);
   glUniform1i(at("u_shadow_map"), kShadowUnit);
   glUniform1i(at("u_materials"), kMaterialTableUnit);
   glUseProgram(0);
@@ -347,7 +345,7 @@ void LightingPass::Draw(const RenderTargets& targets, const SunShadowMap& shadow
   const std::vector<GroupVertices> ranges =
       TileVertices(groups, tiles, pinhole.width_px, pinhole.height_px, xy);
 
-  targets.BeginLighting(kGBufferFirstUnit);
+  targets.BeginLighting(kSurfaceUnit);
   BindFrameTextures(shadow_map);
   glBindVertexArray(tile_vertex_array_);
   glBindBuffer(GL_ARRAY_BUFFER, tile_vertex_buffer_);

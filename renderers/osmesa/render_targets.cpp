@@ -45,19 +45,16 @@ Result<RenderTargets> RenderTargets::Create(int width_px, int height_px) {
   RenderTargets t;
   t.width_px_ = width_px;
   t.height_px_ = height_px;
-  t.albedo_ = MakeTargetTexture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, width_px, height_px);
+  t.surface_ =
+      MakeTargetTexture(GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT, width_px, height_px);
   t.ids_ = MakeTargetTexture(GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, width_px, height_px);
   t.depth_ = MakeTargetTexture(GL_R32F, GL_RED, GL_FLOAT, width_px, height_px);
-  t.normal_material_ = MakeTargetTexture(GL_RGBA16, GL_RGBA, GL_UNSIGNED_SHORT, width_px,
-                                         height_px);
   GLuint framebuffers[2] = {0, 0};
   glGenFramebuffers(2, framebuffers);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffers[0]);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.albedo_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.surface_, 0);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, t.ids_, 0);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, t.depth_, 0);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT3, GL_TEXTURE_2D,
-                         t.normal_material_, 0);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
                             MakeRenderbuffer(GL_DEPTH_COMPONENT32F, width_px, height_px));
   Status geometry = CheckComplete("geometry", width_px, height_px);
@@ -79,28 +76,24 @@ Result<RenderTargets> RenderTargets::Create(int width_px, int height_px) {
 void RenderTargets::BeginGeometry(bool with_rgb) const {
   glBindFramebuffer(GL_FRAMEBUFFER, geometry_framebuffer_);
   glViewport(0, 0, width_px_, height_px_);
-  const GLenum all[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2,
-                        GL_COLOR_ATTACHMENT3};
-  const GLenum ids_depth[] = {GL_NONE, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2, GL_NONE};
-  glDrawBuffers(4, with_rgb ? all : ids_depth);
-  // Albedo and normals need no clear: the lighting pass reads them only where an
-  // id was drawn.
+  const GLenum all[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+  const GLenum ids_depth[] = {GL_NONE, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+  glDrawBuffers(3, with_rgb ? all : ids_depth);
+  // The surface is cleared too: its depth word of 0 is how lighting tells the sky.
   const GLuint no_id[] = {0, 0, 0, 0};
   const GLfloat no_depth[] = {0.0f, 0.0f, 0.0f, 0.0f};
+  if (with_rgb) glClearBufferuiv(GL_COLOR, 0, no_id);
   glClearBufferuiv(GL_COLOR, 1, no_id);
   glClearBufferfv(GL_COLOR, 2, no_depth);
   const GLfloat far_depth = 1.0f;
   glClearBufferfv(GL_DEPTH, 0, &far_depth);
 }
 
-void RenderTargets::BeginLighting(int first_unit) const {
+void RenderTargets::BeginLighting(int unit) const {
   glBindFramebuffer(GL_FRAMEBUFFER, output_framebuffer_);
   glViewport(0, 0, width_px_, height_px_);
-  const GLuint textures[] = {albedo_, normal_material_, depth_, ids_};
-  for (int i = 0; i < 4; ++i) {
-    glActiveTexture(GL_TEXTURE0 + first_unit + i);
-    glBindTexture(GL_TEXTURE_2D, textures[i]);
-  }
+  glActiveTexture(GL_TEXTURE0 + unit);
+  glBindTexture(GL_TEXTURE_2D, surface_);
 }
 
 void RenderTargets::ReadRgb(CameraFrame& frame) {

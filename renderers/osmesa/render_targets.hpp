@@ -1,6 +1,6 @@
 // The camera's framebuffers. The geometry framebuffer holds the G-buffer the one
-// geometry pass writes: albedo (sRGB8), instance id (R32UI), depth_m (R32F) and
-// normal + material (RGBA16), with a float depth buffer for the depth test. The
+// geometry pass writes: the packed surface (RGBA32UI, shader_sources.hpp), instance
+// id (R32UI) and depth_m (R32F), with a float depth buffer for the depth test. The
 // output framebuffer holds the final RGB8 the lighting pass writes. The reads copy
 // them straight into a CameraFrame: GL's first row is the image top because the
 // projection flips y, so no row flipping is needed (RGB is read as RGBA, the
@@ -20,11 +20,10 @@ class RenderTargets {
   static Result<RenderTargets> Create(int width_px, int height_px);
 
   // Binds the geometry framebuffer and viewport for drawing the whole G-buffer
-  // (with_rgb) or ids and depth only; clears ids and depth to 0 and the depth buffer.
+  // (with_rgb) or ids and depth only; clears what it draws to 0 and the depth buffer.
   void BeginGeometry(bool with_rgb) const;
-  // Binds the output framebuffer and the G-buffer textures to units first_unit + 0..3
-  // (albedo, normal + material, depth_m, instance ids).
-  void BeginLighting(int first_unit) const;
+  // Binds the output framebuffer and the packed surface texture to `unit`.
+  void BeginLighting(int unit) const;
   // Reads ids and depth from the G-buffer into `frame` (resized as needed) and
   // clears frame.rgb; valid as soon as the geometry pass is drawn.
   void ReadIdsAndDepth(CameraFrame& frame) const;
@@ -36,7 +35,7 @@ class RenderTargets {
   int height_px_ = 0;
   std::uint32_t geometry_framebuffer_ = 0;
   std::uint32_t output_framebuffer_ = 0;
-  std::uint32_t albedo_ = 0, ids_ = 0, depth_ = 0, normal_material_ = 0;
+  std::uint32_t surface_ = 0, ids_ = 0, depth_ = 0;
   std::vector<std::uint8_t> rgba_;  // ReadRgb's native-format copy, reused every frame
 };
 

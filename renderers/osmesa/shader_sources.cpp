@@ -74,31 +74,34 @@ void main() {
 }
 
 std::string GeometryFragment(bool textured) {
-  return std::string("#version 330 core\n") + Define("TEXTURED", textured) + R"(
+  // GLSL 4.00 for packUnorm*: they round exactly as GL stores a unorm target
+  // channel, so the packed values equal what RGBA8 / RGBA16 targets held before.
+  return std::string("#version 400 core\n") + Define("TEXTURED", textured) + R"(
 in vec3 v_normal_W;
 in vec2 v_uv;
 in float v_depth_m;
 flat in uint v_instance_id;
-layout(location = 0) out vec4 o_albedo;
+layout(location = 0) out uvec4 o_surface;
 layout(location = 1) out uint o_instance_id;
 layout(location = 2) out float o_depth_m;
-layout(location = 3) out vec4 o_normal_material;
 uniform vec3 u_diffuse_rgb;
 uniform sampler2D u_texture;
-uniform float u_material_code;  // material index / 65535, exact in a 16-bit channel
+uniform uint u_material_index;
 uniform float u_shininess_code;  // shininess / 255
 void main() {
   vec3 albedo = u_diffuse_rgb;
 #if TEXTURED
   albedo *= texture(u_texture, v_uv).rgb;
 #endif
-  // sqrt keeps 8-bit precision in the darks and is cheap to undo (x * x).
-  o_albedo = vec4(sqrt(albedo), u_shininess_code);
-  o_instance_id = v_instance_id;
-  o_depth_m = v_depth_m;
   // Interpolated normals are no longer than 1, so they fit [0, 1] after the shift;
   // the lighting pass normalizes.
-  o_normal_material = vec4(v_normal_W * 0.5 + 0.5, u_material_code);
+  vec3 normal_code = v_normal_W * 0.5 + 0.5;
+  // sqrt keeps 8-bit precision in the darks and is cheap to undo (x * x).
+  o_surface = uvec4(floatBitsToUint(v_depth_m), packUnorm4x8(vec4(sqrt(albedo), u_shininess_code)),
+                    packUnorm2x16(normal_code.xy),
+                    (packUnorm2x16(vec2(normal_code.z, 0.0)) & 0xffffu) | (u_material_index << 16));
+  o_instance_id = v_instance_id;
+  o_depth_m = v_depth_m;
 }
 )";
 }
@@ -112,16 +115,14 @@ void main() { gl_Position = vec4(a_window_px * u_ndc_per_px - 1.0, 0.0, 1.0); }
 }
 
 std::string LightingFragment(const LightingVariant& variant) {
-  return std::string("#version 330 core\n") + Define("LAMP_COUNT", variant.lamp_count) +
+  return std::string("#version 400 core\n") + Define("LAMP_COUNT", variant.lamp_count) +
          Define("SPOTS", variant.spots) + Define("GLOSSY", variant.glossy) +
          Define("SUN", variant.sun) + Define("SHADOWS", variant.shadows) +
          Define("NOISE", variant.noise) + kSensorGlsl + R"(
 layout(location = 0) out vec4 o_rgb;
 
-uniform sampler2D u_albedo;           // rgb sqrt(albedo), a shininess / 255
-uniform sampler2D u_normal_material;  // xyz normal * 0.5 + 0.5, w material code
-uniform sampler2D u_depth_m;          // 0 where nothing was drawn
-uniform sampler2D u_materials;        // per material: emissive rgb, specular
+uniform usampler2D u_surface;  // the geometry pass's packed surface (shader_sources.hpp)
+uniform sampler2D u_materials;  // per material: emissive rgb, specular
 
 uniform vec4 u_intrinsics;  // fx, fy, cx, cy in pixels
 uniform mat3 u_R_WC;
@@ -171,21 +172,20 @@ void AddLamp(int i, vec3 p_W, vec3 n, vec3 to_eye, float shininess, bool glossy,
 #endif
 }
 
-vec3 Shade(ivec2 pixel, float depth_m) {
+vec3 Shade(ivec2 pixel, float depth_m, uvec4 surface) {
   // Window row j is image row v = j (the projection flips y), so the pixel is (u, v).
   vec3 p_C = depth_m * vec3((float(pixel.x) - u_intrinsics.z) / u_intrinsics.x,
                             (float(pixel.y) - u_intrinsics.w) / u_intrinsics.y, 1.0);
   vec3 p_W = u_R_WC * p_C + u_camera_W;
-  vec4 normal_material = texelFetch(u_normal_material, pixel, 0);
   vec3 to_eye = normalize(u_camera_W - p_W);
   // Degenerate (zero) normals from assets face the viewer instead of becoming NaN.
-  vec3 n = normal_material.xyz * 2.0 - 1.0;
+  vec3 n = vec3(unpackUnorm2x16(surface.z), unpackUnorm2x16(surface.w).x) * 2.0 - 1.0;
   n = dot(n, n) > 1e-6 ? normalize(n) : to_eye;
   // Assets are not consistently wound or closed: light the side we look at.
   if (dot(n, to_eye) < 0.0) n = -n;
-  int material = int(normal_material.w * 65535.0 + 0.5);
+  int material = int(surface.w >> 16);
   vec4 emissive_specular = texelFetch(u_materials, ivec2(material, 0), 0);
-  vec4 albedo_shininess = texelFetch(u_albedo, pixel, 0);
+  vec4 albedo_shininess = unpackUnorm4x8(surface.y);
   float shininess = albedo_shininess.a * 255.0;
 
   bool glossy = emissive_specular.w > 0.0;
@@ -220,8 +220,9 @@ void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   // Drawn pixels have depth >= near_m > 0 and the target is cleared to 0, so depth
   // alone tells the sky apart (one fetch fewer than reading the id too).
-  float depth_m = texelFetch(u_depth_m, pixel, 0).r;
-  vec3 radiance = depth_m > 0.0 ? Shade(pixel, depth_m) : u_sky_rgb;
+  uvec4 surface = texelFetch(u_surface, pixel, 0);
+  float depth_m = uintBitsToFloat(surface.x);
+  vec3 radiance = depth_m > 0.0 ? Shade(pixel, depth_m, surface) : u_sky_rgb;
   o_rgb = vec4(SensorEncode(radiance, uvec2(pixel)), 1.0);
 }
 )";

@@ -1,8 +1,12 @@
 // GLSL 3.30 core sources of the camera's passes. Vertex attribute and fragment
 // output locations are fixed here and relied on by gpu_scene.cpp and
 // render_targets.cpp: attributes 0 position_W, 1 normal_W, 2 uv, 3 instance id;
-// geometry outputs 0 albedo, 1 instance id (R32UI), 2 depth_m (R32F),
-// 3 normal + material code (RGBA16).
+// geometry outputs 0 surface (RGBA32UI), 1 instance id (R32UI), 2 depth_m (R32F).
+// The surface packs what lighting reads into one texel, so it is one fetch there and
+// one target write here: x depth_m's float bits (0 = nothing drawn), y sqrt(albedo)
+// rgb and shininess / 255 as unorm8 (packUnorm4x8), z normal_W x, y and w's low 16
+// bits normal_W z as unorm16 of n * 0.5 + 0.5, w's high 16 bits the material index.
+// Ids and depth keep their own targets because they are read back.
 //
 // Why deferred: llvmpipe shades whole 4x4 blocks per triangle, so with ~150k small
 // triangles a forward lighting shader costs several times the pixel count. The
@@ -13,7 +17,7 @@
 
 namespace vireloc::render::shaders {
 
-// Geometry pass: albedo (diffuse x texture), ids, depth, normal and material. The
+// Geometry pass: the surface (albedo = diffuse x texture, normal, material), ids and depth. The
 // untextured variant leaves the texture lookup out: llvmpipe would sample it even
 // under an `if` that is false.
 std::string GeometryVertex();
