@@ -26,8 +26,11 @@ uint Hash32(uint x) {
 
 float UnitNoise(uint key) {
   uint h = Hash32(key);
-  float sum = float(h & 255u) + float((h >> 8) & 255u) + float((h >> 16) & 255u) +
-              float(h >> 24);
+  // The four bytes summed as integers, two at a time in 16-bit halves (at most 510
+  // each), then one signed conversion: the same exact sum as four unsigned
+  // conversions and float adds, for fewer instructions in llvmpipe.
+  uint pair_sums = (h & 0x00ff00ffu) + ((h >> 8) & 0x00ff00ffu);
+  float sum = float(int((pair_sums & 0xffffu) + (pair_sums >> 16)));
   return (sum - 510.0) * (1.0 / 147.8);
 }
 
