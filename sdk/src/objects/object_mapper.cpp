@@ -215,6 +215,7 @@ internal::SphereInitOptions ObjectMapper::Impl::InitOptions() const {
   init.max_reprojection_px = options.max_init_reprojection_px;
   init.min_depth_m = options.min_init_depth_m;
   init.border_margin_px = options.border_margin_px;
+  init.on_floor = options.upright_objects && options.objects_on_floor;
   return init;
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "objects/conic_projection.hpp"
@@ -120,6 +121,42 @@ Result<SizedSphere> RobustSphere(std::vector<ObjectObservation>& views,
   return Triangulate(views, options);
 }
 
+// The sphere of an object standing on the floor, from each whole box on its own: the
+// ray through the lower edge's midpoint meets the floor at the object's near foot;
+// the box's width and height at that depth give its size, the centre lies half a
+// width behind the foot (along the horizontal ray) and half a height up. The
+// per-view centres' spread, over sqrt(views), is the centre's standard deviation.
+std::optional<SizedSphere> FloorSphere(const std::vector<ObjectObservation>& views) {
+  std::vector<Eigen::Vector3d> centers;
+  double radius_sum_m = 0.0;
+  for (const ObjectObservation& v : views) {
+    if (!std::isfinite(v.floor_z_m)) continue;
+    const CameraIntrinsics& k = v.intrinsics;
+    const Eigen::Vector3d ray_C = PixelRayC(k, v.box.center_x_px(), v.box.y_max_px);
+    const Eigen::Vector3d ray_W = v.X_WC.linear() * ray_C;
+    const Eigen::Vector3d eye_W = v.X_WC.translation();
+    if (ray_W.z() > -1e-3 || eye_W.z() <= v.floor_z_m) continue;  // the lower edge must look down at the floor
+    const double along_m = (v.floor_z_m - eye_W.z()) / ray_W.z();
+    const Eigen::Vector3d foot_W = eye_W + along_m * ray_W;
+    const double depth_m = along_m * ray_C.z();  // the foot's z in C
+    const double half_width_m = 0.5 * v.box.width_px() / k.fx_px * depth_m;
+    const double half_height_m = 0.5 * v.box.height_px() / k.fy_px * depth_m;
+    const Eigen::Vector3d horizontal = Eigen::Vector3d(ray_W.x(), ray_W.y(), 0.0).normalized();
+    centers.push_back(foot_W + half_width_m * horizontal + Eigen::Vector3d(0, 0, half_height_m));
+    radius_sum_m += 0.5 * (half_width_m + half_height_m);
+  }
+  if (centers.size() < 3) return std::nullopt;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& c : centers) mean += c / static_cast<double>(centers.size());
+  double spread2 = 0.0;
+  for (const Eigen::Vector3d& c : centers) spread2 += (c - mean).squaredNorm() / static_cast<double>(centers.size());
+  SizedSphere sphere;
+  sphere.center_W = mean;
+  sphere.radius_m = radius_sum_m / static_cast<double>(centers.size());
+  sphere.center_sigma_m = std::sqrt(spread2 / static_cast<double>(centers.size()));
+  return sphere;
+}
+
 // Every rule but the span: in front of every view, reprojecting within the limit,
 // no camera inside.
 Status CheckSphere(const SizedSphere& sphere, const std::vector<ObjectObservation>& views,
@@ -164,6 +201,16 @@ Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& all_vie
   result.center_W = sphere->center_W;
   result.semi_axes_m = Eigen::Vector3d::Constant(sphere->radius_m);
   const double span_deg = MaxViewSpanRad(views, sphere->center_W) * 180.0 / M_PI;
+  if (span_deg < options.min_view_span_deg &&
+      !(sphere->center_sigma_m <= options.max_center_sigma_m) && options.on_floor) {
+    const std::optional<SizedSphere> standing = FloorSphere(views);
+    if (standing && standing->center_sigma_m <= options.max_center_sigma_m &&
+        CheckSphere(*standing, views, all_views, options).ok()) {
+      result.center_W = standing->center_W;
+      result.semi_axes_m = Eigen::Vector3d::Constant(standing->radius_m);
+      return result;
+    }
+  }
   if (span_deg < options.min_view_span_deg &&
       !(sphere->center_sigma_m <= options.max_center_sigma_m)) {
     if (too_narrow) *too_narrow = result;

@@ -23,6 +23,11 @@ struct SphereInitOptions {
   double max_reprojection_px = 100.0;  // any view's box centre vs the projected centre
   double min_depth_m = 0.1;            // in front of every camera by at least this
   double border_margin_px = 2.0;       // box edges this close to the image border are cut
+  // Objects stand on the floor (ObjectObservation::floor_z_m): where views span too
+  // little for the rays, each whole box's lower edge is the floor contact's image,
+  // which places the object along its ray (see FloorSphere); accepted when those
+  // per-view centres agree to max_center_sigma_m.
+  bool on_floor = false;
 };
 
 // Fails (saying which rule) with fewer than 2 views, a centre at infinity (parallel

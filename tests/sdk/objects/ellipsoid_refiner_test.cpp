@@ -389,5 +389,32 @@ TEST_CASE("an object on the floor is fitted standing on it, a floorless view doe
   }
 }
 
+TEST_CASE("an object on the floor seen down an aisle from far is placed by its floor contact") {
+  // Views from 12 m to 8 m away span about 2 deg: too little for the rays, and the box
+  // sizes at this range do not fix the depth either. Standing on the floor they do.
+  const Eigen::Vector3d center(0.0, -0.85, 0.45), half_m(0.3, 0.3, 0.45);
+  std::vector<ObjectObservation> views;
+  for (ObjectObservation v : AisleViews(center, half_m, 0.0, 0.0, 1.5, 5)) {
+    if (v.X_WC.translation().x() > center.x() - 8.0) continue;
+    v.floor_z_m = 0.0;
+    views.push_back(v);
+  }
+  REQUIRE(views.size() >= 15);
+  internal::SphereInitOptions options;
+  const auto rays_only = internal::InitializeSphere(views, options);
+  REQUIRE_FALSE(rays_only.ok());
+  CHECK_THAT(rays_only.message(), Catch::Contains("views span"));
+  options.on_floor = true;
+  const auto standing = internal::InitializeSphere(views, options);
+  REQUIRE(standing.ok());
+  INFO("centre error " << (standing->center_W - center).transpose() << ", radius " << standing->semi_axes_m.x());
+  CHECK((standing->center_W - center).norm() < 0.2);
+  CHECK(standing->semi_axes_m.x() > 0.25);
+  CHECK(standing->semi_axes_m.x() < 0.6);
+  // Without a floor height in the views there is nothing to stand on.
+  for (ObjectObservation& v : views) v.floor_z_m = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(internal::InitializeSphere(views, options).ok());
+}
+
 }  // namespace
 }  // namespace vireloc

@@ -2,6 +2,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <unistd.h>
 
@@ -93,34 +96,24 @@ TEST_CASE("a wrong type names file, key path and value", "[scenario]") {
   CHECK_THAT(spec.message(), Catch::Contains("test.yaml: mapping.frame_rate_hz = fast: must be a number"));
 }
 
-TEST_CASE("upright_objects is a boolean, true unless set", "[scenario]") {
+TEST_CASE("the object-shape switches are booleans, true unless set", "[scenario]") {
+  const std::vector<std::pair<std::string, bool ScenarioSpec::*>> switches = {
+      {"upright_objects", &ScenarioSpec::upright_objects},
+      {"align_objects_to_walls", &ScenarioSpec::align_objects_to_walls},
+      {"objects_on_floor", &ScenarioSpec::objects_on_floor}};
   ScratchDir dir;
   const auto by_default = Parse(dir, kValid);
   REQUIRE(by_default.ok());
-  CHECK(by_default->upright_objects);
-  const auto off = Parse(dir, Replace(kValid, "top_k: 3", "top_k: 3\nupright_objects: false"));
-  REQUIRE(off.ok());
-  CHECK_FALSE(off->upright_objects);
-  const auto wrong = Parse(dir, Replace(kValid, "top_k: 3", "top_k: 3\nupright_objects: sometimes"));
-  REQUIRE_FALSE(wrong.ok());
-  CHECK_THAT(wrong.message(), Catch::Contains("upright_objects = sometimes: must be true or false"));
-}
-
-TEST_CASE("align_objects_to_walls is a boolean, true unless set", "[scenario]") {
-  ScratchDir dir;
-  const auto by_default = Parse(dir, kValid);
-  REQUIRE(by_default.ok());
-  CHECK(by_default->align_objects_to_walls);
-  const auto off = Parse(dir, Replace(kValid, "top_k: 3", "top_k: 3\nalign_objects_to_walls: false"));
-  REQUIRE(off.ok());
-  CHECK_FALSE(off->align_objects_to_walls);
-  const auto wrong = Parse(dir, Replace(kValid, "top_k: 3", "top_k: 3\nalign_objects_to_walls: 2"));
-  REQUIRE_FALSE(wrong.ok());
-  CHECK_THAT(wrong.message(), Catch::Contains("align_objects_to_walls = 2: must be true or false"));
-  CHECK(by_default->objects_on_floor);
-  const auto floating = Parse(dir, Replace(kValid, "top_k: 3", "top_k: 3\nobjects_on_floor: false"));
-  REQUIRE(floating.ok());
-  CHECK_FALSE(floating->objects_on_floor);
+  for (const auto& [key, member] : switches) {
+    INFO(key);
+    CHECK((*by_default).*member);
+    const auto off = Parse(dir, Replace(kValid, "top_k: 3", "top_k: 3\n" + key + ": false"));
+    REQUIRE(off.ok());
+    CHECK_FALSE((*off).*member);
+    const auto wrong = Parse(dir, Replace(kValid, "top_k: 3", "top_k: 3\n" + key + ": sometimes"));
+    REQUIRE_FALSE(wrong.ok());
+    CHECK_THAT(wrong.message(), Catch::Contains(key + " = sometimes: must be true or false"));
+  }
 }
 
 TEST_CASE("out-of-range values and bad choices are rejected", "[scenario]") {
