@@ -211,7 +211,8 @@ double WallYawForObjects(const GridMap& grid, std::vector<std::string>* notes) {
   const bool strong = direction->strength >= kMinWallStrength;
   char text[160];
   std::snprintf(text, sizeof(text), "objects: walls at %.1f deg (strength %.2f)%s",
-                direction->yaw_rad * 180.0 / M_PI, direction->strength, strong ? "" : ", too weak for a wall prior");
+                direction->yaw_rad * 180.0 / M_PI, direction->strength,
+                strong ? "" : ", too weak for a wall prior");
   notes->push_back(text);
   return strong ? direction->yaw_rad : std::numeric_limits<double>::quiet_NaN();
 }
@@ -298,7 +299,7 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context) {
   out.visual_map = std::make_shared<VisualMap>(std::move(*visual_map));
   ObjectMapperOptions object_options;
   object_options.upright_objects = spec.upright_objects;
-  object_options.objects_on_floor = spec.objects_on_floor;
+  object_options.objects_on_floor = spec.objects_on_floor && spec.upright_objects;
   if (spec.align_objects_to_walls && spec.upright_objects && grid_builder) {
     object_options.wall_yaw_rad = WallYawForObjects(survey_grid, &out.notes);
   }

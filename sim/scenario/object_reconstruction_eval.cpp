@@ -49,7 +49,8 @@ ObjectReconstructionStats EvaluateObjectReconstruction(const World& world,
     object_used[pair.object] = true;
     entry.map_object_id = objects[pair.object].id;
     entry.center_error_m = pair.distance_m;
-    entry.center_error_W_m = objects[pair.object].ellipsoid.center_W - eligible[pair.entry]->center_W_m;
+    entry.center_error_W_m =
+        objects[pair.object].ellipsoid.center_W - eligible[pair.entry]->center_W_m;
     if (pair.distance_m <= options.max_center_error_m) ++stats.within;
   }
 

@@ -5,6 +5,7 @@
 // Ground truth is read here, on the evaluation side, never by the SDK.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -29,7 +30,8 @@ struct ObjectReconstructionEntry {
   int detected_frames = 0;
   int map_object_id = -1;  // the map object matched to it, -1 none
   double center_error_m = -1;  // to that map object; -1 when unmatched
-  Eigen::Vector3d center_error_W_m = Eigen::Vector3d::Zero();  // map minus true centre
+  Eigen::Vector3d center_error_W_m =
+      Eigen::Vector3d::Constant(std::nan(""));  // map minus true centre
 };
 
 struct ObjectReconstructionStats {

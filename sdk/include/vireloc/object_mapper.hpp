@@ -46,15 +46,17 @@ struct ObjectMapperOptions {
                                        // floor); false: the full 9 parameters
   // Upright objects only: the building's wall direction in W (DominantWallDirection on
   // the robot's grid map), a prior that objects stand along the walls or at right
-  // angles to them, for those whose boxes leave the yaw open; NaN: no prior. The
-  // weight is the prior's pull in box-edge pixels at 45 deg off (robust: boxes that
-  // show an object turned against the walls win).
+  // angles to them, for those whose boxes leave the yaw open; NaN: no prior. Its
+  // residual, wall_alignment_px * sin(2 * (yaw - wall_yaw_rad)), goes through a Cauchy
+  // loss of scale 10 px: one term against four box edges per view, so boxes that show
+  // an object turned against the walls win.
   double wall_yaw_rad = std::numeric_limits<double>::quiet_NaN();
   double wall_alignment_px = 50.0;
   // Upright objects only: they stand on the floor, the floor being where the robot
   // base's origin is (X_WB, the ROS base_footprint convention). The lower box edge
   // then marks the floor contact, which fixes the depth of objects seen from one
-  // direction. Weight: px-equivalent residual per metre of gap.
+  // direction. Weight: px-equivalent residual per metre of gap (Huber beyond 20 px). It
+  // applies to every label: leave it off where detected objects stand on tables.
   bool objects_on_floor = false;
   double floor_contact_px_per_m = 100.0;
   double min_join_iou = 0.5;           // two tracks are one object when an ellipsoid

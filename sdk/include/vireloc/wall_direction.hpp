@@ -19,9 +19,10 @@ struct WallDirection {
   double strength = 0.0;
 };
 
-// From the gradients of the occupancy along the boundary between free and occupied
-// cells, each direction weighted by the gradient's strength, modulo 90 deg. Errors on
-// an invalid grid or one without free/occupied boundaries.
+// From the gradients of the occupancy along the outline of the occupied cells (unknown
+// cells count as not occupied), each direction weighted by the gradient's strength,
+// modulo 90 deg. Errors on an invalid grid (or a non-finite origin yaw) or one with no
+// occupied cell next to a free or unknown one. A pure function: safe from any thread.
 Result<WallDirection> DominantWallDirection(const GridMap& grid);
 
 }  // namespace vireloc

@@ -146,6 +146,11 @@ struct FloorContactResidual {
   }
 };
 
+// Gaps up to this (in px-equivalents: 20 cm at 100 px/m) count fully, larger ones
+// linearly: an estimate a few centimetres off is held firmly, an object that does
+// stand higher (a table top is 0.7 m up) is pulled less.
+constexpr double kFloorContactHuberPx = 20.0;
+
 // The mean floor height of the views that know it, or NaN.
 double MeanFloorZ(const std::vector<ObjectObservation>& views) {
   double sum_m = 0.0;
@@ -218,15 +223,18 @@ Result<Ellipsoid> RefineWith(const Ellipsoid& initial, const Ellipsoid& prior_fr
   if (options.upright && problem.HasParameterBlock(rotation)) {
     problem.SetManifold(rotation, new ceres::SubsetManifold(3, {0, 1}));
     if (std::isfinite(options.wall_yaw_rad) && options.wall_alignment_px > 0) {
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<WallAlignmentResidual, 1, 3>(
-                                   new WallAlignmentResidual{options.wall_yaw_rad, options.wall_alignment_px}),
-                               new ceres::CauchyLoss(kWallAlignmentScalePx), rotation);
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<WallAlignmentResidual, 1, 3>(
+              new WallAlignmentResidual{options.wall_yaw_rad, options.wall_alignment_px}),
+          new ceres::CauchyLoss(kWallAlignmentScalePx), rotation);
     }
-    const double floor_z_m = options.on_floor ? MeanFloorZ(views) : std::numeric_limits<double>::quiet_NaN();
+    const double floor_z_m =
+        options.on_floor ? MeanFloorZ(views) : std::numeric_limits<double>::quiet_NaN();
     if (std::isfinite(floor_z_m) && options.floor_contact_px_per_m > 0) {
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<FloorContactResidual, 1, 3, 3>(
-                                   new FloorContactResidual{floor_z_m, options.floor_contact_px_per_m}),
-                               nullptr, center, log_axes);
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<FloorContactResidual, 1, 3, 3>(
+              new FloorContactResidual{floor_z_m, options.floor_contact_px_per_m}),
+          new ceres::HuberLoss(kFloorContactHuberPx), center, log_axes);
     }
   }
   if (options.axis_prior_px > 0) {

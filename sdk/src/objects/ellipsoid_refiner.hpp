@@ -58,7 +58,8 @@ struct EllipsoidRefineOptions {
   double wall_yaw_rad = std::numeric_limits<double>::quiet_NaN();
   double wall_alignment_px = 50.0;
   // Upright fits only: the object stands on the floor, its lowest point at the mean
-  // floor_z_m of its views, with residual floor_contact_px_per_m * gap. The box's
+  // floor_z_m of its views, with residual floor_contact_px_per_m * gap under a Huber
+  // loss of 20 px. The box's
   // lower edge is then the floor contact's image, which gives the depth that views
   // from one direction leave open. Views without a floor height do not count; none:
   // no residual.

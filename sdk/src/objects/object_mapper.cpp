@@ -34,6 +34,7 @@ struct Landmark {
   double init_radius_m = 0.0;             // the first sphere's: the refiner's size prior
   bool reconstructed = false;
   Ellipsoid ellipsoid;
+  bool cuboid = false;  // the cuboid's silhouette explained its boxes better (the refiner's kAuto)
   // Before it is reconstructed: a sphere from views too close in direction to map
   // it, still good enough to say where the object will be in the next image.
   std::optional<Ellipsoid> provisional;
@@ -115,6 +116,12 @@ Status Validate(const ObjectMapperOptions& o) {
     return RangeError("merge_center_ratio", o.merge_center_ratio, "must be >= 0");
   if (std::isinf(o.wall_yaw_rad))
     return RangeError("wall_yaw_rad", o.wall_yaw_rad, "must be finite, or NaN for no wall prior");
+  if (std::isfinite(o.wall_yaw_rad) && !o.upright_objects)
+    return RangeError("wall_yaw_rad", o.wall_yaw_rad, "needs upright_objects (a yaw prior)");
+  if (o.objects_on_floor && !o.upright_objects)
+    return Status::Error(
+        "ObjectMapperOptions.objects_on_floor = true: needs upright_objects (the vertical axis "
+        "stands on the floor)");
   if (!(o.wall_alignment_px >= 0))
     return RangeError("wall_alignment_px", o.wall_alignment_px, "must be >= 0");
   if (!(o.floor_contact_px_per_m >= 0))
@@ -174,6 +181,43 @@ std::vector<ObjectObservation> Concatenated(const std::vector<ObjectObservation>
   return out;
 }
 
+// The image box of the silhouette that was fitted: the ellipsoid's own, or that of the
+// cuboid it is inscribed in (its eight corners), clipped to the image; nullopt when it
+// does not project (a corner or the ellipsoid behind the camera).
+std::optional<BoxPx> FittedBox(const Ellipsoid& e, bool cuboid, const ObjectObservation& v) {
+  const CameraIntrinsics& k = v.intrinsics;
+  if (!cuboid) {
+    const auto projected = ProjectEllipsoid(e, k, v.X_WC);
+    if (!projected.ok()) return std::nullopt;
+    return ClipToImage(projected->box, k.width_px, k.height_px);
+  }
+  const Pose X_CO = v.X_WC.inverse() * e.X_WO();
+  BoxPx box{1e300, 1e300, -1e300, -1e300};
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d sign(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1, corner & 4 ? 1 : -1);
+    const Eigen::Vector3d p_C = X_CO * sign.cwiseProduct(e.semi_axes_m);
+    if (!(p_C.z() > 1e-6)) return std::nullopt;
+    const double u = k.fx_px * p_C.x() / p_C.z() + k.cx_px,
+                 w = k.fy_px * p_C.y() / p_C.z() + k.cy_px;
+    box = BoxPx{std::min(box.x_min_px, u), std::min(box.y_min_px, w), std::max(box.x_max_px, u),
+                std::max(box.y_max_px, w)};
+  }
+  return ClipToImage(box, k.width_px, k.height_px);
+}
+
+// The views whose boxes the fit explains at IoU >= min_iou, or all views when fewer
+// than `min_kept` would remain (then the fit itself is in doubt).
+std::vector<ObjectObservation> ExplainedViews(const Ellipsoid& e, bool cuboid,
+                                              const std::vector<ObjectObservation>& views,
+                                              double min_iou, std::size_t min_kept) {
+  std::vector<ObjectObservation> kept;
+  for (const ObjectObservation& v : views) {
+    const std::optional<BoxPx> box = FittedBox(e, cuboid, v);
+    if (box && IoU(*box, v.box) >= min_iou) kept.push_back(v);
+  }
+  return kept.size() >= min_kept ? kept : views;
+}
+
 }  // namespace
 
 std::vector<internal::AssociationCandidate> ObjectMapper::Impl::Candidates(
@@ -215,7 +259,7 @@ internal::SphereInitOptions ObjectMapper::Impl::InitOptions() const {
   init.max_reprojection_px = options.max_init_reprojection_px;
   init.min_depth_m = options.min_init_depth_m;
   init.border_margin_px = options.border_margin_px;
-  init.on_floor = options.upright_objects && options.objects_on_floor;
+  init.on_floor = options.objects_on_floor;
   return init;
 }
 
@@ -238,30 +282,8 @@ bool ObjectMapper::Impl::MayJoin(const Landmark& l, const Landmark& other) const
          static_cast<int>(other.views.size()) >= 3 && !SeenTogether(l, other);
 }
 
-// The views whose boxes `e` explains at IoU >= min_iou (clipped to the image), or all
-// views when fewer than `min_kept` would remain (then the estimate itself is in doubt).
-std::vector<ObjectObservation> ExplainedViews(const Ellipsoid& e, const std::vector<ObjectObservation>& views,
-                                              double min_iou, std::size_t min_kept) {
-  std::vector<ObjectObservation> kept;
-  for (const ObjectObservation& v : views) {
-    const auto projected = ProjectEllipsoid(e, v.intrinsics, v.X_WC);
-    if (!projected.ok()) continue;
-    const BoxPx box = ClipToImage(projected->box, v.intrinsics.width_px, v.intrinsics.height_px);
-    if (IoU(box, v.box) >= min_iou) kept.push_back(v);
-  }
-  return kept.size() >= min_kept ? kept : views;
-}
-
 void ObjectMapper::Impl::Fit(Landmark& l) {
-  // A refit leaves out the views its last estimate does not explain: in a row of like
-  // objects along the line of sight (desks seen down an aisle) box IoU tracking picks
-  // up a neighbour's detections, whose boxes pull the fit between the two.
-  const std::size_t min_kept = std::max<std::size_t>(options.min_init_observations, l.views.size() / 2);
-  const std::vector<ObjectObservation> views = Subsample(
-      l.reconstructed && options.min_refit_view_iou > 0
-          ? ExplainedViews(l.ellipsoid, l.views, options.min_refit_view_iou, min_kept)
-          : l.views,
-      options.max_refine_observations);
+  const std::vector<ObjectObservation> views = Subsample(l.views, options.max_refine_observations);
   l.views_at_last_fit = l.views.size();
   Ellipsoid start = l.ellipsoid;
   if (!l.reconstructed) {
@@ -272,14 +294,42 @@ void ObjectMapper::Impl::Fit(Landmark& l) {
     }
     start = *sphere;
     l.init_radius_m = sphere->semi_axes_m.mean();
+    // A sphere has no yaw: start an upright fit along the walls, not across them.
+    if (std::isfinite(options.wall_yaw_rad)) {
+      start.R_WO =
+          Eigen::AngleAxisd(options.wall_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    }
   }
-  auto refined = internal::RefineEllipsoid(start, views, RefineOptions(l.init_radius_m));
+  internal::EllipsoidRefineSummary summary;
+  auto refined = internal::RefineEllipsoid(start, views, RefineOptions(l.init_radius_m), &summary);
   if (!refined.ok()) {  // keep what we had (or stay a track)
     l.last_fit_error = refined.message();
     return;
   }
+  // Then once more without the views this fit does not explain: in a row of like
+  // objects along the line of sight (desks seen down an aisle) box IoU tracking picks
+  // up a neighbour's detections, whose boxes pull the fit between the two. Trimming
+  // against this fit from all views, not the last one, lets views from a new side
+  // correct an estimate instead of being dropped by it.
+  if (options.min_refit_view_iou > 0) {
+    const std::size_t min_kept =
+        std::max<std::size_t>(options.min_init_observations, l.views.size() / 2);
+    const std::vector<ObjectObservation> explained =
+        ExplainedViews(*refined, summary.cuboid, l.views, options.min_refit_view_iou, min_kept);
+    if (explained.size() < l.views.size()) {
+      internal::EllipsoidRefineSummary trimmed_summary;
+      auto trimmed =
+          internal::RefineEllipsoid(*refined, Subsample(explained, options.max_refine_observations),
+                                    RefineOptions(l.init_radius_m), &trimmed_summary);
+      if (trimmed.ok()) {
+        refined = std::move(trimmed);
+        summary = trimmed_summary;
+      }
+    }
+  }
   l.last_fit_error.clear();
   l.ellipsoid = *refined;
+  l.cuboid = summary.cuboid;
   l.reconstructed = true;
 }
 
@@ -407,7 +457,8 @@ Result<std::vector<int>> ObjectMapper::AddFrame(const CameraInfo& camera, const 
       id = m.landmarks.back().id;
     }
     Landmark& l = m.landmarks[id];
-    l.views.push_back(ObjectObservation{X_WC, camera.intrinsics, usable[u].box, X_WB.translation().z()});
+    l.views.push_back(
+        ObjectObservation{X_WC, camera.intrinsics, usable[u].box, X_WB.translation().z()});
     l.frames.insert({camera.camera_id, frame});
     l.last_seen[camera.camera_id] = LastSeen{usable[u].box, frame};
     result[usable_index[u]] = id;

@@ -125,17 +125,25 @@ Result<SizedSphere> RobustSphere(std::vector<ObjectObservation>& views,
 // ray through the lower edge's midpoint meets the floor at the object's near foot;
 // the box's width and height at that depth give its size, the centre lies half a
 // width behind the foot (along the horizontal ray) and half a height up. The
-// per-view centres' spread, over sqrt(views), is the centre's standard deviation.
-std::optional<SizedSphere> FloorSphere(const std::vector<ObjectObservation>& views) {
+// per-view centres' spread is taken as the centre's standard deviation as it is, not
+// over sqrt(views): their errors share a bias (the unseen depth extent, a leg or an
+// occluder lifting the lower edge), which averaging does not shrink.
+std::optional<SizedSphere> FloorSphere(const std::vector<ObjectObservation>& views,
+                                       double border_margin_px) {
   std::vector<Eigen::Vector3d> centers;
   double radius_sum_m = 0.0;
   for (const ObjectObservation& v : views) {
-    if (!std::isfinite(v.floor_z_m)) continue;
     const CameraIntrinsics& k = v.intrinsics;
+    // A box the border cuts has neither its foot nor its size.
+    if (!std::isfinite(v.floor_z_m) ||
+        UncutEdges(v.box, k.width_px, k.height_px, border_margin_px).count() < 4) {
+      continue;
+    }
     const Eigen::Vector3d ray_C = PixelRayC(k, v.box.center_x_px(), v.box.y_max_px);
     const Eigen::Vector3d ray_W = v.X_WC.linear() * ray_C;
     const Eigen::Vector3d eye_W = v.X_WC.translation();
-    if (ray_W.z() > -1e-3 || eye_W.z() <= v.floor_z_m) continue;  // the lower edge must look down at the floor
+    if (ray_W.z() > -1e-3 || eye_W.z() <= v.floor_z_m)
+      continue;  // the lower edge must look down at the floor
     const double along_m = (v.floor_z_m - eye_W.z()) / ray_W.z();
     const Eigen::Vector3d foot_W = eye_W + along_m * ray_W;
     const double depth_m = along_m * ray_C.z();  // the foot's z in C
@@ -149,11 +157,12 @@ std::optional<SizedSphere> FloorSphere(const std::vector<ObjectObservation>& vie
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const Eigen::Vector3d& c : centers) mean += c / static_cast<double>(centers.size());
   double spread2 = 0.0;
-  for (const Eigen::Vector3d& c : centers) spread2 += (c - mean).squaredNorm() / static_cast<double>(centers.size());
+  for (const Eigen::Vector3d& c : centers)
+    spread2 += (c - mean).squaredNorm() / static_cast<double>(centers.size());
   SizedSphere sphere;
   sphere.center_W = mean;
   sphere.radius_m = radius_sum_m / static_cast<double>(centers.size());
-  sphere.center_sigma_m = std::sqrt(spread2 / static_cast<double>(centers.size()));
+  sphere.center_sigma_m = std::sqrt(spread2);
   return sphere;
 }
 
@@ -184,6 +193,23 @@ Status CheckSphere(const SizedSphere& sphere, const std::vector<ObjectObservatio
   return Status::Ok();
 }
 
+// The floor fallback (SphereInitOptions::on_floor) when the rays cannot place the
+// object: accepted when the per-view centres agree and pass the sphere checks.
+std::optional<Ellipsoid> StandingSphere(const std::vector<ObjectObservation>& views,
+                                        const std::vector<ObjectObservation>& all_views,
+                                        const SphereInitOptions& options) {
+  if (!options.on_floor) return std::nullopt;
+  const std::optional<SizedSphere> standing = FloorSphere(views, options.border_margin_px);
+  if (!standing || !(standing->center_sigma_m <= options.max_center_sigma_m) ||
+      !CheckSphere(*standing, views, all_views, options).ok()) {
+    return std::nullopt;
+  }
+  Ellipsoid result;
+  result.center_W = standing->center_W;
+  result.semi_axes_m = Eigen::Vector3d::Constant(standing->radius_m);
+  return result;
+}
+
 }  // namespace
 
 Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& all_views,
@@ -194,25 +220,23 @@ Result<Ellipsoid> InitializeSphere(const std::vector<ObjectObservation>& all_vie
   if (n_all < 2)
     return Status::Error("sphere init: " + std::to_string(n_all) + " views, need >= 2");
   std::vector<ObjectObservation> views = WholeBoxViews(all_views, options.border_margin_px);
+  const std::vector<ObjectObservation> whole_views = views;
   const auto sphere = RobustSphere(views, options);
-  if (!sphere.ok()) return sphere.status();
-  if (Status s = CheckSphere(*sphere, views, all_views, options); !s.ok()) return s;
+  if (!sphere.ok()) {
+    if (auto standing = StandingSphere(whole_views, all_views, options)) return *standing;
+    return sphere.status();
+  }
+  if (Status s = CheckSphere(*sphere, views, all_views, options); !s.ok()) {
+    if (auto standing = StandingSphere(whole_views, all_views, options)) return *standing;
+    return s;
+  }
   Ellipsoid result;
   result.center_W = sphere->center_W;
   result.semi_axes_m = Eigen::Vector3d::Constant(sphere->radius_m);
   const double span_deg = MaxViewSpanRad(views, sphere->center_W) * 180.0 / M_PI;
   if (span_deg < options.min_view_span_deg &&
-      !(sphere->center_sigma_m <= options.max_center_sigma_m) && options.on_floor) {
-    const std::optional<SizedSphere> standing = FloorSphere(views);
-    if (standing && standing->center_sigma_m <= options.max_center_sigma_m &&
-        CheckSphere(*standing, views, all_views, options).ok()) {
-      result.center_W = standing->center_W;
-      result.semi_axes_m = Eigen::Vector3d::Constant(standing->radius_m);
-      return result;
-    }
-  }
-  if (span_deg < options.min_view_span_deg &&
       !(sphere->center_sigma_m <= options.max_center_sigma_m)) {
+    if (auto standing = StandingSphere(whole_views, all_views, options)) return *standing;
     if (too_narrow) *too_narrow = result;
     return Status::Error("sphere init: views span " + Fmt(span_deg) +
                          " deg, need >= " + Fmt(options.min_view_span_deg) +

@@ -34,6 +34,9 @@ struct SphereInitOptions {
 // rays), behind or too close to a camera, reprojecting too far off, a camera inside
 // the sphere, or too narrow a span of viewing directions unless the centre's standard
 // deviation (sized_triangulation.hpp) is at most max_center_sigma_m.
+// With options.on_floor, an object the rays cannot place (too narrow a span, parallel
+// rays, a centre behind a camera) is placed by its boxes' floor contact instead when
+// the whole boxes agree on it (FloorSphere in the .cpp).
 // `too_narrow`, if given, is set to the sphere when the only rule it breaks is the
 // span (it is in front of every camera and reprojects well), and reset otherwise: a
 // track can predict from it where its object goes next, though it is no map object.

@@ -1,7 +1,6 @@
 #include "vireloc/wall_direction.hpp"
 
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 namespace vireloc {
@@ -22,7 +21,11 @@ cv::Mat OccupancyImage(const GridMap& grid) {
 }  // namespace
 
 Result<WallDirection> DominantWallDirection(const GridMap& grid) {
-  if (Status s = grid.Validate(); !s.ok()) return Status::Error("DominantWallDirection: " + s.message());
+  if (Status s = grid.Validate(); !s.ok())
+    return Status::Error("DominantWallDirection: " + s.message());
+  if (!std::isfinite(grid.origin_yaw_rad())) {
+    return Status::Error("DominantWallDirection: the grid's origin yaw is not finite");
+  }
   cv::Mat occupancy = OccupancyImage(grid);
   // A blur of about one cell turns the staircase of a rasterized slanted wall into a
   // ramp whose gradient points along the wall's normal instead of the grid's axes.
@@ -46,7 +49,7 @@ Result<WallDirection> DominantWallDirection(const GridMap& grid) {
     }
   }
   if (sum_weight <= 0.0) {
-    return Status::Error("DominantWallDirection: the grid has no boundary between free and occupied cells");
+    return Status::Error("DominantWallDirection: the grid has no outline of occupied cells");
   }
   WallDirection direction;
   direction.strength = std::hypot(sum_cos, sum_sin) / sum_weight;

@@ -277,8 +277,9 @@ namespace {
 // Boxes of a cuboid (half extents `half_m`, turned by `yaw_rad`) from a forward
 // camera at 1.2 m driving along +x on the line y = `lane_y_m`, as long as the whole
 // cuboid is in view: a cabinet against a wall passed by in an aisle.
-std::vector<ObjectObservation> AisleViews(const Eigen::Vector3d& center, const Eigen::Vector3d& half_m,
-                                          double yaw_rad, double lane_y_m, double noise_px = 0.0,
+std::vector<ObjectObservation> AisleViews(const Eigen::Vector3d& center,
+                                          const Eigen::Vector3d& half_m, double yaw_rad,
+                                          double lane_y_m, double noise_px = 0.0,
                                           std::uint64_t seed = 1) {
   std::mt19937_64 rng(seed);
   const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -334,7 +335,8 @@ TEST_CASE("the wall prior sets the yaw that boxes from one aisle leave open") {
     prior_center_m += (along_walls->center_W - center).norm() / kSeeds;
   }
   INFO("mean yaw error: free " << free_yaw_deg << " deg, wall prior " << prior_yaw_deg
-                               << " deg; mean centre error with the prior " << prior_center_m << " m");
+                               << " deg; mean centre error with the prior " << prior_center_m
+                               << " m");
   CHECK(free_yaw_deg > 1.5);
   CHECK(prior_yaw_deg < 0.5);
   CHECK(prior_center_m < 0.03);
@@ -346,31 +348,37 @@ TEST_CASE("the wall prior does not turn an object whose boxes show it standing a
   const double yaw_rad = 30.0 * M_PI / 180.0;
   std::vector<ObjectObservation> views;
   for (double lane_y_m : {-3.0, 3.0}) {
-    for (const ObjectObservation& v : AisleViews(center, half_m, yaw_rad, lane_y_m)) views.push_back(v);
+    for (const ObjectObservation& v : AisleViews(center, half_m, yaw_rad, lane_y_m))
+      views.push_back(v);
   }
   REQUIRE(views.size() >= 20);
-  const Ellipsoid start = test::MakeEllipsoid(center + Eigen::Vector3d(0.1, 0.1, 0.0), {0.5, 0.5, 0.5}, 0.0, 0.0);
+  const Ellipsoid start =
+      test::MakeEllipsoid(center + Eigen::Vector3d(0.1, 0.1, 0.0), {0.5, 0.5, 0.5}, 0.0, 0.0);
   internal::EllipsoidRefineOptions options;
   options.upright = true;
   options.wall_yaw_rad = 0.0;
   const auto fit = internal::RefineEllipsoid(start, views, options);
   REQUIRE(fit.ok());
-  INFO("centre error " << (fit->center_W - center).norm() << " m, yaw off " << YawErrorDeg(*fit, yaw_rad)
-                       << " deg, axes " << fit->semi_axes_m.transpose());
+  INFO("centre error " << (fit->center_W - center).norm() << " m, yaw off "
+                       << YawErrorDeg(*fit, yaw_rad) << " deg, axes "
+                       << fit->semi_axes_m.transpose());
   CHECK(YawErrorDeg(*fit, yaw_rad) < 2.0);
   CHECK((fit->center_W - center).norm() < 0.03);
 }
 
 TEST_CASE("an object on the floor is fitted standing on it, a floorless view does not count") {
-  // The cabinet of the wall-prior test seen from 12 m to 8 m away with its top edges
-  // cut (as by the image border) and 1.5 px noise: without the floor its height and
-  // depth trade along the rays; with it the lowest point sits on the floor.
-  const Eigen::Vector3d center(0.0, -0.85, 0.45), half_m(0.3, 0.3, 0.45);
+  // The cabinet of the wall-prior test on a floor 0.3 m up (the camera 0.9 m above it),
+  // seen from 12 m to 8 m away
+  // with its top edges cut (as by the image border) and 1.5 px noise: the lowest point
+  // sits on the floor of the views that know it (every fifth does not: NaN, left out;
+  // counted as 0 it would pull the floor 6 cm down).
+  const double floor_z_m = 0.3;
+  const Eigen::Vector3d center(0.0, -0.85, floor_z_m + 0.45), half_m(0.3, 0.3, 0.45);
   for (int seed = 1; seed <= 4; ++seed) {
     std::vector<ObjectObservation> views;
     for (ObjectObservation v : AisleViews(center, half_m, 0.0, 0.0, 1.5, seed)) {
       if (v.X_WC.translation().x() > center.x() - 8.0) continue;
-      v.floor_z_m = views.size() % 5 == 0 ? std::numeric_limits<double>::quiet_NaN() : 0.02;
+      v.floor_z_m = views.size() % 5 == 0 ? std::numeric_limits<double>::quiet_NaN() : floor_z_m;
       v.box.y_min_px = 0.0;
       views.push_back(v);
     }
@@ -384,18 +392,19 @@ TEST_CASE("an object on the floor is fitted standing on it, a floorless view doe
     REQUIRE(fit.ok());
     INFO("seed " << seed << ": centre error " << (fit->center_W - center).transpose() << ", axes "
                  << fit->semi_axes_m.transpose());
-    CHECK(std::abs(fit->center_W.z() - fit->semi_axes_m.z() - 0.02) < 0.01);  // on the floor
+    CHECK(std::abs(fit->center_W.z() - fit->semi_axes_m.z() - floor_z_m) < 0.01);  // on the floor
     CHECK((fit->center_W - center).norm() < 0.5);
   }
 }
 
 TEST_CASE("an object on the floor seen down an aisle from far is placed by its floor contact") {
-  // Views from 12 m to 8 m away span about 2 deg: too little for the rays, and the box
+  // Views from 9 m to 5 m away span about 4 deg: too little for the rays, and the box
   // sizes at this range do not fix the depth either. Standing on the floor they do.
   const Eigen::Vector3d center(0.0, -0.85, 0.45), half_m(0.3, 0.3, 0.45);
   std::vector<ObjectObservation> views;
   for (ObjectObservation v : AisleViews(center, half_m, 0.0, 0.0, 1.5, 5)) {
-    if (v.X_WC.translation().x() > center.x() - 8.0) continue;
+    const double ahead_m = center.x() - v.X_WC.translation().x();
+    if (ahead_m < 5.0 || ahead_m > 9.0) continue;
     v.floor_z_m = 0.0;
     views.push_back(v);
   }
@@ -407,7 +416,8 @@ TEST_CASE("an object on the floor seen down an aisle from far is placed by its f
   options.on_floor = true;
   const auto standing = internal::InitializeSphere(views, options);
   REQUIRE(standing.ok());
-  INFO("centre error " << (standing->center_W - center).transpose() << ", radius " << standing->semi_axes_m.x());
+  INFO("centre error " << (standing->center_W - center).transpose() << ", radius "
+                       << standing->semi_axes_m.x());
   CHECK((standing->center_W - center).norm() < 0.2);
   CHECK(standing->semi_axes_m.x() > 0.25);
   CHECK(standing->semi_axes_m.x() < 0.6);

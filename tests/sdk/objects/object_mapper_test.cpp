@@ -1,14 +1,14 @@
 // ObjectMapper on synthetic projected-box sequences: reconstruction while driving,
 // object ids kept through a 30 deg/s turn (10 Hz camera, 3 degrees between frames)
 // and across leaving and re-entering the view, plus bad input.
+#include "vireloc/object_mapper.hpp"
+
 #include <catch2/catch.hpp>
 #include <limits>
-
 #include <map>
 #include <set>
 
 #include "synthetic_objects.hpp"
-#include "vireloc/object_mapper.hpp"
 
 namespace vireloc {
 namespace {
@@ -182,10 +182,18 @@ TEST_CASE("mapper rejects bad input with a status") {
   CHECK_THAT(infinite_wall.message(), Catch::Contains("wall_yaw_rad = inf"));
   wall = ObjectMapperOptions{};
   wall.wall_alignment_px = -1;
-  CHECK_THAT(ObjectMapper::Create(wall).message(), Catch::Contains("wall_alignment_px = -1: must be >= 0"));
+  CHECK_THAT(ObjectMapper::Create(wall).message(),
+             Catch::Contains("wall_alignment_px = -1: must be >= 0"));
   ObjectMapperOptions floor;
   floor.floor_contact_px_per_m = std::nan("");
-  CHECK_THAT(ObjectMapper::Create(floor).message(), Catch::Contains("floor_contact_px_per_m = nan: must be >= 0"));
+  CHECK_THAT(ObjectMapper::Create(floor).message(),
+             Catch::Contains("floor_contact_px_per_m = nan: must be >= 0"));
+  floor = ObjectMapperOptions{};
+  floor.objects_on_floor = true;  // without upright_objects there is no vertical axis to stand on
+  CHECK_THAT(ObjectMapper::Create(floor).message(),
+             Catch::Contains("objects_on_floor = true: needs upright_objects"));
+  floor.upright_objects = true;
+  CHECK(ObjectMapper::Create(floor).ok());
 }
 
 
@@ -267,7 +275,8 @@ RowDrive DeskRowDrive(std::uint64_t seed) {
     const double y = 0.6 * std::sin(0.15 * i);
     Frame all = Render(drive.scene, camera, PlanarPose(0.1 * i, y, 0.0), 0.2 * i, 1.0, rng);
     Frame shown{all.X_WB, {}, {}};
-    const int wanted = i > 12 && i % 4 == 0 ? 1 : 0;  // the far desk only when the near one is missed
+    const int wanted =
+        i > 12 && i % 4 == 0 ? 1 : 0;  // the far desk only when the near one is missed
     for (std::size_t d = 0; d < all.detections.size(); ++d) {
       if (all.truth[d] != wanted) continue;
       shown.detections.push_back(all.detections[d]);
@@ -299,13 +308,15 @@ TEST_CASE("refits leave out the boxes of a like neighbour the track picked up") 
       }
     }
     double best_m = 1e9;
-    for (const MapObject& o : (*mapper)->BuildMap().objects()) {
+    const ObjectMap map = (*mapper)->BuildMap();
+    for (const MapObject& o : map.objects()) {
       best_m = std::min(best_m, (o.ellipsoid.center_W - drive.scene[0].ellipsoid.center_W).norm());
     }
     error_m[min_refit_view_iou > 0] = best_m;
   }
-  INFO("far-desk boxes in the near desk's track: " << picked_up << "; near desk's centre error: all views "
-                                                   << error_m[0] << " m, explained views " << error_m[1] << " m");
+  INFO("far-desk boxes in the near desk's track: "
+       << picked_up << "; near desk's centre error: all views " << error_m[0]
+       << " m, explained views " << error_m[1] << " m");
   REQUIRE(picked_up >= 4);  // the situation this is about
   CHECK(error_m[1] < 0.1);
   CHECK(error_m[1] < 0.5 * error_m[0]);

@@ -24,7 +24,8 @@ GridMap TurnedRoom(double w_m, double h_m, double yaw_rad) {
       const Eigen::Vector2d p = R_room * map.CellCenter(GridCell{col, row});
       const double dx = std::abs(p.x()) - w_m / 2, dy = std::abs(p.y()) - h_m / 2;
       if (dx < 0 && dy < 0) map.set_value(GridCell{col, row}, GridMap::kFree);
-      if (std::max(dx, dy) >= 0 && std::max(dx, dy) < 0.2) map.set_value(GridCell{col, row}, GridMap::kOccupied);
+      if (std::max(dx, dy) >= 0 && std::max(dx, dy) < 0.2)
+        map.set_value(GridCell{col, row}, GridMap::kOccupied);
     }
   }
   return map;
@@ -39,8 +40,8 @@ TEST_CASE("the wall direction of turned rectangular rooms") {
   for (double yaw_deg : {0.0, 17.0, -30.0, 44.0, 100.0}) {
     const auto direction = DominantWallDirection(TurnedRoom(12.0, 7.0, yaw_deg / kDegPerRad));
     REQUIRE(direction.ok());
-    INFO("room at " << yaw_deg << " deg: walls at " << direction->yaw_rad * kDegPerRad << " deg, strength "
-                    << direction->strength);
+    INFO("room at " << yaw_deg << " deg: walls at " << direction->yaw_rad * kDegPerRad
+                    << " deg, strength " << direction->strength);
     CHECK(QuarterTurnDifferenceDeg(direction->yaw_rad, yaw_deg / kDegPerRad) < 1.5);
     CHECK(direction->yaw_rad >= -M_PI / 4 - 1e-9);
     CHECK(direction->yaw_rad < M_PI / 4);
@@ -72,7 +73,8 @@ TEST_CASE("a round room has no dominant wall direction") {
   GridMap round(400, 400, 0.05, -10.0, -10.0, 0.0, GridMap::kOccupied);
   for (int row = 0; row < 400; ++row) {
     for (int col = 0; col < 400; ++col) {
-      if (round.CellCenter(GridCell{col, row}).norm() < 8.0) round.set_value(GridCell{col, row}, GridMap::kFree);
+      if (round.CellCenter(GridCell{col, row}).norm() < 8.0)
+        round.set_value(GridCell{col, row}, GridMap::kFree);
     }
   }
   const auto direction = DominantWallDirection(round);
@@ -84,7 +86,7 @@ TEST_CASE("a round room has no dominant wall direction") {
 TEST_CASE("grids without walls or invalid grids are errors, not directions") {
   const auto all_free = DominantWallDirection(GridMap(50, 50, 0.05, 0.0, 0.0, 0.0, GridMap::kFree));
   CHECK_FALSE(all_free.ok());
-  CHECK_THAT(all_free.message(), Catch::Contains("no boundary between free and occupied"));
+  CHECK_THAT(all_free.message(), Catch::Contains("no outline of occupied cells"));
   const auto invalid = DominantWallDirection(GridMap(0, 10, 0.05));
   CHECK_FALSE(invalid.ok());
   CHECK_THAT(invalid.message(), Catch::Contains("DominantWallDirection"));

@@ -1,14 +1,13 @@
 #include "sim/scenario/scenario_loader.hpp"
 
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <unistd.h>
-
-#include <catch2/catch.hpp>
 
 #include "scratch_files.hpp"
 
