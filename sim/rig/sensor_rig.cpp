@@ -137,25 +137,47 @@ Result<CameraCapture> SensorRig::CaptureCamera(int camera_index, const Pose& X_W
   return capture;
 }
 
-Status SensorRig::SettleExposure(const Pose& X_WB, const render::Lighting& lighting,
-                                 std::uint64_t scenario_seed, std::uint64_t frame_index) {
+Result<std::optional<CameraCapture>> SensorRig::SettleCamera(int camera_index, const Pose& X_WB,
+                                                             const render::Lighting& lighting,
+                                                             std::uint64_t scenario_seed,
+                                                             std::uint64_t frame_index) {
   // From the reference setting, 8x steps reach any of 1/64..64 x 16 in three frames;
   // a clipped scene needs a few more. Starting from the reference (not from wherever
   // the last frame left it) makes the settled setting a function of the pose alone.
   constexpr int kMaxFrames = 8;
-  for (int i = 0; i < camera_count(); ++i) {
-    if (!impl_->config.cameras[i].auto_exposure.enabled) continue;
-    impl_->exposure_of_camera[i] = ExposureSetting{};
-    for (int k = 0; k < kMaxFrames; ++k) {
-      auto frame = CaptureCamera(i, X_WB, lighting, scenario_seed, frame_index);
-      if (!frame.ok()) return frame.status();
-      if (impl_->exposure_of_camera[i].exposure == frame->exposure.exposure &&
-          impl_->exposure_of_camera[i].gain == frame->exposure.gain) {
-        break;  // the frame left the state alone: settled
-      }
+  impl_->exposure_of_camera[camera_index] = ExposureSetting{};
+  for (int k = 0; k < kMaxFrames; ++k) {
+    auto frame = CaptureCamera(camera_index, X_WB, lighting, scenario_seed, frame_index);
+    if (!frame.ok()) return frame.status();
+    if (impl_->exposure_of_camera[camera_index].exposure == frame->exposure.exposure &&
+        impl_->exposure_of_camera[camera_index].gain == frame->exposure.gain) {
+      return std::optional<CameraCapture>(std::move(frame).value());  // it left the state alone
     }
   }
+  return std::optional<CameraCapture>();
+}
+
+Status SensorRig::SettleExposure(const Pose& X_WB, const render::Lighting& lighting,
+                                 std::uint64_t scenario_seed, std::uint64_t frame_index) {
+  for (int i = 0; i < camera_count(); ++i) {
+    if (!impl_->config.cameras[i].auto_exposure.enabled) continue;
+    auto settled = SettleCamera(i, X_WB, lighting, scenario_seed, frame_index);
+    if (!settled.ok()) return settled.status();
+  }
   return Status::Ok();
+}
+
+Result<RigCapture> SensorRig::CaptureSettled(const Pose& X_WB, const render::Lighting& lighting,
+                                             std::uint64_t scenario_seed,
+                                             std::uint64_t frame_index) {
+  return CaptureWith(X_WB, scenario_seed, frame_index, [&](int i) -> Result<CameraCapture> {
+    if (impl_->config.cameras[i].auto_exposure.enabled) {
+      auto settled = SettleCamera(i, X_WB, lighting, scenario_seed, frame_index);
+      if (!settled.ok()) return settled.status();
+      if (settled->has_value()) return std::move(**settled);
+    }
+    return CaptureCamera(i, X_WB, lighting, scenario_seed, frame_index);
+  });
 }
 
 ExposureSetting SensorRig::Exposure(int camera_index) const {
@@ -196,12 +218,13 @@ Result<LidarCapture> SensorRig::ScanLidar(int lidar_index, const Pose& X_WB,
   return capture;
 }
 
-Result<RigCapture> SensorRig::Capture(const Pose& X_WB, const render::Lighting& lighting,
-                                      std::uint64_t scenario_seed, std::uint64_t frame_index) {
+template <typename CameraFrameFn>
+Result<RigCapture> SensorRig::CaptureWith(const Pose& X_WB, std::uint64_t scenario_seed,
+                                          std::uint64_t frame_index, CameraFrameFn camera_frame) {
   RigCapture capture;
   capture.X_WB = X_WB;
   for (int i = 0; i < camera_count(); ++i) {
-    auto camera = CaptureCamera(i, X_WB, lighting, scenario_seed, frame_index);
+    auto camera = camera_frame(i);
     if (!camera.ok()) return camera.status();
     capture.cameras.push_back(std::move(camera).value());
   }
@@ -211,6 +234,13 @@ Result<RigCapture> SensorRig::Capture(const Pose& X_WB, const render::Lighting& 
     capture.lidars.push_back(std::move(lidar).value());
   }
   return capture;
+}
+
+Result<RigCapture> SensorRig::Capture(const Pose& X_WB, const render::Lighting& lighting,
+                                      std::uint64_t scenario_seed, std::uint64_t frame_index) {
+  return CaptureWith(X_WB, scenario_seed, frame_index, [&](int i) {
+    return CaptureCamera(i, X_WB, lighting, scenario_seed, frame_index);
+  });
 }
 
 }  // namespace vireloc::sim

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,11 @@ class SensorRig {
   // returned): call it where a camera starts looking.
   Status SettleExposure(const Pose& X_WB, const render::Lighting& lighting,
                         std::uint64_t scenario_seed, std::uint64_t frame_index);
+  // SettleExposure, then Capture, without rendering the settled frame twice: a camera
+  // whose last settling frame left its setting alone returns that frame, which is the
+  // one Capture would render next. Same result as the two calls.
+  Result<RigCapture> CaptureSettled(const Pose& X_WB, const render::Lighting& lighting,
+                                    std::uint64_t scenario_seed, std::uint64_t frame_index);
   // The setting camera `camera_index`'s next frame will use.
   ExposureSetting Exposure(int camera_index) const;
   // One camera's ids and depth only (frame.rgb empty): for the simulated detector.
@@ -100,6 +106,17 @@ class SensorRig {
   // Capture* methods of one rig; ScanLidar is const and thread-safe.
 
  private:
+  // Settles camera `camera_index` (auto-exposure on) from the reference setting; the
+  // last frame when it settled (taken at the setting it keeps), nullopt when it ran
+  // out of frames still stepping.
+  Result<std::optional<CameraCapture>> SettleCamera(int camera_index, const Pose& X_WB,
+                                                    const render::Lighting& lighting,
+                                                    std::uint64_t scenario_seed,
+                                                    std::uint64_t frame_index);
+  // The rig capture with each camera's frame from `camera_frame`, then every LiDAR.
+  template <typename CameraFrameFn>
+  Result<RigCapture> CaptureWith(const Pose& X_WB, std::uint64_t scenario_seed,
+                                 std::uint64_t frame_index, CameraFrameFn camera_frame);
   struct Impl;
   explicit SensorRig(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;

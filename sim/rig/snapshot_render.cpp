@@ -119,10 +119,7 @@ SnapshotOutcome RenderSnapshot(const SnapshotRequest& request,
   const Pose X_WB = PlanarPose(request.x_m, request.y_m, request.yaw_deg * kPi / 180.0);
   note("rendering");
   const render::Lighting lighting = world->Lighting(spec);
-  if (Status settled = sensors->SettleExposure(X_WB, lighting, request.seed, 0); !settled.ok()) {
-    return Failed(1, settled.message());
-  }
-  auto capture = sensors->Capture(X_WB, lighting, request.seed, 0);
+  auto capture = sensors->CaptureSettled(X_WB, lighting, request.seed, 0);
   if (!capture.ok()) return Failed(1, capture.message());
 
   auto written = WriteCaptureFiles(*capture, request.out_dir);

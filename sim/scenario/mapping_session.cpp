@@ -110,14 +110,13 @@ class FrameMapper {
 
   Status Map(const RobotState& state, const Pose& X_WB_slam, const render::Lighting& lighting) {
     const ScenarioSpec& spec = *context_.spec;
-    if (!exposure_settled_) {  // the cameras were on before the robot set off
-      Status settled = context_.rig->SettleExposure(state.X_WB, lighting, spec.seed, state.frame_index);
-      if (!settled.ok()) return settled;
-      exposure_settled_ = true;
-    }
     auto start = Clock::now();
-    auto capture = context_.rig->Capture(state.X_WB, lighting, spec.seed, state.frame_index);
+    // The first frame: the cameras were on before the robot set off, settled.
+    auto capture = exposure_settled_
+                       ? context_.rig->Capture(state.X_WB, lighting, spec.seed, state.frame_index)
+                       : context_.rig->CaptureSettled(state.X_WB, lighting, spec.seed, state.frame_index);
     if (!capture.ok()) return capture.status();
+    exposure_settled_ = true;
     out_->capture_ms += MsSince(start);
     const std::vector<CameraInfo> cameras = context_.rig->config().CameraInfos();
     if (spec.features != FeatureMode::kObjects) {

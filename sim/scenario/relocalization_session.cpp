@@ -75,12 +75,8 @@ class AttemptRunner {
     const std::uint64_t frame_index = kRelocalizationFrameBase + index;
     // The robot was put down here and its cameras have been running: their
     // auto-exposure has settled by the time it asks where it is.
-    if (Status settled = context_.rig->SettleExposure(X_WB_true, lighting_, spec.seed, frame_index);
-        !settled.ok()) {
-      return settled;
-    }
     auto start = Clock::now();
-    auto capture = context_.rig->Capture(X_WB_true, lighting_, spec.seed, frame_index);
+    auto capture = context_.rig->CaptureSettled(X_WB_true, lighting_, spec.seed, frame_index);
     if (!capture.ok()) return capture.status();
     out.capture_ms = MsSince(start);
     // From here on only sensor data: images, detections, the scan.

@@ -140,6 +140,19 @@ TEST_CASE("same seed and frame give identical images and scans, other seeds diff
     CHECK(a->cameras[i].frame.rgb != other_frame->cameras[i].frame.rgb);
     CHECK(a->cameras[i].frame.rgb != other_seed->cameras[i].frame.rgb);
   }
+  // CaptureSettled is SettleExposure then Capture, the settled frame rendered once.
+  SensorRig one_call = MakeRig(ForwardUpwardRig(/*lidar_noise=*/true), world);
+  REQUIRE(one_call.SettleExposure(X_WB, dim, 42, 7).ok());  // whatever it saw before
+  auto settled = one_call.CaptureSettled(X_WB, lighting, 42, 7);
+  REQUIRE(settled.ok());
+  REQUIRE(settled->cameras.size() == a->cameras.size());
+  for (std::size_t i = 0; i < a->cameras.size(); ++i) {
+    CHECK(settled->cameras[i].frame.rgb == again->cameras[i].frame.rgb);
+    CHECK(settled->cameras[i].exposure.exposure == again->cameras[i].exposure.exposure);
+    CHECK(settled->cameras[i].exposure.gain == again->cameras[i].exposure.gain);
+    CHECK(one_call.Exposure(static_cast<int>(i)).gain == fresh.Exposure(static_cast<int>(i)).gain);
+  }
+  CHECK(settled->lidars[0].scan.ranges_m == again->lidars[0].scan.ranges_m);
   // The two cameras share a renderer but not their noise.
   CHECK(a->cameras[0].frame.rgb != a->cameras[1].frame.rgb);
   const render::LidarScan& scan = a->lidars[0].scan;
