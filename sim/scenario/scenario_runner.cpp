@@ -87,11 +87,10 @@ ReconstructionMetrics ReconstructionSummary(const World& world, const ObjectReco
     const double error_m = entry.center_error_m >= 0 ? entry.center_error_m : kMissing;
     errors.push_back(error_m);
     const SceneObject* object = world.FindObject(entry.instance_id);
-    metrics.entries.push_back(
-        {object ? object->name : std::to_string(entry.instance_id), entry.label,
-         entry.detected_frames, entry.map_object_id, error_m,
-         entry.map_object_id >= 0 ? entry.center_error_W_m : Eigen::Vector3d::Constant(kMissing),
-         object ? object->size_W_m : Eigen::Vector3d::Zero()});
+    metrics.entries.push_back({object ? object->name : std::to_string(entry.instance_id),
+                               entry.label, entry.detected_frames, entry.map_object_id, error_m,
+                               entry.center_error_W_m,  // NaN when unmatched
+                               object ? object->size_W_m : Eigen::Vector3d::Zero()});
   }
   metrics.center_error_m_p50 = Percentile(errors, 0.5);
   return metrics;

@@ -53,6 +53,32 @@ bool BoxOfDualConic(const Eigen::Matrix<T, 3, 3>& C, T box[4]) {
   return true;
 }
 
+// The tight image box (x_min, y_min, x_max, y_max) under P of the cuboid centred at
+// `center_W` with half extents `half_m` along the columns of R_WO: the min and max of
+// its eight projected corners (the image of the centre plus signed images of the
+// scaled axes). False when a corner is not in front of the camera.
+template <typename T>
+bool BoxOfCuboid(const Eigen::Matrix<double, 3, 4>& P, const Eigen::Matrix<T, 3, 1>& center_W,
+                 const Eigen::Matrix<T, 3, 3>& R_WO, const Eigen::Matrix<T, 3, 1>& half_m,
+                 T box[4]) {
+  const Eigen::Matrix<T, 3, 3> P3 = P.leftCols<3>().cast<T>();
+  const Eigen::Matrix<T, 3, 1> x0 = P3 * center_W + P.col(3).cast<T>();
+  Eigen::Matrix<T, 3, 1> axis_image[3];
+  for (int a = 0; a < 3; ++a) axis_image[a] = P3 * (R_WO.col(a) * half_m[a]);
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Matrix<T, 3, 1> x = x0 + (k & 1 ? T(1) : T(-1)) * axis_image[0] +
+                                     (k & 2 ? T(1) : T(-1)) * axis_image[1] +
+                                     (k & 4 ? T(1) : T(-1)) * axis_image[2];
+    if (!(x[2] > T(1e-6))) return false;
+    const T u = x[0] / x[2], v = x[1] / x[2];
+    if (k == 0 || u < box[0]) box[0] = u;
+    if (k == 0 || v < box[1]) box[1] = v;
+    if (k == 0 || u > box[2]) box[2] = u;
+    if (k == 0 || v > box[3]) box[3] = v;
+  }
+  return true;
+}
+
 // P = K [R_CW | t_CW] as a 3x4 matrix from intrinsics in pixels.
 inline Eigen::Matrix<double, 3, 4> ProjectionMatrix(double fx, double fy, double cx, double cy,
                                                     const Eigen::Matrix3d& R_CW,

@@ -75,30 +75,12 @@ struct CuboidBoxBoundsResidual : ViewBox {
   template <typename T>
   bool operator()(const T* center, const T* rotation, const T* log_axes, T* residuals) const {
     using std::exp;
-    T R[9];  // column-major
-    ceres::AngleAxisToRotationMatrix(rotation, R);
-    // The image of centre + R diag(half) s for the eight sign vectors s: the centre's
-    // and each scaled axis's homogeneous images, added with signs.
-    const Eigen::Matrix<T, 3, 3> P3 = P.leftCols<3>().cast<T>();
+    Eigen::Matrix<T, 3, 3> R_WO;  // column-major, as ceres writes it
+    ceres::AngleAxisToRotationMatrix(rotation, R_WO.data());
     const Eigen::Matrix<T, 3, 1> c(center[0], center[1], center[2]);
-    const Eigen::Matrix<T, 3, 1> x0 = P3 * c + P.col(3).cast<T>();
-    Eigen::Matrix<T, 3, 1> axis_image[3];
-    for (int a = 0; a < 3; ++a) {
-      const Eigen::Matrix<T, 3, 1> axis(R[3 * a], R[3 * a + 1], R[3 * a + 2]);
-      axis_image[a] = P3 * (axis * exp(log_axes[a]));
-    }
+    const Eigen::Matrix<T, 3, 1> half(exp(log_axes[0]), exp(log_axes[1]), exp(log_axes[2]));
     T box[4];
-    for (int k = 0; k < 8; ++k) {
-      const Eigen::Matrix<T, 3, 1> x = x0 + (k & 1 ? T(1) : T(-1)) * axis_image[0] +
-                                       (k & 2 ? T(1) : T(-1)) * axis_image[1] +
-                                       (k & 4 ? T(1) : T(-1)) * axis_image[2];
-      if (!(x[2] > T(1e-6))) return false;
-      const T u = x[0] / x[2], v = x[1] / x[2];
-      if (k == 0 || u < box[0]) box[0] = u;
-      if (k == 0 || v < box[1]) box[1] = v;
-      if (k == 0 || u > box[2]) box[2] = u;
-      if (k == 0 || v > box[3]) box[3] = v;
-    }
+    if (!BoxOfCuboid<T>(P, c, R_WO, half, box)) return false;
     EdgeResiduals(box, residuals);
     return true;
   }
@@ -133,6 +115,10 @@ struct WallAlignmentResidual {
   }
 };
 
+// The wall prior's residuals below this many px count fully, far above it about
+// logarithmically.
+constexpr double kWallAlignmentScalePx = 10.0;
+
 // The gap between the ellipsoid's lowest point and the floor (upright fits: axis 2
 // is vertical), in px-equivalents.
 struct FloorContactResidual {
@@ -162,9 +148,6 @@ double MeanFloorZ(const std::vector<ObjectObservation>& views) {
   }
   return count > 0 ? sum_m / count : std::numeric_limits<double>::quiet_NaN();
 }
-
-// Residuals below this many px count fully, far above it about logarithmically.
-constexpr double kWallAlignmentScalePx = 10.0;
 
 Eigen::Matrix<double, 3, 4> ProjectionOf(const ObjectObservation& v) {
   const Pose X_CW = v.X_WC.inverse();

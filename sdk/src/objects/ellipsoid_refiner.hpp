@@ -59,10 +59,9 @@ struct EllipsoidRefineOptions {
   double wall_alignment_px = 50.0;
   // Upright fits only: the object stands on the floor, its lowest point at the mean
   // floor_z_m of its views, with residual floor_contact_px_per_m * gap under a Huber
-  // loss of 20 px. The box's
-  // lower edge is then the floor contact's image, which gives the depth that views
-  // from one direction leave open. Views without a floor height do not count; none:
-  // no residual.
+  // loss of 20 px. The box's lower edge is then the floor contact's image, which gives
+  // the depth that views from one direction leave open. Views without a floor height
+  // do not count; none: no residual.
   bool on_floor = false;
   double floor_contact_px_per_m = 100.0;
 };

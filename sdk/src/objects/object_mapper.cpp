@@ -10,6 +10,7 @@
 #include <sstream>
 #include <utility>
 
+#include "objects/conic_projection.hpp"
 #include "objects/ellipsoid_refiner.hpp"
 #include "objects/object_association.hpp"
 #include "objects/object_observation.hpp"
@@ -191,18 +192,13 @@ std::optional<BoxPx> FittedBox(const Ellipsoid& e, bool cuboid, const ObjectObse
     if (!projected.ok()) return std::nullopt;
     return ClipToImage(projected->box, k.width_px, k.height_px);
   }
-  const Pose X_CO = v.X_WC.inverse() * e.X_WO();
-  BoxPx box{1e300, 1e300, -1e300, -1e300};
-  for (int corner = 0; corner < 8; ++corner) {
-    const Eigen::Vector3d sign(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1, corner & 4 ? 1 : -1);
-    const Eigen::Vector3d p_C = X_CO * sign.cwiseProduct(e.semi_axes_m);
-    if (!(p_C.z() > 1e-6)) return std::nullopt;
-    const double u = k.fx_px * p_C.x() / p_C.z() + k.cx_px,
-                 w = k.fy_px * p_C.y() / p_C.z() + k.cy_px;
-    box = BoxPx{std::min(box.x_min_px, u), std::min(box.y_min_px, w), std::max(box.x_max_px, u),
-                std::max(box.y_max_px, w)};
-  }
-  return ClipToImage(box, k.width_px, k.height_px);
+  const Pose X_CW = v.X_WC.inverse();
+  const Eigen::Matrix<double, 3, 4> P = internal::ProjectionMatrix(
+      k.fx_px, k.fy_px, k.cx_px, k.cy_px, X_CW.linear(), X_CW.translation());
+  double box[4];
+  if (!internal::BoxOfCuboid<double>(P, e.center_W, e.R_WO, e.semi_axes_m, box))
+    return std::nullopt;
+  return ClipToImage(BoxPx{box[0], box[1], box[2], box[3]}, k.width_px, k.height_px);
 }
 
 // The views whose boxes the fit explains at IoU >= min_iou, or all views when fewer
