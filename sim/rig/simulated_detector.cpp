@@ -21,6 +21,7 @@ struct PixelStats {
   int count = 0;
   int x_min = 1 << 30, y_min = 1 << 30, x_max = -1, y_max = -1;
   double luma_sum = 0, luma_sq_sum = 0;
+  Eigen::Vector3d rgb_sum = Eigen::Vector3d::Zero();
   int saturated = 0;
   double depth_sum_m = 0;
   int depth_count = 0;
@@ -65,22 +66,34 @@ Status RangeError(const std::string& field, double value, const std::string& rul
 
 double Clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
 
-// Mean luma of the ring around the box (pixels of other instances or background).
-double SurroundingLuma(const render::CameraFrame& f, const PixelStats& s, std::uint32_t id) {
+// Mean colour (RGB levels) of the ring around the box: pixels of other instances or
+// background.
+Eigen::Vector3d SurroundingColour(const render::CameraFrame& f, const PixelStats& s, std::uint32_t id) {
   const int margin = std::max(4, (s.x_max - s.x_min + s.y_max - s.y_min) / 12);
   const int x0 = std::max(0, s.x_min - margin), x1 = std::min(f.width_px - 1, s.x_max + margin);
   const int y0 = std::max(0, s.y_min - margin), y1 = std::min(f.height_px - 1, s.y_max + margin);
-  double sum = 0;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   int n = 0;
   for (int y = y0; y <= y1; ++y) {
     for (int x = x0; x <= x1; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * f.width_px + x;
       if (f.instance_ids[i] == id) continue;
-      sum += Luma(&f.rgb[3 * i]);
+      sum += Eigen::Vector3d(f.rgb[3 * i], f.rgb[3 * i + 1], f.rgb[3 * i + 2]);
       ++n;
     }
   }
-  return n > 0 ? sum / n : s.luma_sum / s.count;
+  return n > 0 ? Eigen::Vector3d(sum / n) : Eigen::Vector3d(s.rgb_sum / s.count);
+}
+
+// How far apart two mean colours are, in levels: the luma difference and the two
+// chroma differences (Rec. 601 YCbCr) together. Detectors see colour, so a tan desk
+// on grey carpet stands out even at equal brightness; darkness shrinks all three.
+double ColourContrast(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d d = a - b;
+  const double luma = 0.299 * d.x() + 0.587 * d.y() + 0.114 * d.z();
+  const double cb = -0.169 * d.x() - 0.331 * d.y() + 0.5 * d.z();
+  const double cr = 0.5 * d.x() - 0.419 * d.y() - 0.081 * d.z();
+  return std::sqrt(luma * luma + cb * cb + cr * cr);
 }
 
 int Poisson(double mean, SeededRandom& rng) {
@@ -182,6 +195,7 @@ std::vector<Detection> SimulatedDetector::Detect(const render::CameraFrame& f,
     s.y_min = std::min(s.y_min, y);
     s.y_max = std::max(s.y_max, y);
     s.luma_sum += l;
+    if (has_rgb) s.rgb_sum += Eigen::Vector3d(f.rgb[3 * i], f.rgb[3 * i + 1], f.rgb[3 * i + 2]);
     s.luma_sq_sum += l * l;
     s.saturated += l >= o.saturated_luma;
     if (has_rgb && ((x ^ y) & 1) == 0) {  // half the pixels are plenty for a median
@@ -220,7 +234,8 @@ std::vector<Detection> SimulatedDetector::Detect(const render::CameraFrame& f,
     const double luma_noise = kLumaOfChannelNoise * t.noise_levels;
     const double texture = std::sqrt(std::max(0.0, variance - luma_noise * luma_noise));
     const double contrast =
-        has_rgb ? std::abs(mean - SurroundingLuma(f, s, id)) + 0.5 * texture : o.good_contrast;
+        has_rgb ? ColourContrast(s.rgb_sum / s.count, SurroundingColour(f, s, id)) + 0.5 * texture
+                : o.good_contrast;
     const double q_dark = Clamp01((mean - o.black_luma) / (o.dark_luma - o.black_luma));
     const double q_glare = Clamp01(1.0 - (static_cast<double>(s.saturated) / s.count - 0.1) / 0.6);
     const double q_contrast = Clamp01(contrast / o.good_contrast);

@@ -5,7 +5,7 @@
 //   - objects with too few visible pixels are never found;
 //   - misses grow with occlusion (visible pixels vs the object's expected full image
 //     area from its size and depth) and with distance;
-//   - the rendered image decides too: the object's brightness, its contrast with
+//   - the rendered image decides too: the object's brightness, its colour contrast with
 //     its surroundings and the pixel noise in the box region (estimated from the
 //     image, as the robot's own image would show it) drive the detection
 //     probability, the box noise and the confidence, so darkness, sensor noise at
@@ -45,7 +45,8 @@ struct SimulatedDetectorOptions {
   double dark_luma = 45.0;             // object luma (0-255) below which quality falls
   double black_luma = 6.0;             // ... to zero here
   double saturated_luma = 250.0;       // a pixel this bright is blown out (glare)
-  double good_contrast = 25.0;         // luma difference / texture for full quality
+  double good_contrast = 25.0;         // colour difference (luma and chroma, levels) with
+                                       // the surroundings, plus texture, for full quality
   // Pixel noise (sigma in levels, estimated from the object's own pixels) at which
   // quality halves. Detectors lose about half their AP under Gaussian noise of
   // sigma ~0.15 (COCO-C, Michaelis et al. 2019): ~35 levels.

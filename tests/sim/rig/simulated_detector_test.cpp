@@ -4,6 +4,7 @@
 #include "sim/rig/simulated_detector.hpp"
 
 #include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -94,6 +95,35 @@ TEST_CASE("a dark frame gives more misses and lower confidence than a bright one
   CHECK(dark.detections < dim.detections);
   CHECK(dark.mean_confidence() < bright.mean_confidence() - 0.1);
   CHECK(glare.detections < 0.7 * bright.detections);
+}
+
+// Flat objects on a flat background of the same luma: only their colour differs.
+render::CameraFrame IsoluminantFrame(const std::array<std::uint8_t, 3>& object_rgb, double gain) {
+  render::CameraFrame f = MakeFrame(1.0);
+  const std::array<std::uint8_t, 3> grey = {120, 120, 120};
+  for (std::size_t i = 0; i < f.instance_ids.size(); ++i) {
+    const auto& c = f.instance_ids[i] != render::kNoInstance ? object_rgb : grey;
+    for (int ch = 0; ch < 3; ++ch) f.rgb[3 * i + ch] = static_cast<std::uint8_t>(std::lround(c[ch] * gain));
+  }
+  return f;
+}
+
+TEST_CASE("the detector sees colour: a tan object on grey of equal brightness stands out") {
+  const SimulatedDetector detector = MakeDetector();
+  // Luma of (160, 112, 76) is 0.299 * 160 + 0.587 * 112 + 0.114 * 76 = 120: the grey's.
+  const std::array<std::uint8_t, 3> tan = {160, 112, 76}, grey = {120, 120, 120};
+  std::vector<SimulatedDetectionTrace> tan_trace, grey_trace, dark_trace;
+  detector.Detect(IsoluminantFrame(tan, 1.0), Camera(), 0, 0.0, 1, &tan_trace);
+  detector.Detect(IsoluminantFrame(grey, 1.0), Camera(), 0, 0.0, 1, &grey_trace);
+  detector.Detect(IsoluminantFrame(tan, 0.1), Camera(), 0, 0.0, 1, &dark_trace);
+  REQUIRE(tan_trace.size() == 8u);
+  REQUIRE(grey_trace.size() == 8u);
+  REQUIRE(dark_trace.size() == 8u);
+  INFO("quality tan " << tan_trace[0].quality << ", grey on grey " << grey_trace[0].quality
+                      << ", tan at a tenth of the light " << dark_trace[0].quality);
+  CHECK(tan_trace[0].quality > 0.9);                          // chroma alone is full contrast
+  CHECK(grey_trace[0].quality < 0.3);                         // nothing to see
+  CHECK(dark_trace[0].quality < 0.5 * tan_trace[0].quality);  // darkness shrinks colour too
 }
 
 // `frame` with zero-mean Gaussian pixel noise of `sigma_levels`, seeded.
