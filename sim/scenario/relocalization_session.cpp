@@ -56,7 +56,9 @@ class AttemptRunner {
       auto detector = MakeScenarioDetector(spec.detector, *context_.world);
       if (!detector.ok()) return Status::Error(spec.file + ": detector: " + detector.message());
       detector_ = std::make_unique<SimulatedDetector>(std::move(*detector));
-      auto relocalizer = ObjectRelocalizer::Create(context_.object_map);
+      ObjectRelocalizerOptions object_options;
+      object_options.planar_base = spec.planar_base;
+      auto relocalizer = ObjectRelocalizer::Create(context_.object_map, object_options);
       if (!relocalizer.ok()) return Status::Error("object relocalizer: " + relocalizer.message());
       objects_ = std::move(*relocalizer);
     }

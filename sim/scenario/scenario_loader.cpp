@@ -340,6 +340,7 @@ ScenarioSpec ReadScenario(const YAML::Node& root_node, const std::string& file) 
   root.OptionalBool("upright_objects", &spec.upright_objects);
   root.OptionalBool("align_objects_to_walls", &spec.align_objects_to_walls);
   root.OptionalBool("objects_on_floor", &spec.objects_on_floor);
+  root.OptionalBool("planar_base", &spec.planar_base);
   root.OptionalNumber("object_trust_score", &spec.object_trust_score);
   root.Check(spec.object_trust_score >= 0.0 && spec.object_trust_score <= 1.0, "object_trust_score",
              "must be in [0, 1]");

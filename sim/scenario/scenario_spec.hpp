@@ -123,6 +123,9 @@ struct ScenarioSpec {
   // Upright objects stand on the floor (ObjectMapperOptions::objects_on_floor): true
   // for the shipped scenes, whose detectable objects are furniture, plants and cars.
   bool objects_on_floor = true;
+  // The robot's base stands upright on the floor (ObjectRelocalizerOptions::
+  // planar_base): the shipped scenes have flat floors and the robots drive on them.
+  bool planar_base = true;
   PrimaryLocalizerSpec primary_localizer;
   MappingSpec mapping;
   RelocalizationSpec relocalization;

@@ -38,6 +38,13 @@ struct ObjectRelocalizerOptions {
   double duplicate_distance_m = 0.3;   // hypotheses closer than this and
   double duplicate_angle_deg = 5.0;    // this are the same guess: the better one stays
   double border_margin_px = 2.0;     // box edges this close to the image edge are cut
+  // A ground robot (the 2D SLAM case): the base stands upright on the map's floor,
+  // z = 0. P3P poses whose base is more than max_base_height_m off the floor or tilted
+  // more than max_base_tilt_deg are dropped, the rest are set upright on the floor
+  // before scoring, and refinement fits x, y and yaw only. Off for uneven ground.
+  bool planar_base = false;
+  double max_base_height_m = 0.3;
+  double max_base_tilt_deg = 10.0;
 };
 
 Status Validate(const ObjectRelocalizerOptions& options);

@@ -89,6 +89,10 @@ Status Validate(const ObjectRelocalizerOptions& o) {
     return RangeError("duplicate_angle_deg", o.duplicate_angle_deg, "must be >= 0");
   if (!(o.border_margin_px >= 0))
     return RangeError("border_margin_px", o.border_margin_px, "must be >= 0");
+  if (!(o.max_base_height_m >= 0))
+    return RangeError("max_base_height_m", o.max_base_height_m, "must be >= 0");
+  if (!(o.max_base_tilt_deg >= 0 && o.max_base_tilt_deg <= 90))
+    return RangeError("max_base_tilt_deg", o.max_base_tilt_deg, "must be in [0, 90]");
   return Status::Ok();
 }
 
@@ -110,21 +114,43 @@ struct ObjectRelocalizer::Impl {
   void RemoveDuplicates(std::vector<ObjectPoseHypothesis>* hypotheses) const;
   // Refines h on the box bounds of its matched objects; keeps it when not better.
   void Refine(const std::vector<Detection>& usable, const std::vector<int>& original_index,
-              const std::vector<Detection>& detections, const CameraIntrinsics& k,
+              const std::vector<Detection>& detections, const CameraInfo& camera,
               ObjectPoseHypothesis* h) const;
+  // For a planar base: the camera pose with the base set upright on the floor, or
+  // nothing when the base is too far off the floor or too tilted. Otherwise X_WC.
+  std::optional<Pose> OnFloor(const Pose& X_WC, const Pose& X_BC) const;
 };
+
+std::optional<Pose> ObjectRelocalizer::Impl::OnFloor(const Pose& X_WC, const Pose& X_BC) const {
+  if (!options.planar_base) return X_WC;
+  const Pose X_WB = X_WC * X_BC.inverse();
+  const double tilt_rad = std::acos(std::clamp(X_WB.linear()(2, 2), -1.0, 1.0));
+  if (std::abs(X_WB.translation().z()) > options.max_base_height_m ||
+      tilt_rad > options.max_base_tilt_deg * M_PI / 180.0) {
+    return std::nullopt;
+  }
+  return PlanarPose(X_WB.translation().x(), X_WB.translation().y(), YawOf(X_WB)) * X_BC;
+}
 
 void ObjectRelocalizer::Impl::Refine(const std::vector<Detection>& usable,
                                      const std::vector<int>& original_index,
                                      const std::vector<Detection>& detections,
-                                     const CameraIntrinsics& k, ObjectPoseHypothesis* h) const {
+                                     const CameraInfo& camera, ObjectPoseHypothesis* h) const {
+  const CameraIntrinsics& k = camera.intrinsics;
   std::vector<internal::PoseRefineMatch> matches;
   for (const ObjectMatch& match : h->matches) {
     matches.push_back({&map.Find(match.object_id)->ellipsoid, detections[match.detection_index].box});
   }
   internal::PoseRefineOptions refine_options;
   refine_options.border_margin_px = options.border_margin_px;
-  const auto refined = internal::RefineCameraPose(h->X_WC, k, matches, refine_options);
+  Result<Pose> refined = Status::Error("not refined");
+  if (options.planar_base) {
+    const auto X_WB = internal::RefinePlanarBasePose(h->X_WC * camera.X_BC.inverse(), camera.X_BC, k,
+                                                     matches, refine_options);
+    if (X_WB.ok()) refined = Pose(*X_WB * camera.X_BC);
+  } else {
+    refined = internal::RefineCameraPose(h->X_WC, k, matches, refine_options);
+  }
   h->refined = true;  // tried: not again
   if (!refined.ok()) return;
   ProjectionCache cache = Cache(k, *refined);
@@ -258,7 +284,10 @@ Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
     }
     ++out.triples_tried;
     // SolveP3P already dropped solutions with one of the three objects behind the camera.
-    for (const Pose& X_WC : internal::SolveP3P(centers_W, pixels, k)) {
+    for (const Pose& X_WC_p3p : internal::SolveP3P(centers_W, pixels, k)) {
+      const std::optional<Pose> on_floor = m.OnFloor(X_WC_p3p, camera.X_BC);
+      if (!on_floor) continue;
+      const Pose& X_WC = *on_floor;
       ProjectionCache cache = m.Cache(k, X_WC);
       // Cheap early reject: the triple's own objects must explain their detections.
       bool own_ok = true;
@@ -273,7 +302,7 @@ Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
       // biased, so an unrefined right pose may still score poorly.
       if (h.inlier_count >= good_inliers && refined_early < m.options.refine_top) {
         ++refined_early;
-        m.Refine(usable, original_index, detections, k, &h);
+        m.Refine(usable, original_index, detections, camera, &h);
       }
       if (h.score <= m.options.good_score && h.inlier_count >= good_inliers &&
           stop_after == static_cast<int>(triples.size())) {
@@ -289,7 +318,7 @@ Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
   for (ObjectPoseHypothesis& h : hypotheses) {
     if (refined >= m.options.refine_top) break;
     if (h.refined) continue;
-    m.Refine(usable, original_index, detections, k, &h);
+    m.Refine(usable, original_index, detections, camera, &h);
     ++refined;
   }
   m.RemoveDuplicates(&hypotheses);

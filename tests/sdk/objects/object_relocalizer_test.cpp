@@ -198,12 +198,68 @@ TEST_CASE("degenerate relocalization input returns a status") {
   }
 }
 
+double TiltOf(const Pose& X_WB) { return std::acos(std::clamp(X_WB.linear()(2, 2), -1.0, 1.0)); }
+
+TEST_CASE("a planar base keeps guesses upright on the floor and refines x, y, yaw") {
+  const ObjectMap map = TenObjectMap();
+  const CameraInfo camera = TestCamera();
+  ObjectRelocalizerOptions planar;
+  planar.planar_base = true;
+  auto relocalizer = ObjectRelocalizer::Create(map, planar);
+  REQUIRE(relocalizer.ok());
+  std::mt19937_64 rng(7);
+  for (const Pose& X_WB : kQueries) {
+    const auto result = (*relocalizer)->Relocalize(camera, Detect(map, camera, X_WB, 2.0, rng));
+    REQUIRE(result.ok());
+    REQUIRE(!result->hypotheses.empty());
+    for (const ObjectPoseHypothesis& h : result->hypotheses) {
+      CHECK(std::abs(h.X_WB.translation().z()) < 1e-9);
+      CHECK(TiltOf(h.X_WB) < 1e-6);  // acos resolves no finer near 1
+      CHECK((h.X_WC.matrix() - (h.X_WB * camera.X_BC).matrix()).norm() < 1e-9);
+    }
+    const Pose& guess = result->hypotheses.front().X_WB;
+    INFO("query " << X_WB.translation().transpose() << " guess " << guess.translation().transpose());
+    CHECK((guess.translation() - X_WB.translation()).norm() < 0.15);
+    CHECK(std::abs(YawOf(guess) - YawOf(X_WB)) < 0.02);
+    CHECK(result->hypotheses.front().refined);
+  }
+}
+
+TEST_CASE("a planar base drops poses off the floor: a camera lifted 1 m is not found") {
+  const ObjectMap map = TenObjectMap();
+  const CameraInfo camera = TestCamera();
+  Pose lifted = kQueries[0];
+  lifted.translation().z() = 1.0;  // e.g. the robot carried up a step: not a floor pose
+  std::mt19937_64 rng(1);
+  const auto detections = Detect(map, camera, lifted, 0.0, rng);
+  REQUIRE(detections.size() >= 4);
+  auto free_pose = ObjectRelocalizer::Create(map);
+  REQUIRE(free_pose.ok());
+  const auto found = (*free_pose)->Relocalize(camera, detections);
+  REQUIRE(found.ok());
+  REQUIRE(!found->hypotheses.empty());
+  CHECK((found->hypotheses.front().X_WB.translation() - lifted.translation()).norm() < 0.02);
+
+  ObjectRelocalizerOptions planar;
+  planar.planar_base = true;
+  auto on_floor = ObjectRelocalizer::Create(map, planar);
+  REQUIRE(on_floor.ok());
+  const auto dropped = (*on_floor)->Relocalize(camera, detections);
+  REQUIRE(dropped.ok());
+  for (const ObjectPoseHypothesis& h : dropped->hypotheses) {
+    CHECK(h.inlier_count < static_cast<int>(detections.size()));  // no pose explains them all
+  }
+}
+
 TEST_CASE("invalid relocalizer options are rejected with the field name") {
   ObjectRelocalizerOptions o;
   o.inlier_iou = 1.5;
   const auto r = ObjectRelocalizer::Create(ObjectMap{}, o);
   REQUIRE_FALSE(r.ok());
   CHECK_THAT(r.message(), Catch::Contains("inlier_iou = 1.5"));
+  ObjectRelocalizerOptions tilt;
+  tilt.max_base_tilt_deg = 120;
+  CHECK_THAT(ObjectRelocalizer::Create(ObjectMap{}, tilt).message(), Catch::Contains("max_base_tilt_deg = 120"));
 }
 
 }  // namespace

@@ -99,7 +99,8 @@ TEST_CASE("the object-shape switches are booleans, true unless set", "[scenario]
   const std::vector<std::pair<std::string, bool ScenarioSpec::*>> switches = {
       {"upright_objects", &ScenarioSpec::upright_objects},
       {"align_objects_to_walls", &ScenarioSpec::align_objects_to_walls},
-      {"objects_on_floor", &ScenarioSpec::objects_on_floor}};
+      {"objects_on_floor", &ScenarioSpec::objects_on_floor},
+      {"planar_base", &ScenarioSpec::planar_base}};
   ScratchDir dir;
   const auto by_default = Parse(dir, kValid);
   REQUIRE(by_default.ok());
