@@ -58,6 +58,7 @@ class AttemptRunner {
       detector_ = std::make_unique<SimulatedDetector>(std::move(*detector));
       ObjectRelocalizerOptions object_options;
       object_options.planar_base = spec.planar_base;
+      object_options.objects_on_floor = spec.objects_on_floor && spec.upright_objects;
       auto relocalizer = ObjectRelocalizer::Create(context_.object_map, object_options);
       if (!relocalizer.ok()) return Status::Error("object relocalizer: " + relocalizer.message());
       objects_ = std::move(*relocalizer);

@@ -55,10 +55,16 @@ struct ObjectMapperOptions {
   // Upright objects only: they stand on the floor, the floor being where the robot
   // base's origin is (X_WB, the ROS base_footprint convention). The lower box edge
   // then marks the floor contact, which fixes the depth of objects seen from one
-  // direction. Weight: px-equivalent residual per metre of gap (Huber beyond 20 px). It
-  // applies to every label: leave it off where detected objects stand on tables.
+  // direction. Weight: px-equivalent residual per metre of gap (Huber beyond 20 px).
+  // Standing objects also tell which is nearer (the lower foot in the image), so box
+  // edges a nearer detection of the frame may have drawn are left out of the fit like
+  // edges the image border cuts. It applies to every label: leave it off where
+  // detected objects stand on tables.
   bool objects_on_floor = false;
   double floor_contact_px_per_m = 100.0;
+  // A fit with a semi-axis longer than this times the first sphere's radius (from the
+  // box sizes) has slid out along the rays: it is dropped, the previous estimate kept.
+  double max_fit_growth = 3.0;
   double min_join_iou = 0.5;           // two tracks are one object when an ellipsoid
                                        // fitted to both explains each track's boxes
                                        // at this mean IoU (see object_mapper.cpp)

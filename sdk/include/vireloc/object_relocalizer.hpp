@@ -45,6 +45,10 @@ struct ObjectRelocalizerOptions {
   bool planar_base = false;
   double max_base_height_m = 0.3;
   double max_base_tilt_deg = 10.0;
+  // The detected objects stand on the floor (ObjectMapperOptions::objects_on_floor):
+  // the lower foot in the image is the nearer object, and the refinement leaves out
+  // box edges a nearer detection may have drawn, as the mapper does.
+  bool objects_on_floor = false;
 };
 
 Status Validate(const ObjectRelocalizerOptions& options);

@@ -7,6 +7,7 @@
 
 #include <vector>
 
+#include "objects/conic_projection.hpp"
 #include "vireloc/detection.hpp"
 #include "vireloc/ellipsoid.hpp"
 #include "vireloc/status.hpp"
@@ -16,6 +17,7 @@ namespace vireloc::internal {
 struct PoseRefineMatch {
   const Ellipsoid* ellipsoid = nullptr;  // in W; outlives the call
   BoxPx box;                             // its detection
+  EdgeMask unoccluded;                   // edges no nearer detection may have drawn
 };
 
 struct PoseRefineOptions {

@@ -192,7 +192,7 @@ Result<Ellipsoid> RefineWith(const Ellipsoid& initial, const Ellipsoid& prior_fr
   for (const ObjectObservation& v : views) {
     if (!ProjectEllipsoid(initial, v.intrinsics, v.X_WC).ok()) continue;
     const EdgeMask mask =
-        UncutEdges(v.box, v.intrinsics.width_px, v.intrinsics.height_px, options.border_margin_px);
+        UsableEdges(v, options.border_margin_px);
     if (mask.count() == 0) continue;
     auto residual = std::make_unique<Residual>(ProjectionOf(v), v.box, mask);
     double at_start[4];

@@ -13,12 +13,14 @@
 #include "objects/conic_projection.hpp"
 #include "objects/ellipsoid_refiner.hpp"
 #include "objects/object_association.hpp"
+#include "objects/occluded_edges.hpp"
 #include "objects/object_observation.hpp"
 #include "objects/sphere_initializer.hpp"
 
 namespace vireloc {
 namespace {
 
+using internal::EdgeMask;
 using internal::ObjectObservation;
 
 struct LastSeen {
@@ -129,6 +131,7 @@ Status Validate(const ObjectMapperOptions& o) {
     return RangeError("floor_contact_px_per_m", o.floor_contact_px_per_m, "must be >= 0");
   if (!(o.min_join_iou > 0 && o.min_join_iou <= 1))
     return RangeError("min_join_iou", o.min_join_iou, "must be in (0, 1]");
+  if (!(o.max_fit_growth >= 1)) return RangeError("max_fit_growth", o.max_fit_growth, "must be >= 1");
   return Status::Ok();
 }
 
@@ -144,6 +147,7 @@ struct ObjectMapper::Impl {
   internal::EllipsoidRefineOptions RefineOptions(double prior_radius_m) const;
   bool MayJoin(const Landmark& l, const Landmark& other) const;
   void Fit(Landmark& l);
+  Status Plausible(const Landmark& l, const Ellipsoid& fit) const;
   void MergeDuplicates(Landmark& l);
   void Fold(Landmark& keep, Landmark& fold);
   int JoinCompatibleTrack(Landmark& l);
@@ -323,10 +327,30 @@ void ObjectMapper::Impl::Fit(Landmark& l) {
       }
     }
   }
+  if (Status plausible = Plausible(l, *refined); !plausible) {  // keep what we had
+    l.last_fit_error = plausible.message();
+    return;
+  }
   l.last_fit_error.clear();
   l.ellipsoid = *refined;
   l.cuboid = summary.cuboid;
   l.reconstructed = true;
+}
+
+// A fit that outgrew its sphere is not the object. Boxes alone do not fix scale: a
+// larger object farther off projects alike, and when the edges that fix the depth (the
+// floor contact, the near side) are cut or occluded the fit can slide out along the
+// rays, growing as it goes, into walls or out of the building. The first sphere's box
+// sizes bound how large the object can be.
+Status ObjectMapper::Impl::Plausible(const Landmark& l, const Ellipsoid& fit) const {
+  const double max_axis_m = options.max_fit_growth * l.init_radius_m;
+  if (fit.semi_axes_m.maxCoeff() > max_axis_m) {
+    std::ostringstream m;
+    m << "refine: the fit outgrew its sphere (radius " << l.init_radius_m << " m): largest semi-axis "
+      << fit.semi_axes_m.maxCoeff() << " m, limit " << max_axis_m << " m";
+    return Status::Error(m.str());
+  }
+  return Status::Ok();
 }
 
 // Two candidates of one label whose centres nearly coincide are one object seen as
@@ -441,6 +465,9 @@ Result<std::vector<int>> ObjectMapper::AddFrame(const CameraInfo& camera, const 
       internal::AssociateDetections(usable, candidates, m.options.min_track_iou,
                                     m.options.min_association_iou);
 
+  // Standing objects: which box edges a nearer detection may have drawn.
+  std::vector<EdgeMask> unoccluded(usable.size());
+  if (m.options.objects_on_floor) unoccluded = internal::UnoccludedEdges(usable);
   std::vector<int> result(detections.size(), -1);
   std::vector<int> touched;
   for (std::size_t u = 0; u < usable.size(); ++u) {
@@ -453,8 +480,8 @@ Result<std::vector<int>> ObjectMapper::AddFrame(const CameraInfo& camera, const 
       id = m.landmarks.back().id;
     }
     Landmark& l = m.landmarks[id];
-    l.views.push_back(
-        ObjectObservation{X_WC, camera.intrinsics, usable[u].box, X_WB.translation().z()});
+    l.views.push_back(ObjectObservation{X_WC, camera.intrinsics, usable[u].box, X_WB.translation().z(),
+                                        unoccluded[u]});
     l.frames.insert({camera.camera_id, frame});
     l.last_seen[camera.camera_id] = LastSeen{usable[u].box, frame};
     result[usable_index[u]] = id;

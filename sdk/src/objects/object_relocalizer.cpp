@@ -12,6 +12,7 @@
 
 #include "objects/camera_pose_refiner.hpp"
 #include "objects/conic_projection.hpp"
+#include "objects/occluded_edges.hpp"
 #include "objects/p3p.hpp"
 #include "objects/triple_candidates.hpp"
 
@@ -113,9 +114,10 @@ struct ObjectRelocalizer::Impl {
                              const Pose& X_WC, ProjectionCache& cache) const;
   void RemoveDuplicates(std::vector<ObjectPoseHypothesis>* hypotheses) const;
   // Refines h on the box bounds of its matched objects; keeps it when not better.
+  // `unoccluded`: per detection (all of them), the edges no nearer detection drew.
   void Refine(const std::vector<Detection>& usable, const std::vector<int>& original_index,
-              const std::vector<Detection>& detections, const CameraInfo& camera,
-              ObjectPoseHypothesis* h) const;
+              const std::vector<Detection>& detections, const std::vector<internal::EdgeMask>& unoccluded,
+              const CameraInfo& camera, ObjectPoseHypothesis* h) const;
   // For a planar base: the camera pose with the base set upright on the floor, or
   // nothing when the base is too far off the floor or too tilted. Otherwise X_WC.
   std::optional<Pose> OnFloor(const Pose& X_WC, const Pose& X_BC) const;
@@ -135,11 +137,13 @@ std::optional<Pose> ObjectRelocalizer::Impl::OnFloor(const Pose& X_WC, const Pos
 void ObjectRelocalizer::Impl::Refine(const std::vector<Detection>& usable,
                                      const std::vector<int>& original_index,
                                      const std::vector<Detection>& detections,
+                                     const std::vector<internal::EdgeMask>& unoccluded,
                                      const CameraInfo& camera, ObjectPoseHypothesis* h) const {
   const CameraIntrinsics& k = camera.intrinsics;
   std::vector<internal::PoseRefineMatch> matches;
   for (const ObjectMatch& match : h->matches) {
-    matches.push_back({&map.Find(match.object_id)->ellipsoid, detections[match.detection_index].box});
+    matches.push_back({&map.Find(match.object_id)->ellipsoid, detections[match.detection_index].box,
+                       unoccluded[match.detection_index]});
   }
   internal::PoseRefineOptions refine_options;
   refine_options.border_margin_px = options.border_margin_px;
@@ -259,6 +263,12 @@ Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
 
   ObjectRelocalization out;
   out.usable_detections = static_cast<int>(usable.size());
+  std::vector<internal::EdgeMask> unoccluded(detections.size());
+  if (m.options.objects_on_floor) {
+    const std::vector<internal::EdgeMask> usable_masks =
+        internal::UnoccludedEdges(usable);
+    for (std::size_t u = 0; u < usable.size(); ++u) unoccluded[original_index[u]] = usable_masks[u];
+  }
   internal::TripleOptions triple_options;
   triple_options.max_depth_m = m.options.max_depth_m;
   triple_options.depth_tolerance = m.options.depth_tolerance;
@@ -302,7 +312,7 @@ Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
       // biased, so an unrefined right pose may still score poorly.
       if (h.inlier_count >= good_inliers && refined_early < m.options.refine_top) {
         ++refined_early;
-        m.Refine(usable, original_index, detections, camera, &h);
+        m.Refine(usable, original_index, detections, unoccluded, camera, &h);
       }
       if (h.score <= m.options.good_score && h.inlier_count >= good_inliers &&
           stop_after == static_cast<int>(triples.size())) {
@@ -318,7 +328,7 @@ Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
   for (ObjectPoseHypothesis& h : hypotheses) {
     if (refined >= m.options.refine_top) break;
     if (h.refined) continue;
-    m.Refine(usable, original_index, detections, camera, &h);
+    m.Refine(usable, original_index, detections, unoccluded, camera, &h);
     ++refined;
   }
   m.RemoveDuplicates(&hypotheses);

@@ -44,7 +44,7 @@ std::vector<ViewRay> ViewRays(const std::vector<ObjectObservation>& views, doubl
     r.e1 = r.b.unitOrthogonal();
     r.e2 = r.b.cross(r.e1);
     const bool whole =
-        UncutEdges(v.box, v.intrinsics.width_px, v.intrinsics.height_px, border_margin_px).count() == 4;
+        UsableEdges(v, border_margin_px).count() == 4;
     if (whole) r.k = 1.0 / std::sin(std::max(BoxAngularRadiusRad(v), 1e-4));
     rays.push_back(r);
   }

@@ -95,7 +95,7 @@ std::vector<ObjectObservation> WholeBoxViews(const std::vector<ObjectObservation
                                              double border_margin_px) {
   std::vector<ObjectObservation> views;
   for (const ObjectObservation& v : all_views) {
-    if (UncutEdges(v.box, v.intrinsics.width_px, v.intrinsics.height_px, border_margin_px).count() == 4) {
+    if (UsableEdges(v, border_margin_px).count() == 4) {
       views.push_back(v);
     }
   }
@@ -136,7 +136,7 @@ std::optional<SizedSphere> FloorSphere(const std::vector<ObjectObservation>& vie
     const CameraIntrinsics& k = v.intrinsics;
     // A box the border cuts has neither its foot nor its size.
     if (!std::isfinite(v.floor_z_m) ||
-        UncutEdges(v.box, k.width_px, k.height_px, border_margin_px).count() < 4) {
+        UsableEdges(v, border_margin_px).count() < 4) {
       continue;
     }
     const Eigen::Vector3d ray_C = PixelRayC(k, v.box.center_x_px(), v.box.y_max_px);

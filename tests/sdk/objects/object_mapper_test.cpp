@@ -139,6 +139,29 @@ TEST_CASE("mapper reconstructs objects and keeps ids through a 30 deg/s turn") {
   }
 }
 
+TEST_CASE("a fit that outgrows its sphere is not taken as the object") {
+  // The table's 0.7 m semi-axis is 1.5 x its first sphere's radius: a limit of 1.2 x
+  // turns it away (it stays a track, saying why), the default 3 x keeps it.
+  const CameraInfo camera = ForwardCamera();
+  const auto frames = DriveThenTurn(0.0, 3);
+  ObjectMapperOptions tight;
+  tight.max_fit_growth = 1.2;
+  for (const ObjectMapperOptions& options : {ObjectMapperOptions{}, tight}) {
+    auto mapper = ObjectMapper::Create(options);
+    REQUIRE(mapper.ok());
+    for (std::size_t i = 0; i < 31; ++i) REQUIRE((*mapper)->AddFrame(camera, frames[i].X_WB, frames[i].detections).ok());
+    bool table_mapped = false, said_why = false;
+    for (const ObjectTrackInfo& t : (*mapper)->Tracks()) {
+      if (t.label != "table") continue;
+      table_mapped = table_mapped || t.reconstructed;
+      said_why = said_why || t.last_fit_error.find("outgrew its sphere") != std::string::npos;
+    }
+    INFO("max_fit_growth " << options.max_fit_growth);
+    CHECK(table_mapped == (options.max_fit_growth > 2.0));
+    CHECK(said_why == !table_mapped);
+  }
+}
+
 TEST_CASE("mapper output is deterministic and round-trips through bytes") {
   const CameraInfo camera = ForwardCamera();
   auto run = [&] {
