@@ -49,17 +49,19 @@ std::vector<RankedGuess> Deduplicate(const std::vector<RankedGuess>& guesses, in
 std::vector<RankedGuess> MergeGuesses(const std::vector<RankedGuess>& points,
                                       const std::vector<RankedGuess>& objects, double object_trust_score,
                                       int top_k, const AgreementWindow& window) {
+  constexpr int kMinInterleavedSupport = 3;  // fewer: after all others
   std::vector<RankedGuess> merged;
-  std::vector<RankedGuess> other_objects;
+  std::vector<RankedGuess> other_objects, weak_objects;
   for (const RankedGuess& object : objects) {
     const bool trusted = object.score <= object_trust_score && Corroborated(object, points, window);
-    (trusted ? merged : other_objects).push_back(object);
+    (trusted ? merged : object.support < kMinInterleavedSupport ? weak_objects : other_objects).push_back(object);
   }
   std::size_t next_point = 0, next_object = 0;
   while (next_point < points.size() || next_object < other_objects.size()) {
     if (next_point < points.size()) merged.push_back(points[next_point++]);
     if (next_object < other_objects.size()) merged.push_back(other_objects[next_object++]);
   }
+  merged.insert(merged.end(), weak_objects.begin(), weak_objects.end());
   return Deduplicate(merged, top_k);
 }
 

@@ -13,7 +13,10 @@
 //     them at the relocalizer's loose inlier IoU; place recognition is what the
 //     points are good at, metric precision what the objects add.
 //   * The rest are interleaved by rank, starting with points (the more reliable
-//     pipeline when objects are weak): P1, O1, P2, O2, ...
+//     pipeline when objects are weak): P1, O1, P2, O2, ... Object guesses that
+//     explain fewer than 3 detections (a ground robot's two-object poses) are the
+//     weakest evidence: two boxes fit many places among like objects. They follow
+//     after all others.
 //   * A guess within 0.3 m and 5 deg of an earlier one is a duplicate and dropped;
 //     the list is cut to top_k.
 #pragma once
@@ -32,6 +35,7 @@ struct RankedGuess {
   GuessSource source = GuessSource::kPoints;
   double score = 0;  // points: matched features (higher better); objects: 1 - IoU mean (lower better)
   int camera_id = 0;
+  int support = 0;  // objects: the detections the pose explains (inliers); points: unused
 };
 
 // Points from several cameras: by matched features, descending (stable: camera order

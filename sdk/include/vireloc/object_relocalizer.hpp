@@ -42,6 +42,8 @@ struct ObjectRelocalizerOptions {
   // z = 0. P3P poses whose base is more than max_base_height_m off the floor or tilted
   // more than max_base_tilt_deg are dropped, the rest are set upright on the floor
   // before scoring, and refinement fits x, y and yaw only. Off for uneven ground.
+  // Three unknowns then need only two objects: with two usable detections, or when no
+  // triple gives a pose, pairs of objects are solved on the floor as well.
   bool planar_base = false;
   double max_base_height_m = 0.3;
   double max_base_tilt_deg = 10.0;
@@ -73,7 +75,8 @@ struct ObjectRelocalization {
   int usable_detections = 0;
   int triples_feasible = 0;   // label-consistent triples passing the depth/pair checks
   int triples_tried = 0;      // P3P calls
-  int poses_scored = 0;       // P3P solutions in front of the camera that were scored
+  int pairs_tried = 0;        // two-object planar solves (planar_base, no triple fitting)
+  int poses_scored = 0;       // P3P / pair solutions in front of the camera that were scored
   std::string note;           // why nothing was found, when hypotheses is empty
 };
 
@@ -85,8 +88,8 @@ class ObjectRelocalizer {
   ~ObjectRelocalizer();
 
   // Pose guesses for one image of `camera`. Errors (status, not a crash) on invalid
-  // intrinsics, or when fewer than 3 usable detections have a same-label map object
-  // (distinct objects): the message says how many there were. Finding no consistent
+  // intrinsics, or when fewer than 3 usable detections (2 with planar_base) have a
+  // same-label map object (distinct objects): the message says how many there were. Finding no consistent
   // pose is not an error: the result then has no hypotheses and says why in `note`.
   Result<ObjectRelocalization> Relocalize(const CameraInfo& camera,
                                           const std::vector<Detection>& detections) const;

@@ -14,6 +14,7 @@
 #include "objects/conic_projection.hpp"
 #include "objects/occluded_edges.hpp"
 #include "objects/p3p.hpp"
+#include "objects/planar_pair_pose.hpp"
 #include "objects/triple_candidates.hpp"
 
 namespace vireloc {
@@ -121,6 +122,11 @@ struct ObjectRelocalizer::Impl {
   // For a planar base: the camera pose with the base set upright on the floor, or
   // nothing when the base is too far off the floor or too tilted. Otherwise X_WC.
   std::optional<Pose> OnFloor(const Pose& X_WC, const Pose& X_BC) const;
+  // Planar base: the scored poses of every label-consistent pair of detections and
+  // objects (planar_pair_pose.hpp), at most options.max_triples solves.
+  std::vector<ObjectPoseHypothesis> PairHypotheses(const std::vector<Detection>& usable,
+                                                   const std::vector<int>& original_index,
+                                                   const CameraInfo& camera, ObjectRelocalization* out) const;
 };
 
 std::optional<Pose> ObjectRelocalizer::Impl::OnFloor(const Pose& X_WC, const Pose& X_BC) const {
@@ -132,6 +138,47 @@ std::optional<Pose> ObjectRelocalizer::Impl::OnFloor(const Pose& X_WC, const Pos
     return std::nullopt;
   }
   return PlanarPose(X_WB.translation().x(), X_WB.translation().y(), YawOf(X_WB)) * X_BC;
+}
+
+std::vector<ObjectPoseHypothesis> ObjectRelocalizer::Impl::PairHypotheses(
+    const std::vector<Detection>& usable, const std::vector<int>& original_index, const CameraInfo& camera,
+    ObjectRelocalization* out) const {
+  const CameraIntrinsics& k = camera.intrinsics;
+  std::vector<ObjectPoseHypothesis> hypotheses;
+  const int n = static_cast<int>(usable.size());
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const std::array<int, 2> detection = {i, j};
+      std::array<Eigen::Vector2d, 2> pixels;
+      for (int c = 0; c < 2; ++c) {
+        const BoxPx& b = usable[detection[c]].box;
+        pixels[c] = Eigen::Vector2d(b.center_x_px(), b.center_y_px());
+      }
+      for (int a : objects_by_label.at(usable[i].label)) {
+        for (int b : objects_by_label.at(usable[j].label)) {
+          if (a == b) continue;
+          if (out->pairs_tried >= options.max_triples) return hypotheses;
+          ++out->pairs_tried;
+          const std::array<int, 2> object = {a, b};
+          const std::array<Eigen::Vector3d, 2> centers_W = {map.objects()[a].ellipsoid.center_W,
+                                                            map.objects()[b].ellipsoid.center_W};
+          for (const Pose& X_WB : internal::PlanarPosesFromPair(centers_W, pixels, k, camera.X_BC)) {
+            const Pose X_WC = X_WB * camera.X_BC;
+            ProjectionCache cache = Cache(k, X_WC);
+            bool own_ok = true;
+            for (int c = 0; c < 2 && own_ok; ++c) {
+              const auto& box = cache.Box(object[c]);
+              own_ok = box && IoU(*box, usable[detection[c]].box) >= options.inlier_iou;
+            }
+            if (!own_ok) continue;
+            ++out->poses_scored;
+            hypotheses.push_back(Score(usable, original_index, k, X_WC, cache));
+          }
+        }
+      }
+    }
+  }
+  return hypotheses;
 }
 
 void ObjectRelocalizer::Impl::Refine(const std::vector<Detection>& usable,
@@ -253,11 +300,11 @@ Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
   for (const auto& [label, count] : per_label) {
     distinct += std::min<int>(count, static_cast<int>(m.objects_by_label.at(label).size()));
   }
-  if (distinct < 3) {
+  if (distinct < (m.options.planar_base ? 2 : 3)) {
     std::ostringstream msg;
     msg << "ObjectRelocalizer: " << usable.size() << " of " << detections.size()
         << " detections are usable (confident, with a map label), pairing with " << distinct
-        << " distinct map objects; P3P needs 3";
+        << " distinct map objects; " << (m.options.planar_base ? "a planar base needs 2" : "P3P needs 3");
     return Status::Error(msg.str());
   }
 
@@ -321,6 +368,7 @@ Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
       hypotheses.push_back(std::move(h));
     }
   }
+  if (m.options.planar_base && hypotheses.empty()) hypotheses = m.PairHypotheses(usable, original_index, camera, &out);
   m.RemoveDuplicates(&hypotheses);
 
   // Refine the best few not refined yet, then re-rank.
@@ -340,8 +388,9 @@ Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
   if (hypotheses.empty()) {
     std::ostringstream note;
     note << "no pose explains the detections: " << triples.size()
-         << " label-consistent triples passed the depth checks, " << out.poses_scored
-         << " P3P solutions passed the behind-camera and IoU checks";
+         << " label-consistent triples passed the depth checks, " << out.pairs_tried
+         << " object pairs were solved on the floor, " << out.poses_scored
+         << " solutions passed the behind-camera and IoU checks";
     out.note = note.str();
   }
   out.hypotheses = std::move(hypotheses);

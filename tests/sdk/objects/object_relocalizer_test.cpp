@@ -251,6 +251,45 @@ TEST_CASE("a planar base drops poses off the floor: a camera lifted 1 m is not f
   }
 }
 
+TEST_CASE("a planar base finds the pose from two detections, where P3P needs three") {
+  const ObjectMap map = TenObjectMap();
+  const CameraInfo camera = TestCamera();
+  ObjectRelocalizerOptions planar;
+  planar.planar_base = true;
+  auto relocalizer = ObjectRelocalizer::Create(map, planar);
+  REQUIRE(relocalizer.ok());
+  std::mt19937_64 rng(1);
+  int found = 0;
+  for (const Pose& X_WB : kQueries) {
+    const auto all = Detect(map, camera, X_WB, 0.0, rng);
+    REQUIRE(all.size() >= 3);
+    // The two detections of distinct labels farthest apart in the image.
+    std::vector<Detection> two;
+    for (const Detection& d : all) {
+      if (two.empty() || (two.size() == 1 && d.label != two[0].label)) two.push_back(d);
+    }
+    REQUIRE(two.size() == 2);
+    const auto result = (*relocalizer)->Relocalize(camera, two);
+    REQUIRE(result.ok());
+    CHECK(result->pairs_tried > 0);
+    CHECK(result->triples_tried == 0);
+    double best_m = 1e9;
+    for (const auto& h : result->hypotheses) best_m = std::min(best_m, (h.X_WB.translation() - X_WB.translation()).norm());
+    INFO("query " << X_WB.translation().transpose() << ": " << result->hypotheses.size()
+                  << " hypotheses, nearest " << best_m << " m");
+    // Two boxes may fit elsewhere too (another pair of like objects): the true pose is
+    // among the hypotheses, refined onto the boxes.
+    CHECK(best_m < 0.05);
+    found += (result->hypotheses.front().X_WB.translation() - X_WB.translation()).norm() < 0.05;
+  }
+  CHECK(found >= 2);
+  auto p3p = ObjectRelocalizer::Create(map);
+  REQUIRE(p3p.ok());
+  const auto all = Detect(map, camera, kQueries[0], 0.0, rng);
+  CHECK_THAT((*p3p)->Relocalize(camera, {all[0], all[1]}).message(), Catch::Contains("P3P needs 3"));
+  CHECK_THAT((*relocalizer)->Relocalize(camera, {all[0]}).message(), Catch::Contains("a planar base needs 2"));
+}
+
 TEST_CASE("invalid relocalizer options are rejected with the field name") {
   ObjectRelocalizerOptions o;
   o.inlier_iou = 1.5;

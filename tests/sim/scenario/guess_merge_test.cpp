@@ -5,8 +5,9 @@
 namespace vireloc::sim {
 namespace {
 
-RankedGuess Guess(double x_m, GuessSource source, double score) {
-  return {PlanarPose(x_m, 0, 0), source, score, 0};
+// Object guesses explain `support` detections (3: a P3P pose's own three).
+RankedGuess Guess(double x_m, GuessSource source, double score, int support = 3) {
+  return {PlanarPose(x_m, 0, 0), source, score, 0, support};
 }
 
 std::vector<double> Xs(const std::vector<RankedGuess>& guesses) {
@@ -28,6 +29,16 @@ TEST_CASE("trusted object guesses come first, the rest interleave from points", 
   CHECK(Xs(MergeGuesses(points, objects, 0.3, 2)) == std::vector<double>{1, 4.5});
   CHECK(Xs(MergeGuesses({}, objects, 0.3, 5)) == std::vector<double>{4.5, 20});
   CHECK(MergeGuesses({}, {}, 0.3, 5).empty());
+}
+
+TEST_CASE("object guesses explaining two detections come after all others", "[scenario][merge]") {
+  const auto points = SortPointGuesses({Guess(1, GuessSource::kPoints, 80), Guess(2, GuessSource::kPoints, 40)});
+  const auto objects = SortObjectGuesses({Guess(30, GuessSource::kObjects, 0.1, 2), Guess(40, GuessSource::kObjects, 0.6)});
+  CHECK(Xs(MergeGuesses(points, objects, 0.5, 10)) == std::vector<double>{1, 40, 2, 30});
+  CHECK(Xs(MergeGuesses(points, objects, 0.5, 3)) == std::vector<double>{1, 40, 2});
+  // Corroborated by a point guess and well scored, a two-detection pose still goes first.
+  CHECK(Xs(MergeGuesses(points, {Guess(4, GuessSource::kObjects, 0.1, 2)}, 0.5, 10)) == std::vector<double>{4, 1, 2});
+  CHECK(Xs(MergeGuesses({}, objects, 0.5, 10)) == std::vector<double>{40, 30});
 }
 
 TEST_CASE("a well-scored object guess goes first only when a point guess agrees", "[scenario][merge]") {
