@@ -1,8 +1,11 @@
-# The office mapped on a tour through all its aisles (central aisle out and back,
-# the wall aisles both sides, the cross aisles at both ends), so most objects are
-# seen from more than one side. This is where issue 4's reconstruction line is
-# measured: objects seen in >= 15 frames should lie within 0.15 m of the truth for
-# >= 90 % of them (objects.reconstruction.within_share).
+# The office mapped on a tour through its main aisles (central aisle out and back,
+# the wall aisles both sides, the cross aisles at both ends). The desk rows beside
+# the central aisle are seen from that aisle only, down the rows and from one side,
+# where a desk's depth extent is not observable: about two thirds of the objects
+# come within 0.15 m (0.66 measured). office_objects_coverage.yaml drives between
+# every two rows and reaches about 0.9. Issue 4's reconstruction line, objects seen
+# in >= 15 frames within 0.15 m of the truth for >= 90 % of them
+# (objects.reconstruction.within_share), is held here too.
 name: office_objects_tour
 scene: ../scenes/office.yaml
 rig: rigs/forward_upward.yaml

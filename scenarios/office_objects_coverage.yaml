@@ -1,0 +1,28 @@
+# The office mapped along the coverage planner's sweep: lanes 3.5 m apart across the
+# desk rows, weaving around the furniture, so desks, chairs and cabinets are passed
+# within a few metres and seen from several sides, not only down the aisles as on
+# office_objects_tour. Issue 4's reconstruction line:
+# objects seen in >= 15 frames should lie within 0.15 m of the truth for >= 90 % of
+# them (objects.reconstruction.within_share). Measured 0.91 (seed 1), 0.90 and 0.86
+# (seeds 2, 3): at the threshold, not safely above it. A 373 m route: about 3.5 min.
+name: office_objects_coverage
+scene: ../scenes/office.yaml
+rig: rigs/forward_upward.yaml
+seed: 1
+features: both
+top_k: 5
+primary_localizer: {type: 2d, search_window_m: 5, search_window_deg: 30, min_score: 0.55}
+mapping:
+  # Lanes 3.5 m apart: every object is passed within about 2 m of a lane.
+  path: {planner: coverage, spacing_m: 3.5, inflation_m: 0.4}
+  speed_mps: 0.5
+  frame_rate_hz: 3  # objects need >= 10 observations each to be reconstructed
+  lighting: day
+relocalization:
+  # Kidnaps anywhere in the office, where the whole-office object map is the point.
+  kidnap: {count: 12, clearance_m: 0.5}
+  lighting: day
+detector: {box_noise_px: 1.5, miss_rate: 0.03, false_positive_rate: 0.05}
+thresholds:
+  - {metric: objects.reconstruction.within_share, comparator: ">=", limit: 0.9}
+  - {metric: success_gain_over_baseline, comparator: ">=", limit: 0.3}
