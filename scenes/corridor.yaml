@@ -6,7 +6,7 @@ ambient_rgb: [0.36, 0.36, 0.36]
 sun: {elevation_deg: 35, azimuth_deg: 60, intensity: 0.35}
 materials:
   floor_tiles: {procedural: tiles, seed: 21, tile_m: 1.2, color_rgb: [0.8, 0.78, 0.72]}
-  ceiling_tiles: {procedural: tiles, seed: 22, tile_m: 2.4, color_rgb: [0.95, 0.95, 0.94]}
+  ceiling_tiles: {procedural: tiles, seed: 22, tile_m: 2.4, color_rgb: [0.95, 0.95, 0.94], specular: 0}
   plaster: {procedural: noise, seed: 23, tile_m: 2.5, color_rgb: [0.86, 0.9, 0.84]}
   photo_autumn: {photo: Autumn, color_rgb: [1, 1, 1]}
   photo_bythewater: {photo: BytheWater, color_rgb: [1, 1, 1]}

@@ -5,8 +5,8 @@ outdoor: false
 ambient_rgb: [0.42, 0.42, 0.42]
 sun: {elevation_deg: 40, azimuth_deg: 120, intensity: 0.45}
 materials:
-  carpet: {procedural: carpet, seed: 11, tile_m: 1.5, color_rgb: [0.55, 0.6, 0.7]}
-  ceiling_tiles: {procedural: tiles, seed: 12, tile_m: 2.4, color_rgb: [0.95, 0.95, 0.93]}
+  carpet: {procedural: carpet, seed: 11, tile_m: 1.5, color_rgb: [0.55, 0.6, 0.7], specular: 0}
+  ceiling_tiles: {procedural: tiles, seed: 12, tile_m: 2.4, color_rgb: [0.95, 0.95, 0.93], specular: 0}
   plaster: {procedural: noise, seed: 13, tile_m: 3, color_rgb: [0.92, 0.9, 0.84]}
   partition: {procedural: planks, seed: 14, tile_m: 2, color_rgb: [0.85, 0.8, 0.72]}
   photo_autumn: {photo: Autumn, color_rgb: [1, 1, 1]}

@@ -93,8 +93,12 @@ def office():
               "cabinets and plants along the walls, 24 ceiling lamps in two groups.")
     s.ambient_rgb = [0.42, 0.42, 0.42]
     s.sun = {"elevation_deg": 40, "azimuth_deg": 120, "intensity": 0.45}
-    s.material("carpet", procedural="carpet", seed=11, tile_m=1.5, color_rgb=[0.55, 0.6, 0.7])
-    s.material("ceiling_tiles", procedural="tiles", seed=12, tile_m=2.4, color_rgb=[0.95, 0.95, 0.93])
+    # Carpet and mineral-fibre ceiling tiles are close to Lambertian: no highlight
+    # (specular 0 also lets the camera skip the highlight terms on them).
+    s.material("carpet", procedural="carpet", seed=11, tile_m=1.5, color_rgb=[0.55, 0.6, 0.7],
+               specular=0)
+    s.material("ceiling_tiles", procedural="tiles", seed=12, tile_m=2.4, color_rgb=[0.95, 0.95, 0.93],
+               specular=0)
     s.material("plaster", procedural="noise", seed=13, tile_m=3.0, color_rgb=[0.92, 0.9, 0.84])
     s.material("partition", procedural="planks", seed=14, tile_m=2.0, color_rgb=[0.85, 0.8, 0.72])
     photos = photo_materials(s)
@@ -173,7 +177,8 @@ def corridor():
     s.ambient_rgb = [0.36, 0.36, 0.36]
     s.sun = {"elevation_deg": 35, "azimuth_deg": 60, "intensity": 0.35}
     s.material("floor_tiles", procedural="tiles", seed=21, tile_m=1.2, color_rgb=[0.8, 0.78, 0.72])
-    s.material("ceiling_tiles", procedural="tiles", seed=22, tile_m=2.4, color_rgb=[0.95, 0.95, 0.94])
+    s.material("ceiling_tiles", procedural="tiles", seed=22, tile_m=2.4, color_rgb=[0.95, 0.95, 0.94],
+               specular=0)  # mineral fibre: matte
     s.material("plaster", procedural="noise", seed=23, tile_m=2.5, color_rgb=[0.86, 0.9, 0.84])
     photos = photo_materials(s)
     x0, y0, x1, y1, h, t = -20.0, -1.25, 20.0, 1.25, 2.7, 0.15
