@@ -42,7 +42,7 @@ void SetVector3(int location, const Eigen::Vector3f& v) {
 std::uint32_t VariantKey(const shaders::LightingVariant& v) {
   return static_cast<std::uint32_t>(v.lamp_count) | (v.spots ? 1u << 8 : 0u) |
          (v.glossy ? 1u << 9 : 0u) | (v.sun ? 1u << 10 : 0u) | (v.shadows ? 1u << 11 : 0u) |
-         (v.noise ? 1u << 12 : 0u);
+         (v.noise ? 1u << 12 : 0u) | (v.exact_powers ? 1u << 13 : 0u);
 }
 
 // One texel per material: emissive rgb and specular.
@@ -205,7 +205,7 @@ Result<LightingPass::Program> LightingPass::BuildProgram(const shaders::Lighting
 }
 
 Result<LightingPass> LightingPass::Create(const std::vector<Material>& materials, int max_lamps,
-                                          float output_gamma) {
+                                          float output_gamma, bool exact_powers) {
   if (!(output_gamma > 0.0f) || !std::isfinite(output_gamma)) {
     return Status::Error("options.output_gamma = " + std::to_string(output_gamma) +
                          ": must be finite and > 0");
@@ -218,11 +218,12 @@ Result<LightingPass> LightingPass::Create(const std::vector<Material>& materials
     return Status::Error("materials.size() = " + std::to_string(materials.size()) +
                          ": must be <= 16384 (the material table is one texture row)");
   }
-  const shaders::LightingVariant costliest{max_lamps, true, true, true, true, true};
+  const shaders::LightingVariant costliest{max_lamps, true, true, true, true, true, exact_powers};
   Result<Program> program = BuildProgram(costliest);
   if (!program.ok()) return program.status();
   LightingPass pass;
   pass.inv_gamma_ = 1.0f / output_gamma;
+  pass.exact_powers_ = exact_powers;
   pass.programs_[VariantKey(costliest)] = *program;
   pass.material_table_ = UploadMaterialTable(materials);
   GLuint vertex_array = 0, vertex_buffer = 0;
@@ -286,6 +287,7 @@ LightingPass::FrameState LightingPass::MakeFrameState(const SunShadowMap& shadow
   frame.variant.sun = sun_on && frame.sun_rgb != Eigen::Vector3f::Zero();
   frame.variant.shadows = frame.variant.sun && lighting.sun_shadows;
   frame.variant.noise = lighting.sensor_noise;
+  frame.variant.exact_powers = exact_powers_;
   return frame;
 }
 

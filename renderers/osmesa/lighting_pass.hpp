@@ -28,8 +28,9 @@ class LightingPass {
  public:
   // Also compiles the costliest program (max_lamps spot lamps, glossy, shadowed sun,
   // noise), so a shader that cannot build fails here rather than mid-frame.
+  // `exact_powers`: see OsmesaCameraOptions.
   static Result<LightingPass> Create(const std::vector<Material>& materials, int max_lamps,
-                                     float output_gamma);
+                                     float output_gamma, bool exact_powers);
 
   // Draws into the output framebuffer of `targets`, every pixel exactly once.
   // `lamps` index lighting.lamps (see SelectVisibleLamps) and `tiles` lists, per
@@ -67,6 +68,7 @@ class LightingPass {
   void BindFrameTextures(const SunShadowMap& shadow_map) const;
 
   float inv_gamma_ = 1.0f;
+  bool exact_powers_ = false;
   std::map<std::uint32_t, Program> programs_;  // by VariantKey
   std::uint64_t frame_count_ = 0;
   std::uint32_t material_table_ = 0;

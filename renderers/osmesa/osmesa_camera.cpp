@@ -73,7 +73,7 @@ Result<OsmesaCamera> OsmesaCamera::Create(const SceneGeometry& scene, const Pinh
   Result<GeometryPass> geometry_pass = GeometryPass::Create();
   if (!geometry_pass.ok()) return geometry_pass.status();
   Result<LightingPass> lighting_pass =
-      LightingPass::Create(scene.materials, kMaxLamps, options.output_gamma);
+      LightingPass::Create(scene.materials, kMaxLamps, options.output_gamma, options.exact_powers);
   if (!lighting_pass.ok()) return lighting_pass.status();
   Result<IdDepthPass> id_depth_pass = IdDepthPass::Create();
   if (!id_depth_pass.ok()) return id_depth_pass.status();

@@ -38,6 +38,10 @@ struct OsmesaCameraOptions {
   int shadow_map_size_px = 2048;
   // Gamma of the sensor's tone curve (2.2 ~ sRGB); 1 keeps the output linear.
   float output_gamma = 2.2f;
+  // Highlights and the tone curve with the built-in pow instead of the fast
+  // approximation (shader_sources.cpp), which differs by at most one grey level;
+  // for tests that check that bound, not for speed.
+  bool exact_powers = false;
 };
 
 class OsmesaCamera {

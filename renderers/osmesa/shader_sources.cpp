@@ -3,6 +3,56 @@
 namespace vireloc::render::shaders {
 namespace {
 
+// Powers of x in [0, 1] for the highlights and the tone curve. llvmpipe's pow is
+// exp2(y * log2(x)) too, but its log2 divides and selects its way through every
+// edge case (x < 0, 0, inf, NaN); here x is clamped into the normal floats, so
+// log2 is the exponent bits plus a degree-6 polynomial in the mantissa (error
+// 2.5e-6) and exp2 a degree-5 polynomial (relative error 1.1e-7) shifted by the
+// integer part: x^s is within 3.4e-4 relative for s <= 255, far below one grey
+// level (tests/sim/rig/office_render_accuracy_test.cpp checks the office render).
+// EXACT_POWERS uses the built-in pow instead, for that test.
+constexpr const char* kPowerGlsl = R"(
+float Log2Approx(float x) {
+  uint bits = floatBitsToUint(x);
+  float exponent = float(int(bits >> 23) - 127);
+  float m = uintBitsToFloat((bits & 0x007fffffu) | 0x3f800000u) - 1.0;  // [0, 1)
+  float q = -0.025792345;
+  q = q * m + 0.121472948;
+  q = q * m - 0.277341646;
+  q = q * m + 0.457158121;
+  q = q * m - 0.71803359;
+  q = q * m + 1.44253478;
+  return exponent + m * q;
+}
+
+float Exp2Approx(float y) {
+  y = max(y, -126.0);  // keeps the result a normal float
+  float whole = floor(y);
+  float f = y - whole;
+  float p = 0.00189510729;
+  p = p * f + 0.00894621467;
+  p = p * f + 0.0558632827;
+  p = p * f + 0.24014077;
+  p = p * f + 0.69315462;
+  p = p * f + 0.999999896;
+  return intBitsToFloat(floatBitsToInt(p) + (int(whole) << 23));
+}
+
+// x^s for x in [0, 1] (a little above 1 from rounding is fine) and s >= 0; finite
+// for every such input, also 0^0 (= 1).
+float PowerOfUnit(float x, float s) {
+#if EXACT_POWERS
+  return pow(max(x, 1e-30), s);
+#else
+  return Exp2Approx(s * Log2Approx(max(x, 1e-30)));
+#endif
+}
+
+vec3 PowerOfUnit(vec3 x, float s) {
+  return vec3(PowerOfUnit(x.r, s), PowerOfUnit(x.g, s), PowerOfUnit(x.b, s));
+}
+)";
+
 // The sensor (scene_geometry.hpp, Lighting): radiance x exposure fills the well in
 // electrons, shot noise (sigma = sqrt(electrons), Gaussian at these counts) and read
 // noise are added there, the gain scales signal and noise to the linear output,
@@ -44,7 +94,7 @@ vec3 SensorEncode(vec3 radiance, uvec2 pixel) {
 #endif
   electrons = clamp(electrons, 0.0, u_full_well_electrons);  // the well clips after the noise
   vec3 linear = clamp(electrons * u_gain_per_electron, 0.0, 1.0);
-  vec3 level = pow(linear, vec3(u_inv_gamma)) * 255.0;
+  vec3 level = PowerOfUnit(linear, u_inv_gamma) * 255.0;
   return clamp(floor(level + 0.5), 0.0, 255.0) * (1.0 / 255.0);
 }
 )";
@@ -121,7 +171,8 @@ std::string LightingFragment(const LightingVariant& variant) {
   return std::string("#version 400 core\n") + Define("LAMP_COUNT", variant.lamp_count) +
          Define("SPOTS", variant.spots) + Define("GLOSSY", variant.glossy) +
          Define("SUN", variant.sun) + Define("SHADOWS", variant.shadows) +
-         Define("NOISE", variant.noise) + kSensorGlsl + R"(
+         Define("NOISE", variant.noise) + Define("EXACT_POWERS", variant.exact_powers) +
+         kPowerGlsl + kSensorGlsl + R"(
 layout(location = 0) out vec4 o_rgb;
 
 uniform usampler2D u_surface;  // the geometry pass's packed surface (shader_sources.hpp)
@@ -146,19 +197,19 @@ uniform vec4 u_lamp_rgb_spot_scale[LAMP_COUNT];   // rgb colour * intensity, w 1
 #endif
 
 // Adds lamp slot i's light at p_W; i is a constant after unrolling, so the lamp's
-// uniforms are plain loads.
-void AddLamp(int i, vec3 p_W, vec3 n, vec3 to_eye, float shininess, bool glossy,
-             inout vec3 irradiance, inout vec3 highlight) {
+// uniforms are plain loads. Why no early returns: llvmpipe runs the whole body for
+// every pixel block anyway and masks each write, so the clamps below (exactly 0
+// beyond the range and from behind, adding exactly nothing) are cheaper.
+void AddLamp(int i, vec3 p_W, vec3 n, vec3 to_eye, float shininess, inout vec3 irradiance,
+             inout vec3 highlight) {
 #if LAMP_COUNT > 0
   vec3 to_lamp = u_lamp_position_inv_range2[i].xyz - p_W;
   float d2 = dot(to_lamp, to_lamp);
   float r2 = d2 * u_lamp_position_inv_range2[i].w;
-  if (r2 >= 1.0) return;  // exactly no light beyond the range
   float inv_d = inversesqrt(d2);
   vec3 l = to_lamp * inv_d;
   float lamp_cos = dot(n, l);
-  if (lamp_cos <= 0.0) return;
-  float window = 1.0 - r2 * r2;
+  float window = max(1.0 - r2 * r2, 0.0);  // 0 from the range on
   float falloff = window * window * min(inv_d * inv_d, 100.0);  // 1 / max(d2, 0.01)
 #if SPOTS
   // smoothstep from the outer to the inner cone; exactly 1 for point lamps, which
@@ -168,9 +219,10 @@ void AddLamp(int i, vec3 p_W, vec3 n, vec3 to_eye, float shininess, bool glossy,
   falloff *= t * t * (3.0 - 2.0 * t);
 #endif
   vec3 e = u_lamp_rgb_spot_scale[i].rgb * falloff;
-  irradiance += e * lamp_cos;
+  irradiance += e * max(lamp_cos, 0.0);
 #if GLOSSY
-  if (glossy) highlight += e * pow(max(dot(n, normalize(l + to_eye)), 0.0), shininess);
+  float blinn = PowerOfUnit(max(dot(n, normalize(l + to_eye)), 0.0), shininess);
+  highlight += e * (lamp_cos > 0.0 ? blinn : 0.0);
 #endif
 #endif
 }
@@ -191,29 +243,26 @@ vec3 Shade(ivec2 pixel, float depth_m, uvec4 surface) {
   vec4 albedo_shininess = unpackUnorm4x8(surface.y);
   float shininess = albedo_shininess.a * 255.0;
 
-  bool glossy = emissive_specular.w > 0.0;
+  // Matte pixels in glossy tiles compute a highlight too (llvmpipe would anyway)
+  // and weigh it by their specular of 0: it is finite, so that adds exactly 0.
   vec3 irradiance = u_ambient_rgb;
   vec3 highlight = vec3(0.0);
 #if SUN
   float sun_cos = dot(n, u_to_sun_W);
-  if (sun_cos > 0.0) {
-    float lit = 1.0;
+  float lit = 1.0;
 #if SHADOWS
-    vec4 s = u_shadow_from_world * vec4(p_W + n * u_shadow_offset_m, 1.0);
-    lit = texture(u_shadow_map, s.xyz);
+  vec4 s = u_shadow_from_world * vec4(p_W + n * u_shadow_offset_m, 1.0);
+  lit = texture(u_shadow_map, s.xyz);
 #endif
-    irradiance += u_sun_rgb * (sun_cos * lit);
+  irradiance += u_sun_rgb * (max(sun_cos, 0.0) * lit);
 #if GLOSSY
-    if (glossy) {
-      highlight += u_sun_rgb * (lit * pow(max(dot(n, normalize(u_to_sun_W + to_eye)), 0.0),
-                                          shininess));
-    }
+  float sun_blinn = PowerOfUnit(max(dot(n, normalize(u_to_sun_W + to_eye)), 0.0), shininess);
+  highlight += u_sun_rgb * (lit * (sun_cos > 0.0 ? sun_blinn : 0.0));
 #endif
-  }
 #endif
   // A constant trip count: the compiler unrolls it, slot order is summing order.
   for (int i = 0; i < LAMP_COUNT; ++i) {
-    AddLamp(i, p_W, n, to_eye, shininess, glossy, irradiance, highlight);
+    AddLamp(i, p_W, n, to_eye, shininess, irradiance, highlight);
   }
   vec3 albedo = albedo_shininess.rgb * albedo_shininess.rgb;
   return albedo * irradiance + emissive_specular.w * highlight + emissive_specular.rgb;

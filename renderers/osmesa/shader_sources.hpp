@@ -32,6 +32,7 @@ struct LightingVariant {
   bool sun = false;      // the sun lights the frame
   bool shadows = false;  // and casts shadows (a shadow map lookup per pixel)
   bool noise = false;    // read noise is on
+  bool exact_powers = false;  // built-in pow instead of the fast one (accuracy tests)
 };
 
 // Screen pass: Phong, shadowed sun, lamps, emissive, sky, sensor model; drawn per
