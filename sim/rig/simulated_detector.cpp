@@ -68,7 +68,8 @@ double Clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
 
 // Mean colour (RGB levels) of the ring around the box: pixels of other instances or
 // background.
-Eigen::Vector3d SurroundingColour(const render::CameraFrame& f, const PixelStats& s, std::uint32_t id) {
+Eigen::Vector3d SurroundingColour(const render::CameraFrame& f, const PixelStats& s,
+                                  std::uint32_t id) {
   const int margin = std::max(4, (s.x_max - s.x_min + s.y_max - s.y_min) / 12);
   const int x0 = std::max(0, s.x_min - margin), x1 = std::min(f.width_px - 1, s.x_max + margin);
   const int y0 = std::max(0, s.y_min - margin), y1 = std::min(f.height_px - 1, s.y_max + margin);

@@ -54,7 +54,10 @@ std::vector<RankedGuess> MergeGuesses(const std::vector<RankedGuess>& points,
   std::vector<RankedGuess> other_objects, weak_objects;
   for (const RankedGuess& object : objects) {
     const bool trusted = object.score <= object_trust_score && Corroborated(object, points, window);
-    (trusted ? merged : object.support < kMinInterleavedSupport ? weak_objects : other_objects).push_back(object);
+    (trusted                                   ? merged
+     : object.support < kMinInterleavedSupport ? weak_objects
+                                               : other_objects)
+        .push_back(object);
   }
   std::size_t next_point = 0, next_object = 0;
   while (next_point < points.size() || next_object < other_objects.size()) {

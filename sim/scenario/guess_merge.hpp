@@ -8,9 +8,9 @@
 //     between the mapping and the relocalization path. So a trustworthy object guess
 //     comes first: its IoU score (mean of 1 - IoU, lower is better) is at most
 //     `object_trust_score`, and a point guess lies within the primary localizer's
-//     search window of it (AgreementWindow; by default 5 m, 30 deg). A good score alone is not enough: with repeated objects
-//     (desks in rows) a wrong place fits its own few boxes well, even four or five of
-//     them at the relocalizer's loose inlier IoU; place recognition is what the
+//     search window of it (AgreementWindow; by default 5 m, 30 deg). A good score alone is not
+//     enough: with repeated objects (desks in rows) a wrong place fits its own few boxes well, even
+//     four or five of them at the relocalizer's loose inlier IoU; place recognition is what the
 //     points are good at, metric precision what the objects add.
 //   * The rest are interleaved by rank, starting with points (the more reliable
 //     pipeline when objects are weak): P1, O1, P2, O2, ... Object guesses that

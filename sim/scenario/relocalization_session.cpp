@@ -152,8 +152,8 @@ class AttemptRunner {
       }
       if (result->hypotheses.empty()) out->notes.push_back("objects (" + camera.name + "): " + result->note);
       for (const ObjectPoseHypothesis& hypothesis : result->hypotheses) {
-        all.push_back({hypothesis.X_WB, GuessSource::kObjects, hypothesis.score, camera.camera_index,
-                       hypothesis.inlier_count});
+        all.push_back({hypothesis.X_WB, GuessSource::kObjects, hypothesis.score,
+                       camera.camera_index, hypothesis.inlier_count});
       }
     }
     out->object_guesses = Deduplicate(SortObjectGuesses(std::move(all)), context_.spec->top_k);

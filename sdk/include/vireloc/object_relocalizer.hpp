@@ -89,8 +89,9 @@ class ObjectRelocalizer {
 
   // Pose guesses for one image of `camera`. Errors (status, not a crash) on invalid
   // intrinsics, or when fewer than 3 usable detections (2 with planar_base) have a
-  // same-label map object (distinct objects): the message says how many there were. Finding no consistent
-  // pose is not an error: the result then has no hypotheses and says why in `note`.
+  // same-label map object (distinct objects): the message says how many there were.
+  // Finding no consistent pose is not an error: the result then has no hypotheses and
+  // says why in `note`.
   Result<ObjectRelocalization> Relocalize(const CameraInfo& camera,
                                           const std::vector<Detection>& detections) const;
 

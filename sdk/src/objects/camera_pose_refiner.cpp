@@ -13,8 +13,8 @@ namespace {
 
 // The box-bounds residual of one ellipsoid for a world-to-camera transform [R_CW | t_CW].
 struct BoxResidual {
-  BoxResidual(const Eigen::Matrix3d& K, const Eigen::Matrix4d& X_WO, const BoxPx& box, EdgeMask mask,
-              const Eigen::Vector3d& axes)
+  BoxResidual(const Eigen::Matrix3d& K, const Eigen::Matrix4d& X_WO, const BoxPx& box,
+              EdgeMask mask, const Eigen::Vector3d& axes)
       : K(K), X_WO(X_WO), mask(mask), axes(axes) {
     target[0] = box.x_min_px;
     target[1] = box.y_min_px;
@@ -74,8 +74,9 @@ struct PlanarResidual {
 
 // The residual blocks of the usable matches (projectable, with an uncut edge).
 template <typename MakeCost>
-int AddMatches(const Pose& X_WC, const CameraIntrinsics& k, const std::vector<PoseRefineMatch>& matches,
-               const PoseRefineOptions& options, ceres::Problem* problem, MakeCost make_cost) {
+int AddMatches(const Pose& X_WC, const CameraIntrinsics& k,
+               const std::vector<PoseRefineMatch>& matches, const PoseRefineOptions& options,
+               ceres::Problem* problem, MakeCost make_cost) {
   Eigen::Matrix3d K;
   K << k.fx_px, 0, k.cx_px, 0, k.fy_px, k.cy_px, 0, 0, 1;
   int used = 0;
@@ -84,8 +85,8 @@ int AddMatches(const Pose& X_WC, const CameraIntrinsics& k, const std::vector<Po
     EdgeMask mask = UncutEdges(m.box, k.width_px, k.height_px, options.border_margin_px);
     for (int e = 0; e < 4; ++e) mask.use[e] = mask.use[e] && m.unoccluded.use[e];
     if (mask.count() == 0) continue;
-    make_cost(BoxResidual(K, m.ellipsoid->X_WO().matrix(), m.box, mask, m.ellipsoid->semi_axes_m), problem,
-              new ceres::HuberLoss(options.huber_px));
+    make_cost(BoxResidual(K, m.ellipsoid->X_WO().matrix(), m.box, mask, m.ellipsoid->semi_axes_m),
+              problem, new ceres::HuberLoss(options.huber_px));
     ++used;
   }
   return used;
@@ -116,14 +117,16 @@ Result<Pose> RefineCameraPose(const Pose& X_WC, const CameraIntrinsics& k,
   ceres::RotationMatrixToAngleAxis(ceres::ColumnMajorAdapter3x3(R0.data()), rotation);
   double t[3] = {X_CW.translation().x(), X_CW.translation().y(), X_CW.translation().z()};
   ceres::Problem problem;
-  const int used = AddMatches(X_WC, k, matches, options, &problem,
-                              [&](BoxResidual box, ceres::Problem* p, ceres::LossFunction* loss) {
-                                p->AddResidualBlock(new ceres::AutoDiffCostFunction<SixDofResidual, 4, 3, 3>(
-                                                        new SixDofResidual{std::move(box)}),
-                                                    loss, rotation, t);
-                              });
+  const int used =
+      AddMatches(X_WC, k, matches, options, &problem,
+                 [&](BoxResidual box, ceres::Problem* p, ceres::LossFunction* loss) {
+                   p->AddResidualBlock(new ceres::AutoDiffCostFunction<SixDofResidual, 4, 3, 3>(
+                                           new SixDofResidual{std::move(box)}),
+                                       loss, rotation, t);
+                 });
   if (used < 3) {
-    return Status::Error("camera pose refine: " + std::to_string(used) + " usable matches, need >= 3");
+    return Status::Error("camera pose refine: " + std::to_string(used) +
+                         " usable matches, need >= 3");
   }
   if (Status s = Solve(options, &problem); !s) return s;
   Pose X_CW_refined = Pose::Identity();
@@ -141,14 +144,15 @@ Result<Pose> RefinePlanarBasePose(const Pose& X_WB, const Pose& X_BC, const Came
   const Pose X_CB = X_BC.inverse();
   ceres::Problem problem;
   const int used =
-      AddMatches(PlanarPose(x_y_yaw[0], x_y_yaw[1], x_y_yaw[2]) * X_BC, k, matches, options, &problem,
-                 [&](BoxResidual box, ceres::Problem* p, ceres::LossFunction* loss) {
+      AddMatches(PlanarPose(x_y_yaw[0], x_y_yaw[1], x_y_yaw[2]) * X_BC, k, matches, options,
+                 &problem, [&](BoxResidual box, ceres::Problem* p, ceres::LossFunction* loss) {
                    p->AddResidualBlock(new ceres::AutoDiffCostFunction<PlanarResidual, 4, 3>(
                                            new PlanarResidual{std::move(box), X_CB}),
                                        loss, x_y_yaw);
                  });
   if (used < 2) {
-    return Status::Error("planar pose refine: " + std::to_string(used) + " usable matches, need >= 2");
+    return Status::Error("planar pose refine: " + std::to_string(used) +
+                         " usable matches, need >= 2");
   }
   if (Status s = Solve(options, &problem); !s) return s;
   return PlanarPose(x_y_yaw[0], x_y_yaw[1], x_y_yaw[2]);

@@ -34,7 +34,8 @@ Result<Pose> RefineCameraPose(const Pose& X_WC, const CameraIntrinsics& intrinsi
 // A ground robot's base pose X_WB (on the floor z = 0, upright) refined over x, y and
 // yaw only, the camera at X_BC: three unknowns, so two matches can already fix it.
 // Fails with fewer than 2 usable matches or when Ceres finds no usable solution.
-Result<Pose> RefinePlanarBasePose(const Pose& X_WB, const Pose& X_BC, const CameraIntrinsics& intrinsics,
+Result<Pose> RefinePlanarBasePose(const Pose& X_WB, const Pose& X_BC,
+                                  const CameraIntrinsics& intrinsics,
                                   const std::vector<PoseRefineMatch>& matches,
                                   const PoseRefineOptions& options);
 

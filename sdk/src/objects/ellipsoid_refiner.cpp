@@ -191,8 +191,7 @@ Result<Ellipsoid> RefineWith(const Ellipsoid& initial, const Ellipsoid& prior_fr
   std::vector<ceres::ResidualBlockId> box_blocks;
   for (const ObjectObservation& v : views) {
     if (!ProjectEllipsoid(initial, v.intrinsics, v.X_WC).ok()) continue;
-    const EdgeMask mask =
-        UsableEdges(v, options.border_margin_px);
+    const EdgeMask mask = UsableEdges(v, options.border_margin_px);
     if (mask.count() == 0) continue;
     auto residual = std::make_unique<Residual>(ProjectionOf(v), v.box, mask);
     double at_start[4];

@@ -13,8 +13,8 @@
 #include "objects/conic_projection.hpp"
 #include "objects/ellipsoid_refiner.hpp"
 #include "objects/object_association.hpp"
-#include "objects/occluded_edges.hpp"
 #include "objects/object_observation.hpp"
+#include "objects/occluded_edges.hpp"
 #include "objects/sphere_initializer.hpp"
 
 namespace vireloc {
@@ -131,7 +131,8 @@ Status Validate(const ObjectMapperOptions& o) {
     return RangeError("floor_contact_px_per_m", o.floor_contact_px_per_m, "must be >= 0");
   if (!(o.min_join_iou > 0 && o.min_join_iou <= 1))
     return RangeError("min_join_iou", o.min_join_iou, "must be in (0, 1]");
-  if (!(o.max_fit_growth >= 1)) return RangeError("max_fit_growth", o.max_fit_growth, "must be >= 1");
+  if (!(o.max_fit_growth >= 1))
+    return RangeError("max_fit_growth", o.max_fit_growth, "must be >= 1");
   return Status::Ok();
 }
 
@@ -346,8 +347,9 @@ Status ObjectMapper::Impl::Plausible(const Landmark& l, const Ellipsoid& fit) co
   const double max_axis_m = options.max_fit_growth * l.init_radius_m;
   if (fit.semi_axes_m.maxCoeff() > max_axis_m) {
     std::ostringstream m;
-    m << "refine: the fit outgrew its sphere (radius " << l.init_radius_m << " m): largest semi-axis "
-      << fit.semi_axes_m.maxCoeff() << " m, limit " << max_axis_m << " m";
+    m << "refine: the fit outgrew its sphere (radius " << l.init_radius_m
+      << " m): largest semi-axis " << fit.semi_axes_m.maxCoeff() << " m, limit " << max_axis_m
+      << " m";
     return Status::Error(m.str());
   }
   return Status::Ok();
@@ -480,8 +482,8 @@ Result<std::vector<int>> ObjectMapper::AddFrame(const CameraInfo& camera, const 
       id = m.landmarks.back().id;
     }
     Landmark& l = m.landmarks[id];
-    l.views.push_back(ObjectObservation{X_WC, camera.intrinsics, usable[u].box, X_WB.translation().z(),
-                                        unoccluded[u]});
+    l.views.push_back(ObjectObservation{X_WC, camera.intrinsics, usable[u].box,
+                                        X_WB.translation().z(), unoccluded[u]});
     l.frames.insert({camera.camera_id, frame});
     l.last_seen[camera.camera_id] = LastSeen{usable[u].box, frame};
     result[usable_index[u]] = id;

@@ -117,8 +117,9 @@ struct ObjectRelocalizer::Impl {
   // Refines h on the box bounds of its matched objects; keeps it when not better.
   // `unoccluded`: per detection (all of them), the edges no nearer detection drew.
   void Refine(const std::vector<Detection>& usable, const std::vector<int>& original_index,
-              const std::vector<Detection>& detections, const std::vector<internal::EdgeMask>& unoccluded,
-              const CameraInfo& camera, ObjectPoseHypothesis* h) const;
+              const std::vector<Detection>& detections,
+              const std::vector<internal::EdgeMask>& unoccluded, const CameraInfo& camera,
+              ObjectPoseHypothesis* h) const;
   // For a planar base: the camera pose with the base set upright on the floor, or
   // nothing when the base is too far off the floor or too tilted. Otherwise X_WC.
   std::optional<Pose> OnFloor(const Pose& X_WC, const Pose& X_BC) const;
@@ -126,7 +127,8 @@ struct ObjectRelocalizer::Impl {
   // objects (planar_pair_pose.hpp), at most options.max_triples solves.
   std::vector<ObjectPoseHypothesis> PairHypotheses(const std::vector<Detection>& usable,
                                                    const std::vector<int>& original_index,
-                                                   const CameraInfo& camera, ObjectRelocalization* out) const;
+                                                   const CameraInfo& camera,
+                                                   ObjectRelocalization* out) const;
 };
 
 std::optional<Pose> ObjectRelocalizer::Impl::OnFloor(const Pose& X_WC, const Pose& X_BC) const {
@@ -141,8 +143,8 @@ std::optional<Pose> ObjectRelocalizer::Impl::OnFloor(const Pose& X_WC, const Pos
 }
 
 std::vector<ObjectPoseHypothesis> ObjectRelocalizer::Impl::PairHypotheses(
-    const std::vector<Detection>& usable, const std::vector<int>& original_index, const CameraInfo& camera,
-    ObjectRelocalization* out) const {
+    const std::vector<Detection>& usable, const std::vector<int>& original_index,
+    const CameraInfo& camera, ObjectRelocalization* out) const {
   const CameraIntrinsics& k = camera.intrinsics;
   std::vector<ObjectPoseHypothesis> hypotheses;
   const int n = static_cast<int>(usable.size());
@@ -162,7 +164,8 @@ std::vector<ObjectPoseHypothesis> ObjectRelocalizer::Impl::PairHypotheses(
           const std::array<int, 2> object = {a, b};
           const std::array<Eigen::Vector3d, 2> centers_W = {map.objects()[a].ellipsoid.center_W,
                                                             map.objects()[b].ellipsoid.center_W};
-          for (const Pose& X_WB : internal::PlanarPosesFromPair(centers_W, pixels, k, camera.X_BC)) {
+          for (const Pose& X_WB :
+               internal::PlanarPosesFromPair(centers_W, pixels, k, camera.X_BC)) {
             const Pose X_WC = X_WB * camera.X_BC;
             ProjectionCache cache = Cache(k, X_WC);
             bool own_ok = true;
@@ -196,8 +199,8 @@ void ObjectRelocalizer::Impl::Refine(const std::vector<Detection>& usable,
   refine_options.border_margin_px = options.border_margin_px;
   Result<Pose> refined = Status::Error("not refined");
   if (options.planar_base) {
-    const auto X_WB = internal::RefinePlanarBasePose(h->X_WC * camera.X_BC.inverse(), camera.X_BC, k,
-                                                     matches, refine_options);
+    const auto X_WB = internal::RefinePlanarBasePose(h->X_WC * camera.X_BC.inverse(), camera.X_BC,
+                                                     k, matches, refine_options);
     if (X_WB.ok()) refined = Pose(*X_WB * camera.X_BC);
   } else {
     refined = internal::RefineCameraPose(h->X_WC, k, matches, refine_options);
@@ -304,7 +307,8 @@ Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
     std::ostringstream msg;
     msg << "ObjectRelocalizer: " << usable.size() << " of " << detections.size()
         << " detections are usable (confident, with a map label), pairing with " << distinct
-        << " distinct map objects; " << (m.options.planar_base ? "a planar base needs 2" : "P3P needs 3");
+        << " distinct map objects; "
+        << (m.options.planar_base ? "a planar base needs 2" : "P3P needs 3");
     return Status::Error(msg.str());
   }
 
@@ -312,8 +316,7 @@ Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
   out.usable_detections = static_cast<int>(usable.size());
   std::vector<internal::EdgeMask> unoccluded(detections.size());
   if (m.options.objects_on_floor) {
-    const std::vector<internal::EdgeMask> usable_masks =
-        internal::UnoccludedEdges(usable);
+    const std::vector<internal::EdgeMask> usable_masks = internal::UnoccludedEdges(usable);
     for (std::size_t u = 0; u < usable.size(); ++u) unoccluded[original_index[u]] = usable_masks[u];
   }
   internal::TripleOptions triple_options;
@@ -368,7 +371,8 @@ Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
       hypotheses.push_back(std::move(h));
     }
   }
-  if (m.options.planar_base && hypotheses.empty()) hypotheses = m.PairHypotheses(usable, original_index, camera, &out);
+  if (m.options.planar_base && hypotheses.empty())
+    hypotheses = m.PairHypotheses(usable, original_index, camera, &out);
   m.RemoveDuplicates(&hypotheses);
 
   // Refine the best few not refined yet, then re-rank.

@@ -3,7 +3,9 @@
 namespace vireloc::internal {
 namespace {
 
-bool Within(double v, double lo, double hi, double margin) { return v >= lo - margin && v <= hi + margin; }
+bool Within(double v, double lo, double hi, double margin) {
+  return v >= lo - margin && v <= hi + margin;
+}
 
 // Which of `far`'s edges the nearer box `near` may have drawn.
 void MaskEdgesBehind(const BoxPx& near, const BoxPx& far, double m, EdgeMask* mask) {
@@ -12,12 +14,16 @@ void MaskEdgesBehind(const BoxPx& near, const BoxPx& far, double m, EdgeMask* ma
   if (spans_height) {
     // The near box holds the far one's left edge and ends inside it: the far object
     // may go on behind to the left. Mirrored on the right.
-    if (Within(far.x_min_px, near.x_min_px, near.x_max_px, m) && near.x_max_px < far.x_max_px) mask->use[0] = false;
-    if (Within(far.x_max_px, near.x_min_px, near.x_max_px, m) && near.x_min_px > far.x_min_px) mask->use[2] = false;
+    if (Within(far.x_min_px, near.x_min_px, near.x_max_px, m) && near.x_max_px < far.x_max_px)
+      mask->use[0] = false;
+    if (Within(far.x_max_px, near.x_min_px, near.x_max_px, m) && near.x_min_px > far.x_min_px)
+      mask->use[2] = false;
   }
   if (spans_width) {
-    if (Within(far.y_max_px, near.y_min_px, near.y_max_px, m) && near.y_min_px > far.y_min_px) mask->use[3] = false;
-    if (Within(far.y_min_px, near.y_min_px, near.y_max_px, m) && near.y_max_px < far.y_max_px) mask->use[1] = false;
+    if (Within(far.y_max_px, near.y_min_px, near.y_max_px, m) && near.y_min_px > far.y_min_px)
+      mask->use[3] = false;
+    if (Within(far.y_min_px, near.y_min_px, near.y_max_px, m) && near.y_max_px < far.y_max_px)
+      mask->use[1] = false;
   }
 }
 

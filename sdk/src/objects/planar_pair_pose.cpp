@@ -53,7 +53,8 @@ std::vector<Pose> PlanarPosesFromPair(const std::array<Eigen::Vector3d, 2>& cent
                                       const PlanarPairOptions& options) {
   std::array<Eigen::Vector3d, 2> b_B;
   for (int i = 0; i < 2; ++i) {
-    const Eigen::Vector3d ray_C((pixels[i].x() - k.cx_px) / k.fx_px, (pixels[i].y() - k.cy_px) / k.fy_px, 1.0);
+    const Eigen::Vector3d ray_C((pixels[i].x() - k.cx_px) / k.fx_px,
+                                (pixels[i].y() - k.cy_px) / k.fy_px, 1.0);
     b_B[i] = X_BC.linear() * ray_C;
   }
   const auto elevation_deg = [](const Eigen::Vector3d& b) {
@@ -65,7 +66,8 @@ std::vector<Pose> PlanarPosesFromPair(const std::array<Eigen::Vector3d, 2>& cent
   const Eigen::Vector3d t_BC = X_BC.translation();
   const int n = std::max(options.heading_steps, 8);
   std::vector<std::optional<HeadingFit>> fits(n);
-  for (int s = 0; s < n; ++s) fits[s] = FitHeading(2.0 * M_PI * s / n, centers_W, b_B, t_BC.z(), options);
+  for (int s = 0; s < n; ++s)
+    fits[s] = FitHeading(2.0 * M_PI * s / n, centers_W, b_B, t_BC.z(), options);
 
   std::vector<HeadingFit> minima;
   for (int s = 0; s < n; ++s) {
@@ -76,7 +78,8 @@ std::vector<Pose> PlanarPosesFromPair(const std::array<Eigen::Vector3d, 2>& cent
     if ((before && before->miss_m < f->miss_m) || (after && after->miss_m <= f->miss_m)) continue;
     minima.push_back(*f);
   }
-  std::sort(minima.begin(), minima.end(), [](const HeadingFit& a, const HeadingFit& b) { return a.miss_m < b.miss_m; });
+  std::sort(minima.begin(), minima.end(),
+            [](const HeadingFit& a, const HeadingFit& b) { return a.miss_m < b.miss_m; });
   std::vector<Pose> poses;
   for (const HeadingFit& f : minima) {
     const Eigen::Vector2d base_xy = f.camera_xy - Rotation2d(f.yaw_rad) * t_BC.head<2>();

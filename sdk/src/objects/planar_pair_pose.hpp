@@ -7,10 +7,9 @@
 // does not have.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "vireloc/frames.hpp"
 #include "vireloc/image.hpp"

@@ -43,8 +43,7 @@ std::vector<ViewRay> ViewRays(const std::vector<ObjectObservation>& views, doubl
     r.b = v.X_WC.linear() * PixelRayC(v.intrinsics, v.box.center_x_px(), v.box.center_y_px());
     r.e1 = r.b.unitOrthogonal();
     r.e2 = r.b.cross(r.e1);
-    const bool whole =
-        UsableEdges(v, border_margin_px).count() == 4;
+    const bool whole = UsableEdges(v, border_margin_px).count() == 4;
     if (whole) r.k = 1.0 / std::sin(std::max(BoxAngularRadiusRad(v), 1e-4));
     rays.push_back(r);
   }

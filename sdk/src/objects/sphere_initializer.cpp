@@ -135,8 +135,7 @@ std::optional<SizedSphere> FloorSphere(const std::vector<ObjectObservation>& vie
   for (const ObjectObservation& v : views) {
     const CameraIntrinsics& k = v.intrinsics;
     // A box the border cuts has neither its foot nor its size.
-    if (!std::isfinite(v.floor_z_m) ||
-        UsableEdges(v, border_margin_px).count() < 4) {
+    if (!std::isfinite(v.floor_z_m) || UsableEdges(v, border_margin_px).count() < 4) {
       continue;
     }
     const Eigen::Vector3d ray_C = PixelRayC(k, v.box.center_x_px(), v.box.y_max_px);

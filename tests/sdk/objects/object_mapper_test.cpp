@@ -149,7 +149,8 @@ TEST_CASE("a fit that outgrows its sphere is not taken as the object") {
   for (const ObjectMapperOptions& options : {ObjectMapperOptions{}, tight}) {
     auto mapper = ObjectMapper::Create(options);
     REQUIRE(mapper.ok());
-    for (std::size_t i = 0; i < 31; ++i) REQUIRE((*mapper)->AddFrame(camera, frames[i].X_WB, frames[i].detections).ok());
+    for (std::size_t i = 0; i < 31; ++i)
+      REQUIRE((*mapper)->AddFrame(camera, frames[i].X_WB, frames[i].detections).ok());
     bool table_mapped = false, said_why = false;
     for (const ObjectTrackInfo& t : (*mapper)->Tracks()) {
       if (t.label != "table") continue;

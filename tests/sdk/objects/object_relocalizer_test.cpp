@@ -200,16 +200,21 @@ TEST_CASE("degenerate relocalization input returns a status") {
 
 double TiltOf(const Pose& X_WB) { return std::acos(std::clamp(X_WB.linear()(2, 2), -1.0, 1.0)); }
 
-TEST_CASE("a planar base keeps guesses upright on the floor and refines x, y, yaw") {
-  const ObjectMap map = TenObjectMap();
-  const CameraInfo camera = TestCamera();
+std::unique_ptr<ObjectRelocalizer> PlanarRelocalizer(const ObjectMap& map) {
   ObjectRelocalizerOptions planar;
   planar.planar_base = true;
   auto relocalizer = ObjectRelocalizer::Create(map, planar);
   REQUIRE(relocalizer.ok());
+  return std::move(*relocalizer);
+}
+
+TEST_CASE("a planar base keeps guesses upright on the floor and refines x, y, yaw") {
+  const ObjectMap map = TenObjectMap();
+  const CameraInfo camera = TestCamera();
+  const auto relocalizer = PlanarRelocalizer(map);
   std::mt19937_64 rng(7);
   for (const Pose& X_WB : kQueries) {
-    const auto result = (*relocalizer)->Relocalize(camera, Detect(map, camera, X_WB, 2.0, rng));
+    const auto result = relocalizer->Relocalize(camera, Detect(map, camera, X_WB, 2.0, rng));
     REQUIRE(result.ok());
     REQUIRE(!result->hypotheses.empty());
     for (const ObjectPoseHypothesis& h : result->hypotheses) {
@@ -218,7 +223,8 @@ TEST_CASE("a planar base keeps guesses upright on the floor and refines x, y, ya
       CHECK((h.X_WC.matrix() - (h.X_WB * camera.X_BC).matrix()).norm() < 1e-9);
     }
     const Pose& guess = result->hypotheses.front().X_WB;
-    INFO("query " << X_WB.translation().transpose() << " guess " << guess.translation().transpose());
+    INFO("query " << X_WB.translation().transpose() << " guess "
+                  << guess.translation().transpose());
     CHECK((guess.translation() - X_WB.translation()).norm() < 0.15);
     CHECK(std::abs(YawOf(guess) - YawOf(X_WB)) < 0.02);
     CHECK(result->hypotheses.front().refined);
@@ -240,11 +246,7 @@ TEST_CASE("a planar base drops poses off the floor: a camera lifted 1 m is not f
   REQUIRE(!found->hypotheses.empty());
   CHECK((found->hypotheses.front().X_WB.translation() - lifted.translation()).norm() < 0.02);
 
-  ObjectRelocalizerOptions planar;
-  planar.planar_base = true;
-  auto on_floor = ObjectRelocalizer::Create(map, planar);
-  REQUIRE(on_floor.ok());
-  const auto dropped = (*on_floor)->Relocalize(camera, detections);
+  const auto dropped = PlanarRelocalizer(map)->Relocalize(camera, detections);
   REQUIRE(dropped.ok());
   for (const ObjectPoseHypothesis& h : dropped->hypotheses) {
     CHECK(h.inlier_count < static_cast<int>(detections.size()));  // no pose explains them all
@@ -254,27 +256,25 @@ TEST_CASE("a planar base drops poses off the floor: a camera lifted 1 m is not f
 TEST_CASE("a planar base finds the pose from two detections, where P3P needs three") {
   const ObjectMap map = TenObjectMap();
   const CameraInfo camera = TestCamera();
-  ObjectRelocalizerOptions planar;
-  planar.planar_base = true;
-  auto relocalizer = ObjectRelocalizer::Create(map, planar);
-  REQUIRE(relocalizer.ok());
+  const auto relocalizer = PlanarRelocalizer(map);
   std::mt19937_64 rng(1);
   int found = 0;
   for (const Pose& X_WB : kQueries) {
     const auto all = Detect(map, camera, X_WB, 0.0, rng);
     REQUIRE(all.size() >= 3);
-    // The two detections of distinct labels farthest apart in the image.
+    // The first two detections of distinct labels.
     std::vector<Detection> two;
     for (const Detection& d : all) {
       if (two.empty() || (two.size() == 1 && d.label != two[0].label)) two.push_back(d);
     }
     REQUIRE(two.size() == 2);
-    const auto result = (*relocalizer)->Relocalize(camera, two);
+    const auto result = relocalizer->Relocalize(camera, two);
     REQUIRE(result.ok());
     CHECK(result->pairs_tried > 0);
     CHECK(result->triples_tried == 0);
     double best_m = 1e9;
-    for (const auto& h : result->hypotheses) best_m = std::min(best_m, (h.X_WB.translation() - X_WB.translation()).norm());
+    for (const auto& h : result->hypotheses)
+      best_m = std::min(best_m, (h.X_WB.translation() - X_WB.translation()).norm());
     INFO("query " << X_WB.translation().transpose() << ": " << result->hypotheses.size()
                   << " hypotheses, nearest " << best_m << " m");
     // Two boxes may fit elsewhere too (another pair of like objects): the true pose is
@@ -286,8 +286,10 @@ TEST_CASE("a planar base finds the pose from two detections, where P3P needs thr
   auto p3p = ObjectRelocalizer::Create(map);
   REQUIRE(p3p.ok());
   const auto all = Detect(map, camera, kQueries[0], 0.0, rng);
-  CHECK_THAT((*p3p)->Relocalize(camera, {all[0], all[1]}).message(), Catch::Contains("P3P needs 3"));
-  CHECK_THAT((*relocalizer)->Relocalize(camera, {all[0]}).message(), Catch::Contains("a planar base needs 2"));
+  CHECK_THAT((*p3p)->Relocalize(camera, {all[0], all[1]}).message(),
+             Catch::Contains("P3P needs 3"));
+  CHECK_THAT(relocalizer->Relocalize(camera, {all[0]}).message(),
+             Catch::Contains("a planar base needs 2"));
 }
 
 TEST_CASE("invalid relocalizer options are rejected with the field name") {
@@ -298,7 +300,8 @@ TEST_CASE("invalid relocalizer options are rejected with the field name") {
   CHECK_THAT(r.message(), Catch::Contains("inlier_iou = 1.5"));
   ObjectRelocalizerOptions tilt;
   tilt.max_base_tilt_deg = 120;
-  CHECK_THAT(ObjectRelocalizer::Create(ObjectMap{}, tilt).message(), Catch::Contains("max_base_tilt_deg = 120"));
+  CHECK_THAT(ObjectRelocalizer::Create(ObjectMap{}, tilt).message(),
+             Catch::Contains("max_base_tilt_deg = 120"));
 }
 
 }  // namespace

@@ -15,8 +15,9 @@ TEST_CASE("a nearer box that spans a farther one's height hides the edge it hold
   const BoxPx near{50, 150, 200, 400}, far{180, 200, 300, 330};
   const auto masks = UnoccludedEdges({near, far}, 4.0);
   REQUIRE(masks.size() == 2u);
-  CHECK(Uses(masks[0]) == std::vector<bool>{true, true, true, true});   // nothing is in front of it
-  CHECK(Uses(masks[1]) == std::vector<bool>{false, true, true, true});  // its left edge is the near desk's
+  CHECK(Uses(masks[0]) == std::vector<bool>{true, true, true, true});  // nothing is in front of it
+  CHECK(Uses(masks[1]) ==
+        std::vector<bool>{false, true, true, true});  // its left edge is the near desk's
   // Mirrored: the near box on the right hides the far box's right edge.
   const BoxPx near_right{290, 150, 450, 400};
   const auto mirrored = UnoccludedEdges({far, near_right}, 4.0);

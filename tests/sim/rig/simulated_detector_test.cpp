@@ -103,7 +103,8 @@ render::CameraFrame IsoluminantFrame(const std::array<std::uint8_t, 3>& object_r
   const std::array<std::uint8_t, 3> grey = {120, 120, 120};
   for (std::size_t i = 0; i < f.instance_ids.size(); ++i) {
     const auto& c = f.instance_ids[i] != render::kNoInstance ? object_rgb : grey;
-    for (int ch = 0; ch < 3; ++ch) f.rgb[3 * i + ch] = static_cast<std::uint8_t>(std::lround(c[ch] * gain));
+    for (int ch = 0; ch < 3; ++ch)
+      f.rgb[3 * i + ch] = static_cast<std::uint8_t>(std::lround(c[ch] * gain));
   }
   return f;
 }

@@ -32,12 +32,15 @@ TEST_CASE("trusted object guesses come first, the rest interleave from points", 
 }
 
 TEST_CASE("object guesses explaining two detections come after all others", "[scenario][merge]") {
-  const auto points = SortPointGuesses({Guess(1, GuessSource::kPoints, 80), Guess(2, GuessSource::kPoints, 40)});
-  const auto objects = SortObjectGuesses({Guess(30, GuessSource::kObjects, 0.1, 2), Guess(40, GuessSource::kObjects, 0.6)});
+  const auto points =
+      SortPointGuesses({Guess(1, GuessSource::kPoints, 80), Guess(2, GuessSource::kPoints, 40)});
+  const auto objects = SortObjectGuesses(
+      {Guess(30, GuessSource::kObjects, 0.1, 2), Guess(40, GuessSource::kObjects, 0.6)});
   CHECK(Xs(MergeGuesses(points, objects, 0.5, 10)) == std::vector<double>{1, 40, 2, 30});
   CHECK(Xs(MergeGuesses(points, objects, 0.5, 3)) == std::vector<double>{1, 40, 2});
   // Corroborated by a point guess and well scored, a two-detection pose still goes first.
-  CHECK(Xs(MergeGuesses(points, {Guess(4, GuessSource::kObjects, 0.1, 2)}, 0.5, 10)) == std::vector<double>{4, 1, 2});
+  CHECK(Xs(MergeGuesses(points, {Guess(4, GuessSource::kObjects, 0.1, 2)}, 0.5, 10)) ==
+        std::vector<double>{4, 1, 2});
   CHECK(Xs(MergeGuesses({}, objects, 0.5, 10)) == std::vector<double>{40, 30});
 }
 
