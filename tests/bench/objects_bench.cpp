@@ -3,6 +3,7 @@
 // core), scored hypotheses per second, and the time to reconstruct one ellipsoid.
 // Baseline in the same run: the relocalizer without the depth/pair pruning and the
 // triple cap and early stop (every label-consistent triple goes to P3P).
+#include <algorithm>
 #include <cstdio>
 #include <random>
 #include <string>
@@ -120,6 +121,44 @@ void BenchRelocalization(const ObjectMap& map, bool with_baseline, std::mt19937_
   }
 }
 
+// A ground robot seeing two objects (ObjectRelocalizerOptions::planar_base): every
+// label-consistent pair against the 30-object map is solved on the floor.
+void BenchPlanarPair(const ObjectMap& map, std::mt19937_64& rng) {
+  const CameraInfo camera = Camera();
+  const Pose X_WB = PlanarPose(0.0, 0.0, 0.0);
+  ObjectRelocalizerOptions planar_options;
+  planar_options.planar_base = true;
+  auto planar = ObjectRelocalizer::Create(map, planar_options);
+  // Two of distinct labels, farthest off the horizon: level bearings carry no range.
+  std::vector<Detection> seen = Detections(map, camera, X_WB, 12, rng);
+  const double cy_px = camera.intrinsics.cy_px;
+  std::stable_sort(seen.begin(), seen.end(), [&](const Detection& a, const Detection& b) {
+    return std::abs(a.box.center_y_px() - cy_px) > std::abs(b.box.center_y_px() - cy_px);
+  });
+  std::vector<Detection> two;
+  for (const Detection& d : seen) {
+    if (two.empty() || (two.size() == 1 && d.label != two[0].label)) two.push_back(d);
+  }
+  if (!planar.ok() || two.size() < 2) {
+    std::fprintf(stderr,
+                 "objects_bench: no two detections of distinct labels for the planar pair\n");
+    return;
+  }
+  ObjectRelocalization last;
+  const double ms = bench::MedianMs(15, [&] { last = *(*planar)->Relocalize(camera, two); });
+  double nearest_m = -1.0;
+  for (const ObjectPoseHypothesis& h : last.hypotheses) {
+    const double e = (h.X_WB.translation() - X_WB.translation()).norm();
+    if (nearest_m < 0 || e < nearest_m) nearest_m = e;
+  }
+  char extra[256];
+  std::snprintf(extra, sizeof(extra),
+                "\"unit\": \"ms\", \"detections\": 2, \"pairs_solved\": %d, \"poses_scored\": %d, "
+                "\"hypotheses\": %zu, \"nearest_hypothesis_error_m\": %.4f",
+                last.pairs_tried, last.poses_scored, last.hypotheses.size(), nearest_m);
+  bench::PrintJson("object_reloc_planar_pair_ms", ms, extra);
+}
+
 void BenchEllipsoidRefine(const ObjectMap& map, std::mt19937_64& rng) {
   std::normal_distribution<double> noise(0.0, 2.0);
   const Ellipsoid& truth = map.objects()[0].ellipsoid;
@@ -186,5 +225,6 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "objects_bench: relocalization against %zu objects\n", map.size());
   vireloc::BenchRelocalization(map, with_baseline, rng);
   vireloc::BenchEllipsoidRefine(map, rng);
+  vireloc::BenchPlanarPair(map, rng);  // last: the others' random draws stay as they were
   return 0;
 }
