@@ -1,6 +1,7 @@
 // Object-feature benchmarks (issue 4): relocalization time for 6, 9 and 12 detections
 // against a 30-object map with 6 labels (target: object_reloc_ms_9 <= 10 ms on one
-// core), scored hypotheses per second, and the time to reconstruct one ellipsoid.
+// core), scored hypotheses per second, the time to reconstruct one ellipsoid, and a
+// ground robot's relocalization from two detections (planar_base).
 // Baseline in the same run: the relocalizer without the depth/pair pruning and the
 // triple cap and early stop (every label-consistent triple goes to P3P).
 #include <algorithm>
