@@ -82,8 +82,8 @@ int AddMatches(const Pose& X_WC, const CameraIntrinsics& k,
   int used = 0;
   for (const PoseRefineMatch& m : matches) {
     if (m.ellipsoid == nullptr || !ProjectEllipsoid(*m.ellipsoid, k, X_WC).ok()) continue;
-    EdgeMask mask = UncutEdges(m.box, k.width_px, k.height_px, options.border_margin_px);
-    for (int e = 0; e < 4; ++e) mask.use[e] = mask.use[e] && m.unoccluded.use[e];
+    const EdgeMask mask =
+        Both(UncutEdges(m.box, k.width_px, k.height_px, options.border_margin_px), m.unoccluded);
     if (mask.count() == 0) continue;
     make_cost(BoxResidual(K, m.ellipsoid->X_WO().matrix(), m.box, mask, m.ellipsoid->semi_axes_m),
               problem, new ceres::HuberLoss(options.huber_px));

@@ -102,6 +102,13 @@ struct EdgeMask {
   int count() const { return use[0] + use[1] + use[2] + use[3]; }
 };
 
+// The edges both masks keep.
+inline EdgeMask Both(const EdgeMask& a, const EdgeMask& b) {
+  EdgeMask m;
+  for (int e = 0; e < 4; ++e) m.use[e] = a.use[e] && b.use[e];
+  return m;
+}
+
 inline EdgeMask UncutEdges(const BoxPx& box, int width_px, int height_px, double margin_px) {
   EdgeMask m;
   m.use[0] = box.x_min_px > -0.5 + margin_px;

@@ -26,9 +26,8 @@ struct ObjectObservation {
 // The box edges that are the object's own outline: neither cut by the image border
 // nor drawn by a nearer object.
 inline EdgeMask UsableEdges(const ObjectObservation& v, double border_margin_px) {
-  EdgeMask m = UncutEdges(v.box, v.intrinsics.width_px, v.intrinsics.height_px, border_margin_px);
-  for (int e = 0; e < 4; ++e) m.use[e] = m.use[e] && v.unoccluded.use[e];
-  return m;
+  return Both(UncutEdges(v.box, v.intrinsics.width_px, v.intrinsics.height_px, border_margin_px),
+              v.unoccluded);
 }
 
 }  // namespace vireloc::internal

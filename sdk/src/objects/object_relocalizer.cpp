@@ -66,6 +66,19 @@ class ProjectionCache {
   std::vector<bool> done_;
 };
 
+// Cheap early reject of a minimal solve (a triple's P3P, a pair's planar pose): its
+// own N objects must explain their own detections.
+template <std::size_t N>
+bool ExplainsOwn(ProjectionCache& cache, const std::array<int, N>& objects,
+                 const std::array<int, N>& detections, const std::vector<Detection>& usable,
+                 double inlier_iou) {
+  for (std::size_t c = 0; c < N; ++c) {
+    const auto& box = cache.Box(objects[c]);
+    if (!box || IoU(*box, usable[detections[c]].box) < inlier_iou) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 Status Validate(const ObjectRelocalizerOptions& o) {
@@ -168,12 +181,7 @@ std::vector<ObjectPoseHypothesis> ObjectRelocalizer::Impl::PairHypotheses(
                internal::PlanarPosesFromPair(centers_W, pixels, k, camera.X_BC)) {
             const Pose X_WC = X_WB * camera.X_BC;
             ProjectionCache cache = Cache(k, X_WC);
-            bool own_ok = true;
-            for (int c = 0; c < 2 && own_ok; ++c) {
-              const auto& box = cache.Box(object[c]);
-              own_ok = box && IoU(*box, usable[detection[c]].box) >= options.inlier_iou;
-            }
-            if (!own_ok) continue;
+            if (!ExplainsOwn(cache, object, detection, usable, options.inlier_iou)) continue;
             ++out->poses_scored;
             hypotheses.push_back(Score(usable, original_index, k, X_WC, cache));
           }
@@ -349,13 +357,7 @@ Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
       if (!on_floor) continue;
       const Pose& X_WC = *on_floor;
       ProjectionCache cache = m.Cache(k, X_WC);
-      // Cheap early reject: the triple's own objects must explain their detections.
-      bool own_ok = true;
-      for (int c = 0; c < 3 && own_ok; ++c) {
-        const auto& box = cache.Box(t.object[c]);
-        own_ok = box && IoU(*box, usable[t.detection[c]].box) >= m.options.inlier_iou;
-      }
-      if (!own_ok) continue;
+      if (!ExplainsOwn(cache, t.object, t.detection, usable, m.options.inlier_iou)) continue;
       ++out.poses_scored;
       ObjectPoseHypothesis h = m.Score(usable, original_index, k, X_WC, cache);
       // A pose explaining most detections is refined at once: P3P on box centres is

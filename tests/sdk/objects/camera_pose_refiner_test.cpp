@@ -10,22 +10,11 @@
 namespace vireloc::internal {
 namespace {
 
-Pose ForwardMount() {
-  Pose X_BC = Pose::Identity();
-  Eigen::Matrix3d R;
-  R.col(0) = -Eigen::Vector3d::UnitY();
-  R.col(1) = -Eigen::Vector3d::UnitZ();
-  R.col(2) = Eigen::Vector3d::UnitX();
-  X_BC.linear() = R;
-  X_BC.translation() = Eigen::Vector3d(0.2, 0.0, 1.0);
-  return X_BC;
-}
-
 struct Setup {
   std::vector<Ellipsoid> objects = {test::MakeEllipsoid({6.0, 1.2, 0.5}, {0.7, 0.3, 0.5}, 0.0),
                                     test::MakeEllipsoid({8.0, -1.0, 0.45}, {0.3, 0.3, 0.45}, 0.3),
                                     test::MakeEllipsoid({5.0, -0.8, 0.6}, {0.25, 0.25, 0.6}, 0.0)};
-  Pose X_BC = ForwardMount();
+  Pose X_BC = test::ForwardMount({0.2, 0.0, 1.0});
   Pose X_WB = PlanarPose(0.5, 0.2, 0.05);
   CameraIntrinsics k = test::TestIntrinsics();
 

@@ -17,12 +17,7 @@ CameraInfo ForwardCamera() {
   CameraInfo c;
   c.camera_id = 1;
   c.intrinsics = test::TestIntrinsics();
-  Eigen::Matrix3d R;
-  R.col(0) = -Eigen::Vector3d::UnitY();
-  R.col(1) = -Eigen::Vector3d::UnitZ();
-  R.col(2) = Eigen::Vector3d::UnitX();
-  c.X_BC.linear() = R;
-  c.X_BC.translation() = Eigen::Vector3d(0.1, 0, 0.9);
+  c.X_BC = test::ForwardMount({0.1, 0, 0.9});
   return c;
 }
 

@@ -8,23 +8,11 @@
 namespace vireloc {
 namespace {
 
-// A camera 1 m above the base, looking forward (base x) — OpenCV axes.
-Pose CameraMount() {
-  Pose X_BC = Pose::Identity();
-  Eigen::Matrix3d R;
-  R.col(0) = -Eigen::Vector3d::UnitY();  // image x: base right
-  R.col(1) = -Eigen::Vector3d::UnitZ();  // image y: down
-  R.col(2) = Eigen::Vector3d::UnitX();   // optical axis: forward
-  X_BC.linear() = R;
-  X_BC.translation() = Eigen::Vector3d(0.1, 0.0, 1.0);
-  return X_BC;
-}
-
 CameraInfo TestCamera() {
   CameraInfo c;
   c.camera_id = 3;
   c.intrinsics = test::TestIntrinsics();
-  c.X_BC = CameraMount();
+  c.X_BC = test::ForwardMount({0.1, 0.0, 1.0});
   return c;
 }
 

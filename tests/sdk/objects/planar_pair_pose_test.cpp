@@ -9,17 +9,6 @@
 namespace vireloc::internal {
 namespace {
 
-Pose ForwardMount() {
-  Pose X_BC = Pose::Identity();
-  Eigen::Matrix3d R;
-  R.col(0) = -Eigen::Vector3d::UnitY();
-  R.col(1) = -Eigen::Vector3d::UnitZ();
-  R.col(2) = Eigen::Vector3d::UnitX();
-  X_BC.linear() = R;
-  X_BC.translation() = Eigen::Vector3d(0.2, 0.05, 1.0);
-  return X_BC;
-}
-
 Eigen::Vector2d Pixel(const CameraIntrinsics& k, const Pose& X_WC, const Eigen::Vector3d& p_W) {
   const Eigen::Vector3d p_C = X_WC.inverse() * p_W;
   return {k.fx_px * p_C.x() / p_C.z() + k.cx_px, k.fy_px * p_C.y() / p_C.z() + k.cy_px};
@@ -34,7 +23,7 @@ double Closest(const std::vector<Pose>& poses, const Pose& truth) {
 
 TEST_CASE("two objects fix a ground robot's pose from exact bearings") {
   const CameraIntrinsics k = test::TestIntrinsics();
-  const Pose X_BC = ForwardMount();
+  const Pose X_BC = test::ForwardMount({0.2, 0.05, 1.0});
   const std::array<Eigen::Vector3d, 2> centers = {Eigen::Vector3d(6.0, 1.5, 0.5),
                                                   Eigen::Vector3d(8.0, -1.0, 0.4)};
   for (const Pose& X_WB :
@@ -56,7 +45,7 @@ TEST_CASE("two objects fix a ground robot's pose from exact bearings") {
 
 TEST_CASE("two objects at the camera's height give no pose, as do pixels off the objects") {
   const CameraIntrinsics k = test::TestIntrinsics();
-  const Pose X_BC = ForwardMount();
+  const Pose X_BC = test::ForwardMount({0.2, 0.05, 1.0});
   const Pose X_WB = PlanarPose(0.0, 0.0, 0.0);
   const std::array<Eigen::Vector3d, 2> level = {Eigen::Vector3d(6.0, 1.5, 1.0),
                                                 Eigen::Vector3d(8.0, -1.0, 1.0)};

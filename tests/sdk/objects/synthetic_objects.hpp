@@ -1,4 +1,5 @@
-// Shared synthetic scenes for the object tests: a pinhole camera, look-at poses and
+// Shared synthetic scenes for the object tests: a pinhole camera, look-at poses, a
+// forward robot camera mount and
 // noise-free boxes of projected ellipsoids.
 #pragma once
 
@@ -34,6 +35,17 @@ inline Pose LookAt(const Eigen::Vector3d& eye_W, const Eigen::Vector3d& target_W
   X_WC.linear().col(2) = z;
   X_WC.translation() = eye_W;
   return X_WC;
+}
+
+// A robot camera mounted at t_BC looking along the base's x axis, level (OpenCV axes:
+// image x to the base's right, image y down).
+inline Pose ForwardMount(const Eigen::Vector3d& t_BC) {
+  Pose X_BC = Pose::Identity();
+  X_BC.linear().col(0) = -Eigen::Vector3d::UnitY();
+  X_BC.linear().col(1) = -Eigen::Vector3d::UnitZ();
+  X_BC.linear().col(2) = Eigen::Vector3d::UnitX();
+  X_BC.translation() = t_BC;
+  return X_BC;
 }
 
 inline Ellipsoid MakeEllipsoid(const Eigen::Vector3d& c, const Eigen::Vector3d& axes,
