@@ -7,7 +7,9 @@
 // from hopping to a like object that steps into its last box. A track seen often
 // enough, from directions far enough apart or coming close enough that the growth of
 // its boxes fixes the depth, becomes a sphere (box-centre rays and box sizes) and is
-// then refined into an ellipsoid with Ceres as observations arrive.
+// then refined into an ellipsoid with Ceres as observations arrive. Tracks too short
+// or too one-sided for that (an object passed on each lane of a sweep) are joined in
+// 3D when their pooled boxes make one object.
 // Not thread-safe: call from one thread; BuildMap() copies, so the map it returns can
 // be used elsewhere while mapping goes on.
 #pragma once
@@ -65,6 +67,12 @@ struct ObjectMapperOptions {
   // A fit with a semi-axis longer than this times the first sphere's radius (from the
   // box sizes) has slid out along the rays: it is dropped, the previous estimate kept.
   double max_fit_growth = 3.0;
+  // A fit with a semi-axis shorter than the first sphere's radius over this has
+  // flattened onto its rays (boxes of two like objects in one track, views from one
+  // side): dropped likewise. Thin things are spared: views that leave the depth open
+  // keep about half of it (an 8 cm board passed at 2.5 m fits 0.22 m, 0.3 of its
+  // radius). Infinity turns it off.
+  double max_fit_flattening = 4.0;
   double min_join_iou = 0.5;           // two tracks are one object when an ellipsoid
                                        // fitted to both explains each track's boxes
                                        // at this mean IoU (see object_mapper.cpp)

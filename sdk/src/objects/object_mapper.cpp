@@ -133,6 +133,8 @@ Status Validate(const ObjectMapperOptions& o) {
     return RangeError("min_join_iou", o.min_join_iou, "must be in (0, 1]");
   if (!(o.max_fit_growth >= 1))
     return RangeError("max_fit_growth", o.max_fit_growth, "must be >= 1");
+  if (!(o.max_fit_flattening >= 1))
+    return RangeError("max_fit_flattening", o.max_fit_flattening, "must be >= 1 (inf: no limit)");
   return Status::Ok();
 }
 
@@ -148,14 +150,19 @@ struct ObjectMapper::Impl {
   internal::EllipsoidRefineOptions RefineOptions(double prior_radius_m) const;
   bool MayJoin(const Landmark& l, const Landmark& other) const;
   void Fit(Landmark& l);
-  Status Plausible(const Landmark& l, const Ellipsoid& fit) const;
+  Status Plausible(double init_radius_m, const Ellipsoid& fit) const;
   void MergeDuplicates(Landmark& l);
   void Fold(Landmark& keep, Landmark& fold);
   int JoinCompatibleTrack(Landmark& l);
   void AbsorbOrphanTracks(Landmark& l);
+  void JoinAndAbsorb(Landmark& l);
+  void JoinEndedTracks(int camera_id, long frame);
 };
 
 namespace {
+
+// Fewer boxes than this say too little to join a track with another in 3D.
+constexpr std::size_t kMinJoinViews = 3;
 
 // Two tracks seen in one image are two objects.
 bool SeenTogether(const Landmark& a, const Landmark& b) {
@@ -280,7 +287,7 @@ internal::EllipsoidRefineOptions ObjectMapper::Impl::RefineOptions(double prior_
 // a few views, and never in one image with it.
 bool ObjectMapper::Impl::MayJoin(const Landmark& l, const Landmark& other) const {
   return &other != &l && !other.merged() && !other.reconstructed && other.label == l.label &&
-         static_cast<int>(other.views.size()) >= 3 && !SeenTogether(l, other);
+         other.views.size() >= kMinJoinViews && !SeenTogether(l, other);
 }
 
 void ObjectMapper::Impl::Fit(Landmark& l) {
@@ -328,7 +335,7 @@ void ObjectMapper::Impl::Fit(Landmark& l) {
       }
     }
   }
-  if (Status plausible = Plausible(l, *refined); !plausible) {  // keep what we had
+  if (Status plausible = Plausible(l.init_radius_m, *refined); !plausible) {  // keep what we had
     l.last_fit_error = plausible.message();
     return;
   }
@@ -338,21 +345,27 @@ void ObjectMapper::Impl::Fit(Landmark& l) {
   l.reconstructed = true;
 }
 
-// A fit that outgrew its sphere is not the object. Boxes alone do not fix scale: a
-// larger object farther off projects alike, and when the edges that fix the depth (the
-// floor contact, the near side) are cut or occluded the fit can slide out along the
-// rays, growing as it goes, into walls or out of the building. The first sphere's box
-// sizes bound how large the object can be.
-Status ObjectMapper::Impl::Plausible(const Landmark& l, const Ellipsoid& fit) const {
-  const double max_axis_m = options.max_fit_growth * l.init_radius_m;
-  if (fit.semi_axes_m.maxCoeff() > max_axis_m) {
-    std::ostringstream m;
-    m << "refine: the fit outgrew its sphere (radius " << l.init_radius_m
-      << " m): largest semi-axis " << fit.semi_axes_m.maxCoeff() << " m, limit " << max_axis_m
-      << " m";
-    return Status::Error(m.str());
+// A fit that outgrew its sphere, or flattened onto a sheet, is not the object. Boxes
+// alone do not fix scale: a larger object farther off projects alike, and when the
+// edges that fix the depth (the floor contact, the near side) are cut or occluded the
+// fit can slide out along the rays, growing as it goes, into walls or out of the
+// building. Views from one side leave the depth extent open, and boxes of two like
+// objects pooled in one track (down a row of desks) are met by thinning it to a few
+// centimetres, the centre off between them. The first sphere's box sizes bound both.
+Status ObjectMapper::Impl::Plausible(double init_radius_m, const Ellipsoid& fit) const {
+  const double max_axis_m = options.max_fit_growth * init_radius_m;
+  const double min_axis_m = init_radius_m / options.max_fit_flattening;
+  const double largest_m = fit.semi_axes_m.maxCoeff(), smallest_m = fit.semi_axes_m.minCoeff();
+  if (largest_m <= max_axis_m && smallest_m >= min_axis_m) return Status::Ok();
+  std::ostringstream m;
+  m << "refine: the fit " << (largest_m > max_axis_m ? "outgrew" : "flattened")
+    << " its sphere (radius " << init_radius_m << " m): ";
+  if (largest_m > max_axis_m) {
+    m << "largest semi-axis " << largest_m << " m, limit " << max_axis_m << " m";
+  } else {
+    m << "smallest semi-axis " << smallest_m << " m, limit " << min_axis_m << " m";
   }
-  return Status::Ok();
+  return Status::Error(m.str());
 }
 
 // Two candidates of one label whose centres nearly coincide are one object seen as
@@ -388,27 +401,34 @@ void ObjectMapper::Impl::Fold(Landmark& keep, Landmark& fold) {
 // passed on one side) is often the same object as another such track from a later
 // pass, seen from elsewhere. Box-IoU association cannot link them (they are far apart
 // in time), so the link is made in 3D: the two are one object when their views,
-// pooled, triangulate and refine into an ellipsoid that explains both tracks' boxes.
+// pooled, reach min_init_observations and triangulate and refine into a plausible
+// ellipsoid (Plausible, against the pooled sphere) that explains both tracks' boxes.
 // Tracks seen together in one image are never joined. Returns the id of the joined
 // object, or -1.
 int ObjectMapper::Impl::JoinCompatibleTrack(Landmark& l) {
   int best = -1;
   double best_iou = options.min_join_iou;
   Ellipsoid best_ellipsoid;
+  double best_radius_m = 0.0;
   for (Landmark& other : landmarks) {
     if (!MayJoin(l, other)) continue;
+    if (static_cast<int>(l.views.size() + other.views.size()) < options.min_init_observations)
+      continue;
     const std::vector<ObjectObservation> pooled =
         Subsample(Concatenated(l.views, other.views), options.max_refine_observations);
     auto sphere = internal::InitializeSphere(pooled, InitOptions());
     if (!sphere.ok()) continue;
-    auto refined = internal::RefineEllipsoid(*sphere, pooled, RefineOptions(sphere->semi_axes_m.mean()));
+    const double radius_m = sphere->semi_axes_m.mean();
+    auto refined = internal::RefineEllipsoid(*sphere, pooled, RefineOptions(radius_m));
     if (!refined.ok()) continue;
+    if (!Plausible(radius_m, *refined).ok()) continue;
     // Both tracks must be explained, not just the larger one.
     const double iou = std::min(MeanProjectedIoU(*refined, l.views), MeanProjectedIoU(*refined, other.views));
     if (iou > best_iou) {
       best_iou = iou;
       best = other.id;
       best_ellipsoid = *refined;
+      best_radius_m = radius_m;
     }
   }
   if (best < 0) return -1;
@@ -416,7 +436,7 @@ int ObjectMapper::Impl::JoinCompatibleTrack(Landmark& l) {
   Landmark& keep = other.id < l.id ? other : l;
   Fold(keep, other.id < l.id ? l : other);
   keep.ellipsoid = best_ellipsoid;
-  keep.init_radius_m = best_ellipsoid.semi_axes_m.mean();
+  keep.init_radius_m = best_radius_m;
   keep.reconstructed = true;
   keep.last_fit_error.clear();
   keep.views_at_last_fit = keep.views.size();
@@ -435,6 +455,32 @@ void ObjectMapper::Impl::AbsorbOrphanTracks(Landmark& l) {
     absorbed = true;
   }
   if (absorbed) Fit(l);
+}
+
+// JoinCompatibleTrack; a joined object is new in 3D like a first fit, so it absorbs
+// orphan tracks and merges with a duplicate too.
+void ObjectMapper::Impl::JoinAndAbsorb(Landmark& l) {
+  const int joined = JoinCompatibleTrack(l);
+  if (joined < 0) return;
+  Landmark& keep = landmarks[joined];
+  AbsorbOrphanTracks(keep);
+  if (!keep.merged()) MergeDuplicates(keep);
+}
+
+// A track this camera has just lost (its last view is max_missed_frames + 1 frames
+// old) that never gathered enough views to triangulate: an object passed briefly, as
+// on each lane of a coverage sweep. Each pass leaves such a short track, and only
+// pooled do they reach min_init_observations and a wide span of directions, so each
+// is offered once, when it ends, to the earlier ones (JoinCompatibleTrack).
+void ObjectMapper::Impl::JoinEndedTracks(int camera_id, long frame) {
+  const long ended_at = frame - options.max_missed_frames - 2;
+  for (std::size_t i = 0; i < landmarks.size(); ++i) {
+    Landmark& l = landmarks[i];
+    if (l.merged() || l.reconstructed || l.views.size() < kMinJoinViews) continue;
+    const auto seen = l.last_seen.find(camera_id);
+    if (seen == l.last_seen.end() || seen->second.frame_index != ended_at) continue;
+    JoinAndAbsorb(l);
+  }
 }
 
 Result<std::unique_ptr<ObjectMapper>> ObjectMapper::Create(const ObjectMapperOptions& options) {
@@ -500,19 +546,14 @@ Result<std::vector<int>> ObjectMapper::AddFrame(const CameraInfo& camera, const 
       const bool was_reconstructed = l.reconstructed;
       m.Fit(l);
       if (!l.reconstructed) {
-        // A joined object is new in 3D like a first fit: let it absorb and merge too.
-        const int joined = m.JoinCompatibleTrack(l);
-        if (joined >= 0) {
-          Landmark& keep = m.landmarks[joined];
-          m.AbsorbOrphanTracks(keep);
-          if (!keep.merged()) m.MergeDuplicates(keep);
-        }
+        m.JoinAndAbsorb(l);
         continue;
       }
       if (!was_reconstructed) m.AbsorbOrphanTracks(l);
       if (!l.merged()) m.MergeDuplicates(l);
     }
   }
+  m.JoinEndedTracks(camera.camera_id, frame);
   // A merge may have folded a detection's landmark into another.
   for (int& id : result) {
     while (id >= 0 && m.landmarks[id].merged()) id = m.landmarks[id].merged_into;

@@ -213,6 +213,12 @@ TEST_CASE("mapper rejects bad input with a status") {
              Catch::Contains("objects_on_floor = true: needs upright_objects"));
   floor.upright_objects = true;
   CHECK(ObjectMapper::Create(floor).ok());
+  ObjectMapperOptions flat;
+  flat.max_fit_flattening = 0.5;
+  CHECK_THAT(ObjectMapper::Create(flat).message(),
+             Catch::Contains("max_fit_flattening = 0.5: must be >= 1"));
+  flat.max_fit_flattening = std::numeric_limits<double>::infinity();
+  CHECK(ObjectMapper::Create(flat).ok());
 }
 
 
@@ -274,6 +280,67 @@ TEST_CASE("mapper does not join one-sided tracks of two objects of one label") {
   }
   CHECK(with_views == 2);
   CHECK((*mapper)->BuildMap().empty());
+}
+
+// Passes too short to triangulate on their own, as on each lane of a coverage sweep:
+// `views` frames heading +x from x = -16, a long stretch looking away, `views` frames
+// heading -x from x = 16, then looking away again, so the second track ends too.
+std::vector<Frame> ShortPasses(const std::vector<TrueObject>& first_pass,
+                               const std::vector<TrueObject>& second_pass, int views,
+                               std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const CameraInfo camera = ForwardCamera();
+  std::vector<Frame> frames;
+  double t_s = 0;
+  const auto look_away = [&](int count) {
+    for (int i = 0; i < count; ++i, t_s += 0.5)
+      frames.push_back(Render(first_pass, camera, PlanarPose(0.0, -8.0, -M_PI / 2), t_s, 1.0, rng));
+  };
+  for (int i = 0; i < views; ++i, t_s += 0.2)
+    frames.push_back(
+        Render(first_pass, camera, PlanarPose(-16.0 + 0.2 * i, 0.0, 0.0), t_s, 1.0, rng));
+  look_away(60);
+  for (int i = 0; i < views; ++i, t_s += 0.2)
+    frames.push_back(
+        Render(second_pass, camera, PlanarPose(16.0 - 0.2 * i, 0.0, M_PI), t_s, 1.0, rng));
+  look_away(15);
+  return frames;
+}
+
+TEST_CASE("mapper joins short tracks of one object when they end") {
+  const ObjectMapperOptions options;
+  const int views = options.min_init_observations - 3;  // each pass alone is too short
+  const std::vector<TrueObject> desk = {
+      {"desk", test::MakeEllipsoid({0.0, 3.0, 0.5}, {0.8, 0.4, 0.4}, 0.3)}};
+  const std::vector<TrueObject> other = {
+      {"desk", test::MakeEllipsoid({2.0, -3.0, 0.5}, {0.8, 0.4, 0.4}, 0.3)}};
+  SECTION("both passes see the desk: one object") {
+    auto mapper = ObjectMapper::Create(options);
+    REQUIRE(mapper.ok());
+    int detections = 0;
+    for (const Frame& f : ShortPasses(desk, desk, views, 14)) {
+      detections += static_cast<int>(f.detections.size());
+      REQUIRE((*mapper)->AddFrame(ForwardCamera(), f.X_WB, f.detections).ok());
+    }
+    REQUIRE(detections == 2 * views);
+    const ObjectMap map = (*mapper)->BuildMap();
+    REQUIRE(map.size() == 1);
+    CHECK(map.objects()[0].observation_count == detections);
+    CHECK((map.objects()[0].ellipsoid.center_W - desk[0].ellipsoid.center_W).norm() < 0.15);
+  }
+  SECTION("each pass sees another desk: nothing is joined") {
+    auto mapper = ObjectMapper::Create(options);
+    REQUIRE(mapper.ok());
+    for (const Frame& f : ShortPasses(desk, other, views, 15))
+      REQUIRE((*mapper)->AddFrame(ForwardCamera(), f.X_WB, f.detections).ok());
+    int short_tracks = 0;
+    for (const ObjectTrackInfo& t : (*mapper)->Tracks()) {
+      short_tracks += t.observation_count == views;
+      CHECK_FALSE(t.reconstructed);
+    }
+    CHECK(short_tracks == 2);
+    CHECK((*mapper)->BuildMap().empty());
+  }
 }
 
 // A desk with a like desk behind it on nearly the same line of sight. Every fourth
@@ -339,6 +406,37 @@ TEST_CASE("refits leave out the boxes of a like neighbour the track picked up") 
   REQUIRE(picked_up >= 4);  // the situation this is about
   CHECK(error_m[1] < 0.1);
   CHECK(error_m[1] < 0.5 * error_m[0]);
+}
+
+TEST_CASE("a fit that flattens onto its rays is not taken, a thin board is") {
+  // An 8 cm board passed at 2.5 m fits 0.22 m thick (the views leave its depth
+  // half open), 0.3 of its first sphere's radius: the default limit (a quarter) keeps
+  // it, a limit of a half turns it away, saying why.
+  const CameraInfo camera = ForwardCamera();
+  const std::vector<TrueObject> scene = {
+      {"board", test::MakeEllipsoid({3.0, 2.5, 1.0}, {0.04, 0.5, 0.35}, 0.0)}};
+  ObjectMapperOptions tight;
+  tight.max_fit_flattening = 2.0;
+  for (const ObjectMapperOptions& options : {ObjectMapperOptions{}, tight}) {
+    std::mt19937_64 rng(5);
+    auto mapper = ObjectMapper::Create(options);
+    REQUIRE(mapper.ok());
+    for (int i = 0; i <= 30; ++i) {
+      const Pose X_WB = PlanarPose(0.1 * i, 0.9 * std::sin(0.2 * i), 0.3 + 0.02 * i);
+      const Frame f = Render(scene, camera, X_WB, 0.2 * i, 1.0, rng);
+      REQUIRE((*mapper)->AddFrame(camera, f.X_WB, f.detections).ok());
+    }
+    const auto tracks = (*mapper)->Tracks();
+    REQUIRE(tracks.size() == 1);
+    INFO("max_fit_flattening " << options.max_fit_flattening << ": " << tracks[0].last_fit_error);
+    if (options.max_fit_flattening > 3.0) {
+      REQUIRE(tracks[0].reconstructed);
+      CHECK((tracks[0].ellipsoid.center_W - scene[0].ellipsoid.center_W).norm() < 0.05);
+    } else {
+      CHECK_FALSE(tracks[0].reconstructed);
+      CHECK_THAT(tracks[0].last_fit_error, Catch::Contains("flattened its sphere"));
+    }
+  }
 }
 
 }  // namespace
