@@ -100,6 +100,12 @@ std::string Headline(const RunResult& result) {
   html += Row("top guess within 0.25 m, 2 deg", Percent(m.guess_shares.within_0_25m_2deg));
   html += Row("top guess within 0.5 m, 5 deg", Percent(m.guess_shares.within_0_5m_5deg));
   html += Row("top guess within 5 m, 10 deg", Percent(m.guess_shares.within_5m_10deg));
+  if (const auto& r = m.object_reconstruction) {
+    html += Row("objects within 0.15 m of the truth",
+                std::to_string(r->within) + " / " + std::to_string(r->eligible) + " (" +
+                    std::to_string(r->map_objects) + " map objects, " + std::to_string(r->ghosts) +
+                    " ghosts)");
+  }
   html += Row("mapping", std::to_string(result.mapping.frames) + " frames, " +
                              std::to_string(result.mapping.keyframes) + " keyframes, " +
                              std::to_string(result.mapping.objects) + " objects, path " +
@@ -126,10 +132,20 @@ std::string ReportHtml(const RunResult& result, const TopView& view) {
   html += "<h2>Thresholds</h2>\n" + ThresholdTable(result);
   html += "<h2>Error distributions</h2>\n<div class=\"plots\">\n<div>" + GuessPlot(result) + "</div>\n<div>" +
           FinalPlot(result) + "</div>\n</div>\n";
-  html += "<h2>Map (top view)</h2>\n<p>Dark cells: the LiDAR map's obstacles (2D: occupied grid cells; 3D: the "
-          "point cloud's points 0.3-4 m above the floor, in 0.5 m cells). Blue line: mapping path. Dots: relocalization attempts at their true pose, "
-          "coloured by the top guess error (green &#8804; 0.25 m, light green &#8804; 0.5 m, orange &#8804; 5 m, "
-          "red beyond or none); a line joins each to its guess; black outline: localized after the LiDAR stage.</p>\n";
+  html +=
+      "<h2>Map (top view)</h2>\n<p>Dark cells: the LiDAR map's obstacles (2D: occupied grid cells; "
+      "3D: the "
+      "point cloud's points 0.3-4 m above the floor, in 0.5 m cells). Blue line: mapping path. "
+      "Dots: relocalization attempts at their true pose, "
+      "coloured by the top guess error (green &#8804; 0.25 m, light green &#8804; 0.5 m, orange "
+      "&#8804; 5 m, "
+      "red beyond or none); a line joins each to its guess; black outline: localized after the "
+      "LiDAR stage. "
+      "Light blue discs: the object map. Crosses (object runs): the true centres of the objects "
+      "detected in "
+      "enough mapping frames: green when a map object of their label lies within 0.15 m, orange "
+      "with a line "
+      "to the farther one they were matched with, red when none was.</p>\n";
   html += TopViewSvg(view);
   if (!result.notes.empty()) {
     html += "<h2>Notes</h2>\n<ul>\n";

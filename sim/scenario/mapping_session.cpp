@@ -154,6 +154,15 @@ class FrameMapper {
  private:
   Status MapObjects(const RigCapture& capture, const std::vector<CameraInfo>& cameras, const Pose& X_WB_slam,
                     const RobotState& state);
+  // Evaluation only: which true object the detector reported, and from where.
+  void RecordSighting(std::uint32_t instance_id, const Pose& X_WC) {
+    ObjectSightings& seen = out_->sightings[instance_id];
+    ++seen.frames;
+    const SceneObject* object = context_.world->FindObject(instance_id);
+    if (!object) return;
+    const Eigen::Vector3d to_camera = X_WC.translation() - object->center_W_m;
+    seen.bearings_rad.push_back(std::atan2(to_camera.y(), to_camera.x()));
+  }
 
   const MappingContext& context_;
   MappingOutput* out_;
@@ -174,7 +183,7 @@ Status FrameMapper::MapObjects(const RigCapture& capture, const std::vector<Came
         detector_->Detect(camera.frame, pinhole, camera.camera_index, state.time_s,
                           DetectorSeed(context_.spec->seed, state.frame_index, camera.camera_index), &trace);
     for (const SimulatedDetectionTrace& object : trace) {
-      if (object.detected) ++out_->detected_frames[object.instance_id];
+      if (object.detected) RecordSighting(object.instance_id, camera.X_WC);
     }
     auto added = object_mapper_->AddFrame(cameras[camera.camera_index], X_WB_slam, detections);
     if (!added.ok()) {

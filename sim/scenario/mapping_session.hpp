@@ -23,6 +23,7 @@
 
 #include "sim/rig/differential_drive.hpp"
 #include "sim/rig/sensor_rig.hpp"
+#include "sim/scenario/object_reconstruction_eval.hpp"
 #include "sim/scenario/path_geometry.hpp"
 #include "sim/scenario/scenario_spec.hpp"
 #include "sim/world/world.hpp"
@@ -44,9 +45,9 @@ struct MappingOutput {
   std::shared_ptr<VisualMap> visual_map;  // points (empty map for `objects`)
   ObjectMap object_map;
   int object_tracks = 0;
-  // Per instance id, the camera frames in which the simulated detector found it
-  // (detector ground truth: evaluation only).
-  std::map<std::uint32_t, int> detected_frames;
+  // Per instance id, the camera frames in which the simulated detector found it and
+  // where from (detector ground truth: evaluation only).
+  std::map<std::uint32_t, ObjectSightings> sightings;
   std::vector<std::string> notes;
   double survey_ms = 0, planning_ms = 0, capture_ms = 0, points_ms = 0, objects_ms = 0, grid_ms = 0;
 };

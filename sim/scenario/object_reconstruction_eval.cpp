@@ -1,6 +1,7 @@
 #include "sim/scenario/object_reconstruction_eval.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <tuple>
 
@@ -13,22 +14,38 @@ struct CandidatePair {
   std::size_t object;
 };
 
+constexpr double kPi = 3.14159265358979323846;
+
 }  // namespace
 
-ObjectReconstructionStats EvaluateObjectReconstruction(const World& world,
-                                                       const std::map<std::uint32_t, int>& detected_frames,
-                                                       const ObjectMap& map,
-                                                       const ObjectReconstructionOptions& options) {
+double ViewSpanDeg(std::vector<double> bearings_rad) {
+  if (bearings_rad.size() < 2) return 0.0;
+  for (double& b : bearings_rad) b = std::remainder(b, 2 * kPi);  // into [-pi, pi]
+  std::sort(bearings_rad.begin(), bearings_rad.end());
+  double largest_gap = bearings_rad.front() + 2 * kPi - bearings_rad.back();  // across +-pi
+  for (std::size_t i = 1; i < bearings_rad.size(); ++i)
+    largest_gap = std::max(largest_gap, bearings_rad[i] - bearings_rad[i - 1]);
+  return (2 * kPi - largest_gap) * 180.0 / kPi;
+}
+
+ObjectReconstructionStats EvaluateObjectReconstruction(
+    const World& world, const std::map<std::uint32_t, ObjectSightings>& sightings,
+    const ObjectMap& map, const ObjectReconstructionOptions& options) {
   ObjectReconstructionStats stats;
   const std::vector<SceneObject>& truth = world.objects();
   const std::vector<MapObject>& objects = map.objects();
   stats.map_objects = static_cast<int>(objects.size());
   std::vector<const SceneObject*> eligible;
   for (const SceneObject& object : truth) {
-    const auto seen = detected_frames.find(object.instance_id);
-    if (seen == detected_frames.end() || seen->second < options.min_detected_frames) continue;
+    const auto seen = sightings.find(object.instance_id);
+    if (seen == sightings.end() || seen->second.frames < options.min_detected_frames) continue;
     eligible.push_back(&object);
-    stats.entries.push_back({object.instance_id, object.label, seen->second, -1, -1});
+    ObjectReconstructionEntry entry;
+    entry.instance_id = object.instance_id;
+    entry.label = object.label;
+    entry.detected_frames = seen->second.frames;
+    entry.view_span_deg = ViewSpanDeg(seen->second.bearings_rad);
+    stats.entries.push_back(entry);
   }
   stats.eligible = static_cast<int>(eligible.size());
 
@@ -51,7 +68,10 @@ ObjectReconstructionStats EvaluateObjectReconstruction(const World& world,
     entry.center_error_m = pair.distance_m;
     entry.center_error_W_m =
         objects[pair.object].ellipsoid.center_W - eligible[pair.entry]->center_W_m;
-    if (pair.distance_m <= options.max_center_error_m) ++stats.within;
+    if (pair.distance_m <= options.max_center_error_m) {
+      entry.within = true;
+      ++stats.within;
+    }
   }
 
   for (const MapObject& object : objects) {

@@ -2,6 +2,8 @@
 // truth (issue 4's office acceptance): of the objects the detector found in at least
 // `min_detected_frames` mapping frames, how many have a reconstructed ellipsoid of
 // the same label whose centre lies within `max_center_error_m` of the true centre.
+// Each object's span of viewing directions is given with it: how the path let the
+// mapper see it, next to how well it was reconstructed.
 // Ground truth is read here, on the evaluation side, never by the SDK.
 #pragma once
 
@@ -23,13 +25,27 @@ struct ObjectReconstructionOptions {
   double ghost_distance_m = 0.5;
 };
 
+// What the mapping session's detector saw of one true object (evaluation only).
+struct ObjectSightings {
+  int frames = 0;  // camera frames in which the detector reported it
+  // Per such frame, the direction from the object's true centre to the camera in W's
+  // horizontal plane (atan2 of the offset's y and x).
+  std::vector<double> bearings_rad;
+};
+
+// The horizontal span of viewing directions, in degrees: 360 minus the largest gap
+// between bearings around the circle; 0 for fewer than two.
+double ViewSpanDeg(std::vector<double> bearings_rad);
+
 // One ground-truth object that qualified (detected often enough).
 struct ObjectReconstructionEntry {
   std::uint32_t instance_id = 0;
   std::string label;
   int detected_frames = 0;
+  double view_span_deg = 0.0;  // ViewSpanDeg of its sightings
   int map_object_id = -1;  // the map object matched to it, -1 none
   double center_error_m = -1;  // to that map object; -1 when unmatched
+  bool within = false;         // matched within max_center_error_m
   Eigen::Vector3d center_error_W_m =
       Eigen::Vector3d::Constant(std::nan(""));  // map minus true centre
 };
@@ -40,14 +56,15 @@ struct ObjectReconstructionStats {
   int map_objects = 0;
   int ghosts = 0;            // map objects near no true object of their label
   double within_share() const { return eligible > 0 ? static_cast<double>(within) / eligible : 0.0; }
+
   std::vector<ObjectReconstructionEntry> entries;  // by instance id
 };
 
-// `detected_frames`: per instance id, the mapping frames (camera images) in which the
-// simulated detector reported the object. Matching is one-to-one, nearest pairs first,
-// so one ellipsoid between two desks cannot count for both.
+// `sightings`: per instance id, what the simulated detector saw of the object while
+// mapping. Matching is one-to-one, nearest pairs first, so one ellipsoid between two
+// desks cannot count for both.
 ObjectReconstructionStats EvaluateObjectReconstruction(
-    const World& world, const std::map<std::uint32_t, int>& detected_frames, const ObjectMap& map,
-    const ObjectReconstructionOptions& options = {});
+    const World& world, const std::map<std::uint32_t, ObjectSightings>& sightings,
+    const ObjectMap& map, const ObjectReconstructionOptions& options = {});
 
 }  // namespace vireloc::sim

@@ -1,4 +1,5 @@
 // WriteRunOutputs (scenario_runner.hpp): the files of a finished run.
+#include <cstdio>
 #include <filesystem>
 
 #include "common/atomic_file.hpp"
@@ -46,6 +47,23 @@ TopView MakeTopView(const RunResult& result, const GridMap* grid, const ObjectMa
   for (const MapObject& object : objects.objects()) {
     view.objects.push_back({object.ellipsoid.center_W.head<2>(), object.ellipsoid.semi_axes_m.head<2>().maxCoeff(),
                             object.label});
+  }
+  if (const auto& reconstruction = result.metrics.object_reconstruction) {
+    for (const ReconstructionMetrics::Entry& entry : reconstruction->entries) {
+      TopViewTruth truth;
+      truth.center_W = entry.true_center_W_m.head<2>();
+      const bool matched = entry.map_object_id >= 0;
+      if (matched) truth.matched_W = (entry.true_center_W_m + entry.center_error_W_m).head<2>();
+      truth.within = entry.within;
+      char outcome[48], span[48];
+      if (matched)
+        std::snprintf(outcome, sizeof outcome, "%.2f m off", entry.center_error_m);
+      else
+        std::snprintf(outcome, sizeof outcome, "not mapped");
+      std::snprintf(span, sizeof span, ", seen over %.0f deg", entry.view_span_deg);
+      truth.caption = entry.name + ": " + outcome + span;
+      view.true_objects.push_back(truth);
+    }
   }
   for (const AttemptRecord& attempt : result.attempts) {
     TopViewAttempt marker;

@@ -82,6 +82,7 @@ nlohmann::json SummaryJson(const RunResult& result) {
       entries.push_back({{"name", e.name},
                          {"label", e.label},
                          {"detected_frames", e.detected_frames},
+                         {"view_span_deg", e.view_span_deg},
                          {"map_object", e.map_object_id},
                          {"center_error_m", Number(e.center_error_m)},
                          {"center_error_W_m", VectorJson(e.center_error_W_m)},

@@ -87,12 +87,15 @@ struct ReconstructionMetrics {
   struct Entry {
     std::string name, label;  // the scene's object
     int detected_frames = 0;
+    double view_span_deg = 0;        // how far apart its viewing directions were
     int map_object_id = -1;          // -1: no map object matched
     double center_error_m = kMissing;
+    bool within = false;  // matched within the cut
     // Map minus true centre in W, and the true axis-aligned size: where the error
     // points (along the view, into a wall) says more than its length.
     Eigen::Vector3d center_error_W_m = Eigen::Vector3d::Constant(kMissing);
     Eigen::Vector3d true_size_W_m = Eigen::Vector3d::Zero();
+    Eigen::Vector3d true_center_W_m = Eigen::Vector3d::Zero();
   };
   std::vector<Entry> entries;  // one per eligible object, by instance id
 };

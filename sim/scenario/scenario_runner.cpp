@@ -80,6 +80,7 @@ ReconstructionMetrics ReconstructionSummary(const World& world, const ObjectReco
   metrics.within = stats.within;
   metrics.map_objects = stats.map_objects;
   metrics.ghosts = stats.ghosts;
+
   // No eligible object: no share (NaN, reported as null; a threshold on it fails).
   metrics.within_share = stats.eligible > 0 ? stats.within_share() : NAN;
   std::vector<double> errors;
@@ -88,9 +89,11 @@ ReconstructionMetrics ReconstructionSummary(const World& world, const ObjectReco
     errors.push_back(error_m);
     const SceneObject* object = world.FindObject(entry.instance_id);
     metrics.entries.push_back({object ? object->name : std::to_string(entry.instance_id),
-                               entry.label, entry.detected_frames, entry.map_object_id, error_m,
+                               entry.label, entry.detected_frames, entry.view_span_deg,
+                               entry.map_object_id, error_m, entry.within,
                                entry.center_error_W_m,  // NaN when unmatched
-                               object ? object->size_W_m : Eigen::Vector3d::Zero()});
+                               object ? object->size_W_m : Eigen::Vector3d::Zero(),
+                               object ? object->center_W_m : Eigen::Vector3d::Zero()});
   }
   metrics.center_error_m_p50 = Percentile(errors, 0.5);
   return metrics;
@@ -108,7 +111,7 @@ RunResult Evaluate(const ScenarioSpec& spec, const World& world, const MappingOu
   result.metrics = ComputeMetrics(result.attempts, spec.features);
   if (spec.features != FeatureMode::kPoints) {
     result.metrics.object_reconstruction = ReconstructionSummary(
-        world, EvaluateObjectReconstruction(world, mapping.detected_frames, mapping.object_map));
+        world, EvaluateObjectReconstruction(world, mapping.sightings, mapping.object_map));
   }
   result.thresholds = EvaluateThresholds(result.metrics, spec.thresholds);
   result.mapping.frames = static_cast<int>(mapping.states.size());

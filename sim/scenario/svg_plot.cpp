@@ -152,6 +152,18 @@ std::string TopViewSvg(const TopView& view, int width_px) {
            Num(std::max(2.0, object.radius_m * scale)) + "\" fill=\"#9ecae1\" stroke=\"#3182bd\"><title>" +
            XmlEscape(object.label) + "</title></circle>\n";
   }
+  for (const TopViewTruth& truth : view.true_objects) {
+    const std::string color = truth.within ? "#2ca02c" : truth.matched_W ? "#ff7f0e" : "#d62728";
+    if (truth.matched_W && !truth.within) {
+      svg += "<polyline points=\"" + px(truth.center_W) + " " + px(*truth.matched_W) +
+             "\" stroke=\"" + color + "\" stroke-width=\"1.5\" fill=\"none\"/>\n";
+    }
+    const double x = (truth.center_W.x() - view.bounds.min_W.x()) * scale;
+    const double y = (view.bounds.max_W.y() - truth.center_W.y()) * scale;
+    svg += "<path d=\"M" + Num(x - 4) + "," + Num(y) + " h8 M" + Num(x) + "," + Num(y - 4) +
+           " v8\" stroke=\"" + color + "\" stroke-width=\"2\"><title>" + XmlEscape(truth.caption) +
+           "</title></path>\n";
+  }
   if (view.mapping_path_W.size() >= 2) {
     std::string points;
     for (const Eigen::Vector2d& p_W : view.mapping_path_W) points += px(p_W) + " ";

@@ -45,6 +45,16 @@ struct TopViewObject {
   std::string label;
 };
 
+// A true object the reconstruction was judged on (evaluation only): a cross at its
+// centre, green when a map object lies within the cut, orange with a line to the map
+// object it was matched with when farther, red when none was matched.
+struct TopViewTruth {
+  Eigen::Vector2d center_W{0, 0};
+  std::optional<Eigen::Vector2d> matched_W;  // the matched map object's centre
+  bool within = false;
+  std::string caption;  // hover text
+};
+
 struct TopViewAttempt {
   Eigen::Vector2d true_W{0, 0};
   std::optional<Eigen::Vector2d> guess_W;   // the add-on's top guess
@@ -56,6 +66,7 @@ struct TopView {
   MapBounds bounds;
   std::optional<OccupancyImage> grid;
   std::vector<TopViewObject> objects;
+  std::vector<TopViewTruth> true_objects;
   Polyline2d mapping_path_W;
   std::vector<TopViewAttempt> attempts;
 };

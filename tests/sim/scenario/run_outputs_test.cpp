@@ -126,8 +126,17 @@ TEST_CASE("CDF and top-view SVGs are well-formed", "[scenario][outputs]") {
   view.objects.push_back({{1, 1}, 0.5, "chair"});
   view.attempts.push_back({{0, 1}, Eigen::Vector2d(0.2, 1), 0.2, true});
   view.attempts.push_back({{2, 1}, std::nullopt, kMissing, false});
+  view.true_objects.push_back({{1, 1}, Eigen::Vector2d(1.05, 1), true, "desk_1: 0.05 m off"});
+  view.true_objects.push_back({{-3, 2}, Eigen::Vector2d(-2, 2), false, "desk_2 <1 m off>"});
+  view.true_objects.push_back({{3, -3}, std::nullopt, false, "chair_1: not mapped"});
   const std::string top = TopViewSvg(view, 100);
   CHECK(XmlProblem(top) == "");
+  // The true objects: one cross each, a line only to the map object that is off.
+  CHECK_THAT(top, Catch::Contains("desk_2 &lt;1 m off&gt;"));
+  for (const char* color : {"#2ca02c", "#ff7f0e", "#d62728"})
+    CHECK_THAT(top, Catch::Contains(color));
+  CHECK(top.find("stroke=\"#ff7f0e\" stroke-width=\"1.5\"") != std::string::npos);
+  CHECK(top.find("stroke=\"#2ca02c\" stroke-width=\"1.5\"") == std::string::npos);
   // Two occupied runs: cells 0-1 of row 0 and cell 1 of row 1.
   CHECK(std::count(top.begin(), top.end(), 'z') >= 2);
   CHECK_THAT(top, Catch::Contains(ErrorColor(0.2)));
