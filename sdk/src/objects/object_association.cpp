@@ -8,7 +8,8 @@ namespace vireloc::internal {
 
 std::vector<int> AssociateDetections(const std::vector<Detection>& detections,
                                      const std::vector<AssociationCandidate>& candidates,
-                                     double min_last_box_iou, double min_projected_iou) {
+                                     double min_last_box_iou, double min_projected_iou,
+                                     const std::vector<std::vector<bool>>& compatible) {
   constexpr double kForbidden = 1e9;
   Eigen::MatrixXd cost = Eigen::MatrixXd::Constant(
       static_cast<Eigen::Index>(detections.size()), static_cast<Eigen::Index>(candidates.size()),
@@ -17,6 +18,7 @@ std::vector<int> AssociateDetections(const std::vector<Detection>& detections,
     for (std::size_t j = 0; j < candidates.size(); ++j) {
       const AssociationCandidate& c = candidates[j];
       if (c.label != detections[i].label) continue;
+      if (!compatible.empty() && !compatible[i][j]) continue;
       const double projected = c.projected_box ? IoU(*c.projected_box, detections[i].box) : 0.0;
       const bool agrees_with_3d = projected >= min_projected_iou;
       if (c.has_3d_estimate && !agrees_with_3d) continue;

@@ -31,8 +31,11 @@ struct AssociationCandidate {
 // For each detection, the index of its candidate, or -1 (a new object). A last box
 // counts from `min_last_box_iou`, a projected estimate from `min_projected_iou`; with
 // a 3D estimate, the projected IoU must pass for the last box to count.
+// `compatible`, when not empty, is detections x candidates: false pairs are never
+// assigned (a geometric gate the caller knows, such as where the objects stand).
 std::vector<int> AssociateDetections(const std::vector<Detection>& detections,
                                      const std::vector<AssociationCandidate>& candidates,
-                                     double min_last_box_iou, double min_projected_iou);
+                                     double min_last_box_iou, double min_projected_iou,
+                                     const std::vector<std::vector<bool>>& compatible = {});
 
 }  // namespace vireloc::internal

@@ -12,6 +12,7 @@
 
 #include "objects/conic_projection.hpp"
 #include "objects/ellipsoid_refiner.hpp"
+#include "objects/floor_contact.hpp"
 #include "objects/object_association.hpp"
 #include "objects/object_observation.hpp"
 #include "objects/occluded_edges.hpp"
@@ -41,6 +42,8 @@ struct Landmark {
   // Before it is reconstructed: a sphere from views too close in direction to map
   // it, still good enough to say where the object will be in the next image.
   std::optional<Ellipsoid> provisional;
+  // Objects on the floor: where its last box with a usable lower edge says it stands.
+  std::optional<internal::FloorContact> last_foot;
   std::size_t views_at_last_fit = 0;
   std::string last_fit_error;
   int merged_into = -1;  // folded into that landmark; kept so ids stay stable
@@ -146,6 +149,8 @@ struct ObjectMapper::Impl {
   std::vector<internal::AssociationCandidate> Candidates(const CameraInfo& camera,
                                                          const Pose& X_WC, long frame,
                                                          std::vector<int>* ids) const;
+  std::vector<std::vector<bool>> FloorGate(const std::vector<ObjectObservation>& views,
+                                           const std::vector<int>& candidate_ids) const;
   internal::SphereInitOptions InitOptions() const;
   internal::EllipsoidRefineOptions RefineOptions(double prior_radius_m) const;
   bool MayJoin(const Landmark& l, const Landmark& other) const;
@@ -163,6 +168,24 @@ namespace {
 
 // Fewer boxes than this say too little to join a track with another in 3D.
 constexpr std::size_t kMinJoinViews = 3;
+
+// The floor gate's slack: how far a lower edge may be off (box noise, a pose error, a
+// leg), and how far an object's near foot moves between views as the view turns.
+constexpr double kFootEdgePx = 8.0;
+constexpr double kFootDriftM = 0.3;
+
+// Could landmark `l` stand where this box's foot is? A reconstructed object's near
+// foot lies within its horizontal semi-axes of its centre (a cuboid's corner, at
+// most); a track's foot is where its last box put it.
+bool StandsThere(const Landmark& l, const internal::FloorContact& foot) {
+  if (l.reconstructed) {
+    const double reach_m = l.ellipsoid.semi_axes_m.head<2>().norm() + foot.tolerance_m;
+    return (foot.foot_W - l.ellipsoid.center_W).head<2>().norm() <= reach_m;
+  }
+  if (!l.last_foot) return true;
+  const double reach_m = kFootDriftM + foot.tolerance_m + l.last_foot->tolerance_m;
+  return (foot.foot_W - l.last_foot->foot_W).head<2>().norm() <= reach_m;
+}
 
 // Two tracks seen in one image are two objects.
 bool SeenTogether(const Landmark& a, const Landmark& b) {
@@ -258,6 +281,22 @@ std::vector<internal::AssociationCandidate> ObjectMapper::Impl::Candidates(
     ids->push_back(l.id);
   }
   return out;
+}
+
+// Which detection may go to which candidate by where the detection's box stands on the
+// floor (StandsThere); detections whose lower edge says nothing pass everywhere.
+std::vector<std::vector<bool>> ObjectMapper::Impl::FloorGate(
+    const std::vector<ObjectObservation>& views, const std::vector<int>& candidate_ids) const {
+  std::vector<std::vector<bool>> compatible(views.size(),
+                                            std::vector<bool>(candidate_ids.size(), true));
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    const auto foot = internal::FloorContactOf(views[i], options.border_margin_px, kFootEdgePx);
+    if (!foot) continue;
+    for (std::size_t j = 0; j < candidate_ids.size(); ++j) {
+      compatible[i][j] = StandsThere(landmarks[candidate_ids[j]], *foot);
+    }
+  }
+  return compatible;
 }
 
 internal::SphereInitOptions ObjectMapper::Impl::InitOptions() const {
@@ -507,15 +546,20 @@ Result<std::vector<int>> ObjectMapper::AddFrame(const CameraInfo& camera, const 
     usable.push_back(detections[i]);
     usable_index.push_back(static_cast<int>(i));
   }
-  std::vector<int> candidate_ids;
-  const auto candidates = m.Candidates(camera, X_WC, frame, &candidate_ids);
-  const std::vector<int> assigned =
-      internal::AssociateDetections(usable, candidates, m.options.min_track_iou,
-                                    m.options.min_association_iou);
-
   // Standing objects: which box edges a nearer detection may have drawn.
   std::vector<EdgeMask> unoccluded(usable.size());
   if (m.options.objects_on_floor) unoccluded = internal::UnoccludedEdges(usable);
+  std::vector<ObjectObservation> views;
+  for (std::size_t u = 0; u < usable.size(); ++u) {
+    views.push_back(ObjectObservation{X_WC, camera.intrinsics, usable[u].box,
+                                      X_WB.translation().z(), unoccluded[u]});
+  }
+  std::vector<int> candidate_ids;
+  const auto candidates = m.Candidates(camera, X_WC, frame, &candidate_ids);
+  const std::vector<int> assigned = internal::AssociateDetections(
+      usable, candidates, m.options.min_track_iou, m.options.min_association_iou,
+      m.options.objects_on_floor ? m.FloorGate(views, candidate_ids)
+                                 : std::vector<std::vector<bool>>{});
   std::vector<int> result(detections.size(), -1);
   std::vector<int> touched;
   for (std::size_t u = 0; u < usable.size(); ++u) {
@@ -528,8 +572,11 @@ Result<std::vector<int>> ObjectMapper::AddFrame(const CameraInfo& camera, const 
       id = m.landmarks.back().id;
     }
     Landmark& l = m.landmarks[id];
-    l.views.push_back(ObjectObservation{X_WC, camera.intrinsics, usable[u].box,
-                                        X_WB.translation().z(), unoccluded[u]});
+    l.views.push_back(views[u]);
+    if (m.options.objects_on_floor) {
+      if (auto foot = internal::FloorContactOf(views[u], m.options.border_margin_px, kFootEdgePx))
+        l.last_foot = foot;
+    }
     l.frames.insert({camera.camera_id, frame});
     l.last_seen[camera.camera_id] = LastSeen{usable[u].box, frame};
     result[usable_index[u]] = id;

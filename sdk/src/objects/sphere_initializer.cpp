@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "objects/conic_projection.hpp"
+#include "objects/floor_contact.hpp"
 #include "objects/sized_triangulation.hpp"
 
 namespace vireloc::internal {
@@ -134,21 +135,17 @@ std::optional<SizedSphere> FloorSphere(const std::vector<ObjectObservation>& vie
   double radius_sum_m = 0.0;
   for (const ObjectObservation& v : views) {
     const CameraIntrinsics& k = v.intrinsics;
-    // A box the border cuts has neither its foot nor its size.
-    if (!std::isfinite(v.floor_z_m) || UsableEdges(v, border_margin_px).count() < 4) {
-      continue;
-    }
-    const Eigen::Vector3d ray_C = PixelRayC(k, v.box.center_x_px(), v.box.y_max_px);
-    const Eigen::Vector3d ray_W = v.X_WC.linear() * ray_C;
-    const Eigen::Vector3d eye_W = v.X_WC.translation();
-    if (ray_W.z() > -1e-3 || eye_W.z() <= v.floor_z_m)
-      continue;  // the lower edge must look down at the floor
-    const double along_m = (v.floor_z_m - eye_W.z()) / ray_W.z();
-    const Eigen::Vector3d foot_W = eye_W + along_m * ray_W;
-    const double depth_m = along_m * ray_C.z();  // the foot's z in C
+    // A box the border cuts or an occluder clips has not its size.
+    if (UsableEdges(v, border_margin_px).count() < 4) continue;
+    const std::optional<FloorContact> contact = FloorContactOf(v, border_margin_px, 0.0);
+    if (!contact) continue;
+    const Eigen::Vector3d& foot_W = contact->foot_W;
+    const double depth_m = (v.X_WC.inverse() * foot_W).z();  // the foot's z in C
     const double half_width_m = 0.5 * v.box.width_px() / k.fx_px * depth_m;
     const double half_height_m = 0.5 * v.box.height_px() / k.fy_px * depth_m;
-    const Eigen::Vector3d horizontal = Eigen::Vector3d(ray_W.x(), ray_W.y(), 0.0).normalized();
+    const Eigen::Vector3d to_foot_W = foot_W - v.X_WC.translation();
+    const Eigen::Vector3d horizontal =
+        Eigen::Vector3d(to_foot_W.x(), to_foot_W.y(), 0.0).normalized();
     centers.push_back(foot_W + half_width_m * horizontal + Eigen::Vector3d(0, 0, half_height_m));
     radius_sum_m += 0.5 * (half_width_m + half_height_m);
   }

@@ -408,6 +408,38 @@ TEST_CASE("refits leave out the boxes of a like neighbour the track picked up") 
   CHECK(error_m[1] < 0.5 * error_m[0]);
 }
 
+TEST_CASE("objects on the floor: a like desk behind does not join the near desk's track") {
+  // The same drive: every fourth frame only the far desk is found, in about the near
+  // desk's place in the image, but its foot on the floor lies 2.2 m further on.
+  const RowDrive drive = DeskRowDrive(21);
+  for (const bool on_floor : {false, true}) {
+    ObjectMapperOptions options;
+    options.upright_objects = true;
+    options.objects_on_floor = on_floor;
+    auto mapper = ObjectMapper::Create(options);
+    REQUIRE(mapper.ok());
+    int near_id = -1, picked_up = 0, near_boxes = 0, near_kept = 0;
+    for (const Frame& f : drive.frames) {
+      const auto ids = (*mapper)->AddFrame(ForwardCamera(), f.X_WB, f.detections);
+      REQUIRE(ids.ok());
+      for (std::size_t d = 0; d < ids->size(); ++d) {
+        if (f.truth[d] == 0 && near_id < 0) near_id = (*ids)[d];
+        picked_up += f.truth[d] == 1 && (*ids)[d] == near_id;
+        near_boxes += f.truth[d] == 0;
+        near_kept += f.truth[d] == 0 && (*ids)[d] == near_id;
+      }
+    }
+    INFO("objects_on_floor " << on_floor << ": far-desk boxes in the near track " << picked_up
+                             << ", near-desk boxes kept " << near_kept << " / " << near_boxes);
+    if (on_floor) {
+      CHECK(picked_up == 0);
+      CHECK(near_kept == near_boxes);  // the gate does not cost the near desk its boxes
+    } else {
+      CHECK(picked_up >= 4);
+    }
+  }
+}
+
 TEST_CASE("a fit that flattens onto its rays is not taken, a thin board is") {
   // An 8 cm board passed at 2.5 m fits 0.22 m thick (the views leave its depth
   // half open), 0.3 of its first sphere's radius: the default limit (a quarter) keeps
