@@ -3,8 +3,8 @@
 # within a few metres and seen from several sides, not only down the aisles as on
 # office_objects_tour. Issue 4's reconstruction line:
 # objects seen in >= 15 frames should lie within 0.15 m of the truth for >= 90 % of
-# them (objects.reconstruction.within_share). Measured 0.91, 0.91 and 0.86 on seeds
-# 1, 2 and 3: at the threshold, not safely above it. A 373 m route: 2-3.5 min.
+# them (objects.reconstruction.within_share). Measured 76/78, 77/78 and 77/79 on
+# seeds 1, 2 and 3 (0.97-0.99). A 373 m route: 2-3.5 min.
 name: office_objects_coverage
 scene: ../scenes/office.yaml
 rig: rigs/forward_upward.yaml
