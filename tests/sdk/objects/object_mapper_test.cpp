@@ -373,6 +373,29 @@ RowDrive DeskRowDrive(std::uint64_t seed) {
   return drive;
 }
 
+// Feeds the drive to `mapper` and counts, by the test's truth, the far desk's boxes
+// that went to the near desk's object (the first id the near desk got), and the near
+// desk's boxes that stayed with it.
+struct RowTally {
+  int picked_up = 0, near_boxes = 0, near_kept = 0;
+};
+
+RowTally DriveRow(ObjectMapper& mapper, const RowDrive& drive) {
+  RowTally tally;
+  int near_id = -1;
+  for (const Frame& f : drive.frames) {
+    const auto ids = mapper.AddFrame(ForwardCamera(), f.X_WB, f.detections);
+    REQUIRE(ids.ok());
+    for (std::size_t d = 0; d < ids->size(); ++d) {
+      if (f.truth[d] == 0 && near_id < 0) near_id = (*ids)[d];
+      tally.picked_up += f.truth[d] == 1 && (*ids)[d] == near_id;
+      tally.near_boxes += f.truth[d] == 0;
+      tally.near_kept += f.truth[d] == 0 && (*ids)[d] == near_id;
+    }
+  }
+  return tally;
+}
+
 TEST_CASE("refits leave out the boxes of a like neighbour the track picked up") {
   const RowDrive drive = DeskRowDrive(21);
   double error_m[2] = {0, 0};
@@ -383,16 +406,7 @@ TEST_CASE("refits leave out the boxes of a like neighbour the track picked up") 
     options.min_refit_view_iou = min_refit_view_iou;
     auto mapper = ObjectMapper::Create(options);
     REQUIRE(mapper.ok());
-    int near_id = -1;
-    picked_up = 0;
-    for (const Frame& f : drive.frames) {
-      const auto ids = (*mapper)->AddFrame(ForwardCamera(), f.X_WB, f.detections);
-      REQUIRE(ids.ok());
-      for (std::size_t d = 0; d < ids->size(); ++d) {
-        if (f.truth[d] == 0 && near_id < 0) near_id = (*ids)[d];
-        picked_up += f.truth[d] == 1 && (*ids)[d] == near_id;
-      }
-    }
+    picked_up = DriveRow(**mapper, drive).picked_up;
     double best_m = 1e9;
     const ObjectMap map = (*mapper)->BuildMap();
     for (const MapObject& o : map.objects()) {
@@ -418,24 +432,15 @@ TEST_CASE("objects on the floor: a like desk behind does not join the near desk'
     options.objects_on_floor = on_floor;
     auto mapper = ObjectMapper::Create(options);
     REQUIRE(mapper.ok());
-    int near_id = -1, picked_up = 0, near_boxes = 0, near_kept = 0;
-    for (const Frame& f : drive.frames) {
-      const auto ids = (*mapper)->AddFrame(ForwardCamera(), f.X_WB, f.detections);
-      REQUIRE(ids.ok());
-      for (std::size_t d = 0; d < ids->size(); ++d) {
-        if (f.truth[d] == 0 && near_id < 0) near_id = (*ids)[d];
-        picked_up += f.truth[d] == 1 && (*ids)[d] == near_id;
-        near_boxes += f.truth[d] == 0;
-        near_kept += f.truth[d] == 0 && (*ids)[d] == near_id;
-      }
-    }
-    INFO("objects_on_floor " << on_floor << ": far-desk boxes in the near track " << picked_up
-                             << ", near-desk boxes kept " << near_kept << " / " << near_boxes);
+    const RowTally tally = DriveRow(**mapper, drive);
+    INFO("objects_on_floor " << on_floor << ": far-desk boxes in the near track " << tally.picked_up
+                             << ", near-desk boxes kept " << tally.near_kept << " / "
+                             << tally.near_boxes);
     if (on_floor) {
-      CHECK(picked_up == 0);
-      CHECK(near_kept == near_boxes);  // the gate does not cost the near desk its boxes
+      CHECK(tally.picked_up == 0);
+      CHECK(tally.near_kept == tally.near_boxes);  // the gate does not cost the near desk its boxes
     } else {
-      CHECK(picked_up >= 4);
+      CHECK(tally.picked_up >= 4);
     }
   }
 }
