@@ -2,9 +2,10 @@
 # the wall aisles both sides, the cross aisles at both ends). Issue 4's
 # reconstruction line, objects seen in >= 15 frames within 0.15 m of the truth for
 # >= 90 % of them (objects.reconstruction.within_share), is held here too, and fails:
-# 43 of 59 (0.73). Most misses are desks of the rows, seen only from the aisles, down
-# the rows: 5 sit 0.16-0.24 m off along the row, 3 are 0.9-1.3 m off; then 4 small
-# chairs behind desks, 2 cabinets at 0.2 m, the whiteboard at 0.5 m. The cabinets
+# 43 of 59 (0.73). Half of the 16 misses are desks of the rows, seen only from the
+# aisles, down the rows: 5 sit 0.16-0.24 m off along the row, 3 are 0.9-1.3 m off;
+# then 4 small chairs behind desks, 2 cabinets at 0.2 m, the whiteboard at 0.5 m and
+# one plant not mapped. The cabinets
 # along the walls, seen over only 8-60 deg of directions, are within 0.05 m: how far
 # apart the views are (view_span_deg in summary.json) is not what decides it.
 # office_objects_coverage.yaml drives between every two rows: 0.97-0.99.

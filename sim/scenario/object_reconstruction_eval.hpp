@@ -55,8 +55,9 @@ struct ObjectReconstructionStats {
   int within = 0;            // ... of them matched within max_center_error_m
   int map_objects = 0;
   int ghosts = 0;            // map objects near no true object of their label
-  double within_share() const { return eligible > 0 ? static_cast<double>(within) / eligible : 0.0; }
-
+  double within_share() const {
+    return eligible > 0 ? static_cast<double>(within) / eligible : 0.0;
+  }
   std::vector<ObjectReconstructionEntry> entries;  // by instance id
 };
 

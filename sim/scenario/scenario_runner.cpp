@@ -80,7 +80,6 @@ ReconstructionMetrics ReconstructionSummary(const World& world, const ObjectReco
   metrics.within = stats.within;
   metrics.map_objects = stats.map_objects;
   metrics.ghosts = stats.ghosts;
-
   // No eligible object: no share (NaN, reported as null; a threshold on it fails).
   metrics.within_share = stats.eligible > 0 ? stats.within_share() : NAN;
   std::vector<double> errors;

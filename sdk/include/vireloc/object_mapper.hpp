@@ -4,12 +4,14 @@
 // label and IoU (Hungarian assignment): against the track's last box and, once the
 // object has a 3D estimate, against where that estimate projects, which survives fast
 // turns and objects leaving and re-entering a narrow field of view, and keeps a track
-// from hopping to a like object that steps into its last box. A track seen often
+// from hopping to a like object that steps into its last box; objects on the floor
+// must also stand where the box's lower edge puts them (objects_on_floor). A track seen often
 // enough, from directions far enough apart or coming close enough that the growth of
 // its boxes fixes the depth, becomes a sphere (box-centre rays and box sizes) and is
 // then refined into an ellipsoid with Ceres as observations arrive. Tracks too short
 // or too one-sided for that (an object passed on each lane of a sweep) are joined in
-// 3D when their pooled boxes make one object.
+// 3D when their pooled boxes make one object: each is offered when its camera loses
+// it, so tracks still followed when mapping stops are not.
 // Not thread-safe: call from one thread; BuildMap() copies, so the map it returns can
 // be used elsewhere while mapping goes on.
 #pragma once
@@ -60,8 +62,12 @@ struct ObjectMapperOptions {
   // direction. Weight: px-equivalent residual per metre of gap (Huber beyond 20 px).
   // Standing objects also tell which is nearer (the lower foot in the image), so box
   // edges a nearer detection of the frame may have drawn are left out of the fit like
-  // edges the image border cuts. It applies to every label: leave it off where
-  // detected objects stand on tables.
+  // edges the image border cuts. And the ray through a box's lower edge meets the floor
+  // at the object's near foot: a detection goes only to a track whose last foot (or
+  // ellipsoid) is there, give or take what an 8 px error of the edge moves it at that
+  // range, so like desks one behind the other down a row stay two tracks. It applies
+  // to every label: leave it off where detected objects stand on tables (their feet
+  // would be misplaced and their tracks split).
   bool objects_on_floor = false;
   double floor_contact_px_per_m = 100.0;
   // A fit with a semi-axis longer than this times the first sphere's radius (from the
@@ -70,8 +76,8 @@ struct ObjectMapperOptions {
   // A fit with a semi-axis shorter than the first sphere's radius over this has
   // flattened onto its rays (boxes of two like objects in one track, views from one
   // side): dropped likewise. Thin things are spared: views that leave the depth open
-  // keep about half of it (an 8 cm board passed at 2.5 m fits 0.22 m, 0.3 of its
-  // radius). Infinity turns it off.
+  // keep about half of it (an 8 cm board passed at 2.5 m fits 0.22 m thick: a 0.11 m
+  // semi-axis, 0.3 of its sphere's radius). Infinity turns it off.
   double max_fit_flattening = 4.0;
   double min_join_iou = 0.5;           // two tracks are one object when an ellipsoid
                                        // fitted to both explains each track's boxes

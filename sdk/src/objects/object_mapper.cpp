@@ -42,8 +42,9 @@ struct Landmark {
   // Before it is reconstructed: a sphere from views too close in direction to map
   // it, still good enough to say where the object will be in the next image.
   std::optional<Ellipsoid> provisional;
-  // Objects on the floor: where its last box with a usable lower edge says it stands.
-  std::optional<internal::FloorContact> last_foot;
+  // Objects on the floor, by camera id: where its last box with a usable lower edge
+  // in that camera says it stands (the near foot depends on the viewpoint).
+  std::map<int, internal::FloorContact> last_foot;
   std::size_t views_at_last_fit = 0;
   std::string last_fit_error;
   int merged_into = -1;  // folded into that landmark; kept so ids stay stable
@@ -149,8 +150,9 @@ struct ObjectMapper::Impl {
   std::vector<internal::AssociationCandidate> Candidates(const CameraInfo& camera,
                                                          const Pose& X_WC, long frame,
                                                          std::vector<int>* ids) const;
-  std::vector<std::vector<bool>> FloorGate(const std::vector<ObjectObservation>& views,
-                                           const std::vector<int>& candidate_ids) const;
+  std::vector<std::vector<bool>> FloorGate(
+      int camera_id, const std::vector<std::optional<internal::FloorContact>>& feet,
+      const std::vector<int>& candidate_ids) const;
   internal::SphereInitOptions InitOptions() const;
   internal::EllipsoidRefineOptions RefineOptions(double prior_radius_m) const;
   bool MayJoin(const Landmark& l, const Landmark& other) const;
@@ -173,18 +175,37 @@ constexpr std::size_t kMinJoinViews = 3;
 // leg), and how far an object's near foot moves between views as the view turns.
 constexpr double kFootEdgePx = 8.0;
 constexpr double kFootDriftM = 0.3;
+// Two tracks whose feet lie farther apart than this (beyond their tolerances) are not
+// one object: more than the diagonal of a large piece of furniture seen from two sides.
+constexpr double kMaxJoinFootGapM = 3.0;
 
-// Could landmark `l` stand where this box's foot is? A reconstructed object's near
-// foot lies within its horizontal semi-axes of its centre (a cuboid's corner, at
-// most); a track's foot is where its last box put it.
-bool StandsThere(const Landmark& l, const internal::FloorContact& foot) {
+// Whether every foot of `a` lies that far from every foot of `b` (false when either
+// has none). A cheap test before the 3D join's triangulation and Ceres fit, whose
+// candidates grow with the short tracks of a long session.
+bool FeetFarApart(const Landmark& a, const Landmark& b) {
+  if (a.last_foot.empty() || b.last_foot.empty()) return false;
+  for (const auto& [camera_a, foot_a] : a.last_foot) {
+    for (const auto& [camera_b, foot_b] : b.last_foot) {
+      const double gap_m = (foot_a.foot_W - foot_b.foot_W).head<2>().norm();
+      if (gap_m <= kMaxJoinFootGapM + foot_a.tolerance_m + foot_b.tolerance_m) return false;
+    }
+  }
+  return true;
+}
+
+// Could landmark `l` stand where this box of camera `camera_id` puts its foot? A
+// reconstructed object's near foot lies within its horizontal semi-axes of its centre
+// (a cuboid's corner, at most); a track's foot is where its last box in this camera
+// put it.
+bool StandsThere(const Landmark& l, int camera_id, const internal::FloorContact& foot) {
   if (l.reconstructed) {
     const double reach_m = l.ellipsoid.semi_axes_m.head<2>().norm() + foot.tolerance_m;
     return (foot.foot_W - l.ellipsoid.center_W).head<2>().norm() <= reach_m;
   }
-  if (!l.last_foot) return true;
-  const double reach_m = kFootDriftM + foot.tolerance_m + l.last_foot->tolerance_m;
-  return (foot.foot_W - l.last_foot->foot_W).head<2>().norm() <= reach_m;
+  const auto last = l.last_foot.find(camera_id);
+  if (last == l.last_foot.end()) return true;
+  const double reach_m = kFootDriftM + foot.tolerance_m + last->second.tolerance_m;
+  return (foot.foot_W - last->second.foot_W).head<2>().norm() <= reach_m;
 }
 
 // Two tracks seen in one image are two objects.
@@ -286,14 +307,14 @@ std::vector<internal::AssociationCandidate> ObjectMapper::Impl::Candidates(
 // Which detection may go to which candidate by where the detection's box stands on the
 // floor (StandsThere); detections whose lower edge says nothing pass everywhere.
 std::vector<std::vector<bool>> ObjectMapper::Impl::FloorGate(
-    const std::vector<ObjectObservation>& views, const std::vector<int>& candidate_ids) const {
-  std::vector<std::vector<bool>> compatible(views.size(),
+    int camera_id, const std::vector<std::optional<internal::FloorContact>>& feet,
+    const std::vector<int>& candidate_ids) const {
+  std::vector<std::vector<bool>> compatible(feet.size(),
                                             std::vector<bool>(candidate_ids.size(), true));
-  for (std::size_t i = 0; i < views.size(); ++i) {
-    const auto foot = internal::FloorContactOf(views[i], options.border_margin_px, kFootEdgePx);
-    if (!foot) continue;
+  for (std::size_t i = 0; i < feet.size(); ++i) {
+    if (!feet[i]) continue;
     for (std::size_t j = 0; j < candidate_ids.size(); ++j) {
-      compatible[i][j] = StandsThere(landmarks[candidate_ids[j]], *foot);
+      compatible[i][j] = StandsThere(landmarks[candidate_ids[j]], camera_id, *feet[i]);
     }
   }
   return compatible;
@@ -430,6 +451,10 @@ void ObjectMapper::Impl::Fold(Landmark& keep, Landmark& fold) {
     auto& mine = keep.last_seen[camera_id];
     if (seen.frame_index > mine.frame_index) mine = seen;
   }
+  // Where the folded track last stood counts only in cameras the kept one has no foot
+  // in: which is newer is not kept, and a fold leaves `keep` reconstructed in every
+  // path today (the gate then uses its ellipsoid), so this is a fallback.
+  keep.last_foot.insert(fold.last_foot.begin(), fold.last_foot.end());
   if (keep.init_radius_m <= 0) keep.init_radius_m = fold.init_radius_m;
   fold.merged_into = keep.id;
   fold.views.clear();
@@ -453,6 +478,7 @@ int ObjectMapper::Impl::JoinCompatibleTrack(Landmark& l) {
     if (!MayJoin(l, other)) continue;
     if (static_cast<int>(l.views.size() + other.views.size()) < options.min_init_observations)
       continue;
+    if (FeetFarApart(l, other)) continue;
     const std::vector<ObjectObservation> pooled =
         Subsample(Concatenated(l.views, other.views), options.max_refine_observations);
     auto sphere = internal::InitializeSphere(pooled, InitOptions());
@@ -506,11 +532,13 @@ void ObjectMapper::Impl::JoinAndAbsorb(Landmark& l) {
   if (!keep.merged()) MergeDuplicates(keep);
 }
 
-// A track this camera has just lost (its last view is max_missed_frames + 1 frames
-// old) that never gathered enough views to triangulate: an object passed briefly, as
-// on each lane of a coverage sweep. Each pass leaves such a short track, and only
-// pooled do they reach min_init_observations and a wide span of directions, so each
-// is offered once, when it ends, to the earlier ones (JoinCompatibleTrack).
+// A track this camera has just lost (the first frame its last box, max_missed_frames
+// + 2 frames old, no longer carries it) that never gathered enough views to
+// triangulate: an object passed briefly, as on each lane of a coverage sweep. Each
+// pass leaves such a short track, and only pooled do they reach min_init_observations
+// and a wide span of directions, so each is offered once per camera, when it ends, to
+// the other untriangulated tracks of its label (JoinCompatibleTrack). Tracks still
+// followed when mapping stops are not offered.
 void ObjectMapper::Impl::JoinEndedTracks(int camera_id, long frame) {
   const long ended_at = frame - options.max_missed_frames - 2;
   for (std::size_t i = 0; i < landmarks.size(); ++i) {
@@ -550,15 +578,18 @@ Result<std::vector<int>> ObjectMapper::AddFrame(const CameraInfo& camera, const 
   std::vector<EdgeMask> unoccluded(usable.size());
   if (m.options.objects_on_floor) unoccluded = internal::UnoccludedEdges(usable);
   std::vector<ObjectObservation> views;
+  std::vector<std::optional<internal::FloorContact>> feet(usable.size());
   for (std::size_t u = 0; u < usable.size(); ++u) {
     views.push_back(ObjectObservation{X_WC, camera.intrinsics, usable[u].box,
                                       X_WB.translation().z(), unoccluded[u]});
+    if (m.options.objects_on_floor)
+      feet[u] = internal::FloorContactOf(views[u], m.options.border_margin_px, kFootEdgePx);
   }
   std::vector<int> candidate_ids;
   const auto candidates = m.Candidates(camera, X_WC, frame, &candidate_ids);
   const std::vector<int> assigned = internal::AssociateDetections(
       usable, candidates, m.options.min_track_iou, m.options.min_association_iou,
-      m.options.objects_on_floor ? m.FloorGate(views, candidate_ids)
+      m.options.objects_on_floor ? m.FloorGate(camera.camera_id, feet, candidate_ids)
                                  : std::vector<std::vector<bool>>{});
   std::vector<int> result(detections.size(), -1);
   std::vector<int> touched;
@@ -573,10 +604,7 @@ Result<std::vector<int>> ObjectMapper::AddFrame(const CameraInfo& camera, const 
     }
     Landmark& l = m.landmarks[id];
     l.views.push_back(views[u]);
-    if (m.options.objects_on_floor) {
-      if (auto foot = internal::FloorContactOf(views[u], m.options.border_margin_px, kFootEdgePx))
-        l.last_foot = foot;
-    }
+    if (feet[u]) l.last_foot[camera.camera_id] = *feet[u];
     l.frames.insert({camera.camera_id, frame});
     l.last_seen[camera.camera_id] = LastSeen{usable[u].box, frame};
     result[usable_index[u]] = id;

@@ -447,8 +447,8 @@ TEST_CASE("objects on the floor: a like desk behind does not join the near desk'
 
 TEST_CASE("a fit that flattens onto its rays is not taken, a thin board is") {
   // An 8 cm board passed at 2.5 m fits 0.22 m thick (the views leave its depth
-  // half open), 0.3 of its first sphere's radius: the default limit (a quarter) keeps
-  // it, a limit of a half turns it away, saying why.
+  // half open): a 0.11 m semi-axis, 0.3 of its first sphere's radius. The default limit (a quarter)
+  // keeps it, a limit of a half turns it away, saying why.
   const CameraInfo camera = ForwardCamera();
   const std::vector<TrueObject> scene = {
       {"board", test::MakeEllipsoid({3.0, 2.5, 1.0}, {0.04, 0.5, 0.35}, 0.0)}};

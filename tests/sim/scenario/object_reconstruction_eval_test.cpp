@@ -71,8 +71,12 @@ TEST_CASE("object reconstruction: eligibility, one-to-one matching, the cut and 
     if (entry.instance_id == desks[0]->instance_id) {
       CHECK(entry.map_object_id == 1);
       CHECK(entry.center_error_m == Approx(0.1));
+      CHECK(entry.within);
     }
-    if (entry.instance_id == desks[1]->instance_id) CHECK(entry.center_error_m == Approx(0.3));
+    if (entry.instance_id == desks[1]->instance_id) {
+      CHECK(entry.center_error_m == Approx(0.3));
+      CHECK_FALSE(entry.within);
+    }
     if (entry.instance_id == desks[0]->instance_id) CHECK(entry.view_span_deg == Approx(90.0));
     if (entry.instance_id == desks[3]->instance_id) CHECK(entry.view_span_deg == 0.0);
     matched_to_shared += entry.map_object_id == 4;
