@@ -175,23 +175,6 @@ constexpr std::size_t kMinJoinViews = 3;
 // leg), and how far an object's near foot moves between views as the view turns.
 constexpr double kFootEdgePx = 8.0;
 constexpr double kFootDriftM = 0.3;
-// Two tracks whose feet lie farther apart than this (beyond their tolerances) are not
-// one object: more than the diagonal of a large piece of furniture seen from two sides.
-constexpr double kMaxJoinFootGapM = 3.0;
-
-// Whether every foot of `a` lies that far from every foot of `b` (false when either
-// has none). A cheap test before the 3D join's triangulation and Ceres fit, whose
-// candidates grow with the short tracks of a long session.
-bool FeetFarApart(const Landmark& a, const Landmark& b) {
-  if (a.last_foot.empty() || b.last_foot.empty()) return false;
-  for (const auto& [camera_a, foot_a] : a.last_foot) {
-    for (const auto& [camera_b, foot_b] : b.last_foot) {
-      const double gap_m = (foot_a.foot_W - foot_b.foot_W).head<2>().norm();
-      if (gap_m <= kMaxJoinFootGapM + foot_a.tolerance_m + foot_b.tolerance_m) return false;
-    }
-  }
-  return true;
-}
 
 // Could landmark `l` stand where this box of camera `camera_id` puts its foot? A
 // reconstructed object's near foot lies within its horizontal semi-axes of its centre
@@ -478,7 +461,6 @@ int ObjectMapper::Impl::JoinCompatibleTrack(Landmark& l) {
     if (!MayJoin(l, other)) continue;
     if (static_cast<int>(l.views.size() + other.views.size()) < options.min_init_observations)
       continue;
-    if (FeetFarApart(l, other)) continue;
     const std::vector<ObjectObservation> pooled =
         Subsample(Concatenated(l.views, other.views), options.max_refine_observations);
     auto sphere = internal::InitializeSphere(pooled, InitOptions());
