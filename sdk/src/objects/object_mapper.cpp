@@ -179,7 +179,7 @@ constexpr double kFootDriftM = 0.3;
 // Could landmark `l` stand where this box of camera `camera_id` puts its foot? A
 // reconstructed object's near foot lies within its horizontal semi-axes of its centre
 // (a cuboid's corner, at most); a track's foot is where its last box in this camera
-// put it.
+// put it. Every fold leaves a reconstructed object, so folded feet are never needed.
 bool StandsThere(const Landmark& l, int camera_id, const internal::FloorContact& foot) {
   if (l.reconstructed) {
     const double reach_m = l.ellipsoid.semi_axes_m.head<2>().norm() + foot.tolerance_m;
@@ -434,10 +434,6 @@ void ObjectMapper::Impl::Fold(Landmark& keep, Landmark& fold) {
     auto& mine = keep.last_seen[camera_id];
     if (seen.frame_index > mine.frame_index) mine = seen;
   }
-  // Where the folded track last stood counts only in cameras the kept one has no foot
-  // in: which is newer is not kept, and a fold leaves `keep` reconstructed in every
-  // path today (the gate then uses its ellipsoid), so this is a fallback.
-  keep.last_foot.insert(fold.last_foot.begin(), fold.last_foot.end());
   if (keep.init_radius_m <= 0) keep.init_radius_m = fold.init_radius_m;
   fold.merged_into = keep.id;
   fold.views.clear();
