@@ -334,10 +334,10 @@ void LightingPass::BindFrameTextures(const SunShadowMap& shadow_map) const {
   glBindTexture(GL_TEXTURE_2D, material_table_);
 }
 
-void LightingPass::Draw(const RenderTargets& targets, const SunShadowMap& shadow_map,
-                        const PinholeModel& pinhole, const Eigen::Isometry3d& X_WC,
-                        const Lighting& lighting, const std::vector<int>& lamps,
-                        const LampTiles& tiles, std::uint64_t noise_seed) {
+int LightingPass::Draw(const RenderTargets& targets, const SunShadowMap& shadow_map,
+                       const PinholeModel& pinhole, const Eigen::Isometry3d& X_WC,
+                       const Lighting& lighting, const std::vector<int>& lamps,
+                       const LampTiles& tiles, std::uint64_t noise_seed) {
   ++frame_count_;
   const FrameState frame = MakeFrameState(shadow_map, pinhole, X_WC, lighting, noise_seed);
   std::vector<LampSlot> slots;
@@ -370,6 +370,7 @@ void LightingPass::Draw(const RenderTargets& targets, const SunShadowMap& shadow
   }
   glBindVertexArray(0);
   glEnable(GL_DEPTH_TEST);
+  return static_cast<int>(groups.size());
 }
 
 }  // namespace vireloc::render

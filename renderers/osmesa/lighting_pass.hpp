@@ -32,14 +32,14 @@ class LightingPass {
   static Result<LightingPass> Create(const std::vector<Material>& materials, int max_lamps,
                                      float output_gamma, bool exact_powers);
 
-  // Draws into the output framebuffer of `targets`, every pixel exactly once.
+  // Draws into the output framebuffer of `targets`, every pixel exactly once;
+  // returns the number of tile groups drawn (one program switch each).
   // `lamps` index lighting.lamps (see SelectVisibleLamps) and `tiles` lists, per
   // screen tile, which of them to evaluate (ComputeLampTiles on the same lamps);
   // `shadow_map` must be up to date when the sun casts shadows.
-  void Draw(const RenderTargets& targets, const SunShadowMap& shadow_map,
-            const PinholeModel& pinhole, const Eigen::Isometry3d& X_WC,
-            const Lighting& lighting, const std::vector<int>& lamps, const LampTiles& tiles,
-            std::uint64_t noise_seed);
+  int Draw(const RenderTargets& targets, const SunShadowMap& shadow_map,
+           const PinholeModel& pinhole, const Eigen::Isometry3d& X_WC, const Lighting& lighting,
+           const std::vector<int>& lamps, const LampTiles& tiles, std::uint64_t noise_seed);
 
  private:
   struct FrameState;  // what every program of one frame is given (lighting_pass.cpp)

@@ -4,6 +4,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <chrono>
 #include <cstdlib>
 
 #include "renderers/osmesa/geometry_pass.hpp"
@@ -95,27 +96,58 @@ OsmesaCamera::~OsmesaCamera() = default;
 
 const PinholeModel& OsmesaCamera::pinhole() const { return impl_->pinhole; }
 
+namespace {
+
+// Ends one stage of a timed Render: waits for GL, then adds the time since the last
+// stage ended to `stage_ms`. Does nothing for an untimed Render.
+class StageClock {
+ public:
+  explicit StageClock(bool timed) : timed_(timed), last_(std::chrono::steady_clock::now()) {}
+  void End(double* stage_ms) {
+    if (!timed_) return;
+    glFinish();
+    const auto now = std::chrono::steady_clock::now();
+    *stage_ms += std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  bool timed_;
+  std::chrono::steady_clock::time_point last_;
+};
+
+}  // namespace
+
 CameraFrame OsmesaCamera::Render(const Eigen::Isometry3d& X_WC, const Lighting& lighting,
-                                 std::uint64_t noise_seed) {
+                                 std::uint64_t noise_seed, CameraStageTimes* stage_times) {
   Impl& impl = *impl_;
   impl.MakeCurrentOrDie();
+  CameraStageTimes unused;
+  CameraStageTimes& times = stage_times != nullptr ? *stage_times : unused;
+  times = CameraStageTimes{};
+  StageClock clock(stage_times != nullptr);
   const bool shadows = lighting.sun_enabled && lighting.sun_shadows &&
                        lighting.sun_direction_W.squaredNorm() > 0.0f;
   if (shadows) impl.shadow_map.Update(impl.scene, lighting.sun_direction_W);
-  const std::vector<int> lamps =
-      SelectVisibleLamps(lighting.lamps, impl.pinhole, X_WC, kMaxLamps);
+  clock.End(&times.shadow_map_ms);
   impl.targets.BeginGeometry(/*with_rgb=*/true);
   impl.geometry_pass.Draw(impl.scene, impl.pinhole, X_WC);
+  clock.End(&times.geometry_ms);
   // Depth is read before lighting: the frame needs it anyway, and it tells which
   // lamps can reach each screen tile.
   CameraFrame frame;
   impl.targets.ReadIdsAndDepth(frame);
+  clock.End(&times.ids_depth_readback_ms);
+  const std::vector<int> lamps = SelectVisibleLamps(lighting.lamps, impl.pinhole, X_WC, kMaxLamps);
   LampTiles tiles =
       ComputeLampTiles(frame.depth_m, impl.pinhole, X_WC, lighting.lamps, lamps, kMaxLamps);
   MarkGlossyTiles(frame.instance_ids, impl.pinhole, impl.glossy_by_id, tiles);
-  impl.lighting_pass.Draw(impl.targets, impl.shadow_map, impl.pinhole, X_WC, lighting, lamps,
-                          tiles, noise_seed);
+  clock.End(&times.lamp_tiles_ms);
+  times.lighting_draws = impl.lighting_pass.Draw(impl.targets, impl.shadow_map, impl.pinhole, X_WC,
+                                                 lighting, lamps, tiles, noise_seed);
+  clock.End(&times.lighting_ms);
   impl.targets.ReadRgb(frame);
+  clock.End(&times.rgb_readback_ms);
   return frame;
 }
 

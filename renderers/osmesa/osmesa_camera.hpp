@@ -44,6 +44,19 @@ struct OsmesaCameraOptions {
   bool exact_powers = false;
 };
 
+// Where one Render's time went, for benchmarks: wall milliseconds per stage, each
+// stage waited for (glFinish) before the next starts. llvmpipe rasterizes a pass only
+// when it is flushed and the readbacks wait for it anyway, so timing adds little.
+struct CameraStageTimes {
+  double shadow_map_ms = 0.0;  // 0 unless the sun moved since the last frame
+  double geometry_ms = 0.0;    // culling, the G-buffer pass and its rasterization
+  double ids_depth_readback_ms = 0.0;
+  double lamp_tiles_ms = 0.0;  // CPU: visible lamps, per-tile lamp lists, glossy tiles
+  double lighting_ms = 0.0;    // the screen pass
+  double rgb_readback_ms = 0.0;
+  int lighting_draws = 0;  // tile groups, one program switch and draw each
+};
+
 class OsmesaCamera {
  public:
   // At most this many lamps light one frame: lamps that are off, or whose range
@@ -73,8 +86,9 @@ class OsmesaCamera {
   // Lamps beyond kMaxLamps are dropped as described above.
   // Thread safety: one thread at a time per camera (it makes its context current);
   // different cameras may render on different threads.
+  // `stage_times`, if given, receives CameraStageTimes; the frame is the same.
   CameraFrame Render(const Eigen::Isometry3d& X_WC, const Lighting& lighting,
-                     std::uint64_t noise_seed);
+                     std::uint64_t noise_seed, CameraStageTimes* stage_times = nullptr);
 
   // Only instance ids and depth (frame.rgb stays empty): no lighting, no shadows, no
   // sky pass, for detectors and depth sensors that do not need the picture.

@@ -2,6 +2,7 @@
 // model, readback of all three) against a bare OSMesa render loop of the same
 // triangles (minimal shader, same image size, glFinish), measured in the same run.
 // Prints medians as one JSON object per line on stdout; progress goes to stderr.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -150,6 +151,27 @@ Eigen::Isometry3d View(int index) {
   return X_WC;
 }
 
+double Median(std::vector<double> values) {
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+// JSON members: the median of each stage over `stages`, in ms, and of the draw count.
+std::string StageMedians(const std::vector<CameraStageTimes>& stages) {
+  const auto median_of = [&](auto field) {
+    std::vector<double> values;
+    for (const CameraStageTimes& s : stages) values.push_back(static_cast<double>(s.*field));
+    return std::to_string(Median(values));
+  };
+  return "\"median_ms\": {\"shadow_map\": " + median_of(&CameraStageTimes::shadow_map_ms) +
+         ", \"geometry\": " + median_of(&CameraStageTimes::geometry_ms) +
+         ", \"ids_depth_readback\": " + median_of(&CameraStageTimes::ids_depth_readback_ms) +
+         ", \"lamp_tiles\": " + median_of(&CameraStageTimes::lamp_tiles_ms) +
+         ", \"lighting\": " + median_of(&CameraStageTimes::lighting_ms) +
+         ", \"rgb_readback\": " + median_of(&CameraStageTimes::rgb_readback_ms) +
+         "}, \"lighting_draws\": " + median_of(&CameraStageTimes::lighting_draws);
+}
+
 }  // namespace
 
 int main() {
@@ -205,6 +227,10 @@ int main() {
       MedianMs(kRepeats, [&] { camera->RenderIdsAndDepth(View(frame++ % kViews)); });
   const double ids_cpu_ms = (ProcessCpuMs() - cpu_start_ms) / kRepeats;
 
+  // Where a frame's time goes: the same frames again, each stage waited for.
+  std::vector<CameraStageTimes> stages(kRepeats);
+  for (int i = 0; i < kRepeats; ++i) camera->Render(View(i % kViews), lighting, i, &stages[i]);
+
   const std::string extra = "\"scene\": \"" + scene_name + "\", \"triangles\": " +
                             std::to_string(scene.TriangleCount()) + ", \"width_px\": " +
                             std::to_string(pinhole.width_px) + ", \"height_px\": " +
@@ -223,6 +249,7 @@ int main() {
   PrintJson("osmesa_raw_culled_fps", 1000.0 / raw_culled_ms,
             extra + timing(raw_culled_ms, raw_culled_cpu_ms));
   PrintJson("camera_to_raw_culled_ratio", raw_culled_ms / camera_ms, "\"informative\": true");
+  PrintJson("camera_stage_ms", camera_ms, StageMedians(stages) + ", \"informative\": true");
   // Ids + depth alone is the geometry pass without albedo and normals: the part of
   // camera_fps's CPU time that is not lighting, RGB G-buffer or RGB readback.
   PrintJson("camera_ids_depth_fps", 1000.0 / ids_ms, extra + timing(ids_ms, ids_cpu_ms));

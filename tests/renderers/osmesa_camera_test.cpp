@@ -1,10 +1,11 @@
 // OsmesaCamera geometry: projection, instance ids and depth against analytic ray
 // casting of a scene of quads built here; input validation.
-#include <catch2/catch.hpp>
+#include "renderers/osmesa/osmesa_camera.hpp"
 
+#include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 
-#include "renderers/osmesa/osmesa_camera.hpp"
 #include "osmesa_test_scene.hpp"
 
 namespace vireloc::render {
@@ -186,6 +187,31 @@ TEST_CASE("sky pixels get id 0, depth 0 and the sky colour", "[osmesa]") {
     const double expected = 255.0 * std::pow(lighting.sky_rgb[c], 1.0 / 2.2);
     CHECK(std::abs(frame.rgb[3 * top_left + c] - expected) <= 1.0);
   }
+}
+
+TEST_CASE("a render timed by stage is the same frame, and its stages add up", "[osmesa]") {
+  const PinholeModel pinhole = testing::TestPinhole();
+  OsmesaCamera camera = testing::MakeCamera(SceneOf(TestQuads()), pinhole);
+  Lighting lighting = testing::FlatLighting();
+  lighting.sensor_noise = true;
+  const Eigen::Isometry3d X_WC = testing::LookAlongX({0.0, 0.0, 0.3}, 0.0, 0.0);
+  const CameraFrame plain = camera.Render(X_WC, lighting, 5);
+  CameraStageTimes times;
+  times.lighting_draws = -1;
+  const auto start = std::chrono::steady_clock::now();
+  const CameraFrame timed = camera.Render(X_WC, lighting, 5, &times);
+  const double total_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  CHECK(timed.rgb == plain.rgb);
+  CHECK(timed.instance_ids == plain.instance_ids);
+  CHECK(timed.depth_m == plain.depth_m);
+  CHECK(times.geometry_ms > 0.0);
+  CHECK(times.lighting_ms > 0.0);
+  CHECK(times.lighting_draws >= 1);
+  const double stages_ms = times.shadow_map_ms + times.geometry_ms + times.ids_depth_readback_ms +
+                           times.lamp_tiles_ms + times.lighting_ms + times.rgb_readback_ms;
+  CHECK(stages_ms <= total_ms);
+  CHECK(stages_ms >= 0.5 * total_ms);
 }
 
 TEST_CASE("bad scenes and pinholes are rejected with the field named", "[osmesa]") {
