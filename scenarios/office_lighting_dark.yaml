@@ -1,8 +1,8 @@
 # Lighting study, relocalization in "dark" after mapping in "day" (the paper's
-# Figure 13). Compare with office_lighting_day.yaml: a dark
-# relocalization must hurt points more than objects (compare points.* and
-# objects.* of the two summaries; `vireloc sweep --vary relocalization.lighting=day,dark`
-# does both at once).
+# Figure 13). Compare with office_lighting_day.yaml: the paper has a dark
+# relocalization hurt points more than objects; this sensor model measures the
+# opposite (docs/scenarios.md, Sweeps: compare points.* and objects.* of the two
+# summaries; `vireloc sweep --vary relocalization.lighting=day,dark` does both at once).
 name: office_lighting_dark
 scene: ../scenes/office.yaml
 rig: rigs/forward_upward.yaml

@@ -33,7 +33,7 @@ class LightingPass {
                                      float output_gamma, bool exact_powers);
 
   // Draws into the output framebuffer of `targets`, every pixel exactly once;
-  // returns the number of tile groups drawn (one program switch each).
+  // returns the number of tile groups drawn (one glUseProgram, up to two draws each).
   // `lamps` index lighting.lamps (see SelectVisibleLamps) and `tiles` lists, per
   // screen tile, which of them to evaluate (ComputeLampTiles on the same lamps);
   // `shadow_map` must be up to date when the sun casts shadows.

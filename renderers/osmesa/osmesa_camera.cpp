@@ -56,6 +56,24 @@ std::vector<std::uint8_t> GlossyById(const SceneGeometry& scene) {
   return glossy_by_id;
 }
 
+// Ends one stage of a timed Render: waits for GL, then adds the time since the last
+// stage ended to `stage_ms`. For an untimed Render, End does nothing (no glFinish).
+class StageClock {
+ public:
+  explicit StageClock(bool timed) : timed_(timed), last_(std::chrono::steady_clock::now()) {}
+  void End(double* stage_ms) {
+    if (!timed_) return;
+    glFinish();
+    const auto now = std::chrono::steady_clock::now();
+    *stage_ms += std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  bool timed_;
+  std::chrono::steady_clock::time_point last_;
+};
+
 }  // namespace
 
 Result<OsmesaCamera> OsmesaCamera::Create(const SceneGeometry& scene, const PinholeModel& pinhole,
@@ -95,28 +113,6 @@ OsmesaCamera& OsmesaCamera::operator=(OsmesaCamera&&) noexcept = default;
 OsmesaCamera::~OsmesaCamera() = default;
 
 const PinholeModel& OsmesaCamera::pinhole() const { return impl_->pinhole; }
-
-namespace {
-
-// Ends one stage of a timed Render: waits for GL, then adds the time since the last
-// stage ended to `stage_ms`. Does nothing for an untimed Render.
-class StageClock {
- public:
-  explicit StageClock(bool timed) : timed_(timed), last_(std::chrono::steady_clock::now()) {}
-  void End(double* stage_ms) {
-    if (!timed_) return;
-    glFinish();
-    const auto now = std::chrono::steady_clock::now();
-    *stage_ms += std::chrono::duration<double, std::milli>(now - last_).count();
-    last_ = now;
-  }
-
- private:
-  bool timed_;
-  std::chrono::steady_clock::time_point last_;
-};
-
-}  // namespace
 
 CameraFrame OsmesaCamera::Render(const Eigen::Isometry3d& X_WC, const Lighting& lighting,
                                  std::uint64_t noise_seed, CameraStageTimes* stage_times) {

@@ -48,13 +48,13 @@ struct OsmesaCameraOptions {
 // stage waited for (glFinish) before the next starts. llvmpipe rasterizes a pass only
 // when it is flushed and the readbacks wait for it anyway, so timing adds little.
 struct CameraStageTimes {
-  double shadow_map_ms = 0.0;  // 0 unless the sun moved since the last frame
+  double shadow_map_ms = 0.0;  // ~0 unless the map is redrawn (first frame, new sun)
   double geometry_ms = 0.0;    // culling, the G-buffer pass and its rasterization
   double ids_depth_readback_ms = 0.0;
   double lamp_tiles_ms = 0.0;  // CPU: visible lamps, per-tile lamp lists, glossy tiles
   double lighting_ms = 0.0;    // the screen pass
   double rgb_readback_ms = 0.0;
-  int lighting_draws = 0;  // tile groups, one program switch and draw each
+  int lighting_draws = 0;  // tile groups: one glUseProgram and up to two draws each
 };
 
 class OsmesaCamera {

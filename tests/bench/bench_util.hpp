@@ -7,9 +7,16 @@
 #include <cstdio>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vireloc::bench {
+
+// The median of `values` (the upper one of the middle two for an even count).
+inline double Median(std::vector<double> values) {
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
 
 // Median wall time of `repeats` calls of `fn`, in milliseconds.
 inline double MedianMs(int repeats, const std::function<void()>& fn) {
@@ -21,8 +28,7 @@ inline double MedianMs(int repeats, const std::function<void()>& fn) {
     const auto stop = std::chrono::steady_clock::now();
     samples.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
   }
-  std::nth_element(samples.begin(), samples.begin() + samples.size() / 2, samples.end());
-  return samples[samples.size() / 2];
+  return Median(std::move(samples));
 }
 
 // Prints {"name": value, <extra>} on one line; `extra` is pre-formatted JSON members.

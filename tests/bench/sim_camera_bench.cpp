@@ -151,19 +151,14 @@ Eigen::Isometry3d View(int index) {
   return X_WC;
 }
 
-double Median(std::vector<double> values) {
-  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-  return values[values.size() / 2];
-}
-
 // JSON members: the median of each stage over `stages`, in ms, and of the draw count.
 std::string StageMedians(const std::vector<CameraStageTimes>& stages) {
   const auto median_of = [&](auto field) {
     std::vector<double> values;
     for (const CameraStageTimes& s : stages) values.push_back(static_cast<double>(s.*field));
-    return std::to_string(Median(values));
+    return std::to_string(vireloc::bench::Median(values));
   };
-  return "\"median_ms\": {\"shadow_map\": " + median_of(&CameraStageTimes::shadow_map_ms) +
+  return "\"stage_median_ms\": {\"shadow_map\": " + median_of(&CameraStageTimes::shadow_map_ms) +
          ", \"geometry\": " + median_of(&CameraStageTimes::geometry_ms) +
          ", \"ids_depth_readback\": " + median_of(&CameraStageTimes::ids_depth_readback_ms) +
          ", \"lamp_tiles\": " + median_of(&CameraStageTimes::lamp_tiles_ms) +
@@ -249,6 +244,8 @@ int main() {
   PrintJson("osmesa_raw_culled_fps", 1000.0 / raw_culled_ms,
             extra + timing(raw_culled_ms, raw_culled_cpu_ms));
   PrintJson("camera_to_raw_culled_ratio", raw_culled_ms / camera_ms, "\"informative\": true");
+  // The headline is the untimed frame's median (camera_fps); the stages are the timed
+  // frames' medians, so they need not add up to it exactly.
   PrintJson("camera_stage_ms", camera_ms, StageMedians(stages) + ", \"informative\": true");
   // Ids + depth alone is the geometry pass without albedo and normals: the part of
   // camera_fps's CPU time that is not lighting, RGB G-buffer or RGB readback.

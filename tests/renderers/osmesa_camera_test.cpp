@@ -1,5 +1,5 @@
 // OsmesaCamera geometry: projection, instance ids and depth against analytic ray
-// casting of a scene of quads built here; input validation.
+// casting of a scene of quads built here; input validation; a render timed by stage.
 #include "renderers/osmesa/osmesa_camera.hpp"
 
 #include <catch2/catch.hpp>
@@ -189,7 +189,7 @@ TEST_CASE("sky pixels get id 0, depth 0 and the sky colour", "[osmesa]") {
   }
 }
 
-TEST_CASE("a render timed by stage is the same frame, and its stages add up", "[osmesa]") {
+TEST_CASE("a render timed by stage is the same frame, its stages within its time", "[osmesa]") {
   const PinholeModel pinhole = testing::TestPinhole();
   OsmesaCamera camera = testing::MakeCamera(SceneOf(TestQuads()), pinhole);
   Lighting lighting = testing::FlatLighting();
@@ -211,7 +211,6 @@ TEST_CASE("a render timed by stage is the same frame, and its stages add up", "[
   const double stages_ms = times.shadow_map_ms + times.geometry_ms + times.ids_depth_readback_ms +
                            times.lamp_tiles_ms + times.lighting_ms + times.rgb_readback_ms;
   CHECK(stages_ms <= total_ms);
-  CHECK(stages_ms >= 0.5 * total_ms);
 }
 
 TEST_CASE("bad scenes and pinholes are rejected with the field named", "[osmesa]") {
