@@ -120,9 +120,14 @@ std::string TopViewSvg(const TopView& view, int width_px) {
   const Eigen::Vector2d size_m = (view.bounds.max_W - view.bounds.min_W).cwiseMax(Eigen::Vector2d(1e-3, 1e-3));
   const double scale = width_px / size_m.x();  // pixels per metre
   const double height_px = std::max(60.0, size_m.y() * scale);
+  // Page coordinates of a point of W; y flips: W's y axis points up on the page.
+  const auto page = [&](const Eigen::Vector2d& p_W) {
+    return Eigen::Vector2d((p_W.x() - view.bounds.min_W.x()) * scale,
+                           (view.bounds.max_W.y() - p_W.y()) * scale);
+  };
   const auto px = [&](const Eigen::Vector2d& p_W) {
-    // y flips: W's y axis points up on the page.
-    return Num((p_W.x() - view.bounds.min_W.x()) * scale) + "," + Num((view.bounds.max_W.y() - p_W.y()) * scale);
+    const Eigen::Vector2d p = page(p_W);
+    return Num(p.x()) + "," + Num(p.y());
   };
   std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(width_px) +
                     "\" height=\"" + Num(height_px) + "\" viewBox=\"0 0 " + std::to_string(width_px) + " " +
@@ -147,10 +152,11 @@ std::string TopViewSvg(const TopView& view, int width_px) {
     if (!d.empty()) svg += "<path d=\"" + d + "\" fill=\"#333\"/>\n";
   }
   for (const TopViewObject& object : view.objects) {
-    svg += "<circle cx=\"" + Num((object.center_W.x() - view.bounds.min_W.x()) * scale) + "\" cy=\"" +
-           Num((view.bounds.max_W.y() - object.center_W.y()) * scale) + "\" r=\"" +
-           Num(std::max(2.0, object.radius_m * scale)) + "\" fill=\"#9ecae1\" stroke=\"#3182bd\"><title>" +
-           XmlEscape(object.label) + "</title></circle>\n";
+    const Eigen::Vector2d c = page(object.center_W);
+    svg += "<circle cx=\"" + Num(c.x()) + "\" cy=\"" + Num(c.y()) + "\" r=\"" +
+           Num(std::max(2.0, object.radius_m * scale)) +
+           "\" fill=\"#9ecae1\" stroke=\"#3182bd\"><title>" + XmlEscape(object.label) +
+           "</title></circle>\n";
   }
   for (const TopViewTruth& truth : view.true_objects) {
     const std::string color = truth.within ? "#2ca02c" : truth.matched_W ? "#ff7f0e" : "#d62728";
@@ -158,11 +164,10 @@ std::string TopViewSvg(const TopView& view, int width_px) {
       svg += "<polyline points=\"" + px(truth.center_W) + " " + px(*truth.matched_W) +
              "\" stroke=\"" + color + "\" stroke-width=\"1.5\" fill=\"none\"/>\n";
     }
-    const double x = (truth.center_W.x() - view.bounds.min_W.x()) * scale;
-    const double y = (view.bounds.max_W.y() - truth.center_W.y()) * scale;
-    svg += "<path d=\"M" + Num(x - 4) + "," + Num(y) + " h8 M" + Num(x) + "," + Num(y - 4) +
-           " v8\" stroke=\"" + color + "\" stroke-width=\"2\"><title>" + XmlEscape(truth.caption) +
-           "</title></path>\n";
+    const Eigen::Vector2d c = page(truth.center_W);
+    svg += "<path d=\"M" + Num(c.x() - 4) + "," + Num(c.y()) + " h8 M" + Num(c.x()) + "," +
+           Num(c.y() - 4) + " v8\" stroke=\"" + color + "\" stroke-width=\"2\"><title>" +
+           XmlEscape(truth.caption) + "</title></path>\n";
   }
   if (view.mapping_path_W.size() >= 2) {
     std::string points;
@@ -171,15 +176,13 @@ std::string TopViewSvg(const TopView& view, int width_px) {
   }
   for (const TopViewAttempt& attempt : view.attempts) {
     const std::string color = ErrorColor(attempt.error_m);
+    const Eigen::Vector2d at = page(attempt.true_W);
     if (attempt.guess_W) {
-      svg += "<line x1=\"" + Num((attempt.true_W.x() - view.bounds.min_W.x()) * scale) + "\" y1=\"" +
-             Num((view.bounds.max_W.y() - attempt.true_W.y()) * scale) + "\" x2=\"" +
-             Num((attempt.guess_W->x() - view.bounds.min_W.x()) * scale) + "\" y2=\"" +
-             Num((view.bounds.max_W.y() - attempt.guess_W->y()) * scale) + "\" stroke=\"" + color +
-             "\" stroke-width=\"1\"/>\n";
+      const Eigen::Vector2d guess = page(*attempt.guess_W);
+      svg += "<line x1=\"" + Num(at.x()) + "\" y1=\"" + Num(at.y()) + "\" x2=\"" + Num(guess.x()) +
+             "\" y2=\"" + Num(guess.y()) + "\" stroke=\"" + color + "\" stroke-width=\"1\"/>\n";
     }
-    svg += "<circle cx=\"" + Num((attempt.true_W.x() - view.bounds.min_W.x()) * scale) + "\" cy=\"" +
-           Num((view.bounds.max_W.y() - attempt.true_W.y()) * scale) + "\" r=\"4\" fill=\"" + color +
+    svg += "<circle cx=\"" + Num(at.x()) + "\" cy=\"" + Num(at.y()) + "\" r=\"4\" fill=\"" + color +
            "\" stroke=\"" + (attempt.success ? "#000" : "#fff") + "\"><title>guess error " +
            (std::isfinite(attempt.error_m) ? Fmt("%.2f m", attempt.error_m) : std::string("none")) +
            (attempt.success ? ", localized" : ", not localized") + "</title></circle>\n";
