@@ -8,6 +8,8 @@
 #include <cmath>
 #include <optional>
 
+#include "objects/conic_projection.hpp"
+
 namespace vireloc::internal {
 namespace {
 
@@ -52,11 +54,7 @@ std::vector<Pose> PlanarPosesFromPair(const std::array<Eigen::Vector3d, 2>& cent
                                       const CameraIntrinsics& k, const Pose& X_BC,
                                       const PlanarPairOptions& options) {
   std::array<Eigen::Vector3d, 2> b_B;
-  for (int i = 0; i < 2; ++i) {
-    const Eigen::Vector3d ray_C((pixels[i].x() - k.cx_px) / k.fx_px,
-                                (pixels[i].y() - k.cy_px) / k.fy_px, 1.0);
-    b_B[i] = X_BC.linear() * ray_C;
-  }
+  for (int i = 0; i < 2; ++i) b_B[i] = X_BC.linear() * PixelRayC(k, pixels[i].x(), pixels[i].y());
   const auto elevation_deg = [](const Eigen::Vector3d& b) {
     return std::atan2(std::abs(b.z()), b.head<2>().norm()) * 180.0 / M_PI;
   };
