@@ -133,19 +133,15 @@ std::string ReportHtml(const RunResult& result, const TopView& view) {
   html += "<h2>Error distributions</h2>\n<div class=\"plots\">\n<div>" + GuessPlot(result) + "</div>\n<div>" +
           FinalPlot(result) + "</div>\n</div>\n";
   html +=
-      "<h2>Map (top view)</h2>\n<p>Dark cells: the LiDAR map's obstacles (2D: occupied grid cells; "
-      "3D: the "
-      "point cloud's points 0.3-4 m above the floor, in 0.5 m cells). Blue line: mapping path. "
-      "Dots: relocalization attempts at their true pose, "
-      "coloured by the top guess error (green &#8804; 0.25 m, light green &#8804; 0.5 m, orange "
-      "&#8804; 5 m, "
-      "red beyond or none); a line joins each to its guess; black outline: localized after the "
-      "LiDAR stage. "
-      "Light blue discs: the object map. Crosses (object runs): the true centres of the objects "
-      "detected in "
-      "enough mapping frames: green when a map object of their label lies within 0.15 m, orange "
-      "with a line "
-      "to the farther one they were matched with, red when none was.</p>\n";
+      "<h2>Map (top view)</h2>\n<p>Dark cells: the LiDAR map's obstacles (2D: occupied grid "
+      "cells; 3D: the point cloud's points 0.3-4 m above the floor, in 0.5 m cells). Blue "
+      "line: mapping path. Dots: relocalization attempts at their true pose, coloured by the "
+      "top guess error (green &#8804; 0.25 m, light green &#8804; 0.5 m, orange &#8804; 5 m, "
+      "red beyond or none); a line joins each to its guess; black outline: localized after "
+      "the LiDAR stage. Light blue discs: the object map. Crosses (object runs): the true "
+      "centres of the objects detected in enough mapping frames: green when a map object of "
+      "their label lies within 0.15 m, orange with a line to the farther one they were "
+      "matched with, red when none was.</p>\n";
   html += TopViewSvg(view);
   if (!result.notes.empty()) {
     html += "<h2>Notes</h2>\n<ul>\n";
