@@ -16,10 +16,8 @@ ObjectObservation LevelView(const Eigen::Vector3d& foot_W) {
   v.intrinsics = test::TestIntrinsics();
   v.X_WC = test::ForwardMount({0, 0, 0.9});
   v.floor_z_m = 0.0;
-  const Eigen::Vector3d p_C = v.X_WC.inverse() * foot_W;
-  const double u = v.intrinsics.cx_px + v.intrinsics.fx_px * p_C.x() / p_C.z();
-  const double w = v.intrinsics.cy_px + v.intrinsics.fy_px * p_C.y() / p_C.z();
-  v.box = BoxPx{u - 40, w - 120, u + 40, w};
+  const Eigen::Vector2d foot_px = test::PixelOf(v.intrinsics, v.X_WC, foot_W);
+  v.box = BoxPx{foot_px.x() - 40, foot_px.y() - 120, foot_px.x() + 40, foot_px.y()};
   return v;
 }
 

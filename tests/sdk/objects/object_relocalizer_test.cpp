@@ -65,11 +65,7 @@ TEST_CASE("P3P on exact correspondences returns the true pose among its solution
                                                  Eigen::Vector3d(6.0, 1.5, 1.1),
                                                  Eigen::Vector3d(4.0, 0.8, 0.3)};
   std::array<Eigen::Vector2d, 3> pixels;
-  for (int i = 0; i < 3; ++i) {
-    const Eigen::Vector3d p_C = X_WC.inverse() * points[i];
-    pixels[i] = Eigen::Vector2d(k.fx_px * p_C.x() / p_C.z() + k.cx_px,
-                                k.fy_px * p_C.y() / p_C.z() + k.cy_px);
-  }
+  for (int i = 0; i < 3; ++i) pixels[i] = test::PixelOf(k, X_WC, points[i]);
   const std::vector<Pose> solutions = internal::SolveP3P(points, pixels, k);
   REQUIRE(!solutions.empty());
   CHECK(solutions.size() <= 4);

@@ -9,11 +9,6 @@
 namespace vireloc::internal {
 namespace {
 
-Eigen::Vector2d Pixel(const CameraIntrinsics& k, const Pose& X_WC, const Eigen::Vector3d& p_W) {
-  const Eigen::Vector3d p_C = X_WC.inverse() * p_W;
-  return {k.fx_px * p_C.x() / p_C.z() + k.cx_px, k.fy_px * p_C.y() / p_C.z() + k.cy_px};
-}
-
 double Closest(const std::vector<Pose>& poses, const Pose& truth) {
   double best = 1e9;
   for (const Pose& p : poses)
@@ -28,8 +23,8 @@ TEST_CASE("two objects fix a ground robot's pose from exact bearings") {
                                                   Eigen::Vector3d(8.0, -1.0, 0.4)};
   for (const Pose& X_WB :
        {PlanarPose(0.0, 0.0, 0.0), PlanarPose(1.5, 0.4, 0.2), PlanarPose(-2.0, -1.0, -0.1)}) {
-    const std::array<Eigen::Vector2d, 2> pixels = {Pixel(k, X_WB * X_BC, centers[0]),
-                                                   Pixel(k, X_WB * X_BC, centers[1])};
+    const std::array<Eigen::Vector2d, 2> pixels = {test::PixelOf(k, X_WB * X_BC, centers[0]),
+                                                   test::PixelOf(k, X_WB * X_BC, centers[1])};
     const std::vector<Pose> poses = PlanarPosesFromPair(centers, pixels, k, X_BC);
     REQUIRE(!poses.empty());
     INFO("truth " << X_WB.translation().transpose() << ", " << poses.size() << " solutions");
@@ -49,15 +44,15 @@ TEST_CASE("two objects at the camera's height give no pose, as do pixels off the
   const Pose X_WB = PlanarPose(0.0, 0.0, 0.0);
   const std::array<Eigen::Vector3d, 2> level = {Eigen::Vector3d(6.0, 1.5, 1.0),
                                                 Eigen::Vector3d(8.0, -1.0, 1.0)};
-  const std::array<Eigen::Vector2d, 2> pixels = {Pixel(k, X_WB * X_BC, level[0]),
-                                                 Pixel(k, X_WB * X_BC, level[1])};
+  const std::array<Eigen::Vector2d, 2> pixels = {test::PixelOf(k, X_WB * X_BC, level[0]),
+                                                 test::PixelOf(k, X_WB * X_BC, level[1])};
   // Level bearings fit the heights at every heading: the heading is open.
   CHECK(PlanarPosesFromPair(level, pixels, k, X_BC).empty());
   // Lifted 0.3 m above the camera, the same layout is solvable again.
   std::array<Eigen::Vector3d, 2> lifted = level;
   for (auto& c : lifted) c.z() += 0.3;
-  const std::array<Eigen::Vector2d, 2> lifted_pixels = {Pixel(k, X_WB * X_BC, lifted[0]),
-                                                        Pixel(k, X_WB * X_BC, lifted[1])};
+  const std::array<Eigen::Vector2d, 2> lifted_pixels = {test::PixelOf(k, X_WB * X_BC, lifted[0]),
+                                                        test::PixelOf(k, X_WB * X_BC, lifted[1])};
   CHECK(Closest(PlanarPosesFromPair(lifted, lifted_pixels, k, X_BC), X_WB) < 0.1);
   // Both objects seen far above where they stand: no heading explains the heights.
   const std::array<Eigen::Vector3d, 2> low = {Eigen::Vector3d(6.0, 1.5, -3.0),

@@ -1,6 +1,6 @@
 // Shared synthetic scenes for the object tests: a pinhole camera, look-at poses, a
-// forward robot camera mount and
-// noise-free boxes of projected ellipsoids.
+// forward robot camera mount, the pixel of a point and noise-free boxes of projected
+// ellipsoids.
 #pragma once
 
 #include <random>
@@ -46,6 +46,13 @@ inline Pose ForwardMount(const Eigen::Vector3d& t_BC) {
   X_BC.linear().col(2) = Eigen::Vector3d::UnitX();
   X_BC.translation() = t_BC;
   return X_BC;
+}
+
+// Where the camera at X_WC (no distortion) sees the point p_W.
+inline Eigen::Vector2d PixelOf(const CameraIntrinsics& k, const Pose& X_WC,
+                               const Eigen::Vector3d& p_W) {
+  const Eigen::Vector3d p_C = X_WC.inverse() * p_W;
+  return {k.fx_px * p_C.x() / p_C.z() + k.cx_px, k.fy_px * p_C.y() / p_C.z() + k.cy_px};
 }
 
 inline Ellipsoid MakeEllipsoid(const Eigen::Vector3d& c, const Eigen::Vector3d& axes,
