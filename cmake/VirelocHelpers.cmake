@@ -38,7 +38,8 @@ function(vireloc_test_folder folder)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     VIRELOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    VIRELOC_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    VIRELOC_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    VIRELOC_DEFAULT_VOCABULARY_PATH="${VIRELOC_DEFAULT_VOCABULARY}")
   vireloc_warnings(${name})
   # --warn NoTests: a ctest entry whose name matches no test case fails instead of
   # passing silently (Catch2 splits test specs on commas and brackets).

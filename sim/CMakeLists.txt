@@ -4,7 +4,11 @@
 add_library(vireloc_sim_base INTERFACE)
 target_include_directories(vireloc_sim_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(vireloc_sim_base INTERFACE VIRELOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(vireloc_sim_base INTERFACE vireloc yaml-cpp nlohmann_json::nlohmann_json)
+# The harness drives the SDK through its public API only (sdk/include); OpenCV reads and
+# writes image files, Ceres refines the LiDAR stand-in's scan matches.
+target_link_libraries(vireloc_sim_base INTERFACE vireloc yaml-cpp nlohmann_json::nlohmann_json
+  opencv_core opencv_imgproc opencv_imgcodecs Ceres::ceres)
+target_include_directories(vireloc_sim_base SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
 
 vireloc_module(NAME vireloc_sim_world DIR world
   PUBLIC_DEPS vireloc_sim_base vireloc_render_common PRIVATE_DEPS assimp::assimp PkgConfig::MINIZIP opencv_imgcodecs opencv_imgproc)

@@ -1,11 +1,25 @@
 # Catch2 v2 tests, one executable per folder (mirroring the source tree), every
 # TEST_CASE registered with ctest.
 
-vireloc_test_folder(sdk/common DEPS vireloc_core)
-vireloc_test_folder(sdk/points DEPS vireloc_points vireloc_map)
-vireloc_test_folder(sdk/objects DEPS vireloc_objects vireloc_map)
-vireloc_test_folder(sdk/planning DEPS vireloc_planning)
-vireloc_test_folder(sdk/map DEPS vireloc_map)
+# The SDK's tests reach its private stages too (vireloc_internal); the harness's only
+# the public API.
+foreach(folder common points objects planning map relocalization mapping)
+  vireloc_test_folder(sdk/${folder} DEPS vireloc_internal)
+endforeach()
+# The public API: each header alone as C++17 and C++20; the Doxygen reference clean.
+add_test(NAME ci/public_headers
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/public_headers_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+          ${CMAKE_CXX_COMPILER})
+find_program(VIRELOC_DOXYGEN doxygen)
+if(VIRELOC_DOXYGEN)
+  add_test(NAME ci/doxygen COMMAND ${CMAKE_COMMAND} -E env ${VIRELOC_DOXYGEN} docs/Doxyfile
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+else()
+  # A missing tool must not pass: the test runs and says why it fails.
+  add_test(NAME ci/doxygen COMMAND ${CMAKE_COMMAND} -E echo "doxygen not found: ci/bootstrap.sh installs it")
+  set_tests_properties(ci/doxygen PROPERTIES WILL_FAIL OFF PASS_REGULAR_EXPRESSION "^$")
+endif()
+
 if(VIRELOC_BUILD_SIM)
   vireloc_test_folder(renderers DEPS vireloc_embree vireloc_osmesa)
   vireloc_test_folder(sim/world DEPS vireloc_sim_world)
@@ -17,6 +31,13 @@ if(VIRELOC_BUILD_SIM)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/report_screenshot_test.sh $<TARGET_FILE:vireloc_cli>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_screenshot)
   set_tests_properties(ci/report_screenshot PROPERTIES TIMEOUT 300)
+  add_test(NAME ci/cli_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/cli_help_test.sh $<TARGET_FILE:vireloc_cli>)
+  # The SDK as a robot gets it: installed, found with find_package, linked by a program
+  # that knows nothing of this build (examples/embed).
+  add_test(NAME ci/embed_example
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/embed_example_test.sh ${PROJECT_BINARY_DIR}
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/embed_example)
+  set_tests_properties(ci/embed_example PROPERTIES TIMEOUT 600)
 endif()
 if(VIRELOC_BUILD_BENCH)
   add_subdirectory(bench)

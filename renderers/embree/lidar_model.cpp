@@ -2,11 +2,11 @@
 
 #include <cmath>
 #include <sstream>
+#include "vireloc/units.hpp"
 
 namespace vireloc::render {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 
 std::string Broken(const std::string& field, double value, const std::string& rule) {

@@ -20,6 +20,10 @@ struct Command {
   int (*run)(const Args& args);
 };
 
+// True when the arguments ask for the command's usage (--help or -h anywhere): the
+// command then prints its usage and exits 0.
+bool WantsHelp(const Args& args);
+
 // Every subcommand, in the order `vireloc --help` lists them. Add new ones here.
 const std::vector<Command>& AllCommands();
 

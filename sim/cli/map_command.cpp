@@ -16,7 +16,7 @@
 #include "sim/cli/commands.hpp"
 #include "sim/rig/camera_calibration.hpp"
 #include "sim/scenario/tum_trajectory.hpp"
-#include "common/atomic_file.hpp"
+#include "vireloc/file_io.hpp"
 #include "vireloc/visual_map.hpp"
 
 namespace vireloc::cli {
@@ -83,7 +83,9 @@ Result<std::vector<TimedImage>> ListTimedImages(const std::string& folder) {
 }  // namespace
 
 Result<std::shared_ptr<const Vocabulary>> LoadCliVocabulary(const std::string& path) {
-  auto vocabulary = Vocabulary::Load(path.empty() ? std::string(VIRELOC_DEFAULT_VOCABULARY_PATH) : path);
+  auto file = path.empty() ? DefaultVocabularyFile() : path;
+  if (!file.ok()) return file.status();
+  auto vocabulary = Vocabulary::Load(*file);
   if (!vocabulary.ok()) return vocabulary.status();
   return std::make_shared<const Vocabulary>(std::move(vocabulary).value());
 }
@@ -115,7 +117,12 @@ int RunMapCommand(const Args& args) {
       if (!ParseDoubles(value, &X_BC_values) || X_BC_values.size() != 7) {
         return Bad("--X_BC = " + value + ": must be x,y,z,qx,qy,qz,qw");
       }
-    } else if (a == "--camera-id") camera_id = std::atoi(value.c_str());
+    } else if (a == "--camera-id") {
+      char* end = nullptr;
+      const long id = std::strtol(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0' || id < 0 || id > 65535) return Bad("--camera-id = " + value + ": must be an integer in [0, 65535]");
+      camera_id = static_cast<int>(id);
+    }
     else if (a == "--max-dt") {
       std::vector<double> v;
       if (!ParseDoubles(value, &v) || v.size() != 1 || v[0] < 0) return Bad("--max-dt = " + value + ": must be a number >= 0");
@@ -127,7 +134,7 @@ int RunMapCommand(const Args& args) {
   }
   auto camera = sim::LoadCameraCalibration(camera_path);
   if (!camera.ok()) return Bad(camera.message());
-  auto poses_text = internal::ReadWholeFile(poses_path);
+  auto poses_text = ReadWholeFile(poses_path);
   if (!poses_text.ok()) return Bad(poses_text.message());
   auto poses = sim::ParseTum(std::string(poses_text->begin(), poses_text->end()), poses_path);
   if (!poses.ok()) return Bad(poses.message());

@@ -1,99 +1,177 @@
-// `vireloc relocalize --map MAP --image IMG [--camera CAM.yaml] [--top K] [--vocab FILE]`:
-// prints the ranked pose guesses for one image as JSON. Exit 0 when a guess was
+// `vireloc relocalize --map MAP [--camera CAM.yaml] --image IMG [--detections D.json]
+//   [--X_BC x,y,z,qx,qy,qz,qw] [--camera ...] [--top K] [--vocab FILE]`: prints exactly
+// what vireloc::Relocalizer returns for one query (vireloc::ToJson): the merged
+// guesses and each pipeline's. Each --camera starts another camera of the query; the
+// --image, --detections and --X_BC after it belong to it. Exit 0 when a guess was
 // found, 1 when none qualified (the JSON says why), 2 on bad input.
-#include <nlohmann/json.hpp>
+//
+// Detections file (one per image, the detector's output):
+//   [{"label": "chair", "box": [x_min, y_min, x_max, y_max], "confidence": 0.9}, ...]
+// boxes in pixels of that image, pixel (0, 0) the centre of the top-left pixel.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <opencv2/imgcodecs.hpp>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "sim/cli/commands.hpp"
-#include "sim/rig/camera_calibration.hpp"
-#include "vireloc/point_relocalizer.hpp"
+#include "vireloc/file_io.hpp"
+#include "vireloc/relocalizer.hpp"
+#include "vireloc/sensor_files.hpp"
 
 namespace vireloc::cli {
-
 namespace {
 
-void PrintRelocalizeUsage() {
-  std::fprintf(stderr,
-               "usage: vireloc relocalize --map MAP --image IMG [--camera CAM.yaml] [--top K]\n"
-               "  [--vocab FILE]   the vocabulary the map was built with (default: the build's)\n");
-}
+constexpr const char* kUsage =
+    "usage: vireloc relocalize --map MAP [--camera CAM.yaml] --image IMG [--detections D.json]\n"
+    "         [--X_BC x,y,z,qx,qy,qz,qw] [--camera CAM2.yaml --image IMG2 ...] [--top K] [--vocab FILE]\n"
+    "  --camera      ROS camera_info YAML; starts another camera of the query (id = its order)\n"
+    "  --image       that camera's image (PNG/JPEG)\n"
+    "  --detections  that image's detections, JSON [{\"label\", \"box\": [x0,y0,x1,y1], \"confidence\"}]\n"
+    "  --X_BC        that camera's mounting on the robot base (default identity)\n"
+    "  --top K       guesses in the merged list (default 5)\n"
+    "  --vocab FILE  the vocabulary the map was built with (default: the installed one)\n";
 
 int Bad(const std::string& message) {
-  std::fprintf(stderr, "vireloc relocalize: %s\n", message.c_str());
-  PrintRelocalizeUsage();
+  std::fprintf(stderr, "vireloc relocalize: %s\n%s", message.c_str(), kUsage);
   return 2;
+}
+
+struct CameraArgs {
+  std::string camera_file, image_file, detections_file;
+  Pose X_BC = Pose::Identity();
+};
+
+Result<Pose> ParsePose(const std::string& text) {
+  std::vector<double> v;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    char* end = nullptr;
+    const double value = std::strtod(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(value)) break;
+    v.push_back(value);
+    start = comma + 1;
+  }
+  const Eigen::Quaterniond q(v.size() == 7 ? v[6] : 0, v.size() == 7 ? v[3] : 0, v.size() == 7 ? v[4] : 0,
+                             v.size() == 7 ? v[5] : 0);
+  if (v.size() != 7 || std::abs(q.norm() - 1.0) > 1e-3) {
+    return Status::Error("--X_BC = " + text + ": must be x,y,z,qx,qy,qz,qw with a unit quaternion");
+  }
+  Pose X = Pose::Identity();
+  X.linear() = q.normalized().toRotationMatrix();
+  X.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+  return X;
+}
+
+Result<std::vector<Detection>> LoadDetections(const std::string& path, int camera_id) {
+  auto bytes = ReadWholeFile(path);
+  if (!bytes.ok()) return bytes.status();
+  const nlohmann::json json = nlohmann::json::parse(bytes->begin(), bytes->end(), nullptr, false);
+  if (json.is_discarded() || !json.is_array()) return Status::Error(path + ": must be a JSON array of detections");
+  std::vector<Detection> detections;
+  for (std::size_t i = 0; i < json.size(); ++i) {
+    const nlohmann::json& item = json[i];
+    const std::string where = path + ": [" + std::to_string(i) + "]";
+    if (!item.is_object() || !item.contains("label") || !item["label"].is_string() || !item.contains("box") ||
+        !item["box"].is_array() || item["box"].size() != 4) {
+      return Status::Error(where + ": needs \"label\" (string) and \"box\" ([x_min, y_min, x_max, y_max])");
+    }
+    Detection detection;
+    detection.label = item["label"].get<std::string>();
+    detection.camera_id = camera_id;
+    double box[4];
+    for (int k = 0; k < 4; ++k) {
+      if (!item["box"][k].is_number()) return Status::Error(where + ".box: must be 4 numbers");
+      box[k] = item["box"][k].get<double>();
+    }
+    detection.box = {box[0], box[1], box[2], box[3]};
+    detection.confidence = item.value("confidence", 1.0);
+    if (!detection.box.valid() || !std::isfinite(detection.confidence) || detection.confidence < 0 ||
+        detection.confidence > 1) {
+      return Status::Error(where + ": box must have x_max > x_min, y_max > y_min; confidence in [0, 1]");
+    }
+    detections.push_back(detection);
+  }
+  return detections;
 }
 
 }  // namespace
 
 int RunRelocalizeCommand(const Args& args) {
-  std::string map_path, image_path, camera_path, vocab_path;
+  if (WantsHelp(args)) {
+    std::printf("%s", kUsage);
+    return 0;
+  }
+  std::string map_path, vocab_path;
+  std::vector<CameraArgs> cameras;
   int top_k = 5;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
-      PrintRelocalizeUsage();
-      return 0;
-    }
     if (i + 1 >= args.size()) return Bad(a + " needs a value");
     const std::string& value = args[++i];
+    if (a == "--camera") {
+      cameras.push_back({value, "", "", Pose::Identity()});
+      continue;
+    }
+    if ((a == "--image" || a == "--detections" || a == "--X_BC") && cameras.empty()) cameras.emplace_back();
     if (a == "--map") map_path = value;
-    else if (a == "--image") image_path = value;
-    else if (a == "--camera") camera_path = value;
     else if (a == "--vocab") vocab_path = value;
-    else if (a == "--top") {
+    else if (a == "--image") cameras.back().image_file = value;
+    else if (a == "--detections") cameras.back().detections_file = value;
+    else if (a == "--X_BC") {
+      auto pose = ParsePose(value);
+      if (!pose.ok()) return Bad(pose.message());
+      cameras.back().X_BC = *pose;
+    } else if (a == "--top") {
       char* end = nullptr;
-      top_k = static_cast<int>(std::strtol(value.c_str(), &end, 10));
-      if (value.empty() || *end != '\0' || top_k < 1) return Bad("--top = " + value + ": must be an integer >= 1");
+      const long parsed = std::strtol(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0' || parsed < 1 || parsed > 1000) return Bad("--top = " + value + ": must be an integer in [1, 1000]");
+      top_k = static_cast<int>(parsed);
     } else return Bad("unknown option " + a);
   }
-  if (map_path.empty() || image_path.empty()) return Bad("--map and --image are required");
+  if (map_path.empty() || cameras.empty()) return Bad("--map and at least one --image are required");
+  bool any_detections = false;
+  std::vector<Image> images(cameras.size());
+  RelocalizationQuery query;
+  for (std::size_t c = 0; c < cameras.size(); ++c) {
+    const CameraArgs& camera = cameras[c];
+    if (camera.image_file.empty()) return Bad("camera " + std::to_string(c) + ": no --image");
+    CameraImage view;
+    if (!camera.camera_file.empty()) {
+      auto info = LoadCameraInfoFile(camera.camera_file, static_cast<int>(c));
+      if (!info.ok()) return Bad(info.message());
+      view.camera = *info;
+    }
+    view.camera.camera_id = static_cast<int>(c);
+    view.camera.X_BC = camera.X_BC;
+    auto image = LoadGrayImageFile(camera.image_file);
+    if (!image.ok()) return Bad(image.message());
+    images[c] = std::move(*image);
+    view.image = images[c].view();
+    if (!camera.detections_file.empty()) {
+      if (camera.camera_file.empty()) return Bad(camera.detections_file + ": detections need the camera's --camera intrinsics");
+      auto detections = LoadDetections(camera.detections_file, static_cast<int>(c));
+      if (!detections.ok()) return Bad(detections.message());
+      view.detections = std::move(*detections);
+      any_detections = true;
+    }
+    query.cameras.push_back(std::move(view));
+  }
   auto vocabulary = LoadCliVocabulary(vocab_path);
   if (!vocabulary.ok()) return Bad(vocabulary.message());
-  auto map = VisualMap::Load(map_path, *vocabulary);
-  if (!map.ok()) return Bad(map.message());
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(image_path, error)) return Bad(image_path + ": no such image file");
-  const cv::Mat gray = cv::imread(image_path, cv::IMREAD_GRAYSCALE);
-  if (gray.empty()) return Bad(image_path + ": cannot read image");
-  if (!camera_path.empty()) {
-    auto camera = sim::LoadCameraCalibration(camera_path);
-    if (!camera.ok()) return Bad(camera.message());
-    if (gray.cols != camera->width_px || gray.rows != camera->height_px) {
-      return Bad(image_path + ": size " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
-                 " differs from " + camera_path + " image_width x image_height");
-    }
-  }
-  PointRelocalizerOptions options;
+  RelocalizerOptions options;
   options.top_k = top_k;
-  auto relocalizer = PointRelocalizer::Create(std::make_shared<const VisualMap>(std::move(map).value()), options);
+  options.points.top_k = top_k;
+  options.use_objects = any_detections;  // without a detector, points alone
+  auto relocalizer = Relocalizer::Load(options, map_path, *vocabulary);
   if (!relocalizer.ok()) return Bad(relocalizer.message());
-  auto result = relocalizer->Relocalize({gray.cols, gray.rows, gray.step[0], PixelFormat::kGray8, gray.data});
+  auto result = relocalizer->Relocalize(query);
   if (!result.ok()) return Bad(result.message());
-
-  nlohmann::json out;
-  out["status"] = ToString(result->status);
-  out["reason"] = result->reason;
-  out["query_features"] = result->query_features;
-  out["candidates"] = nlohmann::json::array();
-  for (const PointGuess& guess : result->guesses) {
-    const Eigen::Quaterniond q(guess.X_WB.linear());
-    const Eigen::Vector3d t = guess.X_WB.translation();
-    out["candidates"].push_back({{"keyframe", guess.keyframe_id},
-                                 {"timestamp", guess.timestamp_s},
-                                 {"camera", guess.camera_id},
-                                 {"pose", {{"x", t.x()}, {"y", t.y()}, {"z", t.z()}, {"qx", q.x()},
-                                           {"qy", q.y()}, {"qz", q.z()}, {"qw", q.w()}}},
-                                 {"matches", guess.matches},
-                                 {"all_matches", guess.all_matches},
-                                 {"score", guess.bow_score}});
-  }
-  std::printf("%s\n", out.dump().c_str());
-  return result->status == PointRelocalizationStatus::kFound ? 0 : 1;
+  std::printf("%s\n", ToJson(*result).c_str());
+  return result->status == RelocalizationStatus::kFound ? 0 : 1;
 }
 
 }  // namespace vireloc::cli

@@ -99,6 +99,10 @@ std::optional<std::string> ParseArgs(const Args& argv, sim::SnapshotRequest& arg
 }  // namespace
 
 int RunRenderCommand(const Args& argv) {
+  if (WantsHelp(argv)) {
+    PrintRenderUsage();
+    return 0;
+  }
   sim::SnapshotRequest request;
   if (auto error = ParseArgs(argv, request)) {
     PrintRenderUsage();

@@ -2,6 +2,9 @@
 // one scenario end to end (sim/scenario/scenario_runner.hpp). Progress on stderr;
 // the summary path on stdout. Exit 0 all thresholds hold, 1 a threshold failed,
 // 2 bad input or a run that could not complete.
+#include <unistd.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -21,12 +24,17 @@ struct RunArgs {
   std::string out_dir;
   std::string vocabulary;
   std::vector<sim::ScenarioOverride> overrides;
+  bool help = false;
 };
 
 // Parses the arguments; on failure prints why and returns false.
 bool ParseRunArgs(const Args& args, RunArgs* out) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
+    if (arg == "--help" || arg == "-h") {
+      out->help = true;
+      return true;
+    }
     const bool has_value = i + 1 < args.size();
     if ((arg == "--out" || arg == "--seed" || arg == "--set" || arg == "--vocabulary") && !has_value) {
       std::fprintf(stderr, "vireloc run: %s needs a value\n%s", arg.c_str(), kUsage);
@@ -67,11 +75,18 @@ bool ParseRunArgs(const Args& args, RunArgs* out) {
   return true;
 }
 
-// A one-line progress bar on stderr, redrawn in place.
+// Progress on stderr: on a terminal a one-line bar redrawn in place; otherwise (CI
+// logs, files) plain lines, one per stage and one per tenth of its work.
 void DrawProgress(const std::string& stage, int done, int total) {
+  static const bool terminal = isatty(STDERR_FILENO) == 1;
   if (total <= 0) {
-    std::fprintf(stderr, "\n[%s]", stage.c_str());
+    std::fprintf(stderr, terminal ? "\n[%s]" : "[%s]\n", stage.c_str());
     std::fflush(stderr);
+    return;
+  }
+  if (!terminal) {
+    const int step = std::max(1, total / 10);
+    if (done % step == 0 || done == total) std::fprintf(stderr, "%s %d/%d\n", stage.c_str(), done, total);
     return;
   }
   constexpr int kWidth = 30;
@@ -87,6 +102,10 @@ void DrawProgress(const std::string& stage, int done, int total) {
 int RunRunCommand(const Args& args) {
   RunArgs run;
   if (!ParseRunArgs(args, &run)) return 2;
+  if (run.help) {
+    std::printf("%s", kUsage);
+    return 0;
+  }
   auto spec = sim::LoadScenario(run.scenario, run.overrides);
   if (!spec.ok()) {
     std::fprintf(stderr, "vireloc run: %s\n", spec.message().c_str());
@@ -97,7 +116,7 @@ int RunRunCommand(const Args& args) {
   options.vocabulary_file = run.vocabulary;
   options.progress = DrawProgress;
   auto result = sim::RunScenario(*spec, options);
-  std::fprintf(stderr, "\n");
+  if (isatty(STDERR_FILENO) == 1) std::fprintf(stderr, "\n");
   if (!result.ok()) {
     std::fprintf(stderr, "vireloc run: %s\n", result.message().c_str());
     return 2;

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "common/atomic_file.hpp"
+#include "vireloc/file_io.hpp"
 #include "sim/cli/commands.hpp"
 #include "sim/scenario/sweep.hpp"
 
@@ -33,6 +33,7 @@ struct SweepArgs {
   std::vector<sim::SweepAxis> axes;
   std::vector<sim::ScenarioOverride> fixed;
   int jobs = 1;
+  bool help = false;
 };
 
 bool Fail(const std::string& message) {
@@ -41,6 +42,10 @@ bool Fail(const std::string& message) {
 }
 
 bool ParseSweepArgs(const Args& args, SweepArgs* out) {
+  if (WantsHelp(args)) {
+    out->help = true;
+    return true;
+  }
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     const bool takes_value = arg == "--vary" || arg == "--out" || arg == "-j" || arg == "--set" || arg == "--vocabulary";
@@ -134,7 +139,7 @@ std::vector<int> RunAll(const SweepArgs& sweep, const std::vector<sim::SweepRun>
 }
 
 Status WriteText(const fs::path& path, const std::string& text) {
-  return internal::WriteFileAtomically(path.string(), std::vector<std::uint8_t>(text.begin(), text.end()));
+  return WriteFileAtomically(path.string(), std::vector<std::uint8_t>(text.begin(), text.end()));
 }
 
 }  // namespace
@@ -142,6 +147,10 @@ Status WriteText(const fs::path& path, const std::string& text) {
 int RunSweepCommand(const Args& args) {
   SweepArgs sweep;
   if (!ParseSweepArgs(args, &sweep)) return 2;
+  if (sweep.help) {
+    std::printf("%s", kUsage);
+    return 0;
+  }
   const std::vector<sim::SweepRun> runs = sim::CrossProduct(sweep.axes);
   std::string scenario_name;
   for (const sim::SweepRun& run : runs) {

@@ -5,11 +5,11 @@
 
 #include "sim/localizer/planar_scan_points.hpp"
 #include "sim/localizer/probability_grid_2d.hpp"
+#include "vireloc/units.hpp"
 
 namespace vireloc::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 std::string Broken(const std::string& field, double value, const std::string& rule) {
   std::ostringstream out;

@@ -6,8 +6,8 @@
 #include <cstring>
 #include <sstream>
 
-#include "common/atomic_file.hpp"
-#include "common/binary_io.hpp"
+#include "vireloc/file_io.hpp"
+#include <cstring>
 #include "sim/localizer/voxel_key_3d.hpp"
 
 namespace vireloc::sim {
@@ -137,23 +137,23 @@ std::vector<Eigen::Vector3d> VoxelCloudBuilder3D::Points() const {
 
 Status SavePointCloudPcd(const std::string& path, const std::vector<Eigen::Vector3d>& points_W) {
   if (points_W.empty()) return Status::Error(path + ": the LiDAR map has no points (did the 3D LiDAR see anything?)");
-  internal::ByteWriter data;
+  // PCD binary: x y z as host-order (little-endian) float32, 12 bytes a point.
+  std::vector<std::uint8_t> payload(points_W.size() * 12);
   for (std::size_t i = 0; i < points_W.size(); ++i) {
     if (!points_W[i].allFinite()) return Status::Error(path + ": point " + std::to_string(i) + " is not finite");
     const Eigen::Vector3f p = points_W[i].cast<float>();
-    data.PutArray(p.data(), 3);
+    std::memcpy(payload.data() + 12 * i, p.data(), 12);
   }
-  const std::vector<std::uint8_t>& payload = data.bytes();
-  const std::string header = Header(points_W.size(), internal::Crc32(payload.data(), payload.size()));
+  const std::string header = Header(points_W.size(), Crc32(payload.data(), payload.size()));
   std::vector<std::uint8_t> bytes(header.begin(), header.end());
   bytes.insert(bytes.end(), payload.begin(), payload.end());
-  const Status written = internal::WriteFileAtomically(path, bytes);
+  const Status written = WriteFileAtomically(path, bytes);
   if (!written.ok()) return Status::Error(path + ": " + written.message());
   return Status::Ok();
 }
 
 Result<std::vector<Eigen::Vector3d>> LoadPointCloudPcd(const std::string& path) {
-  auto bytes = internal::ReadWholeFile(path);
+  auto bytes = ReadWholeFile(path);
   if (!bytes.ok()) return Status::Error(path + ": " + bytes.message());
   auto header = ParseHeader(path, *bytes);
   if (!header.ok()) return header.status();
@@ -170,7 +170,7 @@ Result<std::vector<Eigen::Vector3d>> LoadPointCloudPcd(const std::string& path) 
                          (actual < expected ? " (truncated)" : " (trailing bytes)"));
   }
   const std::uint8_t* data = bytes->data() + header->data_offset;
-  if (internal::Crc32(data, actual) != header->crc) {
+  if (Crc32(data, actual) != header->crc) {
     return Status::Error(path + ": checksum mismatch: the point data is corrupted");
   }
   if (header->points == 0) return Status::Error(path + ": the LiDAR map has no points");

@@ -2,11 +2,11 @@
 
 #include <cmath>
 #include <sstream>
+#include "vireloc/units.hpp"
 
 namespace vireloc::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct PlanarState {
   double x_m = 0, y_m = 0, yaw_rad = 0;

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "sim/rig/strict_yaml.hpp"
+#include "vireloc/units.hpp"
 
 namespace vireloc::sim {
 namespace {
@@ -15,7 +16,6 @@ using rig_yaml::ConfigError;
 using rig_yaml::SequenceItems;
 using rig_yaml::StrictYamlMap;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 // Quaternions typed by hand carry a few digits; more slack would hide a typo.
 constexpr double kQuaternionNormTolerance = 1e-3;

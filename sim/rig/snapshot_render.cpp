@@ -10,11 +10,11 @@
 #include "sim/rig/rig_config.hpp"
 #include "sim/rig/sensor_rig.hpp"
 #include "sim/world/world.hpp"
+#include "vireloc/units.hpp"
 
 namespace vireloc::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 SnapshotOutcome Failed(int exit_code, std::string message) {
   SnapshotOutcome outcome;

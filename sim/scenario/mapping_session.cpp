@@ -11,9 +11,8 @@
 #include "sim/rig/primary_slam_pose.hpp"
 #include "sim/scenario/camera_images.hpp"
 #include "sim/scenario/scenario_detector.hpp"
+#include "sim/scenario/sdk_options.hpp"
 #include "vireloc/mapping_planner.hpp"
-#include "vireloc/object_mapper.hpp"
-#include "vireloc/wall_direction.hpp"
 
 namespace vireloc::sim {
 namespace {
@@ -93,20 +92,20 @@ Status CheckWaypoints(const ScenarioSpec& spec, const World& world, const Polyli
   return Status::Ok();
 }
 
-// Everything per mapping frame: render, SDK points, SDK objects, LiDAR.
+// Everything per mapping frame: render, the detector, the SDK's Mapper, the LiDAR.
 class FrameMapper {
  public:
-  // Exactly one of grid_builder (2d) and cloud_builder (3d) is set.
+  // Exactly one of grid_builder (2d) and cloud_builder (3d) is set; detector is null
+  // when objects are not mapped.
   FrameMapper(const MappingContext& context, MappingOutput* out, OccupancyGridBuilder2D* grid_builder,
-              VoxelCloudBuilder3D* cloud_builder, ObjectMapper* object_mapper, const SimulatedDetector* detector,
-              int lidar)
+              VoxelCloudBuilder3D* cloud_builder, const SimulatedDetector* detector, int lidar)
       : context_(context),
         out_(out),
         grid_builder_(grid_builder),
         cloud_builder_(cloud_builder),
-        object_mapper_(object_mapper),
         detector_(detector),
-        lidar_(lidar) {}
+        lidar_(lidar),
+        cameras_(context.rig->config().CameraInfos()) {}
 
   Status Map(const RobotState& state, const Pose& X_WB_slam, const render::Lighting& lighting) {
     const ScenarioSpec& spec = *context_.spec;
@@ -118,27 +117,20 @@ class FrameMapper {
     if (!capture.ok()) return capture.status();
     exposure_settled_ = true;
     out_->capture_ms += MsSince(start);
-    const std::vector<CameraInfo> cameras = context_.rig->config().CameraInfos();
-    if (spec.features != FeatureMode::kObjects) {
-      start = Clock::now();
-      for (const CameraCapture& camera : capture->cameras) {
-        CameraFrame frame;
-        frame.image = RgbView(camera.frame);
-        frame.timestamp_s = state.time_s;
-        frame.camera_id = camera.camera_index;
-        frame.X_WB = X_WB_slam;
-        frame.X_BC = cameras[camera.camera_index].X_BC;
-        auto added = out_->visual_map->AddFrame(frame);
-        if (!added.ok()) return Status::Error("mapping frame " + std::to_string(state.frame_index) + ": " + added.message());
-      }
-      out_->points_ms += MsSince(start);
+    start = Clock::now();
+    MappingFrame frame;
+    frame.timestamp_s = state.time_s;
+    frame.X_WB = X_WB_slam;
+    for (const CameraCapture& camera : capture->cameras) {
+      CameraImage view{cameras_[camera.camera_index], RgbView(camera.frame), std::nullopt};
+      if (detector_) view.detections = Detect(camera, state);
+      frame.cameras.push_back(std::move(view));
     }
-    if (spec.features != FeatureMode::kPoints) {
-      start = Clock::now();
-      const Status mapped = MapObjects(*capture, cameras, X_WB_slam, state);
-      if (!mapped.ok()) return mapped;
-      out_->objects_ms += MsSince(start);
-    }
+    const double detector_ms = MsSince(start);
+    auto mapped = out_->mapper->AddFrame(frame);
+    if (!mapped.ok()) return Status::Error("mapping frame " + std::to_string(state.frame_index) + ": " + mapped.message());
+    out_->points_ms += mapped->points_ms;
+    out_->objects_ms += detector_ms + mapped->objects_ms;
     start = Clock::now();
     for (const LidarCapture& scan : capture->lidars) {
       if (scan.lidar_index != lidar_) continue;
@@ -152,8 +144,18 @@ class FrameMapper {
   }
 
  private:
-  Status MapObjects(const RigCapture& capture, const std::vector<CameraInfo>& cameras, const Pose& X_WB_slam,
-                    const RobotState& state);
+  std::vector<Detection> Detect(const CameraCapture& camera, const RobotState& state) {
+    const render::PinholeModel pinhole = context_.rig->config().cameras[camera.camera_index].Pinhole();
+    std::vector<SimulatedDetectionTrace> trace;
+    std::vector<Detection> detections =
+        detector_->Detect(camera.frame, pinhole, camera.camera_index, state.time_s,
+                          DetectorSeed(context_.spec->seed, state.frame_index, camera.camera_index), &trace);
+    for (const SimulatedDetectionTrace& object : trace) {
+      if (object.detected) RecordSighting(object.instance_id, camera.X_WC);
+    }
+    return detections;
+  }
+
   // Evaluation only: which true object the detector reported, and from where.
   void RecordSighting(std::uint32_t instance_id, const Pose& X_WC) {
     ObjectSightings& seen = out_->sightings[instance_id];
@@ -168,30 +170,11 @@ class FrameMapper {
   MappingOutput* out_;
   OccupancyGridBuilder2D* grid_builder_;
   VoxelCloudBuilder3D* cloud_builder_;
-  ObjectMapper* object_mapper_;
   const SimulatedDetector* detector_;
   int lidar_;
+  std::vector<CameraInfo> cameras_;
   bool exposure_settled_ = false;
 };
-
-Status FrameMapper::MapObjects(const RigCapture& capture, const std::vector<CameraInfo>& cameras,
-                               const Pose& X_WB_slam, const RobotState& state) {
-  for (const CameraCapture& camera : capture.cameras) {
-    const render::PinholeModel pinhole = context_.rig->config().cameras[camera.camera_index].Pinhole();
-    std::vector<SimulatedDetectionTrace> trace;
-    const std::vector<Detection> detections =
-        detector_->Detect(camera.frame, pinhole, camera.camera_index, state.time_s,
-                          DetectorSeed(context_.spec->seed, state.frame_index, camera.camera_index), &trace);
-    for (const SimulatedDetectionTrace& object : trace) {
-      if (object.detected) RecordSighting(object.instance_id, camera.X_WC);
-    }
-    auto added = object_mapper_->AddFrame(cameras[camera.camera_index], X_WB_slam, detections);
-    if (!added.ok()) {
-      return Status::Error("object mapping, frame " + std::to_string(state.frame_index) + ": " + added.message());
-    }
-  }
-  return Status::Ok();
-}
 
 Result<Polyline2d> MappingPath(const MappingContext& context, const GridMap& grid, std::vector<std::string>* notes) {
   const ScenarioSpec& spec = *context.spec;
@@ -201,28 +184,6 @@ Result<Polyline2d> MappingPath(const MappingContext& context, const GridMap& gri
     return spec.mapping.path.waypoints_W;
   }
   return PlannedPath(spec, grid, notes);
-}
-
-// Below this DominantWallDirection strength the building is not Manhattan enough for
-// the objects' wall prior: rooms whose outline mostly follows two directions at right
-// angles score 0.6 and more (the office with its furniture: 0.60), a round room 0.1.
-constexpr double kMinWallStrength = 0.4;
-
-// The walls' yaw for the object mapper's prior, from the grid the robot already has;
-// NaN (no prior) when the grid shows no dominant direction.
-double WallYawForObjects(const GridMap& grid, std::vector<std::string>* notes) {
-  auto direction = DominantWallDirection(grid);
-  if (!direction.ok()) {
-    notes->push_back("objects: no wall prior: " + direction.message());
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-  const bool strong = direction->strength >= kMinWallStrength;
-  char text[160];
-  std::snprintf(text, sizeof(text), "objects: walls at %.1f deg (strength %.2f)%s",
-                direction->yaw_rad * 180.0 / M_PI, direction->strength,
-                strong ? "" : ", too weak for a wall prior");
-  notes->push_back(text);
-  return strong ? direction->yaw_rad : std::numeric_limits<double>::quiet_NaN();
 }
 
 // 1. The robot's existing LiDAR map (2d): a survey of free-space scans.
@@ -301,30 +262,30 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context) {
   noise.yaw_sigma_deg = spec.mapping.slam_noise_deg;
   out.slam_poses_X_WB = PrimarySlamPoses(out.states, noise, spec.seed);
 
-  // 4. Map, frame by frame.
-  auto visual_map = VisualMap::Create(context.vocabulary);
-  if (!visual_map.ok()) return Status::Error("visual map: " + visual_map.message());
-  out.visual_map = std::make_shared<VisualMap>(std::move(*visual_map));
-  ObjectMapperOptions object_options;
-  object_options.upright_objects = spec.upright_objects;
-  object_options.objects_on_floor = spec.objects_on_floor && spec.upright_objects;
-  if (spec.align_objects_to_walls && spec.upright_objects && grid_builder) {
-    object_options.wall_yaw_rad = WallYawForObjects(survey_grid, &out.notes);
+  // 4. Map, frame by frame, with the SDK's Mapper.
+  auto mapper = Mapper::Create(MapperOptionsFor(spec), context.vocabulary);
+  if (!mapper.ok()) return Status::Error(spec.file + ": " + mapper.message());
+  out.mapper.emplace(std::move(*mapper));
+  if (spec.align_objects_to_walls && grid_builder) {
+    if (Status walls = out.mapper->SetWallGrid(survey_grid); !walls.ok()) return walls;
   }
-  auto object_mapper = ObjectMapper::Create(object_options);
-  if (!object_mapper.ok()) return Status::Error("object mapper: " + object_mapper.message());
-  auto detector = MakeScenarioDetector(spec.detector, *context.world);
-  if (!detector.ok()) return Status::Error(spec.file + ": detector: " + detector.message());
+  std::optional<SimulatedDetector> detector;
+  if (spec.features != FeatureMode::kPoints) {
+    auto created = MakeScenarioDetector(spec.detector, *context.world);
+    if (!created.ok()) return Status::Error(spec.file + ": detector: " + created.message());
+    detector.emplace(std::move(*created));
+  }
   const render::Lighting lighting = context.world->Lighting(spec.mapping.lighting);
-  FrameMapper mapper(context, &out, grid_builder ? &*grid_builder : nullptr,
-                     cloud_builder ? &*cloud_builder : nullptr, object_mapper->get(), &*detector, *lidar);
+  FrameMapper frame_mapper(context, &out, grid_builder ? &*grid_builder : nullptr,
+                           cloud_builder ? &*cloud_builder : nullptr, detector ? &*detector : nullptr, *lidar);
   for (std::size_t i = 0; i < out.states.size(); ++i) {
-    const Status mapped = mapper.Map(out.states[i], out.slam_poses_X_WB[i], lighting);
+    const Status mapped = frame_mapper.Map(out.states[i], out.slam_poses_X_WB[i], lighting);
     if (!mapped.ok()) return mapped;
     if (context.progress) context.progress("mapping", static_cast<int>(i + 1), static_cast<int>(out.states.size()));
   }
-  out.object_map = (*object_mapper)->BuildMap();
-  out.object_tracks = static_cast<int>((*object_mapper)->Tracks().size());
+  out.object_map = out.mapper->object_map();
+  out.summary = out.mapper->Summary();
+  for (const std::string& note : out.summary.notes) out.notes.push_back(note);
 
   // 5. The final LiDAR map: survey plus mapping scans (2d), or the mapping cloud (3d).
   start = Clock::now();

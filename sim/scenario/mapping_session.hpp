@@ -1,9 +1,8 @@
 // The mapping session of a scenario: the robot's LiDAR map (the navigation grid W),
 // the mapping path (waypoints or a mapping planner on that grid), the drive along
-// it, and per frame the SDK's mapping calls with the primary SLAM's (noisy) pose:
-// point mapping (VisualMap::AddFrame per camera) and object mapping (detector ->
-// ObjectMapper). The SDK never sees ground truth; the ground-truth states are kept
-// for the evaluation and the report only.
+// it, and per frame one vireloc::Mapper::AddFrame with the primary SLAM's (noisy) pose,
+// every camera's image and the simulated detector's boxes. The SDK never sees ground
+// truth; the ground-truth states are kept for the evaluation and the report only.
 //
 // The LiDAR map stands for the map the robot's own LiDAR SLAM already has: 2D scans
 // from a lattice of free spots (every `survey_spacing_m`) plus every mapping frame,
@@ -28,8 +27,8 @@
 #include "sim/scenario/scenario_spec.hpp"
 #include "sim/world/world.hpp"
 #include "vireloc/grid_map.hpp"
+#include "vireloc/mapper.hpp"
 #include "vireloc/object_map.hpp"
-#include "vireloc/visual_map.hpp"
 
 namespace vireloc::sim {
 
@@ -42,9 +41,9 @@ struct MappingOutput {
   Polyline2d path_W;                  // the mapping path as driven (waypoints)
   std::vector<RobotState> states;     // ground truth per frame: evaluation/report only
   std::vector<Pose> slam_poses_X_WB;  // what the SDK was told, per frame
-  std::shared_ptr<VisualMap> visual_map;  // points (empty map for `objects`)
-  ObjectMap object_map;
-  int object_tracks = 0;
+  std::optional<Mapper> mapper;       // the map as built; Save writes it
+  ObjectMap object_map;               // what mapper->Save writes
+  MapperSummary summary;
   // Per instance id, the camera frames in which the simulated detector found it and
   // where from (detector ground truth: evaluation only).
   std::map<std::uint32_t, ObjectSightings> sightings;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <tuple>
+#include "vireloc/units.hpp"
 
 namespace vireloc::sim {
 namespace {
@@ -14,7 +15,6 @@ struct CandidatePair {
   std::size_t object;
 };
 
-constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 

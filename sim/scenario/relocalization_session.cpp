@@ -8,24 +8,9 @@
 #include "sim/rig/sensor_seeds.hpp"
 #include "sim/scenario/camera_images.hpp"
 #include "sim/scenario/scenario_detector.hpp"
-#include "sim/scenario/seed_headings.hpp"
-#include "vireloc/object_relocalizer.hpp"
-#include "vireloc/point_relocalizer.hpp"
 
 namespace vireloc::sim {
 namespace {
-
-// The primary localizer's convergence window, for the `both` merge rule.
-AgreementWindow LocalizerWindow(const PrimaryLocalizerSpec& localizer) {
-  AgreementWindow window;
-  if (localizer.kind == LocalizerKind::k3D) {
-    window.distance_m = localizer.ndt.max_correction_m;  // NDT has no angular window: keep 30 deg
-  } else {
-    window.distance_m = localizer.search_window_m;
-    window.angle_rad = localizer.search_window_deg * M_PI / 180.0;
-  }
-  return window;
-}
 
 using Clock = std::chrono::steady_clock;
 
@@ -45,25 +30,13 @@ class AttemptRunner {
 
   Status Init() {
     const ScenarioSpec& spec = *context_.spec;
-    if (spec.features != FeatureMode::kObjects) {
-      PointRelocalizerOptions options;
-      options.top_k = spec.top_k;
-      auto relocalizer = PointRelocalizer::Create(context_.visual_map, options);
-      if (!relocalizer.ok()) return Status::Error("point relocalizer: " + relocalizer.message());
-      points_ = std::make_unique<PointRelocalizer>(std::move(*relocalizer));
-    }
     if (spec.features != FeatureMode::kPoints) {
       auto detector = MakeScenarioDetector(spec.detector, *context_.world);
       if (!detector.ok()) return Status::Error(spec.file + ": detector: " + detector.message());
       detector_ = std::make_unique<SimulatedDetector>(std::move(*detector));
-      ObjectRelocalizerOptions object_options;
-      object_options.planar_base = spec.planar_base;
-      object_options.objects_on_floor = spec.objects_on_floor && spec.upright_objects;
-      auto relocalizer = ObjectRelocalizer::Create(context_.object_map, object_options);
-      if (!relocalizer.ok()) return Status::Error("object relocalizer: " + relocalizer.message());
-      objects_ = std::move(*relocalizer);
     }
     lidar_ = PrimaryLidarIndex(spec.primary_localizer.kind, context_.rig->config()).value_or(0);
+    cameras_ = context_.rig->config().CameraInfos();
     const MappingOutput& mapping = *context_.mapping;
     last_known_X_WB_ = mapping.slam_poses_X_WB.empty() ? Pose::Identity() : mapping.slam_poses_X_WB.back();
     return Status::Ok();
@@ -83,32 +56,23 @@ class AttemptRunner {
     if (!capture.ok()) return capture.status();
     out.capture_ms = MsSince(start);
     // From here on only sensor data: images, detections, the scan.
-    if (points_) {
-      start = Clock::now();
-      const Status found = PointGuesses(*capture, &out);
-      if (!found.ok()) return found;
-      out.points_ms = MsSince(start);
-    }
-    if (spec.features != FeatureMode::kPoints) {
-      start = Clock::now();
-      ObjectGuesses(*capture, index, &out);
-      out.objects_ms = MsSince(start);
-    }
-    out.guesses = spec.features == FeatureMode::kPoints    ? out.point_guesses
-                  : spec.features == FeatureMode::kObjects ? out.object_guesses
-                                                           : MergeGuesses(out.point_guesses, out.object_guesses,
-                                                                          spec.object_trust_score, spec.top_k,
-                                                                          LocalizerWindow(spec.primary_localizer));
-    const LidarPoints scan = Scan(*capture);
-    // Upward-camera guesses become seeds in several headings (seed_headings.hpp says why).
-    std::vector<Pose> cameras_X_BC;
-    for (const CameraInfo& camera : context_.rig->config().CameraInfos()) cameras_X_BC.push_back(camera.X_BC);
-    const LocalizerSeeds seeds = SeedsFromGuesses(out.guesses, cameras_X_BC, spec.primary_localizer.search_window_deg);
     start = Clock::now();
-    auto final = context_.localizer->Localize(seeds.seeds_X_WB, scan);
-    if (!final.ok()) return Status::Error("primary localizer: " + final.message());
-    out.final = *final;
-    if (out.final.guess_index >= 0) out.final.guess_index = seeds.guess_rank[out.final.guess_index];
+    const RelocalizationQuery query = Query(*capture, frame_index, out.time_s);
+    const double detector_ms = MsSince(start);
+    auto found = context_.relocalizer->Relocalize(query);
+    if (!found.ok()) return Status::Error("relocalizer: " + found.message());
+    out.point_guesses = found->point_guesses;
+    out.object_guesses = found->object_guesses;
+    out.guesses = found->guesses;
+    out.notes = found->notes;
+    out.points_ms = found->timings.points_ms;
+    out.objects_ms = detector_ms + found->timings.objects_ms;
+    const LidarPoints scan = Scan(*capture);
+    start = Clock::now();
+    auto verified = context_.relocalizer->TryGuesses(*found, *context_.localizer, scan);
+    if (!verified.ok()) return verified.status();
+    out.final = verified->localization;
+    out.final.guess_index = verified->guess_index;
     out.localizer_ms = MsSince(start);
     if (spec.relocalization.kidnap_count) {
       auto baseline = context_.localizer->Localize({last_known_X_WB_, Pose::Identity()}, scan);
@@ -121,42 +85,20 @@ class AttemptRunner {
   void SetLighting(const render::Lighting& lighting) { lighting_ = lighting; }
 
  private:
-  Status PointGuesses(const RigCapture& capture, AttemptOutput* out) const {
-    std::vector<RankedGuess> all;
+  // What the robot hands the SDK: each camera's image and, with objects, its detections.
+  RelocalizationQuery Query(const RigCapture& capture, std::uint64_t frame_index, double time_s) const {
+    RelocalizationQuery query;
+    query.timestamp_s = time_s;
     for (const CameraCapture& camera : capture.cameras) {
-      auto result = points_->Relocalize(RgbView(camera.frame));
-      if (!result.ok()) return Status::Error("point relocalizer: " + result.message());
-      if (result->status != PointRelocalizationStatus::kFound) {
-        out->notes.push_back("points (" + camera.name + "): " + result->reason);
+      CameraImage view{cameras_[camera.camera_index], RgbView(camera.frame), std::nullopt};
+      if (detector_) {
+        view.detections = detector_->Detect(camera.frame, context_.rig->config().cameras[camera.camera_index].Pinhole(),
+                                            camera.camera_index, time_s,
+                                            DetectorSeed(context_.spec->seed, frame_index, camera.camera_index));
       }
-      for (const PointGuess& guess : result->guesses) {
-        all.push_back({guess.X_WB, GuessSource::kPoints, static_cast<double>(guess.matches), camera.camera_index});
-      }
+      query.cameras.push_back(std::move(view));
     }
-    out->point_guesses = Deduplicate(SortPointGuesses(std::move(all)), context_.spec->top_k);
-    return Status::Ok();
-  }
-
-  // Detector -> object relocalizer per camera; too few detections is a note, not a failure.
-  void ObjectGuesses(const RigCapture& capture, int index, AttemptOutput* out) const {
-    std::vector<RankedGuess> all;
-    for (const CameraCapture& camera : capture.cameras) {
-      const CameraInfo info = context_.rig->config().CameraInfos()[camera.camera_index];
-      const std::vector<Detection> detections = detector_->Detect(
-          camera.frame, context_.rig->config().cameras[camera.camera_index].Pinhole(), camera.camera_index,
-          out->time_s, DetectorSeed(context_.spec->seed, kRelocalizationFrameBase + index, camera.camera_index));
-      auto result = objects_->Relocalize(info, detections);
-      if (!result.ok()) {
-        out->notes.push_back("objects (" + camera.name + "): " + result.message());
-        continue;
-      }
-      if (result->hypotheses.empty()) out->notes.push_back("objects (" + camera.name + "): " + result->note);
-      for (const ObjectPoseHypothesis& hypothesis : result->hypotheses) {
-        all.push_back({hypothesis.X_WB, GuessSource::kObjects, hypothesis.score,
-                       camera.camera_index, hypothesis.inlier_count});
-      }
-    }
-    out->object_guesses = Deduplicate(SortObjectGuesses(std::move(all)), context_.spec->top_k);
+    return query;
   }
 
   LidarPoints Scan(const RigCapture& capture) const {
@@ -169,9 +111,8 @@ class AttemptRunner {
   }
 
   const RelocalizationContext& context_;
-  std::unique_ptr<PointRelocalizer> points_;
   std::unique_ptr<SimulatedDetector> detector_;
-  std::unique_ptr<ObjectRelocalizer> objects_;
+  std::vector<CameraInfo> cameras_;
   int lidar_ = 0;
   Pose last_known_X_WB_ = Pose::Identity();
   render::Lighting lighting_;

@@ -1,8 +1,8 @@
 // The relocalization session: where the robot is put (spots along a path offset
 // from the mapping path, or random free-space kidnap spots), and per spot what a
-// lost robot does: capture at its true pose, hand the SDK only the images (points)
-// and detections (objects), merge the ranked guesses, and let the primary LiDAR
-// localizer verify them with the current scan. Kidnap runs also seed the localizer
+// lost robot does: capture at its true pose, hand the SDK's Relocalizer only the
+// images and detections, and let the primary LiDAR localizer verify its ranked
+// guesses with the current scan (Relocalizer::TryGuesses). Kidnap runs also seed the localizer
 // the way a robot without the add-on would (its last known pose, then the map
 // origin). Nothing here compares with ground truth: that is scenario_evaluation.
 #pragma once
@@ -11,9 +11,9 @@
 #include <optional>
 #include <vector>
 
-#include "sim/scenario/guess_merge.hpp"
 #include "sim/scenario/mapping_session.hpp"
 #include "vireloc/primary_localizer.hpp"
+#include "vireloc/relocalizer.hpp"
 
 namespace vireloc::sim {
 
@@ -23,9 +23,9 @@ struct AttemptOutput {
   int index = 0;
   double time_s = 0;
   Pose X_WB_true = Pose::Identity();
-  std::vector<RankedGuess> point_guesses;   // sorted, deduplicated
-  std::vector<RankedGuess> object_guesses;  // sorted, deduplicated
-  std::vector<RankedGuess> guesses;         // what the localizer was given, best first
+  std::vector<PoseGuess> point_guesses;   // sorted, deduplicated
+  std::vector<PoseGuess> object_guesses;  // sorted, deduplicated
+  std::vector<PoseGuess> guesses;         // what the localizer was given, best first
   PrimaryLocalization final;
   std::optional<PrimaryLocalization> baseline;
   double capture_ms = 0, points_ms = 0, objects_ms = 0, localizer_ms = 0;
@@ -38,8 +38,7 @@ struct RelocalizationContext {
   SensorRig* rig = nullptr;  // the relocalization-time scene (changes applied)
   const MappingOutput* mapping = nullptr;
   const PrimaryLocalizer* localizer = nullptr;
-  std::shared_ptr<const VisualMap> visual_map;
-  ObjectMap object_map;  // as loaded from the saved map
+  const Relocalizer* relocalizer = nullptr;  // over the saved map, as loaded
   ProgressCallback progress;
 };
 

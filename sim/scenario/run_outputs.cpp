@@ -2,7 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "common/atomic_file.hpp"
+#include "vireloc/file_io.hpp"
 #include "sim/scenario/html_report.hpp"
 #include "sim/scenario/scenario_runner.hpp"
 #include "sim/scenario/tum_trajectory.hpp"
@@ -13,7 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 Status WriteText(const fs::path& path, const std::string& text) {
-  return internal::WriteFileAtomically(path.string(), std::vector<std::uint8_t>(text.begin(), text.end()));
+  return WriteFileAtomically(path.string(), std::vector<std::uint8_t>(text.begin(), text.end()));
 }
 
 OccupancyImage ToImage(const GridMap& grid) {

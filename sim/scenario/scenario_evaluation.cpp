@@ -3,14 +3,14 @@
 namespace vireloc::sim {
 namespace {
 
-PoseError TopError(const Pose& X_WB_true, const std::vector<RankedGuess>& guesses) {
+PoseError TopError(const Pose& X_WB_true, const std::vector<PoseGuess>& guesses) {
   return guesses.empty() ? PoseError{} : ComparePoses(X_WB_true, guesses.front().X_WB);
 }
 
 // The guess closest in position (the one a perfect re-ranking would put first).
-PoseError BestError(const Pose& X_WB_true, const std::vector<RankedGuess>& guesses) {
+PoseError BestError(const Pose& X_WB_true, const std::vector<PoseGuess>& guesses) {
   PoseError best;
-  for (const RankedGuess& guess : guesses) {
+  for (const PoseGuess& guess : guesses) {
     const PoseError error = ComparePoses(X_WB_true, guess.X_WB);
     if (error.position_m < best.position_m) best = error;
   }

@@ -15,6 +15,7 @@
 #include "sim/scenario/relocalization_session.hpp"
 #include "sim/scenario/scenario_evaluation.hpp"
 #include "sim/scenario/scene_changes.hpp"
+#include "sim/scenario/sdk_options.hpp"
 #include "vireloc/grid_map.hpp"
 
 namespace vireloc::sim {
@@ -62,16 +63,16 @@ Result<std::unique_ptr<PrimaryLocalizer>> MakeLocalizer(const ScenarioSpec& spec
   return std::unique_ptr<PrimaryLocalizer>(std::move(*localizer));
 }
 
-Status SaveMaps(const ScenarioSpec& spec, const std::string& out_dir, MappingOutput* mapping) {
-  const Status section = mapping->visual_map->SetSection(kObjectSectionTag, mapping->object_map.Serialize());
-  if (!section.ok()) return section;
-  // VisualMap::Save and SaveGridMap write atomically (temporary file + rename).
-  const Status saved = mapping->visual_map->Save((fs::path(out_dir) / kVisualMapFile).string());
+Status SaveMaps(const ScenarioSpec& spec, const std::string& out_dir, const MappingOutput& mapping) {
+  // Mapper::Save and SaveGridMap write atomically (temporary file + rename).
+  const Status saved = mapping.mapper->Save((fs::path(out_dir) / kVisualMapFile).string());
   if (!saved.ok()) return saved;
   // The localizer type decides, not the data: an empty 3D cloud is SavePointCloudPcd's
   // error to report, never a reason to write an empty grid instead.
-  if (spec.primary_localizer.kind == LocalizerKind::k3D) return SavePointCloudPcd((fs::path(out_dir) / kPointCloudMapFile).string(), mapping->cloud_W);
-  return SaveGridMap(mapping->grid, (fs::path(out_dir) / kGridMapFile).string());
+  if (spec.primary_localizer.kind == LocalizerKind::k3D) {
+    return SavePointCloudPcd((fs::path(out_dir) / kPointCloudMapFile).string(), mapping.cloud_W);
+  }
+  return SaveGridMap(mapping.grid, (fs::path(out_dir) / kGridMapFile).string());
 }
 
 ReconstructionMetrics ReconstructionSummary(const World& world, const ObjectReconstructionStats& stats) {
@@ -114,7 +115,7 @@ RunResult Evaluate(const ScenarioSpec& spec, const World& world, const MappingOu
   }
   result.thresholds = EvaluateThresholds(result.metrics, spec.thresholds);
   result.mapping.frames = static_cast<int>(mapping.states.size());
-  result.mapping.keyframes = static_cast<int>(mapping.visual_map->keyframe_count());
+  result.mapping.keyframes = mapping.summary.keyframes;
   result.mapping.objects = static_cast<int>(mapping.object_map.size());
   result.mapping.path_length_m = PathLength(mapping.path_W);
   result.mapping.visual_map_file = kVisualMapFile;
@@ -169,19 +170,10 @@ void AddAttemptNotes(const std::vector<AttemptOutput>& outputs, RunResult* resul
 
 }  // namespace
 
-Result<SavedMaps> LoadSavedMaps(const std::string& out_dir, std::shared_ptr<const Vocabulary> vocabulary) {
-  const std::string path = (fs::path(out_dir) / kVisualMapFile).string();
-  auto visual_map = VisualMap::Load(path, std::move(vocabulary));
-  if (!visual_map.ok()) return Status::Error(path + ": " + visual_map.message());
-  SavedMaps maps;
-  const auto section = visual_map->Section(kObjectSectionTag);
-  if (section) {
-    auto objects = ObjectMap::Deserialize(section->data(), section->size(), path + " section OBJM");
-    if (!objects.ok()) return objects.status();
-    maps.object_map = std::move(*objects);
-  }
-  maps.visual_map = std::make_shared<const VisualMap>(std::move(*visual_map));
-  return maps;
+Result<Relocalizer> LoadRelocalizer(const ScenarioSpec& spec, const std::string& out_dir,
+                                    std::shared_ptr<const Vocabulary> vocabulary) {
+  return Relocalizer::Load(RelocalizerOptionsFor(spec), (fs::path(out_dir) / kVisualMapFile).string(),
+                           std::move(vocabulary));
 }
 
 Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& options) {
@@ -200,10 +192,10 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
   }
   auto rig_config = LoadRigConfig(spec.rig_file);
   if (!rig_config.ok()) return Status::Error(spec.file + ": rig: " + rig_config.message());
-  const std::string vocabulary_file =
-      options.vocabulary_file.empty() ? std::string(VIRELOC_DEFAULT_VOCABULARY_PATH) : options.vocabulary_file;
-  auto vocabulary = Vocabulary::Load(vocabulary_file);
-  if (!vocabulary.ok()) return Status::Error(vocabulary_file + ": " + vocabulary.message());
+  auto vocabulary_file = options.vocabulary_file.empty() ? DefaultVocabularyFile() : options.vocabulary_file;
+  if (!vocabulary_file.ok()) return vocabulary_file.status();
+  auto vocabulary = Vocabulary::Load(*vocabulary_file);
+  if (!vocabulary.ok()) return Status::Error(*vocabulary_file + ": " + vocabulary.message());
   auto shared_vocabulary = std::make_shared<const Vocabulary>(std::move(*vocabulary));
   auto rig = SensorRig::Create(*rig_config, world->geometry());
   if (!rig.ok()) return Status::Error(spec.rig_file + ": " + rig.message());
@@ -211,12 +203,12 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
   auto mapping = RunMappingSession({&spec, &*world, &*rig, shared_vocabulary, options.progress});
   if (!mapping.ok()) return mapping.status();
   Report(options, "saving maps");
-  const Status saved = SaveMaps(spec, options.out_dir, &*mapping);
+  const Status saved = SaveMaps(spec, options.out_dir, *mapping);
   if (!saved.ok()) return saved;
 
   // Relocalize as a restarted robot would: from the files.
-  auto maps = LoadSavedMaps(options.out_dir, shared_vocabulary);
-  if (!maps.ok()) return maps.status();
+  auto relocalizer = LoadRelocalizer(spec, options.out_dir, shared_vocabulary);
+  if (!relocalizer.ok()) return relocalizer.status();
   auto start = Clock::now();
   auto localizer = MakeLocalizer(spec, options.out_dir);
   if (!localizer.ok()) return localizer.status();
@@ -233,8 +225,8 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
     changed_rig.emplace(std::move(*created));
     reloc_rig = &*changed_rig;
   }
-  RelocalizationContext reloc{&spec,           &*world,           reloc_rig,       &*mapping, localizer->get(),
-                              maps->visual_map, maps->object_map, options.progress};
+  RelocalizationContext reloc{&spec, &*world, reloc_rig, &*mapping, localizer->get(), &*relocalizer,
+                              options.progress};
   auto outputs = RunRelocalizationSession(reloc, *attempt_poses);
   if (!outputs.ok()) return outputs.status();
 
@@ -247,7 +239,7 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
   const bool is_3d = spec.primary_localizer.kind == LocalizerKind::k3D;
   const GridMap top_view = is_3d ? CloudTopView(mapping->cloud_W) : GridMap();
   const Status written = WriteRunOutputs(options.out_dir, result, is_3d ? &top_view : &mapping->grid,
-                                         maps->object_map, mapping->path_W);
+                                         relocalizer->object_map(), mapping->path_W);
   if (!written.ok()) return written;
   return result;
 }

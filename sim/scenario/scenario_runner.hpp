@@ -13,7 +13,7 @@
 #include "sim/scenario/run_result.hpp"
 #include "sim/scenario/scenario_spec.hpp"
 #include "vireloc/object_map.hpp"
-#include "vireloc/visual_map.hpp"
+#include "vireloc/relocalizer.hpp"
 
 namespace vireloc::sim {
 
@@ -27,7 +27,6 @@ struct RunOptions {
 inline constexpr const char* kVisualMapFile = "visual_map.vmap";
 inline constexpr const char* kGridMapFile = "lidar_map.yaml";
 inline constexpr const char* kPointCloudMapFile = "lidar_map.pcd";  // 3d (ndt_point_cloud_3d.hpp)
-inline constexpr const char* kObjectSectionTag = "OBJM";
 
 // Runs the scenario. An error means the run could not happen (bad scene, rig,
 // lighting, offset path off the map, unreadable vocabulary or map file ...): the
@@ -35,13 +34,11 @@ inline constexpr const char* kObjectSectionTag = "OBJM";
 // the result (RunResult::AllThresholdsPass).
 Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& options);
 
-// The saved maps of an output folder, as the relocalization session reads them.
-struct SavedMaps {
-  std::shared_ptr<const VisualMap> visual_map;
-  ObjectMap object_map;
-};
-// Errors (missing, truncated, corrupted, wrong version, other vocabulary) name the file.
-Result<SavedMaps> LoadSavedMaps(const std::string& out_dir, std::shared_ptr<const Vocabulary> vocabulary);
+// The Relocalizer over the visual map saved in out_dir, as the relocalization session
+// uses it. Errors (missing, truncated, corrupted, wrong version, other vocabulary)
+// name the file.
+Result<Relocalizer> LoadRelocalizer(const ScenarioSpec& spec, const std::string& out_dir,
+                                    std::shared_ptr<const Vocabulary> vocabulary);
 
 // Writes summary.json, attempts.csv, the two TUM files and report.html into out_dir,
 // each atomically.

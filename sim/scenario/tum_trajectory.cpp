@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "common/atomic_file.hpp"
+#include "vireloc/file_io.hpp"
 
 namespace vireloc::sim {
 
@@ -46,7 +46,7 @@ Result<std::vector<StampedPose>> ParseTum(const std::string& text, const std::st
 
 Status WriteTum(const std::string& path, const std::vector<StampedPose>& poses) {
   const std::string text = FormatTum(poses);
-  return internal::WriteFileAtomically(path, std::vector<std::uint8_t>(text.begin(), text.end()));
+  return WriteFileAtomically(path, std::vector<std::uint8_t>(text.begin(), text.end()));
 }
 
 }  // namespace vireloc::sim

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include "vireloc/units.hpp"
 
 namespace vireloc::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kLaneHeight_m = 0.01;  // above the ground so the road wins the depth test
 
 void AddQuad(render::Mesh& mesh, const std::array<Eigen::Vector3d, 4>& corners,

@@ -14,6 +14,7 @@
 #include "renderers/osmesa/osmesa_camera.hpp"
 #include "renderers/osmesa/raw_render_baseline.hpp"
 #include "sim/world/world.hpp"
+#include "vireloc/units.hpp"
 
 namespace {
 
@@ -21,7 +22,7 @@ using namespace vireloc::render;
 
 constexpr int kRepeats = 41;
 constexpr int kViews = 8;  // the camera turns through these yaws while being timed
-constexpr double kPi = 3.14159265358979;
+using vireloc::kPi;
 
 // A deterministic value-noise photograph stand-in: blotches at several scales.
 Texture NoiseTexture(int size_px, std::uint32_t seed) {

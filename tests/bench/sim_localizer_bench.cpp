@@ -18,6 +18,7 @@
 #include "sim/localizer/ndt_localizer_3d.hpp"
 #include "sim/localizer/occupancy_grid_builder_2d.hpp"
 #include "sim/world/world.hpp"
+#include "vireloc/units.hpp"
 
 namespace {
 
@@ -25,7 +26,7 @@ using vireloc::LidarPoints;
 using vireloc::PlanarPose;
 using vireloc::Pose;
 
-constexpr double kPi = 3.14159265358979323846;
+using vireloc::kPi;
 
 double ElapsedMs(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)

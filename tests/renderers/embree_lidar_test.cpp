@@ -6,11 +6,11 @@
 #include <limits>
 
 #include "renderers/embree/embree_lidar.hpp"
+#include "vireloc/units.hpp"
 
 namespace vireloc::render {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Room [lo, hi]; faces are meshes with ids: 1 = x-, 2 = x+, 3 = y-, 4 = y+, 5 = floor, 6 = ceiling.
 const Eigen::Vector3d kRoomLo(-3.0, -2.0, 0.0);

@@ -29,7 +29,9 @@ namespace vireloc {
 struct GridCell {
   int col = 0;
   int row = 0;
-  bool operator==(const GridCell&) const = default;
+  // Spelled out: a defaulted comparison needs C++20, and the API is C++17.
+  bool operator==(const GridCell& other) const { return col == other.col && row == other.row; }
+  bool operator!=(const GridCell& other) const { return !(*this == other); }
 };
 
 enum class CellState { kFree, kOccupied, kUnknown };

@@ -6,8 +6,8 @@
 //
 // The build trains a default vocabulary (k=10, L=5) from real photographs of the
 // mate-backgrounds and opencv-doc packages (sdk/CMakeLists.txt, once, cached) into
-// <build>/vocabulary/orb_k10_l5.vvoc; targets linking vireloc_map get its path as the
-// compile definition VIRELOC_DEFAULT_VOCABULARY_PATH.
+// <build>/vocabulary/orb_k10_l5.vvoc; `cmake --install` puts it in
+// <prefix>/share/vireloc/. LoadDefaultVocabulary() finds it (see below).
 #pragma once
 
 #include <cstdint>
@@ -106,5 +106,28 @@ class Vocabulary {
   explicit Vocabulary(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
+
+// The default vocabulary's file, the first that exists of: $VIRELOC_VOCABULARY (an
+// explicit override: an error when it names no file), `package_file` (the installed
+// package's copy, passed by DefaultVocabularyFile), the build tree's copy, and
+// <configured prefix>/share/vireloc/orb_k10_l5.vvoc. The error lists what was tried.
+Result<std::string> FindDefaultVocabularyFile(const std::string& package_file = "");
+
+// FindDefaultVocabularyFile with the copy of the CMake package this program was built
+// against (find_package(vireloc) defines VIRELOC_PACKAGE_VOCABULARY).
+inline Result<std::string> DefaultVocabularyFile() {
+#ifdef VIRELOC_PACKAGE_VOCABULARY
+  return FindDefaultVocabularyFile(VIRELOC_PACKAGE_VOCABULARY);
+#else
+  return FindDefaultVocabularyFile();
+#endif
+}
+
+// Loads DefaultVocabularyFile(); errors name the file.
+inline Result<Vocabulary> LoadDefaultVocabulary() {
+  auto file = DefaultVocabularyFile();
+  if (!file.ok()) return file.status();
+  return Vocabulary::Load(*file);
+}
 
 }  // namespace vireloc

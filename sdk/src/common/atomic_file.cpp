@@ -7,7 +7,7 @@
 #include <cstring>
 #include <fstream>
 
-namespace vireloc::internal {
+namespace vireloc {
 namespace {
 
 std::string ErrnoText() { return std::strerror(errno); }
@@ -56,4 +56,4 @@ Result<std::vector<std::uint8_t>> ReadWholeFile(const std::string& path) {
   return bytes;
 }
 
-}  // namespace vireloc::internal
+}  // namespace vireloc

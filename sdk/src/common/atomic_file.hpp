@@ -1,17 +1,11 @@
-// Whole-file reads and atomic writes. A write goes to a temporary file beside the
-// target, is flushed to disk, then renamed over the target, so a crash or an
-// interrupted run leaves either the old file or the new one, never half of one.
+// The SDK's own use of the public file helpers (vireloc/file_io.hpp).
 #pragma once
 
-#include <cstdint>
-#include <string>
-#include <vector>
-
-#include "vireloc/status.hpp"
+#include "vireloc/file_io.hpp"
 
 namespace vireloc::internal {
 
-Status WriteFileAtomically(const std::string& path, const std::vector<std::uint8_t>& bytes);
-Result<std::vector<std::uint8_t>> ReadWholeFile(const std::string& path);
+using ::vireloc::ReadWholeFile;
+using ::vireloc::WriteFileAtomically;
 
 }  // namespace vireloc::internal

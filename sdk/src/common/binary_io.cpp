@@ -25,6 +25,10 @@ constexpr CrcTables kCrcTables = MakeCrcTables();
 
 }  // namespace
 
+}  // namespace vireloc::internal
+
+namespace vireloc {
+
 std::uint32_t Crc32(const std::uint8_t* data, std::size_t size, std::uint32_t crc) {
   crc = ~crc;
   while (size >= 8) {
@@ -32,16 +36,20 @@ std::uint32_t Crc32(const std::uint8_t* data, std::size_t size, std::uint32_t cr
     std::memcpy(&low, data, 4);  // little-endian host (x86-64, aarch64)
     std::memcpy(&high, data + 4, 4);
     low ^= crc;
-    crc = kCrcTables[7][low & 0xFF] ^ kCrcTables[6][(low >> 8) & 0xFF] ^
-          kCrcTables[5][(low >> 16) & 0xFF] ^ kCrcTables[4][low >> 24] ^
-          kCrcTables[3][high & 0xFF] ^ kCrcTables[2][(high >> 8) & 0xFF] ^
-          kCrcTables[1][(high >> 16) & 0xFF] ^ kCrcTables[0][high >> 24];
+    crc = internal::kCrcTables[7][low & 0xFF] ^ internal::kCrcTables[6][(low >> 8) & 0xFF] ^
+          internal::kCrcTables[5][(low >> 16) & 0xFF] ^ internal::kCrcTables[4][low >> 24] ^
+          internal::kCrcTables[3][high & 0xFF] ^ internal::kCrcTables[2][(high >> 8) & 0xFF] ^
+          internal::kCrcTables[1][(high >> 16) & 0xFF] ^ internal::kCrcTables[0][high >> 24];
     data += 8;
     size -= 8;
   }
-  while (size-- > 0) crc = kCrcTables[0][(crc ^ *data++) & 0xFF] ^ (crc >> 8);
+  while (size-- > 0) crc = internal::kCrcTables[0][(crc ^ *data++) & 0xFF] ^ (crc >> 8);
   return ~crc;
 }
+
+}  // namespace vireloc
+
+namespace vireloc::internal {
 
 Status ByteReader::GetString(std::string* s, std::size_t max_size) {
   std::uint32_t length = 0;

@@ -9,12 +9,12 @@
 #include <type_traits>
 #include <vector>
 
+#include "vireloc/file_io.hpp"
 #include "vireloc/status.hpp"
 
 namespace vireloc::internal {
 
-// CRC-32 (IEEE 802.3 polynomial) of a byte range.
-std::uint32_t Crc32(const std::uint8_t* data, std::size_t size, std::uint32_t crc = 0);
+using ::vireloc::Crc32;  // vireloc/file_io.hpp
 
 class ByteWriter {
  public:

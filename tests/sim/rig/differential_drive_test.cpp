@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include "sim/rig/primary_slam_pose.hpp"
+#include "vireloc/units.hpp"
 
 namespace vireloc::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 double ClosestApproach_m(const std::vector<RobotState>& states, double x_m, double y_m) {
   double best_m = 1e9;

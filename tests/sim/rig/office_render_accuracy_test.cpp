@@ -9,11 +9,11 @@
 
 #include "renderers/osmesa/osmesa_camera.hpp"
 #include "sim/world/world.hpp"
+#include "vireloc/units.hpp"
 
 namespace vireloc::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // The camera 1.2 m above `x_m, y_m`, level, looking along `yaw_rad` (C: x right,
 // y down, z forward).

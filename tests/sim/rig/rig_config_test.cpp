@@ -4,11 +4,11 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include "vireloc/units.hpp"
 
 namespace vireloc::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 std::string RigPath(const std::string& name) {
   return std::string(VIRELOC_SOURCE_DIR) + "/scenarios/rigs/" + name;

@@ -8,11 +8,11 @@
 #include <opencv2/imgproc.hpp>
 
 #include "sim/world/world.hpp"
+#include "vireloc/units.hpp"
 
 namespace vireloc::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 std::string SourcePath(const std::string& relative) {
   return std::string(VIRELOC_SOURCE_DIR) + "/" + relative;

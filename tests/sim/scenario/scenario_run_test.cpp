@@ -121,20 +121,20 @@ TEST_CASE("same seed, same summary, and the saved map is checked on load", "[sce
   CHECK_THAT(missing.output, Catch::Contains("no_such.vmap"));
 
   SECTION("a corrupted or truncated map file is an error naming the file") {
-    auto vocabulary = Vocabulary::Load(VIRELOC_DEFAULT_VOCABULARY_PATH);
+    auto vocabulary = LoadDefaultVocabulary();
     REQUIRE(vocabulary.ok());
     auto shared = std::make_shared<const Vocabulary>(std::move(*vocabulary));
-    REQUIRE(LoadSavedMaps(first.string(), shared).ok());
+    REQUIRE(Relocalizer::Load({}, (first / kVisualMapFile).string(), shared).ok());
     const fs::path map_file = first / kVisualMapFile;
     std::string bytes = ReadText(map_file);
     REQUIRE(bytes.size() > 1000);
     bytes[bytes.size() / 2] ^= 0x5a;
     std::ofstream(map_file, std::ios::binary | std::ios::trunc) << bytes;
-    auto corrupted = LoadSavedMaps(first.string(), shared);
+    auto corrupted = Relocalizer::Load({}, (first / kVisualMapFile).string(), shared);
     REQUIRE_FALSE(corrupted.ok());
     CHECK_THAT(corrupted.message(), Catch::Contains(map_file.string()));
     std::ofstream(map_file, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 3);
-    auto truncated = LoadSavedMaps(first.string(), shared);
+    auto truncated = Relocalizer::Load({}, (first / kVisualMapFile).string(), shared);
     REQUIRE_FALSE(truncated.ok());
     CHECK_THAT(truncated.message(), Catch::Contains(map_file.string()));
   }
@@ -171,9 +171,9 @@ TEST_CASE("an interrupted run leaves no half-written map", "[scenario][run]") {
   // Either the map is not there yet, or it is whole: never a truncated target file.
   const fs::path map_file = dir / "out" / kVisualMapFile;
   if (fs::exists(map_file)) {
-    auto vocabulary = Vocabulary::Load(VIRELOC_DEFAULT_VOCABULARY_PATH);
+    auto vocabulary = LoadDefaultVocabulary();
     REQUIRE(vocabulary.ok());
-    auto loaded = LoadSavedMaps((dir / "out").string(), std::make_shared<const Vocabulary>(std::move(*vocabulary)));
+    auto loaded = Relocalizer::Load({}, map_file.string(), std::make_shared<const Vocabulary>(std::move(*vocabulary)));
     CHECK(loaded.ok());
   }
   CHECK_FALSE(fs::exists(dir / "out" / "summary.json"));

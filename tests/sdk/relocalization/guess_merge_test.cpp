@@ -1,22 +1,27 @@
-#include "sim/scenario/guess_merge.hpp"
+#include "relocalization/guess_merge.hpp"
 
 #include <catch2/catch.hpp>
 
-namespace vireloc::sim {
+namespace vireloc::internal {
 namespace {
 
 // Object guesses explain `support` detections (3: a P3P pose's own three).
-RankedGuess Guess(double x_m, GuessSource source, double score, int support = 3) {
-  return {PlanarPose(x_m, 0, 0), source, score, 0, support};
+PoseGuess Guess(double x_m, GuessSource source, double score, int support = 3) {
+  PoseGuess guess;
+  guess.X_WB = PlanarPose(x_m, 0, 0);
+  guess.source = source;
+  guess.score = score;
+  guess.matches = support;
+  return guess;
 }
 
-std::vector<double> Xs(const std::vector<RankedGuess>& guesses) {
+std::vector<double> Xs(const std::vector<PoseGuess>& guesses) {
   std::vector<double> xs;
   for (const auto& guess : guesses) xs.push_back(guess.X_WB.translation().x());
   return xs;
 }
 
-TEST_CASE("trusted object guesses come first, the rest interleave from points", "[scenario][merge]") {
+TEST_CASE("trusted object guesses come first, the rest interleave from points", "[relocalizer][merge]") {
   const auto points = SortPointGuesses({Guess(2, GuessSource::kPoints, 40), Guess(1, GuessSource::kPoints, 80),
                                         Guess(3, GuessSource::kPoints, 30)});
   const auto objects =
@@ -31,7 +36,7 @@ TEST_CASE("trusted object guesses come first, the rest interleave from points", 
   CHECK(MergeGuesses({}, {}, 0.3, 5).empty());
 }
 
-TEST_CASE("object guesses explaining two detections come after all others", "[scenario][merge]") {
+TEST_CASE("object guesses explaining two detections come after all others", "[relocalizer][merge]") {
   const auto points =
       SortPointGuesses({Guess(1, GuessSource::kPoints, 80), Guess(2, GuessSource::kPoints, 40)});
   const auto objects = SortObjectGuesses(
@@ -44,7 +49,7 @@ TEST_CASE("object guesses explaining two detections come after all others", "[sc
   CHECK(Xs(MergeGuesses({}, objects, 0.5, 10)) == std::vector<double>{40, 30});
 }
 
-TEST_CASE("a well-scored object guess goes first only when a point guess agrees", "[scenario][merge]") {
+TEST_CASE("a well-scored object guess goes first only when a point guess agrees", "[relocalizer][merge]") {
   const auto points = SortPointGuesses({Guess(1, GuessSource::kPoints, 80), Guess(2, GuessSource::kPoints, 40)});
   // Nowhere near a point guess: interleaved, however good its score.
   CHECK(Xs(MergeGuesses(points, {Guess(30, GuessSource::kObjects, 0.05)}, 0.5, 10)) ==
@@ -53,19 +58,19 @@ TEST_CASE("a well-scored object guess goes first only when a point guess agrees"
   CHECK(Xs(MergeGuesses(points, {Guess(5.5, GuessSource::kObjects, 0.05)}, 0.5, 10)) ==
         std::vector<double>{5.5, 1, 2});
   // A point guess in the window but turned 90 degrees does not agree.
-  RankedGuess turned = Guess(5.5, GuessSource::kObjects, 0.05);
+  PoseGuess turned = Guess(5.5, GuessSource::kObjects, 0.05);
   turned.X_WB = PlanarPose(5.5, 0, M_PI / 2);
   CHECK(Xs(MergeGuesses(points, {turned}, 0.5, 10)) == std::vector<double>{1, 5.5, 2});
 }
 
-TEST_CASE("duplicates are dropped before cutting to top-K", "[scenario][merge]") {
-  const std::vector<RankedGuess> guesses = {Guess(1, GuessSource::kPoints, 9), Guess(1.1, GuessSource::kObjects, 0.2),
+TEST_CASE("duplicates are dropped before cutting to top-K", "[relocalizer][merge]") {
+  const std::vector<PoseGuess> guesses = {Guess(1, GuessSource::kPoints, 9), Guess(1.1, GuessSource::kObjects, 0.2),
                                             Guess(2, GuessSource::kPoints, 8), Guess(3, GuessSource::kPoints, 7)};
   CHECK(Xs(Deduplicate(guesses, 2)) == std::vector<double>{1, 2});
-  RankedGuess turned = Guess(1, GuessSource::kPoints, 5);
+  PoseGuess turned = Guess(1, GuessSource::kPoints, 5);
   turned.X_WB = PlanarPose(1, 0, 0.5);  // same place, another heading: kept
   CHECK(Deduplicate({guesses[0], turned}, 5).size() == 2);
 }
 
 }  // namespace
-}  // namespace vireloc::sim
+}  // namespace vireloc::internal

@@ -1,0 +1,128 @@
+/// @file
+/// vireloc::Mapper: the one entry point of a mapping robot. While the robot's own LiDAR
+/// SLAM maps, it is fed every camera frame with the SLAM pose; it decides which frames
+/// become point keyframes (visual_map.hpp's keyframe policy), tracks detected objects and
+/// reconstructs them as ellipsoids (object_mapper.hpp), optionally aligned with the
+/// building's walls taken from the robot's 2D grid map, and Save() writes one map file
+/// (keyframes and objects) atomically. A Relocalizer loads that file.
+///
+/// Lifecycle: Create (a new map) or Open (grow an existing map file) -> SetWallGrid
+/// (optional, before the first frame) -> AddFrame ... -> Save (as often as wanted).
+///
+/// Growing a map (Open) adds keyframes (ids continue) and new objects; the objects of
+/// earlier sessions are kept as they are, and a new object of the same label whose centre
+/// lies inside an existing one's ellipsoid is taken for that object and not added again.
+///
+/// Thread-safety: not thread-safe: call AddFrame, SetWallGrid and Save from one thread.
+/// The accessors return copies or shared read-only views that stay valid.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vireloc/frames.hpp"
+#include "vireloc/grid_map.hpp"
+#include "vireloc/object_map.hpp"
+#include "vireloc/object_mapper.hpp"
+#include "vireloc/relocalizer.hpp"
+#include "vireloc/status.hpp"
+#include "vireloc/visual_map.hpp"
+#include "vireloc/vocabulary.hpp"
+
+namespace vireloc {
+
+/// The objects' wall prior from the robot's grid map (SetWallGrid).
+struct WallPriorOptions {
+  bool enabled = true;  ///< only for upright objects (ObjectMapperOptions::upright_objects)
+  /// Below this DominantWallDirection strength the building is not Manhattan enough:
+  /// rooms whose outline mostly follows two directions at right angles score 0.6 and
+  /// more, a round room 0.1. In [0, 1].
+  double min_strength = 0.4;
+};
+
+/// Options of the Mapper. Validate() checks them.
+struct MapperOptions {
+  bool map_points = true;   ///< point keyframes from every camera image
+  bool map_objects = true;  ///< object landmarks from the detections given
+  MappingOptions points;    ///< ORB, keyframe policy, direct index
+  ObjectMapperOptions objects;
+  WallPriorOptions wall_prior;
+};
+
+/// "mapper.points.policy.min_features = 0: must be >= 1" style message, or Ok.
+Status Validate(const MapperOptions& options);
+
+/// One instant of the mapping run: the SLAM pose and what every camera saw.
+struct MappingFrame {
+  double timestamp_s = 0;
+  Pose X_WB = Pose::Identity();      ///< the robot base in W, from the primary SLAM
+  std::vector<CameraImage> cameras;  ///< at least one; detections optional per camera
+};
+
+/// What one AddFrame did.
+struct MappingFrameResult {
+  /// Per camera (in the frame's order) the keyframe decision; empty when points are off.
+  std::vector<FrameResult> points;
+  /// Per camera, per detection: the object track it joined (-1 ignored); empty when
+  /// objects are off or the camera had no detections.
+  std::vector<std::vector<int>> object_ids;
+  double points_ms = 0;   ///< ORB, BoW and the keyframe policy, all cameras
+  double objects_ms = 0;  ///< association and ellipsoid fits, all cameras
+};
+
+/// What the map holds and what the frames did, so far.
+struct MapperSummary {
+  int frames = 0;               ///< AddFrame calls
+  int camera_images = 0;        ///< images over all frames and cameras
+  int keyframes = 0;            ///< in the map, earlier sessions included
+  int keyframes_added = 0;      ///< by this Mapper
+  int skipped_too_close = 0;    ///< images the keyframe policy found redundant
+  int skipped_too_few_features = 0;
+  int object_tracks = 0;        ///< object candidates of this session
+  int objects = 0;              ///< landmarks Save would write, earlier sessions included
+  std::vector<std::string> notes;  ///< e.g. the wall prior it found, or why none
+};
+
+/// Builds or grows a visual map (keyframes and objects) from SLAM-posed camera frames.
+class Mapper {
+ public:
+  /// A new, empty map. Fails on invalid options or a null vocabulary.
+  static Result<Mapper> Create(const MapperOptions& options, std::shared_ptr<const Vocabulary> vocabulary);
+  /// Continues the map in `map_path` (written by Save with the same vocabulary).
+  /// Its keyframe options are the file's own; `options.points` is not used.
+  static Result<Mapper> Open(const std::string& map_path, const MapperOptions& options,
+                             std::shared_ptr<const Vocabulary> vocabulary);
+
+  /// The robot's 2D grid map (ROS map_server values), for the objects' wall prior.
+  /// Call before the first frame; later it is an error (tracks already fitted).
+  /// Without a call, or when the grid shows no dominant direction, there is no prior.
+  Status SetWallGrid(const GridMap& grid);
+
+  /// Feeds one frame. Errors only on invalid input (no camera, an empty image, a
+  /// non-finite pose, bad intrinsics); a frame that adds nothing is a result.
+  Result<MappingFrameResult> AddFrame(const MappingFrame& frame);
+
+  /// Writes keyframes and objects to one map file, atomically (temporary + rename).
+  Status Save(const std::string& path) const;
+
+  MapperSummary Summary() const;
+  /// The keyframes so far (shared, read-only; AddFrame keeps adding to it).
+  std::shared_ptr<const VisualMap> visual_map() const;
+  /// The object landmarks Save would write.
+  ObjectMap object_map() const;
+  /// Every object track of this session, reconstructed or not.
+  std::vector<ObjectTrackInfo> object_tracks() const;
+
+  Mapper(Mapper&&) noexcept;
+  Mapper& operator=(Mapper&&) noexcept;
+  ~Mapper();
+
+ private:
+  struct Impl;
+  explicit Mapper(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vireloc

@@ -1,0 +1,212 @@
+/// @file
+/// vireloc::Relocalizer: the one call a lost robot makes. Given the current image (and,
+/// optionally, the object detections) of every camera, it returns one ranked list of
+/// base poses X_WB for the robot's own LiDAR localizer to verify. It owns both pipelines
+/// (point features: point_relocalizer.hpp; objects: object_relocalizer.hpp), their
+/// merge, the ranking across cameras, the heading expansion of upward cameras and the
+/// de-duplication; TryGuesses() is the loop that hands the guesses to the robot's
+/// PrimaryLocalizer.
+///
+/// The merge rule (feature mode both):
+///  - An object guess comes first when its IoU score (mean 1 - IoU, lower is better) is
+///    at most `object_trust_score` and a point guess lies within the LiDAR localizer's
+///    window of it: object guesses are metric, point guesses are recorded keyframe poses
+///    (they carry the distance between the mapping and the working path), but repeated
+///    objects (desks in rows) fit a wrong place well, so a good score alone is not enough.
+///  - The rest are interleaved by rank, points first: P1, O1, P2, O2, ... Object guesses
+///    explaining fewer than 3 detections (two-object poses of a ground robot) follow all
+///    others.
+///  - A guess within 0.3 m and 5 deg of an earlier one is a duplicate and dropped; the
+///    list is cut to `top_k`.
+///
+/// Thread-safety: Relocalize() and TryGuesses() are const and may run concurrently from
+/// several threads on one instance. The map is loaded once and never changed.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "vireloc/detection.hpp"
+#include "vireloc/frames.hpp"
+#include "vireloc/image.hpp"
+#include "vireloc/object_map.hpp"
+#include "vireloc/object_relocalizer.hpp"
+#include "vireloc/point_relocalizer.hpp"
+#include "vireloc/primary_localizer.hpp"
+#include "vireloc/status.hpp"
+#include "vireloc/visual_map.hpp"
+#include "vireloc/vocabulary.hpp"
+
+namespace vireloc {
+
+/// The window in which the robot's LiDAR localizer converges from a guess (its search
+/// window): guesses this close count as agreeing, and an upward camera's guess is tried
+/// at headings 2 x angle_deg apart.
+struct LocalizerWindow {
+  double distance_m = 5.0;  ///< > 0
+  double angle_deg = 30.0;  ///< in (0, 180]
+};
+
+/// How uncertain a guess is, for a LiDAR localizer's search or a `/initialpose`
+/// covariance: one standard deviation per guess kind. These are priors the robot may
+/// set from its own trials; the defaults follow what the simulator measures (a point
+/// guess is a keyframe's pose, off by about the distance between the mapping and the
+/// working path; object guesses are metric to a few decimetres).
+struct GuessUncertainty {
+  double point_position_sigma_m = 2.0;   ///< > 0
+  double point_yaw_sigma_deg = 15.0;     ///< > 0
+  double object_position_sigma_m = 0.5;  ///< > 0
+  double object_yaw_sigma_deg = 10.0;    ///< > 0
+  double z_sigma_m = 0.1;                ///< height, roll and pitch (ground robots), > 0
+  double roll_pitch_sigma_deg = 2.0;     ///< > 0
+};
+
+/// Options of the Relocalizer. Validate() checks them.
+struct RelocalizerOptions {
+  bool use_points = true;   ///< the point-feature pipeline (needs keyframes)
+  bool use_objects = true;  ///< the object pipeline (needs detections and map objects)
+  int top_k = 5;            ///< guesses in the merged list, >= 1
+  /// Object guesses with a score at most this and a point guess in `window` go first.
+  double object_trust_score = 0.5;
+  LocalizerWindow window;
+  /// A camera whose optical axis rises at least this far above the floor plane is an
+  /// upward (ceiling) camera: its point guesses fix the position, not the heading.
+  double upward_camera_min_elevation_deg = 45.0;
+  GuessUncertainty uncertainty;
+  /// The point pipeline, per camera (its top_k bounds each camera's list).
+  PointRelocalizerOptions points;
+  /// The object pipeline, per camera.
+  ObjectRelocalizerOptions objects;
+};
+
+/// "relocalizer.top_k = 0: must be >= 1" style message (nested options named with
+/// their path, e.g. relocalizer.points.ratio), or Ok.
+Status Validate(const RelocalizerOptions& options);
+
+/// One camera's view at the moment of the query (or of a mapping frame).
+struct CameraImage {
+  CameraInfo camera;  ///< its id, intrinsics and mounting X_BC
+  ImageView image;    ///< kept alive by the caller during the call
+  /// The detector's output for this image; nullopt when no detector ran (the object
+  /// pipeline then skips this camera and says so).
+  std::optional<std::vector<Detection>> detections;
+};
+
+/// What the robot sees when it asks where it is.
+struct RelocalizationQuery {
+  double timestamp_s = 0;
+  std::vector<CameraImage> cameras;  ///< at least one
+};
+
+/// Which pipeline a guess came from.
+enum class GuessSource { kPoints, kObjects };
+/// "points" or "objects".
+const char* ToString(GuessSource source);
+
+/// One initial pose guess for the robot's LiDAR localizer.
+struct PoseGuess {
+  Pose X_WB = Pose::Identity();  ///< the robot base in the map frame W
+  GuessSource source = GuessSource::kPoints;
+  int camera_id = 0;  ///< the CameraInfo::camera_id of the query image it came from
+  /// Points: matched ORB features (higher is better). Objects: mean over detections of
+  /// 1 - IoU of the projected map objects (lower is better, 0 perfect).
+  double score = 0;
+  /// Points: matched ORB features. Objects: detections explained (inliers).
+  int matches = 0;
+  std::uint32_t keyframe_id = 0;  ///< points: the keyframe whose recorded pose this is
+  /// False for an upward camera's point guess: the ceiling looks alike at every heading,
+  /// so only the position is known; TryGuesses tries it at headings around the circle.
+  bool heading_known = true;
+  /// Covariance of X_WB in (x, y, z, roll, pitch, yaw), metres and radians, the layout of
+  /// geometry_msgs/PoseWithCovariance; yaw's variance is pi^2 when !heading_known.
+  Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Identity();
+};
+
+/// Whether Relocalize found anything.
+enum class RelocalizationStatus {
+  kFound,     ///< at least one guess
+  kNotFound,  ///< no pipeline produced a guess: `reason` says why, camera by camera
+};
+/// "found" or "not_found".
+const char* ToString(RelocalizationStatus status);
+
+/// Stage timings of one Relocalize call, milliseconds.
+struct RelocalizationTimings {
+  double points_ms = 0;   ///< ORB, BoW and matching, all cameras
+  double objects_ms = 0;  ///< P3P, scoring and refinement, all cameras
+  double merge_ms = 0;
+  double total_ms = 0;
+};
+
+/// The answer to one query.
+struct Relocalization {
+  RelocalizationStatus status = RelocalizationStatus::kNotFound;
+  std::string reason;              ///< "found N guesses", or why not
+  std::vector<PoseGuess> guesses;  ///< the merged list, best first, at most top_k
+  /// Each pipeline's own list across cameras (sorted, de-duplicated, at most top_k),
+  /// before the merge: for reports and for robots that weigh the sources themselves.
+  std::vector<PoseGuess> point_guesses, object_guesses;
+  /// Per pipeline and camera, why it found nothing ("points (upward): too few features").
+  std::vector<std::string> notes;
+  RelocalizationTimings timings;
+};
+
+/// The result as one line of JSON: status, reason, notes, timings and every list of
+/// guesses (pose as x y z qx qy qz qw, source, camera, score, matches, keyframe,
+/// heading_known, covariance as 36 row-major numbers). What `vireloc relocalize` prints.
+std::string ToJson(const Relocalization& relocalization);
+
+/// The result of handing the guesses to the robot's LiDAR localizer.
+struct VerifiedPose {
+  PrimaryLocalization localization;  ///< as the localizer answered
+  /// The guess (index into Relocalization::guesses) the accepted seed came from; -1
+  /// when nothing was accepted.
+  int guess_index = -1;
+  int seeds_tried = 0;  ///< seeds handed over (upward guesses count once per heading)
+};
+
+/// Relocalization against one visual map (keyframes and object landmarks).
+class Relocalizer {
+ public:
+  /// From a map in memory (its object section, if any, is decoded here). Fails on
+  /// invalid options or a damaged object section.
+  static Result<Relocalizer> Create(const RelocalizerOptions& options, std::shared_ptr<const VisualMap> map);
+  /// From a map file written by Mapper::Save (or VisualMap::Save) with `vocabulary`.
+  /// Errors name the file: missing, truncated, corrupted, another vocabulary.
+  static Result<Relocalizer> Load(const RelocalizerOptions& options, const std::string& map_path,
+                                  std::shared_ptr<const Vocabulary> vocabulary);
+
+  /// Ranked guesses for one query. Errors only on invalid input (no camera, an empty
+  /// image where points are used, a non-finite X_BC, an image whose size differs from
+  /// its intrinsics); finding nothing is a result with status kNotFound and reasons.
+  Result<Relocalization> Relocalize(const RelocalizationQuery& query) const;
+
+  /// The loop a lost robot runs: hands the guesses, best first, to `localizer` with the
+  /// current scan (a guess of unknown heading becomes one seed per heading step of the
+  /// window, its own heading first) and reports which guess, if any, was accepted.
+  /// Errors only when the localizer reports an invalid call.
+  Result<VerifiedPose> TryGuesses(const Relocalization& relocalization, const PrimaryLocalizer& localizer,
+                                  const LidarPoints& scan) const;
+
+  const RelocalizerOptions& options() const;
+  /// The map's keyframes (shared, read-only).
+  const VisualMap& visual_map() const;
+  /// The map's object landmarks (empty for a point-only map).
+  const ObjectMap& object_map() const;
+
+  Relocalizer(Relocalizer&&) noexcept;
+  Relocalizer& operator=(Relocalizer&&) noexcept;
+  ~Relocalizer();
+
+ private:
+  struct Impl;
+  explicit Relocalizer(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vireloc

@@ -1,0 +1,266 @@
+// The Relocalizer: both pipelines per camera, their ranked lists, the merge, and the
+// loop over the primary localizer. The rules are stated in relocalizer.hpp.
+#include "vireloc/relocalizer.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "relocalization/guess_merge.hpp"
+#include "relocalization/heading_seeds.hpp"
+#include "vireloc/object_map_section.hpp"
+#include "vireloc/units.hpp"
+
+namespace vireloc {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+std::string Field(const std::string& name, double value, const std::string& rule) {
+  char text[64];
+  std::snprintf(text, sizeof(text), "%g", value);
+  return "relocalizer." + name + " = " + text + ": " + rule;
+}
+
+Status ValidateUncertainty(const GuessUncertainty& u) {
+  const std::pair<const char*, double> sigmas[] = {
+      {"point_position_sigma_m", u.point_position_sigma_m}, {"point_yaw_sigma_deg", u.point_yaw_sigma_deg},
+      {"object_position_sigma_m", u.object_position_sigma_m}, {"object_yaw_sigma_deg", u.object_yaw_sigma_deg},
+      {"z_sigma_m", u.z_sigma_m}, {"roll_pitch_sigma_deg", u.roll_pitch_sigma_deg}};
+  for (const auto& [name, value] : sigmas) {
+    if (!(value > 0) || !std::isfinite(value)) {
+      return Status::Error(Field(std::string("uncertainty.") + name, value, "must be finite and > 0"));
+    }
+  }
+  return Status::Ok();
+}
+
+// Covariance in (x, y, z, roll, pitch, yaw) of geometry_msgs/PoseWithCovariance.
+Eigen::Matrix<double, 6, 6> GuessCovariance(const GuessUncertainty& u, GuessSource source, bool heading_known) {
+  const bool points = source == GuessSource::kPoints;
+  const double position_m = points ? u.point_position_sigma_m : u.object_position_sigma_m;
+  const double yaw_rad = heading_known ? DegToRad(points ? u.point_yaw_sigma_deg : u.object_yaw_sigma_deg) : kPi;
+  const double roll_pitch_rad = DegToRad(u.roll_pitch_sigma_deg);
+  Eigen::Matrix<double, 6, 1> sigma;
+  sigma << position_m, position_m, u.z_sigma_m, roll_pitch_rad, roll_pitch_rad, yaw_rad;
+  return sigma.cwiseAbs2().asDiagonal();
+}
+
+bool FinitePose(const Pose& X) { return X.matrix().allFinite(); }
+
+Status CheckCamera(const CameraImage& view, bool needs_image) {
+  const std::string name = "camera " + std::to_string(view.camera.camera_id) +
+                           (view.camera.name.empty() ? "" : " (" + view.camera.name + ")");
+  if (!FinitePose(view.camera.X_BC)) return Status::Error(name + ": X_BC is not finite");
+  if (!needs_image) return Status::Ok();
+  if (view.image.empty()) return Status::Error(name + ": empty image");
+  const CameraIntrinsics& k = view.camera.intrinsics;
+  if (k.width_px > 0 && (k.width_px != view.image.width_px || k.height_px != view.image.height_px)) {
+    return Status::Error(name + ": image is " + std::to_string(view.image.width_px) + "x" +
+                         std::to_string(view.image.height_px) + " px, its intrinsics say " +
+                         std::to_string(k.width_px) + "x" + std::to_string(k.height_px));
+  }
+  return Status::Ok();
+}
+
+std::string Label(const CameraImage& view) {
+  return view.camera.name.empty() ? "camera " + std::to_string(view.camera.camera_id) : view.camera.name;
+}
+
+}  // namespace
+
+const char* ToString(GuessSource source) { return source == GuessSource::kPoints ? "points" : "objects"; }
+
+const char* ToString(RelocalizationStatus status) {
+  return status == RelocalizationStatus::kFound ? "found" : "not_found";
+}
+
+Status Validate(const RelocalizerOptions& options) {
+  if (!options.use_points && !options.use_objects) {
+    return Status::Error("relocalizer.use_points, use_objects = false: at least one pipeline must be on");
+  }
+  if (options.top_k < 1) return Status::Error(Field("top_k", options.top_k, "must be >= 1"));
+  if (!std::isfinite(options.object_trust_score)) {
+    return Status::Error(Field("object_trust_score", options.object_trust_score, "must be finite"));
+  }
+  if (!(options.window.distance_m > 0) || !std::isfinite(options.window.distance_m)) {
+    return Status::Error(Field("window.distance_m", options.window.distance_m, "must be finite and > 0"));
+  }
+  if (!(options.window.angle_deg > 0 && options.window.angle_deg <= 180)) {
+    return Status::Error(Field("window.angle_deg", options.window.angle_deg, "must be in (0, 180]"));
+  }
+  if (!(options.upward_camera_min_elevation_deg >= 0 && options.upward_camera_min_elevation_deg <= 90)) {
+    return Status::Error(Field("upward_camera_min_elevation_deg", options.upward_camera_min_elevation_deg,
+                               "must be in [0, 90]"));
+  }
+  if (Status s = ValidateUncertainty(options.uncertainty); !s.ok()) return s;
+  if (Status s = ValidatePointRelocalizerOptions(options.points); !s.ok()) {
+    return Status::Error("relocalizer.points: " + s.message());
+  }
+  if (Status s = Validate(options.objects); !s.ok()) return Status::Error("relocalizer.objects: " + s.message());
+  return Status::Ok();
+}
+
+struct Relocalizer::Impl {
+  RelocalizerOptions options;
+  std::shared_ptr<const VisualMap> map;
+  ObjectMap objects;
+  std::optional<PointRelocalizer> points;
+  std::unique_ptr<ObjectRelocalizer> object_relocalizer;
+
+  Status PointGuesses(const RelocalizationQuery& query, Relocalization* out) const;
+  void ObjectGuesses(const RelocalizationQuery& query, Relocalization* out) const;
+};
+
+Status Relocalizer::Impl::PointGuesses(const RelocalizationQuery& query, Relocalization* out) const {
+  std::vector<PoseGuess> all;
+  for (const CameraImage& view : query.cameras) {
+    auto result = points->Relocalize(view.image);
+    if (!result.ok()) return Status::Error("points (" + Label(view) + "): " + result.message());
+    if (result->status != PointRelocalizationStatus::kFound) {
+      out->notes.push_back("points (" + Label(view) + "): " + result->reason);
+    }
+    const bool heading_known = !internal::IsUpwardCamera(view.camera.X_BC, options.upward_camera_min_elevation_deg);
+    for (const PointGuess& found : result->guesses) {
+      PoseGuess guess;
+      guess.X_WB = found.X_WB;
+      guess.source = GuessSource::kPoints;
+      guess.camera_id = view.camera.camera_id;
+      guess.score = found.matches;
+      guess.matches = found.matches;
+      guess.keyframe_id = found.keyframe_id;
+      guess.heading_known = heading_known;
+      guess.covariance = GuessCovariance(options.uncertainty, GuessSource::kPoints, heading_known);
+      all.push_back(guess);
+    }
+  }
+  out->point_guesses = internal::Deduplicate(internal::SortPointGuesses(std::move(all)), options.top_k);
+  return Status::Ok();
+}
+
+// Too few detections for a pose is a note, not a failure.
+void Relocalizer::Impl::ObjectGuesses(const RelocalizationQuery& query, Relocalization* out) const {
+  std::vector<PoseGuess> all;
+  for (const CameraImage& view : query.cameras) {
+    if (!view.detections) {
+      out->notes.push_back("objects (" + Label(view) + "): no detections given");
+      continue;
+    }
+    auto result = object_relocalizer->Relocalize(view.camera, *view.detections);
+    if (!result.ok()) {
+      out->notes.push_back("objects (" + Label(view) + "): " + result.message());
+      continue;
+    }
+    if (result->hypotheses.empty()) out->notes.push_back("objects (" + Label(view) + "): " + result->note);
+    for (const ObjectPoseHypothesis& hypothesis : result->hypotheses) {
+      PoseGuess guess;
+      guess.X_WB = hypothesis.X_WB;
+      guess.source = GuessSource::kObjects;
+      guess.camera_id = view.camera.camera_id;
+      guess.score = hypothesis.score;
+      guess.matches = hypothesis.inlier_count;
+      guess.covariance = GuessCovariance(options.uncertainty, GuessSource::kObjects, true);
+      all.push_back(guess);
+    }
+  }
+  out->object_guesses = internal::Deduplicate(internal::SortObjectGuesses(std::move(all)), options.top_k);
+}
+
+Result<Relocalizer> Relocalizer::Create(const RelocalizerOptions& options, std::shared_ptr<const VisualMap> map) {
+  if (Status valid = Validate(options); !valid.ok()) return valid;
+  if (!map) return Status::Error("relocalizer: no map");
+  auto impl = std::make_unique<Impl>();
+  impl->options = options;
+  impl->map = map;
+  auto objects = LoadObjectMap(*map);
+  if (!objects.ok()) return objects.status();
+  impl->objects = std::move(*objects);
+  if (options.use_points) {
+    auto points = PointRelocalizer::Create(map, options.points);
+    if (!points.ok()) return Status::Error("relocalizer.points: " + points.message());
+    impl->points.emplace(std::move(*points));
+  }
+  if (options.use_objects) {
+    auto objects_relocalizer = ObjectRelocalizer::Create(impl->objects, options.objects);
+    if (!objects_relocalizer.ok()) return Status::Error("relocalizer.objects: " + objects_relocalizer.message());
+    impl->object_relocalizer = std::move(*objects_relocalizer);
+  }
+  return Relocalizer(std::move(impl));
+}
+
+Result<Relocalizer> Relocalizer::Load(const RelocalizerOptions& options, const std::string& map_path,
+                                      std::shared_ptr<const Vocabulary> vocabulary) {
+  if (!vocabulary) return Status::Error(map_path + ": no vocabulary given");
+  auto map = VisualMap::Load(map_path, std::move(vocabulary));
+  if (!map.ok()) return Status::Error(map_path + ": " + map.message());
+  auto relocalizer = Create(options, std::make_shared<const VisualMap>(std::move(*map)));
+  if (!relocalizer.ok()) return Status::Error(map_path + ": " + relocalizer.message());
+  return relocalizer;
+}
+
+Result<Relocalization> Relocalizer::Relocalize(const RelocalizationQuery& query) const {
+  const auto start = Clock::now();
+  const RelocalizerOptions& options = impl_->options;
+  if (query.cameras.empty()) return Status::Error("relocalization query: no camera");
+  for (const CameraImage& view : query.cameras) {
+    if (Status ok = CheckCamera(view, options.use_points); !ok.ok()) return Status::Error("relocalization query: " + ok.message());
+  }
+  Relocalization out;
+  if (options.use_points) {
+    const auto points_start = Clock::now();
+    if (Status found = impl_->PointGuesses(query, &out); !found.ok()) return found;
+    out.timings.points_ms = MsSince(points_start);
+  }
+  if (options.use_objects) {
+    const auto objects_start = Clock::now();
+    impl_->ObjectGuesses(query, &out);
+    out.timings.objects_ms = MsSince(objects_start);
+  }
+  const auto merge_start = Clock::now();
+  out.guesses = !options.use_objects ? out.point_guesses
+                : !options.use_points
+                    ? out.object_guesses
+                    : internal::MergeGuesses(out.point_guesses, out.object_guesses, options.object_trust_score,
+                                             options.top_k, options.window);
+  out.timings.merge_ms = MsSince(merge_start);
+  out.status = out.guesses.empty() ? RelocalizationStatus::kNotFound : RelocalizationStatus::kFound;
+  if (out.guesses.empty()) {
+    out.reason = "no guess";
+    for (const std::string& note : out.notes) out.reason += "; " + note;
+  } else {
+    out.reason = "found " + std::to_string(out.guesses.size()) + " guesses (" +
+                 std::to_string(out.point_guesses.size()) + " from points, " +
+                 std::to_string(out.object_guesses.size()) + " from objects)";
+  }
+  out.timings.total_ms = MsSince(start);
+  return out;
+}
+
+Result<VerifiedPose> Relocalizer::TryGuesses(const Relocalization& relocalization, const PrimaryLocalizer& localizer,
+                                             const LidarPoints& scan) const {
+  const internal::LocalizerSeeds seeds = internal::SeedsFromGuesses(relocalization.guesses, impl_->options.window.angle_deg);
+  auto localized = localizer.Localize(seeds.seeds_X_WB, scan);
+  if (!localized.ok()) return Status::Error("primary localizer " + localizer.Name() + ": " + localized.message());
+  VerifiedPose out;
+  out.localization = *localized;
+  out.seeds_tried = static_cast<int>(seeds.seeds_X_WB.size());
+  const int seed = out.localization.guess_index;
+  if (out.localization.found && seed >= 0 && seed < static_cast<int>(seeds.guess_rank.size())) {
+    out.guess_index = seeds.guess_rank[seed];
+  }
+  return out;
+}
+
+const RelocalizerOptions& Relocalizer::options() const { return impl_->options; }
+const VisualMap& Relocalizer::visual_map() const { return *impl_->map; }
+const ObjectMap& Relocalizer::object_map() const { return impl_->objects; }
+
+Relocalizer::Relocalizer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Relocalizer::Relocalizer(Relocalizer&&) noexcept = default;
+Relocalizer& Relocalizer::operator=(Relocalizer&&) noexcept = default;
+Relocalizer::~Relocalizer() = default;
+
+}  // namespace vireloc

@@ -1,0 +1,179 @@
+// The SDK's two entry points end to end on photographs: a Mapper fed SLAM-posed frames
+// writes one map file; a Relocalizer loaded from it finds where a view was taken; a
+// reopened Mapper grows the map; bad input is an error naming what is wrong.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "sdk/map/photo_walk.hpp"
+#include "vireloc/mapper.hpp"
+#include "vireloc/relocalizer.hpp"
+#include "vireloc/units.hpp"
+
+namespace vireloc {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::shared_ptr<const Vocabulary> DefaultVocabulary() {
+  auto vocabulary = Vocabulary::Load(VIRELOC_DEFAULT_VOCABULARY_PATH);
+  REQUIRE(vocabulary.ok());
+  return std::make_shared<const Vocabulary>(std::move(*vocabulary));
+}
+
+CameraImage Camera(const cv::Mat& gray) {
+  CameraImage view;
+  view.camera.camera_id = 3;
+  view.camera.name = "front";
+  view.camera.intrinsics = {gray.cols, gray.rows, 500, 500, gray.cols / 2.0, gray.rows / 2.0};
+  view.image = testing::View(gray);
+  // Looking forward along the base's x axis (camera z), x right (-y_B), y down (-z_B).
+  view.camera.X_BC.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  return view;
+}
+
+fs::path Scratch(const std::string& name) {
+  const fs::path dir = fs::path(VIRELOC_BINARY_DIR) / "test_scratch" / "mapper_relocalizer" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Maps the walk past one photograph, frame every 0.3 m; returns the saved map's path.
+std::string MapWalk(const testing::PhotoWalk& walk, const fs::path& dir, MapperSummary* summary) {
+  MapperOptions options;
+  options.map_objects = false;
+  auto mapper = Mapper::Create(options, DefaultVocabulary());
+  REQUIRE(mapper.ok());
+  for (double x = 0; x <= walk.length_m(); x += 0.3) {
+    const cv::Mat view = walk.ViewAt(x);
+    MappingFrame frame;
+    frame.timestamp_s = x;
+    frame.X_WB = testing::PhotoWalk::PoseAt(x);
+    frame.cameras.push_back(Camera(view));
+    REQUIRE(mapper->AddFrame(frame).ok());
+  }
+  const std::string path = (dir / "walk.vmap").string();
+  REQUIRE(mapper->Save(path).ok());
+  *summary = mapper->Summary();
+  return path;
+}
+
+RelocalizerOptions PointsOnly() {
+  RelocalizerOptions options;
+  options.use_objects = false;
+  return options;
+}
+
+}  // namespace
+
+TEST_CASE("a Relocalizer loaded from a Mapper's file finds where a view was taken", "[relocalizer][mapper]") {
+  const testing::PhotoWalk walk("Path");
+  const fs::path dir = Scratch("round_trip");
+  MapperSummary summary;
+  const std::string map_path = MapWalk(walk, dir, &summary);
+  CHECK(summary.keyframes >= 3);
+  CHECK(summary.keyframes == summary.keyframes_added);
+  CHECK(summary.keyframes_added + summary.skipped_too_close + summary.skipped_too_few_features ==
+        summary.camera_images);
+
+  auto relocalizer = Relocalizer::Load(PointsOnly(), map_path, DefaultVocabulary());
+  REQUIRE(relocalizer.ok());
+  const double query_x_m = 0.5 * walk.length_m();
+  const cv::Mat view = walk.ViewAt(query_x_m);
+  RelocalizationQuery query;
+  query.cameras.push_back(Camera(view));
+  auto found = relocalizer->Relocalize(query);
+  REQUIRE(found.ok());
+  REQUIRE(found->status == RelocalizationStatus::kFound);
+  const PoseGuess& top = found->guesses.front();
+  CHECK(std::abs(top.X_WB.translation().x() - query_x_m) < 0.5);
+  CHECK(top.source == GuessSource::kPoints);
+  CHECK(top.camera_id == 3);
+  CHECK(top.heading_known);  // a forward camera
+  SECTION("an upward camera's guesses leave the heading open") {
+    query.cameras[0].camera.X_BC = Pose::Identity();  // optical axis along the base's z: up
+    auto upward = relocalizer->Relocalize(query);
+    REQUIRE(upward.ok());
+    REQUIRE_FALSE(upward->guesses.empty());
+    CHECK_FALSE(upward->guesses.front().heading_known);
+    CHECK(upward->guesses.front().covariance(5, 5) == Approx(kPi * kPi));
+  }
+  CHECK(top.covariance(0, 0) == Approx(4.0));  // the default 2 m point sigma
+  CHECK(static_cast<int>(found->guesses.size()) <= relocalizer->options().top_k);
+  CHECK_THAT(ToJson(*found), Catch::Contains("\"status\":\"found\""));
+}
+
+TEST_CASE("a reopened Mapper grows the map it was saved as", "[relocalizer][mapper]") {
+  const testing::PhotoWalk walk("Path");
+  const fs::path dir = Scratch("grow");
+  MapperSummary first;
+  const std::string map_path = MapWalk(walk, dir, &first);
+  MapperOptions options;
+  options.map_objects = false;
+  auto grown = Mapper::Open(map_path, options, DefaultVocabulary());
+  REQUIRE(grown.ok());
+  CHECK(grown->Summary().keyframes == first.keyframes);
+  // The same walk seen from 2 m to the side: a new place for the keyframe policy.
+  const cv::Mat view = walk.ViewAt(0.25 * walk.length_m());
+  MappingFrame frame;
+  frame.X_WB = testing::PhotoWalk::PoseAt(0.25 * walk.length_m(), 2.0);
+  frame.cameras.push_back(Camera(view));
+  auto added = grown->AddFrame(frame);
+  REQUIRE(added.ok());
+  REQUIRE(added->points.size() == 1);
+  CHECK(added->points[0].decision == FrameDecision::kKeyframeAdded);
+  CHECK(added->points[0].keyframe_id == static_cast<std::uint32_t>(first.keyframes));  // ids continue
+  REQUIRE(grown->Save(map_path).ok());
+  auto reloaded = Relocalizer::Load(PointsOnly(), map_path, DefaultVocabulary());
+  REQUIRE(reloaded.ok());
+  CHECK(static_cast<int>(reloaded->visual_map().keyframe_count()) == first.keyframes + 1);
+}
+
+TEST_CASE("the entry points reject bad input with the field or camera named", "[relocalizer][mapper]") {
+  MapperOptions bad_mapper;
+  bad_mapper.points.policy.min_features = 0;
+  auto invalid = Mapper::Create(bad_mapper, DefaultVocabulary());
+  REQUIRE_FALSE(invalid.ok());
+  CHECK_THAT(invalid.message(), Catch::Contains("mapper.points") && Catch::Contains("min_features"));
+
+  RelocalizerOptions bad_relocalizer;
+  bad_relocalizer.top_k = 0;
+  CHECK_THAT(Validate(bad_relocalizer).message(), Catch::Contains("relocalizer.top_k = 0"));
+  bad_relocalizer = {};
+  bad_relocalizer.window.angle_deg = 0;
+  CHECK_THAT(Validate(bad_relocalizer).message(), Catch::Contains("window.angle_deg"));
+
+  auto mapper = Mapper::Create({}, DefaultVocabulary());
+  REQUIRE(mapper.ok());
+  MappingFrame empty;
+  CHECK_THAT(mapper->AddFrame(empty).message(), Catch::Contains("no camera"));
+  const testing::PhotoWalk walk("Path");
+  const cv::Mat view = walk.ViewAt(0.0);
+  MappingFrame lost;
+  lost.cameras.push_back(Camera(view));
+  lost.X_WB.translation().x() = std::numeric_limits<double>::quiet_NaN();
+  CHECK_THAT(mapper->AddFrame(lost).message(), Catch::Contains("X_WB"));
+  MappingFrame good;
+  good.cameras.push_back(Camera(view));
+  REQUIRE(mapper->AddFrame(good).ok());
+  // The wall prior shapes tracks from their first fit: too late now.
+  CHECK_FALSE(mapper->SetWallGrid(GridMap()).ok());
+
+  const fs::path dir = Scratch("bad_input");
+  MapperSummary summary;
+  const std::string map_path = MapWalk(walk, dir, &summary);
+  auto relocalizer = Relocalizer::Load(PointsOnly(), map_path, DefaultVocabulary());
+  REQUIRE(relocalizer.ok());
+  CHECK_THAT(relocalizer->Relocalize({}).message(), Catch::Contains("no camera"));
+  RelocalizationQuery mismatched;
+  mismatched.cameras.push_back(Camera(view));
+  mismatched.cameras[0].camera.intrinsics.width_px += 10;
+  CHECK_THAT(relocalizer->Relocalize(mismatched).message(), Catch::Contains("front") && Catch::Contains("intrinsics"));
+  CHECK_THAT(Relocalizer::Load(PointsOnly(), (dir / "missing.vmap").string(), DefaultVocabulary()).message(),
+             Catch::Contains("missing.vmap"));
+}
+
+}  // namespace vireloc
