@@ -29,7 +29,9 @@ constexpr const char* kUsage =
     "  --camera      ROS camera_info YAML; starts another camera of the query (id = its order)\n"
     "  --image       that camera's image (PNG/JPEG)\n"
     "  --detections  that image's detections, JSON [{\"label\", \"box\": [x0,y0,x1,y1], \"confidence\"}]\n"
-    "  --X_BC        that camera's mounting on the robot base (default identity)\n"
+    "  --X_BC        that camera's mounting on the robot base; without it the camera is the base\n"
+    "                (X_BC = identity, as in `vireloc map` without --X_BC): the guesses are camera\n"
+    "                poses X_WC, and the camera counts as upward (its z axis), heading_known false\n"
     "  --top K       guesses in the merged list (default 5)\n"
     "  --vocab FILE  the vocabulary the map was built with (default: the installed one)\n";
 

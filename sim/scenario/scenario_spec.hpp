@@ -111,7 +111,7 @@ struct ScenarioSpec {
   FeatureMode features = FeatureMode::kPoints;
   int top_k = 5;               // guesses handed to the primary localizer
   // `both`: object guesses with an IoU score (mean 1 - IoU) at most this go first
-  // (guess_merge.hpp).
+  // (the Relocalizer's merge rule, vireloc/relocalizer.hpp).
   double object_trust_score = 0.5;
   // Object mapping fits upright ellipsoids (yaw only): the simulated robots are ground
   // robots among standing furniture and cars (ObjectMapperOptions::upright_objects).
