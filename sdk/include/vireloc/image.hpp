@@ -25,13 +25,26 @@ struct ImageView {
   bool empty() const { return data == nullptr || width_px <= 0 || height_px <= 0; }
 };
 
-// Pinhole intrinsics (ROS camera_info layout). Distortion follows OpenCV's
-// plumb_bob / rational_polynomial coefficient order; empty means none.
+// Lens distortion models of ROS camera_info (`distortion_model`), each with OpenCV's
+// coefficient order in CameraIntrinsics::distortion:
+//   kPlumbBob            k1 k2 p1 p2 k3           (radial-tangential, OpenCV's default)
+//   kRationalPolynomial  k1 k2 p1 p2 k3 k4 k5 k6  (OpenCV's rational model)
+//   kEquidistant         k1 k2 k3 k4              (fisheye, cv::fisheye)
+// Unused trailing coefficients are 0; all zero is an ideal pinhole.
+enum class DistortionModel { kPlumbBob, kRationalPolynomial, kEquidistant };
+
+// "plumb_bob", "rational_polynomial", "equidistant" (the ROS names).
+const char* ToString(DistortionModel model);
+
+// Pinhole intrinsics (ROS camera_info layout) and the lens distortion. Images are
+// handed over as the camera delivers them (distorted); the SDK undistorts the pixel
+// positions it uses geometrically (detection boxes) with this model.
 struct CameraIntrinsics {
   int width_px = 0;
   int height_px = 0;
   double fx_px = 0, fy_px = 0, cx_px = 0, cy_px = 0;
-  std::array<double, 5> distortion{0, 0, 0, 0, 0};
+  DistortionModel distortion_model = DistortionModel::kPlumbBob;
+  std::array<double, 8> distortion{0, 0, 0, 0, 0, 0, 0, 0};
 };
 
 // One camera of the robot's rig: an id the robot chooses (kept in keyframes),

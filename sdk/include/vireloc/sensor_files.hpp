@@ -16,10 +16,11 @@ namespace vireloc {
 
 /// Reads a ROS camera_info YAML file (image_width, image_height, camera_name,
 /// camera_matrix, distortion_model, distortion_coefficients; the rectification and
-/// projection matrices are ignored). The camera gets `camera_id` and X_BC = identity
-/// (its mounting is the robot's business). Errors name the file and the field. Only
-/// distortion-free cameras are accepted so far: non-zero coefficients are an error, never
-/// silently ignored.
+/// projection matrices are ignored). distortion_model is plumb_bob (5 coefficients),
+/// rational_polynomial (8) or equidistant (4, fisheye); the images stay as the camera
+/// delivers them and the SDK undistorts what it uses geometrically. The camera gets
+/// `camera_id` and X_BC = identity (its mounting is the robot's business). Errors name
+/// the file and the field.
 Result<CameraInfo> LoadCameraInfoFile(const std::string& path, int camera_id = 0);
 
 /// An image that owns its pixels.

@@ -4,6 +4,7 @@
 
 #include "vireloc/file_io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <opencv2/core/persistence.hpp>
@@ -51,13 +52,23 @@ Result<CameraInfo> ParseCameraInfo(const cv::FileNode& root, const std::string& 
     return Status::Error(file + ": camera_matrix: must be [fx 0 cx; 0 fy cy; 0 0 1] with fx, fy > 0");
   }
   const std::string model = root["distortion_model"].isString() ? root["distortion_model"].string() : "";
-  const cv::FileNode coefficients = root["distortion_coefficients"]["data"];
-  for (const cv::FileNode& value : coefficients) {
-    if (value.real() != 0.0) {
-      return Status::Error(file + ": distortion_coefficients: non-zero (model " + model +
-                           "): distorted cameras are not supported yet; rectify the images first");
-    }
+  int count = 0;
+  if (model == "plumb_bob") {
+    k.distortion_model = DistortionModel::kPlumbBob;
+    count = 5;
+  } else if (model == "rational_polynomial") {
+    k.distortion_model = DistortionModel::kRationalPolynomial;
+    count = 8;
+  } else if (model == "equidistant") {
+    k.distortion_model = DistortionModel::kEquidistant;
+    count = 4;
+  } else {
+    return Status::Error(file + ": distortion_model = \"" + model +
+                         "\": must be plumb_bob, rational_polynomial or equidistant");
   }
+  auto coefficients = ReadMatrix(root, file, "distortion_coefficients", 1, count);
+  if (!coefficients.ok()) return Status::Error(coefficients.message() + " for " + model);
+  std::copy(coefficients->begin(), coefficients->end(), k.distortion.begin());
   return info;
 }
 

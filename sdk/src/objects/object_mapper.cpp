@@ -17,6 +17,7 @@
 #include "objects/object_observation.hpp"
 #include "objects/occluded_edges.hpp"
 #include "objects/sphere_initializer.hpp"
+#include "objects/undistortion.hpp"
 
 namespace vireloc {
 namespace {
@@ -552,14 +553,19 @@ Result<std::vector<int>> ObjectMapper::AddFrame(const CameraInfo& camera, const 
     usable.push_back(detections[i]);
     usable_index.push_back(static_cast<int>(i));
   }
+  // Boxes in pinhole pixels; the edges the image border cut, judged as detected.
+  std::vector<EdgeMask> border_uncut(usable.size());
+  if (internal::HasDistortion(camera.intrinsics)) {
+    internal::UndistortDetections(camera.intrinsics, m.options.border_margin_px, &usable, &border_uncut);
+  }
   // Standing objects: which box edges a nearer detection may have drawn.
   std::vector<EdgeMask> unoccluded(usable.size());
   if (m.options.objects_on_floor) unoccluded = internal::UnoccludedEdges(usable);
   std::vector<ObjectObservation> views;
   std::vector<std::optional<internal::FloorContact>> feet(usable.size());
   for (std::size_t u = 0; u < usable.size(); ++u) {
-    views.push_back(ObjectObservation{X_WC, camera.intrinsics, usable[u].box,
-                                      X_WB.translation().z(), unoccluded[u]});
+    views.push_back(ObjectObservation{X_WC, camera.intrinsics, usable[u].box, X_WB.translation().z(),
+                                      Both(unoccluded[u], border_uncut[u])});
     if (m.options.objects_on_floor)
       feet[u] = internal::FloorContactOf(views[u], m.options.border_margin_px, kFootEdgePx);
   }

@@ -16,6 +16,7 @@
 #include "objects/p3p.hpp"
 #include "objects/planar_pair_pose.hpp"
 #include "objects/triple_candidates.hpp"
+#include "objects/undistortion.hpp"
 
 namespace vireloc {
 namespace {
@@ -287,13 +288,22 @@ ObjectRelocalizer::ObjectRelocalizer(std::unique_ptr<Impl> impl) : impl_(std::mo
 ObjectRelocalizer::~ObjectRelocalizer() = default;
 
 Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
-    const CameraInfo& camera, const std::vector<Detection>& detections) const {
+    const CameraInfo& camera, const std::vector<Detection>& detected) const {
   const Impl& m = *impl_;
   const CameraIntrinsics& k = camera.intrinsics;
   if (k.width_px <= 0 || k.height_px <= 0 || !(k.fx_px > 0) || !(k.fy_px > 0)) {
     return Status::Error("ObjectRelocalizer: camera " + std::to_string(camera.camera_id) +
                          ": intrinsics need width, height, fx, fy > 0");
   }
+  // Boxes in pinhole pixels; the edges the image border cut, judged as detected.
+  std::vector<Detection> undistorted;
+  std::vector<internal::EdgeMask> border_uncut(detected.size());
+  const bool distorted = internal::HasDistortion(k);
+  if (distorted) {
+    undistorted = detected;
+    internal::UndistortDetections(k, m.options.border_margin_px, &undistorted, &border_uncut);
+  }
+  const std::vector<Detection>& detections = distorted ? undistorted : detected;
   // Usable: confident, a valid box, and a label the map knows.
   std::vector<Detection> usable;
   std::vector<int> original_index;
@@ -322,10 +332,12 @@ Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
 
   ObjectRelocalization out;
   out.usable_detections = static_cast<int>(usable.size());
-  std::vector<internal::EdgeMask> unoccluded(detections.size());
+  std::vector<internal::EdgeMask> unoccluded = border_uncut;
   if (m.options.objects_on_floor) {
     const std::vector<internal::EdgeMask> usable_masks = internal::UnoccludedEdges(usable);
-    for (std::size_t u = 0; u < usable.size(); ++u) unoccluded[original_index[u]] = usable_masks[u];
+    for (std::size_t u = 0; u < usable.size(); ++u) {
+      unoccluded[original_index[u]] = Both(usable_masks[u], border_uncut[original_index[u]]);
+    }
   }
   internal::TripleOptions triple_options;
   triple_options.max_depth_m = m.options.max_depth_m;

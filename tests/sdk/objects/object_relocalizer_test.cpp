@@ -8,37 +8,6 @@
 namespace vireloc {
 namespace {
 
-CameraInfo TestCamera() {
-  CameraInfo c;
-  c.camera_id = 3;
-  c.intrinsics = test::TestIntrinsics();
-  c.X_BC = test::ForwardMount({0.1, 0.0, 1.0});
-  return c;
-}
-
-// 10 objects in a 10 x 8 m room, 4 labels, duplicates of each.
-ObjectMap TenObjectMap() {
-  struct Spec { const char* label; double x, y, z, a, b, c, yaw; };
-  const Spec specs[] = {
-      {"chair", 6.0, 1.0, 0.45, 0.3, 0.3, 0.45, 0.3},   {"chair", 7.0, -1.5, 0.45, 0.3, 0.3, 0.45, 1.2},
-      {"chair", 3.0, 3.5, 0.45, 0.3, 0.3, 0.45, 2.0},   {"table", 5.0, -0.2, 0.4, 0.8, 0.5, 0.4, 0.1},
-      {"table", 8.5, 2.5, 0.4, 0.7, 0.45, 0.4, 1.4},    {"plant", 6.5, 3.0, 0.6, 0.25, 0.25, 0.6, 0.0},
-      {"plant", 9.0, -2.8, 0.6, 0.25, 0.25, 0.6, 0.0},  {"plant", 4.0, -3.0, 0.6, 0.3, 0.3, 0.5, 0.0},
-      {"monitor", 5.2, -0.1, 1.05, 0.05, 0.3, 0.2, 0.1}, {"monitor", 8.0, 0.8, 1.2, 0.05, 0.35, 0.25, -0.3},
-  };
-  ObjectMap map;
-  int id = 100;
-  for (const Spec& s : specs) {
-    MapObject o;
-    o.id = id++;
-    o.label = s.label;
-    o.ellipsoid = test::MakeEllipsoid({s.x, s.y, s.z}, {s.a, s.b, s.c}, s.yaw);
-    o.observation_count = 30;
-    REQUIRE(map.Add(o).ok());
-  }
-  return map;
-}
-
 // The boxes a perfect detector would report (clipped to the image), optionally noisy.
 std::vector<Detection> Detect(const ObjectMap& map, const CameraInfo& camera, const Pose& X_WB,
                               double noise_px, std::mt19937_64& rng) {
@@ -78,8 +47,8 @@ TEST_CASE("P3P on exact correspondences returns the true pose among its solution
 }
 
 TEST_CASE("relocalizer recovers the pose within 2 cm from noise-free detections") {
-  const ObjectMap map = TenObjectMap();
-  const CameraInfo camera = TestCamera();
+  const ObjectMap map = test::TenObjectMap();
+  const CameraInfo camera = test::RobotCamera();
   auto relocalizer = ObjectRelocalizer::Create(map);
   REQUIRE(relocalizer.ok());
   std::mt19937_64 rng(1);
@@ -108,8 +77,8 @@ TEST_CASE("relocalizer recovers the pose within 2 cm from noise-free detections"
 }
 
 TEST_CASE("relocalizer stays within 0.3 m with 2 px box noise") {
-  const ObjectMap map = TenObjectMap();
-  const CameraInfo camera = TestCamera();
+  const ObjectMap map = test::TenObjectMap();
+  const CameraInfo camera = test::RobotCamera();
   auto relocalizer = ObjectRelocalizer::Create(map);
   REQUIRE(relocalizer.ok());
   std::mt19937_64 rng(7);
@@ -127,8 +96,8 @@ TEST_CASE("relocalizer stays within 0.3 m with 2 px box noise") {
 }
 
 TEST_CASE("degenerate relocalization input returns a status") {
-  const ObjectMap map = TenObjectMap();
-  const CameraInfo camera = TestCamera();
+  const ObjectMap map = test::TenObjectMap();
+  const CameraInfo camera = test::RobotCamera();
   auto relocalizer = ObjectRelocalizer::Create(map);
   REQUIRE(relocalizer.ok());
   std::mt19937_64 rng(1);
@@ -193,8 +162,8 @@ std::unique_ptr<ObjectRelocalizer> PlanarRelocalizer(const ObjectMap& map) {
 }
 
 TEST_CASE("a planar base keeps guesses upright on the floor and refines x, y, yaw") {
-  const ObjectMap map = TenObjectMap();
-  const CameraInfo camera = TestCamera();
+  const ObjectMap map = test::TenObjectMap();
+  const CameraInfo camera = test::RobotCamera();
   const auto relocalizer = PlanarRelocalizer(map);
   std::mt19937_64 rng(7);
   for (const Pose& X_WB : kQueries) {
@@ -216,8 +185,8 @@ TEST_CASE("a planar base keeps guesses upright on the floor and refines x, y, ya
 }
 
 TEST_CASE("a planar base drops poses off the floor: a camera lifted 1 m is not found") {
-  const ObjectMap map = TenObjectMap();
-  const CameraInfo camera = TestCamera();
+  const ObjectMap map = test::TenObjectMap();
+  const CameraInfo camera = test::RobotCamera();
   Pose lifted = kQueries[0];
   lifted.translation().z() = 1.0;  // e.g. the robot carried up a step: not a floor pose
   std::mt19937_64 rng(1);
@@ -238,8 +207,8 @@ TEST_CASE("a planar base drops poses off the floor: a camera lifted 1 m is not f
 }
 
 TEST_CASE("a planar base finds the pose from two detections, where P3P needs three") {
-  const ObjectMap map = TenObjectMap();
-  const CameraInfo camera = TestCamera();
+  const ObjectMap map = test::TenObjectMap();
+  const CameraInfo camera = test::RobotCamera();
   const auto relocalizer = PlanarRelocalizer(map);
   std::mt19937_64 rng(1);
   int found = 0;

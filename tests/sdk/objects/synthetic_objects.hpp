@@ -1,6 +1,6 @@
 // Shared synthetic scenes for the object tests: a pinhole camera, look-at poses, a
-// forward robot camera mount, the pixel of a point and noise-free boxes of projected
-// ellipsoids.
+// forward robot camera mount, the pixel of a point, noise-free boxes of projected
+// ellipsoids, and a ten-object room.
 #pragma once
 
 #include <random>
@@ -8,6 +8,7 @@
 #include "vireloc/ellipsoid.hpp"
 #include "vireloc/frames.hpp"
 #include "vireloc/image.hpp"
+#include "vireloc/object_map.hpp"
 
 namespace vireloc::test {
 
@@ -73,6 +74,38 @@ inline BoxPx Jitter(BoxPx b, double sigma_px, std::mt19937_64& rng) {
   b.x_max_px += n(rng);
   b.y_max_px += n(rng);
   return b;
+}
+
+// The robot's forward camera: TestIntrinsics, 1 m up, 0.1 m ahead of the base.
+inline CameraInfo RobotCamera() {
+  CameraInfo c;
+  c.camera_id = 3;
+  c.intrinsics = TestIntrinsics();
+  c.X_BC = ForwardMount({0.1, 0.0, 1.0});
+  return c;
+}
+
+// 10 objects in a 10 x 8 m room, 4 labels, duplicates of each.
+inline ObjectMap TenObjectMap() {
+  struct Spec { const char* label; double x, y, z, a, b, c, yaw; };
+  const Spec specs[] = {
+      {"chair", 6.0, 1.0, 0.45, 0.3, 0.3, 0.45, 0.3},   {"chair", 7.0, -1.5, 0.45, 0.3, 0.3, 0.45, 1.2},
+      {"chair", 3.0, 3.5, 0.45, 0.3, 0.3, 0.45, 2.0},   {"table", 5.0, -0.2, 0.4, 0.8, 0.5, 0.4, 0.1},
+      {"table", 8.5, 2.5, 0.4, 0.7, 0.45, 0.4, 1.4},    {"plant", 6.5, 3.0, 0.6, 0.25, 0.25, 0.6, 0.0},
+      {"plant", 9.0, -2.8, 0.6, 0.25, 0.25, 0.6, 0.0},  {"plant", 4.0, -3.0, 0.6, 0.3, 0.3, 0.5, 0.0},
+      {"monitor", 5.2, -0.1, 1.05, 0.05, 0.3, 0.2, 0.1}, {"monitor", 8.0, 0.8, 1.2, 0.05, 0.35, 0.25, -0.3},
+  };
+  ObjectMap map;
+  int id = 100;
+  for (const Spec& s : specs) {
+    MapObject o;
+    o.id = id++;
+    o.label = s.label;
+    o.ellipsoid = MakeEllipsoid({s.x, s.y, s.z}, {s.a, s.b, s.c}, s.yaw);
+    o.observation_count = 30;
+    map.Add(o);  // valid by construction (the relocalizer tests check Add itself)
+  }
+  return map;
 }
 
 }  // namespace vireloc::test
