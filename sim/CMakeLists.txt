@@ -10,14 +10,19 @@ target_link_libraries(vireloc_sim_base INTERFACE vireloc yaml-cpp nlohmann_json:
   opencv_core opencv_imgproc opencv_imgcodecs Ceres::ceres)
 target_include_directories(vireloc_sim_base SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
 
+# What every harness module shares: the strict YAML reader.
+vireloc_module(NAME vireloc_sim_common DIR common
+  PUBLIC_DEPS vireloc_sim_base)
 vireloc_module(NAME vireloc_sim_world DIR world
   PUBLIC_DEPS vireloc_sim_base vireloc_render_common PRIVATE_DEPS assimp::assimp PkgConfig::MINIZIP opencv_imgcodecs opencv_imgproc)
 vireloc_module(NAME vireloc_sim_rig DIR rig
-  PUBLIC_DEPS vireloc_sim_world vireloc_embree vireloc_osmesa)
+  PUBLIC_DEPS vireloc_sim_common vireloc_sim_world vireloc_embree vireloc_osmesa)
+# The LiDAR localizer stand-ins see what a robot's localizer sees (SDK LidarPoints and
+# their own maps): no rig, no renderer, no Embree or OSMesa.
 vireloc_module(NAME vireloc_sim_localizer DIR localizer
-  PUBLIC_DEPS vireloc_sim_rig)
+  PUBLIC_DEPS vireloc_sim_common)
 vireloc_module(NAME vireloc_sim_scenario DIR scenario
-  PUBLIC_DEPS vireloc_sim_localizer)
+  PUBLIC_DEPS vireloc_sim_localizer vireloc_sim_rig)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(vireloc_cli ${cli_sources})

@@ -22,9 +22,10 @@ endif()
 
 if(VIRELOC_BUILD_SIM)
   vireloc_test_folder(renderers DEPS vireloc_embree vireloc_osmesa)
+  vireloc_test_folder(sim/common DEPS vireloc_sim_common)
   vireloc_test_folder(sim/world DEPS vireloc_sim_world)
   vireloc_test_folder(sim/rig DEPS vireloc_sim_rig)
-  vireloc_test_folder(sim/localizer DEPS vireloc_sim_localizer)
+  vireloc_test_folder(sim/localizer DEPS vireloc_sim_localizer vireloc_sim_rig)
   vireloc_test_folder(sim/scenario DEPS vireloc_sim_scenario)
   # Issue 5: a fast scenario's report.html opens in headless Chromium and shows its plots.
   add_test(NAME ci/report_screenshot

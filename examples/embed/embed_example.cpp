@@ -77,14 +77,18 @@ int main(int argc, char** argv) {
   mapper_options.map_objects = false;  // no detector in this example
   auto mapper = vireloc::Mapper::Create(mapper_options, shared_vocabulary);
   if (!mapper.ok()) return Fail(mapper.message());
+  // Frames in time order, as the robot took them.
+  std::map<double, std::string> images;
   for (const auto& entry : std::filesystem::directory_iterator(args["--images"])) {
     char* end = nullptr;
     const std::string stem = entry.path().stem().string();
     const double t = std::strtod(stem.c_str(), &end);
-    if (end == stem.c_str()) continue;
+    if (end != stem.c_str()) images.emplace(t, entry.path().string());
+  }
+  for (const auto& [t, path] : images) {
     auto nearest = poses.lower_bound(t - 0.02);
     if (nearest == poses.end() || nearest->first > t + 0.02) continue;
-    auto image = vireloc::LoadGrayImageFile(entry.path().string());
+    auto image = vireloc::LoadGrayImageFile(path);
     if (!image.ok()) return Fail(image.message());
     vireloc::MappingFrame frame;
     frame.timestamp_s = t;

@@ -1,65 +1,64 @@
-// `vireloc map --images DIR --poses POSES.tum --camera CAM.yaml [--vocab FILE] --out MAP`:
-// builds a visual map from recorded frames. Images are named by their timestamp in
-// seconds (e.g. 1718.250000.png); each takes the pose with the nearest timestamp
-// (within --max-dt seconds). Without --X_BC the TUM poses are the camera's X_WC;
-// with it they are the robot's X_WB. --append grows an existing map.
-#include <nlohmann/json.hpp>
+// `vireloc map --poses POSES.tum --out MAP --camera CAM.yaml --images DIR [--detections DIR]
+//   [--X_BC x,y,z,qx,qy,qz,qw] [--camera CAM2.yaml --images DIR2 ...] [--vocab FILE]
+//   [--max-dt S] [--append]`: builds a visual map from recorded frames with the SDK's
+// vireloc::Mapper, as a robot would while its SLAM maps. Each --camera starts another
+// camera; the --images, --detections, --X_BC and --camera-id after it belong to it.
+// Images are named by their timestamp in seconds (e.g. 1718.250000.png); each takes the
+// TUM pose with the nearest timestamp (within --max-dt seconds). With --X_BC the poses
+// are the robot base's X_WB; a single camera without it takes them as its own X_WC.
+// Detections (optional, a detector's output per image) are DIR/<image stem>.json in the
+// layout of cli_inputs.hpp; with them the map also gets object landmarks. --append grows
+// the map in --out (Mapper::Open).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
-#include <sstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
+#include "sim/cli/cli_inputs.hpp"
 #include "sim/cli/commands.hpp"
-#include "sim/rig/camera_calibration.hpp"
-#include "sim/scenario/tum_trajectory.hpp"
+#include "sim/scenario/report/tum_trajectory.hpp"
 #include "vireloc/file_io.hpp"
-#include "vireloc/visual_map.hpp"
+#include "vireloc/mapper.hpp"
+#include "vireloc/sensor_files.hpp"
 
 namespace vireloc::cli {
 namespace {
 
-void PrintMapUsage() {
-  std::fprintf(stderr,
-               "usage: vireloc map --images DIR --poses POSES.tum --camera CAM.yaml --out MAP\n"
-               "  [--vocab FILE]           vocabulary (default: the build's default vocabulary)\n"
-               "  [--X_BC x,y,z,qx,qy,qz,qw]  camera mounting; then the poses are X_WB\n"
-               "  [--camera-id N]          id recorded in the keyframes (default 0)\n"
-               "  [--max-dt S]             image-to-pose time tolerance (default 0.02 s)\n"
-               "  [--append]               add to the map in --out instead of starting anew\n");
-}
+constexpr const char* kUsage =
+    "usage: vireloc map --poses POSES.tum --out MAP --camera CAM.yaml --images DIR [--detections DIR]\n"
+    "         [--X_BC x,y,z,qx,qy,qz,qw] [--camera-id N] [--camera CAM2.yaml --images DIR2 ...]\n"
+    "  --camera        ROS camera_info YAML; starts another camera\n"
+    "  --images        that camera's images, named by timestamp in seconds (12.5.png)\n"
+    "  --detections    that camera's detections, DIR/<image stem>.json (see vireloc relocalize --help)\n"
+    "  --X_BC          that camera's mounting; then the poses are the base's X_WB (needed with 2+ cameras)\n"
+    "  --camera-id N   id recorded in its keyframes (default: its order, 0, 1, ...)\n"
+    "  [--vocab FILE]  vocabulary (default: the installed one)\n"
+    "  [--max-dt S]    image-to-pose time tolerance (default 0.02 s)\n"
+    "  [--append]      grow the map in --out instead of starting anew\n";
 
 int Bad(const std::string& message) {
-  std::fprintf(stderr, "vireloc map: %s\n", message.c_str());
-  PrintMapUsage();
+  std::fprintf(stderr, "vireloc map: %s\n%s", message.c_str(), kUsage);
   return 2;
 }
 
-bool ParseDoubles(const std::string& text, std::vector<double>* out) {
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ',')) {
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str(), &end);
-    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v)) return false;
-    out->push_back(v);
-  }
-  return true;
-}
+struct CameraArgs {
+  std::string camera_file, images_dir, detections_dir;
+  std::optional<Pose> X_BC;
+  int camera_id = -1;
+};
 
 struct TimedImage {
   double time_s;
   std::string path;
+  int camera;  // index into the cameras
 };
 
-Result<std::vector<TimedImage>> ListTimedImages(const std::string& folder) {
+Result<std::vector<TimedImage>> ListTimedImages(const std::string& folder, int camera) {
   std::error_code error;
-  if (!std::filesystem::is_directory(folder, error)) {
-    return Status::Error(folder + ": --images must be a folder");
-  }
+  if (!std::filesystem::is_directory(folder, error)) return Status::Error(folder + ": --images must be a folder");
   std::vector<TimedImage> images;
   for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
     std::string ext = entry.path().extension().string();
@@ -69,15 +68,58 @@ Result<std::vector<TimedImage>> ListTimedImages(const std::string& folder) {
     char* end = nullptr;
     const double t = std::strtod(stem.c_str(), &end);
     if (stem.empty() || end != stem.c_str() + stem.size() || !std::isfinite(t)) {
-      return Status::Error(entry.path().string() +
-                           ": image file name must be its timestamp in seconds (e.g. 12.5.png)");
+      return Status::Error(entry.path().string() + ": image file name must be its timestamp in seconds (e.g. 12.5.png)");
     }
-    images.push_back({t, entry.path().string()});
+    images.push_back({t, entry.path().string(), camera});
   }
-  std::sort(images.begin(), images.end(),
-            [](const TimedImage& a, const TimedImage& b) { return a.time_s < b.time_s; });
   if (images.empty()) return Status::Error(folder + ": no .png/.jpg images");
   return images;
+}
+
+// Parses the arguments into cameras and options; an error message or "".
+std::string ParseArgs(const Args& args, std::vector<CameraArgs>* cameras, std::string* poses_path,
+                      std::string* vocab_path, std::string* out_path, double* max_dt_s, bool* append) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--append") {
+      *append = true;
+      continue;
+    }
+    if (i + 1 >= args.size()) return a + " needs a value";
+    const std::string& value = args[++i];
+    const bool per_camera = a == "--images" || a == "--detections" || a == "--X_BC" || a == "--camera-id";
+    if (a == "--camera") cameras->push_back({value, "", "", std::nullopt, -1});
+    else if (per_camera && cameras->empty()) return a + " before any --camera";
+    else if (a == "--images") cameras->back().images_dir = value;
+    else if (a == "--detections") cameras->back().detections_dir = value;
+    else if (a == "--X_BC") {
+      auto pose = ParseMountingPose(value);
+      if (!pose.ok()) return pose.message();
+      cameras->back().X_BC = *pose;
+    } else if (a == "--camera-id") {
+      char* end = nullptr;
+      const long id = std::strtol(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0' || id < 0 || id > 65535) {
+        return "--camera-id = " + value + ": must be an integer in [0, 65535]";
+      }
+      cameras->back().camera_id = static_cast<int>(id);
+    } else if (a == "--poses") *poses_path = value;
+    else if (a == "--vocab") *vocab_path = value;
+    else if (a == "--out") *out_path = value;
+    else if (a == "--max-dt") {
+      char* end = nullptr;
+      *max_dt_s = std::strtod(value.c_str(), &end);
+      if (value.empty() || *end != '\0' || !(*max_dt_s >= 0) || !std::isfinite(*max_dt_s)) {
+        return "--max-dt = " + value + ": must be a number >= 0";
+      }
+    } else return "unknown option " + a;
+  }
+  if (poses_path->empty() || out_path->empty() || cameras->empty()) return "--poses, --out and a --camera are required";
+  for (std::size_t c = 0; c < cameras->size(); ++c) {
+    if ((*cameras)[c].images_dir.empty()) return "camera " + std::to_string(c) + ": no --images";
+    if (cameras->size() > 1 && !(*cameras)[c].X_BC) return "with several cameras each needs its --X_BC";
+  }
+  return "";
 }
 
 }  // namespace
@@ -91,71 +133,48 @@ Result<std::shared_ptr<const Vocabulary>> LoadCliVocabulary(const std::string& p
 }
 
 int RunMapCommand(const Args& args) {
-  std::string images_dir, poses_path, camera_path, vocab_path, out_path;
-  std::vector<double> X_BC_values;
+  if (WantsHelp(args)) {
+    std::printf("%s", kUsage);
+    return 0;
+  }
+  std::vector<CameraArgs> camera_args;
+  std::string poses_path, vocab_path, out_path;
   double max_dt_s = 0.02;
-  int camera_id = 0;
   bool append = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
-      PrintMapUsage();
-      return 0;
-    }
-    if (a == "--append") {
-      append = true;
-      continue;
-    }
-    if (i + 1 >= args.size()) return Bad(a + " needs a value");
-    const std::string& value = args[++i];
-    if (a == "--images") images_dir = value;
-    else if (a == "--poses") poses_path = value;
-    else if (a == "--camera") camera_path = value;
-    else if (a == "--vocab") vocab_path = value;
-    else if (a == "--out") out_path = value;
-    else if (a == "--X_BC") {
-      if (!ParseDoubles(value, &X_BC_values) || X_BC_values.size() != 7) {
-        return Bad("--X_BC = " + value + ": must be x,y,z,qx,qy,qz,qw");
-      }
-    } else if (a == "--camera-id") {
-      char* end = nullptr;
-      const long id = std::strtol(value.c_str(), &end, 10);
-      if (value.empty() || *end != '\0' || id < 0 || id > 65535) return Bad("--camera-id = " + value + ": must be an integer in [0, 65535]");
-      camera_id = static_cast<int>(id);
-    }
-    else if (a == "--max-dt") {
-      std::vector<double> v;
-      if (!ParseDoubles(value, &v) || v.size() != 1 || v[0] < 0) return Bad("--max-dt = " + value + ": must be a number >= 0");
-      max_dt_s = v[0];
-    } else return Bad("unknown option " + a);
+  if (std::string error = ParseArgs(args, &camera_args, &poses_path, &vocab_path, &out_path, &max_dt_s, &append);
+      !error.empty()) {
+    return Bad(error);
   }
-  if (images_dir.empty() || poses_path.empty() || camera_path.empty() || out_path.empty()) {
-    return Bad("--images, --poses, --camera and --out are required");
+  std::vector<CameraInfo> cameras;
+  std::vector<TimedImage> images;
+  bool any_detections = false;
+  for (std::size_t c = 0; c < camera_args.size(); ++c) {
+    const CameraArgs& given = camera_args[c];
+    auto camera = LoadCameraInfoFile(given.camera_file, given.camera_id >= 0 ? given.camera_id : static_cast<int>(c));
+    if (!camera.ok()) return Bad(camera.message());
+    // Without a mounting the poses are the camera's own: X_WB := X_WC, X_BC = I.
+    camera->X_BC = given.X_BC.value_or(Pose::Identity());
+    cameras.push_back(*camera);
+    auto listed = ListTimedImages(given.images_dir, static_cast<int>(c));
+    if (!listed.ok()) return Bad(listed.message());
+    images.insert(images.end(), listed->begin(), listed->end());
+    any_detections |= !given.detections_dir.empty();
   }
-  auto camera = sim::LoadCameraCalibration(camera_path);
-  if (!camera.ok()) return Bad(camera.message());
+  std::stable_sort(images.begin(), images.end(), [](const TimedImage& a, const TimedImage& b) { return a.time_s < b.time_s; });
   auto poses_text = ReadWholeFile(poses_path);
   if (!poses_text.ok()) return Bad(poses_text.message());
   auto poses = sim::ParseTum(std::string(poses_text->begin(), poses_text->end()), poses_path);
   if (!poses.ok()) return Bad(poses.message());
   if (poses->empty()) return Bad(poses_path + ": no poses");
-  auto images = ListTimedImages(images_dir);
-  if (!images.ok()) return Bad(images.message());
   auto vocabulary = LoadCliVocabulary(vocab_path);
   if (!vocabulary.ok()) return Bad(vocabulary.message());
 
-  Pose X_BC = Pose::Identity();
-  if (!X_BC_values.empty()) {
-    const Eigen::Quaterniond q(X_BC_values[6], X_BC_values[3], X_BC_values[4], X_BC_values[5]);
-    if (std::abs(q.norm() - 1.0) > 1e-3) return Bad("--X_BC: quaternion must have unit norm");
-    X_BC.linear() = q.normalized().toRotationMatrix();
-    X_BC.translation() = Eigen::Vector3d(X_BC_values[0], X_BC_values[1], X_BC_values[2]);
-  }
-  auto map = append ? VisualMap::Load(out_path, *vocabulary) : VisualMap::Create(*vocabulary);
-  if (!map.ok()) return Bad(map.message());
-
-  int added = 0, too_close = 0, too_few = 0, unposed = 0;
-  for (const TimedImage& image : *images) {
+  MapperOptions options;
+  options.map_objects = any_detections;
+  auto mapper = append ? Mapper::Open(out_path, options, *vocabulary) : Mapper::Create(options, *vocabulary);
+  if (!mapper.ok()) return Bad(mapper.message());
+  int unposed = 0;
+  for (const TimedImage& image : images) {
     auto nearest = std::min_element(poses->begin(), poses->end(), [&](const auto& a, const auto& b) {
       return std::abs(a.time_s - image.time_s) < std::abs(b.time_s - image.time_s);
     });
@@ -163,40 +182,39 @@ int RunMapCommand(const Args& args) {
       ++unposed;
       continue;
     }
-    const cv::Mat gray = cv::imread(image.path, cv::IMREAD_GRAYSCALE);
-    if (gray.empty()) return Bad(image.path + ": cannot read image");
-    if (gray.cols != camera->width_px || gray.rows != camera->height_px) {
-      return Bad(image.path + ": size " + std::to_string(gray.cols) + "x" + std::to_string(gray.rows) +
-                 " differs from " + camera_path + " image_width x image_height " +
-                 std::to_string(camera->width_px) + "x" + std::to_string(camera->height_px));
+    auto gray = LoadGrayImageFile(image.path);
+    if (!gray.ok()) return Bad(gray.message());
+    CameraImage view{cameras[image.camera], gray->view(), std::nullopt};
+    const std::string& detections_dir = camera_args[image.camera].detections_dir;
+    const std::filesystem::path detections_file =
+        std::filesystem::path(detections_dir) / (std::filesystem::path(image.path).stem().string() + ".json");
+    if (!detections_dir.empty() && std::filesystem::exists(detections_file)) {
+      auto detections = LoadDetectionsJson(detections_file.string(), cameras[image.camera].camera_id);
+      if (!detections.ok()) return Bad(detections.message());
+      view.detections = std::move(*detections);
     }
-    CameraFrame frame;
-    frame.image = {gray.cols, gray.rows, gray.step[0], PixelFormat::kGray8, gray.data};
+    MappingFrame frame;
     frame.timestamp_s = image.time_s;
-    frame.camera_id = camera_id;
-    // Without a mounting the poses are the camera's own: X_WB := X_WC, X_BC = I.
     frame.X_WB = nearest->X_WB;
-    frame.X_BC = X_BC;
-    auto result = map->AddFrame(frame);
-    if (!result.ok()) return Bad(image.path + ": " + result.message());
-    switch (result->decision) {
-      case FrameDecision::kKeyframeAdded: ++added; break;
-      case FrameDecision::kSkippedTooClose: ++too_close; break;
-      case FrameDecision::kSkippedTooFewFeatures: ++too_few; break;
-    }
+    frame.cameras.push_back(view);
+    auto added = mapper->AddFrame(frame);
+    if (!added.ok()) return Bad(image.path + ": " + added.message());
   }
-  if (Status s = map->Save(out_path); !s.ok()) {
-    std::fprintf(stderr, "vireloc map: %s\n", s.message().c_str());
+  if (Status saved = mapper->Save(out_path); !saved.ok()) {
+    std::fprintf(stderr, "vireloc map: %s\n", saved.message().c_str());
     return 2;
   }
-  nlohmann::json summary = {{"out", out_path},
-                            {"images", images->size()},
-                            {"keyframes_added", added},
-                            {"keyframes_total", map->keyframe_count()},
-                            {"skipped_too_close", too_close},
-                            {"skipped_too_few_features", too_few},
-                            {"skipped_no_pose", unposed}};
-  std::printf("%s\n", summary.dump().c_str());
+  const MapperSummary summary = mapper->Summary();
+  const nlohmann::json out = {{"out", out_path},
+                              {"images", images.size()},
+                              {"keyframes_added", summary.keyframes_added},
+                              {"keyframes_total", summary.keyframes},
+                              {"skipped_too_close", summary.skipped_too_close},
+                              {"skipped_too_few_features", summary.skipped_too_few_features},
+                              {"skipped_no_pose", unposed},
+                              {"objects", summary.objects},
+                              {"notes", summary.notes}};
+  std::printf("%s\n", out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   return 0;
 }
 

@@ -4,19 +4,15 @@
 // guesses and each pipeline's. Each --camera starts another camera of the query; the
 // --image, --detections and --X_BC after it belong to it. Exit 0 when a guess was
 // found, 1 when none qualified (the JSON says why), 2 on bad input.
-//
-// Detections file (one per image, the detector's output):
-//   [{"label": "chair", "box": [x_min, y_min, x_max, y_max], "confidence": 0.9}, ...]
-// boxes in pixels of that image, pixel (0, 0) the centre of the top-left pixel.
+// The detections file is cli_inputs.hpp's.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "sim/cli/cli_inputs.hpp"
 #include "sim/cli/commands.hpp"
-#include "vireloc/file_io.hpp"
 #include "vireloc/relocalizer.hpp"
 #include "vireloc/sensor_files.hpp"
 
@@ -45,61 +41,6 @@ struct CameraArgs {
   Pose X_BC = Pose::Identity();
 };
 
-Result<Pose> ParsePose(const std::string& text) {
-  std::vector<double> v;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    const std::string item = text.substr(start, comma - start);
-    char* end = nullptr;
-    const double value = std::strtod(item.c_str(), &end);
-    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(value)) break;
-    v.push_back(value);
-    start = comma + 1;
-  }
-  const Eigen::Quaterniond q(v.size() == 7 ? v[6] : 0, v.size() == 7 ? v[3] : 0, v.size() == 7 ? v[4] : 0,
-                             v.size() == 7 ? v[5] : 0);
-  if (v.size() != 7 || std::abs(q.norm() - 1.0) > 1e-3) {
-    return Status::Error("--X_BC = " + text + ": must be x,y,z,qx,qy,qz,qw with a unit quaternion");
-  }
-  Pose X = Pose::Identity();
-  X.linear() = q.normalized().toRotationMatrix();
-  X.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
-  return X;
-}
-
-Result<std::vector<Detection>> LoadDetections(const std::string& path, int camera_id) {
-  auto bytes = ReadWholeFile(path);
-  if (!bytes.ok()) return bytes.status();
-  const nlohmann::json json = nlohmann::json::parse(bytes->begin(), bytes->end(), nullptr, false);
-  if (json.is_discarded() || !json.is_array()) return Status::Error(path + ": must be a JSON array of detections");
-  std::vector<Detection> detections;
-  for (std::size_t i = 0; i < json.size(); ++i) {
-    const nlohmann::json& item = json[i];
-    const std::string where = path + ": [" + std::to_string(i) + "]";
-    if (!item.is_object() || !item.contains("label") || !item["label"].is_string() || !item.contains("box") ||
-        !item["box"].is_array() || item["box"].size() != 4) {
-      return Status::Error(where + ": needs \"label\" (string) and \"box\" ([x_min, y_min, x_max, y_max])");
-    }
-    Detection detection;
-    detection.label = item["label"].get<std::string>();
-    detection.camera_id = camera_id;
-    double box[4];
-    for (int k = 0; k < 4; ++k) {
-      if (!item["box"][k].is_number()) return Status::Error(where + ".box: must be 4 numbers");
-      box[k] = item["box"][k].get<double>();
-    }
-    detection.box = {box[0], box[1], box[2], box[3]};
-    detection.confidence = item.value("confidence", 1.0);
-    if (!detection.box.valid() || !std::isfinite(detection.confidence) || detection.confidence < 0 ||
-        detection.confidence > 1) {
-      return Status::Error(where + ": box must have x_max > x_min, y_max > y_min; confidence in [0, 1]");
-    }
-    detections.push_back(detection);
-  }
-  return detections;
-}
-
 }  // namespace
 
 int RunRelocalizeCommand(const Args& args) {
@@ -124,7 +65,7 @@ int RunRelocalizeCommand(const Args& args) {
     else if (a == "--image") cameras.back().image_file = value;
     else if (a == "--detections") cameras.back().detections_file = value;
     else if (a == "--X_BC") {
-      auto pose = ParsePose(value);
+      auto pose = ParseMountingPose(value);
       if (!pose.ok()) return Bad(pose.message());
       cameras.back().X_BC = *pose;
     } else if (a == "--top") {
@@ -155,7 +96,7 @@ int RunRelocalizeCommand(const Args& args) {
     view.image = images[c].view();
     if (!camera.detections_file.empty()) {
       if (camera.camera_file.empty()) return Bad(camera.detections_file + ": detections need the camera's --camera intrinsics");
-      auto detections = LoadDetections(camera.detections_file, static_cast<int>(c));
+      auto detections = LoadDetectionsJson(camera.detections_file, static_cast<int>(c));
       if (!detections.ok()) return Bad(detections.message());
       view.detections = std::move(*detections);
       any_detections = true;

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "sim/cli/commands.hpp"
-#include "sim/scenario/scenario_loader.hpp"
+#include "sim/scenario/spec/scenario_loader.hpp"
 #include "sim/scenario/scenario_runner.hpp"
 
 namespace vireloc::cli {

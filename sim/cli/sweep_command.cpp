@@ -17,7 +17,7 @@
 
 #include "vireloc/file_io.hpp"
 #include "sim/cli/commands.hpp"
-#include "sim/scenario/sweep.hpp"
+#include "sim/scenario/sweep/sweep.hpp"
 
 namespace vireloc::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/rig/strict_yaml.hpp"
+#include "sim/common/strict_yaml.hpp"
 
 #include <algorithm>
 #include <cmath>

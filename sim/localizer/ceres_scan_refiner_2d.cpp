@@ -1,4 +1,5 @@
 #include "sim/localizer/ceres_scan_refiner_2d.hpp"
+#include "sim/localizer/dense_solver_options.hpp"
 
 #include <ceres/ceres.h>
 #include <ceres/cubic_interpolation.h>
@@ -81,12 +82,7 @@ GridPose2D RefineScanPose2D(const ProbabilityGrid2D& grid,
                                start_GB.x_m, start_GB.y_m, start_GB.yaw_rad,
                                options.translation_weight, options.rotation_weight}),
                            nullptr, pose);
-  ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::DENSE_QR;
-  solver.max_num_iterations = options.max_iterations;
-  solver.num_threads = 1;
-  solver.logging_type = ceres::SILENT;
-  solver.minimizer_progress_to_stdout = false;
+  const ceres::Solver::Options solver = DenseSolverOptions(options.max_iterations);
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
   if (!summary.IsSolutionUsable() || !std::isfinite(pose[0]) || !std::isfinite(pose[1]) ||

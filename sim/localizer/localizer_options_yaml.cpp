@@ -1,6 +1,6 @@
 #include "sim/localizer/localizer_options_yaml.hpp"
 
-#include "sim/rig/strict_yaml.hpp"
+#include "sim/common/strict_yaml.hpp"
 
 namespace vireloc::sim {
 namespace {

@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "sim/localizer/voxel_key_3d.hpp"
+#include "sim/localizer/dense_solver_options.hpp"
 
 namespace vireloc::sim {
 namespace {
@@ -83,11 +84,7 @@ void RegisterOnce(const NdtMap3D& map, const std::vector<Eigen::Vector3d>& point
     ++residuals;
   }
   if (residuals < 10) return;
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_QR;
-  options.max_num_iterations = 5;
-  options.num_threads = 1;
-  options.logging_type = ceres::SILENT;
+  const ceres::Solver::Options options = DenseSolverOptions(5);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
 }

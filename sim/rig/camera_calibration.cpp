@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/rig/strict_yaml.hpp"
+#include "sim/common/strict_yaml.hpp"
 
 namespace vireloc::sim {
 namespace {

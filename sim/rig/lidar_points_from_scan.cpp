@@ -1,4 +1,4 @@
-#include "sim/localizer/lidar_points_from_scan.hpp"
+#include "sim/rig/lidar_points_from_scan.hpp"
 
 namespace vireloc::sim {
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <set>
 
-#include "sim/rig/strict_yaml.hpp"
+#include "sim/common/strict_yaml.hpp"
 #include "vireloc/units.hpp"
 
 namespace vireloc::sim {

@@ -9,9 +9,9 @@
 
 #include <string>
 
-#include "sim/scenario/mapping_session.hpp"
-#include "sim/scenario/run_result.hpp"
-#include "sim/scenario/scenario_spec.hpp"
+#include "sim/scenario/session/mapping_session.hpp"
+#include "sim/scenario/evaluation/run_result.hpp"
+#include "sim/scenario/spec/scenario_spec.hpp"
 #include "vireloc/object_map.hpp"
 #include "vireloc/relocalizer.hpp"
 

@@ -14,7 +14,7 @@
 #include "bench_util.hpp"
 #include "renderers/embree/embree_lidar.hpp"
 #include "sim/localizer/grid_localizer_2d.hpp"
-#include "sim/localizer/lidar_points_from_scan.hpp"
+#include "sim/rig/lidar_points_from_scan.hpp"
 #include "sim/localizer/ndt_localizer_3d.hpp"
 #include "sim/localizer/occupancy_grid_builder_2d.hpp"
 #include "sim/world/world.hpp"

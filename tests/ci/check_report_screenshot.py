@@ -3,7 +3,7 @@
 
 A blank page, a browser error page or a report whose SVGs did not render must fail.
 The check reads the PNG itself (zlib + the PNG row filters, standard library only)
-and looks for the two kinds of plot the report draws (sim/scenario/svg_plot.cpp):
+and looks for the two kinds of plot the report draws (sim/scenario/report/svg_plot.cpp):
 
 - CDF plots: an axes frame with its grid, i.e. >= 4 thin vertical lines sharing the
   same top and bottom rows plus >= 4 horizontal lines spanning them; inside it there

@@ -14,6 +14,6 @@ for command in $commands; do
 done
 status=0; "$cli" no-such-command > /dev/null 2>&1 || status=$?
 [ "$status" -eq 2 ] || fail "an unknown command exits $status, not 2"
-status=0; "$cli" map --images x --poses p --camera c --out o --camera-id 1x > /dev/null 2>&1 || status=$?
+status=0; "$cli" map --poses p --out o --camera c --images x --camera-id 1x > /dev/null 2>&1 || status=$?
 [ "$status" -eq 2 ] || fail "map --camera-id 1x exits $status, not 2"
 echo "cli_help: $(echo "$commands" | wc -w) commands answer --help"

@@ -70,4 +70,17 @@ error = math.hypot(top["x"] - 1.2, top["y"] - 0.3)
 print(f"embed_example: top guess at ({top['x']:.2f}, {top['y']:.2f}), {error:.2f} m from the query")
 assert error <= 1.0
 PY
+# The CLI is the same path: `vireloc map` and `vireloc relocalize` on the same inputs
+# print the same guesses as the example.
+step "the same through vireloc map and vireloc relocalize"
+"$cli" map --poses "$poses" --out "$work/cli.vmap" --camera "$source_dir/scenarios/rigs/cameras/vga_525.yaml" \
+  --images "$work/images" --X_BC "$X_BC" > "$work/map.json" || fail "vireloc map"
+"$cli" relocalize --map "$work/cli.vmap" --camera "$source_dir/scenarios/rigs/cameras/vga_525.yaml" \
+  --image "$work/query/forward.png" --X_BC "$X_BC" > "$work/cli.json" || fail "vireloc relocalize"
+python3 - "$work/out.json" "$work/cli.json" <<'PY' || fail "vireloc relocalize and the example disagree"
+import json, sys
+example, cli = (json.load(open(f)) for f in sys.argv[1:3])
+assert example["guesses"] == cli["guesses"], (example["guesses"], cli["guesses"])
+print(f"embed_example: vireloc relocalize gives the same {len(cli['guesses'])} guesses")
+PY
 step "ok"

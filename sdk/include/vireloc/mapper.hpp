@@ -13,8 +13,9 @@
 /// earlier sessions are kept as they are, and a new object of the same label whose centre
 /// lies inside an existing one's ellipsoid is taken for that object and not added again.
 ///
-/// Thread-safety: not thread-safe: call AddFrame, SetWallGrid and Save from one thread.
-/// The accessors return copies or shared read-only views that stay valid.
+/// Thread-safety: not thread-safe: call every method from one thread (or serialize the
+/// calls). What the accessors return stays valid and independent afterwards (copies, and
+/// visual_map(), a shared VisualMap that is itself safe to query while mapping goes on).
 #pragma once
 
 #include <cstdint>
@@ -51,7 +52,8 @@ struct MapperOptions {
   WallPriorOptions wall_prior;
 };
 
-/// "mapper.points.policy.min_features = 0: must be >= 1" style message, or Ok.
+/// "mapper.points.policy.min_features = 0: must be >= 1" style message (nested options
+/// named with their path), or Ok.
 Status Validate(const MapperOptions& options);
 
 /// One instant of the mapping run: the SLAM pose and what every camera saw.

@@ -19,8 +19,10 @@
 ///  - A guess within 0.3 m and 5 deg of an earlier one is a duplicate and dropped; the
 ///    list is cut to `top_k`.
 ///
-/// Thread-safety: Relocalize() and TryGuesses() are const and may run concurrently from
-/// several threads on one instance. The map is loaded once and never changed.
+/// Thread-safety: Relocalize(), Seeds() and TryGuesses() are const and may run
+/// concurrently from several threads on one instance. The map is shared read-only: a
+/// Relocalizer created on a Mapper's live visual_map() sees keyframes added later (the
+/// VisualMap locks), while its object landmarks are those at Create.
 #pragma once
 
 #include <cstdint>
@@ -161,13 +163,21 @@ struct Relocalization {
 /// heading_known, covariance as 36 row-major numbers). What `vireloc relocalize` prints.
 std::string ToJson(const Relocalization& relocalization);
 
+/// One initial pose to hand to the LiDAR localizer, and the guess it comes from.
+struct LocalizerSeed {
+  Pose X_WB = Pose::Identity();
+  int guess_index = 0;  ///< into Relocalization::guesses
+};
+
 /// The result of handing the guesses to the robot's LiDAR localizer.
 struct VerifiedPose {
-  PrimaryLocalization localization;  ///< as the localizer answered
+  /// As the localizer answered, except guess_index, which is the guess's (as below),
+  /// not the seed's.
+  PrimaryLocalization localization;
   /// The guess (index into Relocalization::guesses) the accepted seed came from; -1
   /// when nothing was accepted.
   int guess_index = -1;
-  int seeds_tried = 0;  ///< seeds handed over (upward guesses count once per heading)
+  int seeds_given = 0;  ///< seeds handed over (upward guesses count once per heading)
 };
 
 /// Relocalization against one visual map (keyframes and object landmarks).
@@ -185,6 +195,11 @@ class Relocalizer {
   /// image where points are used, a non-finite X_BC, an image whose size differs from
   /// its intrinsics); finding nothing is a result with status kNotFound and reasons.
   Result<Relocalization> Relocalize(const RelocalizationQuery& query) const;
+
+  /// The seeds TryGuesses hands over, in order: one per guess of known heading, one per
+  /// heading step of the window (its own heading first) for a guess of unknown heading.
+  /// For robots that hand guesses to their localizer themselves.
+  std::vector<LocalizerSeed> Seeds(const Relocalization& relocalization) const;
 
   /// The loop a lost robot runs: hands the guesses, best first, to `localizer` with the
   /// current scan (a guess of unknown heading becomes one seed per heading step of the

@@ -52,7 +52,11 @@ Status Validate(const MapperOptions& options) {
   if (!options.map_points && !options.map_objects) {
     return Status::Error("mapper.map_points, map_objects = false: at least one must be on");
   }
-  if (Status s = ValidateMappingOptions(options.points); !s.ok()) return Status::Error("mapper.points: " + s.message());
+  if (Status s = ValidateMappingOptions(options.points); !s.ok()) {
+    // ValidateMappingOptions names its fields "mapping.<field>".
+    const std::string& message = s.message();
+    return Status::Error("mapper.points." + (message.rfind("mapping.", 0) == 0 ? message.substr(8) : message));
+  }
   if (Status s = Validate(options.objects); !s.ok()) return Status::Error("mapper.objects: " + s.message());
   const double strength = options.wall_prior.min_strength;
   if (!(strength >= 0 && strength <= 1)) {
@@ -175,6 +179,12 @@ Result<MappingFrameResult> Mapper::AddFrame(const MappingFrame& frame) {
     if (!FinitePose(view.camera.X_BC)) return Status::Error("mapping frame: " + CameraName(view) + ": X_BC not finite");
     if (m.options.map_points && view.image.empty()) {
       return Status::Error("mapping frame: " + CameraName(view) + ": empty image");
+    }
+    const CameraIntrinsics& k = view.camera.intrinsics;
+    if (!view.image.empty() && k.width_px > 0 && (k.width_px != view.image.width_px || k.height_px != view.image.height_px)) {
+      return Status::Error("mapping frame: " + CameraName(view) + ": image is " + std::to_string(view.image.width_px) +
+                           "x" + std::to_string(view.image.height_px) + " px, its intrinsics say " +
+                           std::to_string(k.width_px) + "x" + std::to_string(k.height_px));
     }
   }
   if (!m.started && m.options.map_objects) {

@@ -7,6 +7,7 @@
 #include <ceres/rotation.h>
 
 #include "objects/conic_projection.hpp"
+#include "common/dense_solver_options.hpp"
 
 namespace vireloc::internal {
 namespace {
@@ -93,11 +94,7 @@ int AddMatches(const Pose& X_WC, const CameraIntrinsics& k,
 }
 
 Status Solve(const PoseRefineOptions& options, ceres::Problem* problem) {
-  ceres::Solver::Options solver_options;
-  solver_options.linear_solver_type = ceres::DENSE_QR;
-  solver_options.max_num_iterations = options.max_iterations;
-  solver_options.num_threads = 1;
-  solver_options.logging_type = ceres::SILENT;
+  const ceres::Solver::Options solver_options = DenseSolverOptions(options.max_iterations);
   ceres::Solver::Summary summary;
   ceres::Solve(solver_options, problem, &summary);
   if (!summary.IsSolutionUsable()) {

@@ -14,6 +14,7 @@
 #include <type_traits>
 
 #include "objects/conic_projection.hpp"
+#include "common/dense_solver_options.hpp"
 
 namespace vireloc::internal {
 namespace {
@@ -233,12 +234,7 @@ Result<Ellipsoid> RefineWith(const Ellipsoid& initial, const Ellipsoid& prior_fr
     return Status::Error("ellipsoid refine: " + std::to_string(used) +
                          " usable views, need >= 3");
   }
-  ceres::Solver::Options solver_options;
-  solver_options.linear_solver_type = ceres::DENSE_QR;
-  solver_options.max_num_iterations = options.max_iterations;
-  solver_options.num_threads = 1;
-  solver_options.logging_type = ceres::SILENT;
-  solver_options.minimizer_progress_to_stdout = false;
+  const ceres::Solver::Options solver_options = DenseSolverOptions(options.max_iterations);
   const double initial_box_cost = CostOf(problem, box_blocks);
   ceres::Solver::Summary solver_summary;
   ceres::Solve(solver_options, &problem, &solver_summary);

@@ -239,18 +239,29 @@ Result<Relocalization> Relocalizer::Relocalize(const RelocalizationQuery& query)
   return out;
 }
 
+std::vector<LocalizerSeed> Relocalizer::Seeds(const Relocalization& relocalization) const {
+  const internal::LocalizerSeeds seeds =
+      internal::SeedsFromGuesses(relocalization.guesses, impl_->options.window.angle_deg);
+  std::vector<LocalizerSeed> out;
+  for (std::size_t i = 0; i < seeds.seeds_X_WB.size(); ++i) out.push_back({seeds.seeds_X_WB[i], seeds.guess_rank[i]});
+  return out;
+}
+
 Result<VerifiedPose> Relocalizer::TryGuesses(const Relocalization& relocalization, const PrimaryLocalizer& localizer,
                                              const LidarPoints& scan) const {
-  const internal::LocalizerSeeds seeds = internal::SeedsFromGuesses(relocalization.guesses, impl_->options.window.angle_deg);
-  auto localized = localizer.Localize(seeds.seeds_X_WB, scan);
+  const std::vector<LocalizerSeed> seeds = Seeds(relocalization);
+  std::vector<Pose> seeds_X_WB;
+  for (const LocalizerSeed& seed : seeds) seeds_X_WB.push_back(seed.X_WB);
+  auto localized = localizer.Localize(seeds_X_WB, scan);
   if (!localized.ok()) return Status::Error("primary localizer " + localizer.Name() + ": " + localized.message());
   VerifiedPose out;
   out.localization = *localized;
-  out.seeds_tried = static_cast<int>(seeds.seeds_X_WB.size());
+  out.seeds_given = static_cast<int>(seeds.size());
   const int seed = out.localization.guess_index;
-  if (out.localization.found && seed >= 0 && seed < static_cast<int>(seeds.guess_rank.size())) {
-    out.guess_index = seeds.guess_rank[seed];
+  if (out.localization.found && seed >= 0 && seed < static_cast<int>(seeds.size())) {
+    out.guess_index = seeds[seed].guess_index;
   }
+  out.localization.guess_index = out.guess_index;
   return out;
 }
 

@@ -1,4 +1,4 @@
-#include "sim/scenario/object_reconstruction_eval.hpp"
+#include "sim/scenario/evaluation/object_reconstruction_eval.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "sim/scenario/run_result.hpp"
+#include "sim/scenario/evaluation/run_result.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/scenario/path_geometry.hpp"
-#include "sim/scenario/scenario_metrics.hpp"
+#include "sim/scenario/session/path_geometry.hpp"
+#include "sim/scenario/evaluation/scenario_metrics.hpp"
 
 namespace vireloc::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/scenario/scenario_evaluation.hpp"
+#include "sim/scenario/evaluation/scenario_evaluation.hpp"
 
 namespace vireloc::sim {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario/scenario_spec.hpp"
+#include "sim/scenario/spec/scenario_spec.hpp"
 #include "vireloc/frames.hpp"
 
 namespace vireloc::sim {

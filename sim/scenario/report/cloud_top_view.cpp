@@ -1,4 +1,4 @@
-#include "sim/scenario/cloud_top_view.hpp"
+#include "sim/scenario/report/cloud_top_view.hpp"
 
 #include <algorithm>
 #include <cmath>

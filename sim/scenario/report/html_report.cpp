@@ -1,4 +1,4 @@
-#include "sim/scenario/html_report.hpp"
+#include "sim/scenario/report/html_report.hpp"
 
 #include <algorithm>
 #include <cmath>

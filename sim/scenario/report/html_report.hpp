@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "sim/scenario/run_result.hpp"
-#include "sim/scenario/svg_plot.hpp"
+#include "sim/scenario/evaluation/run_result.hpp"
+#include "sim/scenario/report/svg_plot.hpp"
 
 namespace vireloc::sim {
 

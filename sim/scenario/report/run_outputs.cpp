@@ -3,9 +3,9 @@
 #include <filesystem>
 
 #include "vireloc/file_io.hpp"
-#include "sim/scenario/html_report.hpp"
+#include "sim/scenario/report/html_report.hpp"
 #include "sim/scenario/scenario_runner.hpp"
-#include "sim/scenario/tum_trajectory.hpp"
+#include "sim/scenario/report/tum_trajectory.hpp"
 
 namespace vireloc::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/scenario/svg_plot.hpp"
+#include "sim/scenario/report/svg_plot.hpp"
 
 #include <algorithm>
 #include <cmath>

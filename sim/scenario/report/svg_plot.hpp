@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-#include "sim/scenario/path_geometry.hpp"
+#include "sim/scenario/session/path_geometry.hpp"
 
 namespace vireloc::sim {
 

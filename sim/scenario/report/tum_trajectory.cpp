@@ -1,4 +1,4 @@
-#include "sim/scenario/tum_trajectory.hpp"
+#include "sim/scenario/report/tum_trajectory.hpp"
 
 #include <cstdio>
 #include <sstream>

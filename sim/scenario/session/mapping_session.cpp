@@ -1,17 +1,17 @@
-#include "sim/scenario/mapping_session.hpp"
+#include "sim/scenario/session/mapping_session.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
-#include "sim/localizer/lidar_points_from_scan.hpp"
+#include "sim/rig/lidar_points_from_scan.hpp"
 #include "sim/localizer/ndt_point_cloud_3d.hpp"
 #include "sim/localizer/occupancy_grid_builder_2d.hpp"
 #include "sim/rig/primary_slam_pose.hpp"
-#include "sim/scenario/camera_images.hpp"
-#include "sim/scenario/scenario_detector.hpp"
-#include "sim/scenario/sdk_options.hpp"
+#include "sim/scenario/session/camera_images.hpp"
+#include "sim/scenario/session/scenario_detector.hpp"
+#include "sim/scenario/spec/sdk_options.hpp"
 #include "vireloc/mapping_planner.hpp"
 
 namespace vireloc::sim {

@@ -22,9 +22,9 @@
 
 #include "sim/rig/differential_drive.hpp"
 #include "sim/rig/sensor_rig.hpp"
-#include "sim/scenario/object_reconstruction_eval.hpp"
-#include "sim/scenario/path_geometry.hpp"
-#include "sim/scenario/scenario_spec.hpp"
+#include "sim/scenario/evaluation/object_reconstruction_eval.hpp"
+#include "sim/scenario/session/path_geometry.hpp"
+#include "sim/scenario/spec/scenario_spec.hpp"
 #include "sim/world/world.hpp"
 #include "vireloc/grid_map.hpp"
 #include "vireloc/mapper.hpp"

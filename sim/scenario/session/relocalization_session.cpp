@@ -1,13 +1,13 @@
-#include "sim/scenario/relocalization_session.hpp"
+#include "sim/scenario/session/relocalization_session.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 
-#include "sim/localizer/lidar_points_from_scan.hpp"
+#include "sim/rig/lidar_points_from_scan.hpp"
 #include "sim/rig/sensor_seeds.hpp"
-#include "sim/scenario/camera_images.hpp"
-#include "sim/scenario/scenario_detector.hpp"
+#include "sim/scenario/session/camera_images.hpp"
+#include "sim/scenario/session/scenario_detector.hpp"
 
 namespace vireloc::sim {
 namespace {

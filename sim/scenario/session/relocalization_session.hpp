@@ -11,7 +11,7 @@
 #include <optional>
 #include <vector>
 
-#include "sim/scenario/mapping_session.hpp"
+#include "sim/scenario/session/mapping_session.hpp"
 #include "vireloc/primary_localizer.hpp"
 #include "vireloc/relocalizer.hpp"
 

@@ -6,7 +6,7 @@
 
 #include "sim/rig/sensor_seeds.hpp"
 #include "sim/rig/simulated_detector.hpp"
-#include "sim/scenario/scenario_spec.hpp"
+#include "sim/scenario/spec/scenario_spec.hpp"
 #include "sim/world/world.hpp"
 
 namespace vireloc::sim {

@@ -1,4 +1,4 @@
-#include "sim/scenario/scene_changes.hpp"
+#include "sim/scenario/session/scene_changes.hpp"
 
 #include <algorithm>
 #include <cmath>

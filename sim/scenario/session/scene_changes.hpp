@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "renderers/common/scene_geometry.hpp"
-#include "sim/scenario/scenario_spec.hpp"
+#include "sim/scenario/spec/scenario_spec.hpp"
 #include "sim/world/world.hpp"
 
 namespace vireloc::sim {

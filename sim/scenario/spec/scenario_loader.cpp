@@ -1,12 +1,12 @@
-#include "sim/scenario/scenario_loader.hpp"
+#include "sim/scenario/spec/scenario_loader.hpp"
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "sim/scenario/scenario_metrics.hpp"
-#include "sim/scenario/strict_yaml.hpp"
+#include "sim/scenario/evaluation/scenario_metrics.hpp"
+#include "sim/scenario/spec/strict_yaml.hpp"
 
 namespace vireloc::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/scenario/scenario_spec.hpp"
+#include "sim/scenario/spec/scenario_spec.hpp"
 
 namespace vireloc::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/scenario/sdk_options.hpp"
+#include "sim/scenario/spec/sdk_options.hpp"
 
 namespace vireloc::sim {
 

@@ -3,7 +3,7 @@
 // top_k, the merge's trust score, the primary localizer's window).
 #pragma once
 
-#include "sim/scenario/scenario_spec.hpp"
+#include "sim/scenario/spec/scenario_spec.hpp"
 #include "vireloc/mapper.hpp"
 #include "vireloc/relocalizer.hpp"
 

@@ -1,4 +1,4 @@
-#include "sim/scenario/strict_yaml.hpp"
+#include "sim/scenario/spec/strict_yaml.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "sim/scenario/sweep.hpp"
+#include "sim/scenario/sweep/sweep.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <limits>
 #include <sstream>
 
-#include "sim/scenario/svg_plot.hpp"
+#include "sim/scenario/report/svg_plot.hpp"
 
 namespace vireloc::sim {
 namespace {

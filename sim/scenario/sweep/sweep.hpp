@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/scenario/scenario_loader.hpp"
+#include "sim/scenario/spec/scenario_loader.hpp"
 #include "vireloc/status.hpp"
 
 namespace vireloc::sim {

@@ -137,7 +137,7 @@ TEST_CASE("the entry points reject bad input with the field or camera named", "[
   bad_mapper.points.policy.min_features = 0;
   auto invalid = Mapper::Create(bad_mapper, DefaultVocabulary());
   REQUIRE_FALSE(invalid.ok());
-  CHECK_THAT(invalid.message(), Catch::Contains("mapper.points") && Catch::Contains("min_features"));
+  CHECK_THAT(invalid.message(), Catch::Contains("mapper.points.policy.min_features = 0"));
 
   RelocalizerOptions bad_relocalizer;
   bad_relocalizer.top_k = 0;

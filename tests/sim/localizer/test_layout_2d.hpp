@@ -10,7 +10,7 @@
 
 #include "renderers/common/scene_geometry.hpp"
 #include "renderers/embree/embree_lidar.hpp"
-#include "sim/localizer/lidar_points_from_scan.hpp"
+#include "sim/rig/lidar_points_from_scan.hpp"
 #include "sim/localizer/occupancy_grid_builder_2d.hpp"
 
 namespace vireloc::testing {

@@ -2,8 +2,8 @@
 // scenario limits them to it.
 #include <catch2/catch.hpp>
 
-#include "sim/scenario/path_geometry.hpp"
-#include "sim/scenario/relocalization_session.hpp"
+#include "sim/scenario/session/path_geometry.hpp"
+#include "sim/scenario/session/relocalization_session.hpp"
 #include "sim/world/world.hpp"
 
 namespace vireloc::sim {

@@ -13,12 +13,12 @@
 
 #include "scratch_files.hpp"
 
-#include "sim/localizer/lidar_points_from_scan.hpp"
+#include "sim/rig/lidar_points_from_scan.hpp"
 #include "sim/localizer/ndt_localizer_3d.hpp"
 #include "sim/localizer/ndt_point_cloud_3d.hpp"
 #include "sim/rig/rig_config.hpp"
 #include "sim/rig/sensor_rig.hpp"
-#include "sim/scenario/cloud_top_view.hpp"
+#include "sim/scenario/report/cloud_top_view.hpp"
 #include "sim/world/world.hpp"
 
 namespace vireloc::sim {

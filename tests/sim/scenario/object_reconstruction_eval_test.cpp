@@ -2,7 +2,7 @@
 // nearest matching (a ghost between two desks counts for one of them at most), the
 // 0.15 m cut and ghost counting, on the shipped office's ground truth; the span of
 // viewing directions.
-#include "sim/scenario/object_reconstruction_eval.hpp"
+#include "sim/scenario/evaluation/object_reconstruction_eval.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>

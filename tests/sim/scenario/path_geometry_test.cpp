@@ -1,4 +1,4 @@
-#include "sim/scenario/path_geometry.hpp"
+#include "sim/scenario/session/path_geometry.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>

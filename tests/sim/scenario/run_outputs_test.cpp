@@ -6,10 +6,10 @@
 
 #include <catch2/catch.hpp>
 
-#include "sim/scenario/html_report.hpp"
-#include "sim/scenario/run_result.hpp"
-#include "sim/scenario/svg_plot.hpp"
-#include "sim/scenario/tum_trajectory.hpp"
+#include "sim/scenario/report/html_report.hpp"
+#include "sim/scenario/evaluation/run_result.hpp"
+#include "sim/scenario/report/svg_plot.hpp"
+#include "sim/scenario/report/tum_trajectory.hpp"
 #include "tests/sim/scenario/xml_check.hpp"
 
 namespace vireloc::sim {

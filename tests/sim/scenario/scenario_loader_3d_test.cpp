@@ -9,7 +9,7 @@
 
 #include "scratch_files.hpp"
 
-#include "sim/scenario/scenario_loader.hpp"
+#include "sim/scenario/spec/scenario_loader.hpp"
 
 namespace vireloc::sim {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/scenario/scenario_loader.hpp"
+#include "sim/scenario/spec/scenario_loader.hpp"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "sim/scenario/scenario_metrics.hpp"
+#include "sim/scenario/evaluation/scenario_metrics.hpp"
 
 #include <cmath>
 

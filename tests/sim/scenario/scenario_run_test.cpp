@@ -15,7 +15,7 @@
 #include "scratch_files.hpp"
 #include <nlohmann/json.hpp>
 
-#include "sim/scenario/scenario_loader.hpp"
+#include "sim/scenario/spec/scenario_loader.hpp"
 #include "sim/scenario/scenario_runner.hpp"
 
 namespace vireloc::sim {

@@ -3,8 +3,8 @@
 
 #include <catch2/catch.hpp>
 
-#include "sim/scenario/scenario_loader.hpp"
-#include "sim/scenario/sweep.hpp"
+#include "sim/scenario/spec/scenario_loader.hpp"
+#include "sim/scenario/sweep/sweep.hpp"
 
 namespace vireloc::sim {
 namespace {
