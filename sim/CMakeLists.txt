@@ -14,7 +14,7 @@ target_include_directories(vireloc_sim_base SYSTEM INTERFACE ${OpenCV_INCLUDE_DI
 vireloc_module(NAME vireloc_sim_common DIR common
   PUBLIC_DEPS vireloc_sim_base)
 vireloc_module(NAME vireloc_sim_world DIR world
-  PUBLIC_DEPS vireloc_sim_base vireloc_render_common PRIVATE_DEPS assimp::assimp PkgConfig::MINIZIP opencv_imgcodecs opencv_imgproc)
+  PUBLIC_DEPS vireloc_sim_common vireloc_render_common PRIVATE_DEPS assimp::assimp PkgConfig::MINIZIP opencv_imgcodecs opencv_imgproc)
 vireloc_module(NAME vireloc_sim_rig DIR rig
   PUBLIC_DEPS vireloc_sim_common vireloc_sim_world vireloc_embree vireloc_osmesa)
 # The LiDAR localizer stand-ins see what a robot's localizer sees (SDK LidarPoints and

@@ -13,13 +13,6 @@ int RunRenderCommand(const Args& args);
 int RunPlanCommand(const Args& args);
 int RunInspectCommand(const Args& args);
 
-bool WantsHelp(const Args& args) {
-  for (const std::string& arg : args) {
-    if (arg == "--help" || arg == "-h") return true;
-  }
-  return false;
-}
-
 const std::vector<Command>& AllCommands() {
   static const std::vector<Command> commands = {
       // (rows go here)

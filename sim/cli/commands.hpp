@@ -1,6 +1,6 @@
-// The vireloc subcommands. Each lives in its own <name>_command.cpp, parses its own
-// arguments, prints usage on bad input and returns the process exit code
-// (0 ok, 1 a threshold or expectation failed, 2 bad input).
+// The vireloc subcommands. Each lives in its own <name>_command.cpp, parses its
+// arguments with CLI11 (cli_app.hpp: --help exits 0, bad input 2) and returns the
+// process exit code (0 ok, 1 a threshold or expectation failed, 2 bad input).
 #pragma once
 
 #include <memory>
@@ -19,10 +19,6 @@ struct Command {
   const char* summary;
   int (*run)(const Args& args);
 };
-
-// True when the arguments ask for the command's usage (--help or -h anywhere): the
-// command then prints its usage and exits 0.
-bool WantsHelp(const Args& args);
 
 // Every subcommand, in the order `vireloc --help` lists them. Add new ones here.
 const std::vector<Command>& AllCommands();

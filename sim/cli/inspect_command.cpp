@@ -7,25 +7,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "sim/cli/commands.hpp"
+#include "sim/cli/cli_app.hpp"
 #include "vireloc/object_map_section.hpp"
 #include "vireloc/visual_map.hpp"
 
 namespace vireloc::cli {
 
 namespace {
-
-void PrintInspectUsage() {
-  std::fprintf(stderr,
-               "usage: vireloc inspect MAP [--vocab FILE]\n"
-               "  [--vocab FILE]   the vocabulary the map was built with (default: the build's)\n");
-}
-
-int Bad(const std::string& message) {
-  std::fprintf(stderr, "vireloc inspect: %s\n", message.c_str());
-  PrintInspectUsage();
-  return 2;
-}
 
 nlohmann::json Vector3Json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -56,24 +44,12 @@ nlohmann::json ObjectsJson(const ObjectMap& objects) {
 
 int RunInspectCommand(const Args& args) {
   std::string map_path, vocab_path;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
-      PrintInspectUsage();
-      return 0;
-    }
-    if (a == "--vocab") {
-      if (i + 1 >= args.size()) return Bad("--vocab needs a value");
-      vocab_path = args[++i];
-    } else if (!a.empty() && a[0] == '-') {
-      return Bad("unknown option " + a);
-    } else if (map_path.empty()) {
-      map_path = a;
-    } else {
-      return Bad("one map only (got " + map_path + " and " + a + ")");
-    }
-  }
-  if (map_path.empty()) return Bad("MAP is required");
+  CLI::App app("Print what a visual map holds, as JSON.", "vireloc inspect");
+  app.option_defaults()->always_capture_default();
+  app.add_option("MAP", map_path, "the visual map file")->required();
+  app.add_option("--vocab", vocab_path, "the vocabulary the map was built with (default: the installed one)");
+  if (auto exit_code = ParseArgs(app, args)) return *exit_code;
+  const auto Bad = [&app](const std::string& message) { return BadInput(app, message); };
   auto vocabulary = LoadCliVocabulary(vocab_path);
   if (!vocabulary.ok()) return Bad(vocabulary.message());
   auto map = VisualMap::Load(map_path, *vocabulary);

@@ -18,7 +18,7 @@
 #include <string>
 
 #include "sim/cli/cli_inputs.hpp"
-#include "sim/cli/commands.hpp"
+#include "sim/cli/cli_app.hpp"
 #include "sim/scenario/report/tum_trajectory.hpp"
 #include "vireloc/file_io.hpp"
 #include "vireloc/mapper.hpp"
@@ -26,23 +26,6 @@
 
 namespace vireloc::cli {
 namespace {
-
-constexpr const char* kUsage =
-    "usage: vireloc map --poses POSES.tum --out MAP --camera CAM.yaml --images DIR [--detections DIR]\n"
-    "         [--X_BC x,y,z,qx,qy,qz,qw] [--camera-id N] [--camera CAM2.yaml --images DIR2 ...]\n"
-    "  --camera        ROS camera_info YAML; starts another camera\n"
-    "  --images        that camera's images, named by timestamp in seconds (12.5.png)\n"
-    "  --detections    that camera's detections, DIR/<image stem>.json (see vireloc relocalize --help)\n"
-    "  --X_BC          that camera's mounting; then the poses are the base's X_WB (needed with 2+ cameras)\n"
-    "  --camera-id N   id recorded in its keyframes (default: its order, 0, 1, ...)\n"
-    "  [--vocab FILE]  vocabulary (default: the installed one)\n"
-    "  [--max-dt S]    image-to-pose time tolerance (default 0.02 s)\n"
-    "  [--append]      grow the map in --out instead of starting anew\n";
-
-int Bad(const std::string& message) {
-  std::fprintf(stderr, "vireloc map: %s\n%s", message.c_str(), kUsage);
-  return 2;
-}
 
 struct CameraArgs {
   std::string camera_file, images_dir, detections_dir;
@@ -76,50 +59,31 @@ Result<std::vector<TimedImage>> ListTimedImages(const std::string& folder, int c
   return images;
 }
 
-// Parses the arguments into cameras and options; an error message or "".
-std::string ParseArgs(const Args& args, std::vector<CameraArgs>* cameras, std::string* poses_path,
-                      std::string* vocab_path, std::string* out_path, double* max_dt_s, bool* append) {
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--append") {
-      *append = true;
-      continue;
+// The cameras from their option groups (each --camera starts one).
+Result<std::vector<CameraArgs>> CamerasFrom(const CLI::App& app) {
+  auto groups = GroupByCamera(app, "--camera", {"--camera", "--images", "--detections", "--X_BC", "--camera-id"}, false);
+  if (!groups.ok()) return groups.status();
+  std::vector<CameraArgs> cameras;
+  for (CameraGroup& group : *groups) {
+    CameraArgs camera{group.values["--camera"], group.values["--images"], group.values["--detections"], std::nullopt, -1};
+    if (camera.images_dir.empty()) return Status::Error("--camera " + camera.camera_file + ": no --images");
+    if (!group.values["--X_BC"].empty()) {
+      auto pose = ParseMountingPose(group.values["--X_BC"]);
+      if (!pose.ok()) return pose.status();
+      camera.X_BC = *pose;
     }
-    if (i + 1 >= args.size()) return a + " needs a value";
-    const std::string& value = args[++i];
-    const bool per_camera = a == "--images" || a == "--detections" || a == "--X_BC" || a == "--camera-id";
-    if (a == "--camera") cameras->push_back({value, "", "", std::nullopt, -1});
-    else if (per_camera && cameras->empty()) return a + " before any --camera";
-    else if (a == "--images") cameras->back().images_dir = value;
-    else if (a == "--detections") cameras->back().detections_dir = value;
-    else if (a == "--X_BC") {
-      auto pose = ParseMountingPose(value);
-      if (!pose.ok()) return pose.message();
-      cameras->back().X_BC = *pose;
-    } else if (a == "--camera-id") {
+    if (const std::string& id = group.values["--camera-id"]; !id.empty()) {
       char* end = nullptr;
-      const long id = std::strtol(value.c_str(), &end, 10);
-      if (value.empty() || *end != '\0' || id < 0 || id > 65535) {
-        return "--camera-id = " + value + ": must be an integer in [0, 65535]";
+      const long parsed = std::strtol(id.c_str(), &end, 10);
+      if (*end != '\0' || parsed < 0 || parsed > 65535) {
+        return Status::Error("--camera-id = " + id + ": must be an integer in [0, 65535]");
       }
-      cameras->back().camera_id = static_cast<int>(id);
-    } else if (a == "--poses") *poses_path = value;
-    else if (a == "--vocab") *vocab_path = value;
-    else if (a == "--out") *out_path = value;
-    else if (a == "--max-dt") {
-      char* end = nullptr;
-      *max_dt_s = std::strtod(value.c_str(), &end);
-      if (value.empty() || *end != '\0' || !(*max_dt_s >= 0) || !std::isfinite(*max_dt_s)) {
-        return "--max-dt = " + value + ": must be a number >= 0";
-      }
-    } else return "unknown option " + a;
+      camera.camera_id = static_cast<int>(parsed);
+    }
+    if (groups->size() > 1 && !camera.X_BC) return Status::Error("with several cameras each needs its --X_BC");
+    cameras.push_back(camera);
   }
-  if (poses_path->empty() || out_path->empty() || cameras->empty()) return "--poses, --out and a --camera are required";
-  for (std::size_t c = 0; c < cameras->size(); ++c) {
-    if ((*cameras)[c].images_dir.empty()) return "camera " + std::to_string(c) + ": no --images";
-    if (cameras->size() > 1 && !(*cameras)[c].X_BC) return "with several cameras each needs its --X_BC";
-  }
-  return "";
+  return cameras;
 }
 
 }  // namespace
@@ -133,18 +97,33 @@ Result<std::shared_ptr<const Vocabulary>> LoadCliVocabulary(const std::string& p
 }
 
 int RunMapCommand(const Args& args) {
-  if (WantsHelp(args)) {
-    std::printf("%s", kUsage);
-    return 0;
-  }
-  std::vector<CameraArgs> camera_args;
   std::string poses_path, vocab_path, out_path;
+  std::vector<std::string> camera_files, image_dirs, detection_dirs, mountings, camera_ids;
   double max_dt_s = 0.02;
   bool append = false;
-  if (std::string error = ParseArgs(args, &camera_args, &poses_path, &vocab_path, &out_path, &max_dt_s, &append);
-      !error.empty()) {
-    return Bad(error);
-  }
+  CLI::App app("Build a visual map from timestamped images and TUM poses with vireloc::Mapper.", "vireloc map");
+  app.option_defaults()->always_capture_default();
+  app.add_option("--poses", poses_path, "TUM poses (t x y z qx qy qz qw) of the base, or of a single camera")
+      ->required();
+  app.add_option("--out", out_path, "the map file to write")->required();
+  app.add_option("--camera", camera_files, "ROS camera_info YAML; starts another camera")->required()->expected(1);
+  app.add_option("--images", image_dirs, "that camera's images, named by timestamp in seconds (12.5.png)")
+      ->required()
+      ->expected(1);
+  app.add_option("--detections", detection_dirs, "that camera's detections, DIR/<image stem>.json (see relocalize)")
+      ->expected(1);
+  app.add_option("--X_BC", mountings, "that camera's mounting x,y,z,qx,qy,qz,qw; then the poses are the base's")
+      ->expected(1);
+  app.add_option("--camera-id", camera_ids, "the id recorded in that camera's keyframes (default: its order)")
+      ->expected(1);
+  app.add_option("--vocab", vocab_path, "the vocabulary (default: the installed one)");
+  app.add_option("--max-dt", max_dt_s, "image-to-pose time tolerance, seconds")->check(NumberAbove(0, true));
+  app.add_flag("--append", append, "grow the map in --out instead of starting anew");
+  if (auto exit_code = ParseArgs(app, args)) return *exit_code;
+  const auto Bad = [&app](const std::string& message) { return BadInput(app, message); };
+  auto parsed_cameras = CamerasFrom(app);
+  if (!parsed_cameras.ok()) return Bad(parsed_cameras.message());
+  const std::vector<CameraArgs>& camera_args = *parsed_cameras;
   std::vector<CameraInfo> cameras;
   std::vector<TimedImage> images;
   bool any_detections = false;
@@ -200,10 +179,7 @@ int RunMapCommand(const Args& args) {
     auto added = mapper->AddFrame(frame);
     if (!added.ok()) return Bad(image.path + ": " + added.message());
   }
-  if (Status saved = mapper->Save(out_path); !saved.ok()) {
-    std::fprintf(stderr, "vireloc map: %s\n", saved.message().c_str());
-    return 2;
-  }
+  if (Status saved = mapper->Save(out_path); !saved.ok()) return Bad(saved.message());
   const MapperSummary summary = mapper->Summary();
   const nlohmann::json out = {{"out", out_path},
                               {"images", images.size()},

@@ -5,38 +5,13 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/cli/commands.hpp"
+#include "sim/cli/cli_app.hpp"
+#include "sim/cli/cli_inputs.hpp"
 #include "vireloc/grid_map.hpp"
 #include "vireloc/mapping_planner.hpp"
 
 namespace vireloc::cli {
 namespace {
-
-void PrintPlanUsage() {
-  std::fprintf(stderr,
-               "usage: vireloc plan GRID.yaml --mode lane|keypoints|coverage --out PATH.json\n"
-               "  [--from X,Y] [--to X,Y]     lane start/goal (coverage: optional start), metres\n"
-               "  [--keypoints K.json] [--reverse]  key points; --reverse adds the reversed round\n"
-               "  [--spacing M]               coverage line spacing (default 1.0)\n"
-               "  [--robot-radius M]          default 0.3\n"
-               "  [--spin-every M]            spin in place every M metres (default off)\n"
-               "  [--seed N]                  OMPL seed (default 1)\n");
-}
-
-bool ParseDouble(const std::string& text, double* out) {
-  char* end = nullptr;
-  *out = std::strtod(text.c_str(), &end);
-  return !text.empty() && end == text.c_str() + text.size();
-}
-
-bool ParsePoint(const std::string& text, Eigen::Vector2d* out) {
-  const auto comma = text.find(',');
-  if (comma == std::string::npos) return false;
-  double x = 0, y = 0;
-  if (!ParseDouble(text.substr(0, comma), &x) || !ParseDouble(text.substr(comma + 1), &y)) return false;
-  *out = Eigen::Vector2d(x, y);
-  return true;
-}
 
 struct PlanArgs {
   std::string grid_yaml, mode, keypoints_json, out_json;
@@ -45,69 +20,46 @@ struct PlanArgs {
   MappingPathRequest request;
 };
 
-int BadArg(const std::string& message) {
-  std::fprintf(stderr, "vireloc plan: %s\n", message.c_str());
-  PrintPlanUsage();
-  return 2;
-}
-
-// Returns 0 when parsed, else the exit code.
-int ParseArgs(const Args& args, PlanArgs* out) {
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
-      PrintPlanUsage();
-      return -1;
-    }
-    if (a == "--reverse") {
-      out->request.reversed_round = true;
-      continue;
-    }
-    if (a.rfind("--", 0) != 0) {
-      if (!out->grid_yaml.empty()) return BadArg("unexpected argument '" + a + "'");
-      out->grid_yaml = a;
-      continue;
-    }
-    if (i + 1 >= args.size()) return BadArg(a + ": missing value");
-    const std::string& v = args[++i];
-    double number = 0;
-    if (a == "--mode") {
-      out->mode = v;
-    } else if (a == "--out") {
-      out->out_json = v;
-    } else if (a == "--keypoints") {
-      out->keypoints_json = v;
-    } else if (a == "--from") {
-      Eigen::Vector2d from_W;
-      if (!ParsePoint(v, &from_W)) return BadArg("--from " + v + ": expected X,Y");
-      out->request.from_W = from_W;
-    } else if (a == "--to") {
-      if (!ParsePoint(v, &out->request.to_W)) return BadArg("--to " + v + ": expected X,Y");
-      out->has_to = true;
-    } else if (a == "--seed") {
-      if (!ParseDouble(v, &number) || number < 0 || number > 4294967295.0 || number != std::floor(number)) {
-        return BadArg("--seed " + v + ": expected a non-negative integer");
-      }
-      out->options.seed = static_cast<std::uint32_t>(number);
-    } else if (a == "--spacing" || a == "--robot-radius" || a == "--spin-every") {
-      if (!ParseDouble(v, &number)) return BadArg(a + " " + v + ": expected a number");
-      if (a == "--spacing") out->request.coverage.spacing_m = number;
-      if (a == "--robot-radius") out->options.robot_radius_m = number;
-      if (a == "--spin-every") out->options.spin_every_m = number;
-    } else {
-      return BadArg("unknown option '" + a + "'");
-    }
+// Parses the arguments: nullopt to go on, or the exit code.
+std::optional<int> ParsePlanArgs(CLI::App& app, const Args& args, PlanArgs* out) {
+  std::string from, to;
+  app.add_option("GRID", out->grid_yaml, "the grid map (ROS map_server YAML)")->required();
+  app.add_option("--mode", out->mode, "lane, keypoints or coverage")->required();
+  app.add_option("--out", out->out_json, "the path file to write (PATH.json; PATH.png beside it)")->required();
+  app.add_option("--from", from, "X,Y: lane start (coverage: optional start), metres");
+  app.add_option("--to", to, "X,Y: lane goal, metres");
+  app.add_option("--keypoints", out->keypoints_json, "key points JSON (--mode keypoints)");
+  app.add_flag("--reverse", out->request.reversed_round, "key points: add the reversed round");
+  app.add_option("--spacing", out->request.coverage.spacing_m, "coverage line spacing, metres")
+      ->check(NumberAbove(0, false));
+  app.add_option("--robot-radius", out->options.robot_radius_m, "metres")->check(NumberAbove(0, false));
+  app.add_option("--spin-every", out->options.spin_every_m, "spin in place every this many metres (0: off)")
+      ->check(NumberAbove(0, true));
+  app.add_option("--seed", out->options.seed, "OMPL seed");
+  if (auto exit_code = ParseArgs(app, args)) return exit_code;
+  const std::string point_rule = "must be X,Y (two numbers, metres)";
+  if (!from.empty()) {
+    auto xy = ParseNumberList("--from", from, 2, point_rule);
+    if (!xy.ok()) return BadInput(app, xy.message());
+    out->request.from_W = Eigen::Vector2d((*xy)[0], (*xy)[1]);
   }
-  if (out->grid_yaml.empty()) return BadArg("missing GRID.yaml");
-  if (out->out_json.empty()) return BadArg("missing --out PATH.json");
-  return 0;
+  if (!to.empty()) {
+    auto xy = ParseNumberList("--to", to, 2, point_rule);
+    if (!xy.ok()) return BadInput(app, xy.message());
+    out->request.to_W = Eigen::Vector2d((*xy)[0], (*xy)[1]);
+    out->has_to = true;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
 
 int RunPlanCommand(const Args& args) {
   PlanArgs plan;
-  if (const int code = ParseArgs(args, &plan); code != 0) return code < 0 ? 0 : code;
+  CLI::App app("Plan a mapping path (lane, key points, coverage) on a grid map.", "vireloc plan");
+  app.option_defaults()->always_capture_default();
+  if (auto exit_code = ParsePlanArgs(app, args, &plan)) return *exit_code;
+  const auto BadArg = [&app](const std::string& message) { return BadInput(app, message); };
   auto kind = ParseMappingPlannerKind(plan.mode);
   if (!kind.ok()) return BadArg("--mode: " + kind.message());
   plan.request.planner = *kind;

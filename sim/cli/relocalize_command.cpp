@@ -12,29 +12,12 @@
 #include <vector>
 
 #include "sim/cli/cli_inputs.hpp"
-#include "sim/cli/commands.hpp"
+#include "sim/cli/cli_app.hpp"
 #include "vireloc/relocalizer.hpp"
 #include "vireloc/sensor_files.hpp"
 
 namespace vireloc::cli {
 namespace {
-
-constexpr const char* kUsage =
-    "usage: vireloc relocalize --map MAP [--camera CAM.yaml] --image IMG [--detections D.json]\n"
-    "         [--X_BC x,y,z,qx,qy,qz,qw] [--camera CAM2.yaml --image IMG2 ...] [--top K] [--vocab FILE]\n"
-    "  --camera      ROS camera_info YAML; starts another camera of the query (id = its order)\n"
-    "  --image       that camera's image (PNG/JPEG)\n"
-    "  --detections  that image's detections, JSON [{\"label\", \"box\": [x0,y0,x1,y1], \"confidence\"}]\n"
-    "  --X_BC        that camera's mounting on the robot base; without it the camera is the base\n"
-    "                (X_BC = identity, as in `vireloc map` without --X_BC): the guesses are camera\n"
-    "                poses X_WC, and the camera counts as upward (its z axis), heading_known false\n"
-    "  --top K       guesses in the merged list (default 5)\n"
-    "  --vocab FILE  the vocabulary the map was built with (default: the installed one)\n";
-
-int Bad(const std::string& message) {
-  std::fprintf(stderr, "vireloc relocalize: %s\n%s", message.c_str(), kUsage);
-  return 2;
-}
 
 struct CameraArgs {
   std::string camera_file, image_file, detections_file;
@@ -44,38 +27,37 @@ struct CameraArgs {
 }  // namespace
 
 int RunRelocalizeCommand(const Args& args) {
-  if (WantsHelp(args)) {
-    std::printf("%s", kUsage);
-    return 0;
-  }
   std::string map_path, vocab_path;
-  std::vector<CameraArgs> cameras;
+  std::vector<std::string> camera_files, image_files, detection_files, mountings;
   int top_k = 5;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (i + 1 >= args.size()) return Bad(a + " needs a value");
-    const std::string& value = args[++i];
-    if (a == "--camera") {
-      cameras.push_back({value, "", "", Pose::Identity()});
-      continue;
-    }
-    if ((a == "--image" || a == "--detections" || a == "--X_BC") && cameras.empty()) cameras.emplace_back();
-    if (a == "--map") map_path = value;
-    else if (a == "--vocab") vocab_path = value;
-    else if (a == "--image") cameras.back().image_file = value;
-    else if (a == "--detections") cameras.back().detections_file = value;
-    else if (a == "--X_BC") {
-      auto pose = ParseMountingPose(value);
+  CLI::App app("Print what vireloc::Relocalizer returns for one query, as JSON.", "vireloc relocalize");
+  app.option_defaults()->always_capture_default();
+  app.add_option("--map", map_path, "the visual map")->required();
+  app.add_option("--camera", camera_files, "ROS camera_info YAML; starts another camera of the query")->expected(1);
+  app.add_option("--image", image_files, "that camera's image (PNG/JPEG)")->required()->expected(1);
+  app.add_option("--detections", detection_files,
+                 "that image's detections, JSON [{\"label\", \"box\": [x0,y0,x1,y1], \"confidence\"}]")
+      ->expected(1);
+  app.add_option("--X_BC", mountings,
+                 "that camera's mounting x,y,z,qx,qy,qz,qw; without it the camera is the base (the guesses "
+                 "are camera poses X_WC, and the camera counts as upward, heading_known false)")
+      ->expected(1);
+  app.add_option("--top", top_k, "guesses in the merged list")->check(CLI::Range(1, 1000));
+  app.add_option("--vocab", vocab_path, "the vocabulary the map was built with (default: the installed one)");
+  if (auto exit_code = ParseArgs(app, args)) return *exit_code;
+  const auto Bad = [&app](const std::string& message) { return BadInput(app, message); };
+  auto groups = GroupByCamera(app, "--camera", {"--camera", "--image", "--detections", "--X_BC"}, true);
+  if (!groups.ok()) return Bad(groups.message());
+  std::vector<CameraArgs> cameras;
+  for (CameraGroup& group : *groups) {
+    CameraArgs camera{group.values["--camera"], group.values["--image"], group.values["--detections"], Pose::Identity()};
+    if (!group.values["--X_BC"].empty()) {
+      auto pose = ParseMountingPose(group.values["--X_BC"]);
       if (!pose.ok()) return Bad(pose.message());
-      cameras.back().X_BC = *pose;
-    } else if (a == "--top") {
-      char* end = nullptr;
-      const long parsed = std::strtol(value.c_str(), &end, 10);
-      if (value.empty() || *end != '\0' || parsed < 1 || parsed > 1000) return Bad("--top = " + value + ": must be an integer in [1, 1000]");
-      top_k = static_cast<int>(parsed);
-    } else return Bad("unknown option " + a);
+      camera.X_BC = *pose;
+    }
+    cameras.push_back(camera);
   }
-  if (map_path.empty() || cameras.empty()) return Bad("--map and at least one --image are required");
   bool any_detections = false;
   std::vector<Image> images(cameras.size());
   RelocalizationQuery query;

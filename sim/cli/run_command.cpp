@@ -9,71 +9,12 @@
 #include <string>
 #include <vector>
 
-#include "sim/cli/commands.hpp"
+#include "sim/cli/cli_app.hpp"
 #include "sim/scenario/spec/scenario_loader.hpp"
 #include "sim/scenario/scenario_runner.hpp"
 
 namespace vireloc::cli {
 namespace {
-
-constexpr const char* kUsage =
-    "usage: vireloc run SCENARIO.yaml --out DIR [--seed N] [--set key.path=value ...] [--vocabulary FILE]\n";
-
-struct RunArgs {
-  std::string scenario;
-  std::string out_dir;
-  std::string vocabulary;
-  std::vector<sim::ScenarioOverride> overrides;
-  bool help = false;
-};
-
-// Parses the arguments; on failure prints why and returns false.
-bool ParseRunArgs(const Args& args, RunArgs* out) {
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (arg == "--help" || arg == "-h") {
-      out->help = true;
-      return true;
-    }
-    const bool has_value = i + 1 < args.size();
-    if ((arg == "--out" || arg == "--seed" || arg == "--set" || arg == "--vocabulary") && !has_value) {
-      std::fprintf(stderr, "vireloc run: %s needs a value\n%s", arg.c_str(), kUsage);
-      return false;
-    }
-    if (arg == "--out") {
-      out->out_dir = args[++i];
-    } else if (arg == "--vocabulary") {
-      out->vocabulary = args[++i];
-    } else if (arg == "--seed") {
-      const std::string seed = args[++i];
-      if (seed.empty() || seed.find_first_not_of("0123456789") != std::string::npos) {
-        std::fprintf(stderr, "vireloc run: --seed %s: must be a non-negative integer\n", seed.c_str());
-        return false;
-      }
-      out->overrides.push_back({"seed", seed});
-    } else if (arg == "--set") {
-      auto parsed = sim::ParseOverride(args[++i]);
-      if (!parsed.ok()) {
-        std::fprintf(stderr, "vireloc run: %s\n", parsed.message().c_str());
-        return false;
-      }
-      out->overrides.push_back(*parsed);
-    } else if (!arg.empty() && arg[0] == '-') {
-      std::fprintf(stderr, "vireloc run: unknown option %s\n%s", arg.c_str(), kUsage);
-      return false;
-    } else if (out->scenario.empty()) {
-      out->scenario = arg;
-    } else {
-      std::fprintf(stderr, "vireloc run: one scenario file only (got %s)\n%s", arg.c_str(), kUsage);
-      return false;
-    }
-  }
-  if (out->scenario.empty() || out->out_dir.empty()) {
-    std::fprintf(stderr, "%s", kUsage);
-    return false;
-  }
-  return true;
-}
 
 // Progress on stderr: on a terminal a one-line bar redrawn in place; otherwise (CI
 // logs, files) plain lines, one per stage and one per tenth of its work.
@@ -100,27 +41,33 @@ void DrawProgress(const std::string& stage, int done, int total) {
 }  // namespace
 
 int RunRunCommand(const Args& args) {
-  RunArgs run;
-  if (!ParseRunArgs(args, &run)) return 2;
-  if (run.help) {
-    std::printf("%s", kUsage);
-    return 0;
+  std::string scenario, out_dir, vocabulary;
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> sets;
+  CLI::App app("Run one scenario headless: map, relocalize, evaluate, report.", "vireloc run");
+  app.option_defaults()->always_capture_default();
+  app.add_option("SCENARIO", scenario, "the scenario file (YAML)")->required();
+  app.add_option("--out", out_dir, "the output folder")->required();
+  app.add_option("--seed", seed, "the scenario's seed (overrides its seed:)");
+  app.add_option("--set", sets, "key.path=value, overriding a scenario key (repeatable)");
+  app.add_option("--vocabulary", vocabulary, "the ORB vocabulary (default: the installed one)");
+  if (auto exit_code = ParseArgs(app, args)) return *exit_code;
+  std::vector<sim::ScenarioOverride> overrides;
+  if (seed) overrides.push_back({"seed", std::to_string(*seed)});
+  for (const std::string& item : sets) {
+    auto parsed = sim::ParseOverride(item);
+    if (!parsed.ok()) return BadInput(app, parsed.message());
+    overrides.push_back(*parsed);
   }
-  auto spec = sim::LoadScenario(run.scenario, run.overrides);
-  if (!spec.ok()) {
-    std::fprintf(stderr, "vireloc run: %s\n", spec.message().c_str());
-    return 2;
-  }
+  auto spec = sim::LoadScenario(scenario, overrides);
+  if (!spec.ok()) return BadInput(app, spec.message());
   sim::RunOptions options;
-  options.out_dir = run.out_dir;
-  options.vocabulary_file = run.vocabulary;
+  options.out_dir = out_dir;
+  options.vocabulary_file = vocabulary;
   options.progress = DrawProgress;
   auto result = sim::RunScenario(*spec, options);
   if (isatty(STDERR_FILENO) == 1) std::fprintf(stderr, "\n");
-  if (!result.ok()) {
-    std::fprintf(stderr, "vireloc run: %s\n", result.message().c_str());
-    return 2;
-  }
+  if (!result.ok()) return BadInput(app, result.message());
   const sim::RunMetrics& m = result->metrics;
   std::fprintf(stderr, "%s: %d attempts, success %.1f %%, top guess error p50 %.2f m, final error p50 %.3f m\n",
                result->scenario.c_str(), m.attempts, 100.0 * m.success_rate, m.guess_error_m.p50, m.final_error_m.p50);
@@ -128,7 +75,7 @@ int RunRunCommand(const Args& args) {
     std::fprintf(stderr, "  %-4s %s %s %g (value %g)\n", threshold.pass ? "ok" : "FAIL", threshold.spec.metric.c_str(),
                  threshold.spec.comparator.c_str(), threshold.spec.limit, threshold.value);
   }
-  std::printf("%s/report.html\n", run.out_dir.c_str());
+  std::printf("%s/report.html\n", out_dir.c_str());
   return result->AllThresholdsPass() ? 0 : 1;
 }
 

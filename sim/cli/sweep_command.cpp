@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "vireloc/file_io.hpp"
-#include "sim/cli/commands.hpp"
+#include "sim/cli/cli_app.hpp"
 #include "sim/scenario/sweep/sweep.hpp"
 
 namespace vireloc::cli {
@@ -24,62 +24,36 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kUsage =
-    "usage: vireloc sweep SCENARIO.yaml --vary KEY=V1,V2 [--vary ...] --out DIR [-j N] [--set k=v ...] "
-    "[--vocabulary FILE]\n";
-
 struct SweepArgs {
   std::string scenario, out_dir, vocabulary;
   std::vector<sim::SweepAxis> axes;
   std::vector<sim::ScenarioOverride> fixed;
   int jobs = 1;
-  bool help = false;
 };
 
-bool Fail(const std::string& message) {
-  std::fprintf(stderr, "vireloc sweep: %s\n%s", message.c_str(), kUsage);
-  return false;
-}
-
-bool ParseSweepArgs(const Args& args, SweepArgs* out) {
-  if (WantsHelp(args)) {
-    out->help = true;
-    return true;
+// Parses the arguments: nullopt to go on, or the exit code.
+std::optional<int> ParseSweepArgs(const Args& args, SweepArgs* out) {
+  std::vector<std::string> varied, fixed;
+  CLI::App app("Run a scenario over the cross product of varied values (sweep.csv, sweep.html).", "vireloc sweep");
+  app.option_defaults()->always_capture_default();
+  app.add_option("SCENARIO", out->scenario, "the scenario file (YAML)")->required();
+  app.add_option("--vary", varied, "KEY=V1,V2,...: a scenario key and its values (repeatable)")->required();
+  app.add_option("--out", out->out_dir, "the output folder (one subfolder per run)")->required();
+  app.add_option("-j", out->jobs, "runs at once")->check(CLI::Range(1, 64));
+  app.add_option("--set", fixed, "key.path=value for every run (repeatable)");
+  app.add_option("--vocabulary", out->vocabulary, "the ORB vocabulary (default: the installed one)");
+  if (auto exit_code = ParseArgs(app, args)) return exit_code;
+  for (const std::string& item : varied) {
+    auto axis = sim::ParseSweepAxis(item);
+    if (!axis.ok()) return BadInput(app, axis.message());
+    out->axes.push_back(*axis);
   }
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    const bool takes_value = arg == "--vary" || arg == "--out" || arg == "-j" || arg == "--set" || arg == "--vocabulary";
-    if (takes_value && i + 1 >= args.size()) return Fail(arg + " needs a value");
-    if (arg == "--vary") {
-      auto axis = sim::ParseSweepAxis(args[++i]);
-      if (!axis.ok()) return Fail(axis.message());
-      out->axes.push_back(*axis);
-    } else if (arg == "--set") {
-      auto item = sim::ParseOverride(args[++i]);
-      if (!item.ok()) return Fail(item.message());
-      out->fixed.push_back(*item);
-    } else if (arg == "--out") {
-      out->out_dir = args[++i];
-    } else if (arg == "--vocabulary") {
-      out->vocabulary = args[++i];
-    } else if (arg == "-j") {
-      const std::string jobs = args[++i];
-      if (jobs.empty() || jobs.find_first_not_of("0123456789") != std::string::npos || std::stoi(jobs) < 1 ||
-          std::stoi(jobs) > 64) {
-        return Fail("-j " + jobs + ": must be an integer in [1, 64]");
-      }
-      out->jobs = std::stoi(jobs);
-    } else if (!arg.empty() && arg[0] == '-') {
-      return Fail("unknown option " + arg);
-    } else if (out->scenario.empty()) {
-      out->scenario = arg;
-    } else {
-      return Fail("one scenario file only (got " + arg + ")");
-    }
+  for (const std::string& item : fixed) {
+    auto parsed = sim::ParseOverride(item);
+    if (!parsed.ok()) return BadInput(app, parsed.message());
+    out->fixed.push_back(*parsed);
   }
-  if (out->scenario.empty() || out->out_dir.empty()) return Fail("needs SCENARIO.yaml and --out DIR");
-  if (out->axes.empty()) return Fail("needs at least one --vary KEY=V1,V2");
-  return true;
+  return std::nullopt;
 }
 
 // Starts `vireloc run` for one combination; its stderr goes to <folder>/run.log.
@@ -146,11 +120,7 @@ Status WriteText(const fs::path& path, const std::string& text) {
 
 int RunSweepCommand(const Args& args) {
   SweepArgs sweep;
-  if (!ParseSweepArgs(args, &sweep)) return 2;
-  if (sweep.help) {
-    std::printf("%s", kUsage);
-    return 0;
-  }
+  if (auto exit_code = ParseSweepArgs(args, &sweep)) return *exit_code;
   const std::vector<sim::SweepRun> runs = sim::CrossProduct(sweep.axes);
   std::string scenario_name;
   for (const sim::SweepRun& run : runs) {

@@ -17,31 +17,31 @@ Status InFile(const std::string& file, const std::string& problem) {
 Status ReadGridLocalizerOptions(const YAML::Node& node, const std::string& file,
                                 const std::string& field, GridLocalizerOptions2D* options) {
   try {
-    rig_yaml::StrictYamlMap map(node, file, field);
+    StrictYaml map(node, file, field);
     map.AllowOnly({"linear_search_window_m", "angular_search_window_deg", "min_score",
                    "prune_score", "pyramid_levels", "search_voxel_size_m",
                    "refine_voxel_size_m", "max_point_range_m", "min_points",
                    "translation_weight", "rotation_weight", "translation_delta_cost_weight",
                    "rotation_delta_cost_weight"});
     GridLocalizerOptions2D o = *options;
-    o.search.linear_window_m = map.DoubleOr("linear_search_window_m", o.search.linear_window_m);
+    o.search.linear_window_m = map.NumberOr("linear_search_window_m", o.search.linear_window_m);
     o.search.angular_window_rad =
-        map.DoubleOr("angular_search_window_deg", o.search.angular_window_rad / kDegToRad) *
+        map.NumberOr("angular_search_window_deg", o.search.angular_window_rad / kDegToRad) *
         kDegToRad;
-    o.min_score = map.DoubleOr("min_score", o.min_score);
-    o.search.prune_score = map.DoubleOr("prune_score", o.search.prune_score);
-    o.pyramid_levels = map.IntOr("pyramid_levels", o.pyramid_levels);
-    o.search_voxel_size_m = map.DoubleOr("search_voxel_size_m", o.search_voxel_size_m);
-    o.refine_voxel_size_m = map.DoubleOr("refine_voxel_size_m", o.refine_voxel_size_m);
-    o.max_point_range_m = map.DoubleOr("max_point_range_m", o.max_point_range_m);
-    o.min_points = map.IntOr("min_points", o.min_points);
-    o.refine.translation_weight = map.DoubleOr("translation_weight", o.refine.translation_weight);
-    o.refine.rotation_weight = map.DoubleOr("rotation_weight", o.refine.rotation_weight);
+    o.min_score = map.NumberOr("min_score", o.min_score);
+    o.search.prune_score = map.NumberOr("prune_score", o.search.prune_score);
+    o.pyramid_levels = map.IntegerOr("pyramid_levels", o.pyramid_levels);
+    o.search_voxel_size_m = map.NumberOr("search_voxel_size_m", o.search_voxel_size_m);
+    o.refine_voxel_size_m = map.NumberOr("refine_voxel_size_m", o.refine_voxel_size_m);
+    o.max_point_range_m = map.NumberOr("max_point_range_m", o.max_point_range_m);
+    o.min_points = map.IntegerOr("min_points", o.min_points);
+    o.refine.translation_weight = map.NumberOr("translation_weight", o.refine.translation_weight);
+    o.refine.rotation_weight = map.NumberOr("rotation_weight", o.refine.rotation_weight);
     o.search.translation_delta_cost_weight =
-        map.DoubleOr("translation_delta_cost_weight", o.search.translation_delta_cost_weight);
+        map.NumberOr("translation_delta_cost_weight", o.search.translation_delta_cost_weight);
     o.search.rotation_delta_cost_weight =
-        map.DoubleOr("rotation_delta_cost_weight", o.search.rotation_delta_cost_weight);
-    map.RejectUnknownKeys();
+        map.NumberOr("rotation_delta_cost_weight", o.search.rotation_delta_cost_weight);
+    map.Finish();
     if (std::string problem = ValidateGridLocalizerOptions(o); !problem.empty()) {
       return InFile(file, field + " (as " + problem + ")");
     }
@@ -50,7 +50,7 @@ Status ReadGridLocalizerOptions(const YAML::Node& node, const std::string& file,
     }
     *options = o;
     return Status::Ok();
-  } catch (const rig_yaml::ConfigError& error) {
+  } catch (const YamlError& error) {
     return Status::Error(error.what());
   }
 }
@@ -58,19 +58,19 @@ Status ReadGridLocalizerOptions(const YAML::Node& node, const std::string& file,
 Status ReadNdtLocalizerOptions(const YAML::Node& node, const std::string& file,
                                const std::string& field, NdtLocalizerOptions3D* options) {
   try {
-    rig_yaml::StrictYamlMap map(node, file, field);
+    StrictYaml map(node, file, field);
     map.AllowOnly({"voxel_sizes_m", "min_points_per_voxel", "iterations_per_level",
                    "scan_voxel_size_m", "max_point_range_m", "min_inlier_ratio",
                    "max_correction_m", "min_points"});
     NdtLocalizerOptions3D o = *options;
-    if (map.Has("voxel_sizes_m")) o.voxel_sizes_m = map.Doubles("voxel_sizes_m", -1);
-    o.min_points_per_voxel = map.IntOr("min_points_per_voxel", o.min_points_per_voxel);
-    o.iterations_per_level = map.IntOr("iterations_per_level", o.iterations_per_level);
-    o.scan_voxel_size_m = map.DoubleOr("scan_voxel_size_m", o.scan_voxel_size_m);
-    o.max_point_range_m = map.DoubleOr("max_point_range_m", o.max_point_range_m);
-    o.min_inlier_ratio = map.DoubleOr("min_inlier_ratio", o.min_inlier_ratio);
-    o.max_correction_m = map.DoubleOr("max_correction_m", o.max_correction_m);
-    o.min_points = map.IntOr("min_points", o.min_points);
+    if (map.Has("voxel_sizes_m")) o.voxel_sizes_m = map.Numbers("voxel_sizes_m", -1);
+    o.min_points_per_voxel = map.IntegerOr("min_points_per_voxel", o.min_points_per_voxel);
+    o.iterations_per_level = map.IntegerOr("iterations_per_level", o.iterations_per_level);
+    o.scan_voxel_size_m = map.NumberOr("scan_voxel_size_m", o.scan_voxel_size_m);
+    o.max_point_range_m = map.NumberOr("max_point_range_m", o.max_point_range_m);
+    o.min_inlier_ratio = map.NumberOr("min_inlier_ratio", o.min_inlier_ratio);
+    o.max_correction_m = map.NumberOr("max_correction_m", o.max_correction_m);
+    o.min_points = map.IntegerOr("min_points", o.min_points);
     if (o.voxel_sizes_m.empty()) map.Fail("voxel_sizes_m", "needs at least one size");
     for (double size_m : o.voxel_sizes_m) {
       if (!(size_m >= 0.05 && size_m <= 100.0)) map.Fail("voxel_sizes_m", "each must be in [0.05, 100]");
@@ -84,10 +84,10 @@ Status ReadNdtLocalizerOptions(const YAML::Node& node, const std::string& file,
     }
     if (!(o.max_correction_m >= 0.0)) map.Fail("max_correction_m", "must be >= 0");
     if (o.min_points < 1) map.Fail("min_points", "must be >= 1");
-    map.RejectUnknownKeys();
+    map.Finish();
     *options = o;
     return Status::Ok();
-  } catch (const rig_yaml::ConfigError& error) {
+  } catch (const YamlError& error) {
     return Status::Error(error.what());
   }
 }
@@ -95,22 +95,22 @@ Status ReadNdtLocalizerOptions(const YAML::Node& node, const std::string& file,
 Status ReadOccupancyGridOptions(const YAML::Node& node, const std::string& file,
                                 const std::string& field, OccupancyGridOptions2D* options) {
   try {
-    rig_yaml::StrictYamlMap map(node, file, field);
+    StrictYaml map(node, file, field);
     map.AllowOnly({"resolution_m", "hit_probability", "miss_probability", "max_range_m",
                    "margin_m"});
     OccupancyGridOptions2D o = *options;
-    o.resolution_m = map.DoubleOr("resolution_m", o.resolution_m);
-    o.hit_probability = map.DoubleOr("hit_probability", o.hit_probability);
-    o.miss_probability = map.DoubleOr("miss_probability", o.miss_probability);
-    o.max_range_m = map.DoubleOr("max_range_m", o.max_range_m);
-    o.margin_m = map.DoubleOr("margin_m", o.margin_m);
-    map.RejectUnknownKeys();
+    o.resolution_m = map.NumberOr("resolution_m", o.resolution_m);
+    o.hit_probability = map.NumberOr("hit_probability", o.hit_probability);
+    o.miss_probability = map.NumberOr("miss_probability", o.miss_probability);
+    o.max_range_m = map.NumberOr("max_range_m", o.max_range_m);
+    o.margin_m = map.NumberOr("margin_m", o.margin_m);
+    map.Finish();
     if (std::string problem = ValidateOccupancyGridOptions(o); !problem.empty()) {
       return InFile(file, field + " (as " + problem + ")");
     }
     *options = o;
     return Status::Ok();
-  } catch (const rig_yaml::ConfigError& error) {
+  } catch (const YamlError& error) {
     return Status::Error(error.what());
   }
 }

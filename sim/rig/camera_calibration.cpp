@@ -8,43 +8,40 @@
 namespace vireloc::sim {
 namespace {
 
-using rig_yaml::ConfigError;
-using rig_yaml::DescribeYaml;
-using rig_yaml::StrictYamlMap;
 
 // Big enough for any real camera, small enough that a typo (64000) is caught
 // before it allocates gigabytes of framebuffer.
 constexpr int kMaxImageSidePx = 8192;
 
 // A ROS matrix block {rows, cols, data}; checks the shape and returns data.
-std::vector<double> ReadMatrix(StrictYamlMap& parent, const std::string& key, int rows, int cols) {
-  StrictYamlMap matrix = parent.Map(key);
+std::vector<double> ReadMatrix(StrictYaml& parent, const std::string& key, int rows, int cols) {
+  StrictYaml matrix = parent.Child(key);
   matrix.AllowOnly({"rows", "cols", "data"});
-  const int actual_rows = matrix.Int("rows");
+  const int actual_rows = matrix.Integer("rows");
   if (actual_rows != rows) matrix.Fail("rows", "must be " + std::to_string(rows));
-  const int actual_cols = matrix.Int("cols");
+  const int actual_cols = matrix.Integer("cols");
   if (actual_cols != cols) matrix.Fail("cols", "must be " + std::to_string(cols));
-  std::vector<double> data = matrix.Doubles("data", rows * cols);
-  matrix.RejectUnknownKeys();
+  std::vector<double> data = matrix.Numbers("data", rows * cols);
+  matrix.Finish();
   return data;
 }
 
-void ReadImageSize(StrictYamlMap& root, CameraCalibration& calibration) {
-  calibration.width_px = root.Int("image_width");
+void ReadImageSize(StrictYaml& root, CameraCalibration& calibration) {
+  calibration.width_px = root.Integer("image_width");
   if (calibration.width_px < 1 || calibration.width_px > kMaxImageSidePx) {
     root.Fail("image_width", "must be in [1, " + std::to_string(kMaxImageSidePx) + "]");
   }
-  calibration.height_px = root.Int("image_height");
+  calibration.height_px = root.Integer("image_height");
   if (calibration.height_px < 1 || calibration.height_px > kMaxImageSidePx) {
     root.Fail("image_height", "must be in [1, " + std::to_string(kMaxImageSidePx) + "]");
   }
 }
 
-void ReadCameraMatrix(StrictYamlMap& root, CameraCalibration& calibration) {
+void ReadCameraMatrix(StrictYaml& root, CameraCalibration& calibration) {
   const std::vector<double> K = ReadMatrix(root, "camera_matrix", 3, 3);
   const std::string field = "camera_matrix.data";
   auto fail = [&](const std::string& rule) {
-    throw ConfigError(root.file() + ": " + root.FieldName(field) + " = " +
+    throw YamlError(root.file() + ": " + root.KeyPath(field) + " = " +
                       DescribeYaml(root.Node("camera_matrix")["data"]) + ": " + rule);
   };
   if (!(K[0] > 0.0) || !(K[4] > 0.0)) fail("fx (entry 0) and fy (entry 4) must be > 0");
@@ -60,8 +57,8 @@ void ReadCameraMatrix(StrictYamlMap& root, CameraCalibration& calibration) {
   calibration.cy_px = K[5];
 }
 
-void ReadDistortion(StrictYamlMap& root, CameraCalibration& calibration) {
-  calibration.distortion_model = root.String("distortion_model");
+void ReadDistortion(StrictYaml& root, CameraCalibration& calibration) {
+  calibration.distortion_model = root.Text("distortion_model");
   if (calibration.distortion_model != "plumb_bob") {
     root.Fail("distortion_model", "must be plumb_bob (the only model the SDK and renderer use)");
   }
@@ -70,23 +67,23 @@ void ReadDistortion(StrictYamlMap& root, CameraCalibration& calibration) {
 
 // ROS files also carry the rectification and projection matrices; a monocular
 // camera's are redundant, so they are checked for shape and otherwise ignored.
-void SkipOptionalRosMatrices(StrictYamlMap& root) {
+void SkipOptionalRosMatrices(StrictYaml& root) {
   if (root.Has("rectification_matrix")) ReadMatrix(root, "rectification_matrix", 3, 3);
   if (root.Has("projection_matrix")) ReadMatrix(root, "projection_matrix", 3, 4);
 }
 
 CameraCalibration ParseOrThrow(const YAML::Node& node, const std::string& file,
                                const std::string& field_prefix) {
-  StrictYamlMap root(node, file, field_prefix);
+  StrictYaml root(node, file, field_prefix);
   root.AllowOnly({"image_width", "image_height", "camera_name", "camera_matrix", "distortion_model",
                   "distortion_coefficients", "rectification_matrix", "projection_matrix"});
   CameraCalibration calibration;
-  calibration.camera_name = root.StringOr("camera_name", "");
+  calibration.camera_name = root.TextOr("camera_name", "");
   ReadImageSize(root, calibration);
   ReadCameraMatrix(root, calibration);
   ReadDistortion(root, calibration);
   SkipOptionalRosMatrices(root);
-  root.RejectUnknownKeys();
+  root.Finish();
   return calibration;
 }
 
@@ -100,7 +97,7 @@ Result<CameraCalibration> ParseCameraCalibration(const YAML::Node& node, const s
                                                  const std::string& field_prefix) {
   try {
     return ParseOrThrow(node, file, field_prefix);
-  } catch (const ConfigError& error) {
+  } catch (const YamlError& error) {
     return Status::Error(error.what());
   } catch (const YAML::Exception& error) {
     return Status::Error(file + ": " + error.what());
@@ -110,11 +107,9 @@ Result<CameraCalibration> ParseCameraCalibration(const YAML::Node& node, const s
 Result<CameraCalibration> LoadCameraCalibration(const std::string& path) {
   YAML::Node node;
   try {
-    node = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    return Status::Error(path + ": cannot open the camera file");
-  } catch (const YAML::Exception& error) {
-    return Status::Error(path + ": not valid YAML: " + error.what());
+    node = LoadYamlFile(path, "the camera file");
+  } catch (const YamlError& error) {
+    return Status::Error(error.what());
   }
   return ParseCameraCalibration(node, path, "");
 }

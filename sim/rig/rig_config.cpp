@@ -12,9 +12,6 @@
 namespace vireloc::sim {
 namespace {
 
-using rig_yaml::ConfigError;
-using rig_yaml::SequenceItems;
-using rig_yaml::StrictYamlMap;
 
 constexpr double kDegToRad = kPi / 180.0;
 // Quaternions typed by hand carry a few digits; more slack would hide a typo.
@@ -25,10 +22,10 @@ std::string Indexed(const std::string& list, std::size_t index) {
 }
 
 // xyz plus exactly one of rpy_deg / quaternion_wxyz.
-Pose ReadPose(StrictYamlMap& parent, const std::string& key) {
-  StrictYamlMap map = parent.Map(key);
+Pose ReadPose(StrictYaml& parent, const std::string& key) {
+  StrictYaml map = parent.Child(key);
   map.AllowOnly({"xyz", "rpy_deg", "quaternion_wxyz"});
-  const std::vector<double> xyz = map.Doubles("xyz", 3);
+  const std::vector<double> xyz = map.Numbers("xyz", 3);
   const bool has_rpy = map.Has("rpy_deg");
   const bool has_quaternion = map.Has("quaternion_wxyz");
   if (has_rpy == has_quaternion) {
@@ -37,25 +34,25 @@ Pose ReadPose(StrictYamlMap& parent, const std::string& key) {
   Pose X = Pose::Identity();
   X.translation() = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
   if (has_rpy) {
-    const std::vector<double> rpy = map.Doubles("rpy_deg", 3);
+    const std::vector<double> rpy = map.Numbers("rpy_deg", 3);
     X.linear() = (Eigen::AngleAxisd(rpy[2] * kDegToRad, Eigen::Vector3d::UnitZ()) *
                   Eigen::AngleAxisd(rpy[1] * kDegToRad, Eigen::Vector3d::UnitY()) *
                   Eigen::AngleAxisd(rpy[0] * kDegToRad, Eigen::Vector3d::UnitX()))
                      .toRotationMatrix();
   } else {
-    const std::vector<double> q = map.Doubles("quaternion_wxyz", 4);
+    const std::vector<double> q = map.Numbers("quaternion_wxyz", 4);
     Eigen::Quaterniond quaternion(q[0], q[1], q[2], q[3]);
     if (std::abs(quaternion.norm() - 1.0) > kQuaternionNormTolerance) {
       map.Fail("quaternion_wxyz", "must have unit norm (|q| within 1e-3 of 1)");
     }
     X.linear() = quaternion.normalized().toRotationMatrix();
   }
-  map.RejectUnknownKeys();
+  map.Finish();
   return X;
 }
 
-std::string ReadSensorName(StrictYamlMap& map, std::set<std::string>& names) {
-  const std::string name = map.String("name");
+std::string ReadSensorName(StrictYaml& map, std::set<std::string>& names) {
+  const std::string name = map.Text("name");
   const bool safe = std::all_of(name.begin(), name.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
   });
@@ -65,7 +62,7 @@ std::string ReadSensorName(StrictYamlMap& map, std::set<std::string>& names) {
   return name;
 }
 
-CameraCalibration ReadCameraInfo(StrictYamlMap& map, const std::string& base_dir) {
+CameraCalibration ReadCameraInfo(StrictYaml& map, const std::string& base_dir) {
   const YAML::Node info = map.Node("camera_info");
   Result<CameraCalibration> calibration = Status::Error("");
   if (info.IsScalar()) {
@@ -75,9 +72,9 @@ CameraCalibration ReadCameraInfo(StrictYamlMap& map, const std::string& base_dir
     }
     calibration = LoadCameraCalibration(path.string());
   } else {
-    calibration = ParseCameraCalibration(info, map.file(), map.FieldName("camera_info"));
+    calibration = ParseCameraCalibration(info, map.file(), map.KeyPath("camera_info"));
   }
-  if (!calibration.ok()) throw ConfigError(calibration.message());
+  if (!calibration.ok()) throw YamlError(calibration.message());
   if (calibration->HasDistortion()) {
     map.Fail("camera_info",
              "distortion_coefficients must all be 0: the simulator renders "
@@ -86,30 +83,30 @@ CameraCalibration ReadCameraInfo(StrictYamlMap& map, const std::string& base_dir
   return *calibration;
 }
 
-void ReadSensor(StrictYamlMap map, CameraMount& camera) {
+void ReadSensor(StrictYaml map, CameraMount& camera) {
   map.AllowOnly({"full_well_electrons", "read_noise_electrons"});
-  camera.full_well_electrons = map.DoubleOr("full_well_electrons", camera.full_well_electrons);
-  camera.read_noise_electrons = map.DoubleOr("read_noise_electrons", camera.read_noise_electrons);
+  camera.full_well_electrons = map.NumberOr("full_well_electrons", camera.full_well_electrons);
+  camera.read_noise_electrons = map.NumberOr("read_noise_electrons", camera.read_noise_electrons);
   if (const FieldRule bad = InvalidSensorField(camera); !bad.field.empty())
     map.Fail(bad.field, bad.rule);
-  map.RejectUnknownKeys();
+  map.Finish();
 }
 
-void ReadAutoExposure(StrictYamlMap map, AutoExposureOptions& options) {
+void ReadAutoExposure(StrictYaml map, AutoExposureOptions& options) {
   map.AllowOnly({"enabled", "target_level", "min_exposure", "max_exposure", "max_gain"});
-  options.enabled = map.BoolOr("enabled", options.enabled);
-  options.target_level = map.DoubleOr("target_level", options.target_level);
-  options.min_exposure = map.DoubleOr("min_exposure", options.min_exposure);
-  options.max_exposure = map.DoubleOr("max_exposure", options.max_exposure);
-  options.max_gain = map.DoubleOr("max_gain", options.max_gain);
+  options.enabled = map.FlagOr("enabled", options.enabled);
+  options.target_level = map.NumberOr("target_level", options.target_level);
+  options.min_exposure = map.NumberOr("min_exposure", options.min_exposure);
+  options.max_exposure = map.NumberOr("max_exposure", options.max_exposure);
+  options.max_gain = map.NumberOr("max_gain", options.max_gain);
   if (const FieldRule bad = InvalidField(options); !bad.field.empty())
     map.Fail(bad.field, bad.rule);
-  map.RejectUnknownKeys();
+  map.Finish();
 }
 
 CameraMount ReadCamera(const YAML::Node& node, const std::string& file, const std::string& field,
                        const std::string& base_dir, std::set<std::string>& names) {
-  StrictYamlMap map(node, file, field);
+  StrictYaml map(node, file, field);
   map.AllowOnly({"name", "camera_info", "X_BC", "near_m", "far_m", "sensor", "auto_exposure"});
   CameraMount camera;
   camera.name = ReadSensorName(map, names);
@@ -121,31 +118,31 @@ CameraMount ReadCamera(const YAML::Node& node, const std::string& file, const st
   }
   camera.calibration = ReadCameraInfo(map, base_dir);
   camera.X_BC = ReadPose(map, "X_BC");
-  camera.near_m = map.DoubleOr("near_m", camera.near_m);
+  camera.near_m = map.NumberOr("near_m", camera.near_m);
   if (!(camera.near_m > 0.0)) map.Fail("near_m", "must be > 0");
-  camera.far_m = map.DoubleOr("far_m", camera.far_m);
+  camera.far_m = map.NumberOr("far_m", camera.far_m);
   if (!(camera.far_m > camera.near_m)) map.Fail("far_m", "must be > near_m");
-  if (map.Has("sensor")) ReadSensor(map.Map("sensor"), camera);
-  if (map.Has("auto_exposure")) ReadAutoExposure(map.Map("auto_exposure"), camera.auto_exposure);
-  map.RejectUnknownKeys();
+  if (map.Has("sensor")) ReadSensor(map.Child("sensor"), camera);
+  if (map.Has("auto_exposure")) ReadAutoExposure(map.Child("auto_exposure"), camera.auto_exposure);
+  map.Finish();
   return camera;
 }
 
-double Positive(StrictYamlMap& map, const std::string& key) {
-  const double value = map.Double(key);
+double Positive(StrictYaml& map, const std::string& key) {
+  const double value = map.Number(key);
   if (!(value > 0.0)) map.Fail(key, "must be > 0");
   return value;
 }
 
-void ReadRanges(StrictYamlMap& map, double& min_range_m, double& max_range_m) {
-  min_range_m = map.Double("min_range_m");
+void ReadRanges(StrictYaml& map, double& min_range_m, double& max_range_m) {
+  min_range_m = map.Number("min_range_m");
   if (!(min_range_m >= 0.0)) map.Fail("min_range_m", "must be >= 0");
-  max_range_m = map.Double("max_range_m");
+  max_range_m = map.Number("max_range_m");
   if (!(max_range_m > min_range_m)) map.Fail("max_range_m", "must be > min_range_m");
 }
 
-render::LidarModel ReadPlanar(StrictYamlMap& parent) {
-  StrictYamlMap map = parent.Map("planar");
+render::LidarModel ReadPlanar(StrictYaml& parent) {
+  StrictYaml map = parent.Child("planar");
   map.AllowOnly({"fov_deg", "step_deg", "min_range_m", "max_range_m"});
   const double fov_deg = Positive(map, "fov_deg");
   if (fov_deg > 360.0) map.Fail("fov_deg", "must be in (0, 360]");
@@ -153,19 +150,19 @@ render::LidarModel ReadPlanar(StrictYamlMap& parent) {
   if (step_deg > fov_deg) map.Fail("step_deg", "must be <= fov_deg");
   double min_range_m = 0, max_range_m = 0;
   ReadRanges(map, min_range_m, max_range_m);
-  map.RejectUnknownKeys();
+  map.Finish();
   return render::LidarModel::Planar(fov_deg, step_deg, min_range_m, max_range_m);
 }
 
-render::LidarModel ReadMultiBeam(StrictYamlMap& parent) {
-  StrictYamlMap map = parent.Map("multi_beam");
+render::LidarModel ReadMultiBeam(StrictYaml& parent) {
+  StrictYaml map = parent.Child("multi_beam");
   map.AllowOnly({"ring_count", "min_elevation_deg", "max_elevation_deg", "azimuth_step_deg",
                  "min_range_m", "max_range_m"});
-  const int ring_count = map.Int("ring_count");
+  const int ring_count = map.Integer("ring_count");
   if (ring_count < 1 || ring_count > 256) map.Fail("ring_count", "must be in [1, 256]");
-  const double min_elevation_deg = map.Double("min_elevation_deg");
+  const double min_elevation_deg = map.Number("min_elevation_deg");
   if (!(std::abs(min_elevation_deg) < 90.0)) map.Fail("min_elevation_deg", "must be in (-90, 90)");
-  const double max_elevation_deg = map.Double("max_elevation_deg");
+  const double max_elevation_deg = map.Number("max_elevation_deg");
   if (!(max_elevation_deg >= min_elevation_deg) || !(max_elevation_deg < 90.0)) {
     map.Fail("max_elevation_deg", "must be in [min_elevation_deg, 90)");
   }
@@ -173,47 +170,47 @@ render::LidarModel ReadMultiBeam(StrictYamlMap& parent) {
   if (azimuth_step_deg > 360.0) map.Fail("azimuth_step_deg", "must be in (0, 360]");
   double min_range_m = 0, max_range_m = 0;
   ReadRanges(map, min_range_m, max_range_m);
-  map.RejectUnknownKeys();
+  map.Finish();
   return render::LidarModel::MultiBeam(ring_count, min_elevation_deg, max_elevation_deg,
                                        azimuth_step_deg, min_range_m, max_range_m);
 }
 
-void ReadNoise(StrictYamlMap& parent, render::LidarModel& model) {
+void ReadNoise(StrictYaml& parent, render::LidarModel& model) {
   if (!parent.Has("noise")) return;
-  StrictYamlMap map = parent.Map("noise");
+  StrictYaml map = parent.Child("noise");
   map.AllowOnly({"range_sigma_m", "dropout_probability"});
-  model.range_noise_sigma_m = map.DoubleOr("range_sigma_m", 0.0);
+  model.range_noise_sigma_m = map.NumberOr("range_sigma_m", 0.0);
   if (!(model.range_noise_sigma_m >= 0.0)) map.Fail("range_sigma_m", "must be >= 0");
-  model.dropout_probability = map.DoubleOr("dropout_probability", 0.0);
+  model.dropout_probability = map.NumberOr("dropout_probability", 0.0);
   if (!(model.dropout_probability >= 0.0 && model.dropout_probability < 1.0)) {
     map.Fail("dropout_probability", "must be in [0, 1)");
   }
-  map.RejectUnknownKeys();
+  map.Finish();
 }
 
 LidarMount ReadLidar(const YAML::Node& node, const std::string& file, const std::string& field,
                      std::set<std::string>& names) {
-  StrictYamlMap map(node, file, field);
+  StrictYaml map(node, file, field);
   map.AllowOnly({"name", "X_BL", "planar", "multi_beam", "noise"});
   LidarMount lidar;
   lidar.name = ReadSensorName(map, names);
   lidar.X_BL = ReadPose(map, "X_BL");
   const bool planar = map.Has("planar");
   if (planar == map.Has("multi_beam")) {
-    throw ConfigError(file + ": " + field + ": needs exactly one of planar or multi_beam");
+    throw YamlError(file + ": " + field + ": needs exactly one of planar or multi_beam");
   }
   lidar.model = planar ? ReadPlanar(map) : ReadMultiBeam(map);
   ReadNoise(map, lidar.model);
-  map.RejectUnknownKeys();
+  map.Finish();
   // Backstop: the renderer's own rules, in case they are stricter than ours.
   const std::string broken = lidar.model.Validate();
-  if (!broken.empty()) throw ConfigError(file + ": " + field + ": " + broken);
+  if (!broken.empty()) throw YamlError(file + ": " + field + ": " + broken);
   return lidar;
 }
 
 RigConfig ParseOrThrow(const YAML::Node& node, const std::string& file,
                        const std::string& base_dir) {
-  StrictYamlMap root(node, file, "");
+  StrictYaml root(node, file, "");
   root.AllowOnly({"description", "cameras", "lidars"});
   RigConfig rig;
   rig.source = file;
@@ -230,10 +227,10 @@ RigConfig ParseOrThrow(const YAML::Node& node, const std::string& file,
       rig.lidars.push_back(ReadLidar(items[i], file, Indexed("lidars", i), names));
     }
   }
-  root.StringOr("description", "");
-  root.RejectUnknownKeys();
+  root.TextOr("description", "");
+  root.Finish();
   if (rig.cameras.empty() && rig.lidars.empty()) {
-    throw ConfigError(file + ": cameras, lidars: the rig needs at least one sensor");
+    throw YamlError(file + ": cameras, lidars: the rig needs at least one sensor");
   }
   return rig;
 }
@@ -265,7 +262,7 @@ Result<RigConfig> ParseRigConfig(const YAML::Node& node, const std::string& file
                                  const std::string& base_dir) {
   try {
     return ParseOrThrow(node, file, base_dir);
-  } catch (const ConfigError& error) {
+  } catch (const YamlError& error) {
     return Status::Error(error.what());
   } catch (const YAML::Exception& error) {
     return Status::Error(file + ": " + error.what());
@@ -275,11 +272,9 @@ Result<RigConfig> ParseRigConfig(const YAML::Node& node, const std::string& file
 Result<RigConfig> LoadRigConfig(const std::string& path) {
   YAML::Node node;
   try {
-    node = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    return Status::Error(path + ": cannot open the rig file");
-  } catch (const YAML::Exception& error) {
-    return Status::Error(path + ": not valid YAML: " + error.what());
+    node = LoadYamlFile(path, "the rig file");
+  } catch (const YamlError& error) {
+    return Status::Error(error.what());
   }
   const std::string base_dir = std::filesystem::path(path).parent_path().string();
   return ParseRigConfig(node, path, base_dir.empty() ? "." : base_dir);

@@ -17,17 +17,12 @@
 #include "sim/scenario/session/scene_changes.hpp"
 #include "sim/scenario/spec/sdk_options.hpp"
 #include "vireloc/grid_map.hpp"
+#include "sim/common/stopwatch.hpp"
 
 namespace vireloc::sim {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
 void Report(const RunOptions& options, const std::string& stage) {
   if (options.progress) options.progress(stage, 0, 0);
 }

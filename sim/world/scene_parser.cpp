@@ -5,7 +5,7 @@
 #include <set>
 #include <sstream>
 
-#include "sim/world/yaml_reader.hpp"
+#include "sim/common/strict_yaml.hpp"
 
 namespace vireloc::sim {
 namespace {
@@ -17,8 +17,8 @@ std::string Indexed(const std::string& list, std::size_t i) {
   return list + "[" + std::to_string(i) + "]";
 }
 
-Eigen::Vector3f Color(YamlReader& in, const std::string& key, const Eigen::Vector3f& fallback) {
-  return in.Vector3(key, fallback.cast<double>(), 0.0, 1.0).cast<float>();
+Eigen::Vector3f Color(StrictYaml& in, const std::string& key, const Eigen::Vector3f& fallback) {
+  return in.Vector3Or(key, fallback.cast<double>(), 0.0, 1.0).cast<float>();
 }
 
 bool IsPlainName(const std::string& name) {
@@ -29,7 +29,7 @@ bool IsPlainName(const std::string& name) {
   return true;
 }
 
-SurfaceMaterial ParseMaterial(YamlReader& in, const std::string& name) {
+SurfaceMaterial ParseMaterial(StrictYaml& in, const std::string& name) {
   SurfaceMaterial material;
   material.name = name;
   if (in.Has("photo") && in.Has("procedural")) in.Fail("photo", "a material has photo or procedural, not both");
@@ -51,35 +51,35 @@ SurfaceMaterial ParseMaterial(YamlReader& in, const std::string& name) {
     material.kind = SurfaceKind::kProcedural;
     material.pattern = kPatterns.at(in.Choice("procedural", "", names));
   }
-  material.seed = static_cast<std::uint32_t>(in.Integer("seed", 1, 0, 1 << 30));
-  material.tile_m = in.Number("tile_m", material.tile_m, 0.01, 1000.0);
-  material.specular = static_cast<float>(in.Number("specular", material.specular, 0.0, 1.0));
+  material.seed = static_cast<std::uint32_t>(in.IntegerOr("seed", 1, 0, 1 << 30));
+  material.tile_m = in.NumberOr("tile_m", material.tile_m, 0.01, 1000.0);
+  material.specular = static_cast<float>(in.NumberOr("specular", material.specular, 0.0, 1.0));
   material.emissive_rgb = Color(in, "emissive_rgb", material.emissive_rgb);
   in.Finish();
   return material;
 }
 
-WallOpening ParseOpening(YamlReader& in, double wall_length_m, double wall_height_m) {
+WallOpening ParseOpening(StrictYaml& in, double wall_length_m, double wall_height_m) {
   WallOpening opening;
-  opening.width_m = in.Number("width_m", opening.width_m, 0.3, 50.0);
+  opening.width_m = in.NumberOr("width_m", opening.width_m, 0.3, 50.0);
   opening.along_m = in.Number("along_m", opening.width_m / 2, wall_length_m - opening.width_m / 2);
-  opening.height_m = in.Number("height_m", std::min(opening.height_m, wall_height_m), 0.5, wall_height_m);
+  opening.height_m = in.NumberOr("height_m", std::min(opening.height_m, wall_height_m), 0.5, wall_height_m);
   in.Finish();
   return opening;
 }
 
 // A wall entry is one segment (from_m/to_m, may have openings) or a polyline
 // (points_m, closed) expanded into segments.
-std::vector<Wall> ParseWall(YamlReader& in) {
+std::vector<Wall> ParseWall(StrictYaml& in) {
   Wall base;
-  base.height_m = in.Number("height_m", base.height_m, 0.1, 100.0);
-  base.thickness_m = in.Number("thickness_m", base.thickness_m, 0.01, 5.0);
+  base.height_m = in.NumberOr("height_m", base.height_m, 0.1, 100.0);
+  base.thickness_m = in.NumberOr("thickness_m", base.thickness_m, 0.01, 5.0);
   base.material = in.Text("material");
   std::vector<Wall> walls;
   if (in.Has("points_m")) {
     if (in.Has("from_m") || in.Has("to_m")) in.Fail("points_m", "a wall has points_m or from_m/to_m, not both");
     const auto points = in.Points("points_m", 2);
-    const bool closed = in.Flag("closed", false);
+    const bool closed = in.FlagOr("closed", false);
     for (std::size_t i = 0; i + 1 < points.size() + (closed ? 1 : 0); ++i) {
       Wall wall = base;
       wall.from_m = points[i];
@@ -94,7 +94,7 @@ std::vector<Wall> ParseWall(YamlReader& in) {
     if (length_m < 0.05) in.Fail("to_m", "a wall must be at least 0.05 m long");
     const auto openings = in.Sequence("openings");
     for (std::size_t i = 0; i < openings.size(); ++i) {
-      YamlReader entry(openings[i], in.file(), Indexed(in.ChildPath("openings"), i));
+      StrictYaml entry(openings[i], in.file(), Indexed(in.KeyPath("openings"), i));
       wall.openings.push_back(ParseOpening(entry, length_m, wall.height_m));
     }
     walls.push_back(wall);
@@ -106,30 +106,30 @@ std::vector<Wall> ParseWall(YamlReader& in) {
   return walls;
 }
 
-FloorArea ParseArea(YamlReader& in, double default_z_m) {
+FloorArea ParseArea(StrictYaml& in, double default_z_m) {
   FloorArea area;
   area.polygon_m = in.Points("polygon_m", 3);
-  area.z_m = in.Number("z_m", default_z_m, -100.0, 100.0);
+  area.z_m = in.NumberOr("z_m", default_z_m, -100.0, 100.0);
   area.material = in.Text("material");
   in.Finish();
   return area;
 }
 
-Block ParseBlock(YamlReader& in, const std::string& default_name) {
+Block ParseBlock(StrictYaml& in, const std::string& default_name) {
   Block block;
-  block.name = in.Text("name", default_name);
+  block.name = in.TextOr("name", default_name);
   block.center_m = in.Vector2("center_m", -kMaxCoordinate_m, kMaxCoordinate_m);
   block.size_m = in.Vector3("size_m", 0.01, 1000.0);
-  block.yaw_deg = in.Number("yaw_deg", 0.0, -360.0, 360.0);
+  block.yaw_deg = in.NumberOr("yaw_deg", 0.0, -360.0, 360.0);
   block.material = in.Text("material");
-  block.roof_material = in.Text("roof_material", block.material);
+  block.roof_material = in.TextOr("roof_material", block.material);
   in.Finish();
   return block;
 }
 
-Poster ParsePoster(YamlReader& in, const std::string& default_name) {
+Poster ParsePoster(StrictYaml& in, const std::string& default_name) {
   Poster poster;
-  poster.name = in.Text("name", default_name);
+  poster.name = in.TextOr("name", default_name);
   poster.center_m = in.Vector3("center_m", -kMaxCoordinate_m, kMaxCoordinate_m);
   poster.facing_deg = in.Number("facing_deg", -360.0, 360.0);
   poster.size_m = in.Vector2("size_m", 0.05, 100.0);
@@ -138,9 +138,9 @@ Poster ParsePoster(YamlReader& in, const std::string& default_name) {
   return poster;
 }
 
-PlacedObject ParseObject(YamlReader& in, const std::string& default_name) {
+PlacedObject ParseObject(StrictYaml& in, const std::string& default_name) {
   PlacedObject object;
-  object.name = in.Text("name", default_name);
+  object.name = in.TextOr("name", default_name);
   object.asset = in.Text("asset");
   const auto hash = object.asset.find('#');
   if (hash == std::string::npos || hash == 0 || hash + 1 == object.asset.size()) {
@@ -150,69 +150,69 @@ PlacedObject ParseObject(YamlReader& in, const std::string& default_name) {
   if (!IsPlainName(object.label)) in.Fail("label", "must be a class name such as chair (letters, digits, _ or -)");
   object.position_m = in.Vector2("position_m", -kMaxCoordinate_m, kMaxCoordinate_m);
   if (in.Has("elevation_m")) object.elevation_m = in.Number("elevation_m", -100.0, 100.0);
-  object.yaw_deg = in.Number("yaw_deg", 0.0, -360.0, 360.0);
-  object.scale = in.Number("scale", 1.0, 0.05, 20.0);
-  object.detectable = in.Flag("detectable", true);
-  object.obstacle = in.Flag("obstacle", true);
+  object.yaw_deg = in.NumberOr("yaw_deg", 0.0, -360.0, 360.0);
+  object.scale = in.NumberOr("scale", 1.0, 0.05, 20.0);
+  object.detectable = in.FlagOr("detectable", true);
+  object.obstacle = in.FlagOr("obstacle", true);
   in.Finish();
   return object;
 }
 
-LampSpec ParseLamp(YamlReader& in, const std::string& default_name) {
+LampSpec ParseLamp(StrictYaml& in, const std::string& default_name) {
   LampSpec lamp;
-  lamp.name = in.Text("name", default_name);
+  lamp.name = in.TextOr("name", default_name);
   lamp.kind = in.Choice("kind", "point", {"point", "spot"}) == "spot" ? LampKindSpec::kSpot
                                                                        : LampKindSpec::kPoint;
   lamp.position_m = in.Vector3("position_m", -kMaxCoordinate_m, kMaxCoordinate_m);
-  lamp.direction = in.Vector3("direction", lamp.direction, -1.0, 1.0);
+  lamp.direction = in.Vector3Or("direction", lamp.direction, -1.0, 1.0);
   if (lamp.direction.norm() < 1e-6) in.Fail("direction", "must not be the zero vector");
   lamp.direction.normalize();
-  lamp.cone_half_angle_deg = in.Number("cone_half_angle_deg", lamp.cone_half_angle_deg, 1.0, 89.0);
+  lamp.cone_half_angle_deg = in.NumberOr("cone_half_angle_deg", lamp.cone_half_angle_deg, 1.0, 89.0);
   lamp.color_rgb = Color(in, "color_rgb", lamp.color_rgb);
-  lamp.intensity = in.Number("intensity", lamp.intensity, 0.0, kMaxIntensity);
-  lamp.range_m = in.Number("range_m", lamp.range_m, 0.1, 1000.0);
-  lamp.group = in.Text("group", lamp.group);
+  lamp.intensity = in.NumberOr("intensity", lamp.intensity, 0.0, kMaxIntensity);
+  lamp.range_m = in.NumberOr("range_m", lamp.range_m, 0.1, 1000.0);
+  lamp.group = in.TextOr("group", lamp.group);
   if (!IsPlainName(lamp.group)) in.Fail("group", "must be a name (letters, digits, _ or -)");
-  lamp.fixture = in.Flag("fixture", lamp.fixture);
+  lamp.fixture = in.FlagOr("fixture", lamp.fixture);
   in.Finish();
   return lamp;
 }
 
-Lane ParseLane(YamlReader& in, const std::string& default_name) {
+Lane ParseLane(StrictYaml& in, const std::string& default_name) {
   Lane lane;
-  lane.name = in.Text("name", default_name);
+  lane.name = in.TextOr("name", default_name);
   lane.points_m = in.Points("points_m", 2);
-  lane.width_m = in.Number("width_m", lane.width_m, 0.3, 100.0);
-  lane.material = in.Text("material", "");
+  lane.width_m = in.NumberOr("width_m", lane.width_m, 0.3, 100.0);
+  lane.material = in.TextOr("material", "");
   in.Finish();
   return lane;
 }
 
-SunSpec ParseSun(YamlReader& in) {
+SunSpec ParseSun(StrictYaml& in) {
   SunSpec sun;
-  sun.elevation_deg = in.Number("elevation_deg", sun.elevation_deg, -90.0, 90.0);
-  sun.azimuth_deg = in.Number("azimuth_deg", sun.azimuth_deg, -360.0, 360.0);
+  sun.elevation_deg = in.NumberOr("elevation_deg", sun.elevation_deg, -90.0, 90.0);
+  sun.azimuth_deg = in.NumberOr("azimuth_deg", sun.azimuth_deg, -360.0, 360.0);
   sun.color_rgb = Color(in, "color_rgb", sun.color_rgb);
-  sun.intensity = in.Number("intensity", sun.intensity, 0.0, 100.0);
+  sun.intensity = in.NumberOr("intensity", sun.intensity, 0.0, 100.0);
   in.Finish();
   return sun;
 }
 
 // Runs `parse` on every element of the list `key`, with "key[i]" paths.
 template <typename Parse>
-void ForEach(YamlReader& root, const std::string& key, Parse parse) {
+void ForEach(StrictYaml& root, const std::string& key, Parse parse) {
   const auto elements = root.Sequence(key);
   for (std::size_t i = 0; i < elements.size(); ++i) {
-    YamlReader entry(elements[i], root.file(), Indexed(key, i));
+    StrictYaml entry(elements[i], root.file(), Indexed(key, i));
     parse(entry, Indexed(key, i), i);
   }
 }
 
-void CheckMaterial(const std::set<std::string>& defined, YamlReader& root, const std::string& path,
+void CheckMaterial(const std::set<std::string>& defined, StrictYaml& root, const std::string& path,
                    const std::string& name) {
   if (!name.empty() && defined.count(name) == 0) {
-    throw YamlError(root.file() + ": " + path + ".material = '" + name +
-                    "': no such material under materials");
+    throw YamlError(root.file() + ": " + path + ".material = " + name +
+                    ": no such material under materials");
   }
 }
 
@@ -220,13 +220,13 @@ void CheckUniqueNames(const SceneDescription& scene, const std::string& file) {
   std::set<std::string> names;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     if (!names.insert(scene.objects[i].name).second) {
-      throw YamlError(file + ": " + Indexed("objects", i) + ".name = '" + scene.objects[i].name +
-                      "': object names must be unique");
+      throw YamlError(file + ": " + Indexed("objects", i) + ".name = " + scene.objects[i].name +
+                      ": object names must be unique");
     }
   }
 }
 
-void CheckReferences(const SceneDescription& scene, YamlReader& root) {
+void CheckReferences(const SceneDescription& scene, StrictYaml& root) {
   std::set<std::string> defined;
   for (const SurfaceMaterial& m : scene.materials) defined.insert(m.name);
   for (std::size_t i = 0; i < scene.floors.size(); ++i) CheckMaterial(defined, root, Indexed("floors", i), scene.floors[i].material);
@@ -241,14 +241,14 @@ void CheckReferences(const SceneDescription& scene, YamlReader& root) {
   for (std::size_t i = 0; i < scene.lanes.size(); ++i) CheckMaterial(defined, root, Indexed("lanes", i), scene.lanes[i].material);
 }
 
-SceneDescription ParseRoot(YamlReader& root) {
+SceneDescription ParseRoot(StrictYaml& root) {
   SceneDescription scene;
   scene.name = root.Text("name");
-  scene.description = root.Text("description", "");
-  scene.outdoor = root.Flag("outdoor", false);
+  scene.description = root.TextOr("description", "");
+  scene.outdoor = root.FlagOr("outdoor", false);
   scene.ambient_rgb = Color(root, "ambient_rgb", scene.ambient_rgb);
   if (root.Has("sun")) {
-    YamlReader sun = root.Child("sun");
+    StrictYaml sun = root.Child("sun");
     scene.sun = ParseSun(sun);
   }
   return scene;
@@ -258,34 +258,28 @@ SceneDescription ParseRoot(YamlReader& root) {
 
 Result<SceneDescription> ParseSceneText(const std::string& yaml_text, const std::string& file) {
   try {
-    YAML::Node document;
-    try {
-      document = YAML::Load(yaml_text);
-    } catch (const YAML::Exception& e) {
-      return Status::Error(file + ": not valid YAML: " + e.what());
-    }
-    YamlReader root(document, file, "");
+    StrictYaml root(ParseYamlDocument(yaml_text, file), file, "");
     SceneDescription scene = ParseRoot(root);
     if (const YAML::Node materials = root.Raw("materials"); materials.IsDefined()) {
       if (!materials.IsMap()) root.Fail("materials", "must be a mapping of material names to materials");
       for (const auto& entry : materials) {
         const std::string name = entry.first.as<std::string>();
         if (!IsPlainName(name)) throw YamlError(file + ": materials." + name + ": material names use letters, digits, _ or -");
-        YamlReader in(entry.second, file, "materials." + name);
+        StrictYaml in(entry.second, file, "materials." + name);
         scene.materials.push_back(ParseMaterial(in, name));
       }
     }
-    ForEach(root, "floors", [&](YamlReader& in, const std::string&, std::size_t) { scene.floors.push_back(ParseArea(in, 0.0)); });
-    ForEach(root, "ceilings", [&](YamlReader& in, const std::string&, std::size_t) { scene.ceilings.push_back(ParseArea(in, 3.0)); });
-    ForEach(root, "walls", [&](YamlReader& in, const std::string&, std::size_t) {
+    ForEach(root, "floors", [&](StrictYaml& in, const std::string&, std::size_t) { scene.floors.push_back(ParseArea(in, 0.0)); });
+    ForEach(root, "ceilings", [&](StrictYaml& in, const std::string&, std::size_t) { scene.ceilings.push_back(ParseArea(in, 3.0)); });
+    ForEach(root, "walls", [&](StrictYaml& in, const std::string&, std::size_t) {
       for (Wall& wall : ParseWall(in)) scene.walls.push_back(std::move(wall));
     });
-    ForEach(root, "pillars", [&](YamlReader& in, const std::string&, std::size_t i) { scene.pillars.push_back(ParseBlock(in, "pillar_" + std::to_string(i))); });
-    ForEach(root, "buildings", [&](YamlReader& in, const std::string&, std::size_t i) { scene.buildings.push_back(ParseBlock(in, "building_" + std::to_string(i))); });
-    ForEach(root, "posters", [&](YamlReader& in, const std::string&, std::size_t i) { scene.posters.push_back(ParsePoster(in, "poster_" + std::to_string(i))); });
-    ForEach(root, "objects", [&](YamlReader& in, const std::string&, std::size_t i) { scene.objects.push_back(ParseObject(in, "object_" + std::to_string(i))); });
-    ForEach(root, "lamps", [&](YamlReader& in, const std::string&, std::size_t i) { scene.lamps.push_back(ParseLamp(in, "lamp_" + std::to_string(i))); });
-    ForEach(root, "lanes", [&](YamlReader& in, const std::string&, std::size_t i) { scene.lanes.push_back(ParseLane(in, "lane_" + std::to_string(i))); });
+    ForEach(root, "pillars", [&](StrictYaml& in, const std::string&, std::size_t i) { scene.pillars.push_back(ParseBlock(in, "pillar_" + std::to_string(i))); });
+    ForEach(root, "buildings", [&](StrictYaml& in, const std::string&, std::size_t i) { scene.buildings.push_back(ParseBlock(in, "building_" + std::to_string(i))); });
+    ForEach(root, "posters", [&](StrictYaml& in, const std::string&, std::size_t i) { scene.posters.push_back(ParsePoster(in, "poster_" + std::to_string(i))); });
+    ForEach(root, "objects", [&](StrictYaml& in, const std::string&, std::size_t i) { scene.objects.push_back(ParseObject(in, "object_" + std::to_string(i))); });
+    ForEach(root, "lamps", [&](StrictYaml& in, const std::string&, std::size_t i) { scene.lamps.push_back(ParseLamp(in, "lamp_" + std::to_string(i))); });
+    ForEach(root, "lanes", [&](StrictYaml& in, const std::string&, std::size_t i) { scene.lanes.push_back(ParseLane(in, "lane_" + std::to_string(i))); });
     root.Finish();
     if (scene.floors.empty()) throw YamlError(file + ": floors: a scene needs at least one floor area (the walkable region)");
     CheckReferences(scene, root);

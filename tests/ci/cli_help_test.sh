@@ -10,7 +10,7 @@ commands=$("$cli" --help 2>&1 | awk '/^commands:/ {on = 1; next} on && NF {print
 [ -n "$commands" ] || fail "vireloc --help lists no command"
 for command in $commands; do
   out=$("$cli" "$command" --help 2>&1) || fail "$command --help exits $?"
-  echo "$out" | grep -q "usage: vireloc $command" || fail "$command --help prints no usage"
+  echo "$out" | grep -qi "usage: vireloc $command" || fail "$command --help prints no usage"
 done
 status=0; "$cli" no-such-command > /dev/null 2>&1 || status=$?
 [ "$status" -eq 2 ] || fail "an unknown command exits $status, not 2"

@@ -7,15 +7,13 @@
 
 #include "map/visual_map_impl.hpp"
 #include "points/guided_matcher.hpp"
+#include "common/stopwatch.hpp"
 
 namespace vireloc {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+using internal::Clock;
+using internal::MsSince;
 
 internal::GroupedFeatures ViewOfKeyframe(const internal::StoredKeyframe& k) {
   internal::GroupedFeatures view;

@@ -10,15 +10,13 @@
 #include "vireloc/object_map_section.hpp"
 #include "vireloc/units.hpp"
 #include "vireloc/wall_direction.hpp"
+#include "common/stopwatch.hpp"
 
 namespace vireloc {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+using internal::Clock;
+using internal::MsSince;
 
 bool FinitePose(const Pose& X) { return X.matrix().allFinite(); }
 

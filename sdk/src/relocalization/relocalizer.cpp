@@ -9,15 +9,13 @@
 #include "relocalization/heading_seeds.hpp"
 #include "vireloc/object_map_section.hpp"
 #include "vireloc/units.hpp"
+#include "common/stopwatch.hpp"
 
 namespace vireloc {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+using internal::Clock;
+using internal::MsSince;
 
 std::string Field(const std::string& name, double value, const std::string& rule) {
   char text[64];

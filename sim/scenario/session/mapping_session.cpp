@@ -13,15 +13,10 @@
 #include "sim/scenario/session/scenario_detector.hpp"
 #include "sim/scenario/spec/sdk_options.hpp"
 #include "vireloc/mapping_planner.hpp"
+#include "sim/common/stopwatch.hpp"
 
 namespace vireloc::sim {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // Survey frames use frame indices far from the mapping frames' so their noise is
 // independent of them.

@@ -8,15 +8,10 @@
 #include "sim/rig/sensor_seeds.hpp"
 #include "sim/scenario/session/camera_images.hpp"
 #include "sim/scenario/session/scenario_detector.hpp"
+#include "sim/common/stopwatch.hpp"
 
 namespace vireloc::sim {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // Relocalization frames get their own frame indices (independent sensor noise).
 constexpr std::uint64_t kRelocalizationFrameBase = 10'000'000;

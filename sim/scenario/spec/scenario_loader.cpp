@@ -6,19 +6,18 @@
 #include <sstream>
 
 #include "sim/scenario/evaluation/scenario_metrics.hpp"
-#include "sim/scenario/spec/strict_yaml.hpp"
+#include "sim/common/strict_yaml.hpp"
 
 namespace vireloc::sim {
 namespace {
 
-using namespace scenario_yaml;
 
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kLightingPresets = {"day", "evening", "night_lamps", "dark"};
 
-std::string ResolveExistingFile(StrictMap& map, const std::string& key, const fs::path& base_dir) {
-  const std::string given = map.RequiredString(key);
+std::string ResolveExistingFile(StrictYaml& map, const std::string& key, const fs::path& base_dir) {
+  const std::string given = map.Text(key);
   const fs::path resolved = fs::path(given).is_absolute() ? fs::path(given) : base_dir / given;
   std::error_code error;
   if (!fs::is_regular_file(resolved, error)) {
@@ -29,7 +28,7 @@ std::string ResolveExistingFile(StrictMap& map, const std::string& key, const fs
 
 Eigen::Vector2d ReadPoint2(const YAML::Node& node, const std::string& file, const std::string& key_path) {
   if (!node.IsSequence() || node.size() != 2) {
-    throw StrictYamlError(file + ": " + key_path + " = " + DescribeNode(node) +
+    throw YamlError(file + ": " + key_path + " = " + DescribeYaml(node) +
                           ": must be a point [x_m, y_m]");
   }
   return {ReadNumber(node[0], file, key_path + "[0]"), ReadNumber(node[1], file, key_path + "[1]")};
@@ -38,23 +37,23 @@ Eigen::Vector2d ReadPoint2(const YAML::Node& node, const std::string& file, cons
 // `lighting: dark` or `lighting: {preset: dark, exposure: 2, sun_elevation_deg: 30,
 // sun_azimuth_deg: 90, ambient: 0.1, lamps: {aisle: true}}`. Ranges and lamp groups
 // are checked against the scene by the world (World::CheckLighting) when the run starts.
-LightingSpec ReadLighting(StrictMap& parent, const std::string& key) {
+LightingSpec ReadLighting(StrictYaml& parent, const std::string& key) {
   LightingSpec lighting;
   if (!parent.Has(key)) return lighting;
-  const YAML::Node node = parent.Child(key);
-  const auto preset = [](StrictMap& map, const std::string& preset_key) {
-    const std::string name = map.Choice(preset_key, kLightingPresets, "day");
+  const YAML::Node node = parent.Node(key);
+  const auto preset = [](StrictYaml& map, const std::string& preset_key) {
+    const std::string name = map.Choice(preset_key, "day", kLightingPresets);
     return LightingPresetFromName(name).value();
   };
   if (node.IsScalar()) {
     lighting.preset = preset(parent, key);
     return lighting;
   }
-  StrictMap map(node, parent.file(), parent.KeyPath(key));
+  StrictYaml map(node, parent.file(), parent.KeyPath(key));
   lighting.preset = preset(map, "preset");
   const auto read = [&map](const char* name, double low, double high, std::optional<double>* out) {
     if (!map.Has(name)) return;
-    const double value = map.RequiredNumber(name);
+    const double value = map.Number(name);
     char rule[64];
     std::snprintf(rule, sizeof(rule), "must be in [%g, %g]", low, high);
     map.Check(value >= low && value <= high, name, rule);
@@ -65,21 +64,21 @@ LightingSpec ReadLighting(StrictMap& parent, const std::string& key) {
   read("ambient", 0.0, 2.0, &lighting.ambient);
   read("exposure", 1e-6, 16.0, &lighting.exposure);
   if (map.Has("lamps")) {
-    StrictMap lamps = map.ChildMap("lamps");
-    for (const auto& entry : map.Child("lamps")) {
+    StrictYaml lamps = map.Child("lamps");
+    for (const auto& entry : map.Node("lamps")) {
       bool on = false;
-      lamps.OptionalBool(entry.first.Scalar(), &on);
+      on = lamps.FlagOr(entry.first.Scalar(), on);
       lighting.lamp_groups[entry.first.Scalar()] = on;
     }
-    lamps.RejectUnknownKeys();
+    lamps.Finish();
   }
-  map.RejectUnknownKeys();
+  map.Finish();
   return lighting;
 }
 
-PathSpec ReadPath(StrictMap& mapping, const fs::path& base_dir) {
+PathSpec ReadPath(StrictYaml& mapping, const fs::path& base_dir) {
   PathSpec path;
-  const YAML::Node node = mapping.Child("path");
+  const YAML::Node node = mapping.Node("path");
   const std::string key_path = mapping.KeyPath("path");
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i) {
@@ -88,123 +87,123 @@ PathSpec ReadPath(StrictMap& mapping, const fs::path& base_dir) {
     if (path.waypoints_W.size() < 2) mapping.Fail("path", "needs at least 2 waypoints");
     return path;
   }
-  StrictMap map(node, mapping.file(), key_path);
-  const std::string planner = map.Choice("planner", {"coverage", "lane", "keypoints"}, "");
+  StrictYaml map(node, mapping.file(), key_path);
+  const std::string planner = map.Choice("planner", "", {"coverage", "lane", "keypoints"});
   if (planner == "coverage") path.source = PathSpec::Source::kCoverage;
   if (planner == "lane") path.source = PathSpec::Source::kLane;
   if (planner == "keypoints") path.source = PathSpec::Source::kKeypoints;
-  if (map.Has("start")) path.start_W = ReadPoint2(map.Child("start"), map.file(), map.KeyPath("start"));
-  if (map.Has("goal")) path.goal_W = ReadPoint2(map.Child("goal"), map.file(), map.KeyPath("goal"));
+  if (map.Has("start")) path.start_W = ReadPoint2(map.Node("start"), map.file(), map.KeyPath("start"));
+  if (map.Has("goal")) path.goal_W = ReadPoint2(map.Node("goal"), map.file(), map.KeyPath("goal"));
   if (path.source == PathSpec::Source::kLane && (!path.start_W || !path.goal_W)) {
     map.Fail("planner", "the lane planner needs `start` and `goal`");
   }
   if (path.source == PathSpec::Source::kKeypoints) {
     path.keypoints_file = ResolveExistingFile(map, "keypoints_file", base_dir);
   }
-  map.OptionalNumber("spacing_m", &path.spacing_m);
+  path.spacing_m = map.NumberOr("spacing_m", path.spacing_m);
   map.Check(path.spacing_m >= 0.2 && path.spacing_m <= 20.0, "spacing_m", "must be in [0.2, 20]");
-  map.OptionalNumber("inflation_m", &path.inflation_m);
+  path.inflation_m = map.NumberOr("inflation_m", path.inflation_m);
   map.Check(path.inflation_m >= 0.0 && path.inflation_m <= 3.0, "inflation_m", "must be in [0, 3]");
-  map.RejectUnknownKeys();
+  map.Finish();
   return path;
 }
 
-MappingSpec ReadMapping(StrictMap& root, const fs::path& base_dir) {
-  StrictMap map = root.ChildMap("mapping");
+MappingSpec ReadMapping(StrictYaml& root, const fs::path& base_dir) {
+  StrictYaml map = root.Child("mapping");
   MappingSpec mapping;
   mapping.path = ReadPath(map, base_dir);
-  map.OptionalNumber("speed_mps", &mapping.speed_mps);
+  mapping.speed_mps = map.NumberOr("speed_mps", mapping.speed_mps);
   map.Check(mapping.speed_mps > 0.0 && mapping.speed_mps <= 5.0, "speed_mps", "must be in (0, 5]");
-  map.OptionalNumber("frame_rate_hz", &mapping.frame_rate_hz);
+  mapping.frame_rate_hz = map.NumberOr("frame_rate_hz", mapping.frame_rate_hz);
   map.Check(mapping.frame_rate_hz > 0.0 && mapping.frame_rate_hz <= 60.0, "frame_rate_hz", "must be in (0, 60]");
   mapping.lighting = ReadLighting(map, "lighting");
-  map.OptionalNumber("slam_noise_m", &mapping.slam_noise_m);
+  mapping.slam_noise_m = map.NumberOr("slam_noise_m", mapping.slam_noise_m);
   map.Check(mapping.slam_noise_m >= 0.0 && mapping.slam_noise_m <= 1.0, "slam_noise_m", "must be in [0, 1]");
-  map.OptionalNumber("slam_noise_deg", &mapping.slam_noise_deg);
+  mapping.slam_noise_deg = map.NumberOr("slam_noise_deg", mapping.slam_noise_deg);
   map.Check(mapping.slam_noise_deg >= 0.0 && mapping.slam_noise_deg <= 10.0, "slam_noise_deg", "must be in [0, 10]");
-  map.RejectUnknownKeys();
+  map.Finish();
   return mapping;
 }
 
 SceneChange ReadSceneChange(const YAML::Node& node, const std::string& file, const std::string& key_path) {
-  StrictMap map(node, file, key_path);
+  StrictYaml map(node, file, key_path);
   SceneChange change;
-  change.label = map.RequiredString("label");
-  map.OptionalNumber("fraction", &change.fraction);
+  change.label = map.Text("label");
+  change.fraction = map.NumberOr("fraction", change.fraction);
   map.Check(change.fraction > 0.0 && change.fraction <= 1.0, "fraction", "must be in (0, 1]");
-  const std::string action = map.Choice("action", {"remove", "move"}, "");
+  const std::string action = map.Choice("action", "", {"remove", "move"});
   change.action = action == "move" ? SceneChange::Action::kMove : SceneChange::Action::kRemove;
   if (change.action == SceneChange::Action::kMove) {
-    change.move_m = ReadPoint2(map.Child("move_m"), file, map.KeyPath("move_m"));
+    change.move_m = ReadPoint2(map.Node("move_m"), file, map.KeyPath("move_m"));
   }
-  map.RejectUnknownKeys();
+  map.Finish();
   return change;
 }
 
-RelocalizationSpec ReadRelocalization(StrictMap& root) {
-  StrictMap map = root.ChildMap("relocalization");
+RelocalizationSpec ReadRelocalization(StrictYaml& root) {
+  StrictYaml map = root.Child("relocalization");
   RelocalizationSpec reloc;
   if (map.Has("offset_m") == map.Has("kidnap")) {
-    throw StrictYamlError(map.file() + ": " + map.KeyPath("offset_m") +
+    throw YamlError(map.file() + ": " + map.KeyPath("offset_m") +
                           ": exactly one of `offset_m` and `kidnap` must be given");
   }
   if (map.Has("offset_m")) {
-    reloc.offset_m = map.RequiredNumber("offset_m");
+    reloc.offset_m = map.Number("offset_m");
     map.Check(std::abs(*reloc.offset_m) <= 20.0, "offset_m", "must be in [-20, 20]");
-    map.OptionalNumber("heading_offset_deg", &reloc.heading_offset_deg);
+    reloc.heading_offset_deg = map.NumberOr("heading_offset_deg", reloc.heading_offset_deg);
     map.Check(std::abs(reloc.heading_offset_deg) <= 180.0, "heading_offset_deg",
               "must be in [-180, 180]");
   } else {
-    StrictMap kidnap = map.ChildMap("kidnap");
+    StrictYaml kidnap = map.Child("kidnap");
     int count = 0;
-    if (!kidnap.Has("count")) kidnap.Child("count");
-    kidnap.OptionalInt("count", &count);
+    if (!kidnap.Has("count")) kidnap.Node("count");
+    count = kidnap.IntegerOr("count", count);
     kidnap.Check(count >= 1 && count <= 10000, "count", "must be in [1, 10000]");
     reloc.kidnap_count = count;
-    kidnap.OptionalNumber("clearance_m", &reloc.kidnap_clearance_m);
+    reloc.kidnap_clearance_m = kidnap.NumberOr("clearance_m", reloc.kidnap_clearance_m);
     kidnap.Check(reloc.kidnap_clearance_m >= 0.0 && reloc.kidnap_clearance_m <= 5.0, "clearance_m",
                  "must be in [0, 5]");
     if (kidnap.Has("max_path_distance_m")) {
-      reloc.kidnap_max_path_distance_m = kidnap.RequiredNumber("max_path_distance_m");
+      reloc.kidnap_max_path_distance_m = kidnap.Number("max_path_distance_m");
       kidnap.Check(
           *reloc.kidnap_max_path_distance_m > 0.0 && *reloc.kidnap_max_path_distance_m <= 1000.0,
           "max_path_distance_m", "must be in (0, 1000]");
     }
-    kidnap.RejectUnknownKeys();
+    kidnap.Finish();
   }
-  map.OptionalInt("attempts", &reloc.attempts);
+  reloc.attempts = map.IntegerOr("attempts", reloc.attempts);
   map.Check(reloc.attempts >= 1 && reloc.attempts <= 10000, "attempts", "must be in [1, 10000]");
   reloc.lighting = ReadLighting(map, "lighting");
   if (map.Has("scene_changes")) {
-    const YAML::Node list = map.Child("scene_changes");
+    const YAML::Node list = map.Node("scene_changes");
     if (!list.IsSequence()) map.Fail("scene_changes", "must be a list");
     for (std::size_t i = 0; i < list.size(); ++i) {
       reloc.scene_changes.push_back(
           ReadSceneChange(list[i], map.file(), map.KeyPath("scene_changes") + "[" + std::to_string(i) + "]"));
     }
   }
-  map.RejectUnknownKeys();
+  map.Finish();
   return reloc;
 }
 
-void ReadLocalizer2D(StrictMap& map, PrimaryLocalizerSpec* localizer) {
-  map.OptionalNumber("search_window_m", &localizer->search_window_m);
+void ReadLocalizer2D(StrictYaml& map, PrimaryLocalizerSpec* localizer) {
+  localizer->search_window_m = map.NumberOr("search_window_m", localizer->search_window_m);
   map.Check(localizer->search_window_m > 0.0 && localizer->search_window_m <= 50.0, "search_window_m",
             "must be in (0, 50]");
-  map.OptionalNumber("search_window_deg", &localizer->search_window_deg);
+  localizer->search_window_deg = map.NumberOr("search_window_deg", localizer->search_window_deg);
   map.Check(localizer->search_window_deg > 0.0 && localizer->search_window_deg <= 180.0, "search_window_deg",
             "must be in (0, 180]");
-  map.OptionalNumber("min_score", &localizer->min_score);
+  localizer->min_score = map.NumberOr("min_score", localizer->min_score);
   map.Check(localizer->min_score >= 0.0 && localizer->min_score <= 1.0, "min_score", "must be in [0, 1]");
-  map.OptionalNumber("grid_resolution_m", &localizer->grid_resolution_m);
+  localizer->grid_resolution_m = map.NumberOr("grid_resolution_m", localizer->grid_resolution_m);
   map.Check(localizer->grid_resolution_m >= 0.01 && localizer->grid_resolution_m <= 1.0, "grid_resolution_m",
             "must be in [0.01, 1]");
 }
 
 // `primary_localizer: {type: 3d, voxel_sizes_m: [4, 2, 1], min_inlier_ratio: 0.6, ...}`.
-void ReadLocalizer3D(StrictMap& map, PrimaryLocalizerSpec::Ndt* ndt) {
+void ReadLocalizer3D(StrictYaml& map, PrimaryLocalizerSpec::Ndt* ndt) {
   if (map.Has("voxel_sizes_m")) {
-    const YAML::Node list = map.Child("voxel_sizes_m");
+    const YAML::Node list = map.Node("voxel_sizes_m");
     if (!list.IsSequence() || list.size() == 0 || list.size() > 6) {
       map.Fail("voxel_sizes_m", "must be a list of 1 to 6 sizes, coarse to fine");
     }
@@ -213,48 +212,48 @@ void ReadLocalizer3D(StrictMap& map, PrimaryLocalizerSpec::Ndt* ndt) {
       const std::string key_path = map.KeyPath("voxel_sizes_m") + "[" + std::to_string(i) + "]";
       const double size_m = ReadNumber(list[i], map.file(), key_path);
       if (!(size_m >= 0.2 && size_m <= 20.0)) {
-        throw StrictYamlError(map.file() + ": " + key_path + " = " + DescribeNode(list[i]) + ": must be in [0.2, 20]");
+        throw YamlError(map.file() + ": " + key_path + " = " + DescribeYaml(list[i]) + ": must be in [0.2, 20]");
       }
       if (!ndt->voxel_sizes_m.empty() && size_m > ndt->voxel_sizes_m.back()) {
-        throw StrictYamlError(map.file() + ": " + key_path + " = " + DescribeNode(list[i]) +
+        throw YamlError(map.file() + ": " + key_path + " = " + DescribeYaml(list[i]) +
                               ": sizes must not grow (coarse to fine)");
       }
       ndt->voxel_sizes_m.push_back(size_m);
     }
   }
-  map.OptionalNumber("min_inlier_ratio", &ndt->min_inlier_ratio);
+  ndt->min_inlier_ratio = map.NumberOr("min_inlier_ratio", ndt->min_inlier_ratio);
   map.Check(ndt->min_inlier_ratio > 0.0 && ndt->min_inlier_ratio <= 1.0, "min_inlier_ratio", "must be in (0, 1]");
-  map.OptionalNumber("max_correction_m", &ndt->max_correction_m);
+  ndt->max_correction_m = map.NumberOr("max_correction_m", ndt->max_correction_m);
   map.Check(ndt->max_correction_m >= 0.0 && ndt->max_correction_m <= 50.0, "max_correction_m", "must be in [0, 50]");
-  map.OptionalInt("iterations_per_level", &ndt->iterations_per_level);
+  ndt->iterations_per_level = map.IntegerOr("iterations_per_level", ndt->iterations_per_level);
   map.Check(ndt->iterations_per_level >= 1 && ndt->iterations_per_level <= 100, "iterations_per_level",
             "must be in [1, 100]");
-  map.OptionalInt("min_points_per_voxel", &ndt->min_points_per_voxel);
+  ndt->min_points_per_voxel = map.IntegerOr("min_points_per_voxel", ndt->min_points_per_voxel);
   map.Check(ndt->min_points_per_voxel >= 4 && ndt->min_points_per_voxel <= 1000, "min_points_per_voxel",
             "must be in [4, 1000]");
-  map.OptionalNumber("scan_voxel_size_m", &ndt->scan_voxel_size_m);
+  ndt->scan_voxel_size_m = map.NumberOr("scan_voxel_size_m", ndt->scan_voxel_size_m);
   map.Check(ndt->scan_voxel_size_m >= 0.05 && ndt->scan_voxel_size_m <= 5.0, "scan_voxel_size_m",
             "must be in [0.05, 5]");
-  map.OptionalNumber("max_point_range_m", &ndt->max_point_range_m);
+  ndt->max_point_range_m = map.NumberOr("max_point_range_m", ndt->max_point_range_m);
   map.Check(ndt->max_point_range_m >= 1.0 && ndt->max_point_range_m <= 500.0, "max_point_range_m",
             "must be in [1, 500]");
-  map.OptionalNumber("map_voxel_size_m", &ndt->map_voxel_size_m);
+  ndt->map_voxel_size_m = map.NumberOr("map_voxel_size_m", ndt->map_voxel_size_m);
   map.Check(ndt->map_voxel_size_m >= 0.05 && ndt->map_voxel_size_m <= 2.0, "map_voxel_size_m",
             "must be in [0.05, 2]");
 }
 
 // Keys of the other type are errors too: a 2d window in a 3d scenario would be ignored.
-void RejectKeysOfOtherType(StrictMap& map, const std::vector<std::string>& keys, const std::string& type) {
+void RejectKeysOfOtherType(StrictYaml& map, const std::vector<std::string>& keys, const std::string& type) {
   for (const std::string& key : keys) {
     if (map.Has(key)) map.Fail(key, "only for primary_localizer.type " + type);
   }
 }
 
-PrimaryLocalizerSpec ReadLocalizer(StrictMap& root) {
+PrimaryLocalizerSpec ReadLocalizer(StrictYaml& root) {
   PrimaryLocalizerSpec localizer;
   if (!root.Has("primary_localizer")) return localizer;
-  StrictMap map = root.ChildMap("primary_localizer");
-  localizer.kind = map.Choice("type", {"2d", "3d"}, "2d") == "3d" ? LocalizerKind::k3D : LocalizerKind::k2D;
+  StrictYaml map = root.Child("primary_localizer");
+  localizer.kind = map.Choice("type", "2d", {"2d", "3d"}) == "3d" ? LocalizerKind::k3D : LocalizerKind::k2D;
   if (localizer.kind == LocalizerKind::k2D) {
     RejectKeysOfOtherType(map, {"voxel_sizes_m", "min_inlier_ratio", "max_correction_m", "iterations_per_level",
                                 "min_points_per_voxel", "scan_voxel_size_m", "max_point_range_m", "map_voxel_size_m"},
@@ -264,51 +263,51 @@ PrimaryLocalizerSpec ReadLocalizer(StrictMap& root) {
     RejectKeysOfOtherType(map, {"search_window_m", "search_window_deg", "min_score", "grid_resolution_m"}, "2d");
     ReadLocalizer3D(map, &localizer.ndt);
   }
-  map.RejectUnknownKeys();
+  map.Finish();
   return localizer;
 }
 
-DetectorNoiseSpec ReadDetector(StrictMap& root) {
+DetectorNoiseSpec ReadDetector(StrictYaml& root) {
   DetectorNoiseSpec detector;
   if (!root.Has("detector")) return detector;
-  StrictMap map = root.ChildMap("detector");
-  map.OptionalNumber("box_noise_px", &detector.box_noise_px);
+  StrictYaml map = root.Child("detector");
+  detector.box_noise_px = map.NumberOr("box_noise_px", detector.box_noise_px);
   map.Check(detector.box_noise_px >= 0.0 && detector.box_noise_px <= 100.0, "box_noise_px", "must be in [0, 100]");
-  map.OptionalNumber("miss_rate", &detector.miss_rate);
+  detector.miss_rate = map.NumberOr("miss_rate", detector.miss_rate);
   map.Check(detector.miss_rate >= 0.0 && detector.miss_rate < 1.0, "miss_rate", "must be in [0, 1)");
-  map.OptionalNumber("false_positive_rate", &detector.false_positive_rate);
+  detector.false_positive_rate = map.NumberOr("false_positive_rate", detector.false_positive_rate);
   map.Check(detector.false_positive_rate >= 0.0 && detector.false_positive_rate <= 10.0, "false_positive_rate",
             "must be in [0, 10]");
-  map.OptionalNumber("min_visible_px", &detector.min_visible_px);
+  detector.min_visible_px = map.NumberOr("min_visible_px", detector.min_visible_px);
   map.Check(detector.min_visible_px >= 0.0 && detector.min_visible_px <= 1e6, "min_visible_px",
             "must be in [0, 1000000]");
-  map.OptionalNumber("miss_start_distance_m", &detector.miss_start_distance_m);
+  detector.miss_start_distance_m = map.NumberOr("miss_start_distance_m", detector.miss_start_distance_m);
   map.Check(detector.miss_start_distance_m >= 0.0 && detector.miss_start_distance_m <= 500.0,
             "miss_start_distance_m", "must be in [0, 500]");
-  map.OptionalNumber("miss_per_m", &detector.miss_per_m);
+  detector.miss_per_m = map.NumberOr("miss_per_m", detector.miss_per_m);
   map.Check(detector.miss_per_m >= 0.0 && detector.miss_per_m <= 1.0, "miss_per_m", "must be in [0, 1]");
-  map.RejectUnknownKeys();
+  map.Finish();
   return detector;
 }
 
-std::vector<ThresholdSpec> ReadThresholds(StrictMap& root) {
+std::vector<ThresholdSpec> ReadThresholds(StrictYaml& root) {
   std::vector<ThresholdSpec> thresholds;
   if (!root.Has("thresholds")) return thresholds;
-  const YAML::Node list = root.Child("thresholds");
+  const YAML::Node list = root.Node("thresholds");
   if (!list.IsSequence()) root.Fail("thresholds", "must be a list of {metric, comparator, limit}");
   for (std::size_t i = 0; i < list.size(); ++i) {
-    StrictMap map(list[i], root.file(), "thresholds[" + std::to_string(i) + "]");
+    StrictYaml map(list[i], root.file(), "thresholds[" + std::to_string(i) + "]");
     ThresholdSpec threshold;
-    threshold.metric = map.RequiredString("metric");
+    threshold.metric = map.Text("metric");
     if (!IsThresholdMetric(threshold.metric)) {
       std::string names;
       for (const std::string& name : ThresholdMetricNames()) names += (names.empty() ? "" : ", ") + name;
       map.Fail("metric", "must be one of " + names);
     }
-    threshold.comparator = map.RequiredString("comparator");
+    threshold.comparator = map.Text("comparator");
     map.Check(IsComparator(threshold.comparator), "comparator", "must be one of <, <=, >, >=");
-    threshold.limit = map.RequiredNumber("limit");
-    map.RejectUnknownKeys();
+    threshold.limit = map.Number("limit");
+    map.Finish();
     thresholds.push_back(threshold);
   }
   return thresholds;
@@ -316,32 +315,32 @@ std::vector<ThresholdSpec> ReadThresholds(StrictMap& root) {
 
 ScenarioSpec ReadScenario(const YAML::Node& root_node, const std::string& file) {
   const fs::path base_dir = fs::path(file).parent_path();
-  StrictMap root(root_node, file, "");
+  StrictYaml root(root_node, file, "");
   ScenarioSpec spec;
   spec.file = file;
   spec.name = fs::path(file).stem().string();
-  root.OptionalString("name", &spec.name);
+  spec.name = root.TextOr("name", spec.name);
   spec.scene_file = ResolveExistingFile(root, "scene", base_dir);
   spec.rig_file = ResolveExistingFile(root, "rig", base_dir);
   if (root.Has("seed")) {
-    const YAML::Node seed = root.Child("seed");
+    const YAML::Node seed = root.Node("seed");
     unsigned long long value = 0;
     if (!seed.IsScalar() || !YAML::convert<unsigned long long>::decode(seed, value)) {
       root.Fail("seed", "must be a non-negative integer");
     }
     spec.seed = value;
   }
-  const std::string features = root.Choice("features", {"points", "objects", "both"}, "");
+  const std::string features = root.Choice("features", "", {"points", "objects", "both"});
   spec.features = features == "points" ? FeatureMode::kPoints
                   : features == "objects" ? FeatureMode::kObjects
                                           : FeatureMode::kBoth;
-  root.OptionalInt("top_k", &spec.top_k);
+  spec.top_k = root.IntegerOr("top_k", spec.top_k);
   root.Check(spec.top_k >= 1 && spec.top_k <= 100, "top_k", "must be in [1, 100]");
-  root.OptionalBool("upright_objects", &spec.upright_objects);
-  root.OptionalBool("align_objects_to_walls", &spec.align_objects_to_walls);
-  root.OptionalBool("objects_on_floor", &spec.objects_on_floor);
-  root.OptionalBool("planar_base", &spec.planar_base);
-  root.OptionalNumber("object_trust_score", &spec.object_trust_score);
+  spec.upright_objects = root.FlagOr("upright_objects", spec.upright_objects);
+  spec.align_objects_to_walls = root.FlagOr("align_objects_to_walls", spec.align_objects_to_walls);
+  spec.objects_on_floor = root.FlagOr("objects_on_floor", spec.objects_on_floor);
+  spec.planar_base = root.FlagOr("planar_base", spec.planar_base);
+  spec.object_trust_score = root.NumberOr("object_trust_score", spec.object_trust_score);
   root.Check(spec.object_trust_score >= 0.0 && spec.object_trust_score <= 1.0, "object_trust_score",
              "must be in [0, 1]");
   spec.primary_localizer = ReadLocalizer(root);
@@ -349,7 +348,7 @@ ScenarioSpec ReadScenario(const YAML::Node& root_node, const std::string& file) 
   spec.relocalization = ReadRelocalization(root);
   spec.detector = ReadDetector(root);
   spec.thresholds = ReadThresholds(root);
-  root.RejectUnknownKeys();
+  root.Finish();
   return spec;
 }
 
@@ -357,7 +356,7 @@ ScenarioSpec ReadScenario(const YAML::Node& root_node, const std::string& file) 
 void ApplyOverride(YAML::Node node, const std::vector<std::string>& keys, std::size_t depth,
                    const YAML::Node& value, const std::string& file, const std::string& key_path) {
   if (!node.IsMap() && !node.IsNull()) {
-    throw StrictYamlError(file + ": --set " + key_path + ": `" + keys[depth - 1] + "` is not a mapping");
+    throw YamlError(file + ": --set " + key_path + ": `" + keys[depth - 1] + "` is not a mapping");
   }
   if (depth + 1 == keys.size()) {
     node[keys[depth]] = value;
@@ -381,7 +380,7 @@ Result<ScenarioOverride> ParseOverride(const std::string& text) {
 Result<ScenarioSpec> ParseScenario(const std::string& yaml_text, const std::string& file,
                                    const std::vector<ScenarioOverride>& overrides) {
   try {
-    YAML::Node root = YAML::Load(yaml_text);
+    YAML::Node root = ParseYamlDocument(yaml_text, file);
     if (!root.IsMap()) return Status::Error(file + ": must be a YAML mapping (key: value lines)");
     for (const ScenarioOverride& item : overrides) {
       std::vector<std::string> keys;
@@ -399,7 +398,7 @@ Result<ScenarioSpec> ParseScenario(const std::string& yaml_text, const std::stri
       ApplyOverride(root, keys, 0, value, file, item.key_path);
     }
     return ReadScenario(root, file);
-  } catch (const StrictYamlError& error) {
+  } catch (const YamlError& error) {
     return Status::Error(error.what());
   } catch (const YAML::Exception& error) {
     return Status::Error(file + ": YAML syntax error at line " + std::to_string(error.mark.line + 1) + ": " +

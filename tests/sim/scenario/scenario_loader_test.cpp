@@ -123,7 +123,7 @@ TEST_CASE("out-of-range values and bad choices are rejected", "[scenario]") {
   CHECK_THAT(spec.message(), Catch::Contains("mapping.speed_mps = -1: must be in (0, 5]"));
   spec = Parse(dir, Replace(kValid, "features: both", "features: lines"));
   REQUIRE_FALSE(spec.ok());
-  CHECK_THAT(spec.message(), Catch::Contains("features = lines: must be one of points, objects, both"));
+  CHECK_THAT(spec.message(), Catch::Contains("features = lines: must be one of: points, objects, both"));
   spec = Parse(dir, Replace(kValid, "metric: success_rate", "metric: succes_rate"));
   REQUIRE_FALSE(spec.ok());
   CHECK_THAT(spec.message(), Catch::Contains("thresholds[0].metric = succes_rate"));
@@ -191,7 +191,7 @@ TEST_CASE("YAML syntax errors and non-mapping files are reported", "[scenario]")
   ScratchDir dir;
   auto spec = Parse(dir, "scene: [unclosed");
   REQUIRE_FALSE(spec.ok());
-  CHECK_THAT(spec.message(), Catch::Contains("YAML syntax error"));
+  CHECK_THAT(spec.message(), Catch::Contains("not valid YAML: syntax error at line"));
   spec = Parse(dir, "- just\n- a list\n");
   REQUIRE_FALSE(spec.ok());
   CHECK_FALSE(LoadScenario(dir.file("does_not_exist.yaml")).ok());

@@ -64,7 +64,7 @@ TEST_CASE("a value of the wrong type names the field and the value") {
       Minimal("walls:\n  - {from_m: [0, 0], to_m: [1, 0], height_m: tall, material: grey}\n"),
       "bad_type.yaml");
   REQUIRE_FALSE(scene.ok());
-  CHECK(Contains(scene.message(), "bad_type.yaml: walls[0].height_m = 'tall': must be a number"));
+  CHECK(Contains(scene.message(), "bad_type.yaml: walls[0].height_m = tall: must be a number"));
 
   auto points = ParseSceneText(Minimal("lanes:\n  - {points_m: [[0, 0], [1]]}\n"), "bad_points.yaml");
   REQUIRE_FALSE(points.ok());
@@ -72,13 +72,13 @@ TEST_CASE("a value of the wrong type names the field and the value") {
 
   auto flag = ParseSceneText(Minimal("outdoor: maybe\n"), "bad_flag.yaml");
   REQUIRE_FALSE(flag.ok());
-  CHECK(Contains(flag.message(), "outdoor = 'maybe': must be true or false"));
+  CHECK(Contains(flag.message(), "outdoor = maybe: must be true or false"));
 }
 
 TEST_CASE("an out-of-range value names the field, the value and the range") {
   auto scene = ParseSceneText(Minimal("sun: {elevation_deg: 120}\n"), "bad_range.yaml");
   REQUIRE_FALSE(scene.ok());
-  CHECK(Contains(scene.message(), "bad_range.yaml: sun.elevation_deg = '120': must be in [-90, 90]"));
+  CHECK(Contains(scene.message(), "bad_range.yaml: sun.elevation_deg = 120: must be in [-90, 90]"));
 
   auto colour = ParseSceneText(Minimal("lamps:\n  - {position_m: [0, 0, 2], color_rgb: [1, 2, 1]}\n"), "bad_colour.yaml");
   REQUIRE_FALSE(colour.ok());
@@ -89,17 +89,17 @@ TEST_CASE("an out-of-range value names the field, the value and the range") {
       Minimal("walls:\n  - {from_m: [0, 0], to_m: [3, 0], material: grey, openings: [{along_m: 2.9, width_m: 1.0}]}\n"),
       "bad_opening.yaml");
   REQUIRE_FALSE(opening.ok());
-  CHECK(Contains(opening.message(), "walls[0].openings[0].along_m = '2.9'"));
+  CHECK(Contains(opening.message(), "walls[0].openings[0].along_m = 2.9"));
 }
 
 TEST_CASE("references to undefined materials and malformed asset ids are errors") {
   auto material = ParseSceneText(Minimal("pillars:\n  - {center_m: [1, 1], size_m: [0.5, 0.5, 3], material: marble}\n"), "bad_material.yaml");
   REQUIRE_FALSE(material.ok());
-  CHECK(Contains(material.message(), "bad_material.yaml: pillars[0].material = 'marble'"));
+  CHECK(Contains(material.message(), "bad_material.yaml: pillars[0].material = marble"));
 
   auto asset = ParseSceneText(Minimal("objects:\n  - {asset: armchair, label: chair, position_m: [0, 0]}\n"), "bad_asset.yaml");
   REQUIRE_FALSE(asset.ok());
-  CHECK(Contains(asset.message(), "objects[0].asset = 'armchair'"));
+  CHECK(Contains(asset.message(), "objects[0].asset = armchair"));
   CHECK(Contains(asset.message(), "<pack>#<key>"));
 
   auto photo = ParseSceneText("name: p\nmaterials:\n  x: {photo: ../../etc, color_rgb: [1, 1, 1]}\nfloors:\n  - {polygon_m: [[0, 0], [1, 0], [1, 1]], material: x}\n", "bad_photo.yaml");
@@ -114,7 +114,7 @@ TEST_CASE("missing name, missing floors, duplicate object names and broken YAML 
                                       "  - {name: c, asset: \"A#b\", label: chair, position_m: [0, 0]}\n"
                                       "  - {name: c, asset: \"A#b\", label: chair, position_m: [1, 0]}\n"),
                               "c.yaml");
-  CHECK(Contains(twice.message(), "objects[1].name = 'c': object names must be unique"));
+  CHECK(Contains(twice.message(), "objects[1].name = c: object names must be unique"));
   CHECK(Contains(ParseSceneText("name: [unclosed\n", "d.yaml").message(), "d.yaml: not valid YAML"));
 }
 

@@ -1,0 +1,14 @@
+// Stage timings of the harness (summary.json timing): milliseconds of steady-clock time.
+#pragma once
+
+#include <chrono>
+
+namespace vireloc::sim {
+
+using Clock = std::chrono::steady_clock;
+
+inline double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+}  // namespace vireloc::sim
