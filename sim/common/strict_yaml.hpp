@@ -55,6 +55,7 @@ class StrictYaml {
   std::string KeyPath(const std::string& key) const;  // "mapping.speed_mps"
   std::string Where(const std::string& key) const;    // "file: mapping.speed_mps"
   const std::string& file() const { return file_; }
+  const std::string& path() const { return path_; }  // "" for the document
 
   // Throws "<file>: <path.key> = <value>: <rule> (line N)".
   [[noreturn]] void Fail(const std::string& key, const std::string& rule) const;

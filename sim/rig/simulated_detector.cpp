@@ -108,16 +108,16 @@ int Poisson(double mean, SeededRandom& rng) {
 
 Status Validate(const SimulatedDetectorOptions& o) {
   if (!(o.min_visible_px >= 1)) return RangeError("min_visible_px", o.min_visible_px, "must be >= 1");
-  if (!(o.base_miss_rate >= 0 && o.base_miss_rate <= 1))
-    return RangeError("base_miss_rate", o.base_miss_rate, "must be in [0, 1]");
+  if (!(o.miss_rate >= 0 && o.miss_rate <= 1))
+    return RangeError("miss_rate", o.miss_rate, "must be in [0, 1]");
   if (!(o.occlusion_miss_gain >= 0 && o.occlusion_miss_gain <= 1))
     return RangeError("occlusion_miss_gain", o.occlusion_miss_gain, "must be in [0, 1]");
   if (!(o.miss_start_distance_m >= 0))
     return RangeError("miss_start_distance_m", o.miss_start_distance_m, "must be >= 0");
   if (!(o.miss_per_m >= 0)) return RangeError("miss_per_m", o.miss_per_m, "must be >= 0");
-  if (!(o.box_jitter_px >= 0)) return RangeError("box_jitter_px", o.box_jitter_px, "must be >= 0");
-  if (!(o.false_positives_per_frame >= 0 && o.false_positives_per_frame <= 20))
-    return RangeError("false_positives_per_frame", o.false_positives_per_frame, "must be in [0, 20]");
+  if (!(o.box_noise_px >= 0)) return RangeError("box_noise_px", o.box_noise_px, "must be >= 0");
+  if (!(o.false_positive_rate >= 0 && o.false_positive_rate <= 20))
+    return RangeError("false_positive_rate", o.false_positive_rate, "must be in [0, 20]");
   if (!(o.base_confidence > 0 && o.base_confidence <= 1))
     return RangeError("base_confidence", o.base_confidence, "must be in (0, 1]");
   if (!(o.confidence_noise >= 0)) return RangeError("confidence_noise", o.confidence_noise, "must be >= 0");
@@ -247,11 +247,11 @@ std::vector<Detection> SimulatedDetector::Detect(const render::CameraFrame& f,
         Clamp01(1.0 - o.miss_per_m * std::max(0.0, t.depth_m - o.miss_start_distance_m));
     t.detect_probability = s.count < o.min_visible_px
                                ? 0.0
-                               : (1.0 - o.base_miss_rate) * (1.0 - o.occlusion_miss_gain * t.occlusion) *
+                               : (1.0 - o.miss_rate) * (1.0 - o.occlusion_miss_gain * t.occlusion) *
                                      distance_factor * t.quality;
     // Fixed draws per object keep the stream aligned whatever happens to the others.
     const double u = rng.Uniform();
-    const double sigma_px = o.box_jitter_px * (1.0 + 2.0 * (1.0 - t.quality));
+    const double sigma_px = o.box_noise_px * (1.0 + 2.0 * (1.0 - t.quality));
     const double jitter[4] = {rng.Normal(), rng.Normal(), rng.Normal(), rng.Normal()};
     const double confidence_noise = rng.Normal();
     const double confidence =
@@ -271,7 +271,7 @@ std::vector<Detection> SimulatedDetector::Detect(const render::CameraFrame& f,
 
   // False positives: a random label at a random place, with a weak confidence.
   if (!labels_.empty()) {
-    const int count = Poisson(o.false_positives_per_frame, rng);
+    const int count = Poisson(o.false_positive_rate, rng);
     for (int k = 0; k < count; ++k) {
       const std::string& label = labels_[std::min(labels_.size() - 1,
                                                   static_cast<std::size_t>(rng.Uniform() * labels_.size()))];

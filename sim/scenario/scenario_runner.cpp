@@ -15,7 +15,6 @@
 #include "sim/scenario/session/relocalization_session.hpp"
 #include "sim/scenario/evaluation/scenario_evaluation.hpp"
 #include "sim/scenario/session/scene_changes.hpp"
-#include "sim/scenario/spec/sdk_options.hpp"
 #include "vireloc/grid_map.hpp"
 #include "sim/common/stopwatch.hpp"
 
@@ -49,11 +48,7 @@ Result<std::unique_ptr<PrimaryLocalizer>> MakeLocalizer(const ScenarioSpec& spec
     return MakeLocalizer3D(spec, (fs::path(out_dir) / kPointCloudMapFile).string());
   }
   const std::string grid_yaml = (fs::path(out_dir) / kGridMapFile).string();
-  GridLocalizerOptions2D options;
-  options.search.linear_window_m = spec.primary_localizer.search_window_m;
-  options.search.angular_window_rad = spec.primary_localizer.search_window_deg * M_PI / 180.0;
-  options.min_score = spec.primary_localizer.min_score;
-  auto localizer = GridLocalizer2D::Load(grid_yaml, options);
+  auto localizer = GridLocalizer2D::Load(grid_yaml, spec.primary_localizer.grid);
   if (!localizer.ok()) return Status::Error(grid_yaml + ": " + localizer.message());
   return std::unique_ptr<PrimaryLocalizer>(std::move(*localizer));
 }
@@ -167,7 +162,7 @@ void AddAttemptNotes(const std::vector<AttemptOutput>& outputs, RunResult* resul
 
 Result<Relocalizer> LoadRelocalizer(const ScenarioSpec& spec, const std::string& out_dir,
                                     std::shared_ptr<const Vocabulary> vocabulary) {
-  return Relocalizer::Load(RelocalizerOptionsFor(spec), (fs::path(out_dir) / kVisualMapFile).string(),
+  return Relocalizer::Load(spec.relocalizer, (fs::path(out_dir) / kVisualMapFile).string(),
                            std::move(vocabulary));
 }
 

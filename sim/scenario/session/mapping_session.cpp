@@ -10,8 +10,7 @@
 #include "sim/localizer/occupancy_grid_builder_2d.hpp"
 #include "sim/rig/primary_slam_pose.hpp"
 #include "sim/scenario/session/camera_images.hpp"
-#include "sim/scenario/session/scenario_detector.hpp"
-#include "sim/scenario/spec/sdk_options.hpp"
+#include "sim/scenario/session/detector_seed.hpp"
 #include "vireloc/mapping_planner.hpp"
 #include "sim/common/stopwatch.hpp"
 
@@ -258,15 +257,15 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context) {
   out.slam_poses_X_WB = PrimarySlamPoses(out.states, noise, spec.seed);
 
   // 4. Map, frame by frame, with the SDK's Mapper.
-  auto mapper = Mapper::Create(MapperOptionsFor(spec), context.vocabulary);
+  auto mapper = Mapper::Create(spec.mapper, context.vocabulary);
   if (!mapper.ok()) return Status::Error(spec.file + ": " + mapper.message());
   out.mapper.emplace(std::move(*mapper));
-  if (spec.align_objects_to_walls && grid_builder) {
+  if (grid_builder) {  // the wall prior, when the Mapper's options want one
     if (Status walls = out.mapper->SetWallGrid(survey_grid); !walls.ok()) return walls;
   }
   std::optional<SimulatedDetector> detector;
   if (spec.features != FeatureMode::kPoints) {
-    auto created = MakeScenarioDetector(spec.detector, *context.world);
+    auto created = SimulatedDetector::Create(spec.detector, *context.world);
     if (!created.ok()) return Status::Error(spec.file + ": detector: " + created.message());
     detector.emplace(std::move(*created));
   }

@@ -7,7 +7,7 @@
 #include "sim/rig/lidar_points_from_scan.hpp"
 #include "sim/rig/sensor_seeds.hpp"
 #include "sim/scenario/session/camera_images.hpp"
-#include "sim/scenario/session/scenario_detector.hpp"
+#include "sim/scenario/session/detector_seed.hpp"
 #include "sim/common/stopwatch.hpp"
 
 namespace vireloc::sim {
@@ -26,7 +26,7 @@ class AttemptRunner {
   Status Init() {
     const ScenarioSpec& spec = *context_.spec;
     if (spec.features != FeatureMode::kPoints) {
-      auto detector = MakeScenarioDetector(spec.detector, *context_.world);
+      auto detector = SimulatedDetector::Create(spec.detector, *context_.world);
       if (!detector.ok()) return Status::Error(spec.file + ": detector: " + detector.message());
       detector_ = std::make_unique<SimulatedDetector>(std::move(*detector));
     }

@@ -1,5 +1,6 @@
 #include "sim/scenario/spec/scenario_loader.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -7,6 +8,8 @@
 
 #include "sim/scenario/evaluation/scenario_metrics.hpp"
 #include "sim/common/strict_yaml.hpp"
+#include "sim/localizer/localizer_options_yaml.hpp"
+#include "vireloc/units.hpp"
 
 namespace vireloc::sim {
 namespace {
@@ -187,65 +190,23 @@ RelocalizationSpec ReadRelocalization(StrictYaml& root) {
 }
 
 void ReadLocalizer2D(StrictYaml& map, PrimaryLocalizerSpec* localizer) {
-  localizer->search_window_m = map.NumberOr("search_window_m", localizer->search_window_m);
-  map.Check(localizer->search_window_m > 0.0 && localizer->search_window_m <= 50.0, "search_window_m",
-            "must be in (0, 50]");
-  localizer->search_window_deg = map.NumberOr("search_window_deg", localizer->search_window_deg);
-  map.Check(localizer->search_window_deg > 0.0 && localizer->search_window_deg <= 180.0, "search_window_deg",
-            "must be in (0, 180]");
-  localizer->min_score = map.NumberOr("min_score", localizer->min_score);
-  map.Check(localizer->min_score >= 0.0 && localizer->min_score <= 1.0, "min_score", "must be in [0, 1]");
-  localizer->grid_resolution_m = map.NumberOr("grid_resolution_m", localizer->grid_resolution_m);
-  map.Check(localizer->grid_resolution_m >= 0.01 && localizer->grid_resolution_m <= 1.0, "grid_resolution_m",
-            "must be in [0.01, 1]");
+  ReadGridLocalizerKeys(map, &localizer->grid);
+  localizer->grid_resolution_m = map.NumberOr("grid_resolution_m", localizer->grid_resolution_m, 0.01, 1.0);
 }
 
 // `primary_localizer: {type: 3d, voxel_sizes_m: [4, 2, 1], min_inlier_ratio: 0.6, ...}`.
 void ReadLocalizer3D(StrictYaml& map, PrimaryLocalizerSpec::Ndt* ndt) {
-  if (map.Has("voxel_sizes_m")) {
-    const YAML::Node list = map.Node("voxel_sizes_m");
-    if (!list.IsSequence() || list.size() == 0 || list.size() > 6) {
-      map.Fail("voxel_sizes_m", "must be a list of 1 to 6 sizes, coarse to fine");
-    }
-    ndt->voxel_sizes_m.clear();
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string key_path = map.KeyPath("voxel_sizes_m") + "[" + std::to_string(i) + "]";
-      const double size_m = ReadNumber(list[i], map.file(), key_path);
-      if (!(size_m >= 0.2 && size_m <= 20.0)) {
-        throw YamlError(map.file() + ": " + key_path + " = " + DescribeYaml(list[i]) + ": must be in [0.2, 20]");
-      }
-      if (!ndt->voxel_sizes_m.empty() && size_m > ndt->voxel_sizes_m.back()) {
-        throw YamlError(map.file() + ": " + key_path + " = " + DescribeYaml(list[i]) +
-                              ": sizes must not grow (coarse to fine)");
-      }
-      ndt->voxel_sizes_m.push_back(size_m);
-    }
-  }
-  ndt->min_inlier_ratio = map.NumberOr("min_inlier_ratio", ndt->min_inlier_ratio);
-  map.Check(ndt->min_inlier_ratio > 0.0 && ndt->min_inlier_ratio <= 1.0, "min_inlier_ratio", "must be in (0, 1]");
-  ndt->max_correction_m = map.NumberOr("max_correction_m", ndt->max_correction_m);
-  map.Check(ndt->max_correction_m >= 0.0 && ndt->max_correction_m <= 50.0, "max_correction_m", "must be in [0, 50]");
-  ndt->iterations_per_level = map.IntegerOr("iterations_per_level", ndt->iterations_per_level);
-  map.Check(ndt->iterations_per_level >= 1 && ndt->iterations_per_level <= 100, "iterations_per_level",
-            "must be in [1, 100]");
-  ndt->min_points_per_voxel = map.IntegerOr("min_points_per_voxel", ndt->min_points_per_voxel);
-  map.Check(ndt->min_points_per_voxel >= 4 && ndt->min_points_per_voxel <= 1000, "min_points_per_voxel",
-            "must be in [4, 1000]");
-  ndt->scan_voxel_size_m = map.NumberOr("scan_voxel_size_m", ndt->scan_voxel_size_m);
-  map.Check(ndt->scan_voxel_size_m >= 0.05 && ndt->scan_voxel_size_m <= 5.0, "scan_voxel_size_m",
-            "must be in [0.05, 5]");
-  ndt->max_point_range_m = map.NumberOr("max_point_range_m", ndt->max_point_range_m);
-  map.Check(ndt->max_point_range_m >= 1.0 && ndt->max_point_range_m <= 500.0, "max_point_range_m",
-            "must be in [1, 500]");
-  ndt->map_voxel_size_m = map.NumberOr("map_voxel_size_m", ndt->map_voxel_size_m);
-  map.Check(ndt->map_voxel_size_m >= 0.05 && ndt->map_voxel_size_m <= 2.0, "map_voxel_size_m",
-            "must be in [0.05, 2]");
+  ReadNdtLocalizerKeys(map, ndt);
+  ndt->map_voxel_size_m = map.NumberOr("map_voxel_size_m", ndt->map_voxel_size_m, 0.05, 2.0);
 }
 
 // Keys of the other type are errors too: a 2d window in a 3d scenario would be ignored.
-void RejectKeysOfOtherType(StrictYaml& map, const std::vector<std::string>& keys, const std::string& type) {
-  for (const std::string& key : keys) {
-    if (map.Has(key)) map.Fail(key, "only for primary_localizer.type " + type);
+// (A key both types have, max_point_range_m, belongs to the type given.)
+void RejectKeysOfOtherType(StrictYaml& map, const std::vector<std::string>& other, const std::vector<std::string>& own,
+                           const std::string& other_type) {
+  for (const std::string& key : other) {
+    const bool shared = std::find(own.begin(), own.end(), key) != own.end();
+    if (!shared && map.Has(key)) map.Fail(key, "only for primary_localizer.type " + other_type);
   }
 }
 
@@ -254,40 +215,65 @@ PrimaryLocalizerSpec ReadLocalizer(StrictYaml& root) {
   if (!root.Has("primary_localizer")) return localizer;
   StrictYaml map = root.Child("primary_localizer");
   localizer.kind = map.Choice("type", "2d", {"2d", "3d"}) == "3d" ? LocalizerKind::k3D : LocalizerKind::k2D;
+  std::vector<std::string> grid_keys = kGridLocalizerKeys, ndt_keys = kNdtLocalizerKeys;
+  grid_keys.push_back("grid_resolution_m");
+  ndt_keys.push_back("map_voxel_size_m");
   if (localizer.kind == LocalizerKind::k2D) {
-    RejectKeysOfOtherType(map, {"voxel_sizes_m", "min_inlier_ratio", "max_correction_m", "iterations_per_level",
-                                "min_points_per_voxel", "scan_voxel_size_m", "max_point_range_m", "map_voxel_size_m"},
-                          "3d");
+    RejectKeysOfOtherType(map, ndt_keys, grid_keys, "3d");
     ReadLocalizer2D(map, &localizer);
   } else {
-    RejectKeysOfOtherType(map, {"search_window_m", "search_window_deg", "min_score", "grid_resolution_m"}, "2d");
+    RejectKeysOfOtherType(map, grid_keys, ndt_keys, "2d");
     ReadLocalizer3D(map, &localizer.ndt);
   }
   map.Finish();
   return localizer;
 }
 
-DetectorNoiseSpec ReadDetector(StrictYaml& root) {
-  DetectorNoiseSpec detector;
+// `detector: {box_noise_px: 1.5, miss_rate: 0.03, ...}`: the simulated detector's own
+// options, checked by its own Validate.
+SimulatedDetectorOptions ReadDetector(StrictYaml& root) {
+  SimulatedDetectorOptions detector;
   if (!root.Has("detector")) return detector;
   StrictYaml map = root.Child("detector");
   detector.box_noise_px = map.NumberOr("box_noise_px", detector.box_noise_px);
-  map.Check(detector.box_noise_px >= 0.0 && detector.box_noise_px <= 100.0, "box_noise_px", "must be in [0, 100]");
   detector.miss_rate = map.NumberOr("miss_rate", detector.miss_rate);
-  map.Check(detector.miss_rate >= 0.0 && detector.miss_rate < 1.0, "miss_rate", "must be in [0, 1)");
   detector.false_positive_rate = map.NumberOr("false_positive_rate", detector.false_positive_rate);
-  map.Check(detector.false_positive_rate >= 0.0 && detector.false_positive_rate <= 10.0, "false_positive_rate",
-            "must be in [0, 10]");
   detector.min_visible_px = map.NumberOr("min_visible_px", detector.min_visible_px);
-  map.Check(detector.min_visible_px >= 0.0 && detector.min_visible_px <= 1e6, "min_visible_px",
-            "must be in [0, 1000000]");
   detector.miss_start_distance_m = map.NumberOr("miss_start_distance_m", detector.miss_start_distance_m);
-  map.Check(detector.miss_start_distance_m >= 0.0 && detector.miss_start_distance_m <= 500.0,
-            "miss_start_distance_m", "must be in [0, 500]");
   detector.miss_per_m = map.NumberOr("miss_per_m", detector.miss_per_m);
-  map.Check(detector.miss_per_m >= 0.0 && detector.miss_per_m <= 1.0, "miss_per_m", "must be in [0, 1]");
   map.Finish();
+  if (Status valid = Validate(detector); !valid.ok()) {
+    // Validate names the struct ("SimulatedDetectorOptions.miss_rate = ..."); the file
+    // names the key.
+    const std::string prefix = "SimulatedDetectorOptions.";
+    const std::string& message = valid.message();
+    throw YamlError(map.file() + ": detector." + (message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message));
+  }
   return detector;
+}
+
+// The SDK's options from the top-level switches, the features and the primary
+// localizer (whose search window is what the Relocalizer's guesses must fall in).
+void ReadSdkOptions(StrictYaml& root, ScenarioSpec* spec) {
+  MapperOptions& mapper = spec->mapper;
+  RelocalizerOptions& relocalizer = spec->relocalizer;
+  mapper.map_points = relocalizer.use_points = spec->features != FeatureMode::kObjects;
+  mapper.map_objects = relocalizer.use_objects = spec->features != FeatureMode::kPoints;
+  relocalizer.top_k = root.IntegerOr("top_k", relocalizer.top_k, 1, 100);
+  relocalizer.points.top_k = relocalizer.top_k;  // each camera's list, before the merge
+  const bool upright = root.FlagOr("upright_objects", true);
+  const bool on_floor = root.FlagOr("objects_on_floor", true) && upright;
+  mapper.objects.upright_objects = upright;
+  mapper.objects.objects_on_floor = relocalizer.objects.objects_on_floor = on_floor;
+  mapper.wall_prior.enabled = root.FlagOr("align_objects_to_walls", true);
+  relocalizer.objects.planar_base = root.FlagOr("planar_base", true);
+  relocalizer.object_trust_score =
+      root.NumberOr("object_trust_score", relocalizer.object_trust_score, 0.0, 1.0);
+  const PrimaryLocalizerSpec& localizer = spec->primary_localizer;
+  // NDT has no angular window of its own: the 2D one's angle stands.
+  relocalizer.window.distance_m =
+      localizer.kind == LocalizerKind::k3D ? localizer.ndt.max_correction_m : localizer.grid.search.linear_window_m;
+  relocalizer.window.angle_deg = RadToDeg(localizer.grid.search.angular_window_rad);
 }
 
 std::vector<ThresholdSpec> ReadThresholds(StrictYaml& root) {
@@ -334,16 +320,8 @@ ScenarioSpec ReadScenario(const YAML::Node& root_node, const std::string& file) 
   spec.features = features == "points" ? FeatureMode::kPoints
                   : features == "objects" ? FeatureMode::kObjects
                                           : FeatureMode::kBoth;
-  spec.top_k = root.IntegerOr("top_k", spec.top_k);
-  root.Check(spec.top_k >= 1 && spec.top_k <= 100, "top_k", "must be in [1, 100]");
-  spec.upright_objects = root.FlagOr("upright_objects", spec.upright_objects);
-  spec.align_objects_to_walls = root.FlagOr("align_objects_to_walls", spec.align_objects_to_walls);
-  spec.objects_on_floor = root.FlagOr("objects_on_floor", spec.objects_on_floor);
-  spec.planar_base = root.FlagOr("planar_base", spec.planar_base);
-  spec.object_trust_score = root.NumberOr("object_trust_score", spec.object_trust_score);
-  root.Check(spec.object_trust_score >= 0.0 && spec.object_trust_score <= 1.0, "object_trust_score",
-             "must be in [0, 1]");
   spec.primary_localizer = ReadLocalizer(root);
+  ReadSdkOptions(root, &spec);
   spec.mapping = ReadMapping(root, base_dir);
   spec.relocalization = ReadRelocalization(root);
   spec.detector = ReadDetector(root);

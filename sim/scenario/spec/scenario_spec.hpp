@@ -1,7 +1,7 @@
 // The contents of a scenario file (scenarios/*.yaml) as plain structs: what to map,
 // how to kidnap the robot, what to measure and which thresholds must hold.
 // Filled by LoadScenario (scenario_loader.hpp); the runner reads it. Nothing here touches
-// YAML or the SDK; lighting uses the world's LightingSpec. The schema itself is documented in docs/scenarios.md.
+// YAML; the SDK's parts are the SDK's own options structs; lighting uses the world's LightingSpec. The schema itself is documented in docs/scenarios.md.
 #pragma once
 
 #include <cstdint>
@@ -11,8 +11,12 @@
 
 #include <Eigen/Core>
 
+#include "sim/localizer/grid_localizer_2d.hpp"
 #include "sim/localizer/ndt_localizer_3d.hpp"
+#include "sim/rig/simulated_detector.hpp"
 #include "sim/world/lighting_presets.hpp"  // LightingSpec: preset + overrides
+#include "vireloc/mapper.hpp"
+#include "vireloc/relocalizer.hpp"
 
 namespace vireloc::sim {
 
@@ -21,17 +25,15 @@ enum class FeatureMode { kPoints, kObjects, kBoth };
 
 enum class LocalizerKind { k2D, k3D };
 
-// Options of the primary LiDAR localizer stand-in (sim/localizer).
+// Options of the primary LiDAR localizer stand-in (sim/localizer): its own options
+// structs, read by its own readers (localizer_options_yaml.hpp), plus how its map is
+// built.
 struct PrimaryLocalizerSpec {
   LocalizerKind kind = LocalizerKind::k2D;
-  double search_window_m = 5.0;      // half-size of the linear search window around a guess
-  double search_window_deg = 30.0;   // half-size of the angular search window
-  double min_score = 0.55;           // acceptance threshold of the match score, in [0, 1]
-  double grid_resolution_m = 0.05;   // occupancy grid cell size (2d)
-  // 3d only: the NDT stand-in's own options (their defaults live there; the scenario
-  // file sets some of them, docs/scenarios.md), plus how the map is built.
+  GridLocalizerOptions2D grid;       // 2d: search window, min_score, ...
+  double grid_resolution_m = 0.05;   // 2d: occupancy grid cell size
   struct Ndt : NdtLocalizerOptions3D {
-    double map_voxel_size_m = 0.25;    // the saved point-cloud map: one centroid per voxel
+    double map_voxel_size_m = 0.25;  // 3d: the saved point-cloud map, one centroid per voxel
   } ndt;
 };
 
@@ -81,19 +83,6 @@ struct RelocalizationSpec {
   std::vector<SceneChange> scene_changes;
 };
 
-// The simulated detector's degradation (sim/rig/simulated_detector.hpp adds occlusion,
-// distance and image-quality effects on top).
-struct DetectorNoiseSpec {
-  double box_noise_px = 1.5;         // std-dev of each box edge at good image quality
-  double miss_rate = 0.03;           // misses of a clear, close, unoccluded object
-  double false_positive_rate = 0.05; // expected spurious boxes per frame
-  double min_visible_px = 120.0;     // objects with fewer visible pixels are never found
-  // Misses grow with depth beyond miss_start_distance_m by miss_per_m per metre: the
-  // defaults suit a room; outdoors (cars at 20-40 m) a detector reaches farther.
-  double miss_start_distance_m = 6.0;
-  double miss_per_m = 0.08;
-};
-
 // One regression threshold: `metric comparator limit`, metric a name from
 // kThresholdMetrics (scenario_metrics.hpp).
 struct ThresholdSpec {
@@ -109,27 +98,19 @@ struct ScenarioSpec {
   std::string rig_file;        // idem
   std::uint64_t seed = 1;
   FeatureMode features = FeatureMode::kPoints;
-  int top_k = 5;               // guesses handed to the primary localizer
-  // `both`: object guesses with an IoU score (mean 1 - IoU) at most this go first
-  // (the Relocalizer's merge rule, vireloc/relocalizer.hpp).
-  double object_trust_score = 0.5;
-  // Object mapping fits upright ellipsoids (yaw only): the simulated robots are ground
-  // robots among standing furniture and cars (ObjectMapperOptions::upright_objects).
-  bool upright_objects = true;
-  // Upright objects get a prior to stand along the walls (ObjectMapperOptions::
-  // wall_yaw_rad), the walls' direction taken from the robot's 2D survey grid when it
-  // has one (DominantWallDirection, strength >= kMinWallStrength in mapping_session).
-  bool align_objects_to_walls = true;
-  // Upright objects stand on the floor (ObjectMapperOptions::objects_on_floor): true
-  // for the shipped scenes, whose detectable objects are furniture, plants and cars.
-  bool objects_on_floor = true;
-  // The robot's base stands upright on the floor (ObjectRelocalizerOptions::
-  // planar_base): the shipped scenes have flat floors and the robots drive on them.
-  bool planar_base = true;
+  // The SDK's own options, as the scenario sets them (spec/scenario_loader.cpp): the
+  // pipelines from `features`; top_k, object_trust_score, planar_base and the window of
+  // the primary localizer for the Relocalizer; upright_objects, objects_on_floor and
+  // align_objects_to_walls (the wall prior from the robot's 2D survey grid, when it has
+  // one) for the Mapper. The shipped scenes are ground robots among standing furniture
+  // and cars, so the object switches default to true.
+  MapperOptions mapper;
+  RelocalizerOptions relocalizer;
   PrimaryLocalizerSpec primary_localizer;
   MappingSpec mapping;
   RelocalizationSpec relocalization;
-  DetectorNoiseSpec detector;
+  // The simulated detector (its options named as the scenario's detector: keys).
+  SimulatedDetectorOptions detector;
   std::vector<ThresholdSpec> thresholds;
 };
 

@@ -9,7 +9,7 @@ namespace vireloc::sim {
 TEST_CASE("localizer options read from YAML", "[localizer_options_yaml]") {
   GridLocalizerOptions2D options;
   const YAML::Node node = YAML::Load(
-      "{linear_search_window_m: 3.5, angular_search_window_deg: 45, min_score: 0.6, "
+      "{search_window_m: 3.5, search_window_deg: 45, min_score: 0.6, "
       "pyramid_levels: 6}");
   const Status status = ReadGridLocalizerOptions(node, "s.yaml", "primary_localizer", &options);
   INFO(status.message());

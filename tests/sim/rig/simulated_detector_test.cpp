@@ -57,7 +57,7 @@ SimulatedDetector MakeDetector(double false_positives = 0.0) {
     objects[id] = DetectableObject{id % 2 ? "chair" : "plant", Eigen::Vector3d(0.4, 0.4, 0.55)};
   }
   SimulatedDetectorOptions o;
-  o.false_positives_per_frame = false_positives;
+  o.false_positive_rate = false_positives;
   auto d = SimulatedDetector::Create(o, objects);
   REQUIRE(d.ok());
   return *d;
@@ -247,10 +247,10 @@ TEST_CASE("a frame without RGB (ids and depth only) skips the image terms") {
 
 TEST_CASE("simulated detector options and ids are validated") {
   SimulatedDetectorOptions o;
-  o.base_miss_rate = 1.5;
+  o.miss_rate = 1.5;
   auto r = SimulatedDetector::Create(o, std::map<std::uint32_t, DetectableObject>{});
   REQUIRE_FALSE(r.ok());
-  CHECK_THAT(r.message(), Catch::Contains("base_miss_rate = 1.5"));
+  CHECK_THAT(r.message(), Catch::Contains("miss_rate = 1.5"));
   r = SimulatedDetector::Create(SimulatedDetectorOptions{},
                                 std::map<std::uint32_t, DetectableObject>{{0u, DetectableObject{"chair", {}}}});
   REQUIRE_FALSE(r.ok());

@@ -112,7 +112,7 @@ TEST_CASE("outdoor detector reach: miss_start_distance_m and miss_per_m", "[scen
   CHECK(defaults->detector.miss_per_m == 0.08);
   auto bad = ParseScenario(kPark, file, {{"detector.miss_per_m", "-0.1"}});
   REQUIRE_FALSE(bad.ok());
-  CHECK_THAT(bad.message(), Catch::Contains("detector.miss_per_m = -0.1: must be in [0, 1]"));
+  CHECK_THAT(bad.message(), Catch::Contains("park.yaml: detector.miss_per_m = -0.1: must be >= 0"));
 }
 
 }  // namespace vireloc::sim

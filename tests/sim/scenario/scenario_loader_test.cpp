@@ -60,8 +60,9 @@ TEST_CASE("a valid scenario loads with every field", "[scenario]") {
   CHECK(spec->name == "test");
   CHECK(spec->seed == 42);
   CHECK(spec->features == FeatureMode::kBoth);
-  CHECK(spec->top_k == 3);
-  CHECK(spec->primary_localizer.search_window_m == 4.0);
+  CHECK(spec->relocalizer.top_k == 3);
+  CHECK(spec->relocalizer.points.top_k == 3);
+  CHECK(spec->primary_localizer.grid.search.linear_window_m == 4.0);
   CHECK(spec->mapping.path.waypoints_W.size() == 3);
   CHECK(spec->mapping.path.waypoints_W[2].y() == 5.0);
   CHECK(spec->mapping.speed_mps == 0.8);
@@ -96,20 +97,23 @@ TEST_CASE("a wrong type names file, key path and value", "[scenario]") {
 }
 
 TEST_CASE("the object-shape switches are booleans, true unless set", "[scenario]") {
-  const std::vector<std::pair<std::string, bool ScenarioSpec::*>> switches = {
-      {"upright_objects", &ScenarioSpec::upright_objects},
-      {"align_objects_to_walls", &ScenarioSpec::align_objects_to_walls},
-      {"objects_on_floor", &ScenarioSpec::objects_on_floor},
-      {"planar_base", &ScenarioSpec::planar_base}};
+  // Each switch lands in the SDK option it names (objects_on_floor needs upright objects).
+  using Reader = bool (*)(const ScenarioSpec&);
+  const std::vector<std::pair<std::string, Reader>> switches = {
+      {"upright_objects", [](const ScenarioSpec& s) { return s.mapper.objects.upright_objects; }},
+      {"align_objects_to_walls", [](const ScenarioSpec& s) { return s.mapper.wall_prior.enabled; }},
+      {"objects_on_floor",
+       [](const ScenarioSpec& s) { return s.mapper.objects.objects_on_floor && s.relocalizer.objects.objects_on_floor; }},
+      {"planar_base", [](const ScenarioSpec& s) { return s.relocalizer.objects.planar_base; }}};
   ScratchDir dir;
   const auto by_default = Parse(dir, kValid);
   REQUIRE(by_default.ok());
   for (const auto& [key, member] : switches) {
     INFO(key);
-    CHECK((*by_default).*member);
+    CHECK(member(*by_default));
     const auto off = Parse(dir, Replace(kValid, "top_k: 3", "top_k: 3\n" + key + ": false"));
     REQUIRE(off.ok());
-    CHECK_FALSE((*off).*member);
+    CHECK_FALSE(member(*off));
     const auto wrong = Parse(dir, Replace(kValid, "top_k: 3", "top_k: 3\n" + key + ": sometimes"));
     REQUIRE_FALSE(wrong.ok());
     CHECK_THAT(wrong.message(), Catch::Contains(key + " = sometimes: must be true or false"));
