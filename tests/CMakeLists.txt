@@ -32,6 +32,10 @@ if(VIRELOC_BUILD_SIM)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/report_screenshot_test.sh $<TARGET_FILE:vireloc_cli>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/report_screenshot)
   set_tests_properties(ci/report_screenshot PROPERTIES TIMEOUT 300)
+  add_test(NAME ci/regression_signal
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/regression_signal_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/regression_signal)
+  set_tests_properties(ci/regression_signal PROPERTIES TIMEOUT 600)
   add_test(NAME ci/cli_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/cli_help_test.sh $<TARGET_FILE:vireloc_cli>)
   # The SDK as a robot gets it: installed, found with find_package, linked by a program
   # that knows nothing of this build (examples/embed).

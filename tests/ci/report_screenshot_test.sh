@@ -29,8 +29,8 @@ mkdir -p "$work"
 step "running $scenario"
 status=0
 "$cli" run "$scenario" --out "$work/run" > "$work/run.log" 2>&1 || status=$?
-# 1 = a scenario threshold failed: other tests judge that; the report is still written.
-[ "$status" -le 1 ] || { tail -n 20 "$work/run.log" >&2; fail "vireloc run exited with $status"; }
+# A fast ctest scenario holds its thresholds: anything but 0 is a failure.
+[ "$status" -eq 0 ] || { tail -n 20 "$work/run.log" >&2; fail "vireloc run exited with $status"; }
 [ -s "$work/run/report.html" ] || fail "vireloc run wrote no $work/run/report.html"
 
 step "screenshot of the report"

@@ -41,7 +41,7 @@ std::string Cell(double value) {
 
 bool RunResult::AllThresholdsPass() const {
   for (const ThresholdResult& threshold : thresholds) {
-    if (!threshold.pass) return false;
+    if (!threshold.pass && threshold.spec.expected_failure.empty()) return false;
   }
   return true;
 }
@@ -55,6 +55,7 @@ nlohmann::json SummaryJson(const RunResult& result) {
   summary["relocalization"] = result.kidnap ? "kidnap" : "offset_path";
   summary["attempts"] = m.attempts;
   summary["success_rate"] = m.success_rate;
+  summary["wrong_accept_rate"] = m.wrong_accept_rate;
   summary["guess_error_m"] = DistributionJson(m.guess_error_m);
   summary["guess_error_deg"] = DistributionJson(m.guess_error_deg);
   summary["best_of_top_k_error_m"] = DistributionJson(m.best_of_top_k_error_m);
@@ -93,6 +94,7 @@ nlohmann::json SummaryJson(const RunResult& result) {
   if (m.baseline_success_rate) {
     summary["baseline"] = {{"seeded_from", result.baseline_seeding},
                            {"success_rate", *m.baseline_success_rate},
+                           {"wrong_accept_rate", *m.baseline_wrong_accept_rate},
                            {"final_error_m", DistributionJson(*m.baseline_final_error_m)}};
   }
   summary["mapping"] = {{"frames", result.mapping.frames},
@@ -108,6 +110,7 @@ nlohmann::json SummaryJson(const RunResult& result) {
                           {"limit", threshold.spec.limit},
                           {"value", Number(threshold.value)},
                           {"pass", threshold.pass}});
+    if (!threshold.spec.expected_failure.empty()) thresholds.back()["expected_failure"] = threshold.spec.expected_failure;
   }
   summary["thresholds"] = thresholds;
   summary["all_thresholds_pass"] = result.AllThresholdsPass();
@@ -123,7 +126,7 @@ std::string AttemptsCsv(const std::vector<AttemptRecord>& attempts) {
       "attempt,t_s,true_x_m,true_y_m,true_yaw_deg,guesses,top_guess_error_m,top_guess_error_deg,"
       "best_of_top_k_error_m,best_of_top_k_error_deg,top_point_guess_error_m,top_object_guess_error_m,"
       "accepted_rank,final_error_m,final_error_deg,success,baseline_final_error_m,baseline_success,"
-      "capture_ms,points_ms,objects_ms,localizer_ms\n";
+      "capture_ms,points_ms,objects_ms,localizer_ms,wrong_accept,baseline_wrong_accept\n";
   for (const AttemptRecord& a : attempts) {
     const Eigen::Vector3d t = a.X_WB_true.translation();
     const double yaw_deg = YawOf(a.X_WB_true) * 180.0 / M_PI;
@@ -135,7 +138,8 @@ std::string AttemptsCsv(const std::vector<AttemptRecord>& attempts) {
            Cell(a.final_error.position_m) + "," + Cell(a.final_error.angle_deg) + "," +
            (a.success ? "1" : "0") + "," + (a.baseline_error ? Cell(a.baseline_error->position_m) : "") + "," +
            (a.baseline_error ? (a.baseline_success ? "1" : "0") : "") + "," + Cell(a.timing.capture_ms) + "," +
-           Cell(a.timing.points_ms) + "," + Cell(a.timing.objects_ms) + "," + Cell(a.timing.localizer_ms) + "\n";
+           Cell(a.timing.points_ms) + "," + Cell(a.timing.objects_ms) + "," + Cell(a.timing.localizer_ms) + "," +
+           (a.wrong_accept ? "1" : "0") + "," + (a.baseline_error ? (a.baseline_wrong_accept ? "1" : "0") : "") + "\n";
   }
   return csv;
 }

@@ -40,6 +40,8 @@ struct RunResult {
   std::map<std::string, double> timing_ms;  // total per stage
   std::vector<std::string> notes;           // pieces that were unavailable, and why
 
+  // Every threshold holds, or fails as its scenario declares (expected_failure): the
+  // run exits 0 then, and the regression suite says which expected failures now pass.
   bool AllThresholdsPass() const;
 };
 

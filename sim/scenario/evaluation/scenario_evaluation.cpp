@@ -37,10 +37,12 @@ AttemptRecord EvaluateAttempt(const AttemptOutput& output) {
     record.X_WB_final = output.final.X_WB;
     record.final_error = ComparePoses(output.X_WB_true, output.final.X_WB);
     record.success = Success(record.final_error);
+    record.wrong_accept = IsWrongAccept(true, record.final_error);
   }
   if (output.baseline) {
     record.baseline_error = output.baseline->found ? ComparePoses(output.X_WB_true, output.baseline->X_WB) : PoseError{};
     record.baseline_success = output.baseline->found && Success(*record.baseline_error);
+    record.baseline_wrong_accept = IsWrongAccept(output.baseline->found, *record.baseline_error);
   }
   record.timing = {output.capture_ms, output.points_ms, output.objects_ms, output.localizer_ms};
   return record;

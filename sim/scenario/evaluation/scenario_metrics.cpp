@@ -50,6 +50,10 @@ std::map<std::string, MetricGetter> MetricTable() {
   table["baseline.success_rate"] = [](const RunMetrics& m) {
     return m.baseline_success_rate ? *m.baseline_success_rate : NAN;
   };
+  table["wrong_accept_rate"] = [](const RunMetrics& m) { return m.wrong_accept_rate; };
+  table["baseline.wrong_accept_rate"] = [](const RunMetrics& m) {
+    return m.baseline_wrong_accept_rate ? *m.baseline_wrong_accept_rate : NAN;
+  };
   table["success_gain_over_baseline"] = [](const RunMetrics& m) {
     return m.baseline_success_rate ? m.success_rate - *m.baseline_success_rate : NAN;
   };
@@ -123,11 +127,13 @@ RunMetrics ComputeMetrics(const std::vector<AttemptRecord>& attempts, FeatureMod
   metrics.attempts = static_cast<int>(attempts.size());
   if (attempts.empty()) return metrics;
   const double n = static_cast<double>(attempts.size());
-  int successes = 0, baseline_runs = 0, baseline_successes = 0, accepted = 0;
+  int successes = 0, wrong_accepts = 0, baseline_runs = 0, baseline_successes = 0, baseline_wrong_accepts = 0,
+      accepted = 0;
   double rank_sum = 0;
   std::vector<double> baseline_final_m;
   for (const AttemptRecord& attempt : attempts) {
     successes += attempt.success;
+    wrong_accepts += attempt.wrong_accept;
     if (attempt.accepted_rank >= 0) {
       ++accepted;
       rank_sum += attempt.accepted_rank;
@@ -135,10 +141,12 @@ RunMetrics ComputeMetrics(const std::vector<AttemptRecord>& attempts, FeatureMod
     if (attempt.baseline_error) {
       ++baseline_runs;
       baseline_successes += attempt.baseline_success;
+      baseline_wrong_accepts += attempt.baseline_wrong_accept;
       baseline_final_m.push_back(attempt.baseline_error->position_m);
     }
   }
   metrics.success_rate = successes / n;
+  metrics.wrong_accept_rate = wrong_accepts / n;
   if (accepted > 0) metrics.mean_accepted_rank = rank_sum / accepted;
   const auto top = Collect(attempts, [](const AttemptRecord& a) { return a.top_guess; });
   metrics.guess_error_m = Summarize(Positions(top));
@@ -161,6 +169,7 @@ RunMetrics ComputeMetrics(const std::vector<AttemptRecord>& attempts, FeatureMod
   }
   if (baseline_runs > 0) {
     metrics.baseline_success_rate = static_cast<double>(baseline_successes) / baseline_runs;
+    metrics.baseline_wrong_accept_rate = static_cast<double>(baseline_wrong_accepts) / baseline_runs;
     metrics.baseline_final_error_m = Summarize(baseline_final_m);
   }
   return metrics;

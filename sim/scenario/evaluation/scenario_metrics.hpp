@@ -30,6 +30,14 @@ PoseError ComparePoses(const Pose& X_WB_true, const Pose& X_WB_estimate);
 constexpr double kSuccessMaxM = 0.10;
 constexpr double kSuccessMaxDeg = 2.0;
 
+// A wrong accept: the localizer accepted a pose, and it is off by more than this. A
+// robot that believes such a pose is worse off than one that knows it is lost.
+constexpr double kWrongAcceptMaxM = 0.5;
+constexpr double kWrongAcceptMaxDeg = 5.0;
+inline bool IsWrongAccept(bool accepted, const PoseError& error) {
+  return accepted && !error.within(kWrongAcceptMaxM, kWrongAcceptMaxDeg);
+}
+
 // Timing of one attempt's stages, milliseconds.
 struct AttemptTiming {
   double capture_ms = 0;
@@ -53,10 +61,12 @@ struct AttemptRecord {
   std::optional<Pose> X_WB_final;  // the localizer's pose, absent when "not found"
   PoseError final_error;
   bool success = false;
+  bool wrong_accept = false;  // accepted, but off by more than 0.5 m or 5 deg
   // The "without add-on" baseline (kidnap scenarios): localizer seeded from the last
   // known pose / map origin.
   std::optional<PoseError> baseline_error;
   bool baseline_success = false;
+  bool baseline_wrong_accept = false;
   AttemptTiming timing;
 };
 
@@ -104,11 +114,13 @@ struct ReconstructionMetrics {
 struct RunMetrics {
   int attempts = 0;
   double success_rate = 0;
+  double wrong_accept_rate = 0;  // share of attempts that ended in a wrong accept
   Distribution guess_error_m, guess_error_deg, best_of_top_k_error_m, final_error_m;
   Shares guess_shares;
   std::optional<Distribution> points_guess_error_m, objects_guess_error_m;
   std::optional<Shares> points_guess_shares, objects_guess_shares;
   std::optional<double> baseline_success_rate;
+  std::optional<double> baseline_wrong_accept_rate;
   std::optional<Distribution> baseline_final_error_m;
   double mean_accepted_rank = kMissing;  // over accepted attempts
   std::optional<ReconstructionMetrics> object_reconstruction;  // set by the runner

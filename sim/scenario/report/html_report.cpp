@@ -42,10 +42,14 @@ std::string ThresholdTable(const RunResult& result) {
   if (result.thresholds.empty()) return "<p>No thresholds.</p>\n";
   std::string html = "<table><tr><th>metric</th><th>rule</th><th>value</th><th>result</th></tr>\n";
   for (const ThresholdResult& threshold : result.thresholds) {
-    html += "<tr class=\"" + std::string(threshold.pass ? "pass" : "fail") + "\"><td>" +
+    const bool expected = !threshold.spec.expected_failure.empty();
+    const std::string verdict = threshold.pass ? (expected ? "pass (expected to fail)" : "pass")
+                                : expected     ? "FAIL (expected: " + threshold.spec.expected_failure + ")"
+                                               : "FAIL";
+    html += "<tr class=\"" + std::string(threshold.pass ? "pass" : expected ? "expected" : "fail") + "\"><td>" +
             XmlEscape(threshold.spec.metric) + "</td><td>" + XmlEscape(threshold.spec.comparator) + " " +
             Value(threshold.spec.limit, "%g") + "</td><td>" + Value(threshold.value, "%.4g") + "</td><td>" +
-            (threshold.pass ? "pass" : "FAIL") + "</td></tr>\n";
+            XmlEscape(verdict) + "</td></tr>\n";
   }
   return html + "</table>\n";
 }
@@ -89,8 +93,10 @@ std::string Headline(const RunResult& result) {
   html += Row("relocalization", result.kidnap ? "kidnap (random free spots)" : "offset path");
   html += Row("attempts", std::to_string(m.attempts));
   html += Row("success rate (final within 0.10 m, 2 deg)", Percent(m.success_rate));
+  html += Row("wrong accepts (accepted, off by > 0.5 m or 5 deg)", Percent(m.wrong_accept_rate));
   if (m.baseline_success_rate) {
     html += Row("success rate without add-on (" + result.baseline_seeding + ")", Percent(*m.baseline_success_rate));
+    html += Row("wrong accepts without add-on", Percent(*m.baseline_wrong_accept_rate));
   }
   html += DistributionRow("top guess error [m]", m.guess_error_m);
   html += DistributionRow("best of top-K error [m]", m.best_of_top_k_error_m);
@@ -123,7 +129,7 @@ std::string ReportHtml(const RunResult& result, const TopView& view) {
       "</title>\n<style>\nbody { font-family: sans-serif; margin: 24px; color: #222; }\n"
       "table { border-collapse: collapse; margin: 8px 0 16px 0; }\n"
       "th, td { border: 1px solid #ccc; padding: 3px 8px; text-align: left; font-size: 13px; }\n"
-      "tr.pass td { background: #e6f4ea; } tr.fail td { background: #fde8e8; }\n"
+      "tr.pass td { background: #e6f4ea; } tr.fail td { background: #fde8e8; } tr.expected td { background: #fff4d6; }\n"
       ".plots { display: flex; flex-wrap: wrap; gap: 16px; }\n</style>\n</head>\n<body>\n";
   html += "<h1>vireloc run: " + XmlEscape(result.scenario) + "</h1>\n";
   html += std::string("<p class=\"verdict\">") + (result.AllThresholdsPass() ? "All thresholds hold." : "A threshold failed.") +

@@ -293,6 +293,9 @@ std::vector<ThresholdSpec> ReadThresholds(StrictYaml& root) {
     threshold.comparator = map.Text("comparator");
     map.Check(IsComparator(threshold.comparator), "comparator", "must be one of <, <=, >, >=");
     threshold.limit = map.Number("limit");
+    threshold.expected_failure = map.TextOr("expected_failure", "");
+    map.Check(!map.Has("expected_failure") || !threshold.expected_failure.empty(), "expected_failure",
+              "must say why the threshold is expected to fail");
     map.Finish();
     thresholds.push_back(threshold);
   }

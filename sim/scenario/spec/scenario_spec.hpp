@@ -89,6 +89,9 @@ struct ThresholdSpec {
   std::string metric;
   std::string comparator;  // one of < <= > >=
   double limit = 0.0;
+  // Non-empty: the threshold is known to fail, and this says why (measured, with the
+  // issue that tracks it). It still fails in the summary; it does not fail the run.
+  std::string expected_failure;
 };
 
 struct ScenarioSpec {

@@ -39,7 +39,7 @@ TEST_CASE("vireloc run: park with the 3D LiDAR and NDT", "[scenario][run][ndt]")
   const fs::path dir = ScratchDir("points");
   const CliResult run = RunCli({"run", kScenario, "--out", (dir / "out").string()}, dir / "log");
   INFO(run.output);
-  REQUIRE((run.exit_code == 0 || run.exit_code == 1));
+  REQUIRE(run.exit_code == 0);  // a fast ctest scenario holds its thresholds
   const fs::path out = dir / "out";
   const auto summary = nlohmann::json::parse(ReadText(out / "summary.json"));
   CHECK(summary["attempts"] == 4);

@@ -40,7 +40,7 @@ RunResult SampleResult(bool kidnap) {
     result.attempts.push_back(attempt);
   }
   result.metrics = ComputeMetrics(result.attempts, result.features);
-  result.thresholds = EvaluateThresholds(result.metrics, {{"success_rate", ">=", 0.5}, {"guess_error_m.p50", "<", 0.1}});
+  result.thresholds = EvaluateThresholds(result.metrics, {{"success_rate", ">=", 0.5, ""}, {"guess_error_m.p50", "<", 0.1, ""}});
   result.timing_ms["mapping"] = 12.5;
   result.baseline_seeding = kidnap ? "map origin" : "";
   return result;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "scratch_files.hpp"
+#include "sim/scenario/evaluation/run_result.hpp"
 
 namespace vireloc::sim {
 namespace {
@@ -199,6 +200,33 @@ TEST_CASE("YAML syntax errors and non-mapping files are reported", "[scenario]")
   spec = Parse(dir, "- just\n- a list\n");
   REQUIRE_FALSE(spec.ok());
   CHECK_FALSE(LoadScenario(dir.file("does_not_exist.yaml")).ok());
+}
+
+}  // namespace
+}  // namespace vireloc::sim
+
+namespace vireloc::sim {
+namespace {
+
+TEST_CASE("a threshold may be declared an expected failure with its reason", "[scenario][expected_failure]") {
+  ScratchDir dir;
+  const std::string limit = R"(limit: 0.6})";
+  const auto declared =
+      Parse(dir, Replace(kValid, limit, R"x(limit: 0.6, expected_failure: "rows of like desks (issue 19)"})x"));
+  REQUIRE(declared.ok());
+  REQUIRE(declared->thresholds.size() == 2);
+  CHECK(declared->thresholds[0].expected_failure.empty());
+  CHECK(declared->thresholds[1].expected_failure == "rows of like desks (issue 19)");
+  const auto empty = Parse(dir, Replace(kValid, limit, R"(limit: 0.6, expected_failure: ""})"));
+  REQUIRE_FALSE(empty.ok());
+  CHECK_THAT(empty.message(), Catch::Contains("thresholds[1].expected_failure") && Catch::Contains("must say why"));
+
+  // A declared failure does not fail the run; an undeclared one does.
+  RunResult result;
+  result.thresholds = {{declared->thresholds[0], 0.95, true}, {declared->thresholds[1], 1.02, false}};
+  CHECK(result.AllThresholdsPass());
+  result.thresholds[0].pass = false;
+  CHECK_FALSE(result.AllThresholdsPass());
 }
 
 }  // namespace

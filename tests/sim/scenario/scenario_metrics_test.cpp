@@ -80,15 +80,34 @@ TEST_CASE("baseline metrics only with baseline attempts", "[scenario][metrics]")
   CHECK(MetricValue(m, "success_gain_over_baseline") == Approx(0.5));
 }
 
+TEST_CASE("wrong accepts: accepted poses off by more than 0.5 m or 5 deg, add-on and baseline", "[scenario][metrics]") {
+  CHECK_FALSE(IsWrongAccept(false, PoseError{20, 90}));  // not found is not a wrong accept
+  CHECK_FALSE(IsWrongAccept(true, PoseError{0.4, 4}));
+  CHECK(IsWrongAccept(true, PoseError{0.6, 1}));
+  CHECK(IsWrongAccept(true, PoseError{0.1, 6}));
+  std::vector<AttemptRecord> attempts = {Attempt(1, 0.05, true), Attempt(2, 13.0, false), Attempt(3, 3, false),
+                                         Attempt(4, 0.3, false)};
+  attempts[1].wrong_accept = true;
+  attempts[2].wrong_accept = true;
+  for (AttemptRecord& attempt : attempts) attempt.baseline_error = PoseError{};
+  attempts[3].baseline_wrong_accept = true;
+  const RunMetrics m = ComputeMetrics(attempts, FeatureMode::kPoints);
+  CHECK(m.wrong_accept_rate == Approx(0.5));
+  REQUIRE(m.baseline_wrong_accept_rate);
+  CHECK(*m.baseline_wrong_accept_rate == Approx(0.25));
+  CHECK(MetricValue(m, "wrong_accept_rate") == Approx(0.5));
+  CHECK(MetricValue(m, "baseline.wrong_accept_rate") == Approx(0.25));
+}
+
 TEST_CASE("threshold evaluation", "[scenario][metrics]") {
   std::vector<AttemptRecord> attempts = {Attempt(1, 0.05, true), Attempt(2, 0.08, true), Attempt(3, 3, false)};
   const RunMetrics m = ComputeMetrics(attempts, FeatureMode::kPoints);
-  const auto results = EvaluateThresholds(m, {{"success_rate", ">=", 0.6},
-                                              {"success_rate", ">=", 0.7},
-                                              {"guess_error_m.p50", "<=", 2},
-                                              {"guess_error_m.p50", "<", 2},
-                                              {"objects.guess_error_m.p50", "<=", 100},
-                                              {"baseline.success_rate", "<", 1}});
+  const auto results = EvaluateThresholds(m, {{"success_rate", ">=", 0.6, ""},
+                                              {"success_rate", ">=", 0.7, ""},
+                                              {"guess_error_m.p50", "<=", 2, ""},
+                                              {"guess_error_m.p50", "<", 2, ""},
+                                              {"objects.guess_error_m.p50", "<=", 100, ""},
+                                              {"baseline.success_rate", "<", 1, ""}});
   REQUIRE(results.size() == 6);
   CHECK(results[0].pass);
   CHECK(results[0].value == Approx(2.0 / 3));

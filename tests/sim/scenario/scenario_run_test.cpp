@@ -99,6 +99,11 @@ TEST_CASE("same seed, same summary, and the saved map is checked on load", "[sce
   // The kidnap run carries the no-add-on baseline and its attempts.
   CHECK(summary_a["attempts"] == 4);
   CHECK(summary_a.contains("baseline"));
+  // Wrong accepts are counted, for the add-on and for the baseline (share of attempts).
+  CHECK(summary_a["wrong_accept_rate"].get<double>() >= 0.0);
+  CHECK(summary_a["wrong_accept_rate"].get<double>() <= 1.0);
+  CHECK(summary_a["baseline"].contains("wrong_accept_rate"));
+  CHECK(ReadText(first / "attempts.csv").find(",wrong_accept,baseline_wrong_accept\n") != std::string::npos);
   CHECK(summary_a["mapping"]["keyframes"].get<int>() > 0);
   for (const char* file : {"summary.json", "attempts.csv", "groundtruth.tum", "estimate.tum", "report.html",
                            kVisualMapFile, kGridMapFile}) {
