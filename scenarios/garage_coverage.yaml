@@ -20,4 +20,9 @@ relocalization:
 detector: {box_noise_px: 2, miss_rate: 0.05, false_positive_rate: 0.05}
 thresholds:
   - {metric: success_rate, comparator: ">=", limit: 0.5}
-  - {metric: success_gain_over_baseline, comparator: ">=", limit: 0.2}
+  # Against what a LiDAR-only robot really does (the whole grid, every heading), not the
+  # last-pose seeding (its row stays in the summary): at least as successful, and never
+  # a wrong pose believed.
+  - {metric: success_gain_over_global_search, comparator: ">=", limit: 0.0,
+     expected_failure: "-0.46 measured (seed of this file): the add-on 0.54 (26 of 48), the whole-grid search 1.00; but per attempt 31 ms against 1281 ms p50 on this large map"}
+  - {metric: wrong_accept_rate, comparator: "<=", limit: 0.01}

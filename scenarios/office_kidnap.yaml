@@ -32,4 +32,9 @@ relocalization:
   lighting: day
 detector: {box_noise_px: 1.5, miss_rate: 0.03, false_positive_rate: 0.05}
 thresholds:
-  - {metric: success_gain_over_baseline, comparator: ">=", limit: 0.3}
+  # Against what a LiDAR-only robot really does (the whole grid, every heading), not the
+  # last-pose seeding (its row stays in the summary): at least as successful, and never
+  # a wrong pose believed.
+  - {metric: success_gain_over_global_search, comparator: ">=", limit: 0.0,
+     expected_failure: "-0.20 measured (seed of this file): the add-on 0.80 (16 of 20), the whole-grid search 1.00; per attempt 124 ms against 186 ms p50. The office's walls and furniture make its 2D scan distinctive enough for a global search; the add-on misses where the right place ranks beyond top_k (issue 19)"}
+  - {metric: wrong_accept_rate, comparator: "<=", limit: 0.01}

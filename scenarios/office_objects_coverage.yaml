@@ -25,4 +25,9 @@ relocalization:
 detector: {box_noise_px: 1.5, miss_rate: 0.03, false_positive_rate: 0.05}
 thresholds:
   - {metric: objects.reconstruction.within_share, comparator: ">=", limit: 0.9}
-  - {metric: success_gain_over_baseline, comparator: ">=", limit: 0.3}
+  # Against what a LiDAR-only robot really does (the whole grid, every heading), not the
+  # last-pose seeding (its row stays in the summary): at least as successful, and never
+  # a wrong pose believed.
+  - {metric: success_gain_over_global_search, comparator: ">=", limit: 0.0,
+     expected_failure: "-0.08 measured (seed of this file): the add-on 0.92 (11 of 12), the whole-grid search 1.00; per attempt 135 ms against 194 ms p50"}
+  - {metric: wrong_accept_rate, comparator: "<=", limit: 0.01}

@@ -36,7 +36,8 @@ std::map<double, vireloc::Pose> ReadTum(const std::string& path) {
   for (std::string line; std::getline(file, line);) {
     std::istringstream fields(line);
     double t, x, y, z, qx, qy, qz, qw;
-    if (line.empty() || line[0] == '#' || !(fields >> t >> x >> y >> z >> qx >> qy >> qz >> qw)) continue;
+    if (line.empty() || line[0] == '#' || !(fields >> t >> x >> y >> z >> qx >> qy >> qz >> qw))
+      continue;
     vireloc::Pose X = vireloc::Pose::Identity();
     X.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
     X.translation() = Eigen::Vector3d(x, y, z);
@@ -47,7 +48,8 @@ std::map<double, vireloc::Pose> ReadTum(const std::string& path) {
 
 vireloc::Pose ParsePose(const std::string& text) {  // x,y,z,qx,qy,qz,qw
   double v[7] = {0, 0, 0, 0, 0, 0, 1};
-  std::sscanf(text.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6]);
+  std::sscanf(text.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5],
+              &v[6]);
   vireloc::Pose X = vireloc::Pose::Identity();
   X.linear() = Eigen::Quaterniond(v[6], v[3], v[4], v[5]).normalized().toRotationMatrix();
   X.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
@@ -60,7 +62,8 @@ int main(int argc, char** argv) {
   std::map<std::string, std::string> args;
   for (int i = 1; i + 1 < argc; i += 2) args[argv[i]] = argv[i + 1];
   for (const char* required : {"--images", "--poses", "--camera", "--query"}) {
-    if (!args.count(required)) return Fail(std::string("missing ") + required + " (see the header of embed_example.cpp)");
+    if (!args.count(required))
+      return Fail(std::string("missing ") + required + " (see the header of embed_example.cpp)");
   }
   auto vocabulary = vireloc::LoadDefaultVocabulary();
   if (!vocabulary.ok()) return Fail(vocabulary.message());

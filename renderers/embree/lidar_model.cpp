@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+
 #include "vireloc/units.hpp"
 
 namespace vireloc::render {

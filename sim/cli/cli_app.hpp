@@ -17,7 +17,8 @@ namespace vireloc::cli {
 
 // Number checks with messages a person reads ("must be a finite number > 0").
 inline CLI::Validator NumberAbove(double min, bool inclusive) {
-  const std::string rule = std::string("must be a finite number ") + (inclusive ? ">= " : "> ") + CLI::detail::to_string(min);
+  const std::string rule = std::string("must be a finite number ") + (inclusive ? ">= " : "> ") +
+                           CLI::detail::to_string(min);
   return CLI::Validator(
       [=](std::string& text) -> std::string {
         double value = 0;
@@ -38,8 +39,8 @@ inline std::optional<int> ParseArgs(CLI::App& app, const Args& args) {
     std::printf("%s", app.help().c_str());
     return 0;
   } catch (const CLI::ParseError& error) {
-    std::fprintf(stderr, "%s: %s\n(%s --help lists the options)\n", app.get_name().c_str(), error.what(),
-                 app.get_name().c_str());
+    std::fprintf(stderr, "%s: %s\n(%s --help lists the options)\n", app.get_name().c_str(),
+                 error.what(), app.get_name().c_str());
     return 2;
   }
   return std::nullopt;
@@ -52,7 +53,8 @@ inline std::optional<int> ParseArgs(CLI::App& app, const Args& args) {
 struct CameraGroup {
   std::map<std::string, std::string> values;  // option name ("--image") -> value
 };
-inline Result<std::vector<CameraGroup>> GroupByCamera(const CLI::App& app, const std::string& starter,
+inline Result<std::vector<CameraGroup>> GroupByCamera(const CLI::App& app,
+                                                      const std::string& starter,
                                                       const std::vector<std::string>& per_camera,
                                                       bool implicit_first) {
   std::vector<CameraGroup> groups;
@@ -63,7 +65,8 @@ inline Result<std::vector<CameraGroup>> GroupByCamera(const CLI::App& app, const
     const std::string value = option->results().at(taken[option]++);
     if (name == starter || (groups.empty() && implicit_first)) groups.emplace_back();
     if (groups.empty()) return Status::Error(name + " " + value + ": comes before any " + starter);
-    if (groups.back().values.count(name)) return Status::Error(name + " given twice for one camera");
+    if (groups.back().values.count(name))
+      return Status::Error(name + " given twice for one camera");
     groups.back().values[name] = value;
   }
   return groups;

@@ -9,8 +9,8 @@
 
 namespace vireloc::cli {
 
-Result<std::vector<double>> ParseNumberList(const std::string& flag, const std::string& text, std::size_t count,
-                                            const std::string& rule) {
+Result<std::vector<double>> ParseNumberList(const std::string& flag, const std::string& text,
+                                            std::size_t count, const std::string& rule) {
   std::vector<double> values;
   std::size_t start = 0;
   while (start <= text.size()) {
@@ -44,14 +44,16 @@ Result<std::vector<Detection>> LoadDetectionsJson(const std::string& path, int c
   auto bytes = ReadWholeFile(path);
   if (!bytes.ok()) return bytes.status();
   const nlohmann::json json = nlohmann::json::parse(bytes->begin(), bytes->end(), nullptr, false);
-  if (json.is_discarded() || !json.is_array()) return Status::Error(path + ": must be a JSON array of detections");
+  if (json.is_discarded() || !json.is_array())
+    return Status::Error(path + ": must be a JSON array of detections");
   std::vector<Detection> detections;
   for (std::size_t i = 0; i < json.size(); ++i) {
     const nlohmann::json& item = json[i];
     const std::string where = path + ": [" + std::to_string(i) + "]";
-    if (!item.is_object() || !item.contains("label") || !item["label"].is_string() || !item.contains("box") ||
-        !item["box"].is_array() || item["box"].size() != 4) {
-      return Status::Error(where + ": needs \"label\" (string) and \"box\" ([x_min, y_min, x_max, y_max])");
+    if (!item.is_object() || !item.contains("label") || !item["label"].is_string() ||
+        !item.contains("box") || !item["box"].is_array() || item["box"].size() != 4) {
+      return Status::Error(where +
+                           ": needs \"label\" (string) and \"box\" ([x_min, y_min, x_max, y_max])");
     }
     Detection detection;
     detection.label = item["label"].get<std::string>();
@@ -63,9 +65,10 @@ Result<std::vector<Detection>> LoadDetectionsJson(const std::string& path, int c
     }
     detection.box = {box[0], box[1], box[2], box[3]};
     detection.confidence = item.value("confidence", 1.0);
-    if (!detection.box.valid() || !std::isfinite(detection.confidence) || detection.confidence < 0 ||
-        detection.confidence > 1) {
-      return Status::Error(where + ": box must have x_max > x_min, y_max > y_min; confidence in [0, 1]");
+    if (!detection.box.valid() || !std::isfinite(detection.confidence) ||
+        detection.confidence < 0 || detection.confidence > 1) {
+      return Status::Error(where +
+                           ": box must have x_max > x_min, y_max > y_min; confidence in [0, 1]");
     }
     detections.push_back(detection);
   }

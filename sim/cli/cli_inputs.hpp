@@ -16,8 +16,8 @@ namespace vireloc::cli {
 
 // "a,b,c": exactly `count` finite numbers, or an error "<flag> = <text>: <rule>". (A
 // list is one argument, so "-3,0,0" is never taken for an option.)
-Result<std::vector<double>> ParseNumberList(const std::string& flag, const std::string& text, std::size_t count,
-                                            const std::string& rule);
+Result<std::vector<double>> ParseNumberList(const std::string& flag, const std::string& text,
+                                            std::size_t count, const std::string& rule);
 
 // "x,y,z,qx,qy,qz,qw" (metres, unit quaternion) as X_BC; errors name --X_BC.
 Result<Pose> ParseMountingPose(const std::string& text);

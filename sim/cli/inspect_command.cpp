@@ -47,7 +47,8 @@ int RunInspectCommand(const Args& args) {
   CLI::App app("Print what a visual map holds, as JSON.", "vireloc inspect");
   app.option_defaults()->always_capture_default();
   app.add_option("MAP", map_path, "the visual map file")->required();
-  app.add_option("--vocab", vocab_path, "the vocabulary the map was built with (default: the installed one)");
+  app.add_option("--vocab", vocab_path,
+                 "the vocabulary the map was built with (default: the installed one)");
   if (auto exit_code = ParseArgs(app, args)) return *exit_code;
   const auto Bad = [&app](const std::string& message) { return BadInput(app, message); };
   auto vocabulary = LoadCliVocabulary(vocab_path);

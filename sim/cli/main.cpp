@@ -8,8 +8,9 @@
 namespace {
 
 void PrintUsage() {
-  std::fprintf(stderr, "usage: vireloc <command> [args]   (vireloc <command> --help: its options;"
-                       " vireloc --version)\n\ncommands:\n");
+  std::fprintf(stderr,
+               "usage: vireloc <command> [args]   (vireloc <command> --help: its options;"
+               " vireloc --version)\n\ncommands:\n");
   for (const auto& command : vireloc::cli::AllCommands()) {
     std::fprintf(stderr, "  %-12s %s\n", command.name, command.summary);
   }

@@ -17,8 +17,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "sim/cli/cli_inputs.hpp"
 #include "sim/cli/cli_app.hpp"
+#include "sim/cli/cli_inputs.hpp"
 #include "sim/scenario/report/tum_trajectory.hpp"
 #include "vireloc/file_io.hpp"
 #include "vireloc/mapper.hpp"
@@ -41,7 +41,8 @@ struct TimedImage {
 
 Result<std::vector<TimedImage>> ListTimedImages(const std::string& folder, int camera) {
   std::error_code error;
-  if (!std::filesystem::is_directory(folder, error)) return Status::Error(folder + ": --images must be a folder");
+  if (!std::filesystem::is_directory(folder, error))
+    return Status::Error(folder + ": --images must be a folder");
   std::vector<TimedImage> images;
   for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
     std::string ext = entry.path().extension().string();
@@ -51,7 +52,8 @@ Result<std::vector<TimedImage>> ListTimedImages(const std::string& folder, int c
     char* end = nullptr;
     const double t = std::strtod(stem.c_str(), &end);
     if (stem.empty() || end != stem.c_str() + stem.size() || !std::isfinite(t)) {
-      return Status::Error(entry.path().string() + ": image file name must be its timestamp in seconds (e.g. 12.5.png)");
+      return Status::Error(entry.path().string() +
+                           ": image file name must be its timestamp in seconds (e.g. 12.5.png)");
     }
     images.push_back({t, entry.path().string(), camera});
   }
@@ -61,12 +63,15 @@ Result<std::vector<TimedImage>> ListTimedImages(const std::string& folder, int c
 
 // The cameras from their option groups (each --camera starts one).
 Result<std::vector<CameraArgs>> CamerasFrom(const CLI::App& app) {
-  auto groups = GroupByCamera(app, "--camera", {"--camera", "--images", "--detections", "--X_BC", "--camera-id"}, false);
+  auto groups = GroupByCamera(
+      app, "--camera", {"--camera", "--images", "--detections", "--X_BC", "--camera-id"}, false);
   if (!groups.ok()) return groups.status();
   std::vector<CameraArgs> cameras;
   for (CameraGroup& group : *groups) {
-    CameraArgs camera{group.values["--camera"], group.values["--images"], group.values["--detections"], std::nullopt, -1};
-    if (camera.images_dir.empty()) return Status::Error("--camera " + camera.camera_file + ": no --images");
+    CameraArgs camera{group.values["--camera"], group.values["--images"],
+                      group.values["--detections"], std::nullopt, -1};
+    if (camera.images_dir.empty())
+      return Status::Error("--camera " + camera.camera_file + ": no --images");
     if (!group.values["--X_BC"].empty()) {
       auto pose = ParseMountingPose(group.values["--X_BC"]);
       if (!pose.ok()) return pose.status();
@@ -80,7 +85,8 @@ Result<std::vector<CameraArgs>> CamerasFrom(const CLI::App& app) {
       }
       camera.camera_id = static_cast<int>(parsed);
     }
-    if (groups->size() > 1 && !camera.X_BC) return Status::Error("with several cameras each needs its --X_BC");
+    if (groups->size() > 1 && !camera.X_BC)
+      return Status::Error("with several cameras each needs its --X_BC");
     cameras.push_back(camera);
   }
   return cameras;
@@ -101,23 +107,32 @@ int RunMapCommand(const Args& args) {
   std::vector<std::string> camera_files, image_dirs, detection_dirs, mountings, camera_ids;
   double max_dt_s = 0.02;
   bool append = false;
-  CLI::App app("Build a visual map from timestamped images and TUM poses with vireloc::Mapper.", "vireloc map");
+  CLI::App app("Build a visual map from timestamped images and TUM poses with vireloc::Mapper.",
+               "vireloc map");
   app.option_defaults()->always_capture_default();
-  app.add_option("--poses", poses_path, "TUM poses (t x y z qx qy qz qw) of the base, or of a single camera")
+  app.add_option("--poses", poses_path,
+                 "TUM poses (t x y z qx qy qz qw) of the base, or of a single camera")
       ->required();
   app.add_option("--out", out_path, "the map file to write")->required();
-  app.add_option("--camera", camera_files, "ROS camera_info YAML; starts another camera")->required()->expected(1);
-  app.add_option("--images", image_dirs, "that camera's images, named by timestamp in seconds (12.5.png)")
+  app.add_option("--camera", camera_files, "ROS camera_info YAML; starts another camera")
       ->required()
       ->expected(1);
-  app.add_option("--detections", detection_dirs, "that camera's detections, DIR/<image stem>.json (see relocalize)")
+  app.add_option("--images", image_dirs,
+                 "that camera's images, named by timestamp in seconds (12.5.png)")
+      ->required()
       ->expected(1);
-  app.add_option("--X_BC", mountings, "that camera's mounting x,y,z,qx,qy,qz,qw; then the poses are the base's")
+  app.add_option("--detections", detection_dirs,
+                 "that camera's detections, DIR/<image stem>.json (see relocalize)")
       ->expected(1);
-  app.add_option("--camera-id", camera_ids, "the id recorded in that camera's keyframes (default: its order)")
+  app.add_option("--X_BC", mountings,
+                 "that camera's mounting x,y,z,qx,qy,qz,qw; then the poses are the base's")
+      ->expected(1);
+  app.add_option("--camera-id", camera_ids,
+                 "the id recorded in that camera's keyframes (default: its order)")
       ->expected(1);
   app.add_option("--vocab", vocab_path, "the vocabulary (default: the installed one)");
-  app.add_option("--max-dt", max_dt_s, "image-to-pose time tolerance, seconds")->check(NumberAbove(0, true));
+  app.add_option("--max-dt", max_dt_s, "image-to-pose time tolerance, seconds")
+      ->check(NumberAbove(0, true));
   app.add_flag("--append", append, "grow the map in --out instead of starting anew");
   if (auto exit_code = ParseArgs(app, args)) return *exit_code;
   const auto Bad = [&app](const std::string& message) { return BadInput(app, message); };
@@ -129,7 +144,8 @@ int RunMapCommand(const Args& args) {
   bool any_detections = false;
   for (std::size_t c = 0; c < camera_args.size(); ++c) {
     const CameraArgs& given = camera_args[c];
-    auto camera = LoadCameraInfoFile(given.camera_file, given.camera_id >= 0 ? given.camera_id : static_cast<int>(c));
+    auto camera = LoadCameraInfoFile(given.camera_file,
+                                     given.camera_id >= 0 ? given.camera_id : static_cast<int>(c));
     if (!camera.ok()) return Bad(camera.message());
     // Without a mounting the poses are the camera's own: X_WB := X_WC, X_BC = I.
     camera->X_BC = given.X_BC.value_or(Pose::Identity());
@@ -139,7 +155,8 @@ int RunMapCommand(const Args& args) {
     images.insert(images.end(), listed->begin(), listed->end());
     any_detections |= !given.detections_dir.empty();
   }
-  std::stable_sort(images.begin(), images.end(), [](const TimedImage& a, const TimedImage& b) { return a.time_s < b.time_s; });
+  std::stable_sort(images.begin(), images.end(),
+                   [](const TimedImage& a, const TimedImage& b) { return a.time_s < b.time_s; });
   auto poses_text = ReadWholeFile(poses_path);
   if (!poses_text.ok()) return Bad(poses_text.message());
   auto poses = sim::ParseTum(std::string(poses_text->begin(), poses_text->end()), poses_path);
@@ -150,7 +167,8 @@ int RunMapCommand(const Args& args) {
 
   MapperOptions options;
   options.map_objects = any_detections;
-  auto mapper = append ? Mapper::Open(out_path, options, *vocabulary) : Mapper::Create(options, *vocabulary);
+  auto mapper =
+      append ? Mapper::Open(out_path, options, *vocabulary) : Mapper::Create(options, *vocabulary);
   if (!mapper.ok()) return Bad(mapper.message());
   int unposed = 0;
   for (const TimedImage& image : images) {
@@ -166,9 +184,11 @@ int RunMapCommand(const Args& args) {
     CameraImage view{cameras[image.camera], gray->view(), std::nullopt};
     const std::string& detections_dir = camera_args[image.camera].detections_dir;
     const std::filesystem::path detections_file =
-        std::filesystem::path(detections_dir) / (std::filesystem::path(image.path).stem().string() + ".json");
+        std::filesystem::path(detections_dir) /
+        (std::filesystem::path(image.path).stem().string() + ".json");
     if (!detections_dir.empty() && std::filesystem::exists(detections_file)) {
-      auto detections = LoadDetectionsJson(detections_file.string(), cameras[image.camera].camera_id);
+      auto detections =
+          LoadDetectionsJson(detections_file.string(), cameras[image.camera].camera_id);
       if (!detections.ok()) return Bad(detections.message());
       view.detections = std::move(*detections);
     }

@@ -25,15 +25,18 @@ std::optional<int> ParsePlanArgs(CLI::App& app, const Args& args, PlanArgs* out)
   std::string from, to;
   app.add_option("GRID", out->grid_yaml, "the grid map (ROS map_server YAML)")->required();
   app.add_option("--mode", out->mode, "lane, keypoints or coverage")->required();
-  app.add_option("--out", out->out_json, "the path file to write (PATH.json; PATH.png beside it)")->required();
+  app.add_option("--out", out->out_json, "the path file to write (PATH.json; PATH.png beside it)")
+      ->required();
   app.add_option("--from", from, "X,Y: lane start (coverage: optional start), metres");
   app.add_option("--to", to, "X,Y: lane goal, metres");
   app.add_option("--keypoints", out->keypoints_json, "key points JSON (--mode keypoints)");
   app.add_flag("--reverse", out->request.reversed_round, "key points: add the reversed round");
   app.add_option("--spacing", out->request.coverage.spacing_m, "coverage line spacing, metres")
       ->check(NumberAbove(0, false));
-  app.add_option("--robot-radius", out->options.robot_radius_m, "metres")->check(NumberAbove(0, false));
-  app.add_option("--spin-every", out->options.spin_every_m, "spin in place every this many metres (0: off)")
+  app.add_option("--robot-radius", out->options.robot_radius_m, "metres")
+      ->check(NumberAbove(0, false));
+  app.add_option("--spin-every", out->options.spin_every_m,
+                 "spin in place every this many metres (0: off)")
       ->check(NumberAbove(0, true));
   app.add_option("--seed", out->options.seed, "OMPL seed");
   if (auto exit_code = ParseArgs(app, args)) return exit_code;

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/cli/cli_inputs.hpp"
 #include "sim/cli/cli_app.hpp"
+#include "sim/cli/cli_inputs.hpp"
 #include "vireloc/relocalizer.hpp"
 #include "vireloc/sensor_files.hpp"
 
@@ -30,27 +30,35 @@ int RunRelocalizeCommand(const Args& args) {
   std::string map_path, vocab_path;
   std::vector<std::string> camera_files, image_files, detection_files, mountings;
   int top_k = 5;
-  CLI::App app("Print what vireloc::Relocalizer returns for one query, as JSON.", "vireloc relocalize");
+  CLI::App app("Print what vireloc::Relocalizer returns for one query, as JSON.",
+               "vireloc relocalize");
   app.option_defaults()->always_capture_default();
   app.add_option("--map", map_path, "the visual map")->required();
-  app.add_option("--camera", camera_files, "ROS camera_info YAML; starts another camera of the query")->expected(1);
-  app.add_option("--image", image_files, "that camera's image (PNG/JPEG)")->required()->expected(1);
-  app.add_option("--detections", detection_files,
-                 "that image's detections, JSON [{\"label\", \"box\": [x0,y0,x1,y1], \"confidence\"}]")
+  app.add_option("--camera", camera_files,
+                 "ROS camera_info YAML; starts another camera of the query")
       ->expected(1);
-  app.add_option("--X_BC", mountings,
-                 "that camera's mounting x,y,z,qx,qy,qz,qw; without it the camera is the base (the guesses "
-                 "are camera poses X_WC, and the camera counts as upward, heading_known false)")
+  app.add_option("--image", image_files, "that camera's image (PNG/JPEG)")->required()->expected(1);
+  app.add_option(
+         "--detections", detection_files,
+         "that image's detections, JSON [{\"label\", \"box\": [x0,y0,x1,y1], \"confidence\"}]")
+      ->expected(1);
+  app.add_option(
+         "--X_BC", mountings,
+         "that camera's mounting x,y,z,qx,qy,qz,qw; without it the camera is the base (the guesses "
+         "are camera poses X_WC, and the camera counts as upward, heading_known false)")
       ->expected(1);
   app.add_option("--top", top_k, "guesses in the merged list")->check(CLI::Range(1, 1000));
-  app.add_option("--vocab", vocab_path, "the vocabulary the map was built with (default: the installed one)");
+  app.add_option("--vocab", vocab_path,
+                 "the vocabulary the map was built with (default: the installed one)");
   if (auto exit_code = ParseArgs(app, args)) return *exit_code;
   const auto Bad = [&app](const std::string& message) { return BadInput(app, message); };
-  auto groups = GroupByCamera(app, "--camera", {"--camera", "--image", "--detections", "--X_BC"}, true);
+  auto groups =
+      GroupByCamera(app, "--camera", {"--camera", "--image", "--detections", "--X_BC"}, true);
   if (!groups.ok()) return Bad(groups.message());
   std::vector<CameraArgs> cameras;
   for (CameraGroup& group : *groups) {
-    CameraArgs camera{group.values["--camera"], group.values["--image"], group.values["--detections"], Pose::Identity()};
+    CameraArgs camera{group.values["--camera"], group.values["--image"],
+                      group.values["--detections"], Pose::Identity()};
     if (!group.values["--X_BC"].empty()) {
       auto pose = ParseMountingPose(group.values["--X_BC"]);
       if (!pose.ok()) return Bad(pose.message());
@@ -77,7 +85,8 @@ int RunRelocalizeCommand(const Args& args) {
     images[c] = std::move(*image);
     view.image = images[c].view();
     if (!camera.detections_file.empty()) {
-      if (camera.camera_file.empty()) return Bad(camera.detections_file + ": detections need the camera's --camera intrinsics");
+      if (camera.camera_file.empty())
+        return Bad(camera.detections_file + ": detections need the camera's --camera intrinsics");
       auto detections = LoadDetectionsJson(camera.detections_file, static_cast<int>(c));
       if (!detections.ok()) return Bad(detections.message());
       view.detections = std::move(*detections);

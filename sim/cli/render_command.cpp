@@ -23,13 +23,16 @@ int RunRenderCommand(const Args& args) {
   CLI::App app("Render every sensor of a rig from one pose in a scene.", "vireloc render");
   app.option_defaults()->always_capture_default();
   app.add_option("SCENE", request.scene_path, "the scene file (YAML)")->required();
-  app.add_option("--pose", pose, "X,Y,YAW_DEG: the robot base in the scene, metres and degrees")->required();
-  app.add_option("--rig", request.rig_path, std::string("the sensor rig (default: ") + sim::kDefaultRigPath + ")");
+  app.add_option("--pose", pose, "X,Y,YAW_DEG: the robot base in the scene, metres and degrees")
+      ->required();
+  app.add_option("--rig", request.rig_path,
+                 std::string("the sensor rig (default: ") + sim::kDefaultRigPath + ")");
   app.add_option("--lighting", request.lighting, "day, evening, night_lamps or dark");
   app.add_option("--seed", request.seed, "sensor noise seed");
   app.add_option("--out", request.out_dir, "the output folder")->required();
   if (auto exit_code = ParseArgs(app, args)) return *exit_code;
-  auto xy_yaw = ParseNumberList("--pose", pose, 3, "must be X,Y,YAW_DEG (three numbers, metres and degrees)");
+  auto xy_yaw =
+      ParseNumberList("--pose", pose, 3, "must be X,Y,YAW_DEG (three numbers, metres and degrees)");
   if (!xy_yaw.ok()) return BadInput(app, xy_yaw.message());
   request.x_m = (*xy_yaw)[0];
   request.y_m = (*xy_yaw)[1];

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "sim/cli/cli_app.hpp"
-#include "sim/scenario/spec/scenario_loader.hpp"
 #include "sim/scenario/scenario_runner.hpp"
+#include "sim/scenario/spec/scenario_loader.hpp"
 
 namespace vireloc::cli {
 namespace {
@@ -27,7 +27,8 @@ void DrawProgress(const std::string& stage, int done, int total) {
   }
   if (!terminal) {
     const int step = std::max(1, total / 10);
-    if (done % step == 0 || done == total) std::fprintf(stderr, "%s %d/%d\n", stage.c_str(), done, total);
+    if (done % step == 0 || done == total)
+      std::fprintf(stderr, "%s %d/%d\n", stage.c_str(), done, total);
     return;
   }
   constexpr int kWidth = 30;

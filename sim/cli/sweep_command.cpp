@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "vireloc/file_io.hpp"
 #include "sim/cli/cli_app.hpp"
 #include "sim/scenario/sweep/sweep.hpp"
+#include "vireloc/file_io.hpp"
 
 namespace vireloc::cli {
 namespace {
@@ -34,14 +34,17 @@ struct SweepArgs {
 // Parses the arguments: nullopt to go on, or the exit code.
 std::optional<int> ParseSweepArgs(const Args& args, SweepArgs* out) {
   std::vector<std::string> varied, fixed;
-  CLI::App app("Run a scenario over the cross product of varied values (sweep.csv, sweep.html).", "vireloc sweep");
+  CLI::App app("Run a scenario over the cross product of varied values (sweep.csv, sweep.html).",
+               "vireloc sweep");
   app.option_defaults()->always_capture_default();
   app.add_option("SCENARIO", out->scenario, "the scenario file (YAML)")->required();
-  app.add_option("--vary", varied, "KEY=V1,V2,...: a scenario key and its values (repeatable)")->required();
+  app.add_option("--vary", varied, "KEY=V1,V2,...: a scenario key and its values (repeatable)")
+      ->required();
   app.add_option("--out", out->out_dir, "the output folder (one subfolder per run)")->required();
   app.add_option("-j", out->jobs, "runs at once")->check(CLI::Range(1, 64));
   app.add_option("--set", fixed, "key.path=value for every run (repeatable)");
-  app.add_option("--vocabulary", out->vocabulary, "the ORB vocabulary (default: the installed one)");
+  app.add_option("--vocabulary", out->vocabulary,
+                 "the ORB vocabulary (default: the installed one)");
   if (auto exit_code = ParseArgs(app, args)) return exit_code;
   for (const std::string& item : varied) {
     auto axis = sim::ParseSweepAxis(item);

@@ -14,16 +14,20 @@ int RunVocabCommand(const Args& args) {
   std::vector<std::string> folders;
   int k = 10, levels = 5, features = 1500, max_side = 1280, max_descriptors = 200000;
   std::uint64_t seed = 1;
-  CLI::App app("Train an ORB bag-of-words vocabulary from folders of photographs.", "vireloc vocab");
+  CLI::App app("Train an ORB bag-of-words vocabulary from folders of photographs.",
+               "vireloc vocab");
   app.option_defaults()->always_capture_default();
   app.require_subcommand(1);
   CLI::App* train = app.add_subcommand("train", "train from the photographs below IMAGE_DIR...");
-  train->add_option("IMAGE_DIR", folders, "folders of photographs (searched recursively)")->required();
+  train->add_option("IMAGE_DIR", folders, "folders of photographs (searched recursively)")
+      ->required();
   train->add_option("--out", out, "the vocabulary file to write")->required();
   train->add_option("--k", k, "branching of the tree")->check(CLI::Range(2, 64));
   train->add_option("--levels", levels, "depth of the tree")->check(CLI::Range(1, 8));
-  train->add_option("--features", features, "ORB features per image")->check(CLI::Range(10, 100000));
-  train->add_option("--max-side", max_side, "images are shrunk to this many pixels first")->check(CLI::Range(32, 100000));
+  train->add_option("--features", features, "ORB features per image")
+      ->check(CLI::Range(10, 100000));
+  train->add_option("--max-side", max_side, "images are shrunk to this many pixels first")
+      ->check(CLI::Range(32, 100000));
   train->add_option("--max-descriptors", max_descriptors, "training descriptors, evenly subsampled")
       ->check(CLI::Range(1, 100000000));
   train->add_option("--seed", seed, "k-medians++ seed");

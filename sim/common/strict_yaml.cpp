@@ -19,7 +19,8 @@ std::string Range(double min, double max) {
 bool Quoted(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "!"; }
 
 bool DecodeNumber(const YAML::Node& node, double* number) {
-  return node.IsScalar() && !Quoted(node) && YAML::convert<double>::decode(node, *number) && std::isfinite(*number);
+  return node.IsScalar() && !Quoted(node) && YAML::convert<double>::decode(node, *number) &&
+         std::isfinite(*number);
 }
 
 std::string List(const std::vector<std::string>& names) {
@@ -50,10 +51,11 @@ YAML::Node ParseYamlDocument(const std::string& text, const std::string& file) {
   try {
     documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& error) {
-    throw YamlError(file + ": not valid YAML: syntax error at line " + std::to_string(error.mark.line + 1) + ": " +
-                    error.msg);
+    throw YamlError(file + ": not valid YAML: syntax error at line " +
+                    std::to_string(error.mark.line + 1) + ": " + error.msg);
   }
-  if (documents.empty() || documents.front().IsNull()) throw YamlError(file + ": the file is empty");
+  if (documents.empty() || documents.front().IsNull())
+    throw YamlError(file + ": the file is empty");
   if (documents.size() > 1) {
     throw YamlError(file + ": holds " + std::to_string(documents.size()) +
                     " YAML documents (separated by ---); one is expected");
@@ -78,8 +80,10 @@ double ReadNumber(const YAML::Node& node, const std::string& file, const std::st
   return number;
 }
 
-std::vector<YAML::Node> SequenceItems(const YAML::Node& node, const std::string& file, const std::string& field) {
-  if (!node.IsSequence()) throw YamlError(file + ": " + field + " = " + DescribeYaml(node) + ": must be a list");
+std::vector<YAML::Node> SequenceItems(const YAML::Node& node, const std::string& file,
+                                      const std::string& field) {
+  if (!node.IsSequence())
+    throw YamlError(file + ": " + field + " = " + DescribeYaml(node) + ": must be a list");
   return {node.begin(), node.end()};
 }
 
@@ -87,13 +91,14 @@ StrictYaml::StrictYaml(const YAML::Node& node, std::string file, std::string pat
     : node_(node), file_(std::move(file)), path_(std::move(path)) {
   const std::string where = path_.empty() ? std::string("(top level)") : path_;
   if (!node_.IsMap()) {
-    throw YamlError(file_ + ": " + where + " = " + DescribeYaml(node_) + ": must be a mapping of keys to values" +
-                    Line(node_));
+    throw YamlError(file_ + ": " + where + " = " + DescribeYaml(node_) +
+                    ": must be a mapping of keys to values" + Line(node_));
   }
   std::set<std::string> seen;
   for (const auto& entry : node_) {
     if (!seen.insert(entry.first.Scalar()).second) {
-      throw YamlError(file_ + ": " + KeyPath(entry.first.Scalar()) + ": the key appears twice" + Line(entry.first));
+      throw YamlError(file_ + ": " + KeyPath(entry.first.Scalar()) + ": the key appears twice" +
+                      Line(entry.first));
     }
   }
 }
@@ -105,13 +110,16 @@ std::string StrictYaml::Line(const YAML::Node& node) const {
 
 bool StrictYaml::Has(const std::string& key) const { return node_[key].IsDefined(); }
 
-std::string StrictYaml::KeyPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+std::string StrictYaml::KeyPath(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
 
 std::string StrictYaml::Where(const std::string& key) const { return file_ + ": " + KeyPath(key); }
 
 void StrictYaml::Fail(const std::string& key, const std::string& rule) const {
   const YAML::Node value = node_[key];
-  throw YamlError(Where(key) + " = " + DescribeYaml(value) + ": " + rule + Line(value.IsDefined() ? value : node_));
+  throw YamlError(Where(key) + " = " + DescribeYaml(value) + ": " + rule +
+                  Line(value.IsDefined() ? value : node_));
 }
 
 void StrictYaml::Check(bool ok, const std::string& key, const std::string& rule) const {
@@ -127,7 +135,8 @@ YAML::Node StrictYaml::Get(const std::string& key) {
 double StrictYaml::Number(const std::string& key, double min, double max) {
   const YAML::Node value = Get(key);
   double number = 0.0;
-  if (!DecodeNumber(value, &number)) Fail(key, Quoted(value) ? "must be a number (written without quotes)" : "must be a number");
+  if (!DecodeNumber(value, &number))
+    Fail(key, Quoted(value) ? "must be a number (written without quotes)" : "must be a number");
   if (number < min || number > max) Fail(key, Range(min, max));
   return number;
 }
@@ -159,9 +168,10 @@ std::string StrictYaml::Text(const std::string& key) {
 
 std::vector<double> StrictYaml::Numbers(const std::string& key, int count, double min, double max) {
   const YAML::Node value = Get(key);
-  const std::string rule =
-      count < 0 ? std::string("must be a list of numbers") : "must be a list of " + std::to_string(count) + " numbers";
-  if (!value.IsSequence() || (count >= 0 && static_cast<int>(value.size()) != count)) Fail(key, rule);
+  const std::string rule = count < 0 ? std::string("must be a list of numbers")
+                                     : "must be a list of " + std::to_string(count) + " numbers";
+  if (!value.IsSequence() || (count >= 0 && static_cast<int>(value.size()) != count))
+    Fail(key, rule);
   std::vector<double> numbers;
   for (const YAML::Node& element : value) {
     double number = 0.0;
@@ -184,7 +194,8 @@ Eigen::Vector3d StrictYaml::Vector3(const std::string& key, double min, double m
 
 std::vector<Eigen::Vector2d> StrictYaml::Points(const std::string& key, std::size_t min_points) {
   const YAML::Node value = Get(key);
-  const std::string rule = "must be a list of at least " + std::to_string(min_points) + " [x, y] points in metres";
+  const std::string rule =
+      "must be a list of at least " + std::to_string(min_points) + " [x, y] points in metres";
   if (!value.IsSequence() || value.size() < min_points) Fail(key, rule);
   std::vector<Eigen::Vector2d> points;
   for (const YAML::Node& element : value) {
@@ -200,7 +211,9 @@ std::vector<Eigen::Vector2d> StrictYaml::Points(const std::string& key, std::siz
 
 YAML::Node StrictYaml::Node(const std::string& key) { return Get(key); }
 
-StrictYaml StrictYaml::Child(const std::string& key) { return StrictYaml(Get(key), file_, KeyPath(key)); }
+StrictYaml StrictYaml::Child(const std::string& key) {
+  return StrictYaml(Get(key), file_, KeyPath(key));
+}
 
 double StrictYaml::NumberOr(const std::string& key, double fallback, double min, double max) {
   used_.insert(key);
@@ -222,8 +235,8 @@ std::string StrictYaml::TextOr(const std::string& key, const std::string& fallba
   return Has(key) ? Text(key) : fallback;
 }
 
-Eigen::Vector3d StrictYaml::Vector3Or(const std::string& key, const Eigen::Vector3d& fallback, double min,
-                                      double max) {
+Eigen::Vector3d StrictYaml::Vector3Or(const std::string& key, const Eigen::Vector3d& fallback,
+                                      double min, double max) {
   used_.insert(key);
   return Has(key) ? Vector3(key, min, max) : fallback;
 }
@@ -231,7 +244,8 @@ Eigen::Vector3d StrictYaml::Vector3Or(const std::string& key, const Eigen::Vecto
 std::string StrictYaml::Choice(const std::string& key, const std::string& fallback,
                                const std::vector<std::string>& allowed) {
   const std::string value = fallback.empty() ? Text(key) : TextOr(key, fallback);
-  if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) Fail(key, "must be one of: " + List(allowed));
+  if (std::find(allowed.begin(), allowed.end(), value) == allowed.end())
+    Fail(key, "must be one of: " + List(allowed));
   return value;
 }
 
@@ -252,8 +266,8 @@ void StrictYaml::AllowOnly(const std::vector<std::string>& allowed) const {
   for (const auto& entry : node_) {
     const std::string key = entry.first.Scalar();
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-      throw YamlError(Where(key) + " = " + DescribeYaml(entry.second) + ": unknown key (allowed here: " + List(allowed) +
-                      ")" + Line(entry.first));
+      throw YamlError(Where(key) + " = " + DescribeYaml(entry.second) +
+                      ": unknown key (allowed here: " + List(allowed) + ")" + Line(entry.first));
     }
   }
 }

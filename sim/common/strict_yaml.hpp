@@ -41,7 +41,8 @@ double ReadNumber(const YAML::Node& node, const std::string& file, const std::st
 
 // The entries of a sequence field, for "cameras[2]"-style paths; throws when the node is
 // not a sequence.
-std::vector<YAML::Node> SequenceItems(const YAML::Node& node, const std::string& file, const std::string& field);
+std::vector<YAML::Node> SequenceItems(const YAML::Node& node, const std::string& file,
+                                      const std::string& field);
 
 // One mapping node at `path` (dotted, "" for the document) of `file`.
 class StrictYaml {
@@ -51,7 +52,7 @@ class StrictYaml {
   // Throws unless `node` is a mapping without repeated keys.
   StrictYaml(const YAML::Node& node, std::string file, std::string path);
 
-  bool Has(const std::string& key) const;  // present (null counts as present)
+  bool Has(const std::string& key) const;             // present (null counts as present)
   std::string KeyPath(const std::string& key) const;  // "mapping.speed_mps"
   std::string Where(const std::string& key) const;    // "file: mapping.speed_mps"
   const std::string& file() const { return file_; }
@@ -67,7 +68,8 @@ class StrictYaml {
   bool Flag(const std::string& key);
   std::string Text(const std::string& key);  // a scalar, quoted or not
   // A list of numbers; count < 0 accepts any length.
-  std::vector<double> Numbers(const std::string& key, int count, double min = -kInf, double max = kInf);
+  std::vector<double> Numbers(const std::string& key, int count, double min = -kInf,
+                              double max = kInf);
   Eigen::Vector2d Vector2(const std::string& key, double min = -kInf, double max = kInf);
   Eigen::Vector3d Vector3(const std::string& key, double min = -kInf, double max = kInf);
   // At least `min_points` [x, y] pairs.
@@ -80,10 +82,11 @@ class StrictYaml {
   int IntegerOr(const std::string& key, int fallback, int min = INT_MIN, int max = INT_MAX);
   bool FlagOr(const std::string& key, bool fallback);
   std::string TextOr(const std::string& key, const std::string& fallback);
-  Eigen::Vector3d Vector3Or(const std::string& key, const Eigen::Vector3d& fallback, double min = -kInf,
-                            double max = kInf);
+  Eigen::Vector3d Vector3Or(const std::string& key, const Eigen::Vector3d& fallback,
+                            double min = -kInf, double max = kInf);
   // One of `allowed`; an empty fallback makes the key required.
-  std::string Choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed);
+  std::string Choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& allowed);
   // The elements of a sequence (empty when the key is absent).
   std::vector<YAML::Node> Sequence(const std::string& key);
   // The node as is (undefined when absent), marked as read.

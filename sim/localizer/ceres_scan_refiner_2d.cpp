@@ -1,5 +1,4 @@
 #include "sim/localizer/ceres_scan_refiner_2d.hpp"
-#include "sim/localizer/dense_solver_options.hpp"
 
 #include <ceres/ceres.h>
 #include <ceres/cubic_interpolation.h>
@@ -7,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+
+#include "sim/localizer/dense_solver_options.hpp"
 
 namespace vireloc::sim {
 namespace {

@@ -10,7 +10,6 @@
 namespace vireloc::sim {
 namespace {
 
-
 std::string Broken(const std::string& field, double value, const std::string& rule) {
   std::ostringstream out;
   out << "grid_localizer." << field << " = " << value << ": " << rule;

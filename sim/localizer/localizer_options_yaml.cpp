@@ -12,18 +12,28 @@ Status InFile(const std::string& file, const std::string& problem) {
 
 }  // namespace
 
-const std::vector<std::string> kGridLocalizerKeys = {
-    "search_window_m", "search_window_deg", "min_score", "prune_score", "pyramid_levels", "search_voxel_size_m",
-    "refine_voxel_size_m", "max_point_range_m", "min_points", "translation_weight", "rotation_weight",
-    "translation_delta_cost_weight", "rotation_delta_cost_weight"};
+const std::vector<std::string> kGridLocalizerKeys = {"search_window_m",
+                                                     "search_window_deg",
+                                                     "min_score",
+                                                     "prune_score",
+                                                     "pyramid_levels",
+                                                     "search_voxel_size_m",
+                                                     "refine_voxel_size_m",
+                                                     "max_point_range_m",
+                                                     "min_points",
+                                                     "translation_weight",
+                                                     "rotation_weight",
+                                                     "translation_delta_cost_weight",
+                                                     "rotation_delta_cost_weight"};
 const std::vector<std::string> kNdtLocalizerKeys = {
-    "voxel_sizes_m", "min_points_per_voxel", "iterations_per_level", "scan_voxel_size_m",
-    "max_point_range_m", "min_inlier_ratio", "max_correction_m", "min_points"};
+    "voxel_sizes_m",     "min_points_per_voxel", "iterations_per_level", "scan_voxel_size_m",
+    "max_point_range_m", "min_inlier_ratio",     "max_correction_m",     "min_points"};
 
 void ReadGridLocalizerKeys(StrictYaml& map, GridLocalizerOptions2D* options) {
   GridLocalizerOptions2D& o = *options;
   o.search.linear_window_m = map.NumberOr("search_window_m", o.search.linear_window_m);
-  map.Check(o.search.linear_window_m > 0.0 && o.search.linear_window_m <= 50.0, "search_window_m", "must be in (0, 50]");
+  map.Check(o.search.linear_window_m > 0.0 && o.search.linear_window_m <= 50.0, "search_window_m",
+            "must be in (0, 50]");
   if (map.Has("search_window_deg")) {  // degrees in the file, radians in the options
     const double window_deg = map.Number("search_window_deg");
     map.Check(window_deg > 0.0 && window_deg <= 180.0, "search_window_deg", "must be in (0, 180]");
@@ -36,14 +46,16 @@ void ReadGridLocalizerKeys(StrictYaml& map, GridLocalizerOptions2D* options) {
   o.refine_voxel_size_m = map.NumberOr("refine_voxel_size_m", o.refine_voxel_size_m);
   o.max_point_range_m = map.NumberOr("max_point_range_m", o.max_point_range_m);
   o.min_points = map.IntegerOr("min_points", o.min_points);
-  o.refine.translation_weight = map.NumberOr("translation_weight", o.refine.translation_weight, 0.0);
+  o.refine.translation_weight =
+      map.NumberOr("translation_weight", o.refine.translation_weight, 0.0);
   o.refine.rotation_weight = map.NumberOr("rotation_weight", o.refine.rotation_weight, 0.0);
   o.search.translation_delta_cost_weight =
       map.NumberOr("translation_delta_cost_weight", o.search.translation_delta_cost_weight);
   o.search.rotation_delta_cost_weight =
       map.NumberOr("rotation_delta_cost_weight", o.search.rotation_delta_cost_weight);
   if (std::string problem = ValidateGridLocalizerOptions(o); !problem.empty()) {
-    throw YamlError(map.file() + ": " + (map.path().empty() ? std::string("(top level)") : map.path()) + " (as " +
+    throw YamlError(map.file() + ": " +
+                    (map.path().empty() ? std::string("(top level)") : map.path()) + " (as " +
                     problem + ")");
   }
 }
@@ -60,7 +72,8 @@ void ReadNdtLocalizerKeys(StrictYaml& map, NdtLocalizerOptions3D* options) {
       const std::string key_path = map.KeyPath("voxel_sizes_m") + "[" + std::to_string(i) + "]";
       const double size_m = ReadNumber(list[i], map.file(), key_path);
       if (!(size_m >= 0.2 && size_m <= 20.0)) {
-        throw YamlError(map.file() + ": " + key_path + " = " + DescribeYaml(list[i]) + ": must be in [0.2, 20]");
+        throw YamlError(map.file() + ": " + key_path + " = " + DescribeYaml(list[i]) +
+                        ": must be in [0.2, 20]");
       }
       if (!o.voxel_sizes_m.empty() && size_m > o.voxel_sizes_m.back()) {
         throw YamlError(map.file() + ": " + key_path + " = " + DescribeYaml(list[i]) +
@@ -70,7 +83,8 @@ void ReadNdtLocalizerKeys(StrictYaml& map, NdtLocalizerOptions3D* options) {
     }
   }
   o.min_inlier_ratio = map.NumberOr("min_inlier_ratio", o.min_inlier_ratio);
-  map.Check(o.min_inlier_ratio > 0.0 && o.min_inlier_ratio <= 1.0, "min_inlier_ratio", "must be in (0, 1]");
+  map.Check(o.min_inlier_ratio > 0.0 && o.min_inlier_ratio <= 1.0, "min_inlier_ratio",
+            "must be in (0, 1]");
   o.max_correction_m = map.NumberOr("max_correction_m", o.max_correction_m, 0.0, 50.0);
   o.iterations_per_level = map.IntegerOr("iterations_per_level", o.iterations_per_level, 1, 100);
   o.min_points_per_voxel = map.IntegerOr("min_points_per_voxel", o.min_points_per_voxel, 4, 1000);

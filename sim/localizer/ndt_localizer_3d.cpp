@@ -8,8 +8,8 @@
 #include <sstream>
 #include <unordered_set>
 
-#include "sim/localizer/voxel_key_3d.hpp"
 #include "sim/localizer/dense_solver_options.hpp"
+#include "sim/localizer/voxel_key_3d.hpp"
 
 namespace vireloc::sim {
 namespace {

@@ -6,9 +6,8 @@
 #include <cstring>
 #include <sstream>
 
-#include "vireloc/file_io.hpp"
-#include <cstring>
 #include "sim/localizer/voxel_key_3d.hpp"
+#include "vireloc/file_io.hpp"
 
 namespace vireloc::sim {
 namespace {

@@ -8,7 +8,6 @@
 namespace vireloc::sim {
 namespace {
 
-
 // Big enough for any real camera, small enough that a typo (64000) is caught
 // before it allocates gigabytes of framebuffer.
 constexpr int kMaxImageSidePx = 8192;
@@ -42,7 +41,7 @@ void ReadCameraMatrix(StrictYaml& root, CameraCalibration& calibration) {
   const std::string field = "camera_matrix.data";
   auto fail = [&](const std::string& rule) {
     throw YamlError(root.file() + ": " + root.KeyPath(field) + " = " +
-                      DescribeYaml(root.Node("camera_matrix")["data"]) + ": " + rule);
+                    DescribeYaml(root.Node("camera_matrix")["data"]) + ": " + rule);
   };
   if (!(K[0] > 0.0) || !(K[4] > 0.0)) fail("fx (entry 0) and fy (entry 4) must be > 0");
   // The renderer draws a skew-free pinhole; a non-zero skew could not be honoured.

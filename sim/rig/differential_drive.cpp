@@ -2,11 +2,11 @@
 
 #include <cmath>
 #include <sstream>
+
 #include "vireloc/units.hpp"
 
 namespace vireloc::sim {
 namespace {
-
 
 struct PlanarState {
   double x_m = 0, y_m = 0, yaw_rad = 0;

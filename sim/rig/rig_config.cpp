@@ -12,7 +12,6 @@
 namespace vireloc::sim {
 namespace {
 
-
 constexpr double kDegToRad = kPi / 180.0;
 // Quaternions typed by hand carry a few digits; more slack would hide a typo.
 constexpr double kQuaternionNormTolerance = 1e-3;

@@ -33,12 +33,12 @@ class World;
 
 struct SimulatedDetectorOptions {
   double min_visible_px = 120.0;       // fewer visible pixels: never detected
-  double miss_rate = 0.03;        // misses of a clear, close, unoccluded object
+  double miss_rate = 0.03;             // misses of a clear, close, unoccluded object
   double occlusion_miss_gain = 0.9;    // added miss probability at full occlusion
   double miss_start_distance_m = 6.0;  // misses start growing beyond this depth
   double miss_per_m = 0.08;            // ... by this much per metre
-  double box_noise_px = 1.5;          // std dev per box edge at good image quality
-  double false_positive_rate = 0.05;  // expected count (Poisson)
+  double box_noise_px = 1.5;           // std dev per box edge at good image quality
+  double false_positive_rate = 0.05;   // expected count (Poisson)
   double base_confidence = 0.9;        // a clear unoccluded object
   double confidence_noise = 0.05;      // std dev
   double min_confidence = 0.25;        // the detector's own threshold: weaker is dropped

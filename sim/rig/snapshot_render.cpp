@@ -15,7 +15,6 @@
 namespace vireloc::sim {
 namespace {
 
-
 SnapshotOutcome Failed(int exit_code, std::string message) {
   SnapshotOutcome outcome;
   outcome.exit_code = exit_code;

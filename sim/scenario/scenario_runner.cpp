@@ -1,22 +1,22 @@
 #include "sim/scenario/scenario_runner.hpp"
 
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <chrono>
 #include <filesystem>
 
+#include "sim/common/stopwatch.hpp"
 #include "sim/localizer/grid_localizer_2d.hpp"
 #include "sim/localizer/ndt_localizer_3d.hpp"
 #include "sim/localizer/ndt_point_cloud_3d.hpp"
-#include "sim/scenario/report/cloud_top_view.hpp"
 #include "sim/rig/rig_config.hpp"
 #include "sim/scenario/evaluation/object_reconstruction_eval.hpp"
-#include "sim/scenario/session/relocalization_session.hpp"
 #include "sim/scenario/evaluation/scenario_evaluation.hpp"
+#include "sim/scenario/report/cloud_top_view.hpp"
+#include "sim/scenario/session/relocalization_session.hpp"
 #include "sim/scenario/session/scene_changes.hpp"
 #include "vireloc/grid_map.hpp"
-#include "sim/common/stopwatch.hpp"
 
 namespace vireloc::sim {
 namespace {
@@ -53,7 +53,8 @@ Result<std::unique_ptr<PrimaryLocalizer>> MakeLocalizer(const ScenarioSpec& spec
   return std::unique_ptr<PrimaryLocalizer>(std::move(*localizer));
 }
 
-Status SaveMaps(const ScenarioSpec& spec, const std::string& out_dir, const MappingOutput& mapping) {
+Status SaveMaps(const ScenarioSpec& spec, const std::string& out_dir,
+                const MappingOutput& mapping) {
   // Mapper::Save and SaveGridMap write atomically (temporary file + rename).
   const Status saved = mapping.mapper->Save((fs::path(out_dir) / kVisualMapFile).string());
   if (!saved.ok()) return saved;
@@ -97,6 +98,8 @@ RunResult Evaluate(const ScenarioSpec& spec, const World& world, const MappingOu
   result.features = spec.features;
   result.kidnap = spec.relocalization.kidnap_count.has_value();
   result.baseline_seeding = result.kidnap ? kBaselineSeeding : "";
+  const bool global_search = result.kidnap && spec.primary_localizer.kind == LocalizerKind::k2D;
+  result.baseline_global_search = global_search ? GlobalSearch2D::Description() : "";
   for (const AttemptOutput& output : outputs) result.attempts.push_back(EvaluateAttempt(output));
   result.metrics = ComputeMetrics(result.attempts, spec.features);
   if (spec.features != FeatureMode::kPoints) {
@@ -182,7 +185,8 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
   }
   auto rig_config = LoadRigConfig(spec.rig_file);
   if (!rig_config.ok()) return Status::Error(spec.file + ": rig: " + rig_config.message());
-  auto vocabulary_file = options.vocabulary_file.empty() ? DefaultVocabularyFile() : options.vocabulary_file;
+  auto vocabulary_file =
+      options.vocabulary_file.empty() ? DefaultVocabularyFile() : options.vocabulary_file;
   if (!vocabulary_file.ok()) return vocabulary_file.status();
   auto vocabulary = Vocabulary::Load(*vocabulary_file);
   if (!vocabulary.ok()) return Status::Error(*vocabulary_file + ": " + vocabulary.message());
@@ -215,7 +219,24 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
     changed_rig.emplace(std::move(*created));
     reloc_rig = &*changed_rig;
   }
-  RelocalizationContext reloc{&spec, &*world, reloc_rig, &*mapping, localizer->get(), &*relocalizer,
+  // Kidnapped on a 2D map, a LiDAR-only robot searches the whole map: the first baseline.
+  std::optional<GlobalSearch2D> global_search;
+  if (spec.relocalization.kidnap_count && spec.primary_localizer.kind == LocalizerKind::k2D) {
+    // From the saved map, as the localizer itself was loaded.
+    const std::string grid_yaml = (fs::path(options.out_dir) / kGridMapFile).string();
+    auto grid = LoadGridMap(grid_yaml);
+    if (!grid.ok()) return Status::Error(grid_yaml + ": " + grid.message());
+    auto created = GlobalSearch2D::Create(*grid, spec.primary_localizer.grid);
+    if (!created.ok()) return Status::Error(grid_yaml + ": " + created.message());
+    global_search.emplace(std::move(*created));
+  }
+  RelocalizationContext reloc{&spec,
+                              &*world,
+                              reloc_rig,
+                              &*mapping,
+                              localizer->get(),
+                              &*relocalizer,
+                              global_search ? &*global_search : nullptr,
                               options.progress};
   auto outputs = RunRelocalizationSession(reloc, *attempt_poses);
   if (!outputs.ok()) return outputs.status();
@@ -228,8 +249,9 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
   // 3d: the report's map is the cloud's top view.
   const bool is_3d = spec.primary_localizer.kind == LocalizerKind::k3D;
   const GridMap top_view = is_3d ? CloudTopView(mapping->cloud_W) : GridMap();
-  const Status written = WriteRunOutputs(options.out_dir, result, is_3d ? &top_view : &mapping->grid,
-                                         relocalizer->object_map(), mapping->path_W);
+  const Status written =
+      WriteRunOutputs(options.out_dir, result, is_3d ? &top_view : &mapping->grid,
+                      relocalizer->object_map(), mapping->path_W);
   if (!written.ok()) return written;
   return result;
 }

@@ -9,8 +9,8 @@
 
 #include <string>
 
-#include "sim/scenario/session/mapping_session.hpp"
 #include "sim/scenario/evaluation/run_result.hpp"
+#include "sim/scenario/session/mapping_session.hpp"
 #include "sim/scenario/spec/scenario_spec.hpp"
 #include "vireloc/object_map.hpp"
 #include "vireloc/relocalizer.hpp"

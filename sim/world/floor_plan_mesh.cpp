@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+
 #include "vireloc/units.hpp"
 
 namespace vireloc::sim {

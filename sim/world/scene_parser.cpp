@@ -63,7 +63,8 @@ WallOpening ParseOpening(StrictYaml& in, double wall_length_m, double wall_heigh
   WallOpening opening;
   opening.width_m = in.NumberOr("width_m", opening.width_m, 0.3, 50.0);
   opening.along_m = in.Number("along_m", opening.width_m / 2, wall_length_m - opening.width_m / 2);
-  opening.height_m = in.NumberOr("height_m", std::min(opening.height_m, wall_height_m), 0.5, wall_height_m);
+  opening.height_m =
+      in.NumberOr("height_m", std::min(opening.height_m, wall_height_m), 0.5, wall_height_m);
   in.Finish();
   return opening;
 }
@@ -167,7 +168,8 @@ LampSpec ParseLamp(StrictYaml& in, const std::string& default_name) {
   lamp.direction = in.Vector3Or("direction", lamp.direction, -1.0, 1.0);
   if (lamp.direction.norm() < 1e-6) in.Fail("direction", "must not be the zero vector");
   lamp.direction.normalize();
-  lamp.cone_half_angle_deg = in.NumberOr("cone_half_angle_deg", lamp.cone_half_angle_deg, 1.0, 89.0);
+  lamp.cone_half_angle_deg =
+      in.NumberOr("cone_half_angle_deg", lamp.cone_half_angle_deg, 1.0, 89.0);
   lamp.color_rgb = Color(in, "color_rgb", lamp.color_rgb);
   lamp.intensity = in.NumberOr("intensity", lamp.intensity, 0.0, kMaxIntensity);
   lamp.range_m = in.NumberOr("range_m", lamp.range_m, 0.1, 1000.0);
@@ -269,17 +271,33 @@ Result<SceneDescription> ParseSceneText(const std::string& yaml_text, const std:
         scene.materials.push_back(ParseMaterial(in, name));
       }
     }
-    ForEach(root, "floors", [&](StrictYaml& in, const std::string&, std::size_t) { scene.floors.push_back(ParseArea(in, 0.0)); });
-    ForEach(root, "ceilings", [&](StrictYaml& in, const std::string&, std::size_t) { scene.ceilings.push_back(ParseArea(in, 3.0)); });
+    ForEach(root, "floors", [&](StrictYaml& in, const std::string&, std::size_t) {
+      scene.floors.push_back(ParseArea(in, 0.0));
+    });
+    ForEach(root, "ceilings", [&](StrictYaml& in, const std::string&, std::size_t) {
+      scene.ceilings.push_back(ParseArea(in, 3.0));
+    });
     ForEach(root, "walls", [&](StrictYaml& in, const std::string&, std::size_t) {
       for (Wall& wall : ParseWall(in)) scene.walls.push_back(std::move(wall));
     });
-    ForEach(root, "pillars", [&](StrictYaml& in, const std::string&, std::size_t i) { scene.pillars.push_back(ParseBlock(in, "pillar_" + std::to_string(i))); });
-    ForEach(root, "buildings", [&](StrictYaml& in, const std::string&, std::size_t i) { scene.buildings.push_back(ParseBlock(in, "building_" + std::to_string(i))); });
-    ForEach(root, "posters", [&](StrictYaml& in, const std::string&, std::size_t i) { scene.posters.push_back(ParsePoster(in, "poster_" + std::to_string(i))); });
-    ForEach(root, "objects", [&](StrictYaml& in, const std::string&, std::size_t i) { scene.objects.push_back(ParseObject(in, "object_" + std::to_string(i))); });
-    ForEach(root, "lamps", [&](StrictYaml& in, const std::string&, std::size_t i) { scene.lamps.push_back(ParseLamp(in, "lamp_" + std::to_string(i))); });
-    ForEach(root, "lanes", [&](StrictYaml& in, const std::string&, std::size_t i) { scene.lanes.push_back(ParseLane(in, "lane_" + std::to_string(i))); });
+    ForEach(root, "pillars", [&](StrictYaml& in, const std::string&, std::size_t i) {
+      scene.pillars.push_back(ParseBlock(in, "pillar_" + std::to_string(i)));
+    });
+    ForEach(root, "buildings", [&](StrictYaml& in, const std::string&, std::size_t i) {
+      scene.buildings.push_back(ParseBlock(in, "building_" + std::to_string(i)));
+    });
+    ForEach(root, "posters", [&](StrictYaml& in, const std::string&, std::size_t i) {
+      scene.posters.push_back(ParsePoster(in, "poster_" + std::to_string(i)));
+    });
+    ForEach(root, "objects", [&](StrictYaml& in, const std::string&, std::size_t i) {
+      scene.objects.push_back(ParseObject(in, "object_" + std::to_string(i)));
+    });
+    ForEach(root, "lamps", [&](StrictYaml& in, const std::string&, std::size_t i) {
+      scene.lamps.push_back(ParseLamp(in, "lamp_" + std::to_string(i)));
+    });
+    ForEach(root, "lanes", [&](StrictYaml& in, const std::string&, std::size_t i) {
+      scene.lanes.push_back(ParseLane(in, "lane_" + std::to_string(i)));
+    });
     root.Finish();
     if (scene.floors.empty()) throw YamlError(file + ": floors: a scene needs at least one floor area (the walkable region)");
     CheckReferences(scene, root);

@@ -14,9 +14,9 @@
 #include "bench_util.hpp"
 #include "renderers/embree/embree_lidar.hpp"
 #include "sim/localizer/grid_localizer_2d.hpp"
-#include "sim/rig/lidar_points_from_scan.hpp"
 #include "sim/localizer/ndt_localizer_3d.hpp"
 #include "sim/localizer/occupancy_grid_builder_2d.hpp"
+#include "sim/rig/lidar_points_from_scan.hpp"
 #include "sim/world/world.hpp"
 #include "vireloc/units.hpp"
 

@@ -10,9 +10,9 @@
 #include <random>
 
 #include "bench_util.hpp"
-#include "sim/rig/lidar_points_from_scan.hpp"
 #include "sim/localizer/ndt_localizer_3d.hpp"
 #include "sim/localizer/ndt_point_cloud_3d.hpp"
+#include "sim/rig/lidar_points_from_scan.hpp"
 #include "sim/rig/primary_slam_pose.hpp"
 #include "sim/rig/rig_config.hpp"
 #include "sim/rig/sensor_rig.hpp"

@@ -1,16 +1,15 @@
 // EmbreeLidar against an analytic box room: every range, hit id and point is
 // compared with the ray/box intersection computed here in double precision.
-#include <catch2/catch.hpp>
+#include "renderers/embree/embree_lidar.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 
-#include "renderers/embree/embree_lidar.hpp"
 #include "vireloc/units.hpp"
 
 namespace vireloc::render {
 namespace {
-
 
 // Room [lo, hi]; faces are meshes with ids: 1 = x-, 2 = x+, 3 = y-, 4 = y+, 5 = floor, 6 = ceiling.
 const Eigen::Vector3d kRoomLo(-3.0, -2.0, 0.0);

@@ -76,14 +76,14 @@ struct MappingFrameResult {
 
 /// What the map holds and what the frames did, so far.
 struct MapperSummary {
-  int frames = 0;               ///< AddFrame calls
-  int camera_images = 0;        ///< images over all frames and cameras
-  int keyframes = 0;            ///< in the map, earlier sessions included
-  int keyframes_added = 0;      ///< by this Mapper
-  int skipped_too_close = 0;    ///< images the keyframe policy found redundant
+  int frames = 0;             ///< AddFrame calls
+  int camera_images = 0;      ///< images over all frames and cameras
+  int keyframes = 0;          ///< in the map, earlier sessions included
+  int keyframes_added = 0;    ///< by this Mapper
+  int skipped_too_close = 0;  ///< images the keyframe policy found redundant
   int skipped_too_few_features = 0;
-  int object_tracks = 0;        ///< object candidates of this session
-  int objects = 0;              ///< landmarks Save would write, earlier sessions included
+  int object_tracks = 0;           ///< object candidates of this session
+  int objects = 0;                 ///< landmarks Save would write, earlier sessions included
   std::vector<std::string> notes;  ///< e.g. the wall prior it found, or why none
 };
 
@@ -91,7 +91,8 @@ struct MapperSummary {
 class Mapper {
  public:
   /// A new, empty map. Fails on invalid options or a null vocabulary.
-  static Result<Mapper> Create(const MapperOptions& options, std::shared_ptr<const Vocabulary> vocabulary);
+  static Result<Mapper> Create(const MapperOptions& options,
+                               std::shared_ptr<const Vocabulary> vocabulary);
   /// Continues the map in `map_path` (written by Save with the same vocabulary).
   /// Its keyframe options are the file's own; `options.points` is not used.
   static Result<Mapper> Open(const std::string& map_path, const MapperOptions& options,

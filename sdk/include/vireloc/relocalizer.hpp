@@ -25,13 +25,12 @@
 /// VisualMap locks), while its object landmarks are those at Create.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "vireloc/detection.hpp"
 #include "vireloc/frames.hpp"
@@ -185,7 +184,8 @@ class Relocalizer {
  public:
   /// From a map in memory (its object section, if any, is decoded here). Fails on
   /// invalid options or a damaged object section.
-  static Result<Relocalizer> Create(const RelocalizerOptions& options, std::shared_ptr<const VisualMap> map);
+  static Result<Relocalizer> Create(const RelocalizerOptions& options,
+                                    std::shared_ptr<const VisualMap> map);
   /// From a map file written by Mapper::Save (or VisualMap::Save) with `vocabulary`.
   /// Errors name the file: missing, truncated, corrupted, another vocabulary.
   static Result<Relocalizer> Load(const RelocalizerOptions& options, const std::string& map_path,
@@ -205,8 +205,8 @@ class Relocalizer {
   /// current scan (a guess of unknown heading becomes one seed per heading step of the
   /// window, its own heading first) and reports which guess, if any, was accepted.
   /// Errors only when the localizer reports an invalid call.
-  Result<VerifiedPose> TryGuesses(const Relocalization& relocalization, const PrimaryLocalizer& localizer,
-                                  const LidarPoints& scan) const;
+  Result<VerifiedPose> TryGuesses(const Relocalization& relocalization,
+                                  const PrimaryLocalizer& localizer, const LidarPoints& scan) const;
 
   const RelocalizerOptions& options() const;
   /// The map's keyframes (shared, read-only).

@@ -2,36 +2,42 @@
 // images through imgcodecs.
 #include "vireloc/sensor_files.hpp"
 
-#include "vireloc/file_io.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <opencv2/core/persistence.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "vireloc/file_io.hpp"
+
 namespace vireloc {
 namespace {
 
-Result<std::vector<double>> ReadMatrix(const cv::FileNode& root, const std::string& file, const char* field,
-                                       int rows, int cols) {
+Result<std::vector<double>> ReadMatrix(const cv::FileNode& root, const std::string& file,
+                                       const char* field, int rows, int cols) {
   const cv::FileNode node = root[field];
-  if (node.empty() || !node.isMap()) return Status::Error(file + ": " + field + ": missing (a rows/cols/data map)");
+  if (node.empty() || !node.isMap())
+    return Status::Error(file + ": " + field + ": missing (a rows/cols/data map)");
   const cv::FileNode data = node["data"];
-  if (static_cast<int>(node["rows"].real()) != rows || static_cast<int>(node["cols"].real()) != cols ||
-      !data.isSeq() || static_cast<int>(data.size()) != rows * cols) {
-    return Status::Error(file + ": " + field + ": must be " + std::to_string(rows) + "x" + std::to_string(cols));
+  if (static_cast<int>(node["rows"].real()) != rows ||
+      static_cast<int>(node["cols"].real()) != cols || !data.isSeq() ||
+      static_cast<int>(data.size()) != rows * cols) {
+    return Status::Error(file + ": " + field + ": must be " + std::to_string(rows) + "x" +
+                         std::to_string(cols));
   }
   std::vector<double> values;
   for (const cv::FileNode& value : data) {
-    if (!value.isReal() && !value.isInt()) return Status::Error(file + ": " + field + ".data: must be numbers");
+    if (!value.isReal() && !value.isInt())
+      return Status::Error(file + ": " + field + ".data: must be numbers");
     values.push_back(value.real());
-    if (!std::isfinite(values.back())) return Status::Error(file + ": " + field + ".data: must be finite");
+    if (!std::isfinite(values.back()))
+      return Status::Error(file + ": " + field + ".data: must be finite");
   }
   return values;
 }
 
-Result<CameraInfo> ParseCameraInfo(const cv::FileNode& root, const std::string& file, int camera_id) {
+Result<CameraInfo> ParseCameraInfo(const cv::FileNode& root, const std::string& file,
+                                   int camera_id) {
   CameraInfo info;
   info.camera_id = camera_id;
   if (root["camera_name"].isString()) info.name = root["camera_name"].string();
@@ -48,10 +54,13 @@ Result<CameraInfo> ParseCameraInfo(const cv::FileNode& root, const std::string& 
   k.cx_px = m[2];
   k.fy_px = m[4];
   k.cy_px = m[5];
-  if (!(k.fx_px > 0 && k.fy_px > 0) || m[1] != 0 || m[3] != 0 || m[6] != 0 || m[7] != 0 || m[8] != 1) {
-    return Status::Error(file + ": camera_matrix: must be [fx 0 cx; 0 fy cy; 0 0 1] with fx, fy > 0");
+  if (!(k.fx_px > 0 && k.fy_px > 0) || m[1] != 0 || m[3] != 0 || m[6] != 0 || m[7] != 0 ||
+      m[8] != 1) {
+    return Status::Error(file +
+                         ": camera_matrix: must be [fx 0 cx; 0 fy cy; 0 0 1] with fx, fy > 0");
   }
-  const std::string model = root["distortion_model"].isString() ? root["distortion_model"].string() : "";
+  const std::string model =
+      root["distortion_model"].isString() ? root["distortion_model"].string() : "";
   int count = 0;
   if (model == "plumb_bob") {
     k.distortion_model = DistortionModel::kPlumbBob;
@@ -83,7 +92,8 @@ Result<CameraInfo> LoadCameraInfoFile(const std::string& path, int camera_id) {
   std::string text(bytes->begin(), bytes->end());
   if (text.rfind("%YAML", 0) != 0) text = "%YAML:1.0\n" + text;
   try {
-    cv::FileStorage storage(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+    cv::FileStorage storage(
+        text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
     if (!storage.isOpened()) return Status::Error(path + ": cannot read as YAML");
     return ParseCameraInfo(storage.root(), path, camera_id);
   } catch (const cv::Exception& e) {
@@ -99,7 +109,8 @@ ImageView Image::view() const {
 
 Result<Image> LoadGrayImageFile(const std::string& path) {
   std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) return Status::Error(path + ": no such image file");
+  if (!std::filesystem::is_regular_file(path, error))
+    return Status::Error(path + ": no such image file");
   cv::Mat gray;
   try {
     gray = cv::imread(path, cv::IMREAD_GRAYSCALE);

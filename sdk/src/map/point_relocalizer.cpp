@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <mutex>
 
+#include "common/stopwatch.hpp"
 #include "map/visual_map_impl.hpp"
 #include "points/guided_matcher.hpp"
-#include "common/stopwatch.hpp"
 
 namespace vireloc {
 namespace {

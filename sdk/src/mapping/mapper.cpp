@@ -7,10 +7,10 @@
 #include <cstdio>
 #include <limits>
 
+#include "common/stopwatch.hpp"
 #include "vireloc/object_map_section.hpp"
 #include "vireloc/units.hpp"
 #include "vireloc/wall_direction.hpp"
-#include "common/stopwatch.hpp"
 
 namespace vireloc {
 namespace {
@@ -53,12 +53,15 @@ Status Validate(const MapperOptions& options) {
   if (Status s = ValidateMappingOptions(options.points); !s.ok()) {
     // ValidateMappingOptions names its fields "mapping.<field>".
     const std::string& message = s.message();
-    return Status::Error("mapper.points." + (message.rfind("mapping.", 0) == 0 ? message.substr(8) : message));
+    return Status::Error("mapper.points." +
+                         (message.rfind("mapping.", 0) == 0 ? message.substr(8) : message));
   }
-  if (Status s = Validate(options.objects); !s.ok()) return Status::Error("mapper.objects: " + s.message());
+  if (Status s = Validate(options.objects); !s.ok())
+    return Status::Error("mapper.objects: " + s.message());
   const double strength = options.wall_prior.min_strength;
   if (!(strength >= 0 && strength <= 1)) {
-    return Status::Error("mapper.wall_prior.min_strength = " + std::to_string(strength) + ": must be in [0, 1]");
+    return Status::Error("mapper.wall_prior.min_strength = " + std::to_string(strength) +
+                         ": must be in [0, 1]");
   }
   return Status::Ok();
 }
@@ -67,7 +70,8 @@ struct Mapper::Impl {
   MapperOptions options;
   std::shared_ptr<VisualMap> map;
   ObjectMap earlier_objects;  // from the opened file
-  std::unique_ptr<ObjectMapper> objects;  // created at the first frame (the wall prior is set by then)
+  std::unique_ptr<ObjectMapper>
+      objects;  // created at the first frame (the wall prior is set by then)
   MapperSummary summary;
   bool started = false;
 
@@ -97,9 +101,15 @@ Status Mapper::Impl::AddPoints(const MappingFrame& frame, MappingFrameResult* re
     auto added = map->AddFrame(camera_frame);
     if (!added.ok()) return Status::Error(CameraName(view) + ": " + added.message());
     switch (added->decision) {
-      case FrameDecision::kKeyframeAdded: ++summary.keyframes_added; break;
-      case FrameDecision::kSkippedTooClose: ++summary.skipped_too_close; break;
-      case FrameDecision::kSkippedTooFewFeatures: ++summary.skipped_too_few_features; break;
+      case FrameDecision::kKeyframeAdded:
+        ++summary.keyframes_added;
+        break;
+      case FrameDecision::kSkippedTooClose:
+        ++summary.skipped_too_close;
+        break;
+      case FrameDecision::kSkippedTooFewFeatures:
+        ++summary.skipped_too_few_features;
+        break;
     }
     result->points.push_back(*added);
   }
@@ -113,13 +123,15 @@ Status Mapper::Impl::AddDetections(const MappingFrame& frame, MappingFrameResult
       continue;
     }
     auto associated = objects->AddFrame(view.camera, frame.X_WB, *view.detections);
-    if (!associated.ok()) return Status::Error(CameraName(view) + ": objects: " + associated.message());
+    if (!associated.ok())
+      return Status::Error(CameraName(view) + ": objects: " + associated.message());
     result->object_ids.push_back(std::move(*associated));
   }
   return Status::Ok();
 }
 
-Result<Mapper> Mapper::Create(const MapperOptions& options, std::shared_ptr<const Vocabulary> vocabulary) {
+Result<Mapper> Mapper::Create(const MapperOptions& options,
+                              std::shared_ptr<const Vocabulary> vocabulary) {
   if (Status valid = Validate(options); !valid.ok()) return valid;
   if (!vocabulary) return Status::Error("mapper: no vocabulary");
   auto map = VisualMap::Create(std::move(vocabulary), options.points);
@@ -148,8 +160,10 @@ Result<Mapper> Mapper::Open(const std::string& map_path, const MapperOptions& op
 
 Status Mapper::SetWallGrid(const GridMap& grid) {
   Impl& m = *impl_;
-  if (m.started) return Status::Error("mapper: SetWallGrid after the first frame (object tracks already exist)");
-  if (!m.options.map_objects || !m.options.objects.upright_objects || !m.options.wall_prior.enabled) {
+  if (m.started)
+    return Status::Error("mapper: SetWallGrid after the first frame (object tracks already exist)");
+  if (!m.options.map_objects || !m.options.objects.upright_objects ||
+      !m.options.wall_prior.enabled) {
     return Status::Ok();  // the prior only shapes upright objects
   }
   auto direction = DominantWallDirection(grid);
@@ -160,10 +174,12 @@ Status Mapper::SetWallGrid(const GridMap& grid) {
   }
   const bool strong = direction->strength >= m.options.wall_prior.min_strength;
   char text[160];
-  std::snprintf(text, sizeof(text), "objects: walls at %.1f deg (strength %.2f)%s", RadToDeg(direction->yaw_rad),
-                direction->strength, strong ? "" : ", too weak for a wall prior");
+  std::snprintf(text, sizeof(text), "objects: walls at %.1f deg (strength %.2f)%s",
+                RadToDeg(direction->yaw_rad), direction->strength,
+                strong ? "" : ", too weak for a wall prior");
   m.summary.notes.push_back(text);
-  m.options.objects.wall_yaw_rad = strong ? direction->yaw_rad : std::numeric_limits<double>::quiet_NaN();
+  m.options.objects.wall_yaw_rad =
+      strong ? direction->yaw_rad : std::numeric_limits<double>::quiet_NaN();
   return Status::Ok();
 }
 
@@ -171,17 +187,21 @@ Result<MappingFrameResult> Mapper::AddFrame(const MappingFrame& frame) {
   Impl& m = *impl_;
   if (frame.cameras.empty()) return Status::Error("mapping frame: no camera");
   if (!FinitePose(frame.X_WB) || !std::isfinite(frame.timestamp_s)) {
-    return Status::Error("mapping frame at t = " + std::to_string(frame.timestamp_s) + ": X_WB or time not finite");
+    return Status::Error("mapping frame at t = " + std::to_string(frame.timestamp_s) +
+                         ": X_WB or time not finite");
   }
   for (const CameraImage& view : frame.cameras) {
-    if (!FinitePose(view.camera.X_BC)) return Status::Error("mapping frame: " + CameraName(view) + ": X_BC not finite");
+    if (!FinitePose(view.camera.X_BC))
+      return Status::Error("mapping frame: " + CameraName(view) + ": X_BC not finite");
     if (m.options.map_points && view.image.empty()) {
       return Status::Error("mapping frame: " + CameraName(view) + ": empty image");
     }
     const CameraIntrinsics& k = view.camera.intrinsics;
-    if (!view.image.empty() && k.width_px > 0 && (k.width_px != view.image.width_px || k.height_px != view.image.height_px)) {
-      return Status::Error("mapping frame: " + CameraName(view) + ": image is " + std::to_string(view.image.width_px) +
-                           "x" + std::to_string(view.image.height_px) + " px, its intrinsics say " +
+    if (!view.image.empty() && k.width_px > 0 &&
+        (k.width_px != view.image.width_px || k.height_px != view.image.height_px)) {
+      return Status::Error("mapping frame: " + CameraName(view) + ": image is " +
+                           std::to_string(view.image.width_px) + "x" +
+                           std::to_string(view.image.height_px) + " px, its intrinsics say " +
                            std::to_string(k.width_px) + "x" + std::to_string(k.height_px));
     }
   }

@@ -6,8 +6,8 @@
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 
-#include "objects/conic_projection.hpp"
 #include "common/dense_solver_options.hpp"
+#include "objects/conic_projection.hpp"
 
 namespace vireloc::internal {
 namespace {

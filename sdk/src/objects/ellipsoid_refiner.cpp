@@ -13,8 +13,8 @@
 #include <string>
 #include <type_traits>
 
-#include "objects/conic_projection.hpp"
 #include "common/dense_solver_options.hpp"
+#include "objects/conic_projection.hpp"
 
 namespace vireloc::internal {
 namespace {

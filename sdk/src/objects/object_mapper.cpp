@@ -556,7 +556,8 @@ Result<std::vector<int>> ObjectMapper::AddFrame(const CameraInfo& camera, const 
   // Boxes in pinhole pixels; the edges the image border cut, judged as detected.
   std::vector<EdgeMask> border_uncut(usable.size());
   if (internal::HasDistortion(camera.intrinsics)) {
-    internal::UndistortDetections(camera.intrinsics, m.options.border_margin_px, &usable, &border_uncut);
+    internal::UndistortDetections(camera.intrinsics, m.options.border_margin_px, &usable,
+                                  &border_uncut);
   }
   // Standing objects: which box edges a nearer detection may have drawn.
   std::vector<EdgeMask> unoccluded(usable.size());
@@ -564,7 +565,8 @@ Result<std::vector<int>> ObjectMapper::AddFrame(const CameraInfo& camera, const 
   std::vector<ObjectObservation> views;
   std::vector<std::optional<internal::FloorContact>> feet(usable.size());
   for (std::size_t u = 0; u < usable.size(); ++u) {
-    views.push_back(ObjectObservation{X_WC, camera.intrinsics, usable[u].box, X_WB.translation().z(),
+    views.push_back(ObjectObservation{X_WC, camera.intrinsics, usable[u].box,
+                                      X_WB.translation().z(),
                                       Both(unoccluded[u], border_uncut[u])});
     if (m.options.objects_on_floor)
       feet[u] = internal::FloorContactOf(views[u], m.options.border_margin_px, kFootEdgePx);

@@ -10,7 +10,8 @@ cv::Matx33d CameraMatrix(const CameraIntrinsics& k) {
   return {k.fx_px, 0, k.cx_px, 0, k.fy_px, k.cy_px, 0, 0, 1};
 }
 
-std::vector<cv::Point2d> Undistort(const std::vector<cv::Point2d>& pixels, const CameraIntrinsics& k) {
+std::vector<cv::Point2d> Undistort(const std::vector<cv::Point2d>& pixels,
+                                   const CameraIntrinsics& k) {
   std::vector<cv::Point2d> out;
   const cv::Matx33d K = CameraMatrix(k);
   if (k.distortion_model == DistortionModel::kEquidistant) {
@@ -30,7 +31,8 @@ std::vector<cv::Point2d> Undistort(const std::vector<cv::Point2d>& pixels, const
 bool HasDistortion(const CameraIntrinsics& intrinsics) {
   // A fisheye is never a pinhole, even with all coefficients zero (theta_d = theta).
   if (intrinsics.distortion_model == DistortionModel::kEquidistant) return true;
-  return std::any_of(intrinsics.distortion.begin(), intrinsics.distortion.end(), [](double c) { return c != 0.0; });
+  return std::any_of(intrinsics.distortion.begin(), intrinsics.distortion.end(),
+                     [](double c) { return c != 0.0; });
 }
 
 BoxPx UndistortBox(const BoxPx& box, const CameraIntrinsics& intrinsics) {
@@ -39,10 +41,11 @@ BoxPx UndistortBox(const BoxPx& box, const CameraIntrinsics& intrinsics) {
   // can say without the object's outline. (The bounds of the whole undistorted edges
   // overshoot: on the ten-object test room they cost 2.5-2.8 cm of pose error, the
   // midpoints 1.2-1.3 mm.)
-  const std::vector<cv::Point2d> edges =
-      Undistort({{box.x_min_px, box.center_y_px()}, {box.center_x_px(), box.y_min_px},
-                 {box.x_max_px, box.center_y_px()}, {box.center_x_px(), box.y_max_px}},
-                intrinsics);
+  const std::vector<cv::Point2d> edges = Undistort({{box.x_min_px, box.center_y_px()},
+                                                    {box.center_x_px(), box.y_min_px},
+                                                    {box.x_max_px, box.center_y_px()},
+                                                    {box.center_x_px(), box.y_max_px}},
+                                                   intrinsics);
   return BoxPx{edges[0].x, edges[1].y, edges[2].x, edges[3].y};
 }
 
@@ -64,9 +67,12 @@ namespace vireloc {
 
 const char* ToString(DistortionModel model) {
   switch (model) {
-    case DistortionModel::kPlumbBob: return "plumb_bob";
-    case DistortionModel::kRationalPolynomial: return "rational_polynomial";
-    case DistortionModel::kEquidistant: return "equidistant";
+    case DistortionModel::kPlumbBob:
+      return "plumb_bob";
+    case DistortionModel::kRationalPolynomial:
+      return "rational_polynomial";
+    case DistortionModel::kEquidistant:
+      return "equidistant";
   }
   return "unknown";
 }

@@ -16,11 +16,13 @@ bool IsFile(const std::string& path) {
 }  // namespace
 
 Result<std::string> FindDefaultVocabularyFile(const std::string& package_file) {
-  if (const char* override_file = std::getenv("VIRELOC_VOCABULARY"); override_file && *override_file) {
+  if (const char* override_file = std::getenv("VIRELOC_VOCABULARY");
+      override_file && *override_file) {
     if (IsFile(override_file)) return std::string(override_file);
     return Status::Error(std::string("VIRELOC_VOCABULARY = ") + override_file + ": no such file");
   }
-  const std::string candidates[] = {package_file, VIRELOC_BUILD_TREE_VOCABULARY, VIRELOC_INSTALLED_VOCABULARY};
+  const std::string candidates[] = {package_file, VIRELOC_BUILD_TREE_VOCABULARY,
+                                    VIRELOC_INSTALLED_VOCABULARY};
   std::string tried;
   for (const std::string& candidate : candidates) {
     if (IsFile(candidate)) return candidate;

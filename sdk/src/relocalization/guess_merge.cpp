@@ -18,7 +18,8 @@ bool SamePlace(const PoseGuess& a, const PoseGuess& b) {
          AngleBetween(a.X_WB, b.X_WB) < kDuplicateAngleRad;
 }
 
-bool Corroborated(const PoseGuess& object, const std::vector<PoseGuess>& points, const LocalizerWindow& window) {
+bool Corroborated(const PoseGuess& object, const std::vector<PoseGuess>& points,
+                  const LocalizerWindow& window) {
   return std::any_of(points.begin(), points.end(), [&](const PoseGuess& point) {
     return (point.X_WB.translation() - object.X_WB.translation()).norm() <= window.distance_m &&
            AngleBetween(point.X_WB, object.X_WB) <= DegToRad(window.angle_deg);
@@ -43,15 +44,17 @@ std::vector<PoseGuess> Deduplicate(const std::vector<PoseGuess>& guesses, int to
   std::vector<PoseGuess> kept;
   for (const PoseGuess& guess : guesses) {
     if (static_cast<int>(kept.size()) >= top_k) break;
-    const bool duplicate =
-        std::any_of(kept.begin(), kept.end(), [&](const PoseGuess& other) { return SamePlace(guess, other); });
+    const bool duplicate = std::any_of(
+        kept.begin(), kept.end(), [&](const PoseGuess& other) { return SamePlace(guess, other); });
     if (!duplicate) kept.push_back(guess);
   }
   return kept;
 }
 
-std::vector<PoseGuess> MergeGuesses(const std::vector<PoseGuess>& points, const std::vector<PoseGuess>& objects,
-                                    double object_trust_score, int top_k, const LocalizerWindow& window) {
+std::vector<PoseGuess> MergeGuesses(const std::vector<PoseGuess>& points,
+                                    const std::vector<PoseGuess>& objects,
+                                    double object_trust_score, int top_k,
+                                    const LocalizerWindow& window) {
   std::vector<PoseGuess> merged;
   std::vector<PoseGuess> other_objects, weak_objects;
   for (const PoseGuess& object : objects) {

@@ -17,8 +17,10 @@ std::vector<PoseGuess> SortObjectGuesses(std::vector<PoseGuess> guesses);
 // Both lists must be sorted already. Either may be empty. `window`: how near a point
 // guess must be for an object guess to count as corroborated (the primary localizer's
 // search window: a guess that near converges to the same pose).
-std::vector<PoseGuess> MergeGuesses(const std::vector<PoseGuess>& points, const std::vector<PoseGuess>& objects,
-                                    double object_trust_score, int top_k, const LocalizerWindow& window = {});
+std::vector<PoseGuess> MergeGuesses(const std::vector<PoseGuess>& points,
+                                    const std::vector<PoseGuess>& objects,
+                                    double object_trust_score, int top_k,
+                                    const LocalizerWindow& window = {});
 
 // Drops duplicates (0.3 m, 5 deg) keeping the first, then cuts to top_k.
 std::vector<PoseGuess> Deduplicate(const std::vector<PoseGuess>& guesses, int top_k);

@@ -10,7 +10,8 @@ namespace {
 
 // 0, +step, -step, +2 step, ...: nearest the keyframe's heading first.
 std::vector<double> HeadingOffsetsRad(double window_deg) {
-  const int headings = static_cast<int>(std::ceil(360.0 / (2.0 * std::max(window_deg, 1.0)) - 1e-9));
+  const int headings =
+      static_cast<int>(std::ceil(360.0 / (2.0 * std::max(window_deg, 1.0)) - 1e-9));
   std::vector<double> offsets_rad = {0.0};
   for (int k = 1; k < headings; ++k) {
     const int steps = (k + 1) / 2 * (k % 2 ? 1 : -1);

@@ -13,7 +13,14 @@ nlohmann::json GuessJson(const PoseGuess& guess) {
   // Eigen stores column-major; the matrix is symmetric, so the order is the same.
   return {{"source", ToString(guess.source)},
           {"camera", guess.camera_id},
-          {"pose", {{"x", p.x()}, {"y", p.y()}, {"z", p.z()}, {"qx", q.x()}, {"qy", q.y()}, {"qz", q.z()}, {"qw", q.w()}}},
+          {"pose",
+           {{"x", p.x()},
+            {"y", p.y()},
+            {"z", p.z()},
+            {"qx", q.x()},
+            {"qy", q.y()},
+            {"qz", q.z()},
+            {"qw", q.w()}}},
           {"score", guess.score},
           {"matches", guess.matches},
           {"keyframe", guess.keyframe_id},
@@ -31,14 +38,17 @@ nlohmann::json GuessesJson(const std::vector<PoseGuess>& guesses) {
 
 std::string ToJson(const Relocalization& relocalization) {
   const RelocalizationTimings& t = relocalization.timings;
-  const nlohmann::json out = {
-      {"status", ToString(relocalization.status)},
-      {"reason", relocalization.reason},
-      {"notes", relocalization.notes},
-      {"guesses", GuessesJson(relocalization.guesses)},
-      {"point_guesses", GuessesJson(relocalization.point_guesses)},
-      {"object_guesses", GuessesJson(relocalization.object_guesses)},
-      {"timing_ms", {{"points", t.points_ms}, {"objects", t.objects_ms}, {"merge", t.merge_ms}, {"total", t.total_ms}}}};
+  const nlohmann::json out = {{"status", ToString(relocalization.status)},
+                              {"reason", relocalization.reason},
+                              {"notes", relocalization.notes},
+                              {"guesses", GuessesJson(relocalization.guesses)},
+                              {"point_guesses", GuessesJson(relocalization.point_guesses)},
+                              {"object_guesses", GuessesJson(relocalization.object_guesses)},
+                              {"timing_ms",
+                               {{"points", t.points_ms},
+                                {"objects", t.objects_ms},
+                                {"merge", t.merge_ms},
+                                {"total", t.total_ms}}}};
   // Labels and file names may carry bytes that are not UTF-8: replace them, never throw.
   return out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }

@@ -5,11 +5,11 @@
 #include <chrono>
 #include <cmath>
 
+#include "common/stopwatch.hpp"
 #include "relocalization/guess_merge.hpp"
 #include "relocalization/heading_seeds.hpp"
 #include "vireloc/object_map_section.hpp"
 #include "vireloc/units.hpp"
-#include "common/stopwatch.hpp"
 
 namespace vireloc {
 namespace {
@@ -25,22 +25,28 @@ std::string Field(const std::string& name, double value, const std::string& rule
 
 Status ValidateUncertainty(const GuessUncertainty& u) {
   const std::pair<const char*, double> sigmas[] = {
-      {"point_position_sigma_m", u.point_position_sigma_m}, {"point_yaw_sigma_deg", u.point_yaw_sigma_deg},
-      {"object_position_sigma_m", u.object_position_sigma_m}, {"object_yaw_sigma_deg", u.object_yaw_sigma_deg},
-      {"z_sigma_m", u.z_sigma_m}, {"roll_pitch_sigma_deg", u.roll_pitch_sigma_deg}};
+      {"point_position_sigma_m", u.point_position_sigma_m},
+      {"point_yaw_sigma_deg", u.point_yaw_sigma_deg},
+      {"object_position_sigma_m", u.object_position_sigma_m},
+      {"object_yaw_sigma_deg", u.object_yaw_sigma_deg},
+      {"z_sigma_m", u.z_sigma_m},
+      {"roll_pitch_sigma_deg", u.roll_pitch_sigma_deg}};
   for (const auto& [name, value] : sigmas) {
     if (!(value > 0) || !std::isfinite(value)) {
-      return Status::Error(Field(std::string("uncertainty.") + name, value, "must be finite and > 0"));
+      return Status::Error(
+          Field(std::string("uncertainty.") + name, value, "must be finite and > 0"));
     }
   }
   return Status::Ok();
 }
 
 // Covariance in (x, y, z, roll, pitch, yaw) of geometry_msgs/PoseWithCovariance.
-Eigen::Matrix<double, 6, 6> GuessCovariance(const GuessUncertainty& u, GuessSource source, bool heading_known) {
+Eigen::Matrix<double, 6, 6> GuessCovariance(const GuessUncertainty& u, GuessSource source,
+                                            bool heading_known) {
   const bool points = source == GuessSource::kPoints;
   const double position_m = points ? u.point_position_sigma_m : u.object_position_sigma_m;
-  const double yaw_rad = heading_known ? DegToRad(points ? u.point_yaw_sigma_deg : u.object_yaw_sigma_deg) : kPi;
+  const double yaw_rad =
+      heading_known ? DegToRad(points ? u.point_yaw_sigma_deg : u.object_yaw_sigma_deg) : kPi;
   const double roll_pitch_rad = DegToRad(u.roll_pitch_sigma_deg);
   Eigen::Matrix<double, 6, 1> sigma;
   sigma << position_m, position_m, u.z_sigma_m, roll_pitch_rad, roll_pitch_rad, yaw_rad;
@@ -56,7 +62,8 @@ Status CheckCamera(const CameraImage& view, bool needs_image) {
   if (!needs_image) return Status::Ok();
   if (view.image.empty()) return Status::Error(name + ": empty image");
   const CameraIntrinsics& k = view.camera.intrinsics;
-  if (k.width_px > 0 && (k.width_px != view.image.width_px || k.height_px != view.image.height_px)) {
+  if (k.width_px > 0 &&
+      (k.width_px != view.image.width_px || k.height_px != view.image.height_px)) {
     return Status::Error(name + ": image is " + std::to_string(view.image.width_px) + "x" +
                          std::to_string(view.image.height_px) + " px, its intrinsics say " +
                          std::to_string(k.width_px) + "x" + std::to_string(k.height_px));
@@ -65,12 +72,15 @@ Status CheckCamera(const CameraImage& view, bool needs_image) {
 }
 
 std::string Label(const CameraImage& view) {
-  return view.camera.name.empty() ? "camera " + std::to_string(view.camera.camera_id) : view.camera.name;
+  return view.camera.name.empty() ? "camera " + std::to_string(view.camera.camera_id)
+                                  : view.camera.name;
 }
 
 }  // namespace
 
-const char* ToString(GuessSource source) { return source == GuessSource::kPoints ? "points" : "objects"; }
+const char* ToString(GuessSource source) {
+  return source == GuessSource::kPoints ? "points" : "objects";
+}
 
 const char* ToString(RelocalizationStatus status) {
   return status == RelocalizationStatus::kFound ? "found" : "not_found";
@@ -78,27 +88,32 @@ const char* ToString(RelocalizationStatus status) {
 
 Status Validate(const RelocalizerOptions& options) {
   if (!options.use_points && !options.use_objects) {
-    return Status::Error("relocalizer.use_points, use_objects = false: at least one pipeline must be on");
+    return Status::Error(
+        "relocalizer.use_points, use_objects = false: at least one pipeline must be on");
   }
   if (options.top_k < 1) return Status::Error(Field("top_k", options.top_k, "must be >= 1"));
   if (!std::isfinite(options.object_trust_score)) {
     return Status::Error(Field("object_trust_score", options.object_trust_score, "must be finite"));
   }
   if (!(options.window.distance_m > 0) || !std::isfinite(options.window.distance_m)) {
-    return Status::Error(Field("window.distance_m", options.window.distance_m, "must be finite and > 0"));
+    return Status::Error(
+        Field("window.distance_m", options.window.distance_m, "must be finite and > 0"));
   }
   if (!(options.window.angle_deg > 0 && options.window.angle_deg <= 180)) {
-    return Status::Error(Field("window.angle_deg", options.window.angle_deg, "must be in (0, 180]"));
+    return Status::Error(
+        Field("window.angle_deg", options.window.angle_deg, "must be in (0, 180]"));
   }
-  if (!(options.upward_camera_min_elevation_deg >= 0 && options.upward_camera_min_elevation_deg <= 90)) {
-    return Status::Error(Field("upward_camera_min_elevation_deg", options.upward_camera_min_elevation_deg,
-                               "must be in [0, 90]"));
+  if (!(options.upward_camera_min_elevation_deg >= 0 &&
+        options.upward_camera_min_elevation_deg <= 90)) {
+    return Status::Error(Field("upward_camera_min_elevation_deg",
+                               options.upward_camera_min_elevation_deg, "must be in [0, 90]"));
   }
   if (Status s = ValidateUncertainty(options.uncertainty); !s.ok()) return s;
   if (Status s = ValidatePointRelocalizerOptions(options.points); !s.ok()) {
     return Status::Error("relocalizer.points: " + s.message());
   }
-  if (Status s = Validate(options.objects); !s.ok()) return Status::Error("relocalizer.objects: " + s.message());
+  if (Status s = Validate(options.objects); !s.ok())
+    return Status::Error("relocalizer.objects: " + s.message());
   return Status::Ok();
 }
 
@@ -113,7 +128,8 @@ struct Relocalizer::Impl {
   void ObjectGuesses(const RelocalizationQuery& query, Relocalization* out) const;
 };
 
-Status Relocalizer::Impl::PointGuesses(const RelocalizationQuery& query, Relocalization* out) const {
+Status Relocalizer::Impl::PointGuesses(const RelocalizationQuery& query,
+                                       Relocalization* out) const {
   std::vector<PoseGuess> all;
   for (const CameraImage& view : query.cameras) {
     auto result = points->Relocalize(view.image);
@@ -121,7 +137,8 @@ Status Relocalizer::Impl::PointGuesses(const RelocalizationQuery& query, Relocal
     if (result->status != PointRelocalizationStatus::kFound) {
       out->notes.push_back("points (" + Label(view) + "): " + result->reason);
     }
-    const bool heading_known = !internal::IsUpwardCamera(view.camera.X_BC, options.upward_camera_min_elevation_deg);
+    const bool heading_known =
+        !internal::IsUpwardCamera(view.camera.X_BC, options.upward_camera_min_elevation_deg);
     for (const PointGuess& found : result->guesses) {
       PoseGuess guess;
       guess.X_WB = found.X_WB;
@@ -135,7 +152,8 @@ Status Relocalizer::Impl::PointGuesses(const RelocalizationQuery& query, Relocal
       all.push_back(guess);
     }
   }
-  out->point_guesses = internal::Deduplicate(internal::SortPointGuesses(std::move(all)), options.top_k);
+  out->point_guesses =
+      internal::Deduplicate(internal::SortPointGuesses(std::move(all)), options.top_k);
   return Status::Ok();
 }
 
@@ -152,7 +170,8 @@ void Relocalizer::Impl::ObjectGuesses(const RelocalizationQuery& query, Relocali
       out->notes.push_back("objects (" + Label(view) + "): " + result.message());
       continue;
     }
-    if (result->hypotheses.empty()) out->notes.push_back("objects (" + Label(view) + "): " + result->note);
+    if (result->hypotheses.empty())
+      out->notes.push_back("objects (" + Label(view) + "): " + result->note);
     for (const ObjectPoseHypothesis& hypothesis : result->hypotheses) {
       PoseGuess guess;
       guess.X_WB = hypothesis.X_WB;
@@ -164,10 +183,12 @@ void Relocalizer::Impl::ObjectGuesses(const RelocalizationQuery& query, Relocali
       all.push_back(guess);
     }
   }
-  out->object_guesses = internal::Deduplicate(internal::SortObjectGuesses(std::move(all)), options.top_k);
+  out->object_guesses =
+      internal::Deduplicate(internal::SortObjectGuesses(std::move(all)), options.top_k);
 }
 
-Result<Relocalizer> Relocalizer::Create(const RelocalizerOptions& options, std::shared_ptr<const VisualMap> map) {
+Result<Relocalizer> Relocalizer::Create(const RelocalizerOptions& options,
+                                        std::shared_ptr<const VisualMap> map) {
   if (Status valid = Validate(options); !valid.ok()) return valid;
   if (!map) return Status::Error("relocalizer: no map");
   auto impl = std::make_unique<Impl>();
@@ -183,13 +204,15 @@ Result<Relocalizer> Relocalizer::Create(const RelocalizerOptions& options, std::
   }
   if (options.use_objects) {
     auto objects_relocalizer = ObjectRelocalizer::Create(impl->objects, options.objects);
-    if (!objects_relocalizer.ok()) return Status::Error("relocalizer.objects: " + objects_relocalizer.message());
+    if (!objects_relocalizer.ok())
+      return Status::Error("relocalizer.objects: " + objects_relocalizer.message());
     impl->object_relocalizer = std::move(*objects_relocalizer);
   }
   return Relocalizer(std::move(impl));
 }
 
-Result<Relocalizer> Relocalizer::Load(const RelocalizerOptions& options, const std::string& map_path,
+Result<Relocalizer> Relocalizer::Load(const RelocalizerOptions& options,
+                                      const std::string& map_path,
                                       std::shared_ptr<const Vocabulary> vocabulary) {
   if (!vocabulary) return Status::Error(map_path + ": no vocabulary given");
   auto map = VisualMap::Load(map_path, std::move(vocabulary));
@@ -204,7 +227,8 @@ Result<Relocalization> Relocalizer::Relocalize(const RelocalizationQuery& query)
   const RelocalizerOptions& options = impl_->options;
   if (query.cameras.empty()) return Status::Error("relocalization query: no camera");
   for (const CameraImage& view : query.cameras) {
-    if (Status ok = CheckCamera(view, options.use_points); !ok.ok()) return Status::Error("relocalization query: " + ok.message());
+    if (Status ok = CheckCamera(view, options.use_points); !ok.ok())
+      return Status::Error("relocalization query: " + ok.message());
   }
   Relocalization out;
   if (options.use_points) {
@@ -218,11 +242,12 @@ Result<Relocalization> Relocalizer::Relocalize(const RelocalizationQuery& query)
     out.timings.objects_ms = MsSince(objects_start);
   }
   const auto merge_start = Clock::now();
-  out.guesses = !options.use_objects ? out.point_guesses
-                : !options.use_points
-                    ? out.object_guesses
-                    : internal::MergeGuesses(out.point_guesses, out.object_guesses, options.object_trust_score,
-                                             options.top_k, options.window);
+  out.guesses =
+      !options.use_objects ? out.point_guesses
+      : !options.use_points
+          ? out.object_guesses
+          : internal::MergeGuesses(out.point_guesses, out.object_guesses,
+                                   options.object_trust_score, options.top_k, options.window);
   out.timings.merge_ms = MsSince(merge_start);
   out.status = out.guesses.empty() ? RelocalizationStatus::kNotFound : RelocalizationStatus::kFound;
   if (out.guesses.empty()) {
@@ -241,17 +266,20 @@ std::vector<LocalizerSeed> Relocalizer::Seeds(const Relocalization& relocalizati
   const internal::LocalizerSeeds seeds =
       internal::SeedsFromGuesses(relocalization.guesses, impl_->options.window.angle_deg);
   std::vector<LocalizerSeed> out;
-  for (std::size_t i = 0; i < seeds.seeds_X_WB.size(); ++i) out.push_back({seeds.seeds_X_WB[i], seeds.guess_rank[i]});
+  for (std::size_t i = 0; i < seeds.seeds_X_WB.size(); ++i)
+    out.push_back({seeds.seeds_X_WB[i], seeds.guess_rank[i]});
   return out;
 }
 
-Result<VerifiedPose> Relocalizer::TryGuesses(const Relocalization& relocalization, const PrimaryLocalizer& localizer,
+Result<VerifiedPose> Relocalizer::TryGuesses(const Relocalization& relocalization,
+                                             const PrimaryLocalizer& localizer,
                                              const LidarPoints& scan) const {
   const std::vector<LocalizerSeed> seeds = Seeds(relocalization);
   std::vector<Pose> seeds_X_WB;
   for (const LocalizerSeed& seed : seeds) seeds_X_WB.push_back(seed.X_WB);
   auto localized = localizer.Localize(seeds_X_WB, scan);
-  if (!localized.ok()) return Status::Error("primary localizer " + localizer.Name() + ": " + localized.message());
+  if (!localized.ok())
+    return Status::Error("primary localizer " + localizer.Name() + ": " + localized.message());
   VerifiedPose out;
   out.localization = *localized;
   out.seeds_given = static_cast<int>(seeds.size());

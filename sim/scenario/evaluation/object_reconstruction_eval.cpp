@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <tuple>
+
 #include "vireloc/units.hpp"
 
 namespace vireloc::sim {
@@ -14,7 +15,6 @@ struct CandidatePair {
   std::size_t entry;
   std::size_t object;
 };
-
 
 }  // namespace
 
@@ -77,7 +77,8 @@ ObjectReconstructionStats EvaluateObjectReconstruction(
   for (const MapObject& object : objects) {
     double nearest_m = std::numeric_limits<double>::infinity();
     for (const SceneObject& t : truth) {
-      if (t.label == object.label) nearest_m = std::min(nearest_m, (t.center_W_m - object.ellipsoid.center_W).norm());
+      if (t.label == object.label)
+        nearest_m = std::min(nearest_m, (t.center_W_m - object.ellipsoid.center_W).norm());
     }
     if (nearest_m > options.ghost_distance_m) ++stats.ghosts;
   }

@@ -43,7 +43,7 @@ struct ObjectReconstructionEntry {
   std::string label;
   int detected_frames = 0;
   double view_span_deg = 0.0;  // ViewSpanDeg of its sightings
-  int map_object_id = -1;  // the map object matched to it, -1 none
+  int map_object_id = -1;      // the map object matched to it, -1 none
   double center_error_m = -1;  // to that map object; -1 when unmatched
   bool within = false;         // matched within max_center_error_m
   Eigen::Vector3d center_error_W_m =
@@ -51,10 +51,10 @@ struct ObjectReconstructionEntry {
 };
 
 struct ObjectReconstructionStats {
-  int eligible = 0;          // true objects detected in >= min_detected_frames frames
-  int within = 0;            // ... of them matched within max_center_error_m
+  int eligible = 0;  // true objects detected in >= min_detected_frames frames
+  int within = 0;    // ... of them matched within max_center_error_m
   int map_objects = 0;
-  int ghosts = 0;            // map objects near no true object of their label
+  int ghosts = 0;  // map objects near no true object of their label
   double within_share() const {
     return eligible > 0 ? static_cast<double>(within) / eligible : 0.0;
   }

@@ -19,7 +19,9 @@ nlohmann::json VectorJson(const Eigen::Vector3d& v) {
 }
 
 nlohmann::json DistributionJson(const Distribution& distribution) {
-  return {{"p50", Number(distribution.p50)}, {"p90", Number(distribution.p90)}, {"max", Number(distribution.max)}};
+  return {{"p50", Number(distribution.p50)},
+          {"p90", Number(distribution.p90)},
+          {"max", Number(distribution.max)}};
 }
 
 nlohmann::json SharesJson(const Shares& shares) {
@@ -56,6 +58,7 @@ nlohmann::json SummaryJson(const RunResult& result) {
   summary["attempts"] = m.attempts;
   summary["success_rate"] = m.success_rate;
   summary["wrong_accept_rate"] = m.wrong_accept_rate;
+  summary["time_ms_p50"] = Number(m.attempt_time_ms_p50);
   summary["guess_error_m"] = DistributionJson(m.guess_error_m);
   summary["guess_error_deg"] = DistributionJson(m.guess_error_deg);
   summary["best_of_top_k_error_m"] = DistributionJson(m.best_of_top_k_error_m);
@@ -97,6 +100,14 @@ nlohmann::json SummaryJson(const RunResult& result) {
                            {"wrong_accept_rate", *m.baseline_wrong_accept_rate},
                            {"final_error_m", DistributionJson(*m.baseline_final_error_m)}};
   }
+  if (m.baseline_global) {
+    summary["baseline_global"] = {
+        {"searched", result.baseline_global_search},
+        {"success_rate", m.baseline_global->success_rate},
+        {"wrong_accept_rate", m.baseline_global->wrong_accept_rate},
+        {"final_error_m", DistributionJson(m.baseline_global->final_error_m)},
+        {"time_ms_p50", Number(m.baseline_global->time_ms_p50)}};
+  }
   summary["mapping"] = {{"frames", result.mapping.frames},
                         {"keyframes", result.mapping.keyframes},
                         {"objects", result.mapping.objects},
@@ -110,7 +121,8 @@ nlohmann::json SummaryJson(const RunResult& result) {
                           {"limit", threshold.spec.limit},
                           {"value", Number(threshold.value)},
                           {"pass", threshold.pass}});
-    if (!threshold.spec.expected_failure.empty()) thresholds.back()["expected_failure"] = threshold.spec.expected_failure;
+    if (!threshold.spec.expected_failure.empty())
+      thresholds.back()["expected_failure"] = threshold.spec.expected_failure;
   }
   summary["thresholds"] = thresholds;
   summary["all_thresholds_pass"] = result.AllThresholdsPass();
@@ -121,25 +133,39 @@ nlohmann::json SummaryJson(const RunResult& result) {
   return summary;
 }
 
+// The global search's columns of attempts.csv (empty where it did not run).
+std::string GlobalSearchCells(const AttemptRecord& a) {
+  if (!a.baseline_global_error) return ",,,";
+  return Cell(a.baseline_global_error->position_m) + "," + (a.baseline_global_success ? "1" : "0") +
+         "," + (a.baseline_global_wrong_accept ? "1" : "0") + "," + Cell(a.baseline_global_ms);
+}
+
 std::string AttemptsCsv(const std::vector<AttemptRecord>& attempts) {
   std::string csv =
       "attempt,t_s,true_x_m,true_y_m,true_yaw_deg,guesses,top_guess_error_m,top_guess_error_deg,"
-      "best_of_top_k_error_m,best_of_top_k_error_deg,top_point_guess_error_m,top_object_guess_error_m,"
+      "best_of_top_k_error_m,best_of_top_k_error_deg,top_point_guess_error_m,top_object_guess_"
+      "error_m,"
       "accepted_rank,final_error_m,final_error_deg,success,baseline_final_error_m,baseline_success,"
-      "capture_ms,points_ms,objects_ms,localizer_ms,wrong_accept,baseline_wrong_accept\n";
+      "capture_ms,points_ms,objects_ms,localizer_ms,wrong_accept,baseline_wrong_accept,"
+      "global_search_final_error_m,global_search_success,global_search_wrong_accept,global_search_"
+      "ms\n";
   for (const AttemptRecord& a : attempts) {
     const Eigen::Vector3d t = a.X_WB_true.translation();
     const double yaw_deg = YawOf(a.X_WB_true) * 180.0 / M_PI;
-    csv += std::to_string(a.index) + "," + Cell(a.time_s) + "," + Cell(t.x()) + "," + Cell(t.y()) + "," +
-           Cell(yaw_deg) + "," + std::to_string(a.guesses) + "," + Cell(a.top_guess.position_m) + "," +
-           Cell(a.top_guess.angle_deg) + "," + Cell(a.best_of_top_k.position_m) + "," +
-           Cell(a.best_of_top_k.angle_deg) + "," + Cell(a.top_point_guess.position_m) + "," +
-           Cell(a.top_object_guess.position_m) + "," + std::to_string(a.accepted_rank) + "," +
-           Cell(a.final_error.position_m) + "," + Cell(a.final_error.angle_deg) + "," +
-           (a.success ? "1" : "0") + "," + (a.baseline_error ? Cell(a.baseline_error->position_m) : "") + "," +
-           (a.baseline_error ? (a.baseline_success ? "1" : "0") : "") + "," + Cell(a.timing.capture_ms) + "," +
-           Cell(a.timing.points_ms) + "," + Cell(a.timing.objects_ms) + "," + Cell(a.timing.localizer_ms) + "," +
-           (a.wrong_accept ? "1" : "0") + "," + (a.baseline_error ? (a.baseline_wrong_accept ? "1" : "0") : "") + "\n";
+    csv += std::to_string(a.index) + "," + Cell(a.time_s) + "," + Cell(t.x()) + "," + Cell(t.y()) +
+           "," + Cell(yaw_deg) + "," + std::to_string(a.guesses) + "," +
+           Cell(a.top_guess.position_m) + "," + Cell(a.top_guess.angle_deg) + "," +
+           Cell(a.best_of_top_k.position_m) + "," + Cell(a.best_of_top_k.angle_deg) + "," +
+           Cell(a.top_point_guess.position_m) + "," + Cell(a.top_object_guess.position_m) + "," +
+           std::to_string(a.accepted_rank) + "," + Cell(a.final_error.position_m) + "," +
+           Cell(a.final_error.angle_deg) + "," + (a.success ? "1" : "0") + "," +
+           (a.baseline_error ? Cell(a.baseline_error->position_m) : "") + "," +
+           (a.baseline_error ? (a.baseline_success ? "1" : "0") : "") + "," +
+           Cell(a.timing.capture_ms) + "," + Cell(a.timing.points_ms) + "," +
+           Cell(a.timing.objects_ms) + "," + Cell(a.timing.localizer_ms) + "," +
+           (a.wrong_accept ? "1" : "0") + "," +
+           (a.baseline_error ? (a.baseline_wrong_accept ? "1" : "0") : "") + "," +
+           GlobalSearchCells(a) + "\n";
   }
   return csv;
 }

@@ -6,21 +6,20 @@
 
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "sim/scenario/session/path_geometry.hpp"
 #include "sim/scenario/evaluation/scenario_metrics.hpp"
+#include "sim/scenario/session/path_geometry.hpp"
 
 namespace vireloc::sim {
 
 // Facts about the mapping session, for the summary and the report.
 struct MappingStats {
   int frames = 0;
-  int keyframes = 0;           // in the visual map (points)
-  int objects = 0;             // in the object map
+  int keyframes = 0;  // in the visual map (points)
+  int objects = 0;    // in the object map
   double path_length_m = 0;
   std::string visual_map_file;  // relative to the output folder
   std::string grid_map_file;
@@ -31,7 +30,8 @@ struct RunResult {
   std::uint64_t seed = 0;
   FeatureMode features = FeatureMode::kPoints;
   bool kidnap = false;
-  std::string baseline_seeding;   // "last known pose" etc; empty without a baseline
+  std::string baseline_seeding;        // "last known pose" etc; empty without a baseline
+  std::string baseline_global_search;  // what the global search covered; empty without one
   MappingStats mapping;
   Polyline2d mapping_path_W;
   std::vector<AttemptRecord> attempts;

@@ -40,9 +40,20 @@ AttemptRecord EvaluateAttempt(const AttemptOutput& output) {
     record.wrong_accept = IsWrongAccept(true, record.final_error);
   }
   if (output.baseline) {
-    record.baseline_error = output.baseline->found ? ComparePoses(output.X_WB_true, output.baseline->X_WB) : PoseError{};
+    record.baseline_error = output.baseline->found
+                                ? ComparePoses(output.X_WB_true, output.baseline->X_WB)
+                                : PoseError{};
     record.baseline_success = output.baseline->found && Success(*record.baseline_error);
     record.baseline_wrong_accept = IsWrongAccept(output.baseline->found, *record.baseline_error);
+  }
+  if (output.baseline_global) {
+    const PrimaryLocalization& global = *output.baseline_global;
+    record.baseline_global_error =
+        global.found ? ComparePoses(output.X_WB_true, global.X_WB) : PoseError{};
+    record.baseline_global_success = global.found && Success(*record.baseline_global_error);
+    record.baseline_global_wrong_accept =
+        IsWrongAccept(global.found, *record.baseline_global_error);
+    record.baseline_global_ms = output.baseline_global_ms;
   }
   record.timing = {output.capture_ms, output.points_ms, output.objects_ms, output.localizer_ms};
   return record;

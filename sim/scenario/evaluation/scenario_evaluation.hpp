@@ -3,8 +3,8 @@
 // (errors, rank of the accepted guess, success).
 #pragma once
 
-#include "sim/scenario/session/relocalization_session.hpp"
 #include "sim/scenario/evaluation/scenario_metrics.hpp"
+#include "sim/scenario/session/relocalization_session.hpp"
 
 namespace vireloc::sim {
 

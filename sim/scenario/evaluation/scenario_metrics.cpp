@@ -29,18 +29,42 @@ using MetricGetter = std::function<double(const RunMetrics&)>;
 
 void AddDistribution(std::map<std::string, MetricGetter>* table, const std::string& prefix,
                      std::function<std::optional<Distribution>(const RunMetrics&)> get) {
-  (*table)[prefix + ".p50"] = [get](const RunMetrics& m) { auto d = get(m); return d ? d->p50 : NAN; };
-  (*table)[prefix + ".p90"] = [get](const RunMetrics& m) { auto d = get(m); return d ? d->p90 : NAN; };
-  (*table)[prefix + ".max"] = [get](const RunMetrics& m) { auto d = get(m); return d ? d->max : NAN; };
+  (*table)[prefix + ".p50"] = [get](const RunMetrics& m) {
+    auto d = get(m);
+    return d ? d->p50 : NAN;
+  };
+  (*table)[prefix + ".p90"] = [get](const RunMetrics& m) {
+    auto d = get(m);
+    return d ? d->p90 : NAN;
+  };
+  (*table)[prefix + ".max"] = [get](const RunMetrics& m) {
+    auto d = get(m);
+    return d ? d->max : NAN;
+  };
 }
 
 void AddShares(std::map<std::string, MetricGetter>* table, const std::string& prefix,
                std::function<std::optional<Shares>(const RunMetrics&)> get) {
-  (*table)[prefix + ".within_0_25m_2deg"] = [get](const RunMetrics& m) { auto s = get(m); return s ? s->within_0_25m_2deg : NAN; };
-  (*table)[prefix + ".within_0_5m_5deg"] = [get](const RunMetrics& m) { auto s = get(m); return s ? s->within_0_5m_5deg : NAN; };
-  (*table)[prefix + ".within_5m_10deg"] = [get](const RunMetrics& m) { auto s = get(m); return s ? s->within_5m_10deg : NAN; };
-  (*table)[prefix + ".within_5m"] = [get](const RunMetrics& m) { auto s = get(m); return s ? s->within_5m : NAN; };
-  (*table)[prefix + ".within_1m"] = [get](const RunMetrics& m) { auto s = get(m); return s ? s->within_1m : NAN; };
+  (*table)[prefix + ".within_0_25m_2deg"] = [get](const RunMetrics& m) {
+    auto s = get(m);
+    return s ? s->within_0_25m_2deg : NAN;
+  };
+  (*table)[prefix + ".within_0_5m_5deg"] = [get](const RunMetrics& m) {
+    auto s = get(m);
+    return s ? s->within_0_5m_5deg : NAN;
+  };
+  (*table)[prefix + ".within_5m_10deg"] = [get](const RunMetrics& m) {
+    auto s = get(m);
+    return s ? s->within_5m_10deg : NAN;
+  };
+  (*table)[prefix + ".within_5m"] = [get](const RunMetrics& m) {
+    auto s = get(m);
+    return s ? s->within_5m : NAN;
+  };
+  (*table)[prefix + ".within_1m"] = [get](const RunMetrics& m) {
+    auto s = get(m);
+    return s ? s->within_1m : NAN;
+  };
 }
 
 // Built on each call (no mutable statics); small, and only used at load and evaluation.
@@ -54,16 +78,30 @@ std::map<std::string, MetricGetter> MetricTable() {
   table["baseline.wrong_accept_rate"] = [](const RunMetrics& m) {
     return m.baseline_wrong_accept_rate ? *m.baseline_wrong_accept_rate : NAN;
   };
+  table["baseline_global.success_rate"] = [](const RunMetrics& m) {
+    return m.baseline_global ? m.baseline_global->success_rate : NAN;
+  };
+  table["baseline_global.wrong_accept_rate"] = [](const RunMetrics& m) {
+    return m.baseline_global ? m.baseline_global->wrong_accept_rate : NAN;
+  };
+  table["success_gain_over_global_search"] = [](const RunMetrics& m) {
+    return m.baseline_global ? m.success_rate - m.baseline_global->success_rate : NAN;
+  };
   table["success_gain_over_baseline"] = [](const RunMetrics& m) {
     return m.baseline_success_rate ? m.success_rate - *m.baseline_success_rate : NAN;
   };
-  AddDistribution(&table, "guess_error_m", [](const RunMetrics& m) { return std::optional(m.guess_error_m); });
-  AddDistribution(&table, "guess_error_deg", [](const RunMetrics& m) { return std::optional(m.guess_error_deg); });
+  AddDistribution(&table, "guess_error_m",
+                  [](const RunMetrics& m) { return std::optional(m.guess_error_m); });
+  AddDistribution(&table, "guess_error_deg",
+                  [](const RunMetrics& m) { return std::optional(m.guess_error_deg); });
   AddDistribution(&table, "best_of_top_k_error_m",
                   [](const RunMetrics& m) { return std::optional(m.best_of_top_k_error_m); });
-  AddDistribution(&table, "final_error_m", [](const RunMetrics& m) { return std::optional(m.final_error_m); });
-  AddDistribution(&table, "points.guess_error_m", [](const RunMetrics& m) { return m.points_guess_error_m; });
-  AddDistribution(&table, "objects.guess_error_m", [](const RunMetrics& m) { return m.objects_guess_error_m; });
+  AddDistribution(&table, "final_error_m",
+                  [](const RunMetrics& m) { return std::optional(m.final_error_m); });
+  AddDistribution(&table, "points.guess_error_m",
+                  [](const RunMetrics& m) { return m.points_guess_error_m; });
+  AddDistribution(&table, "objects.guess_error_m",
+                  [](const RunMetrics& m) { return m.objects_guess_error_m; });
   AddShares(&table, "shares", [](const RunMetrics& m) { return std::optional(m.guess_shares); });
   AddShares(&table, "points.shares", [](const RunMetrics& m) { return m.points_guess_shares; });
   AddShares(&table, "objects.shares", [](const RunMetrics& m) { return m.objects_guess_shares; });
@@ -96,7 +134,8 @@ double Percentile(std::vector<double> values, double p) {
   std::sort(values.begin(), values.end());
   const double clamped = std::clamp(p, 0.0, 1.0);
   // Nearest rank: the smallest value with at least p of the values at or below it.
-  const std::size_t rank = static_cast<std::size_t>(std::ceil(clamped * static_cast<double>(values.size())));
+  const std::size_t rank =
+      static_cast<std::size_t>(std::ceil(clamped * static_cast<double>(values.size())));
   return values[rank == 0 ? 0 : rank - 1];
 }
 
@@ -122,13 +161,32 @@ Shares ComputeShares(const std::vector<PoseError>& errors) {
   return shares;
 }
 
+std::optional<RunMetrics::GlobalBaseline> GlobalBaselineOf(
+    const std::vector<AttemptRecord>& attempts) {
+  RunMetrics::GlobalBaseline global;
+  std::vector<double> final_m, time_ms;
+  for (const AttemptRecord& attempt : attempts) {
+    if (!attempt.baseline_global_error) continue;
+    global.success_rate += attempt.baseline_global_success;
+    global.wrong_accept_rate += attempt.baseline_global_wrong_accept;
+    final_m.push_back(attempt.baseline_global_error->position_m);
+    time_ms.push_back(attempt.baseline_global_ms);
+  }
+  if (final_m.empty()) return std::nullopt;
+  global.success_rate /= final_m.size();
+  global.wrong_accept_rate /= final_m.size();
+  global.final_error_m = Summarize(final_m);
+  global.time_ms_p50 = Percentile(time_ms, 0.5);
+  return global;
+}
+
 RunMetrics ComputeMetrics(const std::vector<AttemptRecord>& attempts, FeatureMode mode) {
   RunMetrics metrics;
   metrics.attempts = static_cast<int>(attempts.size());
   if (attempts.empty()) return metrics;
   const double n = static_cast<double>(attempts.size());
-  int successes = 0, wrong_accepts = 0, baseline_runs = 0, baseline_successes = 0, baseline_wrong_accepts = 0,
-      accepted = 0;
+  int successes = 0, wrong_accepts = 0, baseline_runs = 0, baseline_successes = 0,
+      baseline_wrong_accepts = 0, accepted = 0;
   double rank_sum = 0;
   std::vector<double> baseline_final_m;
   for (const AttemptRecord& attempt : attempts) {
@@ -154,22 +212,30 @@ RunMetrics ComputeMetrics(const std::vector<AttemptRecord>& attempts, FeatureMod
   for (const PoseError& error : top) top_deg.push_back(error.angle_deg);
   metrics.guess_error_deg = Summarize(top_deg);
   metrics.guess_shares = ComputeShares(top);
-  metrics.best_of_top_k_error_m =
-      Summarize(Positions(Collect(attempts, [](const AttemptRecord& a) { return a.best_of_top_k; })));
-  metrics.final_error_m = Summarize(Positions(Collect(attempts, [](const AttemptRecord& a) { return a.final_error; })));
+  metrics.best_of_top_k_error_m = Summarize(
+      Positions(Collect(attempts, [](const AttemptRecord& a) { return a.best_of_top_k; })));
+  metrics.final_error_m =
+      Summarize(Positions(Collect(attempts, [](const AttemptRecord& a) { return a.final_error; })));
   if (mode != FeatureMode::kObjects) {
     const auto points = Collect(attempts, [](const AttemptRecord& a) { return a.top_point_guess; });
     metrics.points_guess_error_m = Summarize(Positions(points));
     metrics.points_guess_shares = ComputeShares(points);
   }
   if (mode != FeatureMode::kPoints) {
-    const auto objects = Collect(attempts, [](const AttemptRecord& a) { return a.top_object_guess; });
+    const auto objects =
+        Collect(attempts, [](const AttemptRecord& a) { return a.top_object_guess; });
     metrics.objects_guess_error_m = Summarize(Positions(objects));
     metrics.objects_guess_shares = ComputeShares(objects);
   }
+  std::vector<double> attempt_ms;
+  for (const AttemptRecord& a : attempts)
+    attempt_ms.push_back(a.timing.points_ms + a.timing.objects_ms + a.timing.localizer_ms);
+  metrics.attempt_time_ms_p50 = Percentile(attempt_ms, 0.5);
+  metrics.baseline_global = GlobalBaselineOf(attempts);
   if (baseline_runs > 0) {
     metrics.baseline_success_rate = static_cast<double>(baseline_successes) / baseline_runs;
-    metrics.baseline_wrong_accept_rate = static_cast<double>(baseline_wrong_accepts) / baseline_runs;
+    metrics.baseline_wrong_accept_rate =
+        static_cast<double>(baseline_wrong_accepts) / baseline_runs;
     metrics.baseline_final_error_m = Summarize(baseline_final_m);
   }
   return metrics;

@@ -21,7 +21,9 @@ constexpr double kMissing = std::numeric_limits<double>::infinity();
 struct PoseError {
   double position_m = kMissing;
   double angle_deg = kMissing;
-  bool within(double max_m, double max_deg) const { return position_m <= max_m && angle_deg <= max_deg; }
+  bool within(double max_m, double max_deg) const {
+    return position_m <= max_m && angle_deg <= max_deg;
+  }
 };
 
 PoseError ComparePoses(const Pose& X_WB_true, const Pose& X_WB_estimate);
@@ -49,15 +51,15 @@ struct AttemptTiming {
 // One relocalization attempt as the evaluation sees it.
 struct AttemptRecord {
   int index = 0;
-  double time_s = 0;          // TUM timestamp
+  double time_s = 0;  // TUM timestamp
   Pose X_WB_true = Pose::Identity();
-  int guesses = 0;            // guesses the add-on returned (<= top_k)
+  int guesses = 0;                     // guesses the add-on returned (<= top_k)
   std::optional<Pose> X_WB_top_guess;  // the add-on's first guess, if any
-  PoseError top_guess;        // error of the add-on's first guess
-  PoseError best_of_top_k;    // smallest position error among the top-K guesses
-  PoseError top_point_guess;  // per pipeline (both mode records both; others one)
+  PoseError top_guess;                 // error of the add-on's first guess
+  PoseError best_of_top_k;             // smallest position error among the top-K guesses
+  PoseError top_point_guess;           // per pipeline (both mode records both; others one)
   PoseError top_object_guess;
-  int accepted_rank = -1;     // 0-based rank of the guess the localizer accepted, -1 none
+  int accepted_rank = -1;          // 0-based rank of the guess the localizer accepted, -1 none
   std::optional<Pose> X_WB_final;  // the localizer's pose, absent when "not found"
   PoseError final_error;
   bool success = false;
@@ -67,6 +69,11 @@ struct AttemptRecord {
   std::optional<PoseError> baseline_error;
   bool baseline_success = false;
   bool baseline_wrong_accept = false;
+  // The LiDAR-only global search (2D kidnap scenarios): the whole map, every heading.
+  std::optional<PoseError> baseline_global_error;
+  bool baseline_global_success = false;
+  bool baseline_global_wrong_accept = false;
+  double baseline_global_ms = 0;
   AttemptTiming timing;
 };
 
@@ -88,17 +95,17 @@ Shares ComputeShares(const std::vector<PoseError>& errors);
 // How well the mapping session reconstructed the scene's objects (see
 // object_reconstruction_eval.hpp); present when the run mapped objects.
 struct ReconstructionMetrics {
-  int eligible = 0;     // true objects detected in enough mapping frames
-  int within = 0;       // ... reconstructed close enough to the true centre
+  int eligible = 0;  // true objects detected in enough mapping frames
+  int within = 0;    // ... reconstructed close enough to the true centre
   int map_objects = 0;
-  int ghosts = 0;       // map objects near no true object of their label
+  int ghosts = 0;  // map objects near no true object of their label
   double within_share = 0;
   double center_error_m_p50 = kMissing;  // over eligible objects (unmatched: missing)
   struct Entry {
     std::string name, label;  // the scene's object
     int detected_frames = 0;
-    double view_span_deg = 0;        // how far apart its viewing directions were
-    int map_object_id = -1;          // -1: no map object matched
+    double view_span_deg = 0;  // how far apart its viewing directions were
+    int map_object_id = -1;    // -1: no map object matched
     double center_error_m = kMissing;
     bool within = false;  // matched within the cut
     // Map minus true centre in W, and the true axis-aligned size: where the error
@@ -121,8 +128,17 @@ struct RunMetrics {
   std::optional<Shares> points_guess_shares, objects_guess_shares;
   std::optional<double> baseline_success_rate;
   std::optional<double> baseline_wrong_accept_rate;
+  // Per attempt, the add-on's own time (both pipelines and the localizer's check of its
+  // guesses), to weigh against the global search's.
+  double attempt_time_ms_p50 = kMissing;
+  struct GlobalBaseline {
+    double success_rate = 0, wrong_accept_rate = 0;
+    double time_ms_p50 = kMissing;
+    Distribution final_error_m;
+  };
+  std::optional<GlobalBaseline> baseline_global;
   std::optional<Distribution> baseline_final_error_m;
-  double mean_accepted_rank = kMissing;  // over accepted attempts
+  double mean_accepted_rank = kMissing;                        // over accepted attempts
   std::optional<ReconstructionMetrics> object_reconstruction;  // set by the runner
 };
 

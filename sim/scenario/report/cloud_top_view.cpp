@@ -5,7 +5,8 @@
 
 namespace vireloc::sim {
 
-GridMap CloudTopView(const std::vector<Eigen::Vector3d>& cloud_W, const CloudTopViewOptions& options) {
+GridMap CloudTopView(const std::vector<Eigen::Vector3d>& cloud_W,
+                     const CloudTopViewOptions& options) {
   if (cloud_W.empty() || !(options.cell_size_m > 0.0)) return GridMap();
   Eigen::Vector2d low(1e18, 1e18), high(-1e18, -1e18);
   for (const Eigen::Vector3d& p_W : cloud_W) {

@@ -5,9 +5,8 @@
 // never sees it.
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "vireloc/grid_map.hpp"
 
@@ -20,6 +19,7 @@ struct CloudTopViewOptions {
 };
 
 // Empty map (width 0) for an empty cloud.
-GridMap CloudTopView(const std::vector<Eigen::Vector3d>& cloud_W, const CloudTopViewOptions& options = {});
+GridMap CloudTopView(const std::vector<Eigen::Vector3d>& cloud_W,
+                     const CloudTopViewOptions& options = {});
 
 }  // namespace vireloc::sim

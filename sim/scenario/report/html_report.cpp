@@ -25,7 +25,8 @@ std::string DistributionRow(const std::string& name, const Distribution& d) {
   return Row(name, "p50 " + Value(d.p50) + " / p90 " + Value(d.p90) + " / max " + Value(d.max));
 }
 
-std::vector<double> Column(const std::vector<AttemptRecord>& attempts, double (*get)(const AttemptRecord&)) {
+std::vector<double> Column(const std::vector<AttemptRecord>& attempts,
+                           double (*get)(const AttemptRecord&)) {
   std::vector<double> values;
   for (const AttemptRecord& attempt : attempts) values.push_back(get(attempt));
   return values;
@@ -44,12 +45,17 @@ std::string ThresholdTable(const RunResult& result) {
   for (const ThresholdResult& threshold : result.thresholds) {
     const bool expected = !threshold.spec.expected_failure.empty();
     const std::string verdict = threshold.pass ? (expected ? "pass (expected to fail)" : "pass")
-                                : expected     ? "FAIL (expected: " + threshold.spec.expected_failure + ")"
-                                               : "FAIL";
-    html += "<tr class=\"" + std::string(threshold.pass ? "pass" : expected ? "expected" : "fail") + "\"><td>" +
-            XmlEscape(threshold.spec.metric) + "</td><td>" + XmlEscape(threshold.spec.comparator) + " " +
-            Value(threshold.spec.limit, "%g") + "</td><td>" + Value(threshold.value, "%.4g") + "</td><td>" +
-            XmlEscape(verdict) + "</td></tr>\n";
+                                : expected
+                                    ? "FAIL (expected: " + threshold.spec.expected_failure + ")"
+                                    : "FAIL";
+    html += "<tr class=\"" +
+            std::string(threshold.pass ? "pass"
+                        : expected     ? "expected"
+                                       : "fail") +
+            "\"><td>" + XmlEscape(threshold.spec.metric) + "</td><td>" +
+            XmlEscape(threshold.spec.comparator) + " " + Value(threshold.spec.limit, "%g") +
+            "</td><td>" + Value(threshold.value, "%.4g") + "</td><td>" + XmlEscape(verdict) +
+            "</td></tr>\n";
   }
   return html + "</table>\n";
 }
@@ -57,22 +63,29 @@ std::string ThresholdTable(const RunResult& result) {
 std::string GuessPlot(const RunResult& result) {
   const auto& attempts = result.attempts;
   std::vector<CdfSeries> series;
-  series.push_back({"top guess", "#1f77b4", Column(attempts, [](const AttemptRecord& a) { return a.top_guess.position_m; })});
-  series.push_back({"best of top-K", "#1f77b4",
-                    Column(attempts, [](const AttemptRecord& a) { return a.best_of_top_k.position_m; }), true});
+  series.push_back({"top guess", "#1f77b4", Column(attempts, [](const AttemptRecord& a) {
+                      return a.top_guess.position_m;
+                    })});
+  series.push_back(
+      {"best of top-K", "#1f77b4",
+       Column(attempts, [](const AttemptRecord& a) { return a.best_of_top_k.position_m; }), true});
   if (result.features == FeatureMode::kBoth) {
-    series.push_back({"points only (top)", "#2ca02c",
-                      Column(attempts, [](const AttemptRecord& a) { return a.top_point_guess.position_m; })});
-    series.push_back({"objects only (top)", "#9467bd",
-                      Column(attempts, [](const AttemptRecord& a) { return a.top_object_guess.position_m; })});
+    series.push_back({"points only (top)", "#2ca02c", Column(attempts, [](const AttemptRecord& a) {
+                        return a.top_point_guess.position_m;
+                      })});
+    series.push_back({"objects only (top)", "#9467bd", Column(attempts, [](const AttemptRecord& a) {
+                        return a.top_object_guess.position_m;
+                      })});
   }
-  return CdfSvg("Visual guess error (add-on)", "distance to ground truth [m]", series, PlotRange(result.metrics));
+  return CdfSvg("Visual guess error (add-on)", "distance to ground truth [m]", series,
+                PlotRange(result.metrics));
 }
 
 std::string FinalPlot(const RunResult& result) {
   std::vector<CdfSeries> series;
-  series.push_back({"after LiDAR, seeded by the add-on", "#d62728",
-                    Column(result.attempts, [](const AttemptRecord& a) { return a.final_error.position_m; })});
+  series.push_back(
+      {"after LiDAR, seeded by the add-on", "#d62728",
+       Column(result.attempts, [](const AttemptRecord& a) { return a.final_error.position_m; })});
   if (result.metrics.baseline_success_rate) {
     series.push_back({"after LiDAR, without add-on (" + result.baseline_seeding + ")", "#7f7f7f",
                       Column(result.attempts,
@@ -81,7 +94,8 @@ std::string FinalPlot(const RunResult& result) {
                              }),
                       true});
   }
-  return CdfSvg("Final pose error (primary localizer)", "distance to ground truth [m]", series, 1.0);
+  return CdfSvg("Final pose error (primary localizer)", "distance to ground truth [m]", series,
+                1.0);
 }
 
 std::string Headline(const RunResult& result) {
@@ -95,14 +109,24 @@ std::string Headline(const RunResult& result) {
   html += Row("success rate (final within 0.10 m, 2 deg)", Percent(m.success_rate));
   html += Row("wrong accepts (accepted, off by > 0.5 m or 5 deg)", Percent(m.wrong_accept_rate));
   if (m.baseline_success_rate) {
-    html += Row("success rate without add-on (" + result.baseline_seeding + ")", Percent(*m.baseline_success_rate));
+    html += Row("success rate without add-on (" + result.baseline_seeding + ")",
+                Percent(*m.baseline_success_rate));
     html += Row("wrong accepts without add-on", Percent(*m.baseline_wrong_accept_rate));
+  }
+  if (const auto& global = m.baseline_global) {
+    html += Row(
+        "LiDAR-only global search (" + result.baseline_global_search + "): success / wrong accepts",
+        Percent(global->success_rate) + " / " + Percent(global->wrong_accept_rate));
+    html += Row("time per attempt, p50: add-on / global search [ms]",
+                Value(m.attempt_time_ms_p50, "%.0f") + " / " + Value(global->time_ms_p50, "%.0f"));
   }
   html += DistributionRow("top guess error [m]", m.guess_error_m);
   html += DistributionRow("best of top-K error [m]", m.best_of_top_k_error_m);
   html += DistributionRow("final error [m]", m.final_error_m);
-  if (m.points_guess_error_m) html += DistributionRow("points: top guess error [m]", *m.points_guess_error_m);
-  if (m.objects_guess_error_m) html += DistributionRow("objects: top guess error [m]", *m.objects_guess_error_m);
+  if (m.points_guess_error_m)
+    html += DistributionRow("points: top guess error [m]", *m.points_guess_error_m);
+  if (m.objects_guess_error_m)
+    html += DistributionRow("objects: top guess error [m]", *m.objects_guess_error_m);
   html += Row("top guess within 0.25 m, 2 deg", Percent(m.guess_shares.within_0_25m_2deg));
   html += Row("top guess within 0.5 m, 5 deg", Percent(m.guess_shares.within_0_5m_5deg));
   html += Row("top guess within 5 m, 10 deg", Percent(m.guess_shares.within_5m_10deg));
@@ -129,15 +153,16 @@ std::string ReportHtml(const RunResult& result, const TopView& view) {
       "</title>\n<style>\nbody { font-family: sans-serif; margin: 24px; color: #222; }\n"
       "table { border-collapse: collapse; margin: 8px 0 16px 0; }\n"
       "th, td { border: 1px solid #ccc; padding: 3px 8px; text-align: left; font-size: 13px; }\n"
-      "tr.pass td { background: #e6f4ea; } tr.fail td { background: #fde8e8; } tr.expected td { background: #fff4d6; }\n"
+      "tr.pass td { background: #e6f4ea; } tr.fail td { background: #fde8e8; } tr.expected td { "
+      "background: #fff4d6; }\n"
       ".plots { display: flex; flex-wrap: wrap; gap: 16px; }\n</style>\n</head>\n<body>\n";
   html += "<h1>vireloc run: " + XmlEscape(result.scenario) + "</h1>\n";
-  html += std::string("<p class=\"verdict\">") + (result.AllThresholdsPass() ? "All thresholds hold." : "A threshold failed.") +
-          "</p>\n";
+  html += std::string("<p class=\"verdict\">") +
+          (result.AllThresholdsPass() ? "All thresholds hold." : "A threshold failed.") + "</p>\n";
   html += "<h2>Summary</h2>\n" + Headline(result);
   html += "<h2>Thresholds</h2>\n" + ThresholdTable(result);
-  html += "<h2>Error distributions</h2>\n<div class=\"plots\">\n<div>" + GuessPlot(result) + "</div>\n<div>" +
-          FinalPlot(result) + "</div>\n</div>\n";
+  html += "<h2>Error distributions</h2>\n<div class=\"plots\">\n<div>" + GuessPlot(result) +
+          "</div>\n<div>" + FinalPlot(result) + "</div>\n</div>\n";
   html +=
       "<h2>Map (top view)</h2>\n<p>Dark cells: the LiDAR map's obstacles (2D: occupied grid "
       "cells; 3D: the point cloud's points 0.3-4 m above the floor, in 0.5 m cells). Blue "

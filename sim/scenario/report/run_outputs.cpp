@@ -2,10 +2,10 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "vireloc/file_io.hpp"
 #include "sim/scenario/report/html_report.hpp"
-#include "sim/scenario/scenario_runner.hpp"
 #include "sim/scenario/report/tum_trajectory.hpp"
+#include "sim/scenario/scenario_runner.hpp"
+#include "vireloc/file_io.hpp"
 
 namespace vireloc::sim {
 namespace {
@@ -37,16 +37,18 @@ TopView MakeTopView(const RunResult& result, const GridMap* grid, const ObjectMa
   if (grid && grid->width_cells() > 0) {
     view.grid = ToImage(*grid);
     extend(view.grid->origin_W);
-    extend(view.grid->origin_W + grid->resolution_m() * Eigen::Vector2d(grid->width_cells(), grid->height_cells()));
+    extend(view.grid->origin_W +
+           grid->resolution_m() * Eigen::Vector2d(grid->width_cells(), grid->height_cells()));
   }
   for (const Eigen::Vector2d& p_W : mapping_path_W) extend(p_W);
-  for (const AttemptRecord& attempt : result.attempts) extend(attempt.X_WB_true.translation().head<2>());
+  for (const AttemptRecord& attempt : result.attempts)
+    extend(attempt.X_WB_true.translation().head<2>());
   if (low.x() > high.x()) low = high = Eigen::Vector2d::Zero();
   view.bounds = {low - Eigen::Vector2d(1, 1), high + Eigen::Vector2d(1, 1)};
   view.mapping_path_W = mapping_path_W;
   for (const MapObject& object : objects.objects()) {
-    view.objects.push_back({object.ellipsoid.center_W.head<2>(), object.ellipsoid.semi_axes_m.head<2>().maxCoeff(),
-                            object.label});
+    view.objects.push_back({object.ellipsoid.center_W.head<2>(),
+                            object.ellipsoid.semi_axes_m.head<2>().maxCoeff(), object.label});
   }
   if (const auto& reconstruction = result.metrics.object_reconstruction) {
     for (const ReconstructionMetrics::Entry& entry : reconstruction->entries) {
@@ -88,9 +90,11 @@ Status WriteRunOutputs(const std::string& out_dir, const RunResult& result, cons
   }
   for (const Status& status :
        {WriteText(dir / "summary.json", SummaryJson(result).dump(2) + "\n"),
-        WriteText(dir / "attempts.csv", AttemptsCsv(result.attempts)), WriteTum((dir / "groundtruth.tum").string(), truth),
+        WriteText(dir / "attempts.csv", AttemptsCsv(result.attempts)),
+        WriteTum((dir / "groundtruth.tum").string(), truth),
         WriteTum((dir / "estimate.tum").string(), estimate),
-        WriteText(dir / "report.html", ReportHtml(result, MakeTopView(result, grid, objects, mapping_path_W)))}) {
+        WriteText(dir / "report.html",
+                  ReportHtml(result, MakeTopView(result, grid, objects, mapping_path_W)))}) {
     if (!status.ok()) return status;
   }
   return Status::Ok();

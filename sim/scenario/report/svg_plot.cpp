@@ -24,24 +24,27 @@ struct Frame {
 
 std::string Axes(const Frame& frame, double x_max, const std::string& x_label) {
   std::string svg;
-  svg += "<rect x=\"" + Num(frame.left) + "\" y=\"" + Num(frame.top) + "\" width=\"" + Num(frame.width) +
-         "\" height=\"" + Num(frame.height) + "\" fill=\"#fff\" stroke=\"#444\"/>\n";
+  svg += "<rect x=\"" + Num(frame.left) + "\" y=\"" + Num(frame.top) + "\" width=\"" +
+         Num(frame.width) + "\" height=\"" + Num(frame.height) +
+         "\" fill=\"#fff\" stroke=\"#444\"/>\n";
   for (int i = 0; i <= 5; ++i) {
     const double share = i / 5.0;
     const double x = frame.X(share), y = frame.Y(share);
-    svg += "<line x1=\"" + Num(frame.left) + "\" y1=\"" + Num(y) + "\" x2=\"" + Num(frame.left + frame.width) +
-           "\" y2=\"" + Num(y) + "\" stroke=\"#ddd\"/>\n";
-    svg += "<text x=\"" + Num(frame.left - 6) + "\" y=\"" + Num(y + 4) + "\" text-anchor=\"end\" font-size=\"11\">" +
-           Fmt("%.1f", share) + "</text>\n";
+    svg += "<line x1=\"" + Num(frame.left) + "\" y1=\"" + Num(y) + "\" x2=\"" +
+           Num(frame.left + frame.width) + "\" y2=\"" + Num(y) + "\" stroke=\"#ddd\"/>\n";
+    svg += "<text x=\"" + Num(frame.left - 6) + "\" y=\"" + Num(y + 4) +
+           "\" text-anchor=\"end\" font-size=\"11\">" + Fmt("%.1f", share) + "</text>\n";
     svg += "<line x1=\"" + Num(x) + "\" y1=\"" + Num(frame.top) + "\" x2=\"" + Num(x) + "\" y2=\"" +
            Num(frame.top + frame.height) + "\" stroke=\"#eee\"/>\n";
     svg += "<text x=\"" + Num(x) + "\" y=\"" + Num(frame.top + frame.height + 15) +
            "\" text-anchor=\"middle\" font-size=\"11\">" + Fmt("%g", share * x_max) + "</text>\n";
   }
-  svg += "<text x=\"" + Num(frame.left + frame.width / 2) + "\" y=\"" + Num(frame.top + frame.height + 32) +
-         "\" text-anchor=\"middle\" font-size=\"12\">" + XmlEscape(x_label) + "</text>\n";
-  svg += "<text x=\"14\" y=\"" + Num(frame.top + frame.height / 2) + "\" font-size=\"12\" transform=\"rotate(-90 14 " +
-         Num(frame.top + frame.height / 2) + ")\" text-anchor=\"middle\">CDF</text>\n";
+  svg += "<text x=\"" + Num(frame.left + frame.width / 2) + "\" y=\"" +
+         Num(frame.top + frame.height + 32) + "\" text-anchor=\"middle\" font-size=\"12\">" +
+         XmlEscape(x_label) + "</text>\n";
+  svg += "<text x=\"14\" y=\"" + Num(frame.top + frame.height / 2) +
+         "\" font-size=\"12\" transform=\"rotate(-90 14 " + Num(frame.top + frame.height / 2) +
+         ")\" text-anchor=\"middle\">CDF</text>\n";
   return svg;
 }
 
@@ -62,8 +65,8 @@ std::string CdfPath(const Frame& frame, const CdfSeries& series, double x_max) {
     d += " L" + Num(x) + "," + Num(frame.Y(share));
   }
   d += " L" + Num(frame.X(1.0)) + "," + Num(frame.Y(share));
-  return "<path d=\"" + d + "\" fill=\"none\" stroke=\"" + XmlEscape(series.color) + "\" stroke-width=\"2\"" +
-         (series.dashed ? " stroke-dasharray=\"6,4\"" : "") + "/>\n";
+  return "<path d=\"" + d + "\" fill=\"none\" stroke=\"" + XmlEscape(series.color) +
+         "\" stroke-width=\"2\"" + (series.dashed ? " stroke-dasharray=\"6,4\"" : "") + "/>\n";
 }
 
 }  // namespace
@@ -73,36 +76,48 @@ std::string XmlEscape(const std::string& text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
 }
 
-std::string CdfSvg(const std::string& title, const std::string& x_label, const std::vector<CdfSeries>& series,
-                   double x_max) {
+std::string CdfSvg(const std::string& title, const std::string& x_label,
+                   const std::vector<CdfSeries>& series, double x_max) {
   const Frame frame;
   x_max = x_max > 0 ? x_max : 1.0;
   const int legend_rows = static_cast<int>(series.size());
   const double height = frame.top + frame.height + 45 + 16 * legend_rows;
-  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"" + Num(height) +
-                    "\" viewBox=\"0 0 640 " + Num(height) + "\" font-family=\"sans-serif\">\n";
-  svg += "<text x=\"" + Num(frame.left) + "\" y=\"18\" font-size=\"14\" font-weight=\"bold\">" + XmlEscape(title) +
-         "</text>\n";
+  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"" +
+                    Num(height) + "\" viewBox=\"0 0 640 " + Num(height) +
+                    "\" font-family=\"sans-serif\">\n";
+  svg += "<text x=\"" + Num(frame.left) + "\" y=\"18\" font-size=\"14\" font-weight=\"bold\">" +
+         XmlEscape(title) + "</text>\n";
   svg += Axes(frame, x_max, x_label);
   for (const CdfSeries& one : series) svg += CdfPath(frame, one, x_max);
   double y = frame.top + frame.height + 50;
   for (const CdfSeries& one : series) {
-    svg += "<line x1=\"" + Num(frame.left) + "\" y1=\"" + Num(y - 4) + "\" x2=\"" + Num(frame.left + 24) +
-           "\" y2=\"" + Num(y - 4) + "\" stroke=\"" + XmlEscape(one.color) + "\" stroke-width=\"2\"" +
-           (one.dashed ? " stroke-dasharray=\"6,4\"" : "") + "/>\n";
-    svg += "<text x=\"" + Num(frame.left + 30) + "\" y=\"" + Num(y) + "\" font-size=\"11\">" + XmlEscape(one.label) +
-           "</text>\n";
+    svg += "<line x1=\"" + Num(frame.left) + "\" y1=\"" + Num(y - 4) + "\" x2=\"" +
+           Num(frame.left + 24) + "\" y2=\"" + Num(y - 4) + "\" stroke=\"" + XmlEscape(one.color) +
+           "\" stroke-width=\"2\"" + (one.dashed ? " stroke-dasharray=\"6,4\"" : "") + "/>\n";
+    svg += "<text x=\"" + Num(frame.left + 30) + "\" y=\"" + Num(y) + "\" font-size=\"11\">" +
+           XmlEscape(one.label) + "</text>\n";
     y += 16;
   }
   svg += "</svg>\n";
@@ -117,7 +132,8 @@ std::string ErrorColor(double error_m) {
 }
 
 std::string TopViewSvg(const TopView& view, int width_px) {
-  const Eigen::Vector2d size_m = (view.bounds.max_W - view.bounds.min_W).cwiseMax(Eigen::Vector2d(1e-3, 1e-3));
+  const Eigen::Vector2d size_m =
+      (view.bounds.max_W - view.bounds.min_W).cwiseMax(Eigen::Vector2d(1e-3, 1e-3));
   const double scale = width_px / size_m.x();  // pixels per metre
   const double height_px = std::max(60.0, size_m.y() * scale);
   // Page coordinates of a point of W; y flips: W's y axis points up on the page.
@@ -129,9 +145,10 @@ std::string TopViewSvg(const TopView& view, int width_px) {
     const Eigen::Vector2d p = page(p_W);
     return Num(p.x()) + "," + Num(p.y());
   };
-  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(width_px) +
-                    "\" height=\"" + Num(height_px) + "\" viewBox=\"0 0 " + std::to_string(width_px) + " " +
-                    Num(height_px) + "\" font-family=\"sans-serif\">\n";
+  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
+                    std::to_string(width_px) + "\" height=\"" + Num(height_px) +
+                    "\" viewBox=\"0 0 " + std::to_string(width_px) + " " + Num(height_px) +
+                    "\" font-family=\"sans-serif\">\n";
   svg += "<rect width=\"100%\" height=\"100%\" fill=\"#f4f4f4\"/>\n";
   if (view.grid) {
     // Occupied cells as horizontal runs, one path: far smaller than one rect per cell.
@@ -139,13 +156,20 @@ std::string TopViewSvg(const TopView& view, int width_px) {
     std::string d;
     for (int row = 0; row < grid.height_cells; ++row) {
       for (int col = 0; col < grid.width_cells;) {
-        const auto occupied = [&](int c) { return grid.values[static_cast<std::size_t>(row) * grid.width_cells + c] >= 50; };
-        if (!occupied(col)) { ++col; continue; }
+        const auto occupied = [&](int c) {
+          return grid.values[static_cast<std::size_t>(row) * grid.width_cells + c] >= 50;
+        };
+        if (!occupied(col)) {
+          ++col;
+          continue;
+        }
         int end = col;
         while (end < grid.width_cells && occupied(end)) ++end;
-        const Eigen::Vector2d low_W = grid.origin_W + grid.resolution_m * Eigen::Vector2d(col, row + 1);
+        const Eigen::Vector2d low_W =
+            grid.origin_W + grid.resolution_m * Eigen::Vector2d(col, row + 1);
         d += "M" + px(low_W) + " h" + Num((end - col) * grid.resolution_m * scale) + " v" +
-             Num(grid.resolution_m * scale) + " h-" + Num((end - col) * grid.resolution_m * scale) + "z";
+             Num(grid.resolution_m * scale) + " h-" + Num((end - col) * grid.resolution_m * scale) +
+             "z";
         col = end;
       }
     }
@@ -172,7 +196,8 @@ std::string TopViewSvg(const TopView& view, int width_px) {
   if (view.mapping_path_W.size() >= 2) {
     std::string points;
     for (const Eigen::Vector2d& p_W : view.mapping_path_W) points += px(p_W) + " ";
-    svg += "<polyline points=\"" + points + "\" fill=\"none\" stroke=\"#2166ac\" stroke-width=\"2\"/>\n";
+    svg += "<polyline points=\"" + points +
+           "\" fill=\"none\" stroke=\"#2166ac\" stroke-width=\"2\"/>\n";
   }
   for (const TopViewAttempt& attempt : view.attempts) {
     const std::string color = ErrorColor(attempt.error_m);

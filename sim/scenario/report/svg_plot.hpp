@@ -4,12 +4,11 @@
 // external references), so report.html opens offline.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "sim/scenario/session/path_geometry.hpp"
 
@@ -27,8 +26,8 @@ struct CdfSeries {
 
 // Empirical CDFs of each series over [0, x_max]; the y axis is the share of all
 // values (so a series with missing values stays below 1).
-std::string CdfSvg(const std::string& title, const std::string& x_label, const std::vector<CdfSeries>& series,
-                   double x_max);
+std::string CdfSvg(const std::string& title, const std::string& x_label,
+                   const std::vector<CdfSeries>& series, double x_max);
 
 // An occupancy image for drawing (ROS convention: row 0 at the lowest y, values -1
 // unknown, 0..100 occupancy), independent of the grid map class.
@@ -57,9 +56,9 @@ struct TopViewTruth {
 
 struct TopViewAttempt {
   Eigen::Vector2d true_W{0, 0};
-  std::optional<Eigen::Vector2d> guess_W;   // the add-on's top guess
-  double error_m = 0;                       // colours the marker; infinite = no guess
-  bool success = false;                     // the final pose was within tolerance
+  std::optional<Eigen::Vector2d> guess_W;  // the add-on's top guess
+  double error_m = 0;                      // colours the marker; infinite = no guess
+  bool success = false;                    // the final pose was within tolerance
 };
 
 struct TopView {

@@ -15,8 +15,8 @@ std::string FormatTum(const std::vector<StampedPose>& poses) {
     Eigen::Quaterniond q(pose.X_WB.rotation());
     q.normalize();
     if (q.w() < 0) q.coeffs() = -q.coeffs();  // one sign per rotation, for stable files
-    std::snprintf(line, sizeof(line), "%.6f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", pose.time_s, t.x(), t.y(),
-                  t.z(), q.x(), q.y(), q.z(), q.w());
+    std::snprintf(line, sizeof(line), "%.6f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", pose.time_s,
+                  t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
     text += line;
   }
   return text;

@@ -9,9 +9,11 @@
 namespace vireloc::sim {
 
 // A stream per camera, apart from the sensors' own streams.
-inline std::uint64_t DetectorSeed(std::uint64_t scenario_seed, std::uint64_t frame_index, int camera_index) {
+inline std::uint64_t DetectorSeed(std::uint64_t scenario_seed, std::uint64_t frame_index,
+                                  int camera_index) {
   constexpr std::uint64_t kDetectorStreamBase = 0xDE7E'0000ULL;
-  return DeriveSeed(scenario_seed, frame_index, kDetectorStreamBase + static_cast<std::uint64_t>(camera_index));
+  return DeriveSeed(scenario_seed, frame_index,
+                    kDetectorStreamBase + static_cast<std::uint64_t>(camera_index));
 }
 
 }  // namespace vireloc::sim

@@ -5,14 +5,14 @@
 #include <cstdio>
 #include <limits>
 
-#include "sim/rig/lidar_points_from_scan.hpp"
+#include "sim/common/stopwatch.hpp"
 #include "sim/localizer/ndt_point_cloud_3d.hpp"
 #include "sim/localizer/occupancy_grid_builder_2d.hpp"
+#include "sim/rig/lidar_points_from_scan.hpp"
 #include "sim/rig/primary_slam_pose.hpp"
 #include "sim/scenario/session/camera_images.hpp"
 #include "sim/scenario/session/detector_seed.hpp"
 #include "vireloc/mapping_planner.hpp"
-#include "sim/common/stopwatch.hpp"
 
 namespace vireloc::sim {
 namespace {
@@ -24,8 +24,10 @@ constexpr std::uint64_t kSurveyFrameBase = 50'000'000;
 std::vector<Pose> SurveyPoses(const World& world) {
   std::vector<Pose> poses;
   const Bounds2d& bounds = world.bounds();
-  for (double y = bounds.min_m.y() + 0.5 * kSurveySpacingM; y < bounds.max_m.y(); y += kSurveySpacingM) {
-    for (double x = bounds.min_m.x() + 0.5 * kSurveySpacingM; x < bounds.max_m.x(); x += kSurveySpacingM) {
+  for (double y = bounds.min_m.y() + 0.5 * kSurveySpacingM; y < bounds.max_m.y();
+       y += kSurveySpacingM) {
+    for (double x = bounds.min_m.x() + 0.5 * kSurveySpacingM; x < bounds.max_m.x();
+         x += kSurveySpacingM) {
       if (world.IsFree(x, y, kRobotRadiusM)) poses.push_back(PlanarPose(x, y, 0.0));
     }
   }
@@ -33,15 +35,16 @@ std::vector<Pose> SurveyPoses(const World& world) {
   return poses;
 }
 
-Status AddScan(SensorRig& rig, int lidar, const Pose& X_WB, std::uint64_t seed, std::uint64_t frame, double t_s,
-               OccupancyGridBuilder2D* builder) {
+Status AddScan(SensorRig& rig, int lidar, const Pose& X_WB, std::uint64_t seed, std::uint64_t frame,
+               double t_s, OccupancyGridBuilder2D* builder) {
   auto scan = rig.ScanLidar(lidar, X_WB, seed, frame);
   if (!scan.ok()) return scan.status();
   builder->AddScan(X_WB, ToLidarPoints(scan->scan, rig.config().lidars[lidar].X_BL, t_s));
   return Status::Ok();
 }
 
-Result<Polyline2d> PlannedPath(const ScenarioSpec& spec, const GridMap& grid, std::vector<std::string>* notes) {
+Result<Polyline2d> PlannedPath(const ScenarioSpec& spec, const GridMap& grid,
+                               std::vector<std::string>* notes) {
   const PathSpec& path = spec.mapping.path;
   MappingPlannerOptions options;
   options.robot_radius_m = std::max(0.05, path.inflation_m);
@@ -54,7 +57,8 @@ Result<Polyline2d> PlannedPath(const ScenarioSpec& spec, const GridMap& grid, st
   } else if (path.source == PathSpec::Source::kKeypoints) {
     request.planner = MappingPlannerKind::kKeyPoints;
     auto keypoints = LoadKeyPointsJson(path.keypoints_file);
-    if (!keypoints.ok()) return Status::Error(spec.file + ": mapping.path.keypoints_file: " + keypoints.message());
+    if (!keypoints.ok())
+      return Status::Error(spec.file + ": mapping.path.keypoints_file: " + keypoints.message());
     request.keypoints_W = *keypoints;
   } else {
     request.planner = MappingPlannerKind::kCoverage;
@@ -63,15 +67,18 @@ Result<Polyline2d> PlannedPath(const ScenarioSpec& spec, const GridMap& grid, st
   }
   auto planned = PlanMappingPath(grid, options, request);
   if (!planned.ok()) {
-    return Status::Error(spec.file + ": mapping.path (planner " + ToString(path.source) + "): " + planned.message());
+    return Status::Error(spec.file + ": mapping.path (planner " + ToString(path.source) +
+                         "): " + planned.message());
   }
   for (const std::string& note : planned->notes) notes->push_back("planner: " + note);
   Polyline2d waypoints;
   for (const PathPose& pose : planned->poses) {
     // Spins and repeated poses add nothing to a waypoint list.
-    if (waypoints.empty() || (waypoints.back() - pose.p_W()).norm() > 1e-6) waypoints.push_back(pose.p_W());
+    if (waypoints.empty() || (waypoints.back() - pose.p_W()).norm() > 1e-6)
+      waypoints.push_back(pose.p_W());
   }
-  if (waypoints.size() < 2) return Status::Error(spec.file + ": mapping.path: the planner returned fewer than 2 poses");
+  if (waypoints.size() < 2)
+    return Status::Error(spec.file + ": mapping.path: the planner returned fewer than 2 poses");
   return waypoints;
 }
 
@@ -91,8 +98,9 @@ class FrameMapper {
  public:
   // Exactly one of grid_builder (2d) and cloud_builder (3d) is set; detector is null
   // when objects are not mapped.
-  FrameMapper(const MappingContext& context, MappingOutput* out, OccupancyGridBuilder2D* grid_builder,
-              VoxelCloudBuilder3D* cloud_builder, const SimulatedDetector* detector, int lidar)
+  FrameMapper(const MappingContext& context, MappingOutput* out,
+              OccupancyGridBuilder2D* grid_builder, VoxelCloudBuilder3D* cloud_builder,
+              const SimulatedDetector* detector, int lidar)
       : context_(context),
         out_(out),
         grid_builder_(grid_builder),
@@ -105,9 +113,10 @@ class FrameMapper {
     const ScenarioSpec& spec = *context_.spec;
     auto start = Clock::now();
     // The first frame: the cameras were on before the robot set off, settled.
-    auto capture = exposure_settled_
-                       ? context_.rig->Capture(state.X_WB, lighting, spec.seed, state.frame_index)
-                       : context_.rig->CaptureSettled(state.X_WB, lighting, spec.seed, state.frame_index);
+    auto capture =
+        exposure_settled_
+            ? context_.rig->Capture(state.X_WB, lighting, spec.seed, state.frame_index)
+            : context_.rig->CaptureSettled(state.X_WB, lighting, spec.seed, state.frame_index);
     if (!capture.ok()) return capture.status();
     exposure_settled_ = true;
     out_->capture_ms += MsSince(start);
@@ -122,13 +131,16 @@ class FrameMapper {
     }
     const double detector_ms = MsSince(start);
     auto mapped = out_->mapper->AddFrame(frame);
-    if (!mapped.ok()) return Status::Error("mapping frame " + std::to_string(state.frame_index) + ": " + mapped.message());
+    if (!mapped.ok())
+      return Status::Error("mapping frame " + std::to_string(state.frame_index) + ": " +
+                           mapped.message());
     out_->points_ms += mapped->points_ms;
     out_->objects_ms += detector_ms + mapped->objects_ms;
     start = Clock::now();
     for (const LidarCapture& scan : capture->lidars) {
       if (scan.lidar_index != lidar_) continue;
-      const LidarPoints points = ToLidarPoints(scan.scan, context_.rig->config().lidars[lidar_].X_BL, state.time_s);
+      const LidarPoints points =
+          ToLidarPoints(scan.scan, context_.rig->config().lidars[lidar_].X_BL, state.time_s);
       // The 3D map is what the robot's LiDAR SLAM would accumulate: at its own poses.
       if (cloud_builder_) cloud_builder_->AddScan(X_WB_slam, points);
       if (grid_builder_) grid_builder_->AddScan(state.X_WB, points);
@@ -139,11 +151,12 @@ class FrameMapper {
 
  private:
   std::vector<Detection> Detect(const CameraCapture& camera, const RobotState& state) {
-    const render::PinholeModel pinhole = context_.rig->config().cameras[camera.camera_index].Pinhole();
+    const render::PinholeModel pinhole =
+        context_.rig->config().cameras[camera.camera_index].Pinhole();
     std::vector<SimulatedDetectionTrace> trace;
-    std::vector<Detection> detections =
-        detector_->Detect(camera.frame, pinhole, camera.camera_index, state.time_s,
-                          DetectorSeed(context_.spec->seed, state.frame_index, camera.camera_index), &trace);
+    std::vector<Detection> detections = detector_->Detect(
+        camera.frame, pinhole, camera.camera_index, state.time_s,
+        DetectorSeed(context_.spec->seed, state.frame_index, camera.camera_index), &trace);
     for (const SimulatedDetectionTrace& object : trace) {
       if (object.detected) RecordSighting(object.instance_id, camera.X_WC);
     }
@@ -170,7 +183,8 @@ class FrameMapper {
   bool exposure_settled_ = false;
 };
 
-Result<Polyline2d> MappingPath(const MappingContext& context, const GridMap& grid, std::vector<std::string>* notes) {
+Result<Polyline2d> MappingPath(const MappingContext& context, const GridMap& grid,
+                               std::vector<std::string>* notes) {
   const ScenarioSpec& spec = *context.spec;
   if (spec.mapping.path.source == PathSpec::Source::kWaypoints) {
     const Status free = CheckWaypoints(spec, *context.world, spec.mapping.path.waypoints_W);
@@ -181,11 +195,13 @@ Result<Polyline2d> MappingPath(const MappingContext& context, const GridMap& gri
 }
 
 // 1. The robot's existing LiDAR map (2d): a survey of free-space scans.
-Result<GridMap> SurveyGrid(const MappingContext& context, int lidar, OccupancyGridBuilder2D* grid_builder) {
+Result<GridMap> SurveyGrid(const MappingContext& context, int lidar,
+                           OccupancyGridBuilder2D* grid_builder) {
   const ScenarioSpec& spec = *context.spec;
   const std::vector<Pose> survey = SurveyPoses(*context.world);
   for (std::size_t i = 0; i < survey.size(); ++i) {
-    const Status scanned = AddScan(*context.rig, lidar, survey[i], spec.seed, kSurveyFrameBase + i, 0.0, grid_builder);
+    const Status scanned =
+        AddScan(*context.rig, lidar, survey[i], spec.seed, kSurveyFrameBase + i, 0.0, grid_builder);
     if (!scanned.ok()) return scanned;
   }
   auto survey_grid = grid_builder->Build();
@@ -196,9 +212,12 @@ Result<GridMap> SurveyGrid(const MappingContext& context, int lidar, OccupancyGr
 Status CheckLidar(const ScenarioSpec& spec, std::optional<int> lidar) {
   if (lidar) return Status::Ok();
   if (spec.primary_localizer.kind == LocalizerKind::k3D) {
-    return Status::Error(spec.rig_file + ": lidars: the 3d primary localizer needs a multi-beam (3D) LiDAR in the rig");
+    return Status::Error(
+        spec.rig_file +
+        ": lidars: the 3d primary localizer needs a multi-beam (3D) LiDAR in the rig");
   }
-  return Status::Error(spec.rig_file + ": lidars: the 2d primary localizer needs a planar LiDAR in the rig");
+  return Status::Error(spec.rig_file +
+                       ": lidars: the 2d primary localizer needs a planar LiDAR in the rig");
 }
 
 }  // namespace
@@ -212,8 +231,10 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context) {
   const Status has_lidar = CheckLidar(spec, lidar);
   if (!has_lidar.ok()) return has_lidar;
   if (is_3d && spec.mapping.path.source != PathSpec::Source::kWaypoints) {
-    return Status::Error(spec.file + ": mapping.path: the mapping planners plan on the 2D survey grid, which the 3d "
-                         "primary localizer does not build; give the path as waypoints");
+    return Status::Error(
+        spec.file +
+        ": mapping.path: the mapping planners plan on the 2D survey grid, which the 3d "
+        "primary localizer does not build; give the path as waypoints");
   }
   OccupancyGridOptions2D grid_options;
   grid_options.resolution_m = spec.primary_localizer.grid_resolution_m;
@@ -221,7 +242,8 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context) {
   std::optional<OccupancyGridBuilder2D> grid_builder;
   std::optional<VoxelCloudBuilder3D> cloud_builder;
   if (is_3d) {
-    cloud_builder.emplace(spec.primary_localizer.ndt.map_voxel_size_m, spec.primary_localizer.ndt.max_point_range_m);
+    cloud_builder.emplace(spec.primary_localizer.ndt.map_voxel_size_m,
+                          spec.primary_localizer.ndt.max_point_range_m);
   } else {
     grid_builder.emplace(grid_options);
   }
@@ -244,7 +266,8 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context) {
 
   // 3. Drive it.
   std::vector<Waypoint> waypoints;
-  for (const Eigen::Vector2d& p_W : out.path_W) waypoints.push_back({p_W.x(), p_W.y(), std::nullopt});
+  for (const Eigen::Vector2d& p_W : out.path_W)
+    waypoints.push_back({p_W.x(), p_W.y(), std::nullopt});
   DifferentialDriveOptions drive;
   drive.linear_speed_mps = spec.mapping.speed_mps;
   drive.frame_rate_hz = spec.mapping.frame_rate_hz;
@@ -271,11 +294,13 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context) {
   }
   const render::Lighting lighting = context.world->Lighting(spec.mapping.lighting);
   FrameMapper frame_mapper(context, &out, grid_builder ? &*grid_builder : nullptr,
-                           cloud_builder ? &*cloud_builder : nullptr, detector ? &*detector : nullptr, *lidar);
+                           cloud_builder ? &*cloud_builder : nullptr,
+                           detector ? &*detector : nullptr, *lidar);
   for (std::size_t i = 0; i < out.states.size(); ++i) {
     const Status mapped = frame_mapper.Map(out.states[i], out.slam_poses_X_WB[i], lighting);
     if (!mapped.ok()) return mapped;
-    if (context.progress) context.progress("mapping", static_cast<int>(i + 1), static_cast<int>(out.states.size()));
+    if (context.progress)
+      context.progress("mapping", static_cast<int>(i + 1), static_cast<int>(out.states.size()));
   }
   out.object_map = out.mapper->object_map();
   out.summary = out.mapper->Summary();

@@ -36,13 +36,13 @@ namespace vireloc::sim {
 using ProgressCallback = std::function<void(const std::string& stage, int done, int total)>;
 
 struct MappingOutput {
-  GridMap grid;                       // the LiDAR map (ROS map_server values); 2d only
+  GridMap grid;                          // the LiDAR map (ROS map_server values); 2d only
   std::vector<Eigen::Vector3d> cloud_W;  // the 3D LiDAR map (voxel centroids); 3d only
-  Polyline2d path_W;                  // the mapping path as driven (waypoints)
-  std::vector<RobotState> states;     // ground truth per frame: evaluation/report only
-  std::vector<Pose> slam_poses_X_WB;  // what the SDK was told, per frame
-  std::optional<Mapper> mapper;       // the map as built; Save writes it
-  ObjectMap object_map;               // what mapper->Save writes
+  Polyline2d path_W;                     // the mapping path as driven (waypoints)
+  std::vector<RobotState> states;        // ground truth per frame: evaluation/report only
+  std::vector<Pose> slam_poses_X_WB;     // what the SDK was told, per frame
+  std::optional<Mapper> mapper;          // the map as built; Save writes it
+  ObjectMap object_map;                  // what mapper->Save writes
   MapperSummary summary;
   // Per instance id, the camera frames in which the simulated detector found it and
   // where from (detector ground truth: evaluation only).

@@ -35,7 +35,8 @@ Pose PoseAt(const Polyline2d& path_W, double s_m) {
 
 double PathLength(const Polyline2d& path_W) {
   double length_m = 0.0;
-  for (std::size_t i = 0; i + 1 < path_W.size(); ++i) length_m += (path_W[i + 1] - path_W[i]).norm();
+  for (std::size_t i = 0; i + 1 < path_W.size(); ++i)
+    length_m += (path_W[i + 1] - path_W[i]).norm();
   return length_m;
 }
 
@@ -94,7 +95,8 @@ std::vector<Pose> SamplePosesAlong(const std::vector<Polyline2d>& pieces_W, int 
   for (int i = 0; i < count; ++i) {
     double s_m = count == 1 ? 0.5 * total_m : total_m * i / (count - 1);
     std::size_t k = 0;
-    while (k + 1 < pieces_W.size() && s_m > PathLength(pieces_W[k])) s_m -= PathLength(pieces_W[k++]);
+    while (k + 1 < pieces_W.size() && s_m > PathLength(pieces_W[k]))
+      s_m -= PathLength(pieces_W[k++]);
     poses.push_back(PoseAt(pieces_W[k], s_m));
   }
   return poses;
@@ -104,7 +106,8 @@ std::vector<Pose> PosesEvery(const Polyline2d& path_W, double spacing_m) {
   std::vector<Pose> poses;
   if (path_W.empty() || spacing_m <= 0.0) return poses;
   const double length_m = PathLength(path_W);
-  for (double s_m = 0.0; s_m <= length_m + 1e-9; s_m += spacing_m) poses.push_back(PoseAt(path_W, s_m));
+  for (double s_m = 0.0; s_m <= length_m + 1e-9; s_m += spacing_m)
+    poses.push_back(PoseAt(path_W, s_m));
   return poses;
 }
 

@@ -4,11 +4,10 @@
 // not depend on the world's classes.
 #pragma once
 
+#include <Eigen/Core>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "vireloc/frames.hpp"
 #include "vireloc/status.hpp"
@@ -45,7 +44,8 @@ struct MapBounds {
   Eigen::Vector2d min_W{0, 0};
   Eigen::Vector2d max_W{0, 0};
   bool Contains(const Eigen::Vector2d& p_W) const {
-    return p_W.x() >= min_W.x() && p_W.y() >= min_W.y() && p_W.x() <= max_W.x() && p_W.y() <= max_W.y();
+    return p_W.x() >= min_W.x() && p_W.y() >= min_W.y() && p_W.x() <= max_W.x() &&
+           p_W.y() <= max_W.y();
   }
 };
 

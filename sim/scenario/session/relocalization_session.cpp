@@ -4,11 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim/common/stopwatch.hpp"
 #include "sim/rig/lidar_points_from_scan.hpp"
 #include "sim/rig/sensor_seeds.hpp"
 #include "sim/scenario/session/camera_images.hpp"
 #include "sim/scenario/session/detector_seed.hpp"
-#include "sim/common/stopwatch.hpp"
 
 namespace vireloc::sim {
 namespace {
@@ -33,7 +33,8 @@ class AttemptRunner {
     lidar_ = PrimaryLidarIndex(spec.primary_localizer.kind, context_.rig->config()).value_or(0);
     cameras_ = context_.rig->config().CameraInfos();
     const MappingOutput& mapping = *context_.mapping;
-    last_known_X_WB_ = mapping.slam_poses_X_WB.empty() ? Pose::Identity() : mapping.slam_poses_X_WB.back();
+    last_known_X_WB_ =
+        mapping.slam_poses_X_WB.empty() ? Pose::Identity() : mapping.slam_poses_X_WB.back();
     return Status::Ok();
   }
 
@@ -71,8 +72,17 @@ class AttemptRunner {
     out.localizer_ms = MsSince(start);
     if (spec.relocalization.kidnap_count) {
       auto baseline = context_.localizer->Localize({last_known_X_WB_, Pose::Identity()}, scan);
-      if (!baseline.ok()) return Status::Error("primary localizer (baseline): " + baseline.message());
+      if (!baseline.ok())
+        return Status::Error("primary localizer (baseline): " + baseline.message());
       out.baseline = *baseline;
+      if (context_.global_search) {
+        start = Clock::now();
+        auto global = context_.global_search->Localize(scan);
+        if (!global.ok())
+          return Status::Error("primary localizer (global search): " + global.message());
+        out.baseline_global = *global;
+        out.baseline_global_ms = MsSince(start);
+      }
     }
     return out;
   }
@@ -81,15 +91,17 @@ class AttemptRunner {
 
  private:
   // What the robot hands the SDK: each camera's image and, with objects, its detections.
-  RelocalizationQuery Query(const RigCapture& capture, std::uint64_t frame_index, double time_s) const {
+  RelocalizationQuery Query(const RigCapture& capture, std::uint64_t frame_index,
+                            double time_s) const {
     RelocalizationQuery query;
     query.timestamp_s = time_s;
     for (const CameraCapture& camera : capture.cameras) {
       CameraImage view{cameras_[camera.camera_index], RgbView(camera.frame), std::nullopt};
       if (detector_) {
-        view.detections = detector_->Detect(camera.frame, context_.rig->config().cameras[camera.camera_index].Pinhole(),
-                                            camera.camera_index, time_s,
-                                            DetectorSeed(context_.spec->seed, frame_index, camera.camera_index));
+        view.detections = detector_->Detect(
+            camera.frame, context_.rig->config().cameras[camera.camera_index].Pinhole(),
+            camera.camera_index, time_s,
+            DetectorSeed(context_.spec->seed, frame_index, camera.camera_index));
       }
       query.cameras.push_back(std::move(view));
     }
@@ -163,7 +175,8 @@ Result<std::vector<Pose>> KidnapPoses(const ScenarioSpec& spec, const World& wor
 
 }  // namespace
 
-Result<std::vector<Pose>> AttemptPoses(const ScenarioSpec& spec, const World& world, const Polyline2d& mapping_path_W) {
+Result<std::vector<Pose>> AttemptPoses(const ScenarioSpec& spec, const World& world,
+                                       const Polyline2d& mapping_path_W) {
   if (spec.relocalization.kidnap_count) return KidnapPoses(spec, world, mapping_path_W);
   const double offset_m = *spec.relocalization.offset_m;
   std::vector<Pose> poses =
@@ -175,13 +188,16 @@ Result<std::vector<Pose>> AttemptPoses(const ScenarioSpec& spec, const World& wo
   const MapBounds bounds{world_bounds.min_m, world_bounds.max_m};
   const Status inside = CheckOffsetPathInsideMap(
       spec.file, offset_m, poses, bounds,
-      [&world](double x_m, double y_m, double radius_m) { return world.IsFree(x_m, y_m, radius_m); }, 0.1);
+      [&world](double x_m, double y_m, double radius_m) {
+        return world.IsFree(x_m, y_m, radius_m);
+      },
+      0.1);
   if (!inside.ok()) return inside;
   return poses;
 }
 
-Result<std::vector<AttemptOutput>> RunRelocalizationSession(const RelocalizationContext& context,
-                                                            const std::vector<Pose>& attempt_poses_X_WB) {
+Result<std::vector<AttemptOutput>> RunRelocalizationSession(
+    const RelocalizationContext& context, const std::vector<Pose>& attempt_poses_X_WB) {
   AttemptRunner runner(context);
   const Status ready = runner.Init();
   if (!ready.ok()) return ready;
@@ -192,7 +208,8 @@ Result<std::vector<AttemptOutput>> RunRelocalizationSession(const Relocalization
     if (!attempt.ok()) return attempt.status();
     outputs.push_back(std::move(*attempt));
     if (context.progress) {
-      context.progress("relocalization", static_cast<int>(i + 1), static_cast<int>(attempt_poses_X_WB.size()));
+      context.progress("relocalization", static_cast<int>(i + 1),
+                       static_cast<int>(attempt_poses_X_WB.size()));
     }
   }
   return outputs;

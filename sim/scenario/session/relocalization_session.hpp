@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "sim/localizer/global_search_2d.hpp"
 #include "sim/scenario/session/mapping_session.hpp"
 #include "vireloc/primary_localizer.hpp"
 #include "vireloc/relocalizer.hpp"
@@ -27,7 +28,9 @@ struct AttemptOutput {
   std::vector<PoseGuess> object_guesses;  // sorted, deduplicated
   std::vector<PoseGuess> guesses;         // what the localizer was given, best first
   PrimaryLocalization final;
-  std::optional<PrimaryLocalization> baseline;
+  std::optional<PrimaryLocalization> baseline;         // last known pose, then the map origin
+  std::optional<PrimaryLocalization> baseline_global;  // the whole map at every heading
+  double baseline_global_ms = 0;
   double capture_ms = 0, points_ms = 0, objects_ms = 0, localizer_ms = 0;
   std::vector<std::string> notes;  // SDK reasons when a pipeline found nothing
 };
@@ -38,19 +41,22 @@ struct RelocalizationContext {
   SensorRig* rig = nullptr;  // the relocalization-time scene (changes applied)
   const MappingOutput* mapping = nullptr;
   const PrimaryLocalizer* localizer = nullptr;
-  const Relocalizer* relocalizer = nullptr;  // over the saved map, as loaded
+  const Relocalizer* relocalizer = nullptr;       // over the saved map, as loaded
+  const GlobalSearch2D* global_search = nullptr;  // kidnap runs on a 2D map: the LiDAR-only search
   ProgressCallback progress;
 };
 
 // Where the attempts happen, in order. Offset mode: evenly along the offset path,
 // checked inside the map (error naming relocalization.offset_m). Kidnap mode: seeded
 // uniform free spots with random headings.
-Result<std::vector<Pose>> AttemptPoses(const ScenarioSpec& spec, const World& world, const Polyline2d& mapping_path_W);
+Result<std::vector<Pose>> AttemptPoses(const ScenarioSpec& spec, const World& world,
+                                       const Polyline2d& mapping_path_W);
 
-Result<std::vector<AttemptOutput>> RunRelocalizationSession(const RelocalizationContext& context,
-                                                            const std::vector<Pose>& attempt_poses_X_WB);
+Result<std::vector<AttemptOutput>> RunRelocalizationSession(
+    const RelocalizationContext& context, const std::vector<Pose>& attempt_poses_X_WB);
 
-// The pose a robot without the add-on would start its LiDAR search from.
+// The pose a robot without the add-on would start its LiDAR search from (the second
+// baseline; the first is GlobalSearch2D, a search of the whole map).
 constexpr const char* kBaselineSeeding = "last known pose, then map origin";
 
 }  // namespace vireloc::sim

@@ -26,8 +26,8 @@ Result<ChangedScene> ApplySceneChanges(const World& world, const std::vector<Sce
       if (object.label == change.label) ids.push_back(object.instance_id);
     }
     if (ids.empty()) {
-      return Status::Error(scenario_file + ": relocalization.scene_changes[" + std::to_string(c) + "].label = " +
-                           change.label + ": no object of the scene has this label");
+      return Status::Error(scenario_file + ": relocalization.scene_changes[" + std::to_string(c) +
+                           "].label = " + change.label + ": no object of the scene has this label");
     }
     // A seeded partial shuffle picks which share of them changes.
     SeededRandom random(DeriveSeed(seed, c, kSceneChangeStream));
@@ -47,13 +47,15 @@ Result<ChangedScene> ApplySceneChanges(const World& world, const std::vector<Sce
     }
   }
   auto& meshes = changed.geometry.meshes;
-  meshes.erase(std::remove_if(meshes.begin(), meshes.end(),
-                              [&](const render::Mesh& mesh) { return removed.count(mesh.instance_id) > 0; }),
-               meshes.end());
+  meshes.erase(
+      std::remove_if(meshes.begin(), meshes.end(),
+                     [&](const render::Mesh& mesh) { return removed.count(mesh.instance_id) > 0; }),
+      meshes.end());
   for (render::Mesh& mesh : meshes) {
     for (const auto& [id, move_m] : moves) {
       if (mesh.instance_id != id) continue;
-      for (Eigen::Vector3f& p_W : mesh.positions_W) p_W += Eigen::Vector3f(move_m.x(), move_m.y(), 0.0f);
+      for (Eigen::Vector3f& p_W : mesh.positions_W)
+        p_W += Eigen::Vector3f(move_m.x(), move_m.y(), 0.0f);
     }
   }
   return changed;

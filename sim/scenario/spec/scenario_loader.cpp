@@ -6,14 +6,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/scenario/evaluation/scenario_metrics.hpp"
 #include "sim/common/strict_yaml.hpp"
 #include "sim/localizer/localizer_options_yaml.hpp"
+#include "sim/scenario/evaluation/scenario_metrics.hpp"
 #include "vireloc/units.hpp"
 
 namespace vireloc::sim {
 namespace {
-
 
 namespace fs = std::filesystem;
 
@@ -29,10 +28,11 @@ std::string ResolveExistingFile(StrictYaml& map, const std::string& key, const f
   return resolved.lexically_normal().string();
 }
 
-Eigen::Vector2d ReadPoint2(const YAML::Node& node, const std::string& file, const std::string& key_path) {
+Eigen::Vector2d ReadPoint2(const YAML::Node& node, const std::string& file,
+                           const std::string& key_path) {
   if (!node.IsSequence() || node.size() != 2) {
     throw YamlError(file + ": " + key_path + " = " + DescribeYaml(node) +
-                          ": must be a point [x_m, y_m]");
+                    ": must be a point [x_m, y_m]");
   }
   return {ReadNumber(node[0], file, key_path + "[0]"), ReadNumber(node[1], file, key_path + "[1]")};
 }
@@ -85,7 +85,8 @@ PathSpec ReadPath(StrictYaml& mapping, const fs::path& base_dir) {
   const std::string key_path = mapping.KeyPath("path");
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i) {
-      path.waypoints_W.push_back(ReadPoint2(node[i], mapping.file(), key_path + "[" + std::to_string(i) + "]"));
+      path.waypoints_W.push_back(
+          ReadPoint2(node[i], mapping.file(), key_path + "[" + std::to_string(i) + "]"));
     }
     if (path.waypoints_W.size() < 2) mapping.Fail("path", "needs at least 2 waypoints");
     return path;
@@ -95,7 +96,8 @@ PathSpec ReadPath(StrictYaml& mapping, const fs::path& base_dir) {
   if (planner == "coverage") path.source = PathSpec::Source::kCoverage;
   if (planner == "lane") path.source = PathSpec::Source::kLane;
   if (planner == "keypoints") path.source = PathSpec::Source::kKeypoints;
-  if (map.Has("start")) path.start_W = ReadPoint2(map.Node("start"), map.file(), map.KeyPath("start"));
+  if (map.Has("start"))
+    path.start_W = ReadPoint2(map.Node("start"), map.file(), map.KeyPath("start"));
   if (map.Has("goal")) path.goal_W = ReadPoint2(map.Node("goal"), map.file(), map.KeyPath("goal"));
   if (path.source == PathSpec::Source::kLane && (!path.start_W || !path.goal_W)) {
     map.Fail("planner", "the lane planner needs `start` and `goal`");
@@ -118,17 +120,21 @@ MappingSpec ReadMapping(StrictYaml& root, const fs::path& base_dir) {
   mapping.speed_mps = map.NumberOr("speed_mps", mapping.speed_mps);
   map.Check(mapping.speed_mps > 0.0 && mapping.speed_mps <= 5.0, "speed_mps", "must be in (0, 5]");
   mapping.frame_rate_hz = map.NumberOr("frame_rate_hz", mapping.frame_rate_hz);
-  map.Check(mapping.frame_rate_hz > 0.0 && mapping.frame_rate_hz <= 60.0, "frame_rate_hz", "must be in (0, 60]");
+  map.Check(mapping.frame_rate_hz > 0.0 && mapping.frame_rate_hz <= 60.0, "frame_rate_hz",
+            "must be in (0, 60]");
   mapping.lighting = ReadLighting(map, "lighting");
   mapping.slam_noise_m = map.NumberOr("slam_noise_m", mapping.slam_noise_m);
-  map.Check(mapping.slam_noise_m >= 0.0 && mapping.slam_noise_m <= 1.0, "slam_noise_m", "must be in [0, 1]");
+  map.Check(mapping.slam_noise_m >= 0.0 && mapping.slam_noise_m <= 1.0, "slam_noise_m",
+            "must be in [0, 1]");
   mapping.slam_noise_deg = map.NumberOr("slam_noise_deg", mapping.slam_noise_deg);
-  map.Check(mapping.slam_noise_deg >= 0.0 && mapping.slam_noise_deg <= 10.0, "slam_noise_deg", "must be in [0, 10]");
+  map.Check(mapping.slam_noise_deg >= 0.0 && mapping.slam_noise_deg <= 10.0, "slam_noise_deg",
+            "must be in [0, 10]");
   map.Finish();
   return mapping;
 }
 
-SceneChange ReadSceneChange(const YAML::Node& node, const std::string& file, const std::string& key_path) {
+SceneChange ReadSceneChange(const YAML::Node& node, const std::string& file,
+                            const std::string& key_path) {
   StrictYaml map(node, file, key_path);
   SceneChange change;
   change.label = map.Text("label");
@@ -148,7 +154,7 @@ RelocalizationSpec ReadRelocalization(StrictYaml& root) {
   RelocalizationSpec reloc;
   if (map.Has("offset_m") == map.Has("kidnap")) {
     throw YamlError(map.file() + ": " + map.KeyPath("offset_m") +
-                          ": exactly one of `offset_m` and `kidnap` must be given");
+                    ": exactly one of `offset_m` and `kidnap` must be given");
   }
   if (map.Has("offset_m")) {
     reloc.offset_m = map.Number("offset_m");
@@ -181,8 +187,8 @@ RelocalizationSpec ReadRelocalization(StrictYaml& root) {
     const YAML::Node list = map.Node("scene_changes");
     if (!list.IsSequence()) map.Fail("scene_changes", "must be a list");
     for (std::size_t i = 0; i < list.size(); ++i) {
-      reloc.scene_changes.push_back(
-          ReadSceneChange(list[i], map.file(), map.KeyPath("scene_changes") + "[" + std::to_string(i) + "]"));
+      reloc.scene_changes.push_back(ReadSceneChange(
+          list[i], map.file(), map.KeyPath("scene_changes") + "[" + std::to_string(i) + "]"));
     }
   }
   map.Finish();
@@ -191,7 +197,8 @@ RelocalizationSpec ReadRelocalization(StrictYaml& root) {
 
 void ReadLocalizer2D(StrictYaml& map, PrimaryLocalizerSpec* localizer) {
   ReadGridLocalizerKeys(map, &localizer->grid);
-  localizer->grid_resolution_m = map.NumberOr("grid_resolution_m", localizer->grid_resolution_m, 0.01, 1.0);
+  localizer->grid_resolution_m =
+      map.NumberOr("grid_resolution_m", localizer->grid_resolution_m, 0.01, 1.0);
 }
 
 // `primary_localizer: {type: 3d, voxel_sizes_m: [4, 2, 1], min_inlier_ratio: 0.6, ...}`.
@@ -202,8 +209,8 @@ void ReadLocalizer3D(StrictYaml& map, PrimaryLocalizerSpec::Ndt* ndt) {
 
 // Keys of the other type are errors too: a 2d window in a 3d scenario would be ignored.
 // (A key both types have, max_point_range_m, belongs to the type given.)
-void RejectKeysOfOtherType(StrictYaml& map, const std::vector<std::string>& other, const std::vector<std::string>& own,
-                           const std::string& other_type) {
+void RejectKeysOfOtherType(StrictYaml& map, const std::vector<std::string>& other,
+                           const std::vector<std::string>& own, const std::string& other_type) {
   for (const std::string& key : other) {
     const bool shared = std::find(own.begin(), own.end(), key) != own.end();
     if (!shared && map.Has(key)) map.Fail(key, "only for primary_localizer.type " + other_type);
@@ -214,7 +221,8 @@ PrimaryLocalizerSpec ReadLocalizer(StrictYaml& root) {
   PrimaryLocalizerSpec localizer;
   if (!root.Has("primary_localizer")) return localizer;
   StrictYaml map = root.Child("primary_localizer");
-  localizer.kind = map.Choice("type", "2d", {"2d", "3d"}) == "3d" ? LocalizerKind::k3D : LocalizerKind::k2D;
+  localizer.kind =
+      map.Choice("type", "2d", {"2d", "3d"}) == "3d" ? LocalizerKind::k3D : LocalizerKind::k2D;
   std::vector<std::string> grid_keys = kGridLocalizerKeys, ndt_keys = kNdtLocalizerKeys;
   grid_keys.push_back("grid_resolution_m");
   ndt_keys.push_back("map_voxel_size_m");
@@ -239,7 +247,8 @@ SimulatedDetectorOptions ReadDetector(StrictYaml& root) {
   detector.miss_rate = map.NumberOr("miss_rate", detector.miss_rate);
   detector.false_positive_rate = map.NumberOr("false_positive_rate", detector.false_positive_rate);
   detector.min_visible_px = map.NumberOr("min_visible_px", detector.min_visible_px);
-  detector.miss_start_distance_m = map.NumberOr("miss_start_distance_m", detector.miss_start_distance_m);
+  detector.miss_start_distance_m =
+      map.NumberOr("miss_start_distance_m", detector.miss_start_distance_m);
   detector.miss_per_m = map.NumberOr("miss_per_m", detector.miss_per_m);
   map.Finish();
   if (Status valid = Validate(detector); !valid.ok()) {
@@ -247,7 +256,8 @@ SimulatedDetectorOptions ReadDetector(StrictYaml& root) {
     // names the key.
     const std::string prefix = "SimulatedDetectorOptions.";
     const std::string& message = valid.message();
-    throw YamlError(map.file() + ": detector." + (message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message));
+    throw YamlError(map.file() + ": detector." +
+                    (message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message));
   }
   return detector;
 }
@@ -271,8 +281,9 @@ void ReadSdkOptions(StrictYaml& root, ScenarioSpec* spec) {
       root.NumberOr("object_trust_score", relocalizer.object_trust_score, 0.0, 1.0);
   const PrimaryLocalizerSpec& localizer = spec->primary_localizer;
   // NDT has no angular window of its own: the 2D one's angle stands.
-  relocalizer.window.distance_m =
-      localizer.kind == LocalizerKind::k3D ? localizer.ndt.max_correction_m : localizer.grid.search.linear_window_m;
+  relocalizer.window.distance_m = localizer.kind == LocalizerKind::k3D
+                                      ? localizer.ndt.max_correction_m
+                                      : localizer.grid.search.linear_window_m;
   relocalizer.window.angle_deg = RadToDeg(localizer.grid.search.angular_window_rad);
 }
 
@@ -287,15 +298,16 @@ std::vector<ThresholdSpec> ReadThresholds(StrictYaml& root) {
     threshold.metric = map.Text("metric");
     if (!IsThresholdMetric(threshold.metric)) {
       std::string names;
-      for (const std::string& name : ThresholdMetricNames()) names += (names.empty() ? "" : ", ") + name;
+      for (const std::string& name : ThresholdMetricNames())
+        names += (names.empty() ? "" : ", ") + name;
       map.Fail("metric", "must be one of " + names);
     }
     threshold.comparator = map.Text("comparator");
     map.Check(IsComparator(threshold.comparator), "comparator", "must be one of <, <=, >, >=");
     threshold.limit = map.Number("limit");
     threshold.expected_failure = map.TextOr("expected_failure", "");
-    map.Check(!map.Has("expected_failure") || !threshold.expected_failure.empty(), "expected_failure",
-              "must say why the threshold is expected to fail");
+    map.Check(!map.Has("expected_failure") || !threshold.expected_failure.empty(),
+              "expected_failure", "must say why the threshold is expected to fail");
     map.Finish();
     thresholds.push_back(threshold);
   }
@@ -320,7 +332,7 @@ ScenarioSpec ReadScenario(const YAML::Node& root_node, const std::string& file) 
     spec.seed = value;
   }
   const std::string features = root.Choice("features", "", {"points", "objects", "both"});
-  spec.features = features == "points" ? FeatureMode::kPoints
+  spec.features = features == "points"    ? FeatureMode::kPoints
                   : features == "objects" ? FeatureMode::kObjects
                                           : FeatureMode::kBoth;
   spec.primary_localizer = ReadLocalizer(root);
@@ -367,14 +379,16 @@ Result<ScenarioSpec> ParseScenario(const std::string& yaml_text, const std::stri
       std::vector<std::string> keys;
       std::stringstream parts(item.key_path);
       for (std::string key; std::getline(parts, key, '.');) {
-        if (key.empty()) return Status::Error(file + ": --set " + item.key_path + ": empty key in path");
+        if (key.empty())
+          return Status::Error(file + ": --set " + item.key_path + ": empty key in path");
         keys.push_back(key);
       }
       YAML::Node value;
       try {
         value = YAML::Load(item.value);
       } catch (const YAML::Exception& error) {
-        return Status::Error(file + ": --set " + item.key_path + " = " + item.value + ": not a YAML value");
+        return Status::Error(file + ": --set " + item.key_path + " = " + item.value +
+                             ": not a YAML value");
       }
       ApplyOverride(root, keys, 0, value, file, item.key_path);
     }
@@ -382,12 +396,13 @@ Result<ScenarioSpec> ParseScenario(const std::string& yaml_text, const std::stri
   } catch (const YamlError& error) {
     return Status::Error(error.what());
   } catch (const YAML::Exception& error) {
-    return Status::Error(file + ": YAML syntax error at line " + std::to_string(error.mark.line + 1) + ": " +
-                         error.msg);
+    return Status::Error(file + ": YAML syntax error at line " +
+                         std::to_string(error.mark.line + 1) + ": " + error.msg);
   }
 }
 
-Result<ScenarioSpec> LoadScenario(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
+Result<ScenarioSpec> LoadScenario(const std::string& path,
+                                  const std::vector<ScenarioOverride>& overrides) {
   std::ifstream in(path);
   if (!in) return Status::Error(path + ": cannot open the scenario file");
   std::stringstream text;

@@ -4,9 +4,12 @@ namespace vireloc::sim {
 
 const char* ToString(FeatureMode mode) {
   switch (mode) {
-    case FeatureMode::kPoints: return "points";
-    case FeatureMode::kObjects: return "objects";
-    case FeatureMode::kBoth: return "both";
+    case FeatureMode::kPoints:
+      return "points";
+    case FeatureMode::kObjects:
+      return "objects";
+    case FeatureMode::kBoth:
+      return "both";
   }
   return "?";
 }
@@ -15,10 +18,14 @@ const char* ToString(LocalizerKind kind) { return kind == LocalizerKind::k3D ? "
 
 const char* ToString(PathSpec::Source source) {
   switch (source) {
-    case PathSpec::Source::kWaypoints: return "waypoints";
-    case PathSpec::Source::kCoverage: return "coverage";
-    case PathSpec::Source::kLane: return "lane";
-    case PathSpec::Source::kKeypoints: return "keypoints";
+    case PathSpec::Source::kWaypoints:
+      return "waypoints";
+    case PathSpec::Source::kCoverage:
+      return "coverage";
+    case PathSpec::Source::kLane:
+      return "lane";
+    case PathSpec::Source::kKeypoints:
+      return "keypoints";
   }
   return "?";
 }

@@ -1,15 +1,15 @@
 // The contents of a scenario file (scenarios/*.yaml) as plain structs: what to map,
 // how to kidnap the robot, what to measure and which thresholds must hold.
 // Filled by LoadScenario (scenario_loader.hpp); the runner reads it. Nothing here touches
-// YAML; the SDK's parts are the SDK's own options structs; lighting uses the world's LightingSpec. The schema itself is documented in docs/scenarios.md.
+// YAML; the SDK's parts are the SDK's own options structs; lighting uses the world's LightingSpec.
+// The schema itself is documented in docs/scenarios.md.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "sim/localizer/grid_localizer_2d.hpp"
 #include "sim/localizer/ndt_localizer_3d.hpp"
@@ -30,8 +30,8 @@ enum class LocalizerKind { k2D, k3D };
 // built.
 struct PrimaryLocalizerSpec {
   LocalizerKind kind = LocalizerKind::k2D;
-  GridLocalizerOptions2D grid;       // 2d: search window, min_score, ...
-  double grid_resolution_m = 0.05;   // 2d: occupancy grid cell size
+  GridLocalizerOptions2D grid;      // 2d: search window, min_score, ...
+  double grid_resolution_m = 0.05;  // 2d: occupancy grid cell size
   struct Ndt : NdtLocalizerOptions3D {
     double map_voxel_size_m = 0.25;  // 3d: the saved point-cloud map, one centroid per voxel
   } ndt;
@@ -47,8 +47,8 @@ struct PathSpec {
   std::optional<Eigen::Vector2d> start_W;
   std::optional<Eigen::Vector2d> goal_W;
   std::string keypoints_file;
-  double spacing_m = 1.5;   // coverage: distance between boustrophedon lanes
-  double inflation_m = 0.35;     // obstacle inflation for planning
+  double spacing_m = 1.5;     // coverage: distance between boustrophedon lanes
+  double inflation_m = 0.35;  // obstacle inflation for planning
 };
 
 struct MappingSpec {
@@ -56,14 +56,14 @@ struct MappingSpec {
   double speed_mps = 0.5;
   double frame_rate_hz = 2.0;
   LightingSpec lighting;
-  double slam_noise_m = 0.02;     // std-dev of the primary SLAM's position error per axis
-  double slam_noise_deg = 0.3;    // std-dev of its heading error
+  double slam_noise_m = 0.02;   // std-dev of the primary SLAM's position error per axis
+  double slam_noise_deg = 0.3;  // std-dev of its heading error
 };
 
 // One change to the scene between mapping and relocalization (moved or removed objects).
 struct SceneChange {
-  std::string label;              // every object with this semantic label ...
-  double fraction = 1.0;          // ... or this share of them (chosen with the seed)
+  std::string label;      // every object with this semantic label ...
+  double fraction = 1.0;  // ... or this share of them (chosen with the seed)
   enum class Action { kRemove, kMove } action = Action::kRemove;
   Eigen::Vector2d move_m{0.0, 0.0};  // kMove: displacement in W
 };
@@ -78,7 +78,7 @@ struct RelocalizationSpec {
   // ... and, when set, at most this far from the mapping path: the robot is moved
   // within the area it works in (and was mapped), not anywhere in the scene.
   std::optional<double> kidnap_max_path_distance_m;
-  int attempts = 20;                // offset mode: attempts spaced evenly along the path
+  int attempts = 20;  // offset mode: attempts spaced evenly along the path
   LightingSpec lighting;
   std::vector<SceneChange> scene_changes;
 };
@@ -95,10 +95,10 @@ struct ThresholdSpec {
 };
 
 struct ScenarioSpec {
-  std::string file;            // the scenario file as given (for messages)
-  std::string name;            // `name:` or the file's stem
-  std::string scene_file;      // resolved against the scenario file's folder
-  std::string rig_file;        // idem
+  std::string file;        // the scenario file as given (for messages)
+  std::string name;        // `name:` or the file's stem
+  std::string scene_file;  // resolved against the scenario file's folder
+  std::string rig_file;    // idem
   std::uint64_t seed = 1;
   FeatureMode features = FeatureMode::kPoints;
   // The SDK's own options, as the scenario sets them (spec/scenario_loader.cpp): the

@@ -17,7 +17,11 @@ namespace fs = std::filesystem;
 
 std::string SafeName(const std::string& text) {
   std::string out;
-  for (char c : text) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-' || c == '=') ? c : '_';
+  for (char c : text)
+    out += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-' ||
+            c == '=')
+               ? c
+               : '_';
   return out;
 }
 
@@ -53,7 +57,8 @@ const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
 
 std::string RunLabel(const SweepRun& run) {
   std::string label;
-  for (const ScenarioOverride& item : run.overrides) label += (label.empty() ? "" : ", ") + item.key_path + "=" + item.value;
+  for (const ScenarioOverride& item : run.overrides)
+    label += (label.empty() ? "" : ", ") + item.key_path + "=" + item.value;
   return label;
 }
 
@@ -93,7 +98,8 @@ std::vector<SweepRun> CrossProduct(const std::vector<SweepAxis>& axes) {
       for (const std::string& value : axis.values) {
         SweepRun extended = run;
         extended.overrides.push_back({axis.key_path, value});
-        extended.folder += (extended.folder.empty() ? "" : "__") + SafeName(axis.key_path + "=" + value);
+        extended.folder +=
+            (extended.folder.empty() ? "" : "__") + SafeName(axis.key_path + "=" + value);
         next.push_back(extended);
       }
     }
@@ -127,7 +133,8 @@ Result<SweepRunResult> ReadSweepRun(const std::string& folder, const SweepRun& r
   }
   while (std::getline(lines, line)) {
     const std::vector<std::string> cells = SplitCsvLine(line);
-    if (cells.size() != header.size()) return Status::Error((dir / "attempts.csv").string() + ": ragged row");
+    if (cells.size() != header.size())
+      return Status::Error((dir / "attempts.csv").string() + ": ragged row");
     result.guess_error_m.push_back(CellValue(cells[guess]));
     result.final_error_m.push_back(CellValue(cells[final]));
   }
@@ -137,18 +144,21 @@ Result<SweepRunResult> ReadSweepRun(const std::string& folder, const SweepRun& r
 std::string SweepCsv(const std::vector<SweepAxis>& axes, const std::vector<SweepRunResult>& runs) {
   std::string csv = "run";
   for (const SweepAxis& axis : axes) csv += "," + axis.key_path;
-  csv += ",exit_code,attempts,success_rate,guess_error_m_p50,guess_error_m_p90,final_error_m_p50,"
-         "within_0_25m_2deg,within_0_5m_5deg,within_5m_10deg,all_thresholds_pass\n";
+  csv +=
+      ",exit_code,attempts,success_rate,guess_error_m_p50,guess_error_m_p90,final_error_m_p50,"
+      "within_0_25m_2deg,within_0_5m_5deg,within_5m_10deg,all_thresholds_pass\n";
   for (const SweepRunResult& run : runs) {
     csv += run.run.folder;
     for (const ScenarioOverride& item : run.run.overrides) csv += "," + item.value;
     const nlohmann::json& s = run.summary;
     csv += "," + std::to_string(run.exit_code);
     if (s.is_object()) {
-      csv += "," + std::to_string(s.value("attempts", 0)) + "," + JsonNumber(s["success_rate"]) + "," +
-             JsonNumber(s["guess_error_m"]["p50"]) + "," + JsonNumber(s["guess_error_m"]["p90"]) + "," +
-             JsonNumber(s["final_error_m"]["p50"]) + "," + JsonNumber(s["shares"]["within_0_25m_2deg"]) + "," +
-             JsonNumber(s["shares"]["within_0_5m_5deg"]) + "," + JsonNumber(s["shares"]["within_5m_10deg"]) + "," +
+      csv += "," + std::to_string(s.value("attempts", 0)) + "," + JsonNumber(s["success_rate"]) +
+             "," + JsonNumber(s["guess_error_m"]["p50"]) + "," +
+             JsonNumber(s["guess_error_m"]["p90"]) + "," + JsonNumber(s["final_error_m"]["p50"]) +
+             "," + JsonNumber(s["shares"]["within_0_25m_2deg"]) + "," +
+             JsonNumber(s["shares"]["within_0_5m_5deg"]) + "," +
+             JsonNumber(s["shares"]["within_5m_10deg"]) + "," +
              (s.value("all_thresholds_pass", false) ? "1" : "0");
     } else {
       csv += ",,,,,,,,,";
@@ -171,23 +181,32 @@ std::string SweepHtml(const std::string& scenario, const std::vector<SweepAxis>&
       if (std::isfinite(value)) range = std::max(range, std::min(20.0, std::ceil(value)));
     }
   }
-  std::string html = "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n"
-                     "<meta charset=\"utf-8\"/>\n<title>vireloc sweep: " + XmlEscape(scenario) +
-                     "</title>\n<style>\nbody { font-family: sans-serif; margin: 24px; }\n"
-                     "table { border-collapse: collapse; } th, td { border: 1px solid #ccc; padding: 3px 8px; "
-                     "font-size: 13px; }\n</style>\n</head>\n<body>\n<h1>vireloc sweep: " + XmlEscape(scenario) + "</h1>\n";
+  std::string html =
+      "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n"
+      "<meta charset=\"utf-8\"/>\n<title>vireloc sweep: " +
+      XmlEscape(scenario) +
+      "</title>\n<style>\nbody { font-family: sans-serif; margin: 24px; }\n"
+      "table { border-collapse: collapse; } th, td { border: 1px solid #ccc; padding: 3px 8px; "
+      "font-size: 13px; }\n</style>\n</head>\n<body>\n<h1>vireloc sweep: " +
+      XmlEscape(scenario) + "</h1>\n";
   html += "<p>Varied:";
   for (const SweepAxis& axis : axes) html += " <code>" + XmlEscape(axis.key_path) + "</code>";
-  html += "</p>\n<table><tr><th>run</th><th>exit</th><th>success rate</th><th>guess p50 [m]</th><th>final p50 [m]</th></tr>\n";
+  html +=
+      "</p>\n<table><tr><th>run</th><th>exit</th><th>success rate</th><th>guess p50 "
+      "[m]</th><th>final p50 [m]</th></tr>\n";
   for (const SweepRunResult& run : runs) {
     const nlohmann::json& s = run.summary;
-    html += "<tr><td>" + XmlEscape(RunLabel(run.run)) + "</td><td>" + std::to_string(run.exit_code) + "</td><td>" +
+    html += "<tr><td>" + XmlEscape(RunLabel(run.run)) + "</td><td>" +
+            std::to_string(run.exit_code) + "</td><td>" +
             (s.is_object() ? JsonNumber(s["success_rate"]) : std::string("failed")) + "</td><td>" +
             (s.is_object() ? JsonNumber(s["guess_error_m"]["p50"]) : std::string()) + "</td><td>" +
-            (s.is_object() ? JsonNumber(s["final_error_m"]["p50"]) : std::string()) + "</td></tr>\n";
+            (s.is_object() ? JsonNumber(s["final_error_m"]["p50"]) : std::string()) +
+            "</td></tr>\n";
   }
-  html += "</table>\n<div>" + CdfSvg("Top guess error per run", "distance to ground truth [m]", guess, range) +
-          "</div>\n<div>" + CdfSvg("Final error per run", "distance to ground truth [m]", final, 1.0) +
+  html += "</table>\n<div>" +
+          CdfSvg("Top guess error per run", "distance to ground truth [m]", guess, range) +
+          "</div>\n<div>" +
+          CdfSvg("Final error per run", "distance to ground truth [m]", final, 1.0) +
           "</div>\n</body>\n</html>\n";
   return html;
 }

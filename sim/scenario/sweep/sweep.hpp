@@ -4,10 +4,9 @@
 // CDFs overlaid, one curve per run). Running the combinations is the CLI's job.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sim/scenario/spec/scenario_loader.hpp"
 #include "vireloc/status.hpp"
@@ -35,8 +34,8 @@ std::vector<SweepRun> CrossProduct(const std::vector<SweepAxis>& axes);
 struct SweepRunResult {
   SweepRun run;
   int exit_code = 2;
-  nlohmann::json summary;                  // empty when the run failed
-  std::vector<double> guess_error_m;       // per attempt (infinite: no guess)
+  nlohmann::json summary;             // empty when the run failed
+  std::vector<double> guess_error_m;  // per attempt (infinite: no guess)
   std::vector<double> final_error_m;
 };
 

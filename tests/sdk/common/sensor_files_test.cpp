@@ -3,7 +3,6 @@
 #include "vireloc/sensor_files.hpp"
 
 #include <catch2/catch.hpp>
-
 #include <filesystem>
 #include <fstream>
 
@@ -12,24 +11,27 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string WriteCameraInfo(const std::string& name, const std::string& model, const std::string& coefficients,
-                            int count) {
+std::string WriteCameraInfo(const std::string& name, const std::string& model,
+                            const std::string& coefficients, int count) {
   const fs::path dir = fs::path(VIRELOC_BINARY_DIR) / "test_scratch" / "sensor_files";
   fs::create_directories(dir);
   const fs::path path = dir / (name + ".yaml");
-  std::ofstream(path) << "# written by ROS camera_calibration\n"
-                      << "image_width: 640\nimage_height: 480\ncamera_name: " << name << "\n"
-                      << "camera_matrix:\n  rows: 3\n  cols: 3\n  data: [500, 0, 320, 0, 505, 240, 0, 0, 1]\n"
-                      << "distortion_model: " << model << "\n"
-                      << "distortion_coefficients:\n  rows: 1\n  cols: " << count << "\n  data: [" << coefficients
-                      << "]\n";
+  std::ofstream(path)
+      << "# written by ROS camera_calibration\n"
+      << "image_width: 640\nimage_height: 480\ncamera_name: " << name << "\n"
+      << "camera_matrix:\n  rows: 3\n  cols: 3\n  data: [500, 0, 320, 0, 505, 240, 0, 0, 1]\n"
+      << "distortion_model: " << model << "\n"
+      << "distortion_coefficients:\n  rows: 1\n  cols: " << count << "\n  data: [" << coefficients
+      << "]\n";
   return path.string();
 }
 
 }  // namespace
 
-TEST_CASE("camera_info files of the three ROS distortion models load with their coefficients", "[sensor_files]") {
-  auto plumb_bob = LoadCameraInfoFile(WriteCameraInfo("plumb", "plumb_bob", "-0.3, 0.1, 0.001, 0.002, -0.02", 5), 4);
+TEST_CASE("camera_info files of the three ROS distortion models load with their coefficients",
+          "[sensor_files]") {
+  auto plumb_bob = LoadCameraInfoFile(
+      WriteCameraInfo("plumb", "plumb_bob", "-0.3, 0.1, 0.001, 0.002, -0.02", 5), 4);
   REQUIRE(plumb_bob.ok());
   CHECK(plumb_bob->camera_id == 4);
   CHECK(plumb_bob->name == "plumb");
@@ -37,24 +39,31 @@ TEST_CASE("camera_info files of the three ROS distortion models load with their 
   CHECK(plumb_bob->intrinsics.fy_px == 505);
   CHECK(plumb_bob->intrinsics.distortion_model == DistortionModel::kPlumbBob);
   CHECK(plumb_bob->intrinsics.distortion[4] == Approx(-0.02));
-  auto rational = LoadCameraInfoFile(WriteCameraInfo("rational", "rational_polynomial", "1, 2, 3, 4, 5, 6, 7, 8", 8));
+  auto rational = LoadCameraInfoFile(
+      WriteCameraInfo("rational", "rational_polynomial", "1, 2, 3, 4, 5, 6, 7, 8", 8));
   REQUIRE(rational.ok());
   CHECK(rational->intrinsics.distortion_model == DistortionModel::kRationalPolynomial);
   CHECK(rational->intrinsics.distortion[7] == 8);
-  auto fisheye = LoadCameraInfoFile(WriteCameraInfo("fisheye", "equidistant", "0.1, -0.01, 0.002, 0", 4));
+  auto fisheye =
+      LoadCameraInfoFile(WriteCameraInfo("fisheye", "equidistant", "0.1, -0.01, 0.002, 0", 4));
   REQUIRE(fisheye.ok());
   CHECK(fisheye->intrinsics.distortion_model == DistortionModel::kEquidistant);
   CHECK(fisheye->intrinsics.distortion[0] == Approx(0.1));
   CHECK(std::string(ToString(fisheye->intrinsics.distortion_model)) == "equidistant");
 }
 
-TEST_CASE("a camera_info file with an unknown model or the wrong coefficient count is an error", "[sensor_files]") {
+TEST_CASE("a camera_info file with an unknown model or the wrong coefficient count is an error",
+          "[sensor_files]") {
   const std::string unknown = WriteCameraInfo("unknown", "kannala_brandt", "0, 0, 0, 0", 4);
-  CHECK_THAT(LoadCameraInfoFile(unknown).message(), Catch::Contains(unknown) && Catch::Contains("distortion_model"));
-  const std::string short_list = WriteCameraInfo("short", "rational_polynomial", "0, 0, 0, 0, 0", 5);
+  CHECK_THAT(LoadCameraInfoFile(unknown).message(),
+             Catch::Contains(unknown) && Catch::Contains("distortion_model"));
+  const std::string short_list =
+      WriteCameraInfo("short", "rational_polynomial", "0, 0, 0, 0, 0", 5);
   CHECK_THAT(LoadCameraInfoFile(short_list).message(), Catch::Contains("distortion_coefficients"));
-  CHECK_THAT(LoadCameraInfoFile("/no/such/camera.yaml").message(), Catch::Contains("/no/such/camera.yaml"));
-  CHECK_THAT(LoadGrayImageFile("/no/such/image.png").message(), Catch::Contains("/no/such/image.png"));
+  CHECK_THAT(LoadCameraInfoFile("/no/such/camera.yaml").message(),
+             Catch::Contains("/no/such/camera.yaml"));
+  CHECK_THAT(LoadGrayImageFile("/no/such/image.png").message(),
+             Catch::Contains("/no/such/image.png"));
 }
 
 }  // namespace vireloc

@@ -5,7 +5,6 @@
 // dense ellipsoid surface points projected by OpenCV's own camera models, independent
 // of the SDK's undistortion.
 #include <catch2/catch.hpp>
-
 #include <opencv2/calib3d.hpp>
 
 #include "objects/undistortion.hpp"
@@ -23,7 +22,8 @@ std::vector<cv::Point3d> SurfacePoints(const Ellipsoid& e) {
     const double lat = kPi * (i / 40.0 - 0.5);
     for (int j = 0; j < 80; ++j) {
       const double lon = 2 * kPi * j / 80.0;
-      const Eigen::Vector3d u(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
+      const Eigen::Vector3d u(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon),
+                              std::sin(lat));
       const Eigen::Vector3d p = e.center_W + e.R_WO * e.semi_axes_m.cwiseProduct(u);
       points.emplace_back(p.x(), p.y(), p.z());
     }
@@ -32,7 +32,8 @@ std::vector<cv::Point3d> SurfacePoints(const Ellipsoid& e) {
 }
 
 // The box the detector draws in the lens's image: the bounds of the projected surface.
-std::vector<Detection> DetectThroughLens(const ObjectMap& map, const CameraInfo& camera, const Pose& X_WB) {
+std::vector<Detection> DetectThroughLens(const ObjectMap& map, const CameraInfo& camera,
+                                         const Pose& X_WB) {
   const CameraIntrinsics& k = camera.intrinsics;
   const Pose X_CW = (X_WB * camera.X_BC).inverse();
   const Eigen::Matrix3d R_CW = X_CW.linear();
@@ -76,15 +77,16 @@ std::vector<Detection> DetectThroughLens(const ObjectMap& map, const CameraInfo&
 double MeanErrorM(const ObjectMap& map, const CameraInfo& lens, const CameraInfo& told) {
   auto relocalizer = ObjectRelocalizer::Create(map);
   REQUIRE(relocalizer.ok());
-  const Pose queries[] = {PlanarPose(0.0, 0.0, 0.0), PlanarPose(1.0, 0.5, 0.15), PlanarPose(2.0, -0.5, -0.1),
-                          PlanarPose(0.5, 1.0, -0.25)};
+  const Pose queries[] = {PlanarPose(0.0, 0.0, 0.0), PlanarPose(1.0, 0.5, 0.15),
+                          PlanarPose(2.0, -0.5, -0.1), PlanarPose(0.5, 1.0, -0.25)};
   double sum_m = 0;
   for (const Pose& X_WB : queries) {
     const std::vector<Detection> detections = DetectThroughLens(map, lens, X_WB);
     REQUIRE(detections.size() >= 4);
     auto result = (*relocalizer)->Relocalize(told, detections);
     const bool found = result.ok() && !result->hypotheses.empty();
-    sum_m += found ? (result->hypotheses.front().X_WB.translation() - X_WB.translation()).norm() : 10.0;
+    sum_m +=
+        found ? (result->hypotheses.front().X_WB.translation() - X_WB.translation()).norm() : 10.0;
   }
   return sum_m / 4;
 }
@@ -98,7 +100,8 @@ CameraInfo WithLens(DistortionModel model, std::array<double, 8> coefficients) {
 
 }  // namespace
 
-TEST_CASE("undistorted boxes relocalize as well as a pinhole, and ignoring the lens does not", "[objects][distortion]") {
+TEST_CASE("undistorted boxes relocalize as well as a pinhole, and ignoring the lens does not",
+          "[objects][distortion]") {
   const ObjectMap map = test::TenObjectMap();
   const CameraInfo pinhole = test::RobotCamera();
   const double pinhole_error_m = MeanErrorM(map, pinhole, pinhole);
@@ -108,10 +111,12 @@ TEST_CASE("undistorted boxes relocalize as well as a pinhole, and ignoring the l
     CameraInfo camera;
   };
   const Lens lenses[] = {
-      {"plumb_bob", WithLens(DistortionModel::kPlumbBob, {-0.30, 0.09, 0.001, -0.0008, -0.01, 0, 0, 0})},
-      {"rational_polynomial",
-       WithLens(DistortionModel::kRationalPolynomial, {0.6, -0.1, 0.0005, 0.0005, 0.0, 0.95, -0.05, 0.0})},
-      {"equidistant", WithLens(DistortionModel::kEquidistant, {0.05, -0.02, 0.005, -0.001, 0, 0, 0, 0})},
+      {"plumb_bob",
+       WithLens(DistortionModel::kPlumbBob, {-0.30, 0.09, 0.001, -0.0008, -0.01, 0, 0, 0})},
+      {"rational_polynomial", WithLens(DistortionModel::kRationalPolynomial,
+                                       {0.6, -0.1, 0.0005, 0.0005, 0.0, 0.95, -0.05, 0.0})},
+      {"equidistant",
+       WithLens(DistortionModel::kEquidistant, {0.05, -0.02, 0.005, -0.001, 0, 0, 0, 0})},
   };
   for (const Lens& lens : lenses) {
     CameraInfo ignored = lens.camera;
@@ -119,8 +124,8 @@ TEST_CASE("undistorted boxes relocalize as well as a pinhole, and ignoring the l
     ignored.intrinsics.distortion.fill(0.0);  // "zero coefficients": taken for a pinhole
     const double right_m = MeanErrorM(map, lens.camera, lens.camera);
     const double ignored_m = MeanErrorM(map, lens.camera, ignored);
-    INFO(lens.name << ": pinhole " << pinhole_error_m << " m, right model " << right_m << " m, zero coefficients "
-                   << ignored_m << " m");
+    INFO(lens.name << ": pinhole " << pinhole_error_m << " m, right model " << right_m
+                   << " m, zero coefficients " << ignored_m << " m");
     CHECK(right_m < pinhole_error_m + 0.01);
     CHECK(ignored_m > 2.0 * right_m + 0.05);
   }

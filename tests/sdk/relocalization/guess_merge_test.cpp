@@ -21,11 +21,13 @@ std::vector<double> Xs(const std::vector<PoseGuess>& guesses) {
   return xs;
 }
 
-TEST_CASE("trusted object guesses come first, the rest interleave from points", "[relocalizer][merge]") {
-  const auto points = SortPointGuesses({Guess(2, GuessSource::kPoints, 40), Guess(1, GuessSource::kPoints, 80),
-                                        Guess(3, GuessSource::kPoints, 30)});
-  const auto objects =
-      SortObjectGuesses({Guess(20, GuessSource::kObjects, 0.7), Guess(4.5, GuessSource::kObjects, 0.4)});
+TEST_CASE("trusted object guesses come first, the rest interleave from points",
+          "[relocalizer][merge]") {
+  const auto points =
+      SortPointGuesses({Guess(2, GuessSource::kPoints, 40), Guess(1, GuessSource::kPoints, 80),
+                        Guess(3, GuessSource::kPoints, 30)});
+  const auto objects = SortObjectGuesses(
+      {Guess(20, GuessSource::kObjects, 0.7), Guess(4.5, GuessSource::kObjects, 0.4)});
   CHECK(Xs(points) == std::vector<double>{1, 2, 3});
   // 4.5 is well scored and within 5 m of point guess 3: first.
   CHECK(Xs(MergeGuesses(points, objects, 0.5, 10)) == std::vector<double>{4.5, 1, 20, 2, 3});
@@ -36,7 +38,8 @@ TEST_CASE("trusted object guesses come first, the rest interleave from points", 
   CHECK(MergeGuesses({}, {}, 0.3, 5).empty());
 }
 
-TEST_CASE("object guesses explaining two detections come after all others", "[relocalizer][merge]") {
+TEST_CASE("object guesses explaining two detections come after all others",
+          "[relocalizer][merge]") {
   const auto points =
       SortPointGuesses({Guess(1, GuessSource::kPoints, 80), Guess(2, GuessSource::kPoints, 40)});
   const auto objects = SortObjectGuesses(
@@ -49,8 +52,10 @@ TEST_CASE("object guesses explaining two detections come after all others", "[re
   CHECK(Xs(MergeGuesses({}, objects, 0.5, 10)) == std::vector<double>{40, 30});
 }
 
-TEST_CASE("a well-scored object guess goes first only when a point guess agrees", "[relocalizer][merge]") {
-  const auto points = SortPointGuesses({Guess(1, GuessSource::kPoints, 80), Guess(2, GuessSource::kPoints, 40)});
+TEST_CASE("a well-scored object guess goes first only when a point guess agrees",
+          "[relocalizer][merge]") {
+  const auto points =
+      SortPointGuesses({Guess(1, GuessSource::kPoints, 80), Guess(2, GuessSource::kPoints, 40)});
   // Nowhere near a point guess: interleaved, however good its score.
   CHECK(Xs(MergeGuesses(points, {Guess(30, GuessSource::kObjects, 0.05)}, 0.5, 10)) ==
         std::vector<double>{1, 30, 2});
@@ -64,8 +69,9 @@ TEST_CASE("a well-scored object guess goes first only when a point guess agrees"
 }
 
 TEST_CASE("duplicates are dropped before cutting to top-K", "[relocalizer][merge]") {
-  const std::vector<PoseGuess> guesses = {Guess(1, GuessSource::kPoints, 9), Guess(1.1, GuessSource::kObjects, 0.2),
-                                            Guess(2, GuessSource::kPoints, 8), Guess(3, GuessSource::kPoints, 7)};
+  const std::vector<PoseGuess> guesses = {
+      Guess(1, GuessSource::kPoints, 9), Guess(1.1, GuessSource::kObjects, 0.2),
+      Guess(2, GuessSource::kPoints, 8), Guess(3, GuessSource::kPoints, 7)};
   CHECK(Xs(Deduplicate(guesses, 2)) == std::vector<double>{1, 2});
   PoseGuess turned = Guess(1, GuessSource::kPoints, 5);
   turned.X_WB = PlanarPose(1, 0, 0.5);  // same place, another heading: kept

@@ -2,11 +2,11 @@
 // becomes seeds at its position in headings tiling the circle with the localizer's
 // window (its own heading first); other guesses stay single seeds; every seed
 // remembers the rank of its guess. And which mountings count as upward.
-#include <catch2/catch.hpp>
+#include "relocalization/heading_seeds.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 
-#include "relocalization/heading_seeds.hpp"
 #include "vireloc/units.hpp"
 
 namespace vireloc::internal {
@@ -26,7 +26,9 @@ Pose CameraX_BC(double tilt_up_deg) {
   return X_BC;
 }
 
-double WrappedDeg(double angle_rad) { return RadToDeg(std::atan2(std::sin(angle_rad), std::cos(angle_rad))); }
+double WrappedDeg(double angle_rad) {
+  return RadToDeg(std::atan2(std::sin(angle_rad), std::cos(angle_rad)));
+}
 
 PoseGuess Guess(const Pose& X_WB, GuessSource source, bool heading_known) {
   PoseGuess guess;

@@ -2,7 +2,6 @@
 // writes one map file; a Relocalizer loaded from it finds where a view was taken; a
 // reopened Mapper grows the map; bad input is an error naming what is wrong.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -69,7 +68,8 @@ RelocalizerOptions PointsOnly() {
 
 }  // namespace
 
-TEST_CASE("a Relocalizer loaded from a Mapper's file finds where a view was taken", "[relocalizer][mapper]") {
+TEST_CASE("a Relocalizer loaded from a Mapper's file finds where a view was taken",
+          "[relocalizer][mapper]") {
   const testing::PhotoWalk walk("Path");
   const fs::path dir = Scratch("round_trip");
   MapperSummary summary;
@@ -125,14 +125,16 @@ TEST_CASE("a reopened Mapper grows the map it was saved as", "[relocalizer][mapp
   REQUIRE(added.ok());
   REQUIRE(added->points.size() == 1);
   CHECK(added->points[0].decision == FrameDecision::kKeyframeAdded);
-  CHECK(added->points[0].keyframe_id == static_cast<std::uint32_t>(first.keyframes));  // ids continue
+  CHECK(added->points[0].keyframe_id ==
+        static_cast<std::uint32_t>(first.keyframes));  // ids continue
   REQUIRE(grown->Save(map_path).ok());
   auto reloaded = Relocalizer::Load(PointsOnly(), map_path, DefaultVocabulary());
   REQUIRE(reloaded.ok());
   CHECK(static_cast<int>(reloaded->visual_map().keyframe_count()) == first.keyframes + 1);
 }
 
-TEST_CASE("the entry points reject bad input with the field or camera named", "[relocalizer][mapper]") {
+TEST_CASE("the entry points reject bad input with the field or camera named",
+          "[relocalizer][mapper]") {
   MapperOptions bad_mapper;
   bad_mapper.points.policy.min_features = 0;
   auto invalid = Mapper::Create(bad_mapper, DefaultVocabulary());
@@ -171,8 +173,10 @@ TEST_CASE("the entry points reject bad input with the field or camera named", "[
   RelocalizationQuery mismatched;
   mismatched.cameras.push_back(Camera(view));
   mismatched.cameras[0].camera.intrinsics.width_px += 10;
-  CHECK_THAT(relocalizer->Relocalize(mismatched).message(), Catch::Contains("front") && Catch::Contains("intrinsics"));
-  CHECK_THAT(Relocalizer::Load(PointsOnly(), (dir / "missing.vmap").string(), DefaultVocabulary()).message(),
+  CHECK_THAT(relocalizer->Relocalize(mismatched).message(),
+             Catch::Contains("front") && Catch::Contains("intrinsics"));
+  CHECK_THAT(Relocalizer::Load(PointsOnly(), (dir / "missing.vmap").string(), DefaultVocabulary())
+                 .message(),
              Catch::Contains("missing.vmap"));
 }
 

@@ -1,12 +1,13 @@
 // The 2D localizer stand-in on a map it built itself from EmbreeLidar scans of an
 // asymmetric room: converges from seeds metres off, refuses seeds outside its
 // window and garbage scans, and survives a PGM + YAML round trip.
-#include <catch2/catch.hpp>
+#include "sim/localizer/grid_localizer_2d.hpp"
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <random>
 
-#include "sim/localizer/grid_localizer_2d.hpp"
+#include "sim/localizer/global_search_2d.hpp"
 #include "sim/localizer/test_layout_2d.hpp"
 
 namespace vireloc::sim {
@@ -99,6 +100,27 @@ TEST_CASE("refuses a seed on the wrong side of the map", "[grid_localizer_2d]") 
   CHECK(result->score < result->min_score);
   CHECK(result->guesses_tried == 1);
   CHECK_THAT(result->reason, Catch::Contains("min_score"));
+}
+
+TEST_CASE("the global search finds the pose with no guess at all, at any heading",
+          "[grid_localizer_2d][global]") {
+  auto lidar = MakeLidar();
+  auto global = GlobalSearch2D::Create(LayoutMap(), GridLocalizerOptions2D{});
+  REQUIRE(global.ok());
+  const render::LidarModel model = testing::TestLidar(0.01, 0.02);
+  // Poses the seeded localizer above cannot reach from a far guess: other side, turned.
+  for (const Pose& X_WB :
+       {PlanarPose(2.5, 5.0, 0.2), PlanarPose(12.0, 4.0, 2.8), PlanarPose(7.0, 6.5, -1.9)}) {
+    const LidarPoints scan = testing::ScanAt(*lidar, model, X_WB, 17);
+    auto result = global->Localize(scan);
+    REQUIRE(result.ok());
+    INFO("true " << X_WB.translation().transpose() << " score " << result->score << " reason "
+                 << result->reason);
+    REQUIRE(result->found);
+    CHECK(PositionError(result->X_WB, X_WB) < 0.1);
+    CHECK(AngleBetween(result->X_WB, X_WB) < 2.0 * kDeg);
+    CHECK(result->guess_index == -1);  // it was given no guess
+  }
 }
 
 TEST_CASE("tries guesses in order and reports the first accepted", "[grid_localizer_2d]") {

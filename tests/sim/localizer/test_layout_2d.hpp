@@ -3,15 +3,14 @@
 // triangles, plus the helpers to scan it with the real EmbreeLidar.
 #pragma once
 
+#include <Eigen/Core>
 #include <cmath>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "renderers/common/scene_geometry.hpp"
 #include "renderers/embree/embree_lidar.hpp"
-#include "sim/rig/lidar_points_from_scan.hpp"
 #include "sim/localizer/occupancy_grid_builder_2d.hpp"
+#include "sim/rig/lidar_points_from_scan.hpp"
 
 namespace vireloc::testing {
 

@@ -9,7 +9,6 @@
 namespace vireloc::sim {
 namespace {
 
-
 double ClosestApproach_m(const std::vector<RobotState>& states, double x_m, double y_m) {
   double best_m = 1e9;
   for (const RobotState& state : states) {

@@ -14,7 +14,6 @@
 namespace vireloc::sim {
 namespace {
 
-
 // The camera 1.2 m above `x_m, y_m`, level, looking along `yaw_rad` (C: x right,
 // y down, z forward).
 Eigen::Isometry3d LevelCamera(double x_m, double y_m, double yaw_rad) {

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+
 #include "vireloc/units.hpp"
 
 namespace vireloc::sim {
 namespace {
-
 
 std::string RigPath(const std::string& name) {
   return std::string(VIRELOC_SOURCE_DIR) + "/scenarios/rigs/" + name;

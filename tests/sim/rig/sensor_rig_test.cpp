@@ -13,7 +13,6 @@
 namespace vireloc::sim {
 namespace {
 
-
 std::string SourcePath(const std::string& relative) {
   return std::string(VIRELOC_SOURCE_DIR) + "/" + relative;
 }

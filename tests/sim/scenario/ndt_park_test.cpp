@@ -3,19 +3,17 @@
 // and loaded back, as the scenario runner does. Like the real thing it converges
 // from a seed a few metres off and refuses a seed on the wrong side of the map. Also:
 // the PCD file's checks (corruption, truncation, version) name the file.
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include <unistd.h>
-
-#include <catch2/catch.hpp>
-
 #include "scratch_files.hpp"
-
-#include "sim/rig/lidar_points_from_scan.hpp"
 #include "sim/localizer/ndt_localizer_3d.hpp"
 #include "sim/localizer/ndt_point_cloud_3d.hpp"
+#include "sim/rig/lidar_points_from_scan.hpp"
 #include "sim/rig/rig_config.hpp"
 #include "sim/rig/sensor_rig.hpp"
 #include "sim/scenario/report/cloud_top_view.hpp"

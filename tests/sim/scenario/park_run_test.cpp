@@ -85,7 +85,9 @@ TEST_CASE("vireloc run: park with the 3D LiDAR and NDT", "[scenario][run][ndt]")
   auto summary_again = nlohmann::json::parse(ReadText(dir / "again" / "summary.json"));
   auto summary_first = summary;
   summary_first.erase(kTimingKey);
+  summary_first.erase("time_ms_p50");  // wall-clock, like the timing block
   summary_again.erase(kTimingKey);
+  summary_again.erase("time_ms_p50");
   CHECK(summary_first.dump() == summary_again.dump());
   CHECK(ReadText(out / kPointCloudMapFile) == ReadText(dir / "again" / kPointCloudMapFile));
 }

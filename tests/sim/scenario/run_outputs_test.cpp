@@ -1,13 +1,12 @@
 // The run's output files without the simulator: TUM trajectories, summary.json,
 // attempts.csv, the SVG plots and report.html.
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <sstream>
 
-#include <catch2/catch.hpp>
-
-#include "sim/scenario/report/html_report.hpp"
 #include "sim/scenario/evaluation/run_result.hpp"
+#include "sim/scenario/report/html_report.hpp"
 #include "sim/scenario/report/svg_plot.hpp"
 #include "sim/scenario/report/tum_trajectory.hpp"
 #include "tests/sim/scenario/xml_check.hpp"
@@ -40,7 +39,8 @@ RunResult SampleResult(bool kidnap) {
     result.attempts.push_back(attempt);
   }
   result.metrics = ComputeMetrics(result.attempts, result.features);
-  result.thresholds = EvaluateThresholds(result.metrics, {{"success_rate", ">=", 0.5, ""}, {"guess_error_m.p50", "<", 0.1, ""}});
+  result.thresholds = EvaluateThresholds(
+      result.metrics, {{"success_rate", ">=", 0.5, ""}, {"guess_error_m.p50", "<", 0.1, ""}});
   result.timing_ms["mapping"] = 12.5;
   result.baseline_seeding = kidnap ? "map origin" : "";
   return result;

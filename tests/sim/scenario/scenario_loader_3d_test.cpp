@@ -1,14 +1,12 @@
 // The `primary_localizer: {type: 3d, ...}` block: NDT options read strictly, keys of
 // the other localizer type refused, and every error naming file, key and value.
-#include <filesystem>
-#include <fstream>
-
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
 
 #include "scratch_files.hpp"
-
 #include "sim/scenario/spec/scenario_loader.hpp"
 
 namespace vireloc::sim {

@@ -104,7 +104,9 @@ TEST_CASE("the object-shape switches are booleans, true unless set", "[scenario]
       {"upright_objects", [](const ScenarioSpec& s) { return s.mapper.objects.upright_objects; }},
       {"align_objects_to_walls", [](const ScenarioSpec& s) { return s.mapper.wall_prior.enabled; }},
       {"objects_on_floor",
-       [](const ScenarioSpec& s) { return s.mapper.objects.objects_on_floor && s.relocalizer.objects.objects_on_floor; }},
+       [](const ScenarioSpec& s) {
+         return s.mapper.objects.objects_on_floor && s.relocalizer.objects.objects_on_floor;
+       }},
       {"planar_base", [](const ScenarioSpec& s) { return s.relocalizer.objects.planar_base; }}};
   ScratchDir dir;
   const auto by_default = Parse(dir, kValid);
@@ -128,7 +130,8 @@ TEST_CASE("out-of-range values and bad choices are rejected", "[scenario]") {
   CHECK_THAT(spec.message(), Catch::Contains("mapping.speed_mps = -1: must be in (0, 5]"));
   spec = Parse(dir, Replace(kValid, "features: both", "features: lines"));
   REQUIRE_FALSE(spec.ok());
-  CHECK_THAT(spec.message(), Catch::Contains("features = lines: must be one of: points, objects, both"));
+  CHECK_THAT(spec.message(),
+             Catch::Contains("features = lines: must be one of: points, objects, both"));
   spec = Parse(dir, Replace(kValid, "metric: success_rate", "metric: succes_rate"));
   REQUIRE_FALSE(spec.ok());
   CHECK_THAT(spec.message(), Catch::Contains("thresholds[0].metric = succes_rate"));
@@ -208,22 +211,26 @@ TEST_CASE("YAML syntax errors and non-mapping files are reported", "[scenario]")
 namespace vireloc::sim {
 namespace {
 
-TEST_CASE("a threshold may be declared an expected failure with its reason", "[scenario][expected_failure]") {
+TEST_CASE("a threshold may be declared an expected failure with its reason",
+          "[scenario][expected_failure]") {
   ScratchDir dir;
   const std::string limit = R"(limit: 0.6})";
   const auto declared =
-      Parse(dir, Replace(kValid, limit, R"x(limit: 0.6, expected_failure: "rows of like desks (issue 19)"})x"));
+      Parse(dir, Replace(kValid, limit,
+                         R"x(limit: 0.6, expected_failure: "rows of like desks (issue 19)"})x"));
   REQUIRE(declared.ok());
   REQUIRE(declared->thresholds.size() == 2);
   CHECK(declared->thresholds[0].expected_failure.empty());
   CHECK(declared->thresholds[1].expected_failure == "rows of like desks (issue 19)");
   const auto empty = Parse(dir, Replace(kValid, limit, R"(limit: 0.6, expected_failure: ""})"));
   REQUIRE_FALSE(empty.ok());
-  CHECK_THAT(empty.message(), Catch::Contains("thresholds[1].expected_failure") && Catch::Contains("must say why"));
+  CHECK_THAT(empty.message(),
+             Catch::Contains("thresholds[1].expected_failure") && Catch::Contains("must say why"));
 
   // A declared failure does not fail the run; an undeclared one does.
   RunResult result;
-  result.thresholds = {{declared->thresholds[0], 0.95, true}, {declared->thresholds[1], 1.02, false}};
+  result.thresholds = {{declared->thresholds[0], 0.95, true},
+                       {declared->thresholds[1], 1.02, false}};
   CHECK(result.AllThresholdsPass());
   result.thresholds[0].pass = false;
   CHECK_FALSE(result.AllThresholdsPass());

@@ -1,8 +1,7 @@
 #include "sim/scenario/evaluation/scenario_metrics.hpp"
 
-#include <cmath>
-
 #include <catch2/catch.hpp>
+#include <cmath>
 
 namespace vireloc::sim {
 namespace {
@@ -80,13 +79,14 @@ TEST_CASE("baseline metrics only with baseline attempts", "[scenario][metrics]")
   CHECK(MetricValue(m, "success_gain_over_baseline") == Approx(0.5));
 }
 
-TEST_CASE("wrong accepts: accepted poses off by more than 0.5 m or 5 deg, add-on and baseline", "[scenario][metrics]") {
+TEST_CASE("wrong accepts: accepted poses off by more than 0.5 m or 5 deg, add-on and baseline",
+          "[scenario][metrics]") {
   CHECK_FALSE(IsWrongAccept(false, PoseError{20, 90}));  // not found is not a wrong accept
   CHECK_FALSE(IsWrongAccept(true, PoseError{0.4, 4}));
   CHECK(IsWrongAccept(true, PoseError{0.6, 1}));
   CHECK(IsWrongAccept(true, PoseError{0.1, 6}));
-  std::vector<AttemptRecord> attempts = {Attempt(1, 0.05, true), Attempt(2, 13.0, false), Attempt(3, 3, false),
-                                         Attempt(4, 0.3, false)};
+  std::vector<AttemptRecord> attempts = {Attempt(1, 0.05, true), Attempt(2, 13.0, false),
+                                         Attempt(3, 3, false), Attempt(4, 0.3, false)};
   attempts[1].wrong_accept = true;
   attempts[2].wrong_accept = true;
   for (AttemptRecord& attempt : attempts) attempt.baseline_error = PoseError{};

@@ -5,18 +5,16 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
-#include <catch2/catch.hpp>
-
 #include "scratch_files.hpp"
-#include <nlohmann/json.hpp>
-
-#include "sim/scenario/spec/scenario_loader.hpp"
 #include "sim/scenario/scenario_runner.hpp"
+#include "sim/scenario/spec/scenario_loader.hpp"
 
 namespace vireloc::sim {
 namespace {
@@ -77,8 +75,11 @@ TEST_CASE("vireloc run: bad input exits 2 naming file, key and value", "[scenari
   CHECK(RunCli({"run"}, dir / "log").exit_code == 2);
 }
 
+// Wall-clock times differ from run to run: the timing block and the per-attempt medians.
 nlohmann::json WithoutTiming(nlohmann::json summary) {
   summary.erase(kTimingKey);
+  summary.erase("time_ms_p50");
+  if (summary.contains("baseline_global")) summary["baseline_global"].erase("time_ms_p50");
   return summary;
 }
 
@@ -103,7 +104,13 @@ TEST_CASE("same seed, same summary, and the saved map is checked on load", "[sce
   CHECK(summary_a["wrong_accept_rate"].get<double>() >= 0.0);
   CHECK(summary_a["wrong_accept_rate"].get<double>() <= 1.0);
   CHECK(summary_a["baseline"].contains("wrong_accept_rate"));
-  CHECK(ReadText(first / "attempts.csv").find(",wrong_accept,baseline_wrong_accept\n") != std::string::npos);
+  // ... and the LiDAR-only global search beside them, with its time per attempt.
+  REQUIRE(summary_a.contains("baseline_global"));
+  CHECK(summary_a["baseline_global"]["success_rate"].get<double>() >= 0.0);
+  CHECK(summary_a["baseline_global"]["time_ms_p50"].get<double>() > 0.0);
+  CHECK(ReadText(first / "attempts.csv")
+            .find(",wrong_accept,baseline_wrong_accept,global_search_final_error_m,") !=
+        std::string::npos);
   CHECK(summary_a["mapping"]["keyframes"].get<int>() > 0);
   for (const char* file : {"summary.json", "attempts.csv", "groundtruth.tum", "estimate.tum", "report.html",
                            kVisualMapFile, kGridMapFile}) {
@@ -178,7 +185,8 @@ TEST_CASE("an interrupted run leaves no half-written map", "[scenario][run]") {
   if (fs::exists(map_file)) {
     auto vocabulary = LoadDefaultVocabulary();
     REQUIRE(vocabulary.ok());
-    auto loaded = Relocalizer::Load({}, map_file.string(), std::make_shared<const Vocabulary>(std::move(*vocabulary)));
+    auto loaded = Relocalizer::Load({}, map_file.string(),
+                                    std::make_shared<const Vocabulary>(std::move(*vocabulary)));
     CHECK(loaded.ok());
   }
   CHECK_FALSE(fs::exists(dir / "out" / "summary.json"));

@@ -1,7 +1,6 @@
 // Every scenario file shipped under scenarios/ (not the rigs) loads and validates.
-#include <filesystem>
-
 #include <catch2/catch.hpp>
+#include <filesystem>
 
 #include "sim/scenario/spec/scenario_loader.hpp"
 #include "sim/scenario/sweep/sweep.hpp"
