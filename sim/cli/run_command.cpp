@@ -1,17 +1,22 @@
-// `vireloc run SCENARIO.yaml --out DIR [--seed N] [--set key=value ...] [--vocabulary FILE]`:
-// one scenario end to end (sim/scenario/scenario_runner.hpp). Progress on stderr;
-// the summary path on stdout. Exit 0 all thresholds hold, 1 a threshold failed,
-// 2 bad input or a run that could not complete.
+// `vireloc run SCENARIO.yaml --out DIR [--seed N | --seeds N,N,...] [--set key=value ...]
+// [--vocabulary FILE]`: one scenario end to end (sim/scenario/scenario_runner.hpp), or
+// one per seed with their attempts pooled (sim/scenario/evaluation/seed_pool.hpp). Progress on
+// stderr; the summary path on stdout. Exit 0 all thresholds hold, 1 a threshold failed, 2 bad input
+// or a run that could not complete.
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "sim/cli/cli_app.hpp"
+#include "sim/scenario/evaluation/seed_pool.hpp"
 #include "sim/scenario/scenario_runner.hpp"
 #include "sim/scenario/spec/scenario_loader.hpp"
+#include "vireloc/file_io.hpp"
 
 namespace vireloc::cli {
 namespace {
@@ -39,17 +44,110 @@ void DrawProgress(const std::string& stage, int done, int total) {
   std::fflush(stderr);
 }
 
+Result<sim::RunResult> RunOnce(const sim::ScenarioSpec& spec, const std::string& out_dir,
+                               const std::string& vocabulary) {
+  sim::RunOptions options;
+  options.out_dir = out_dir;
+  options.vocabulary_file = vocabulary;
+  options.progress = DrawProgress;
+  auto result = sim::RunScenario(spec, options);
+  if (isatty(STDERR_FILENO) == 1) std::fprintf(stderr, "\n");
+  return result;
+}
+
+void PrintHeadline(const sim::RunResult& result) {
+  const sim::RunMetrics& m = result.metrics;
+  const sim::RateInterval success = m.rate_intervals.count("success_rate")
+                                        ? m.rate_intervals.at("success_rate")
+                                        : sim::RateInterval{};
+  std::fprintf(stderr,
+               "%s: %d attempts, success %.1f %% (95 %% interval %.0f-%.0f %%), wrong accepts %.1f "
+               "%%, top guess "
+               "error p50 %.2f m, final error p50 %.3f m\n",
+               result.scenario.c_str(), m.attempts, 100.0 * m.success_rate, 100.0 * success.low,
+               100.0 * success.high, 100.0 * m.wrong_accept_rate, m.guess_error_m.p50,
+               m.final_error_m.p50);
+  for (const sim::ThresholdResult& threshold : result.thresholds) {
+    const char* verdict = threshold.pass                            ? "ok"
+                          : threshold.spec.expected_failure.empty() ? "FAIL"
+                                                                    : "xfail";
+    std::fprintf(stderr, "  %-5s %s %s %g (value %g)\n", verdict, threshold.spec.metric.c_str(),
+                 threshold.spec.comparator.c_str(), threshold.spec.limit, threshold.value);
+  }
+}
+
+// "1,2,3": distinct non-negative integers.
+Result<std::vector<std::uint64_t>> ParseSeeds(const std::string& text) {
+  std::vector<std::uint64_t> seeds;
+  std::stringstream parts(text);
+  for (std::string part; std::getline(parts, part, ',');) {
+    char* end = nullptr;
+    const unsigned long long seed = std::strtoull(part.c_str(), &end, 10);
+    if (part.empty() || part[0] == '-' || *end != '\0') {
+      return Status::Error("--seeds = " + text +
+                           ": must be non-negative integers, comma separated");
+    }
+    if (std::find(seeds.begin(), seeds.end(), seed) != seeds.end()) {
+      return Status::Error("--seeds = " + text + ": seed " + part + " given twice");
+    }
+    seeds.push_back(seed);
+  }
+  if (seeds.empty()) return Status::Error("--seeds = " + text + ": no seed");
+  return seeds;
+}
+
+// Every seed into out_dir/seed_<N>, then the pool's summary.json and attempts.csv.
+int RunSeeds(const CLI::App& app, const std::string& scenario,
+             std::vector<sim::ScenarioOverride> overrides, const std::vector<std::uint64_t>& seeds,
+             const std::string& out_dir, const std::string& vocabulary) {
+  std::vector<sim::RunResult> runs;
+  std::optional<sim::ScenarioSpec> first;
+  overrides.push_back({"seed", ""});
+  for (std::uint64_t seed : seeds) {
+    overrides.back().value = std::to_string(seed);
+    auto spec = sim::LoadScenario(scenario, overrides);
+    if (!spec.ok()) return BadInput(app, spec.message());
+    if (!first) first = *spec;
+    std::fprintf(stderr, "[seed %llu]\n", static_cast<unsigned long long>(seed));
+    auto result = RunOnce(*spec, out_dir + "/seed_" + std::to_string(seed), vocabulary);
+    if (!result.ok()) return BadInput(app, result.message());
+    PrintHeadline(*result);
+    runs.push_back(std::move(*result));
+  }
+  const sim::RunResult pooled = sim::PoolSeeds(*first, runs);
+  const std::string summary = sim::PooledSummaryJson(pooled, runs).dump(2) + "\n";
+  const std::string attempts = sim::AttemptsCsv(pooled.attempts);
+  for (const auto& [file, text] :
+       {std::pair{"/summary.json", &summary}, std::pair{"/attempts.csv", &attempts}}) {
+    if (Status s = WriteFileAtomically(out_dir + file,
+                                       std::vector<std::uint8_t>(text->begin(), text->end()));
+        !s.ok()) {
+      return BadInput(app, s.message());
+    }
+  }
+  std::fprintf(stderr, "pooled over %zu seeds:\n", seeds.size());
+  PrintHeadline(pooled);
+  std::printf("%s/summary.json\n", out_dir.c_str());
+  return pooled.AllThresholdsPass() ? 0 : 1;
+}
+
 }  // namespace
 
 int RunRunCommand(const Args& args) {
   std::string scenario, out_dir, vocabulary;
   std::optional<std::uint64_t> seed;
+  std::string seeds_text;
   std::vector<std::string> sets;
   CLI::App app("Run one scenario headless: map, relocalize, evaluate, report.", "vireloc run");
   app.option_defaults()->always_capture_default();
   app.add_option("SCENARIO", scenario, "the scenario file (YAML)")->required();
   app.add_option("--out", out_dir, "the output folder")->required();
   app.add_option("--seed", seed, "the scenario's seed (overrides its seed:)");
+  app.add_option(
+         "--seeds", seeds_text,
+         "N,N,...: run each seed into DIR/seed_N and pool their attempts into DIR/summary.json "
+         "(rates with 95 % Wilson intervals; thresholds on the pool)")
+      ->excludes("--seed");
   app.add_option("--set", sets, "key.path=value, overriding a scenario key (repeatable)");
   app.add_option("--vocabulary", vocabulary, "the ORB vocabulary (default: the installed one)");
   if (auto exit_code = ParseArgs(app, args)) return *exit_code;
@@ -60,22 +158,19 @@ int RunRunCommand(const Args& args) {
     if (!parsed.ok()) return BadInput(app, parsed.message());
     overrides.push_back(*parsed);
   }
+  if (!seeds_text.empty()) {
+    auto seeds = ParseSeeds(seeds_text);
+    if (!seeds.ok()) return BadInput(app, seeds.message());
+    return RunSeeds(app, scenario, overrides, *seeds, out_dir, vocabulary);
+  }
   auto spec = sim::LoadScenario(scenario, overrides);
   if (!spec.ok()) return BadInput(app, spec.message());
-  sim::RunOptions options;
-  options.out_dir = out_dir;
-  options.vocabulary_file = vocabulary;
-  options.progress = DrawProgress;
-  auto result = sim::RunScenario(*spec, options);
-  if (isatty(STDERR_FILENO) == 1) std::fprintf(stderr, "\n");
+  // The scenario's own `seeds:` list, unless --seed picks one.
+  if (!spec->seeds.empty() && !seed)
+    return RunSeeds(app, scenario, overrides, spec->seeds, out_dir, vocabulary);
+  auto result = RunOnce(*spec, out_dir, vocabulary);
   if (!result.ok()) return BadInput(app, result.message());
-  const sim::RunMetrics& m = result->metrics;
-  std::fprintf(stderr, "%s: %d attempts, success %.1f %%, top guess error p50 %.2f m, final error p50 %.3f m\n",
-               result->scenario.c_str(), m.attempts, 100.0 * m.success_rate, m.guess_error_m.p50, m.final_error_m.p50);
-  for (const sim::ThresholdResult& threshold : result->thresholds) {
-    std::fprintf(stderr, "  %-4s %s %s %g (value %g)\n", threshold.pass ? "ok" : "FAIL", threshold.spec.metric.c_str(),
-                 threshold.spec.comparator.c_str(), threshold.spec.limit, threshold.value);
-  }
+  PrintHeadline(*result);
   std::printf("%s/report.html\n", out_dir.c_str());
   return result->AllThresholdsPass() ? 0 : 1;
 }

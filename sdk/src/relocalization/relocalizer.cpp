@@ -53,6 +53,19 @@ Eigen::Matrix<double, 6, 6> GuessCovariance(const GuessUncertainty& u, GuessSour
   return sigma.cwiseAbs2().asDiagonal();
 }
 
+PoseGuess MakeGuess(const GuessUncertainty& uncertainty, GuessSource source, const Pose& X_WB,
+                    const CameraImage& view, double score, int matches, bool heading_known) {
+  PoseGuess guess;
+  guess.X_WB = X_WB;
+  guess.source = source;
+  guess.camera_id = view.camera.camera_id;
+  guess.score = score;
+  guess.matches = matches;
+  guess.heading_known = heading_known;
+  guess.covariance = GuessCovariance(uncertainty, source, heading_known);
+  return guess;
+}
+
 bool FinitePose(const Pose& X) { return X.matrix().allFinite(); }
 
 Status CheckCamera(const CameraImage& view, bool needs_image) {
@@ -140,15 +153,9 @@ Status Relocalizer::Impl::PointGuesses(const RelocalizationQuery& query,
     const bool heading_known =
         !internal::IsUpwardCamera(view.camera.X_BC, options.upward_camera_min_elevation_deg);
     for (const PointGuess& found : result->guesses) {
-      PoseGuess guess;
-      guess.X_WB = found.X_WB;
-      guess.source = GuessSource::kPoints;
-      guess.camera_id = view.camera.camera_id;
-      guess.score = found.matches;
-      guess.matches = found.matches;
+      PoseGuess guess = MakeGuess(options.uncertainty, GuessSource::kPoints, found.X_WB, view,
+                                  found.matches, found.matches, heading_known);
       guess.keyframe_id = found.keyframe_id;
-      guess.heading_known = heading_known;
-      guess.covariance = GuessCovariance(options.uncertainty, GuessSource::kPoints, heading_known);
       all.push_back(guess);
     }
   }
@@ -173,14 +180,8 @@ void Relocalizer::Impl::ObjectGuesses(const RelocalizationQuery& query, Relocali
     if (result->hypotheses.empty())
       out->notes.push_back("objects (" + Label(view) + "): " + result->note);
     for (const ObjectPoseHypothesis& hypothesis : result->hypotheses) {
-      PoseGuess guess;
-      guess.X_WB = hypothesis.X_WB;
-      guess.source = GuessSource::kObjects;
-      guess.camera_id = view.camera.camera_id;
-      guess.score = hypothesis.score;
-      guess.matches = hypothesis.inlier_count;
-      guess.covariance = GuessCovariance(options.uncertainty, GuessSource::kObjects, true);
-      all.push_back(guess);
+      all.push_back(MakeGuess(options.uncertainty, GuessSource::kObjects, hypothesis.X_WB, view,
+                              hypothesis.score, hypothesis.inlier_count, true));
     }
   }
   out->object_guesses =

@@ -59,6 +59,14 @@ nlohmann::json SummaryJson(const RunResult& result) {
   summary["success_rate"] = m.success_rate;
   summary["wrong_accept_rate"] = m.wrong_accept_rate;
   summary["time_ms_p50"] = Number(m.attempt_time_ms_p50);
+  nlohmann::json intervals = nlohmann::json::object();
+  for (const auto& [rate, interval] : m.rate_intervals) {
+    intervals[rate] = {{"low", interval.low},
+                       {"high", interval.high},
+                       {"successes", interval.successes},
+                       {"trials", interval.trials}};
+  }
+  summary["intervals_95"] = intervals;
   summary["guess_error_m"] = DistributionJson(m.guess_error_m);
   summary["guess_error_deg"] = DistributionJson(m.guess_error_deg);
   summary["best_of_top_k_error_m"] = DistributionJson(m.best_of_top_k_error_m);

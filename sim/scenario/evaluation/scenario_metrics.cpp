@@ -90,6 +90,19 @@ std::map<std::string, MetricGetter> MetricTable() {
   table["success_gain_over_baseline"] = [](const RunMetrics& m) {
     return m.baseline_success_rate ? m.success_rate - *m.baseline_success_rate : NAN;
   };
+  for (const char* rate :
+       {"success_rate", "wrong_accept_rate", "baseline.success_rate", "baseline.wrong_accept_rate",
+        "baseline_global.success_rate", "baseline_global.wrong_accept_rate"}) {
+    const std::string name = rate;
+    table[name + ".lower95"] = [name](const RunMetrics& m) {
+      const auto found = m.rate_intervals.find(name);
+      return found == m.rate_intervals.end() ? NAN : found->second.low;
+    };
+    table[name + ".upper95"] = [name](const RunMetrics& m) {
+      const auto found = m.rate_intervals.find(name);
+      return found == m.rate_intervals.end() ? NAN : found->second.high;
+    };
+  }
   AddDistribution(&table, "guess_error_m",
                   [](const RunMetrics& m) { return std::optional(m.guess_error_m); });
   AddDistribution(&table, "guess_error_deg",
@@ -161,20 +174,38 @@ Shares ComputeShares(const std::vector<PoseError>& errors) {
   return shares;
 }
 
+RateInterval WilsonInterval(int successes, int trials, double z) {
+  RateInterval interval;
+  interval.successes = successes;
+  interval.trials = trials;
+  if (trials <= 0) return interval;  // nothing known: [0, 1]
+  const double n = trials, p = successes / n, z2 = z * z;
+  const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
+  const double half = z / (1 + z2 / n) * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n));
+  interval.low = std::max(0.0, centre - half);
+  interval.high = std::min(1.0, centre + half);
+  return interval;
+}
+
 std::optional<RunMetrics::GlobalBaseline> GlobalBaselineOf(
-    const std::vector<AttemptRecord>& attempts) {
+    const std::vector<AttemptRecord>& attempts, RunMetrics* metrics) {
   RunMetrics::GlobalBaseline global;
   std::vector<double> final_m, time_ms;
+  int successes = 0, wrong_accepts = 0;
   for (const AttemptRecord& attempt : attempts) {
     if (!attempt.baseline_global_error) continue;
-    global.success_rate += attempt.baseline_global_success;
-    global.wrong_accept_rate += attempt.baseline_global_wrong_accept;
+    successes += attempt.baseline_global_success;
+    wrong_accepts += attempt.baseline_global_wrong_accept;
     final_m.push_back(attempt.baseline_global_error->position_m);
     time_ms.push_back(attempt.baseline_global_ms);
   }
   if (final_m.empty()) return std::nullopt;
-  global.success_rate /= final_m.size();
-  global.wrong_accept_rate /= final_m.size();
+  const int trials = static_cast<int>(final_m.size());
+  global.success_rate = static_cast<double>(successes) / trials;
+  global.wrong_accept_rate = static_cast<double>(wrong_accepts) / trials;
+  metrics->rate_intervals["baseline_global.success_rate"] = WilsonInterval(successes, trials);
+  metrics->rate_intervals["baseline_global.wrong_accept_rate"] =
+      WilsonInterval(wrong_accepts, trials);
   global.final_error_m = Summarize(final_m);
   global.time_ms_p50 = Percentile(time_ms, 0.5);
   return global;
@@ -231,7 +262,10 @@ RunMetrics ComputeMetrics(const std::vector<AttemptRecord>& attempts, FeatureMod
   for (const AttemptRecord& a : attempts)
     attempt_ms.push_back(a.timing.points_ms + a.timing.objects_ms + a.timing.localizer_ms);
   metrics.attempt_time_ms_p50 = Percentile(attempt_ms, 0.5);
-  metrics.baseline_global = GlobalBaselineOf(attempts);
+  metrics.baseline_global = GlobalBaselineOf(attempts, &metrics);
+  const int trials = static_cast<int>(attempts.size());
+  metrics.rate_intervals["success_rate"] = WilsonInterval(successes, trials);
+  metrics.rate_intervals["wrong_accept_rate"] = WilsonInterval(wrong_accepts, trials);
   if (baseline_runs > 0) {
     metrics.baseline_success_rate = static_cast<double>(baseline_successes) / baseline_runs;
     metrics.baseline_wrong_accept_rate =

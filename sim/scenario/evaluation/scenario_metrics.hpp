@@ -5,6 +5,7 @@
 #pragma once
 
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -117,6 +118,15 @@ struct ReconstructionMetrics {
   std::vector<Entry> entries;  // one per eligible object, by instance id
 };
 
+// The 95 % Wilson score interval of a rate (successes of trials): at the 12-48 attempts
+// of a scenario a rate is known to about +-10-20 points, and a threshold can be put on
+// the interval's bound instead of the point estimate.
+struct RateInterval {
+  double low = 0.0, high = 1.0;
+  int successes = 0, trials = 0;
+};
+RateInterval WilsonInterval(int successes, int trials, double z = 1.96);
+
 // Everything summary.json holds except timing and identification.
 struct RunMetrics {
   int attempts = 0;
@@ -140,6 +150,9 @@ struct RunMetrics {
   std::optional<Distribution> baseline_final_error_m;
   double mean_accepted_rank = kMissing;                        // over accepted attempts
   std::optional<ReconstructionMetrics> object_reconstruction;  // set by the runner
+  // Per rate metric ("success_rate", "baseline_global.wrong_accept_rate", ...): its
+  // interval; thresholds name its bounds "<rate>.lower95" and "<rate>.upper95".
+  std::map<std::string, RateInterval> rate_intervals;
 };
 
 RunMetrics ComputeMetrics(const std::vector<AttemptRecord>& attempts, FeatureMode mode);

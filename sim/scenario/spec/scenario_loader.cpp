@@ -331,6 +331,17 @@ ScenarioSpec ReadScenario(const YAML::Node& root_node, const std::string& file) 
     }
     spec.seed = value;
   }
+  for (const YAML::Node& item : root.Sequence("seeds")) {
+    unsigned long long value = 0;
+    if (!item.IsScalar() || item.Tag() == "!" ||
+        !YAML::convert<unsigned long long>::decode(item, value)) {
+      root.Fail("seeds", "must be a list of non-negative integers");
+    }
+    if (std::find(spec.seeds.begin(), spec.seeds.end(), value) != spec.seeds.end()) {
+      root.Fail("seeds", "lists a seed twice");
+    }
+    spec.seeds.push_back(value);
+  }
   const std::string features = root.Choice("features", "", {"points", "objects", "both"});
   spec.features = features == "points"    ? FeatureMode::kPoints
                   : features == "objects" ? FeatureMode::kObjects

@@ -100,6 +100,9 @@ struct ScenarioSpec {
   std::string scene_file;  // resolved against the scenario file's folder
   std::string rig_file;    // idem
   std::uint64_t seed = 1;
+  // `seeds: [1, 2, 3]`: `vireloc run` runs each and pools them (as --seeds does); empty:
+  // the one `seed`.
+  std::vector<std::uint64_t> seeds;
   FeatureMode features = FeatureMode::kPoints;
   // The SDK's own options, as the scenario sets them (spec/scenario_loader.cpp): the
   // pipelines from `features`; top_k, object_trust_score, planar_base and the window of

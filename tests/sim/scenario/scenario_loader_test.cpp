@@ -238,3 +238,25 @@ TEST_CASE("a threshold may be declared an expected failure with its reason",
 
 }  // namespace
 }  // namespace vireloc::sim
+
+namespace vireloc::sim {
+namespace {
+
+TEST_CASE("seeds: lists the seeds a run pools", "[scenario][seeds]") {
+  ScratchDir dir;
+  const auto three = Parse(dir, Replace(kValid, "seed: 42", "seed: 42\nseeds: [1, 2, 3]"));
+  REQUIRE(three.ok());
+  CHECK(three->seeds == std::vector<std::uint64_t>{1, 2, 3});
+  const auto none = Parse(dir, kValid);
+  REQUIRE(none.ok());
+  CHECK(none->seeds.empty());
+  const auto twice = Parse(dir, Replace(kValid, "seed: 42", "seed: 42\nseeds: [1, 1]"));
+  REQUIRE_FALSE(twice.ok());
+  CHECK_THAT(twice.message(), Catch::Contains("seeds") && Catch::Contains("twice"));
+  const auto text = Parse(dir, Replace(kValid, "seed: 42", "seed: 42\nseeds: [1, \"2\"]"));
+  REQUIRE_FALSE(text.ok());
+  CHECK_THAT(text.message(), Catch::Contains("non-negative integers"));
+}
+
+}  // namespace
+}  // namespace vireloc::sim

@@ -99,6 +99,35 @@ TEST_CASE("wrong accepts: accepted poses off by more than 0.5 m or 5 deg, add-on
   CHECK(MetricValue(m, "baseline.wrong_accept_rate") == Approx(0.25));
 }
 
+TEST_CASE("rates carry 95 % Wilson intervals, and thresholds can name their bounds",
+          "[scenario][metrics]") {
+  // Reference values of the Wilson score interval (z = 1.96).
+  const RateInterval four_of_twelve = WilsonInterval(4, 12);
+  CHECK(four_of_twelve.low == Approx(0.1381).margin(1e-4));
+  CHECK(four_of_twelve.high == Approx(0.6094).margin(1e-4));
+  CHECK(WilsonInterval(0, 20).low == 0.0);
+  CHECK(WilsonInterval(0, 20).high == Approx(0.1611).margin(1e-4));
+  CHECK(WilsonInterval(20, 20).high == 1.0);
+  CHECK(WilsonInterval(20, 20).low == Approx(0.8389).margin(1e-4));
+  CHECK(WilsonInterval(0, 0).low == 0.0);  // nothing known
+  CHECK(WilsonInterval(0, 0).high == 1.0);
+  std::vector<AttemptRecord> attempts = {Attempt(1, 0.05, true), Attempt(2, 0.08, true),
+                                         Attempt(3, 3, false)};
+  const RunMetrics m = ComputeMetrics(attempts, FeatureMode::kPoints);
+  REQUIRE(m.rate_intervals.count("success_rate"));
+  CHECK(m.rate_intervals.at("success_rate").successes == 2);
+  CHECK(m.rate_intervals.at("success_rate").trials == 3);
+  CHECK(MetricValue(m, "success_rate.lower95") == Approx(WilsonInterval(2, 3).low));
+  CHECK(MetricValue(m, "wrong_accept_rate.upper95") == Approx(WilsonInterval(0, 3).high));
+  CHECK(
+      std::isnan(MetricValue(m, "baseline_global.success_rate.lower95")));  // no global search here
+  // Two of three is 0.67, but its lower bound is 0.21: a rate threshold on the bound fails.
+  const auto results = EvaluateThresholds(
+      m, {{"success_rate", ">=", 0.6, ""}, {"success_rate.lower95", ">=", 0.6, ""}});
+  CHECK(results[0].pass);
+  CHECK_FALSE(results[1].pass);
+}
+
 TEST_CASE("threshold evaluation", "[scenario][metrics]") {
   std::vector<AttemptRecord> attempts = {Attempt(1, 0.05, true), Attempt(2, 0.08, true), Attempt(3, 3, false)};
   const RunMetrics m = ComputeMetrics(attempts, FeatureMode::kPoints);

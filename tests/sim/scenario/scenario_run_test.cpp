@@ -152,6 +152,34 @@ TEST_CASE("same seed, same summary, and the saved map is checked on load", "[sce
   }
 }
 
+TEST_CASE("vireloc run --seeds pools every seed's attempts into one summary",
+          "[scenario][run][seeds]") {
+  REQUIRE(fs::exists(kCli));
+  const fs::path dir = ScratchDir("seeds");
+  const CliResult run = RunCli({"run", kSource + "/scenarios/fast/office_points_fast.yaml", "--out",
+                                (dir / "out").string(), "--seeds", "3,4"},
+                               dir / "log");
+  INFO(run.output);
+  REQUIRE(run.exit_code == 0);
+  const auto pooled = nlohmann::json::parse(ReadText(dir / "out" / "summary.json"));
+  const auto first = nlohmann::json::parse(ReadText(dir / "out" / "seed_3" / "summary.json"));
+  const auto second = nlohmann::json::parse(ReadText(dir / "out" / "seed_4" / "summary.json"));
+  CHECK(pooled["seeds"] == nlohmann::json::array({3, 4}));
+  CHECK(pooled["attempts"].get<int>() ==
+        first["attempts"].get<int>() + second["attempts"].get<int>());
+  const double expected_rate =
+      (first["success_rate"].get<double>() * first["attempts"].get<int>() +
+       second["success_rate"].get<double>() * second["attempts"].get<int>()) /
+      pooled["attempts"].get<int>();
+  CHECK(pooled["success_rate"].get<double>() == Approx(expected_rate));
+  CHECK(pooled["intervals_95"]["success_rate"]["trials"] == pooled["attempts"]);
+  CHECK(pooled["per_seed"].size() == 2);
+  CHECK(RunCli({"run", kSource + "/scenarios/fast/office_points_fast.yaml", "--out",
+                (dir / "bad").string(), "--seeds", "3,x"},
+               dir / "log")
+            .exit_code == 2);
+}
+
 TEST_CASE("an interrupted run leaves no half-written map", "[scenario][run]") {
   REQUIRE(fs::exists(kCli));
   const fs::path dir = ScratchDir("interrupted");
