@@ -43,14 +43,31 @@ Result<std::unique_ptr<PrimaryLocalizer>> MakeLocalizer3D(const ScenarioSpec& sp
   return std::unique_ptr<PrimaryLocalizer>(std::move(*localizer));
 }
 
-Result<std::unique_ptr<PrimaryLocalizer>> MakeLocalizer(const ScenarioSpec& spec, const std::string& out_dir) {
+// The robot's LiDAR localizer and, kidnapped on a 2D map, the LiDAR-only robot's global
+// search (the first baseline), both over the one saved map a restarted robot loads.
+struct LidarLocalizers {
+  std::unique_ptr<PrimaryLocalizer> primary;
+  std::optional<GlobalSearch2D> global_search;
+};
+
+Result<LidarLocalizers> MakeLocalizers(const ScenarioSpec& spec, const std::string& out_dir) {
+  LidarLocalizers out;
   if (spec.primary_localizer.kind == LocalizerKind::k3D) {
-    return MakeLocalizer3D(spec, (fs::path(out_dir) / kPointCloudMapFile).string());
+    auto localizer = MakeLocalizer3D(spec, (fs::path(out_dir) / kPointCloudMapFile).string());
+    if (!localizer.ok()) return localizer.status();
+    out.primary = std::move(*localizer);
+    return out;
   }
   const std::string grid_yaml = (fs::path(out_dir) / kGridMapFile).string();
   auto localizer = GridLocalizer2D::Load(grid_yaml, spec.primary_localizer.grid);
   if (!localizer.ok()) return Status::Error(grid_yaml + ": " + localizer.message());
-  return std::unique_ptr<PrimaryLocalizer>(std::move(*localizer));
+  if (spec.relocalization.kidnap_count) {
+    auto global = GlobalSearch2D::Create((*localizer)->map(), (*localizer)->options());
+    if (!global.ok()) return Status::Error(grid_yaml + ": " + global.message());
+    out.global_search.emplace(std::move(*global));
+  }
+  out.primary = std::move(*localizer);
+  return out;
 }
 
 Status SaveMaps(const ScenarioSpec& spec, const std::string& out_dir,
@@ -204,8 +221,8 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
   auto relocalizer = LoadRelocalizer(spec, options.out_dir, shared_vocabulary);
   if (!relocalizer.ok()) return relocalizer.status();
   auto start = Clock::now();
-  auto localizer = MakeLocalizer(spec, options.out_dir);
-  if (!localizer.ok()) return localizer.status();
+  auto localizers = MakeLocalizers(spec, options.out_dir);
+  if (!localizers.ok()) return localizers.status();
   const double localizer_load_ms = MsSince(start);
   auto attempt_poses = AttemptPoses(spec, *world, mapping->path_W);
   if (!attempt_poses.ok()) return attempt_poses.status();
@@ -219,24 +236,13 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
     changed_rig.emplace(std::move(*created));
     reloc_rig = &*changed_rig;
   }
-  // Kidnapped on a 2D map, a LiDAR-only robot searches the whole map: the first baseline.
-  std::optional<GlobalSearch2D> global_search;
-  if (spec.relocalization.kidnap_count && spec.primary_localizer.kind == LocalizerKind::k2D) {
-    // From the saved map, as the localizer itself was loaded.
-    const std::string grid_yaml = (fs::path(options.out_dir) / kGridMapFile).string();
-    auto grid = LoadGridMap(grid_yaml);
-    if (!grid.ok()) return Status::Error(grid_yaml + ": " + grid.message());
-    auto created = GlobalSearch2D::Create(*grid, spec.primary_localizer.grid);
-    if (!created.ok()) return Status::Error(grid_yaml + ": " + created.message());
-    global_search.emplace(std::move(*created));
-  }
   RelocalizationContext reloc{&spec,
                               &*world,
                               reloc_rig,
                               &*mapping,
-                              localizer->get(),
+                              localizers->primary.get(),
                               &*relocalizer,
-                              global_search ? &*global_search : nullptr,
+                              localizers->global_search ? &*localizers->global_search : nullptr,
                               options.progress};
   auto outputs = RunRelocalizationSession(reloc, *attempt_poses);
   if (!outputs.ok()) return outputs.status();

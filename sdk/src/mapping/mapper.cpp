@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "common/camera_checks.hpp"
 #include "common/stopwatch.hpp"
 #include "vireloc/object_map_section.hpp"
 #include "vireloc/units.hpp"
@@ -19,11 +20,6 @@ using internal::Clock;
 using internal::MsSince;
 
 bool FinitePose(const Pose& X) { return X.matrix().allFinite(); }
-
-std::string CameraName(const CameraImage& view) {
-  return "camera " + std::to_string(view.camera.camera_id) +
-         (view.camera.name.empty() ? "" : " (" + view.camera.name + ")");
-}
 
 // Objects of an earlier session stay; a new one whose centre lies inside a same-label
 // old one is that object seen again. New ids are the tracker's, shifted past the
@@ -99,7 +95,7 @@ Status Mapper::Impl::AddPoints(const MappingFrame& frame, MappingFrameResult* re
     camera_frame.X_WB = frame.X_WB;
     camera_frame.X_BC = view.camera.X_BC;
     auto added = map->AddFrame(camera_frame);
-    if (!added.ok()) return Status::Error(CameraName(view) + ": " + added.message());
+    if (!added.ok()) return Status::Error(internal::CameraName(view) + ": " + added.message());
     switch (added->decision) {
       case FrameDecision::kKeyframeAdded:
         ++summary.keyframes_added;
@@ -124,7 +120,7 @@ Status Mapper::Impl::AddDetections(const MappingFrame& frame, MappingFrameResult
     }
     auto associated = objects->AddFrame(view.camera, frame.X_WB, *view.detections);
     if (!associated.ok())
-      return Status::Error(CameraName(view) + ": objects: " + associated.message());
+      return Status::Error(internal::CameraName(view) + ": objects: " + associated.message());
     result->object_ids.push_back(std::move(*associated));
   }
   return Status::Ok();
@@ -191,18 +187,8 @@ Result<MappingFrameResult> Mapper::AddFrame(const MappingFrame& frame) {
                          ": X_WB or time not finite");
   }
   for (const CameraImage& view : frame.cameras) {
-    if (!FinitePose(view.camera.X_BC))
-      return Status::Error("mapping frame: " + CameraName(view) + ": X_BC not finite");
-    if (m.options.map_points && view.image.empty()) {
-      return Status::Error("mapping frame: " + CameraName(view) + ": empty image");
-    }
-    const CameraIntrinsics& k = view.camera.intrinsics;
-    if (!view.image.empty() && k.width_px > 0 &&
-        (k.width_px != view.image.width_px || k.height_px != view.image.height_px)) {
-      return Status::Error("mapping frame: " + CameraName(view) + ": image is " +
-                           std::to_string(view.image.width_px) + "x" +
-                           std::to_string(view.image.height_px) + " px, its intrinsics say " +
-                           std::to_string(k.width_px) + "x" + std::to_string(k.height_px));
+    if (Status ok = internal::CheckCameraImage(view, m.options.map_points); !ok.ok()) {
+      return Status::Error("mapping frame: " + ok.message());
     }
   }
   if (!m.started && m.options.map_objects) {

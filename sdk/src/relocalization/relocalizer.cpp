@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "common/camera_checks.hpp"
 #include "common/stopwatch.hpp"
 #include "relocalization/guess_merge.hpp"
 #include "relocalization/heading_seeds.hpp"
@@ -64,24 +65,6 @@ PoseGuess MakeGuess(const GuessUncertainty& uncertainty, GuessSource source, con
   guess.heading_known = heading_known;
   guess.covariance = GuessCovariance(uncertainty, source, heading_known);
   return guess;
-}
-
-bool FinitePose(const Pose& X) { return X.matrix().allFinite(); }
-
-Status CheckCamera(const CameraImage& view, bool needs_image) {
-  const std::string name = "camera " + std::to_string(view.camera.camera_id) +
-                           (view.camera.name.empty() ? "" : " (" + view.camera.name + ")");
-  if (!FinitePose(view.camera.X_BC)) return Status::Error(name + ": X_BC is not finite");
-  if (!needs_image) return Status::Ok();
-  if (view.image.empty()) return Status::Error(name + ": empty image");
-  const CameraIntrinsics& k = view.camera.intrinsics;
-  if (k.width_px > 0 &&
-      (k.width_px != view.image.width_px || k.height_px != view.image.height_px)) {
-    return Status::Error(name + ": image is " + std::to_string(view.image.width_px) + "x" +
-                         std::to_string(view.image.height_px) + " px, its intrinsics say " +
-                         std::to_string(k.width_px) + "x" + std::to_string(k.height_px));
-  }
-  return Status::Ok();
 }
 
 std::string Label(const CameraImage& view) {
@@ -228,7 +211,7 @@ Result<Relocalization> Relocalizer::Relocalize(const RelocalizationQuery& query)
   const RelocalizerOptions& options = impl_->options;
   if (query.cameras.empty()) return Status::Error("relocalization query: no camera");
   for (const CameraImage& view : query.cameras) {
-    if (Status ok = CheckCamera(view, options.use_points); !ok.ok())
+    if (Status ok = internal::CheckCameraImage(view, options.use_points); !ok.ok())
       return Status::Error("relocalization query: " + ok.message());
   }
   Relocalization out;
