@@ -270,6 +270,9 @@ RunMetrics ComputeMetrics(const std::vector<AttemptRecord>& attempts, FeatureMod
     metrics.baseline_success_rate = static_cast<double>(baseline_successes) / baseline_runs;
     metrics.baseline_wrong_accept_rate =
         static_cast<double>(baseline_wrong_accepts) / baseline_runs;
+    metrics.rate_intervals["baseline.success_rate"] = WilsonInterval(baseline_successes, baseline_runs);
+    metrics.rate_intervals["baseline.wrong_accept_rate"] =
+        WilsonInterval(baseline_wrong_accepts, baseline_runs);
     metrics.baseline_final_error_m = Summarize(baseline_final_m);
   }
   return metrics;

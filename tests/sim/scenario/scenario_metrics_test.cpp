@@ -77,6 +77,9 @@ TEST_CASE("baseline metrics only with baseline attempts", "[scenario][metrics]")
   REQUIRE(m.baseline_success_rate);
   CHECK(*m.baseline_success_rate == Approx(0.5));
   CHECK(MetricValue(m, "success_gain_over_baseline") == Approx(0.5));
+  // Its rates carry intervals too, over the attempts it ran.
+  CHECK(MetricValue(m, "baseline.success_rate.lower95") == Approx(WilsonInterval(1, 2).low));
+  CHECK(MetricValue(m, "baseline.wrong_accept_rate.upper95") == Approx(WilsonInterval(0, 2).high));
 }
 
 TEST_CASE("wrong accepts: accepted poses off by more than 0.5 m or 5 deg, add-on and baseline",
