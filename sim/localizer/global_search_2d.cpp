@@ -29,6 +29,8 @@ Result<PrimaryLocalization> GlobalSearch2D::Localize(const LidarPoints& scan) co
   return found;
 }
 
-const char* GlobalSearch2D::Description() { return "whole grid, every heading (branch and bound)"; }
+std::string GlobalSearch2D::Description() const {
+  return "whole grid, every heading (branch and bound)";
+}
 
 }  // namespace vireloc::sim

@@ -1,19 +1,18 @@
-// What a LiDAR-only robot does when it is lost: search its whole map at every heading
-// for where the current scan fits (Cartographer's global localization, branch and
-// bound over the full submap). The honest baseline against which the add-on's guesses
-// are measured: same grid, same matcher, same acceptance score, no guess at all.
-// It never reads ground truth: only the map and the scan.
+// The LiDAR-only global search on a 2D grid: the whole map at every heading
+// (Cartographer's global localization, branch and bound over the full submap), with
+// the robot's own grid, matcher and acceptance score, and no guess at all.
 #pragma once
 
 #include <memory>
 
+#include "sim/localizer/global_search.hpp"
 #include "sim/localizer/grid_localizer_2d.hpp"
 #include "vireloc/grid_map.hpp"
 #include "vireloc/primary_localizer.hpp"
 
 namespace vireloc::sim {
 
-class GlobalSearch2D {
+class GlobalSearch2D final : public GlobalSearch {
  public:
   // `options` as the robot's localizer has them; the search window becomes the whole
   // map (from its centre, half its diagonal, every heading) and the prior on the
@@ -23,10 +22,8 @@ class GlobalSearch2D {
 
   // The best match over the whole map, accepted at the localizer's min_score, or not
   // found. Thread-safe (const).
-  Result<PrimaryLocalization> Localize(const LidarPoints& scan) const;
-
-  // "whole grid, every heading (branch and bound)" for reports.
-  static const char* Description();
+  Result<PrimaryLocalization> Localize(const LidarPoints& scan) const override;
+  std::string Description() const override;
 
  private:
   GlobalSearch2D(std::unique_ptr<GridLocalizer2D> localizer, Pose X_W_centre)

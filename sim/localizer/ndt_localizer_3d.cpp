@@ -161,6 +161,25 @@ Result<std::unique_ptr<NdtLocalizer3D>> NdtLocalizer3D::Create(
   return std::unique_ptr<NdtLocalizer3D>(new NdtLocalizer3D(std::move(impl)));
 }
 
+std::vector<double> NdtLocalizer3D::CoarseScores(const std::vector<Pose>& candidates_X_WB,
+                                                 const LidarPoints& scan) const {
+  const NdtLocalizerOptions3D& options = impl_->options;
+  std::vector<double> scores(candidates_X_WB.size(), 0.0);
+  const std::vector<Eigen::Vector3d> points_B =
+      ThinnedPointsInBase(scan, options.max_point_range_m, options.scan_voxel_size_m);
+  if (static_cast<int>(points_B.size()) < options.min_points) return scores;
+  const NdtMap3D& coarse = impl_->maps.front();
+  const double voxel_m = coarse.voxel_size_m() / 4.0;
+  const std::vector<Eigen::Vector3d> coarse_points_B =
+      voxel_m > options.scan_voxel_size_m ? Thinned(points_B, voxel_m) : points_B;
+  for (std::size_t i = 0; i < candidates_X_WB.size(); ++i) {
+    const InlierRatios ratios = ComputeInlierRatios(coarse, coarse_points_B, candidates_X_WB[i],
+                                                    options.structure_min_height_m);
+    scores[i] = std::min(ratios.all, ratios.structure);
+  }
+  return scores;
+}
+
 Result<PrimaryLocalization> NdtLocalizer3D::Localize(const std::vector<Pose>& guesses_X_WB,
                                                      const LidarPoints& scan) const {
   const NdtLocalizerOptions3D& options = impl_->options;

@@ -47,6 +47,12 @@ class NdtLocalizer3D final : public PrimaryLocalizer {
                                        const LidarPoints& scan) const override;
   std::string Name() const override { return "ndt_3d"; }
 
+  // The acceptance score (as Localize's) of the scan at each pose as it stands, on the
+  // coarsest map and without registration: a cheap first pass over many candidate
+  // poses (GlobalSearch3D). 0 for every pose when the scan has too few points.
+  std::vector<double> CoarseScores(const std::vector<Pose>& candidates_X_WB,
+                                   const LidarPoints& scan) const;
+
  private:
   struct Impl;
   explicit NdtLocalizer3D(std::unique_ptr<Impl> impl);

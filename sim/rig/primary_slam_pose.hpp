@@ -1,8 +1,8 @@
-// The pose the robot's own LiDAR SLAM reports while mapping: ground truth X_WB plus
-// seeded Gaussian error in x, y and yaw. This, never the ground truth, is what the
-// harness hands the SDK. Each frame's error is drawn from (scenario seed, frame
-// index) alone (sensor_seeds.hpp), so it does not depend on which frames were
-// computed before. The error is white per frame: a drifting SLAM is out of scope.
+// The per-frame jitter of the pose the robot's own LiDAR SLAM reports while mapping:
+// seeded Gaussian error in x, y and yaw on top of its drifted estimate (slam_drift.hpp).
+// This, never the ground truth, is what the harness hands the SDK. Each frame's
+// jitter is drawn from (scenario seed, frame index) alone (sensor_seeds.hpp), so it
+// does not depend on which frames were computed before.
 #pragma once
 
 #include <cstdint>

@@ -11,8 +11,10 @@ namespace vireloc::sim {
 
 // Streams: sensor i of a rig uses stream i (cameras first, then LiDARs, as in
 // SensorRig::CameraSensorIndex / LidarSensorIndex); the primary-SLAM pose noise
-// uses kSlamPoseStream.
+// uses kSlamPoseStream, its drift kSlamDriftStream.
 inline constexpr std::uint64_t kSlamPoseStream = 0xFFFF'0001ULL;
+// The primary SLAM's drift (a random walk along the mapping path) has its own stream.
+inline constexpr std::uint64_t kSlamDriftStream = 0xFFFF'0002ULL;
 // The simulated detector of camera i draws from its own stream, so detections do
 // not reuse the camera's image-noise seed.
 constexpr std::uint64_t DetectorStream(std::uint64_t camera_sensor_index) {

@@ -7,6 +7,8 @@
 #include <filesystem>
 
 #include "sim/common/stopwatch.hpp"
+#include "sim/localizer/global_search_2d.hpp"
+#include "sim/localizer/global_search_3d.hpp"
 #include "sim/localizer/grid_localizer_2d.hpp"
 #include "sim/localizer/ndt_localizer_3d.hpp"
 #include "sim/localizer/ndt_point_cloud_3d.hpp"
@@ -47,15 +49,23 @@ Result<std::unique_ptr<PrimaryLocalizer>> MakeLocalizer3D(const ScenarioSpec& sp
 // search (the first baseline), both over the one saved map a restarted robot loads.
 struct LidarLocalizers {
   std::unique_ptr<PrimaryLocalizer> primary;
-  std::optional<GlobalSearch2D> global_search;
+  std::unique_ptr<GlobalSearch> global_search;  // kidnap runs only
 };
 
 Result<LidarLocalizers> MakeLocalizers(const ScenarioSpec& spec, const std::string& out_dir) {
   LidarLocalizers out;
   if (spec.primary_localizer.kind == LocalizerKind::k3D) {
-    auto localizer = MakeLocalizer3D(spec, (fs::path(out_dir) / kPointCloudMapFile).string());
+    const std::string cloud_pcd = (fs::path(out_dir) / kPointCloudMapFile).string();
+    auto localizer = MakeLocalizer3D(spec, cloud_pcd);
     if (!localizer.ok()) return localizer.status();
     out.primary = std::move(*localizer);
+    if (spec.relocalization.kidnap_count) {
+      auto cloud = LoadPointCloudPcd(cloud_pcd);
+      if (!cloud.ok()) return cloud.status();
+      auto global = GlobalSearch3D::Create(*cloud, spec.primary_localizer.ndt);
+      if (!global.ok()) return Status::Error(cloud_pcd + ": " + global.message());
+      out.global_search = std::move(*global);
+    }
     return out;
   }
   const std::string grid_yaml = (fs::path(out_dir) / kGridMapFile).string();
@@ -64,7 +74,7 @@ Result<LidarLocalizers> MakeLocalizers(const ScenarioSpec& spec, const std::stri
   if (spec.relocalization.kidnap_count) {
     auto global = GlobalSearch2D::Create((*localizer)->map(), (*localizer)->options());
     if (!global.ok()) return Status::Error(grid_yaml + ": " + global.message());
-    out.global_search.emplace(std::move(*global));
+    out.global_search = std::make_unique<GlobalSearch2D>(std::move(*global));
   }
   out.primary = std::move(*localizer);
   return out;
@@ -83,7 +93,8 @@ Status SaveMaps(const ScenarioSpec& spec, const std::string& out_dir,
   return SaveGridMap(mapping.grid, (fs::path(out_dir) / kGridMapFile).string());
 }
 
-ReconstructionMetrics ReconstructionSummary(const World& world, const ObjectReconstructionStats& stats) {
+ReconstructionMetrics ReconstructionSummary(const World& world, const SlamMapFrame& map_frame,
+                                            const ObjectReconstructionStats& stats) {
   ReconstructionMetrics metrics;
   metrics.eligible = stats.eligible;
   metrics.within = stats.within;
@@ -96,38 +107,52 @@ ReconstructionMetrics ReconstructionSummary(const World& world, const ObjectReco
     const double error_m = entry.center_error_m >= 0 ? entry.center_error_m : kMissing;
     errors.push_back(error_m);
     const SceneObject* object = world.FindObject(entry.instance_id);
-    metrics.entries.push_back({object ? object->name : std::to_string(entry.instance_id),
-                               entry.label, entry.detected_frames, entry.view_span_deg,
-                               entry.map_object_id, error_m, entry.within,
-                               entry.center_error_W_m,  // NaN when unmatched
-                               object ? object->size_W_m : Eigen::Vector3d::Zero(),
-                               object ? object->center_W_m : Eigen::Vector3d::Zero()});
+    metrics.entries.push_back(
+        {object ? object->name : std::to_string(entry.instance_id), entry.label,
+         entry.detected_frames, entry.view_span_deg, entry.map_object_id, error_m, entry.within,
+         entry.center_error_W_m,  // NaN when unmatched
+         object ? object->size_W_m : Eigen::Vector3d::Zero(),
+         object ? map_frame.ToMap(object->center_W_m) : Eigen::Vector3d::Zero()});
   }
   metrics.center_error_m_p50 = Percentile(errors, 0.5);
   return metrics;
 }
 
+void AddSlamError(const MappingOutput& mapping, MappingStats* stats) {
+  std::vector<double> errors_m;
+  for (std::size_t i = 0; i < mapping.states.size() && i < mapping.slam_poses_X_WB.size(); ++i) {
+    const PoseError error = ComparePoses(mapping.states[i].X_WB, mapping.slam_poses_X_WB[i]);
+    errors_m.push_back(error.position_m);
+    stats->slam_error_m_max = std::max(stats->slam_error_m_max, error.position_m);
+    stats->slam_error_deg_max = std::max(stats->slam_error_deg_max, error.angle_deg);
+  }
+  stats->slam_error_m_p50 = errors_m.empty() ? 0.0 : Percentile(errors_m, 0.5);
+  stats->slam_loop_closures = static_cast<int>(mapping.slam_drift.loop_closures.size());
+}
+
 RunResult Evaluate(const ScenarioSpec& spec, const World& world, const MappingOutput& mapping,
-                   const std::vector<AttemptOutput>& outputs) {
+                   const std::vector<AttemptOutput>& outputs, const GlobalSearch* global_search) {
   RunResult result;
   result.scenario = spec.name;
   result.seed = spec.seed;
   result.features = spec.features;
   result.kidnap = spec.relocalization.kidnap_count.has_value();
   result.baseline_seeding = result.kidnap ? kBaselineSeeding : "";
-  const bool global_search = result.kidnap && spec.primary_localizer.kind == LocalizerKind::k2D;
-  result.baseline_global_search = global_search ? GlobalSearch2D::Description() : "";
+  result.baseline_global_search = global_search ? global_search->Description() : "";
   for (const AttemptOutput& output : outputs) result.attempts.push_back(EvaluateAttempt(output));
   result.metrics = ComputeMetrics(result.attempts, spec.features);
   if (spec.features != FeatureMode::kPoints) {
     result.metrics.object_reconstruction = ReconstructionSummary(
-        world, EvaluateObjectReconstruction(world, mapping.sightings, mapping.object_map));
+        world, mapping.map_frame,
+        EvaluateObjectReconstruction(world, mapping.sightings, mapping.object_map, {},
+                                     mapping.map_frame));
   }
   result.thresholds = EvaluateThresholds(result.metrics, spec.thresholds);
   result.mapping.frames = static_cast<int>(mapping.states.size());
   result.mapping.keyframes = mapping.summary.keyframes;
   result.mapping.objects = static_cast<int>(mapping.object_map.size());
   result.mapping.path_length_m = PathLength(mapping.path_W);
+  AddSlamError(mapping, &result.mapping);
   result.mapping.visual_map_file = kVisualMapFile;
   const bool is_3d = spec.primary_localizer.kind == LocalizerKind::k3D;
   result.mapping.grid_map_file = is_3d ? kPointCloudMapFile : kGridMapFile;
@@ -242,12 +267,12 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
                               &*mapping,
                               localizers->primary.get(),
                               &*relocalizer,
-                              localizers->global_search ? &*localizers->global_search : nullptr,
+                              localizers->global_search.get(),
                               options.progress};
   auto outputs = RunRelocalizationSession(reloc, *attempt_poses);
   if (!outputs.ok()) return outputs.status();
 
-  RunResult result = Evaluate(spec, *world, *mapping, *outputs);
+  RunResult result = Evaluate(spec, *world, *mapping, *outputs, localizers->global_search.get());
   AddTiming(*mapping, *outputs, &result);
   result.timing_ms["lidar_map_load"] = localizer_load_ms;
   AddAttemptNotes(*outputs, &result);

@@ -30,9 +30,14 @@ double ViewSpanDeg(std::vector<double> bearings_rad) {
 
 ObjectReconstructionStats EvaluateObjectReconstruction(
     const World& world, const std::map<std::uint32_t, ObjectSightings>& sightings,
-    const ObjectMap& map, const ObjectReconstructionOptions& options) {
+    const ObjectMap& map, const ObjectReconstructionOptions& options,
+    const SlamMapFrame& map_frame) {
   ObjectReconstructionStats stats;
   const std::vector<SceneObject>& truth = world.objects();
+  // Where each true object lies in the SLAM's map frame, which the map is built in.
+  std::map<std::uint32_t, Eigen::Vector3d> center_M;
+  for (const SceneObject& object : truth)
+    center_M[object.instance_id] = map_frame.ToMap(object.center_W_m);
   const std::vector<MapObject>& objects = map.objects();
   stats.map_objects = static_cast<int>(objects.size());
   std::vector<const SceneObject*> eligible;
@@ -53,7 +58,8 @@ ObjectReconstructionStats EvaluateObjectReconstruction(
   for (std::size_t e = 0; e < eligible.size(); ++e) {
     for (std::size_t o = 0; o < objects.size(); ++o) {
       if (objects[o].label != eligible[e]->label) continue;
-      pairs.push_back({(objects[o].ellipsoid.center_W - eligible[e]->center_W_m).norm(), e, o});
+      pairs.push_back(
+          {(objects[o].ellipsoid.center_W - center_M[eligible[e]->instance_id]).norm(), e, o});
     }
   }
   std::sort(pairs.begin(), pairs.end(), [](const CandidatePair& a, const CandidatePair& b) {
@@ -67,7 +73,7 @@ ObjectReconstructionStats EvaluateObjectReconstruction(
     entry.map_object_id = objects[pair.object].id;
     entry.center_error_m = pair.distance_m;
     entry.center_error_W_m =
-        objects[pair.object].ellipsoid.center_W - eligible[pair.entry]->center_W_m;
+        objects[pair.object].ellipsoid.center_W - center_M[eligible[pair.entry]->instance_id];
     if (pair.distance_m <= options.max_center_error_m) {
       entry.within = true;
       ++stats.within;
@@ -78,7 +84,8 @@ ObjectReconstructionStats EvaluateObjectReconstruction(
     double nearest_m = std::numeric_limits<double>::infinity();
     for (const SceneObject& t : truth) {
       if (t.label == object.label)
-        nearest_m = std::min(nearest_m, (t.center_W_m - object.ellipsoid.center_W).norm());
+        nearest_m =
+            std::min(nearest_m, (center_M[t.instance_id] - object.ellipsoid.center_W).norm());
     }
     if (nearest_m > options.ghost_distance_m) ++stats.ghosts;
   }

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/rig/slam_map_frame.hpp"
 #include "sim/world/world.hpp"
 #include "vireloc/object_map.hpp"
 
@@ -62,10 +63,12 @@ struct ObjectReconstructionStats {
 };
 
 // `sightings`: per instance id, what the simulated detector saw of the object while
-// mapping. Matching is one-to-one, nearest pairs first, so one ellipsoid between two
-// desks cannot count for both.
+// mapping. True centres are compared in the SLAM's map frame (`map_frame`; the
+// default is the identity, for a map built without drift). Matching is one-to-one, nearest pairs
+// first, so one ellipsoid between two desks cannot count for both.
 ObjectReconstructionStats EvaluateObjectReconstruction(
     const World& world, const std::map<std::uint32_t, ObjectSightings>& sightings,
-    const ObjectMap& map, const ObjectReconstructionOptions& options = {});
+    const ObjectMap& map, const ObjectReconstructionOptions& options = {},
+    const SlamMapFrame& map_frame = SlamMapFrame());
 
 }  // namespace vireloc::sim

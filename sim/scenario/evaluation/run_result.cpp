@@ -120,6 +120,10 @@ nlohmann::json SummaryJson(const RunResult& result) {
                         {"keyframes", result.mapping.keyframes},
                         {"objects", result.mapping.objects},
                         {"path_length_m", result.mapping.path_length_m},
+                        {"slam_error_m_p50", result.mapping.slam_error_m_p50},
+                        {"slam_error_m_max", result.mapping.slam_error_m_max},
+                        {"slam_error_deg_max", result.mapping.slam_error_deg_max},
+                        {"slam_loop_closures", result.mapping.slam_loop_closures},
                         {"visual_map", result.mapping.visual_map_file},
                         {"grid_map", result.mapping.grid_map_file}};
   nlohmann::json thresholds = nlohmann::json::array();
@@ -158,8 +162,8 @@ std::string AttemptsCsv(const std::vector<AttemptRecord>& attempts) {
       "global_search_final_error_m,global_search_success,global_search_wrong_accept,global_search_"
       "ms\n";
   for (const AttemptRecord& a : attempts) {
-    const Eigen::Vector3d t = a.X_WB_true.translation();
-    const double yaw_deg = YawOf(a.X_WB_true) * 180.0 / M_PI;
+    const Eigen::Vector3d t = a.X_MB_true.translation();
+    const double yaw_deg = YawOf(a.X_MB_true) * 180.0 / M_PI;
     csv += std::to_string(a.index) + "," + Cell(a.time_s) + "," + Cell(t.x()) + "," + Cell(t.y()) +
            "," + Cell(yaw_deg) + "," + std::to_string(a.guesses) + "," +
            Cell(a.top_guess.position_m) + "," + Cell(a.top_guess.angle_deg) + "," +

@@ -21,6 +21,12 @@ struct MappingStats {
   int keyframes = 0;  // in the visual map (points)
   int objects = 0;    // in the object map
   double path_length_m = 0;
+  // The primary SLAM's error over the mapping frames (its estimate, drift and jitter,
+  // against the truth): what the map's distortion is made of.
+  double slam_error_m_p50 = 0;
+  double slam_error_m_max = 0;
+  double slam_error_deg_max = 0;
+  int slam_loop_closures = 0;
   std::string visual_map_file;  // relative to the output folder
   std::string grid_map_file;
 };

@@ -3,15 +3,15 @@
 namespace vireloc::sim {
 namespace {
 
-PoseError TopError(const Pose& X_WB_true, const std::vector<PoseGuess>& guesses) {
-  return guesses.empty() ? PoseError{} : ComparePoses(X_WB_true, guesses.front().X_WB);
+PoseError TopError(const Pose& X_MB_true, const std::vector<PoseGuess>& guesses) {
+  return guesses.empty() ? PoseError{} : ComparePoses(X_MB_true, guesses.front().X_WB);
 }
 
 // The guess closest in position (the one a perfect re-ranking would put first).
-PoseError BestError(const Pose& X_WB_true, const std::vector<PoseGuess>& guesses) {
+PoseError BestError(const Pose& X_MB_true, const std::vector<PoseGuess>& guesses) {
   PoseError best;
   for (const PoseGuess& guess : guesses) {
-    const PoseError error = ComparePoses(X_WB_true, guess.X_WB);
+    const PoseError error = ComparePoses(X_MB_true, guess.X_WB);
     if (error.position_m < best.position_m) best = error;
   }
   return best;
@@ -25,23 +25,23 @@ AttemptRecord EvaluateAttempt(const AttemptOutput& output) {
   AttemptRecord record;
   record.index = output.index;
   record.time_s = output.time_s;
-  record.X_WB_true = output.X_WB_true;
+  record.X_MB_true = output.X_MB_true;
   record.guesses = static_cast<int>(output.guesses.size());
-  record.top_guess = TopError(output.X_WB_true, output.guesses);
+  record.top_guess = TopError(output.X_MB_true, output.guesses);
   if (!output.guesses.empty()) record.X_WB_top_guess = output.guesses.front().X_WB;
-  record.best_of_top_k = BestError(output.X_WB_true, output.guesses);
-  record.top_point_guess = TopError(output.X_WB_true, output.point_guesses);
-  record.top_object_guess = TopError(output.X_WB_true, output.object_guesses);
+  record.best_of_top_k = BestError(output.X_MB_true, output.guesses);
+  record.top_point_guess = TopError(output.X_MB_true, output.point_guesses);
+  record.top_object_guess = TopError(output.X_MB_true, output.object_guesses);
   if (output.final.found) {
     record.accepted_rank = output.final.guess_index;
     record.X_WB_final = output.final.X_WB;
-    record.final_error = ComparePoses(output.X_WB_true, output.final.X_WB);
+    record.final_error = ComparePoses(output.X_MB_true, output.final.X_WB);
     record.success = Success(record.final_error);
     record.wrong_accept = IsWrongAccept(true, record.final_error);
   }
   if (output.baseline) {
     record.baseline_error = output.baseline->found
-                                ? ComparePoses(output.X_WB_true, output.baseline->X_WB)
+                                ? ComparePoses(output.X_MB_true, output.baseline->X_WB)
                                 : PoseError{};
     record.baseline_success = output.baseline->found && Success(*record.baseline_error);
     record.baseline_wrong_accept = IsWrongAccept(output.baseline->found, *record.baseline_error);
@@ -49,7 +49,7 @@ AttemptRecord EvaluateAttempt(const AttemptOutput& output) {
   if (output.baseline_global) {
     const PrimaryLocalization& global = *output.baseline_global;
     record.baseline_global_error =
-        global.found ? ComparePoses(output.X_WB_true, global.X_WB) : PoseError{};
+        global.found ? ComparePoses(output.X_MB_true, global.X_WB) : PoseError{};
     record.baseline_global_success = global.found && Success(*record.baseline_global_error);
     record.baseline_global_wrong_accept =
         IsWrongAccept(global.found, *record.baseline_global_error);

@@ -53,7 +53,9 @@ struct AttemptTiming {
 struct AttemptRecord {
   int index = 0;
   double time_s = 0;  // TUM timestamp
-  Pose X_WB_true = Pose::Identity();
+  // The true pose in the SLAM's map frame (slam_map_frame.hpp), which every error
+  // below is measured against: the map is the SLAM's, with its drift.
+  Pose X_MB_true = Pose::Identity();
   int guesses = 0;                     // guesses the add-on returned (<= top_k)
   std::optional<Pose> X_WB_top_guess;  // the add-on's first guess, if any
   PoseError top_guess;                 // error of the add-on's first guess
@@ -113,7 +115,7 @@ struct ReconstructionMetrics {
     // points (along the view, into a wall) says more than its length.
     Eigen::Vector3d center_error_W_m = Eigen::Vector3d::Constant(kMissing);
     Eigen::Vector3d true_size_W_m = Eigen::Vector3d::Zero();
-    Eigen::Vector3d true_center_W_m = Eigen::Vector3d::Zero();
+    Eigen::Vector3d true_center_W_m = Eigen::Vector3d::Zero();  // in the SLAM's map frame
   };
   std::vector<Entry> entries;  // one per eligible object, by instance id
 };

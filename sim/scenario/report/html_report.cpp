@@ -140,6 +140,11 @@ std::string Headline(const RunResult& result) {
                              std::to_string(result.mapping.keyframes) + " keyframes, " +
                              std::to_string(result.mapping.objects) + " objects, path " +
                              Value(result.mapping.path_length_m, "%.1f m"));
+  html += Row("SLAM error while mapping (the map's distortion)",
+              "median " + Value(result.mapping.slam_error_m_p50, "%.3f m") + ", max " +
+                  Value(result.mapping.slam_error_m_max, "%.3f m") + " / " +
+                  Value(result.mapping.slam_error_deg_max, "%.2f deg") + ", " +
+                  std::to_string(result.mapping.slam_loop_closures) + " loop closures");
   return html + "</table>\n";
 }
 

@@ -42,7 +42,7 @@ TopView MakeTopView(const RunResult& result, const GridMap* grid, const ObjectMa
   }
   for (const Eigen::Vector2d& p_W : mapping_path_W) extend(p_W);
   for (const AttemptRecord& attempt : result.attempts)
-    extend(attempt.X_WB_true.translation().head<2>());
+    extend(attempt.X_MB_true.translation().head<2>());
   if (low.x() > high.x()) low = high = Eigen::Vector2d::Zero();
   view.bounds = {low - Eigen::Vector2d(1, 1), high + Eigen::Vector2d(1, 1)};
   view.mapping_path_W = mapping_path_W;
@@ -69,7 +69,7 @@ TopView MakeTopView(const RunResult& result, const GridMap* grid, const ObjectMa
   }
   for (const AttemptRecord& attempt : result.attempts) {
     TopViewAttempt marker;
-    marker.true_W = attempt.X_WB_true.translation().head<2>();
+    marker.true_W = attempt.X_MB_true.translation().head<2>();
     marker.error_m = attempt.top_guess.position_m;
     if (attempt.X_WB_top_guess) marker.guess_W = attempt.X_WB_top_guess->translation().head<2>();
     marker.success = attempt.success;
@@ -85,7 +85,7 @@ Status WriteRunOutputs(const std::string& out_dir, const RunResult& result, cons
   const fs::path dir(out_dir);
   std::vector<StampedPose> truth, estimate;
   for (const AttemptRecord& attempt : result.attempts) {
-    truth.push_back({attempt.time_s, attempt.X_WB_true});
+    truth.push_back({attempt.time_s, attempt.X_MB_true});
     if (attempt.X_WB_final) estimate.push_back({attempt.time_s, *attempt.X_WB_final});
   }
   for (const Status& status :

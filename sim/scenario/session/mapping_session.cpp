@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 
 #include "sim/common/stopwatch.hpp"
@@ -35,12 +36,22 @@ std::vector<Pose> SurveyPoses(const World& world) {
   return poses;
 }
 
-Status AddScan(SensorRig& rig, int lidar, const Pose& X_WB, std::uint64_t seed, std::uint64_t frame,
-               double t_s, OccupancyGridBuilder2D* builder) {
-  auto scan = rig.ScanLidar(lidar, X_WB, seed, frame);
-  if (!scan.ok()) return scan.status();
-  builder->AddScan(X_WB, ToLidarPoints(scan->scan, rig.config().lidars[lidar].X_BL, t_s));
-  return Status::Ok();
+// One survey scan: where the robot stood (truth) and what its LiDAR returned.
+struct SurveyScan {
+  Pose X_WB;
+  LidarPoints points;
+};
+
+Result<std::vector<SurveyScan>> ScanSurvey(SensorRig& rig, int lidar, const World& world,
+                                           std::uint64_t seed) {
+  std::vector<SurveyScan> scans;
+  const std::vector<Pose> poses = SurveyPoses(world);
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    auto scan = rig.ScanLidar(lidar, poses[i], seed, kSurveyFrameBase + i);
+    if (!scan.ok()) return scan.status();
+    scans.push_back({poses[i], ToLidarPoints(scan->scan, rig.config().lidars[lidar].X_BL, 0.0)});
+  }
+  return scans;
 }
 
 Result<Polyline2d> PlannedPath(const ScenarioSpec& spec, const GridMap& grid,
@@ -141,9 +152,11 @@ class FrameMapper {
       if (scan.lidar_index != lidar_) continue;
       const LidarPoints points =
           ToLidarPoints(scan.scan, context_.rig->config().lidars[lidar_].X_BL, state.time_s);
-      // The 3D map is what the robot's LiDAR SLAM would accumulate: at its own poses.
+      // The LiDAR map is what the robot's SLAM accumulates: scans at its own poses,
+      // the ones the SDK was told.
       if (cloud_builder_) cloud_builder_->AddScan(X_WB_slam, points);
-      if (grid_builder_) grid_builder_->AddScan(state.X_WB, points);
+      if (grid_builder_) grid_builder_->AddScan(X_WB_slam, points);
+      out_->lidar_scan_poses_X_MB.push_back(X_WB_slam);
     }
     out_->grid_ms += MsSince(start);
     return Status::Ok();
@@ -194,19 +207,14 @@ Result<Polyline2d> MappingPath(const MappingContext& context, const GridMap& gri
   return PlannedPath(spec, grid, notes);
 }
 
-// 1. The robot's existing LiDAR map (2d): a survey of free-space scans.
-Result<GridMap> SurveyGrid(const MappingContext& context, int lidar,
-                           OccupancyGridBuilder2D* grid_builder) {
-  const ScenarioSpec& spec = *context.spec;
-  const std::vector<Pose> survey = SurveyPoses(*context.world);
-  for (std::size_t i = 0; i < survey.size(); ++i) {
-    const Status scanned =
-        AddScan(*context.rig, lidar, survey[i], spec.seed, kSurveyFrameBase + i, 0.0, grid_builder);
-    if (!scanned.ok()) return scanned;
-  }
-  auto survey_grid = grid_builder->Build();
-  if (!survey_grid.ok()) return Status::Error("LiDAR survey: " + survey_grid.message());
-  return survey_grid;
+// The survey's grid at the given poses (one per scan, in order).
+Result<GridMap> SurveyGrid(const std::vector<SurveyScan>& scans,
+                           const std::function<Pose(std::size_t)>& pose_of,
+                           OccupancyGridBuilder2D* builder) {
+  for (std::size_t i = 0; i < scans.size(); ++i) builder->AddScan(pose_of(i), scans[i].points);
+  auto grid = builder->Build();
+  if (!grid.ok()) return Status::Error("LiDAR survey: " + grid.message());
+  return grid;
 }
 
 Status CheckLidar(const ScenarioSpec& spec, std::optional<int> lidar) {
@@ -248,23 +256,32 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context) {
     grid_builder.emplace(grid_options);
   }
 
+  // 1. The LiDAR survey (2d): scans from a lattice of free spots. The planner plans on
+  // them at their true poses (its floor plan); the LiDAR map places them as the SLAM
+  // would, through its error near the path (below).
   auto start = Clock::now();
-  GridMap survey_grid;
+  std::vector<SurveyScan> survey;
+  GridMap planning_grid;
   if (grid_builder) {
-    auto surveyed = SurveyGrid(context, *lidar, &*grid_builder);
-    if (!surveyed.ok()) return surveyed.status();
-    survey_grid = std::move(*surveyed);
+    auto scanned = ScanSurvey(rig, *lidar, *context.world, spec.seed);
+    if (!scanned.ok()) return scanned.status();
+    survey = std::move(*scanned);
+    OccupancyGridBuilder2D planning_builder(grid_options);
+    auto grid = SurveyGrid(
+        survey, [&](std::size_t i) { return survey[i].X_WB; }, &planning_builder);
+    if (!grid.ok()) return grid.status();
+    planning_grid = std::move(*grid);
   }
   out.survey_ms = MsSince(start);
 
   // 2. The mapping path.
   start = Clock::now();
-  auto path = MappingPath(context, survey_grid, &out.notes);
+  auto path = MappingPath(context, planning_grid, &out.notes);
   if (!path.ok()) return path.status();
   out.path_W = *path;
   out.planning_ms = MsSince(start);
 
-  // 3. Drive it.
+  // 3. Drive it; the primary SLAM's estimate drifts and jitters.
   std::vector<Waypoint> waypoints;
   for (const Eigen::Vector2d& p_W : out.path_W)
     waypoints.push_back({p_W.x(), p_W.y(), std::nullopt});
@@ -277,7 +294,27 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context) {
   PrimarySlamNoise noise;
   noise.position_sigma_m = spec.mapping.slam_noise_m;
   noise.yaw_sigma_deg = spec.mapping.slam_noise_deg;
-  out.slam_poses_X_WB = PrimarySlamPoses(out.states, noise, spec.seed);
+  out.slam_drift = SimulateSlamDrift(out.states, spec.mapping.slam_drift, spec.seed);
+  out.map_frame = SlamMapFrame(out.states, out.slam_drift);
+  for (std::size_t i = 0; i < out.states.size(); ++i) {
+    const Pose X_MB = out.slam_drift.errors[i].Apply(out.states[i].X_WB);
+    out.slam_poses_X_WB.push_back(NoisySlamPose(
+        X_MB, noise, spec.seed, static_cast<std::uint64_t>(out.states[i].frame_index)));
+  }
+  GridMap survey_grid;  // the survey in the SLAM's map frame: the wall prior
+  if (grid_builder) {
+    start = Clock::now();
+    auto grid = SurveyGrid(
+        survey,
+        [&](std::size_t i) {
+          return NoisySlamPose(out.map_frame.ToMap(survey[i].X_WB), noise, spec.seed,
+                               kSurveyFrameBase + i);
+        },
+        &*grid_builder);
+    if (!grid.ok()) return grid.status();
+    survey_grid = std::move(*grid);
+    out.survey_ms += MsSince(start);
+  }
 
   // 4. Map, frame by frame, with the SDK's Mapper.
   auto mapper = Mapper::Create(spec.mapper, context.vocabulary);

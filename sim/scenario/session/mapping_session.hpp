@@ -4,11 +4,16 @@
 // every camera's image and the simulated detector's boxes. The SDK never sees ground
 // truth; the ground-truth states are kept for the evaluation and the report only.
 //
-// The LiDAR map stands for the map the robot's own LiDAR SLAM already has: 2D scans
-// from a lattice of free spots (every `survey_spacing_m`) plus every mapping frame,
-// rasterised at their ground-truth poses (W *is* the LiDAR SLAM map frame).
+// The LiDAR map stands for the map the robot's own LiDAR SLAM builds: 2D scans from a
+// lattice of free spots (every `kSurveySpacingM`) plus every mapping frame, rasterised
+// at the SLAM's estimates, never at ground truth. The mapping frames' estimates drift
+// along the path (slam_drift.hpp) and jitter per frame; the survey scans are placed
+// through the SLAM's error near the path (slam_map_frame.hpp) with the same jitter. So
+// the map frame M is the SLAM's own, a slightly warped copy of the world W, and the
+// SDK is told exactly the poses the LiDAR map was built from. The planner, which runs
+// before the drive, plans on the survey at its true poses (its floor plan).
 // With `primary_localizer.type: 3d` the LiDAR map is instead a point cloud: the 3D
-// LiDAR's scans of every mapping frame at the primary SLAM's poses, one centroid per
+// LiDAR's scans of every mapping frame at the SLAM's estimates, one centroid per
 // `map_voxel_size_m` voxel (no survey, so the path must be waypoints).
 #pragma once
 
@@ -22,6 +27,7 @@
 
 #include "sim/rig/differential_drive.hpp"
 #include "sim/rig/sensor_rig.hpp"
+#include "sim/rig/slam_map_frame.hpp"
 #include "sim/scenario/evaluation/object_reconstruction_eval.hpp"
 #include "sim/scenario/session/path_geometry.hpp"
 #include "sim/scenario/spec/scenario_spec.hpp"
@@ -40,7 +46,12 @@ struct MappingOutput {
   std::vector<Eigen::Vector3d> cloud_W;  // the 3D LiDAR map (voxel centroids); 3d only
   Polyline2d path_W;                     // the mapping path as driven (waypoints)
   std::vector<RobotState> states;        // ground truth per frame: evaluation/report only
-  std::vector<Pose> slam_poses_X_WB;     // what the SDK was told, per frame
+  // What the SDK was told, per frame: the SLAM's estimate in its map frame M (drift
+  // and jitter). The name keeps the SDK's convention, where the map frame is "W".
+  std::vector<Pose> slam_poses_X_WB;
+  std::vector<Pose> lidar_scan_poses_X_MB;  // where each mapping scan entered the LiDAR map
+  SlamDriftTrajectory slam_drift;           // the SLAM's drift per frame (no jitter)
+  SlamMapFrame map_frame;                   // true pose -> map frame, for the evaluation
   std::optional<Mapper> mapper;          // the map as built; Save writes it
   ObjectMap object_map;                  // what mapper->Save writes
   MapperSummary summary;

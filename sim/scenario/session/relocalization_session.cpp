@@ -44,6 +44,7 @@ class AttemptRunner {
     out.index = index;
     out.time_s = index * kAttemptSpacingS;
     out.X_WB_true = X_WB_true;
+    out.X_MB_true = context_.mapping->map_frame.ToMap(X_WB_true);
     const std::uint64_t frame_index = kRelocalizationFrameBase + index;
     // The robot was put down here and its cameras have been running: their
     // auto-exposure has settled by the time it asks where it is.

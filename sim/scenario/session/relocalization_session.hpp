@@ -11,7 +11,7 @@
 #include <optional>
 #include <vector>
 
-#include "sim/localizer/global_search_2d.hpp"
+#include "sim/localizer/global_search.hpp"
 #include "sim/scenario/session/mapping_session.hpp"
 #include "vireloc/primary_localizer.hpp"
 #include "vireloc/relocalizer.hpp"
@@ -19,11 +19,13 @@
 namespace vireloc::sim {
 
 // What one attempt produced. X_WB_true is where the harness put the robot (for the
-// sensors and the evaluation); everything else came from sensors and the SDK.
+// sensors), X_MB_true the same pose in the SLAM's map frame (slam_map_frame.hpp: what
+// the guesses are judged against); everything else came from sensors and the SDK.
 struct AttemptOutput {
   int index = 0;
   double time_s = 0;
   Pose X_WB_true = Pose::Identity();
+  Pose X_MB_true = Pose::Identity();
   std::vector<PoseGuess> point_guesses;   // sorted, deduplicated
   std::vector<PoseGuess> object_guesses;  // sorted, deduplicated
   std::vector<PoseGuess> guesses;         // what the localizer was given, best first
@@ -42,7 +44,7 @@ struct RelocalizationContext {
   const MappingOutput* mapping = nullptr;
   const PrimaryLocalizer* localizer = nullptr;
   const Relocalizer* relocalizer = nullptr;       // over the saved map, as loaded
-  const GlobalSearch2D* global_search = nullptr;  // kidnap runs on a 2D map: the LiDAR-only search
+  const GlobalSearch* global_search = nullptr;    // kidnap runs: the LiDAR-only search
   ProgressCallback progress;
 };
 
@@ -56,7 +58,7 @@ Result<std::vector<AttemptOutput>> RunRelocalizationSession(
     const RelocalizationContext& context, const std::vector<Pose>& attempt_poses_X_WB);
 
 // The pose a robot without the add-on would start its LiDAR search from (the second
-// baseline; the first is GlobalSearch2D, a search of the whole map).
+// baseline; the first is a GlobalSearch of the whole map).
 constexpr const char* kBaselineSeeding = "last known pose, then map origin";
 
 }  // namespace vireloc::sim

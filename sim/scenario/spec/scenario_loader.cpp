@@ -129,6 +129,17 @@ MappingSpec ReadMapping(StrictYaml& root, const fs::path& base_dir) {
   mapping.slam_noise_deg = map.NumberOr("slam_noise_deg", mapping.slam_noise_deg);
   map.Check(mapping.slam_noise_deg >= 0.0 && mapping.slam_noise_deg <= 10.0, "slam_noise_deg",
             "must be in [0, 10]");
+  SlamDriftOptions& drift = mapping.slam_drift;
+  drift.drift_m_per_m = map.NumberOr("slam_drift_m_per_m", drift.drift_m_per_m);
+  map.Check(drift.drift_m_per_m >= 0.0 && drift.drift_m_per_m <= 0.5, "slam_drift_m_per_m",
+            "must be in [0, 0.5]");
+  drift.drift_deg_per_m = map.NumberOr("slam_drift_deg_per_m", drift.drift_deg_per_m);
+  map.Check(drift.drift_deg_per_m >= 0.0 && drift.drift_deg_per_m <= 5.0, "slam_drift_deg_per_m",
+            "must be in [0, 5]");
+  drift.loop_closure_radius_m =
+      map.NumberOr("slam_loop_closure_radius_m", drift.loop_closure_radius_m);
+  map.Check(drift.loop_closure_radius_m >= 0.0 && drift.loop_closure_radius_m <= 15.0,
+            "slam_loop_closure_radius_m", "must be in [0, 15] (0: no loop closures)");
   map.Finish();
   return mapping;
 }

@@ -14,6 +14,7 @@
 #include "sim/localizer/grid_localizer_2d.hpp"
 #include "sim/localizer/ndt_localizer_3d.hpp"
 #include "sim/rig/simulated_detector.hpp"
+#include "sim/rig/slam_drift.hpp"
 #include "sim/world/lighting_presets.hpp"  // LightingSpec: preset + overrides
 #include "vireloc/mapper.hpp"
 #include "vireloc/relocalizer.hpp"
@@ -56,8 +57,9 @@ struct MappingSpec {
   double speed_mps = 0.5;
   double frame_rate_hz = 2.0;
   LightingSpec lighting;
-  double slam_noise_m = 0.02;   // std-dev of the primary SLAM's position error per axis
-  double slam_noise_deg = 0.3;  // std-dev of its heading error
+  double slam_noise_m = 0.02;   // std-dev of the primary SLAM's per-frame position jitter per axis
+  double slam_noise_deg = 0.3;  // std-dev of its per-frame heading jitter
+  SlamDriftOptions slam_drift;  // its drift along the path, with loop closures
 };
 
 // One change to the scene between mapping and relocalization (moved or removed objects).

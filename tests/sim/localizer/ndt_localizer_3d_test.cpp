@@ -1,9 +1,11 @@
 // The 3D NDT stand-in on a map made from its own 16-beam EmbreeLidar scans of the
 // asymmetric test room (with a floor): converges from seeds metres off and refuses
 // a seed on the wrong side.
+#include "sim/localizer/ndt_localizer_3d.hpp"
+
 #include <catch2/catch.hpp>
 
-#include "sim/localizer/ndt_localizer_3d.hpp"
+#include "sim/localizer/global_search_3d.hpp"
 #include "sim/localizer/test_layout_2d.hpp"
 
 namespace vireloc::sim {
@@ -28,6 +30,7 @@ render::LidarModel Lidar3D() {
 struct Fixture {
   std::unique_ptr<render::EmbreeLidar> lidar;
   std::unique_ptr<NdtLocalizer3D> localizer;
+  std::vector<Eigen::Vector3d> map_points_W;
 };
 
 const Fixture& Shared() {
@@ -44,6 +47,7 @@ const Fixture& Shared() {
         builder.AddScan(X_WB, testing::ScanAt(*f.lidar, Lidar3D(), X_WB, seed++));
       }
     }
+    f.map_points_W = builder.points_W();
     auto localizer = NdtLocalizer3D::Create(builder.points_W(), {});
     if (localizer.ok()) f.localizer = std::move(localizer.value());
     return f;
@@ -86,6 +90,52 @@ TEST_CASE("NDT refuses a seed on the wrong side of the room", "[ndt_localizer_3d
   INFO(result->reason);
   CHECK_FALSE(result->found);
   CHECK(result->score < result->min_score);
+}
+
+}  // namespace vireloc::sim
+
+namespace vireloc::sim {
+
+TEST_CASE("the 3D global search finds the pose from no guess at any heading",
+          "[ndt_localizer_3d][global]") {
+  const Fixture& f = Shared();
+  REQUIRE(f.lidar);
+  auto global = GlobalSearch3D::Create(f.map_points_W, {});
+  REQUIRE(global.ok());
+  // Seeds only where the map has ground: inside the 14 x 10 m room, 12 headings each.
+  const std::vector<Pose>& seeds = (*global)->seeds_X_WB();
+  REQUIRE(seeds.size() >= 12);
+  CHECK(seeds.size() % 12 == 0);
+  for (const Pose& seed : seeds) {
+    CHECK(seed.translation().x() > -1.0);
+    CHECK(seed.translation().x() < 15.0);
+    CHECK(std::abs(seed.translation().z()) < 0.3);
+  }
+  // Off the lattice in position and heading, far from the map origin.
+  int found = 0;
+  const Pose cases[] = {PlanarPose(2.3, 7.9, 2.6), PlanarPose(11.6, 2.2, -1.3),
+                        PlanarPose(6.1, 4.7, 0.4)};
+  for (std::size_t i = 0; i < 3; ++i) {
+    auto result = (*global)->Localize(testing::ScanAt(*f.lidar, Lidar3D(), cases[i], 90 + i));
+    REQUIRE(result.ok());
+    INFO("case " << i << " score " << result->score << " reason " << result->reason);
+    if (!result->found) continue;
+    ++found;
+    CHECK(result->guess_index == -1);
+    CHECK((result->X_WB.translation() - cases[i].translation()).head<2>().norm() < 0.2);
+  }
+  CHECK(found == 3);
+}
+
+TEST_CASE("the 3D global search refuses an empty map and bad options",
+          "[ndt_localizer_3d][global]") {
+  CHECK_FALSE(GlobalSearch3D::Create({}, {}).ok());
+  GlobalSearchOptions3D bad;
+  bad.refine_count = 0;
+  const Fixture& f = Shared();
+  auto result = GlobalSearch3D::Create(f.map_points_W, {}, bad);
+  REQUIRE_FALSE(result.ok());
+  CHECK_THAT(result.message(), Catch::Contains("refine_count"));
 }
 
 }  // namespace vireloc::sim

@@ -27,7 +27,7 @@ RunResult SampleResult(bool kidnap) {
     AttemptRecord attempt;
     attempt.index = i;
     attempt.time_s = i;
-    attempt.X_WB_true = PlanarPose(i, 1, 0.1 * i);
+    attempt.X_MB_true = PlanarPose(i, 1, 0.1 * i);
     attempt.top_guess = {0.3 * i, 2.0};
     attempt.best_of_top_k = {0.1 * i, 1.0};
     attempt.top_point_guess = {0.5 * i, 2.0};
