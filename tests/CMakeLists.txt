@@ -37,6 +37,10 @@ if(VIRELOC_BUILD_SIM)
             ${CMAKE_CURRENT_BINARY_DIR}/regression_signal)
   set_tests_properties(ci/regression_signal PROPERTIES TIMEOUT 600)
   add_test(NAME ci/cli_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/cli_help_test.sh $<TARGET_FILE:vireloc_cli>)
+  add_test(NAME ci/cli_bad_files
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/cli_bad_files_test.sh $<TARGET_FILE:vireloc_cli>
+            ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_files)
+  set_tests_properties(ci/cli_bad_files PROPERTIES TIMEOUT 120)
   # The SDK as a robot gets it: installed, found with find_package, linked by a program
   # that knows nothing of this build (examples/embed).
   add_test(NAME ci/embed_example

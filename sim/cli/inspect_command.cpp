@@ -62,7 +62,7 @@ int RunInspectCommand(const Args& args) {
                                  {"keyframes", KeyframesJson(*map)},
                                  {"sections", map->SectionTags()},
                                  {"objects", ObjectsJson(*objects)}};
-  std::printf("%s\n", report.dump(2).c_str());
+  std::printf("%s\n", report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   return 0;
 }
 

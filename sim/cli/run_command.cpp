@@ -115,7 +115,9 @@ int RunSeeds(const CLI::App& app, const std::string& scenario,
     runs.push_back(std::move(*result));
   }
   const sim::RunResult pooled = sim::PoolSeeds(*first, runs);
-  const std::string summary = sim::PooledSummaryJson(pooled, runs).dump(2) + "\n";
+  const std::string summary = sim::PooledSummaryJson(pooled, runs)
+                                  .dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
+                              "\n";
   const std::string attempts = sim::AttemptsCsv(pooled.attempts);
   for (const auto& [file, text] :
        {std::pair{"/summary.json", &summary}, std::pair{"/attempts.csv", &attempts}}) {

@@ -125,7 +125,9 @@ SnapshotOutcome RenderSnapshot(const SnapshotRequest& request,
   if (!written.ok()) return Failed(1, written.message());
   const std::string json_path = (std::filesystem::path(request.out_dir) / "render.json").string();
   std::ofstream json_file(json_path);
-  json_file << DescribeCapture(request, *capture, *rig).dump(2) << "\n";
+  json_file << DescribeCapture(request, *capture, *rig)
+                   .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
+            << "\n";
   json_file.close();
   if (!json_file) return Failed(1, json_path + ": write failed");
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/binary_io.hpp"
+#include "points/keypoint_checks.hpp"
 
 namespace vireloc::internal {
 namespace {
@@ -64,6 +65,10 @@ Status DecodeOne(ByteReader* r, const Vocabulary& vocabulary, std::uint32_t inde
   for (Status s : {r->GetArray(k.keypoints.data(), feature_count),
                    r->GetArray(k.descriptors.data(), feature_count), r->Get(&group_count)}) {
     if (!s.ok()) return s;
+  }
+  for (std::uint32_t i = 0; i < feature_count; ++i) {
+    const std::string bad = InvalidKeypoint(k.keypoints[i]);
+    if (!bad.empty()) return Status::Error(where + ": keypoint " + std::to_string(i) + ": " + bad);
   }
   if (group_count > feature_count + 1 || group_count * 8ull > r->remaining()) {
     return Status::Error(where + ": group_count " + std::to_string(group_count) + " out of range");

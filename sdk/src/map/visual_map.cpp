@@ -7,6 +7,7 @@
 #include "map/keyframe_policy.hpp"
 #include "map/map_codec.hpp"
 #include "map/visual_map_impl.hpp"
+#include "points/keypoint_checks.hpp"
 
 namespace vireloc {
 namespace {
@@ -183,6 +184,10 @@ Result<std::uint32_t> VisualMap::AddKeyframe(double timestamp_s, int camera_id, 
     return Status::Error("keyframe: " + std::to_string(features.descriptors.size()) +
                          " features < policy.min_features " +
                          std::to_string(impl_->options.policy.min_features));
+  }
+  for (std::size_t i = 0; i < features.keypoints.size(); ++i) {
+    const std::string bad = internal::InvalidKeypoint(features.keypoints[i]);
+    if (!bad.empty()) return Status::Error("keyframe: keypoint " + std::to_string(i) + ": " + bad);
   }
   BowVector bow;
   FeatureGroups groups;

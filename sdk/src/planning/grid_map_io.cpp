@@ -89,11 +89,21 @@ Result<GrayImage> ReadPgm(const std::string& path) {
 }
 
 Result<GrayImage> ReadImage(const std::string& path) {
-  if (!std::filesystem::exists(path)) return Status::Error(path + ": image file does not exist");
+  std::error_code error;
+  if (!std::filesystem::exists(path, error))
+    return Status::Error(path + ": image file does not exist");
+  // A FIFO or a device would block the reader or never end.
+  if (!std::filesystem::is_regular_file(path, error))
+    return Status::Error(path + ": not a regular file");
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
   if (ext == ".pgm") return ReadPgm(path);
-  cv::Mat mat = cv::imread(path, cv::IMREAD_UNCHANGED);
+  cv::Mat mat;
+  try {
+    mat = cv::imread(path, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {  // e.g. more pixels than OpenCV's CV_IO_MAX_IMAGE_PIXELS
+    return Status::Error(path + ": cannot decode image: " + e.msg);
+  }
   if (mat.empty()) return Status::Error(path + ": cannot decode image");
   if (mat.depth() != CV_8U) return Status::Error(path + ": only 8-bit images are supported");
   if (mat.channels() == 3) cv::cvtColor(mat, mat, cv::COLOR_BGR2GRAY);

@@ -53,7 +53,7 @@ std::string MappingPathToJson(const MappingPath& path) {
                                             {"deviation_m", a.deviation_m}});
   }
   json["notes"] = path.notes;
-  return json.dump(1);
+  return json.dump(1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 Status SaveMappingPathJson(const MappingPath& path, const std::string& json_path) {

@@ -74,8 +74,10 @@ std::vector<FeatureMatch> OrientationConsistent(std::vector<FeatureMatch> matche
   std::vector<int> counts(bins, 0);
   for (std::size_t i = 0; i < matches.size(); ++i) {
     double delta = keyframe[matches[i].keyframe].angle_deg - query[matches[i].query].angle_deg;
-    delta = std::fmod(delta + 720.0, 360.0);
-    bin_of[i] = std::min(bins - 1, static_cast<int>(delta * bins / 360.0));
+    delta = std::fmod(delta, 360.0);  // loaders check angles; stay in range whatever comes
+    if (delta < 0.0) delta += 360.0;
+    if (!std::isfinite(delta)) delta = 0.0;
+    bin_of[i] = std::clamp(static_cast<int>(delta * bins / 360.0), 0, bins - 1);
     ++counts[bin_of[i]];
   }
   std::vector<int> order(bins);

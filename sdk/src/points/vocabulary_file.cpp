@@ -17,6 +17,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 #include "common/binary_io.hpp"
 #include "points/vocabulary_tree.hpp"
@@ -32,6 +33,36 @@ constexpr std::size_t kHeaderCrcOffset = 36;
 std::size_t PayloadBytes(std::uint64_t node_count, std::uint64_t word_count) {
   return node_count * (sizeof(OrbDescriptor) + 3 * sizeof(std::uint32_t)) +
          word_count * sizeof(float);
+}
+
+// Every node but the root is the child of exactly one node, and no node deeper than
+// the header's L has children: descent stops after L levels, and the node it stops at
+// must be a leaf with a word (an inner node's word is kNoWord, no index).
+Status CheckDepth(const TreeView& view, const std::string& what) {
+  std::vector<std::uint32_t> depth(view.node_count, 0);
+  std::vector<bool> has_parent(view.node_count, false);
+  for (std::uint32_t i = 0; i < view.node_count; ++i) {
+    if (i > 0 && !has_parent[i]) {
+      return Status::Error(what + ": node " + std::to_string(i) +
+                           " is nobody's child (corrupted tree)");
+    }
+    const std::uint32_t first = view.first_child[i];
+    if (first == 0) continue;
+    if (depth[i] >= view.levels) {
+      return Status::Error(what + ": node " + std::to_string(i) + " at depth " +
+                           std::to_string(depth[i]) + " has children, but the header says L = " +
+                           std::to_string(view.levels) + " (corrupted header or tree)");
+    }
+    for (std::uint32_t c = first; c < first + view.child_count[i]; ++c) {
+      if (has_parent[c]) {
+        return Status::Error(what + ": node " + std::to_string(c) +
+                             " is the child of two nodes (corrupted tree)");
+      }
+      has_parent[c] = true;
+      depth[c] = depth[i] + 1;
+    }
+  }
+  return Status::Ok();
 }
 
 Status CheckNodes(const TreeView& view, const std::string& what) {
@@ -57,6 +88,7 @@ Status CheckNodes(const TreeView& view, const std::string& what) {
                            "(corrupted tree)");
     }
   }
+  if (Status shape = CheckDepth(view, what); !shape.ok()) return shape;
   for (std::uint32_t w = 0; w < view.word_count; ++w) {
     if (!std::isfinite(view.word_weight[w]) || view.word_weight[w] < 0) {
       return Status::Error(what + ": word " + std::to_string(w) + " has weight " +
@@ -124,6 +156,13 @@ Status ParseTree(TreeBuffer* buffer, const std::string& what) {
   }
   if (Crc32(bytes, kHeaderCrcOffset) != header_crc) {
     return Status::Error(what + ": header checksum mismatch (corrupted file)");
+  }
+  // The padding is not checksummed: it must be what the writer wrote.
+  for (std::size_t i = kHeaderCrcOffset + 4; i < kHeaderBytes; ++i) {
+    if (bytes[i] != 0) {
+      return Status::Error(what + ": header byte " + std::to_string(i) +
+                           " is not zero padding (corrupted file)");
+    }
   }
   if (view.branching < 2 || view.branching > 64 || view.levels < 1 || view.levels > 8 ||
       node_count == 0 || word_count == 0 || word_count > node_count) {

@@ -55,7 +55,11 @@ Result<Vocabulary> TrainVocabularyFromImages(const std::vector<std::string>& ima
   ImageTrainingReport local;
   std::vector<std::vector<OrbDescriptor>> images;
   for (const std::string& file : image_files) {
-    cv::Mat image = cv::imread(file, cv::IMREAD_GRAYSCALE);
+    cv::Mat image;
+    try {
+      image = cv::imread(file, cv::IMREAD_GRAYSCALE);
+    } catch (const cv::Exception&) {  // too many pixels, a decoder's refusal: unreadable
+    }
     if (image.empty()) {
       ++local.images_unreadable;
       continue;

@@ -89,7 +89,10 @@ Status WriteRunOutputs(const std::string& out_dir, const RunResult& result, cons
     if (attempt.X_WB_final) estimate.push_back({attempt.time_s, *attempt.X_WB_final});
   }
   for (const Status& status :
-       {WriteText(dir / "summary.json", SummaryJson(result).dump(2) + "\n"),
+       {WriteText(
+            dir / "summary.json",
+            SummaryJson(result).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
+                "\n"),
         WriteText(dir / "attempts.csv", AttemptsCsv(result.attempts)),
         WriteTum((dir / "groundtruth.tum").string(), truth),
         WriteTum((dir / "estimate.tum").string(), estimate),

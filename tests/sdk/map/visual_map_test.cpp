@@ -196,3 +196,51 @@ TEST_CASE("corrupted, truncated, wrong-version and other-vocabulary maps are err
 }
 
 }  // namespace vireloc
+
+namespace vireloc {
+namespace {
+
+// The offset of section `tag`'s payload in a map file's bytes (0 when absent).
+std::size_t SectionPayload(const std::vector<std::uint8_t>& bytes, const char* tag) {
+  std::size_t at = 16;
+  while (at + 16 <= bytes.size()) {
+    std::uint64_t length = 0;
+    std::memcpy(&length, bytes.data() + at + 4, 8);
+    if (std::memcmp(bytes.data() + at, tag, 4) == 0) return at + 16;
+    at += 16 + length;
+  }
+  return 0;
+}
+
+}  // namespace
+
+// Issue 20: a keypoint angle of -1000 deg (or NaN) in a map with valid checksums
+// overflowed the matcher's orientation histogram; AddKeyframe could write one.
+TEST_CASE("keypoint angles out of range are refused on load and on AddKeyframe") {
+  auto vocabulary = DefaultVocabulary();
+  VisualMap map = MapOfWalk(vocabulary, "Path", 1.0);
+  const std::vector<std::uint8_t> good = map.ToBytes();
+  const std::size_t payload = SectionPayload(good, "KFRM");
+  REQUIRE(payload > 0);
+  for (float angle : {-1000.0f, NAN, 361.0f}) {
+    std::vector<std::uint8_t> bad = good;
+    // count (4), then record 0: keypoints at 212, angle_deg 8 bytes into the first.
+    std::memcpy(bad.data() + payload + 4 + 212 + 8, &angle, 4);
+    std::uint64_t length = 0;
+    std::memcpy(&length, bad.data() + payload - 12, 8);
+    const std::uint32_t crc = internal::Crc32(bad.data() + payload, length);
+    std::memcpy(bad.data() + payload - 4, &crc, 4);
+    auto loaded = VisualMap::FromBytes(bad, vocabulary, "a.vmap");
+    REQUIRE_FALSE(loaded.ok());
+    CHECK_THAT(loaded.message(), Catch::Contains("keyframe 0: keypoint 0: angle_deg"));
+  }
+  auto features = map.keyframe_features(0);
+  REQUIRE(features.ok());
+  OrbFeatures broken = *features;
+  broken.keypoints[3].angle_deg = -1000.0f;
+  auto added = map.AddKeyframe(1.0, 0, Pose::Identity(), Pose::Identity(), broken);
+  REQUIRE_FALSE(added.ok());
+  CHECK(added.message().find("keyframe: keypoint 3: angle_deg") == 0);
+}
+
+}  // namespace vireloc

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "common/atomic_file.hpp"
+#include "common/binary_io.hpp"
 #include "sdk/map/photo_walk.hpp"
 #include "vireloc/orb_features.hpp"
 
@@ -220,6 +221,38 @@ TEST_CASE("BoW vectors are normalised and the L1 score matches brute force over 
   }
   // Overlapping views of one photo score higher than views of different photos.
   CHECK(Vocabulary::Score(bows[0], bows[1]) > 2 * Vocabulary::Score(bows[0], bows[2]));
+}
+
+}  // namespace vireloc
+
+namespace vireloc {
+
+// Issue 20: a header whose L is shallower than the tree (its CRC recomputed, so only
+// the shape check can catch it) made descent stop at an inner node and index word
+// weights with kNoWord; non-zero padding passed unchecked.
+TEST_CASE("a header that contradicts the tree or has non-zero padding is an error") {
+  auto loaded = Vocabulary::Load(VIRELOC_DEFAULT_VOCABULARY_PATH);
+  REQUIRE(loaded.ok());
+  const std::vector<std::uint8_t> good = loaded->ToBytes();
+  const auto with_header_crc = [](std::vector<std::uint8_t> bytes) {
+    const std::uint32_t crc = internal::Crc32(bytes.data(), 36);
+    std::memcpy(bytes.data() + 36, &crc, 4);
+    return bytes;
+  };
+  for (std::uint32_t levels = 1; levels < static_cast<std::uint32_t>(loaded->levels()); ++levels) {
+    std::vector<std::uint8_t> shallow = good;
+    std::memcpy(shallow.data() + 12, &levels, 4);
+    shallow = with_header_crc(shallow);
+    auto result = Vocabulary::FromBytes(shallow.data(), shallow.size(), "l.vvoc");
+    REQUIRE_FALSE(result.ok());
+    CHECK_THAT(result.message(),
+               Catch::Contains("has children, but the header says L = " + std::to_string(levels)));
+  }
+  std::vector<std::uint8_t> padded = good;
+  padded[50] = 0x7f;  // padding is outside the header CRC
+  auto result = Vocabulary::FromBytes(padded.data(), padded.size(), "p.vvoc");
+  REQUIRE_FALSE(result.ok());
+  CHECK(result.message() == "p.vvoc: header byte 50 is not zero padding (corrupted file)");
 }
 
 }  // namespace vireloc
