@@ -8,17 +8,20 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "vireloc/file_io.hpp"
+
 namespace vireloc::sim {
 namespace {
 
+// Encoded in memory, then written atomically: a killed render never leaves half a PNG.
 Status WritePng(const cv::Mat& image, const std::string& path) {
-  bool written = false;
+  std::vector<std::uint8_t> bytes;
   try {
-    written = cv::imwrite(path, image);
+    if (!cv::imencode(".png", image, bytes)) return Status::Error(path + ": cannot encode PNG");
   } catch (const cv::Exception& error) {
-    return Status::Error(path + ": cannot write PNG: " + error.what());
+    return Status::Error(path + ": cannot encode PNG: " + error.what());
   }
-  return written ? Status::Ok() : Status::Error(path + ": cannot write PNG");
+  return WriteFileAtomically(path, bytes);
 }
 
 Status WriteCameraFiles(const CameraCapture& camera, const std::string& dir,
@@ -59,21 +62,23 @@ Status WriteCameraFiles(const CameraCapture& camera, const std::string& dir,
 Status WriteLidarCsv(const LidarCapture& lidar, const std::string& dir,
                      std::vector<std::string>& written) {
   const std::string path = (std::filesystem::path(dir) / (lidar.name + ".csv")).string();
-  std::FILE* file = std::fopen(path.c_str(), "w");
-  if (file == nullptr) return Status::Error(path + ": cannot open for writing");
-  std::fprintf(file, "x,y,z,range,object_id\n");
+  std::string csv = "x,y,z,range,object_id\n";
   const render::LidarScan& scan = lidar.scan;
+  char line[128];
   for (int i = 0; i < scan.RayCount(); ++i) {
     if (!scan.HasReturn(i)) {
-      std::fprintf(file, "nan,nan,nan,nan,0\n");
+      csv += "nan,nan,nan,nan,0\n";
       continue;
     }
     const Eigen::Vector3f& p_L = scan.points_L[i];
-    std::fprintf(file, "%.5f,%.5f,%.5f,%.5f,%u\n", p_L.x(), p_L.y(), p_L.z(), scan.ranges_m[i],
-                 static_cast<unsigned>(scan.instance_ids[i]));
+    std::snprintf(line, sizeof line, "%.5f,%.5f,%.5f,%.5f,%u\n", p_L.x(), p_L.y(), p_L.z(),
+                  scan.ranges_m[i], static_cast<unsigned>(scan.instance_ids[i]));
+    csv += line;
   }
-  const bool ok = std::ferror(file) == 0;
-  if (std::fclose(file) != 0 || !ok) return Status::Error(path + ": write failed");
+  if (Status s = WriteFileAtomically(path, std::vector<std::uint8_t>(csv.begin(), csv.end()));
+      !s.ok()) {
+    return s;
+  }
   written.push_back(path);
   return Status::Ok();
 }

@@ -10,6 +10,7 @@
 #include "sim/rig/rig_config.hpp"
 #include "sim/rig/sensor_rig.hpp"
 #include "sim/world/world.hpp"
+#include "vireloc/file_io.hpp"
 #include "vireloc/units.hpp"
 
 namespace vireloc::sim {
@@ -124,12 +125,14 @@ SnapshotOutcome RenderSnapshot(const SnapshotRequest& request,
   auto written = WriteCaptureFiles(*capture, request.out_dir);
   if (!written.ok()) return Failed(1, written.message());
   const std::string json_path = (std::filesystem::path(request.out_dir) / "render.json").string();
-  std::ofstream json_file(json_path);
-  json_file << DescribeCapture(request, *capture, *rig)
-                   .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
-            << "\n";
-  json_file.close();
-  if (!json_file) return Failed(1, json_path + ": write failed");
+  const std::string json = DescribeCapture(request, *capture, *rig)
+                               .dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
+                           "\n";
+  if (Status saved =
+          WriteFileAtomically(json_path, std::vector<std::uint8_t>(json.begin(), json.end()));
+      !saved.ok()) {
+    return Failed(1, saved.message());
+  }
 
   SnapshotOutcome outcome;
   outcome.files = std::move(written).value();

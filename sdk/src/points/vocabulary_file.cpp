@@ -208,6 +208,11 @@ Status TreeFromBytes(const std::uint8_t* data, std::size_t size, const std::stri
 }
 
 Status ReadTreeFile(const std::string& path, TreeBuffer* buffer) {
+  struct stat kind {};
+  // A FIFO would block open() until a writer comes: refuse what is not a file.
+  if (::stat(path.c_str(), &kind) == 0 && !S_ISREG(kind.st_mode)) {
+    return Status::Error(path + ": not a regular file");
+  }
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return Status::Error(path + ": cannot open vocabulary: " + std::strerror(errno));
   struct stat info {};

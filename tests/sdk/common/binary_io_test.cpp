@@ -1,11 +1,15 @@
-#include <catch2/catch.hpp>
+#include "common/binary_io.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <random>
 
 #include "common/atomic_file.hpp"
-#include "common/binary_io.hpp"
 
 using vireloc::internal::ByteReader;
 using vireloc::internal::ByteWriter;
@@ -84,4 +88,36 @@ TEST_CASE("WriteFileAtomically replaces the file and leaves no temporary behind"
   const auto missing = vireloc::internal::WriteFileAtomically((dir / "no/such/dir/x").string(), {1});
   CHECK_FALSE(missing.ok());
   std::filesystem::remove_all(dir);
+}
+
+// Issue 20: a save killed before its rename left "<path>.tmp.<pid>" that nothing removed.
+TEST_CASE("WriteFileAtomically removes temporaries of dead saves and keeps live ones") {
+  namespace fs = std::filesystem;
+  const auto dir = fs::temp_directory_path() / "vireloc_atomic_stale_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "map.vmap").string();
+  // A pid far above any live process (pid_max is at most 2^22) and our parent's, alive.
+  const std::string dead = path + ".tmp.999999999";
+  const std::string live = path + ".tmp." + std::to_string(::getppid());
+  const std::string other = (dir / "other.vmap.tmp.999999999").string();
+  for (const std::string& file : {dead, live, other}) std::ofstream(file) << "partial";
+  REQUIRE(vireloc::internal::WriteFileAtomically(path, {7}).ok());
+  CHECK_FALSE(fs::exists(dead));
+  CHECK(fs::exists(live));
+  CHECK(fs::exists(other));  // another file's temporaries are not this save's business
+  fs::remove_all(dir);
+}
+
+TEST_CASE("ReadWholeFile refuses a FIFO instead of blocking") {
+  namespace fs = std::filesystem;
+  const auto dir = fs::temp_directory_path() / "vireloc_fifo_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string fifo = (dir / "map.vmap").string();
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  auto read = vireloc::internal::ReadWholeFile(fifo);
+  REQUIRE_FALSE(read.ok());
+  CHECK(read.message() == fifo + ": not a regular file");
+  fs::remove_all(dir);
 }
