@@ -30,6 +30,8 @@ struct Material {
 
 // Instance id 0 is reserved for "nothing was hit" (sky, beyond range).
 constexpr std::uint32_t kNoInstance = 0;
+// Instance ids are 16-bit (the id image's format): every id is below this.
+constexpr std::uint32_t kInstanceIdCount = 65536;
 
 struct Mesh {
   std::vector<Eigen::Vector3f> positions_W;

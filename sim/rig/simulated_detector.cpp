@@ -1,9 +1,11 @@
 // SimulatedDetector: one pass over the id image gathers per-object pixel statistics,
-// a second look at each object's box surroundings gives its contrast; the noise
-// model then turns visibility and image quality into detections.
+// a second look at each object's box surroundings gives its contrast and its box
+// edges' neighbours (occluders, the border); the noise model then turns visibility
+// and image quality into detections, and structure into false positives.
 #include "sim/rig/simulated_detector.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -14,8 +16,6 @@
 
 namespace vireloc::sim {
 namespace {
-
-constexpr std::size_t kIdSpace = 65536;  // instance ids are 16-bit (scene_geometry.hpp)
 
 struct PixelStats {
   int count = 0;
@@ -97,6 +97,66 @@ double ColourContrast(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::sqrt(luma * luma + cb * cb + cr * cr);
 }
 
+// Which edges of an object's visible box are cut (left, top, right, bottom): by the
+// image border, or by an occluder, a nearer instance beside at least 30 % of the
+// object's pixels on that edge. Nearer means by more than 0.1 m or 3 %, so the floor
+// a chair stands on, at the same depth as its feet, does not count. Without depth no
+// edge counts as occluded.
+struct EdgeCuts {
+  std::array<bool, 4> border{};
+  std::array<bool, 4> occluded{};
+  bool cut(int e) const { return border[e] || occluded[e]; }
+};
+
+EdgeCuts FindCuts(const render::CameraFrame& f, const PixelStats& s, std::uint32_t id,
+                  bool has_depth) {
+  EdgeCuts c;
+  c.border = {s.x_min == 0, s.y_min == 0, s.x_max == f.width_px - 1, s.y_max == f.height_px - 1};
+  if (!has_depth) return c;
+  const auto at = [&](int x, int y) { return static_cast<std::size_t>(y) * f.width_px + x; };
+  for (int e = 0; e < 4; ++e) {
+    if (c.border[e]) continue;
+    const bool vertical = e % 2 == 0;  // the left and right edges run down a column
+    const int line = e == 0 ? s.x_min : e == 1 ? s.y_min : e == 2 ? s.x_max : s.y_max;
+    const int outward = e < 2 ? -1 : 1;
+    int on_edge = 0, occluded = 0;
+    for (int t = vertical ? s.y_min : s.x_min; t <= (vertical ? s.y_max : s.x_max); ++t) {
+      const std::size_t in = vertical ? at(line, t) : at(t, line);
+      if (f.instance_ids[in] != id) continue;
+      ++on_edge;
+      const std::size_t out = vertical ? at(line + outward, t) : at(t, line + outward);
+      const std::uint32_t other = f.instance_ids[out];
+      const float depth = f.depth_m[in], beside = f.depth_m[out];
+      occluded += other != render::kNoInstance && other != id && depth > 0 && beside > 0 &&
+                  beside < depth - std::max(0.1f, 0.03f * depth);
+    }
+    c.occluded[e] = on_edge > 0 && occluded >= 0.3 * on_edge;
+  }
+  return c;
+}
+
+// The box a detector reports for `visible` (edges left, top, right, bottom): Gaussian
+// edge noise of the std dev in SimulatedDetectorOptions (`scale` carries the quality
+// and occlusion factors), and at an occluded edge a reach outward into the hidden
+// part, as a detector fills in the extent it expects the object to have.
+BoxPx NoisyBox(const BoxPx& visible, const EdgeCuts& cuts, double scale, double occlusion,
+               const SimulatedDetectorOptions& o, const std::array<double, 4>& normal,
+               const std::array<double, 4>& reach) {
+  std::array<double, 4> edge = {visible.x_min_px, visible.y_min_px, visible.x_max_px,
+                                visible.y_max_px};
+  for (int e = 0; e < 4; ++e) {
+    const double side = e % 2 == 0 ? visible.width_px() : visible.height_px();
+    const double outward = e < 2 ? -1.0 : 1.0;
+    const double sigma = scale * (o.box_noise_px + o.box_noise_fraction * side) *
+                         (cuts.cut(e) ? o.hidden_edge_noise_gain : 1.0);
+    edge[e] += sigma * normal[e];
+    if (cuts.occluded[e]) {
+      edge[e] += outward * o.hidden_extent_fraction * occlusion * side * std::abs(reach[e]);
+    }
+  }
+  return BoxPx{edge[0], edge[1], edge[2], edge[3]};
+}
+
 int Poisson(double mean, SeededRandom& rng) {
   const double limit = std::exp(-mean);
   int k = 0;
@@ -107,22 +167,59 @@ int Poisson(double mean, SeededRandom& rng) {
 }  // namespace
 
 Status Validate(const SimulatedDetectorOptions& o) {
+  const auto in01 = [](double v) { return v >= 0 && v <= 1; };
   if (!(o.min_visible_px >= 1)) return RangeError("min_visible_px", o.min_visible_px, "must be >= 1");
-  if (!(o.miss_rate >= 0 && o.miss_rate <= 1))
-    return RangeError("miss_rate", o.miss_rate, "must be in [0, 1]");
-  if (!(o.occlusion_miss_gain >= 0 && o.occlusion_miss_gain <= 1))
+  if (!in01(o.miss_rate)) return RangeError("miss_rate", o.miss_rate, "must be in [0, 1]");
+  if (!in01(o.occlusion_miss_gain))
     return RangeError("occlusion_miss_gain", o.occlusion_miss_gain, "must be in [0, 1]");
   if (!(o.miss_start_distance_m >= 0))
     return RangeError("miss_start_distance_m", o.miss_start_distance_m, "must be >= 0");
   if (!(o.miss_per_m >= 0)) return RangeError("miss_per_m", o.miss_per_m, "must be >= 0");
   if (!(o.box_noise_px >= 0)) return RangeError("box_noise_px", o.box_noise_px, "must be >= 0");
+  if (!(o.box_noise_fraction >= 0 && o.box_noise_fraction <= 0.5))
+    return RangeError("box_noise_fraction", o.box_noise_fraction, "must be in [0, 0.5]");
+  if (!(o.occluded_box_noise_gain >= 0))
+    return RangeError("occluded_box_noise_gain", o.occluded_box_noise_gain, "must be >= 0");
+  if (!(o.hidden_edge_noise_gain >= 1))
+    return RangeError("hidden_edge_noise_gain", o.hidden_edge_noise_gain, "must be >= 1");
+  if (!in01(o.hidden_extent_fraction))
+    return RangeError("hidden_extent_fraction", o.hidden_extent_fraction, "must be in [0, 1]");
+  if (!(o.small_object_side_px > 0))
+    return RangeError("small_object_side_px", o.small_object_side_px, "must be > 0");
+  if (Status s = ValidateConfusionGroups(o.confusion); !s)
+    return Status::Error("SimulatedDetectorOptions." + s.message());
+  if (!(o.confusion_scale >= 0 && o.confusion_scale <= 10))
+    return RangeError("confusion_scale", o.confusion_scale, "must be in [0, 10]");
+  if (!(o.confusion_quality_gain >= 0))
+    return RangeError("confusion_quality_gain", o.confusion_quality_gain, "must be >= 0");
+  if (!(o.confusion_occlusion_gain >= 0))
+    return RangeError("confusion_occlusion_gain", o.confusion_occlusion_gain, "must be >= 0");
+  if (!(o.confusion_small_gain >= 0))
+    return RangeError("confusion_small_gain", o.confusion_small_gain, "must be >= 0");
+  if (!in01(o.max_confusion_probability))
+    return RangeError("max_confusion_probability", o.max_confusion_probability,
+                      "must be in [0, 1]");
   if (!(o.false_positive_rate >= 0 && o.false_positive_rate <= 20))
     return RangeError("false_positive_rate", o.false_positive_rate, "must be in [0, 20]");
+  if (!in01(o.random_false_positive_share))
+    return RangeError("random_false_positive_share", o.random_false_positive_share,
+                      "must be in [0, 1]");
   if (!(o.base_confidence > 0 && o.base_confidence <= 1))
     return RangeError("base_confidence", o.base_confidence, "must be in (0, 1]");
   if (!(o.confidence_noise >= 0)) return RangeError("confidence_noise", o.confidence_noise, "must be >= 0");
   if (!(o.min_confidence >= 0 && o.min_confidence < 1))
     return RangeError("min_confidence", o.min_confidence, "must be in [0, 1)");
+  if (!(o.false_positive_max_confidence >= o.min_confidence &&
+        o.false_positive_max_confidence <= 1))
+    return RangeError("false_positive_max_confidence", o.false_positive_max_confidence,
+                      "must be in [min_confidence, 1]");
+  if (!in01(o.small_confidence_loss))
+    return RangeError("small_confidence_loss", o.small_confidence_loss, "must be in [0, 1]");
+  if (!in01(o.iou_confidence_weight))
+    return RangeError("iou_confidence_weight", o.iou_confidence_weight, "must be in [0, 1]");
+  if (!in01(o.confused_confidence_factor))
+    return RangeError("confused_confidence_factor", o.confused_confidence_factor,
+                      "must be in [0, 1]");
   if (!(o.black_luma >= 0 && o.black_luma < o.dark_luma && o.dark_luma <= 255))
     return RangeError("dark_luma", o.dark_luma, "must be in (black_luma, 255]");
   if (!(o.saturated_luma > 0 && o.saturated_luma <= 255))
@@ -134,23 +231,26 @@ Status Validate(const SimulatedDetectorOptions& o) {
 }
 
 SimulatedDetector::SimulatedDetector(SimulatedDetectorOptions options,
-                                     std::map<std::uint32_t, DetectableObject> objects)
-    : options_(options), objects_(std::move(objects)) {
+                                     std::map<std::uint32_t, DetectableObject> objects,
+                                     std::map<std::uint32_t, std::string> structure)
+    : options_(std::move(options)), objects_(std::move(objects)), confusion_(options_.confusion) {
   std::set<std::string> labels;
   for (const auto& [id, o] : objects_) labels.insert(o.label);
-  labels_.assign(labels.begin(), labels.end());
-  slot_of_id_.assign(kIdSpace, -1);
+  slot_of_id_.assign(render::kInstanceIdCount, -1);
   for (const auto& [id, o] : objects_) {
     slot_of_id_[id] = static_cast<int>(ids_.size());
     ids_.push_back(id);
   }
+  false_positives_ = StructureFalsePositives(
+      std::move(structure), ids_, std::vector<std::string>(labels.begin(), labels.end()));
 }
 
 Result<SimulatedDetector> SimulatedDetector::Create(
-    const SimulatedDetectorOptions& options, std::map<std::uint32_t, DetectableObject> objects) {
+    const SimulatedDetectorOptions& options, std::map<std::uint32_t, DetectableObject> objects,
+    std::map<std::uint32_t, std::string> structure) {
   if (Status s = Validate(options); !s) return s;
   for (const auto& [id, o] : objects) {
-    if (id == render::kNoInstance || id >= kIdSpace) {
+    if (id == render::kNoInstance || id >= render::kInstanceIdCount) {
       return Status::Error("SimulatedDetector: instance id " + std::to_string(id) +
                            " must be in [1, 65535]");
     }
@@ -158,16 +258,21 @@ Result<SimulatedDetector> SimulatedDetector::Create(
       return Status::Error("SimulatedDetector: instance id " + std::to_string(id) + " has no label");
     }
   }
-  return SimulatedDetector(options, std::move(objects));
+  return SimulatedDetector(options, std::move(objects), std::move(structure));
 }
 
 Result<SimulatedDetector> SimulatedDetector::Create(const SimulatedDetectorOptions& options,
                                                     const World& world) {
   std::map<std::uint32_t, DetectableObject> objects;
+  std::map<std::uint32_t, std::string> structure;
   for (const SceneObject& o : world.objects()) {
-    if (o.detectable) objects[o.instance_id] = DetectableObject{o.label, o.size_O_m};
+    if (o.detectable) {
+      objects[o.instance_id] = DetectableObject{o.label, o.size_O_m};
+    } else {
+      structure[o.instance_id] = o.label;
+    }
   }
-  return Create(options, std::move(objects));
+  return Create(options, std::move(objects), std::move(structure));
 }
 
 std::vector<Detection> SimulatedDetector::Detect(const render::CameraFrame& f,
@@ -186,7 +291,7 @@ std::vector<Detection> SimulatedDetector::Detect(const render::CameraFrame& f,
   std::vector<PixelStats> stats(ids_.size());
   for (std::size_t i = 0; i < pixels; ++i) {
     const std::uint32_t id = f.instance_ids[i];
-    if (id >= kIdSpace || slot_of_id_[id] < 0) continue;
+    if (id >= render::kInstanceIdCount || slot_of_id_[id] < 0) continue;
     PixelStats& s = stats[slot_of_id_[id]];
     const int x = static_cast<int>(i % f.width_px), y = static_cast<int>(i / f.width_px);
     const double l = has_rgb ? Luma(&f.rgb[3 * i]) : 128.0;
@@ -209,7 +314,6 @@ std::vector<Detection> SimulatedDetector::Detect(const render::CameraFrame& f,
     }
   }
 
-  SeededRandom rng(seed);
   for (std::size_t slot = 0; slot < ids_.size(); ++slot) {
     const std::uint32_t id = ids_[slot];
     PixelStats& s = stats[slot];
@@ -249,38 +353,62 @@ std::vector<Detection> SimulatedDetector::Detect(const render::CameraFrame& f,
                                ? 0.0
                                : (1.0 - o.miss_rate) * (1.0 - o.occlusion_miss_gain * t.occlusion) *
                                      distance_factor * t.quality;
-    // Fixed draws per object keep the stream aligned whatever happens to the others.
-    const double u = rng.Uniform();
-    const double sigma_px = o.box_noise_px * (1.0 + 2.0 * (1.0 - t.quality));
-    const double jitter[4] = {rng.Normal(), rng.Normal(), rng.Normal(), rng.Normal()};
+    // Each object draws a fixed set from its own generator, so nothing another object
+    // does (or whether it is in view) changes its detection.
+    SeededRandom rng(MixBits(seed ^ MixBits(id)));
+    const double u_detect = rng.Uniform();
+    const std::array<double, 4> normal = {rng.Normal(), rng.Normal(), rng.Normal(), rng.Normal()};
+    const std::array<double, 4> reach = {rng.Normal(), rng.Normal(), rng.Normal(), rng.Normal()};
     const double confidence_noise = rng.Normal();
-    const double confidence =
-        Clamp01(o.base_confidence * (0.4 + 0.6 * t.quality) * (1.0 - 0.5 * t.occlusion) +
-                o.confidence_noise * confidence_noise);
-    if (u < t.detect_probability && confidence >= o.min_confidence) {
-      const BoxPx box = ClipToImage(BoxPx{s.x_min - 0.5 + sigma_px * jitter[0], s.y_min - 0.5 + sigma_px * jitter[1],
-                                          s.x_max + 0.5 + sigma_px * jitter[2], s.y_max + 0.5 + sigma_px * jitter[3]},
-                                    f.width_px, f.height_px);
-      if (box.valid()) {
-        out.push_back(Detection{object.label, box, confidence, camera_id, timestamp_s});
-        t.detected = true;
-      }
+    const double u_confuse = rng.Uniform();
+    const double u_label = rng.Uniform();
+
+    const EdgeCuts cuts = FindCuts(f, s, id, has_depth);
+    t.truncated = cuts.border[0] || cuts.border[1] || cuts.border[2] || cuts.border[3];
+    for (bool occluded : cuts.occluded) t.occluded_edges += occluded;
+    t.visible_box = BoxPx{s.x_min - 0.5, s.y_min - 0.5, s.x_max + 0.5, s.y_max + 0.5};
+    const double scale =
+        (1.0 + 2.0 * (1.0 - t.quality)) * (1.0 + o.occluded_box_noise_gain * t.occlusion);
+    t.box = ClipToImage(NoisyBox(t.visible_box, cuts, scale, t.occlusion, o, normal, reach),
+                        f.width_px, f.height_px);
+    t.iou = IoU(t.box, t.visible_box);
+
+    const double smallness =
+        Clamp01(1.0 - std::sqrt(static_cast<double>(s.count)) / o.small_object_side_px);
+    t.label = object.label;
+    t.confusion_probability = std::min(
+        o.max_confusion_probability,
+        confusion_.Rate(object.label) * o.confusion_scale *
+            (1.0 + o.confusion_quality_gain * (1.0 - t.quality) +
+             o.confusion_occlusion_gain * t.occlusion + o.confusion_small_gain * smallness));
+    const bool confused = u_confuse < t.confusion_probability;
+    t.reported_label = confused ? confusion_.Confuse(object.label, u_label) : object.label;
+
+    const double localization = Clamp01((t.iou - 0.4) / 0.5);
+    t.confidence = Clamp01(o.base_confidence * (0.4 + 0.6 * t.quality) * (1.0 - 0.5 * t.occlusion) *
+                               (1.0 - o.small_confidence_loss * smallness) *
+                               (1.0 - o.iou_confidence_weight * (1.0 - localization)) *
+                               (confused ? o.confused_confidence_factor : 1.0) +
+                           o.confidence_noise * confidence_noise);
+    if (u_detect < t.detect_probability && t.confidence >= o.min_confidence && t.box.valid()) {
+      out.push_back(Detection{t.reported_label, t.box, t.confidence, camera_id, timestamp_s});
+      t.detected = true;
     }
     if (trace != nullptr) trace->push_back(t);
   }
 
-  // False positives: a random label at a random place, with a weak confidence.
-  if (!labels_.empty()) {
-    const int count = Poisson(o.false_positive_rate, rng);
-    for (int k = 0; k < count; ++k) {
-      const std::string& label = labels_[std::min(labels_.size() - 1,
-                                                  static_cast<std::size_t>(rng.Uniform() * labels_.size()))];
-      const double w = 20 + 120 * rng.Uniform(), h = 20 + 120 * rng.Uniform();
-      const double x = rng.Uniform() * (f.width_px - w), y = rng.Uniform() * (f.height_px - h);
-      const double confidence = o.min_confidence + rng.Uniform() * std::max(0.0, 0.6 - o.min_confidence);
-      const BoxPx box = ClipToImage(BoxPx{x, y, x + w, y + h}, f.width_px, f.height_px);
-      if (box.valid()) out.push_back(Detection{label, box, confidence, camera_id, timestamp_s});
-    }
+  // False positives, from their own generator: boxed with the detector's edge noise
+  // (as for a clear object of that size), confidences below those of true detections.
+  SeededRandom rng(MixBits(seed ^ MixBits(render::kInstanceIdCount)));
+  const int count = Poisson(o.false_positive_rate, rng);
+  for (const FalsePositive& fp :
+       false_positives_.Sample(f, count, o.random_false_positive_share, o.min_visible_px, rng)) {
+    const std::array<double, 4> normal = {rng.Normal(), rng.Normal(), rng.Normal(), rng.Normal()};
+    const double confidence =
+        o.min_confidence + rng.Uniform() * (o.false_positive_max_confidence - o.min_confidence);
+    const BoxPx box =
+        ClipToImage(NoisyBox(fp.box, EdgeCuts{}, 1.0, 0.0, o, normal, {}), f.width_px, f.height_px);
+    if (box.valid()) out.push_back(Detection{fp.label, box, confidence, camera_id, timestamp_s});
   }
   return out;
 }

@@ -51,13 +51,14 @@ render::PinholeModel Camera() {
   return c;
 }
 
-SimulatedDetector MakeDetector(double false_positives = 0.0) {
+SimulatedDetector MakeDetector(double false_positives = 0.0, double confusion_scale = 1.0) {
   std::map<std::uint32_t, DetectableObject> objects;
   for (std::uint32_t id = 1; id <= 8; ++id) {
     objects[id] = DetectableObject{id % 2 ? "chair" : "plant", Eigen::Vector3d(0.4, 0.4, 0.55)};
   }
   SimulatedDetectorOptions o;
   o.false_positive_rate = false_positives;
+  o.confusion_scale = confusion_scale;
   auto d = SimulatedDetector::Create(o, objects);
   REQUIRE(d.ok());
   return *d;
@@ -80,7 +81,7 @@ Tally Run(const SimulatedDetector& detector, const render::CameraFrame& frame) {
   return t;
 }
 
-TEST_CASE("a dark frame gives more misses and lower confidence than a bright one") {
+TEST_CASE("a dark frame gives more misses and lower confidence than a bright one", "[detector]") {
   const SimulatedDetector detector = MakeDetector();
   const Tally bright = Run(detector, MakeFrame(1.0));
   const Tally dim = Run(detector, MakeFrame(0.25));
@@ -109,7 +110,8 @@ render::CameraFrame IsoluminantFrame(const std::array<std::uint8_t, 3>& object_r
   return f;
 }
 
-TEST_CASE("the detector sees colour: a tan object on grey of equal brightness stands out") {
+TEST_CASE("the detector sees colour: a tan object on grey of equal brightness stands out",
+          "[detector]") {
   const SimulatedDetector detector = MakeDetector();
   // Luma of (160, 112, 76) is 0.299 * 160 + 0.587 * 112 + 0.114 * 76 = 120: the grey's.
   const std::array<std::uint8_t, 3> tan = {160, 112, 76}, grey = {120, 120, 120};
@@ -137,7 +139,7 @@ render::CameraFrame WithNoise(render::CameraFrame f, double sigma_levels, std::u
   return f;
 }
 
-TEST_CASE("pixel noise is estimated from the object's pixels and costs detections") {
+TEST_CASE("pixel noise is estimated from the object's pixels and costs detections", "[detector]") {
   const SimulatedDetector detector = MakeDetector();
   std::vector<SimulatedDetectionTrace> trace;
   detector.Detect(MakeFrame(1.0), Camera(), 0, 0.0, 1, &trace);
@@ -162,8 +164,8 @@ TEST_CASE("pixel noise is estimated from the object's pixels and costs detection
   CHECK(noisy.detections < 0.6 * clean.detections);
 }
 
-TEST_CASE("bright detections box the objects within a few pixels, with labels") {
-  const SimulatedDetector detector = MakeDetector();
+TEST_CASE("bright detections box the objects within their noise, with labels", "[detector]") {
+  const SimulatedDetector detector = MakeDetector(0.0, 0.0);  // no label confusion here
   std::vector<SimulatedDetectionTrace> trace;
   const auto detections = detector.Detect(MakeFrame(1.0), Camera(), 4, 2.5, 77, &trace);
   REQUIRE(trace.size() == 8);
@@ -172,18 +174,24 @@ TEST_CASE("bright detections box the objects within a few pixels, with labels") 
     CHECK(t.depth_m == Approx(3.0));
     CHECK(t.occlusion < 0.2);
     CHECK(t.quality > 0.8);
+    CHECK(t.occluded_edges == 0);
+    CHECK_FALSE(t.truncated);
+    CHECK(t.reported_label == t.label);
   }
+  // Per-edge sigma (1.5 px + 5 % of the side) x (1 + 2 (1 - quality)): a width or
+  // height is off by more than 4 sigma x sqrt(2) about once in 16 000.
+  const double scale = 1.0 + 2.0 * (1.0 - trace[0].quality);
   for (const Detection& d : detections) {
     CHECK(d.camera_id == 4);
     CHECK(d.timestamp_s == 2.5);
-    CHECK(d.box.width_px() == Approx(60).margin(10));
-    CHECK(d.box.height_px() == Approx(80).margin(10));
+    CHECK(d.box.width_px() == Approx(60).margin(4 * std::sqrt(2.0) * scale * (1.5 + 0.05 * 60)));
+    CHECK(d.box.height_px() == Approx(80).margin(4 * std::sqrt(2.0) * scale * (1.5 + 0.05 * 80)));
     const int k = static_cast<int>((d.box.center_x_px() - 40) / 150) + 4 * (d.box.center_y_px() > 240);
     CHECK(d.label == ((k + 1) % 2 ? "chair" : "plant"));
   }
 }
 
-TEST_CASE("the simulated detector is a pure function of its seed") {
+TEST_CASE("the simulated detector is a pure function of its seed", "[detector]") {
   const SimulatedDetector detector = MakeDetector(2.0);
   const render::CameraFrame frame = MakeFrame(0.3);
   const auto a = detector.Detect(frame, Camera(), 0, 0.0, 123);
@@ -200,7 +208,7 @@ TEST_CASE("the simulated detector is a pure function of its seed") {
   CHECK(differs);
 }
 
-TEST_CASE("occluded and tiny objects are found less or never") {
+TEST_CASE("occluded and tiny objects are found less or never", "[detector]") {
   const SimulatedDetector detector = MakeDetector();
   render::CameraFrame frame = MakeFrame(1.0);
   // Object 1: its left half hidden behind an undetectable instance (id 50).
@@ -231,7 +239,7 @@ TEST_CASE("occluded and tiny objects are found less or never") {
   CHECK(clear_found > 50);
 }
 
-TEST_CASE("a frame without RGB (ids and depth only) skips the image terms") {
+TEST_CASE("a frame without RGB (ids and depth only) skips the image terms", "[detector]") {
   const SimulatedDetector detector = MakeDetector();
   render::CameraFrame ids_only = MakeFrame(0.07);  // dark, but the detector cannot see that
   ids_only.rgb.clear();
@@ -245,14 +253,15 @@ TEST_CASE("a frame without RGB (ids and depth only) skips the image terms") {
   CHECK(found > 0.9 * 80);
 }
 
-TEST_CASE("simulated detector options and ids are validated") {
+TEST_CASE("simulated detector options and ids are validated", "[detector]") {
   SimulatedDetectorOptions o;
   o.miss_rate = 1.5;
   auto r = SimulatedDetector::Create(o, std::map<std::uint32_t, DetectableObject>{});
   REQUIRE_FALSE(r.ok());
   CHECK_THAT(r.message(), Catch::Contains("miss_rate = 1.5"));
   r = SimulatedDetector::Create(SimulatedDetectorOptions{},
-                                std::map<std::uint32_t, DetectableObject>{{0u, DetectableObject{"chair", {}}}});
+                                std::map<std::uint32_t, DetectableObject>{
+                                    {0u, DetectableObject{"chair", Eigen::Vector3d::Zero()}}});
   REQUIRE_FALSE(r.ok());
   CHECK_THAT(r.message(), Catch::Contains("instance id 0"));
   // A frame with mismatched buffers yields nothing rather than reading out of bounds.
