@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "sim/common/strict_yaml.hpp"
@@ -237,6 +238,32 @@ PrimaryLocalizerSpec ReadLocalizer(StrictYaml& root) {
   return localizer;
 }
 
+// `detector.confusion: [{labels: [desk, table], rate: 0.08}, ...]`: replaces the
+// default groups (an empty list: no confusion at all).
+std::vector<ConfusionGroup> ReadConfusionGroups(StrictYaml& map) {
+  std::vector<ConfusionGroup> groups;
+  const std::vector<YAML::Node> items = map.Sequence("confusion");
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    StrictYaml item(items[i], map.file(), map.KeyPath("confusion") + "[" + std::to_string(i) + "]");
+    item.AllowOnly({"labels", "rate"});
+    ConfusionGroup group;
+    const std::string rule = "must be a list of at least two distinct labels";
+    const YAML::Node labels = item.Node("labels");
+    if (!labels.IsSequence() || labels.size() < 2) item.Fail("labels", rule);
+    for (const YAML::Node& label : labels) {
+      if (!label.IsScalar() || label.Scalar().empty()) item.Fail("labels", rule);
+      group.labels.push_back(label.Scalar());
+    }
+    if (std::set<std::string>(group.labels.begin(), group.labels.end()).size() !=
+        group.labels.size())
+      item.Fail("labels", rule);
+    group.rate = item.Number("rate", 0.0, 0.5);
+    item.Finish();
+    groups.push_back(std::move(group));
+  }
+  return groups;
+}
+
 // `detector: {box_noise_px: 1.5, miss_rate: 0.03, ...}`: the simulated detector's own
 // options, checked by its own Validate.
 SimulatedDetectorOptions ReadDetector(StrictYaml& root) {
@@ -244,12 +271,17 @@ SimulatedDetectorOptions ReadDetector(StrictYaml& root) {
   if (!root.Has("detector")) return detector;
   StrictYaml map = root.Child("detector");
   detector.box_noise_px = map.NumberOr("box_noise_px", detector.box_noise_px);
+  detector.box_noise_fraction = map.NumberOr("box_noise_fraction", detector.box_noise_fraction);
   detector.miss_rate = map.NumberOr("miss_rate", detector.miss_rate);
   detector.false_positive_rate = map.NumberOr("false_positive_rate", detector.false_positive_rate);
+  detector.random_false_positive_share =
+      map.NumberOr("random_false_positive_share", detector.random_false_positive_share);
   detector.min_visible_px = map.NumberOr("min_visible_px", detector.min_visible_px);
   detector.miss_start_distance_m =
       map.NumberOr("miss_start_distance_m", detector.miss_start_distance_m);
   detector.miss_per_m = map.NumberOr("miss_per_m", detector.miss_per_m);
+  if (map.Has("confusion")) detector.confusion = ReadConfusionGroups(map);
+  detector.confusion_scale = map.NumberOr("confusion_scale", detector.confusion_scale);
   map.Finish();
   if (Status valid = Validate(detector); !valid.ok()) {
     // Validate names the struct ("SimulatedDetectorOptions.miss_rate = ..."); the file

@@ -140,6 +140,68 @@ TEST_CASE("out-of-range values and bad choices are rejected", "[scenario]") {
   CHECK_THAT(spec.message(), Catch::Contains("mapping.lighting = noon: must be one of"));
 }
 
+TEST_CASE("the detector loader reads box noise, confusion groups and false positives strictly",
+          "[scenario][loader][detector]") {
+  ScratchDir dir;
+  const std::string detector = "detector: {box_noise_px: 3, miss_rate: 0.1}";
+  const auto with = [&](const std::string& yaml) {
+    return Parse(dir, Replace(kValid, detector, "detector: " + yaml));
+  };
+  auto spec = Parse(dir, kValid);
+  REQUIRE(spec.ok());
+  CHECK(spec->detector.confusion.size() == DefaultConfusionGroups().size());
+  CHECK(spec->detector.box_noise_fraction == SimulatedDetectorOptions{}.box_noise_fraction);
+
+  spec = with(
+      "{box_noise_px: 2, box_noise_fraction: 0.03, random_false_positive_share: 0.5, "
+      "confusion: [{labels: [desk, table], rate: 0.1}, {labels: [car, van, truck], rate: 0}], "
+      "confusion_scale: 0.5}");
+  REQUIRE(spec.ok());
+  CHECK(spec->detector.box_noise_px == 2.0);
+  CHECK(spec->detector.box_noise_fraction == 0.03);
+  CHECK(spec->detector.random_false_positive_share == 0.5);
+  CHECK(spec->detector.confusion_scale == 0.5);
+  REQUIRE(spec->detector.confusion.size() == 2);
+  CHECK(spec->detector.confusion[0].labels == std::vector<std::string>{"desk", "table"});
+  CHECK(spec->detector.confusion[0].rate == 0.1);
+  CHECK(spec->detector.confusion[1].labels.size() == 3);
+  spec = with("{confusion: []}");  // no groups: labels are always right
+  REQUIRE(spec.ok());
+  CHECK(spec->detector.confusion.empty());
+
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"{confusion: [{labels: [desk, table], rate: 0.7}]}",
+       "test.yaml: detector.confusion[0].rate = 0.7: must be in [0, 0.5]"},
+      {"{confusion: [{labels: [desk, table], rates: 0.1}]}",
+       "test.yaml: detector.confusion[0].rates = 0.1: unknown key"},
+      {"{confusion: [{labels: desk, rate: 0.1}]}",
+       "test.yaml: detector.confusion[0].labels = desk: must be a list of at least two distinct"},
+      {"{confusion: [{labels: [desk, desk], rate: 0.1}]}",
+       "detector.confusion[0].labels = [desk, desk]: must be a list of at least two distinct"},
+      {"{confusion: [{labels: [desk, [table]], rate: 0.1}]}", "detector.confusion[0].labels"},
+      {"{confusion: [{labels: [desk, table]}]}",
+       "detector.confusion[0].rate = (missing): is required"},
+      {"{confusion: [[desk, table]]}", "detector.confusion[0] = [desk, table]: must be a mapping"},
+      {"{confusion: {desk: table}}",
+       "test.yaml: detector.confusion = {desk: table}: must be a list"},
+      {"{confusion: [{labels: [desk, table], rate: 0.3}, {labels: [desk, chair], rate: 0.3}]}",
+       "test.yaml: detector.confusion: label 'desk' sums to rate 0.6 over its groups: must be <= "
+       "0.5"},
+      {"{confusion_scale: -1}", "test.yaml: detector.confusion_scale = -1: must be in [0, 10]"},
+      {"{confusion_scales: 1}", "test.yaml: detector.confusion_scales = 1: unknown key"},
+      {"{box_noise_fraction: 0.9}",
+       "test.yaml: detector.box_noise_fraction = 0.9: must be in [0, 0.5]"},
+      {"{random_false_positive_share: 2}",
+       "test.yaml: detector.random_false_positive_share = 2: must be in [0, 1]"},
+  };
+  for (const auto& [yaml, message] : bad) {
+    INFO(yaml);
+    spec = with(yaml);
+    REQUIRE_FALSE(spec.ok());
+    CHECK_THAT(spec.message(), Catch::Contains(message));
+  }
+}
+
 TEST_CASE("a missing scene file is named with the path looked for", "[scenario]") {
   ScratchDir dir;
   const auto spec = Parse(dir, Replace(kValid, "scene: scene.yaml", "scene: nowhere.yaml"));
