@@ -78,7 +78,9 @@ StructureLure LureOf(const std::string& kind) {
 StructureFalsePositives::StructureFalsePositives(std::map<std::uint32_t, std::string> kinds,
                                                  const std::vector<std::uint32_t>& detectable,
                                                  std::vector<std::string> labels)
-    : kinds_(std::move(kinds)), detectable_(render::kInstanceIdCount, false), labels_(std::move(labels)) {
+    : kinds_(std::move(kinds)),
+      detectable_(render::kInstanceIdCount, false),
+      labels_(std::move(labels)) {
   for (std::uint32_t id : detectable) {
     if (id < render::kInstanceIdCount) detectable_[id] = true;
   }

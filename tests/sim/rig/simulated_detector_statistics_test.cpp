@@ -410,7 +410,7 @@ TEST_CASE("false positives land on object-like structure with plausible labels",
     CHECK(on_poster <= high);
     CHECK(confidence.mean() < 0.5);  // true detections of clear objects score ~0.8
   }
-  SECTION("random rectangles, the old model, would fail the structure check") {
+  SECTION("random rectangles as in the old model would fail the structure check") {
     options.random_false_positive_share = 1.0;
     auto detector = SimulatedDetector::Create(options, objects, structure);
     REQUIRE(detector.ok());

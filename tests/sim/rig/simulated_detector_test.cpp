@@ -164,7 +164,7 @@ TEST_CASE("pixel noise is estimated from the object's pixels and costs detection
   CHECK(noisy.detections < 0.6 * clean.detections);
 }
 
-TEST_CASE("bright detections box the objects within their noise, with labels", "[detector]") {
+TEST_CASE("bright detections box the objects within their noise and with labels", "[detector]") {
   const SimulatedDetector detector = MakeDetector(0.0, 0.0);  // no label confusion here
   std::vector<SimulatedDetectionTrace> trace;
   const auto detections = detector.Detect(MakeFrame(1.0), Camera(), 4, 2.5, 77, &trace);

@@ -140,7 +140,7 @@ TEST_CASE("out-of-range values and bad choices are rejected", "[scenario]") {
   CHECK_THAT(spec.message(), Catch::Contains("mapping.lighting = noon: must be one of"));
 }
 
-TEST_CASE("the detector loader reads box noise, confusion groups and false positives strictly",
+TEST_CASE("the detector loader reads box noise and confusion groups and false positives strictly",
           "[scenario][loader][detector]") {
   ScratchDir dir;
   const std::string detector = "detector: {box_noise_px: 3, miss_rate: 0.1}";
