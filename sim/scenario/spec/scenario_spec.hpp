@@ -57,8 +57,11 @@ struct MappingSpec {
   double speed_mps = 0.5;
   double frame_rate_hz = 2.0;
   LightingSpec lighting;
-  double slam_noise_m = 0.02;   // std-dev of the primary SLAM's per-frame position jitter per axis
-  double slam_noise_deg = 0.3;  // std-dev of its per-frame heading jitter
+  // The SLAM's per-frame registration noise against its own submap, on top of its
+  // drift: below a 5 cm grid cell, since every scan is inserted where it matches the
+  // map (a larger white error would blur the grid as no real SLAM map is blurred).
+  double slam_noise_m = 0.01;   // std-dev per axis
+  double slam_noise_deg = 0.1;  // std-dev of the heading
   SlamDriftOptions slam_drift;  // its drift along the path, with loop closures
 };
 
