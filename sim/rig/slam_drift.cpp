@@ -35,20 +35,17 @@ PlanarError StepError(const Pose& X_WB, double ds_m, const SlamDriftOptions& opt
   return LocalError(X_WB.translation().head<2>(), dyaw_rad, Rotate(YawOf(X_WB), d_B));
 }
 
-// The earlier state this one closes a loop with, or -1.
-int LoopPartner(const std::vector<RobotState>& states, const std::vector<double>& travel_m, int i,
-                const SlamDriftOptions& options) {
+// The earlier state this one closes a loop with, or -1: the *earliest* one within
+// reach, as the map there was made on the first pass. Matching the most recent pass
+// instead would chain each closure's residual onto the last and let them random-walk.
+int LoopPartner(const std::vector<RobotState>& states, const std::vector<double>& travel_m,
+                int i, const SlamDriftOptions& options) {
   const Eigen::Vector2d p = states[i].X_WB.translation().head<2>();
-  int best = -1;
-  double best_m = options.loop_closure_radius_m;
+  const double radius2 = options.loop_closure_radius_m * options.loop_closure_radius_m;
   for (int j = 0; j < i && travel_m[i] - travel_m[j] >= options.loop_closure_min_travel_m; ++j) {
-    const double d_m = (states[j].X_WB.translation().head<2>() - p).norm();
-    if (d_m <= best_m) {
-      best_m = d_m;
-      best = j;
-    }
+    if ((states[j].X_WB.translation().head<2>() - p).squaredNorm() <= radius2) return j;
   }
-  return best;
+  return -1;
 }
 
 // Spreads the correction that moves errors[i] to `target` linearly over the travel

@@ -11,11 +11,14 @@
 //     the configured value and grows with the square root of the distance; the heading
 //     error grows the position error further, as in a real SLAM (about 1 % of the
 //     distance after 100 m with the defaults).
-//   - a loop closes when the robot comes within loop_closure_radius_m of a pose it
-//     passed at least loop_closure_min_travel_m of travel earlier (at most once per
+//   - a constraint to the older map (a "loop closure") forms when the robot comes
+//     within loop_closure_radius_m of a pose it passed at least
+//     loop_closure_min_travel_m of travel earlier (at most once per
 //     loop_closure_spacing_m of travel): the estimate snaps to the earlier pose's
 //     error plus a small residual, and the correction is spread linearly over the
 //     travel since the previous closure, as a pose-graph optimisation distributes it.
+//     Drift therefore grows on new ground and stays bounded where the robot works
+//     within sight of what it mapped.
 // Every random number is drawn from (scenario seed, frame index) in its own stream.
 #pragma once
 
@@ -31,16 +34,20 @@ namespace vireloc::sim {
 struct SlamDriftOptions {
   double drift_m_per_m = 0.01;   // position error std per axis after 1 m of travel
   double drift_deg_per_m = 0.1;  // heading error std after 1 m of travel
-  // LiDAR loop closure finds the place again where scans overlap: LIO-SAM searches
-  // 15 m around (historyKeyframeSearchRadius), Cartographer builds constraints up to
-  // 15 m (max_constraint_distance); scan matching of a 2D scan succeeds reliably
-  // closer, so 5 m. A loop needs real travel in between, never the last stretch of a
-  // straight drive: 25 m, 5 times the radius.
-  double loop_closure_radius_m = 5.0;  // 0: no loop closures
-  double loop_closure_min_travel_m = 25.0;
+  // A LiDAR SLAM keeps matching each scan against the older parts of its map within
+  // reach: Cartographer builds constraints to every finished submap within 15 m
+  // (max_constraint_distance), LIO-SAM searches 15 m for loop candidates
+  // (historyKeyframeSearchRadius). So the error is pulled back to the map's wherever
+  // the robot passes within 15 m of what it mapped at least a submap's travel (10 m)
+  // earlier; only new ground lets it drift. Without this, scans from places with
+  // different heading errors would smear every wall they all see, as no SLAM map does.
+  double loop_closure_radius_m = 15.0;  // 0: no loop closures
+  double loop_closure_min_travel_m = 10.0;
   double loop_closure_spacing_m = 2.0;
-  double loop_closure_residual_m = 0.03;   // std per axis of the error left after a closure
-  double loop_closure_residual_deg = 0.2;  // ... and of the heading
+  // What scan-to-map matching leaves: a few cm and, over a 360 deg scan of walls tens
+  // of metres away, a few hundredths of a degree.
+  double loop_closure_residual_m = 0.03;    // std per axis
+  double loop_closure_residual_deg = 0.05;  // std of the heading
 };
 
 // Ok when valid; otherwise "<field> = <value>: <rule>" (all finite and >= 0).

@@ -139,8 +139,8 @@ MappingSpec ReadMapping(StrictYaml& root, const fs::path& base_dir) {
             "must be in [0, 5]");
   drift.loop_closure_radius_m =
       map.NumberOr("slam_loop_closure_radius_m", drift.loop_closure_radius_m);
-  map.Check(drift.loop_closure_radius_m >= 0.0 && drift.loop_closure_radius_m <= 15.0,
-            "slam_loop_closure_radius_m", "must be in [0, 15] (0: no loop closures)");
+  map.Check(drift.loop_closure_radius_m >= 0.0 && drift.loop_closure_radius_m <= 50.0,
+            "slam_loop_closure_radius_m", "must be in [0, 50] (0: no loop closures)");
   map.Finish();
   return mapping;
 }
