@@ -1,5 +1,6 @@
 #include "sim/world/asset_library.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "sim/world/asset_import.hpp"
@@ -39,6 +40,40 @@ Result<FurnitureEntry> AssetLibrary::Entry(const std::string& reference) {
                          parts->second + "'");
   }
   return it->second;
+}
+
+Result<std::vector<std::string>> AssetLibrary::PackNames() const {
+  std::error_code error;
+  std::vector<std::string> names;
+  for (const auto& item : std::filesystem::directory_iterator(options_.furniture_dir, error)) {
+    if (item.path().extension() == ".sh3f") names.push_back(item.path().stem().string());
+  }
+  if (error) {
+    return Status::Error("furniture folder " + options_.furniture_dir + ": " + error.message());
+  }
+  if (names.empty()) {
+    return Status::Error("furniture folder " + options_.furniture_dir + " holds no .sh3f pack");
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+Result<const FurnitureCatalog*> AssetLibrary::Catalog(const std::string& pack) {
+  auto opened = OpenPack(pack);
+  if (!opened) return opened.status();
+  return &(*opened)->catalog;
+}
+
+Result<std::uint64_t> AssetLibrary::ModelBytes(const std::string& reference) {
+  auto entry = Entry(reference);
+  if (!entry) return entry.status();
+  Pack* pack = *OpenPack(SplitAssetReference(reference)->first);
+  const auto bytes = pack->archive->MemberSize(entry->model_path);
+  if (!bytes) {
+    return Status::Error("asset '" + reference + "': model '" + entry->model_path + "' is not in " +
+                         pack->archive->path());
+  }
+  return *bytes;
 }
 
 Result<std::shared_ptr<const Asset>> AssetLibrary::Get(const std::string& reference) {

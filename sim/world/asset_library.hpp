@@ -61,6 +61,14 @@ class AssetLibrary {
   Result<std::shared_ptr<const Asset>> Get(const std::string& reference);
   // The catalog entry only, without loading meshes.
   Result<FurnitureEntry> Entry(const std::string& reference);
+  // The stems of the .sh3f packs in furniture_dir, sorted (so a choice among them is
+  // the same on every run); an error when the folder is missing or holds none.
+  Result<std::vector<std::string>> PackNames() const;
+  // Every entry of one pack, without loading meshes.
+  Result<const FurnitureCatalog*> Catalog(const std::string& pack);
+  // The uncompressed size of the asset's model file (its OBJ) in bytes: a cheap measure
+  // of its triangle count, read from the ZIP directory without loading the model.
+  Result<std::uint64_t> ModelBytes(const std::string& reference);
 
   // Everything loaded so far, by reference (for credits and statistics).
   const std::map<std::string, std::shared_ptr<const Asset>>& loaded() const { return assets_; }

@@ -141,6 +141,7 @@ Result<FurnitureCatalog> ParseFurnitureCatalog(const std::string& properties_tex
     entry.key = entry.catalog_id.substr(entry.catalog_id.rfind('#') + 1);
     entry.name = get("name" + suffix);
     entry.category = get("category" + suffix);
+    entry.tags = get("tags" + suffix);
     entry.creator = get("creator" + suffix);
     std::string model = get("model" + suffix);
     while (!model.empty() && model[0] == '/') model.erase(0, 1);

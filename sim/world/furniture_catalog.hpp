@@ -22,6 +22,7 @@ struct FurnitureEntry {
   std::string catalog_id;  // "Blend Swap CC-0#armchair"
   std::string name;        // "Armchair"
   std::string category;    // "Office"
+  std::string tags;        // "Blend Swap, Seat": comma-separated, may be empty
   std::string creator;     // model author, for the credits
   std::string model_path;  // member inside the ZIP, no leading '/'
   double width_cm = 0.0;   // along the model's x axis (SweetHome3D, y up)

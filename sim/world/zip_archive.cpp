@@ -26,7 +26,8 @@ void ZipArchive::IndexMembers() {
     }
     unz64_file_pos position{};
     if (unzGetFilePos64(zip, &position) != UNZ_OK) continue;
-    members_[NormalizeMemberName(name)] = {position.pos_in_zip_directory, position.num_of_file};
+    members_[NormalizeMemberName(name)] = {position.pos_in_zip_directory, position.num_of_file,
+                                           info.uncompressed_size};
   }
 }
 
@@ -68,6 +69,12 @@ std::string ZipArchive::NormalizeMemberName(const std::string& name) {
 bool ZipArchive::Contains(const std::string& member) const {
   // Case-sensitive: ZIP member names are.
   return members_.count(NormalizeMemberName(member)) != 0;
+}
+
+std::optional<std::uint64_t> ZipArchive::MemberSize(const std::string& member) const {
+  const auto it = members_.find(NormalizeMemberName(member));
+  if (it == members_.end()) return std::nullopt;
+  return it->second.uncompressed_size;
 }
 
 Result<std::vector<std::uint8_t>> ZipArchive::Read(const std::string& member) const {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ class ZipArchive {
   // The whole uncompressed member; an error names the archive and the member.
   // Not thread-safe (minizip keeps one cursor per archive).
   Result<std::vector<std::uint8_t>> Read(const std::string& member) const;
+  // The member's uncompressed size in bytes, without reading it (a model's OBJ size is
+  // a cheap measure of its triangle count); nullopt when there is no such member.
+  std::optional<std::uint64_t> MemberSize(const std::string& member) const;
 
   // "a/./b/../c" -> "a/c", leading '/' and "./" removed, '\\' -> '/'.
   static std::string NormalizeMemberName(const std::string& name);
@@ -37,6 +41,7 @@ class ZipArchive {
   struct Position {
     std::uint64_t directory_offset;
     std::uint64_t file_number;
+    std::uint64_t uncompressed_size;
   };
   void IndexMembers();
   bool Seek(const std::string& normalized_member) const;
