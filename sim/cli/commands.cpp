@@ -12,18 +12,23 @@ int RunSweepCommand(const Args& args);
 int RunRenderCommand(const Args& args);
 int RunPlanCommand(const Args& args);
 int RunInspectCommand(const Args& args);
+int RunSceneCommand(const Args& args);
 
 const std::vector<Command>& AllCommands() {
   static const std::vector<Command> commands = {
       // (rows go here)
       {"vocab", "train an ORB vocabulary from folders of photographs", RunVocabCommand},
       {"map", "build a visual map from timestamped images and TUM poses", RunMapCommand},
-      {"relocalize", "rank pose guesses for one image against a visual map (JSON)", RunRelocalizeCommand},
+      {"relocalize", "rank pose guesses for one image against a visual map (JSON)",
+       RunRelocalizeCommand},
       {"run", "run one scenario headless: map, relocalize, evaluate, report", RunRunCommand},
-      {"sweep", "run a scenario over the cross product of varied values (sweep.csv, sweep.html)", RunSweepCommand},
+      {"sweep", "run a scenario over the cross product of varied values (sweep.csv, sweep.html)",
+       RunSweepCommand},
       {"render", "render every sensor of a rig from one pose in a scene", RunRenderCommand},
       {"plan", "plan a mapping path (lane, key points, coverage) on a grid map", RunPlanCommand},
-      {"inspect", "print what a visual map holds: keyframes per camera, sections, objects (JSON)", RunInspectCommand},
+      {"inspect", "print what a visual map holds: keyframes per camera, sections, objects (JSON)",
+       RunInspectCommand},
+      {"scene", "generate a seeded office, lab or warehouse scene file", RunSceneCommand},
   };
   return commands;
 }
