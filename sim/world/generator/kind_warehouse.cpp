@@ -92,15 +92,30 @@ struct RackPlan {
   double height_m() const { return BeamZ(levels) + level_m; }
 };
 
-// One rack row along y at x_m from y0 to y1 (y0 < y1): uprights, beams and loads.
+// Whole bays centred between y0 and y1 (y0 < y1).
+struct RackSpan {
+  int bays = 0;
+  double start_m = 0.0;
+  double length_m = 0.0;
+};
+
+RackSpan SpanOf(double y0, double y1) {
+  RackSpan span;
+  span.bays = static_cast<int>((y1 - y0) / kBayLength_m);
+  span.length_m = span.bays * kBayLength_m;
+  span.start_m = RoundToMillimetre(0.5 * (y0 + y1) - 0.5 * span.length_m);
+  return span;
+}
+
+// One rack row along y at x_m over `span`: posts, beams and loads.
 int BuildRackRow(LayoutContext& ctx, const WarehouseModels& m, const RackPlan& plan, double x_m,
-                 double y0, double y1, const std::string& upright_material,
+                 const RackSpan& span, const std::string& upright_material,
                  const std::string& beam_material) {
   LayoutCanvas& canvas = ctx.canvas;
-  const int bays = static_cast<int>((y1 - y0) / kBayLength_m);
+  const int bays = span.bays;
   if (bays < 1) return 0;
-  const double length_m = bays * kBayLength_m;
-  const double start_m = RoundToMillimetre(0.5 * (y0 + y1) - 0.5 * length_m);
+  const double length_m = span.length_m;
+  const double start_m = span.start_m;
   // An upright frame is two posts, front and back: the rack stays see-through across.
   for (int k = 0; k <= bays; ++k) {
     for (const double side : {-1.0, 1.0}) {
@@ -169,14 +184,22 @@ int BuildStorage(LayoutContext& ctx, const WarehouseModels& m, const Zones& zone
   const double pair_m = 2.0 * kRackDepth_m + kFlue_m;
   int loads = 0;
   for (double u = u0; u + pair_m <= u1; u += pair_m + aisle_m) {
-    for (const double row_u : {u + 0.5 * kRackDepth_m, u + pair_m - 0.5 * kRackDepth_m}) {
-      const double x_m = RoundToMillimetre(zones.dock_side * (half.x() - row_u));
-      for (const double side : {1.0, -1.0}) {
-        const double near_m = kMainAisleHalf_m + 0.2, far_m = half.y() - kPerimeterAisle_m;
-        loads += BuildRackRow(ctx, m, plan, x_m, side > 0 ? near_m : -far_m,
-                              side > 0 ? far_m : -near_m, upright, beam);
+    for (const double side : {1.0, -1.0}) {
+      const double near_m = kMainAisleHalf_m + 0.2, far_m = half.y() - kPerimeterAisle_m;
+      const RackSpan span = SpanOf(side > 0 ? near_m : -far_m, side > 0 ? far_m : -near_m);
+      if (span.bays < 1) continue;
+      for (const double row_u : {u + 0.5 * kRackDepth_m, u + pair_m - 0.5 * kRackDepth_m}) {
+        const double x_m = RoundToMillimetre(zones.dock_side * (half.x() - row_u));
+        loads += BuildRackRow(ctx, m, plan, x_m, span, upright, beam);
         ++*rows;
       }
+      // A low guard down the flue: without it two empty back-to-back bays would be a way
+      // through the rack, for the robot's planner and its 2D LiDAR (0.3 m up) alike.
+      const double flue_x = RoundToMillimetre(zones.dock_side * (half.x() - u - 0.5 * pair_m));
+      Wall guard = PartitionWall(canvas, {flue_x, span.start_m},
+                                 {flue_x, span.start_m + span.length_m}, 0.04, upright);
+      guard.height_m = 0.5;
+      canvas.AddWall(guard, WallSides::kNone);
     }
   }
   ctx.summary.push_back(std::to_string(plan.levels + 1) + " levels of pallets");

@@ -234,6 +234,14 @@ bool Fits(const RoleRule& rule, const FurnitureEntry& entry, double model_mb) {
          model_mb <= rule.max_model_mb;
 }
 
+// The packs' license lines are long ("Creative Commons Attribution 3.0 United States
+// license  Copyright ..."); scenes/ASSETS.md names them by their short forms.
+std::string ShortLicense(const std::string& license) {
+  if (license.find("ublic domain") != std::string::npos) return "CC0 (public domain)";
+  if (license.find("Attribution 3.0") != std::string::npos) return "CC BY 3.0";
+  return license;
+}
+
 }  // namespace
 
 const char* ToString(ModelRole role) {
@@ -295,6 +303,8 @@ Result<ModelCatalog> ModelCatalog::Load(const std::string& furniture_dir) {
       if (!bytes) continue;  // a broken entry is simply not offered
       for (const RoleRule& rule : Rules()) {
         if (!Fits(rule, entry, static_cast<double>(*bytes) / 1e6)) continue;
+        catalog.credits_[reference] =
+            entry.name + " by " + entry.creator + ", " + ShortLicense((*entries)->license);
         catalog.by_role_[rule.role].push_back(ModelChoice{
             reference, entry.name, rule.label, entry.depth_cm / 100.0, entry.width_cm / 100.0,
             entry.height_cm / 100.0, entry.elevation_cm / 100.0});
@@ -306,6 +316,11 @@ Result<ModelCatalog> ModelCatalog::Load(const std::string& furniture_dir) {
               [](const ModelChoice& a, const ModelChoice& b) { return a.reference < b.reference; });
   }
   return catalog;
+}
+
+std::string ModelCatalog::Credit(const std::string& reference) const {
+  const auto it = credits_.find(reference);
+  return it == credits_.end() ? std::string() : it->second;
 }
 
 const std::vector<ModelChoice>& ModelCatalog::Candidates(ModelRole role) const {

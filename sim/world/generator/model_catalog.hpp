@@ -68,9 +68,13 @@ class ModelCatalog {
   Result<ModelChoice> PickOne(ModelRole role, SeededRandom& rng) const;
 
   std::size_t entry_count() const { return entry_count_; }
+  // "Name by Creator, pack license" for a reference any role offers (empty otherwise):
+  // the credit a CC-BY model needs wherever a scene using it goes.
+  std::string Credit(const std::string& reference) const;
 
  private:
   std::map<ModelRole, std::vector<ModelChoice>> by_role_;
+  std::map<std::string, std::string> credits_;
   std::size_t entry_count_ = 0;
 };
 

@@ -1,6 +1,7 @@
 #include "sim/world/generator/scene_generator.hpp"
 
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "sim/world/generator/kind_layouts.hpp"
@@ -196,6 +197,11 @@ Result<GeneratedScene> GenerateScene(const SceneGeneratorOptions& options,
   AddLampGrid(canvas, profile.lamps);
   DropUnusedMaterials(scene);
   scene.description = Describe(options.kind, canvas, ctx, result.posters, per_10m);
+  std::set<std::string> used;
+  for (const PlacedObject& object : scene.objects) used.insert(object.asset);
+  for (const std::string& reference : used) {
+    result.credits.push_back(reference + ": " + catalog.Credit(reference));
+  }
   result.description = scene;
   return result;
 }
@@ -225,6 +231,8 @@ std::string GeneratedSceneYaml(const GeneratedScene& scene, const SceneGenerator
                 100.0 * scene.reachable_share, options.robot_radius_m);
   header.push_back(reach);
   for (const std::string& note : scene.notes) header.push_back("Note: " + note);
+  header.push_back("Models (the CC BY packs ask for their authors to be named):");
+  for (const std::string& credit : scene.credits) header.push_back("  " + credit);
   return SceneYaml(scene.description, header);
 }
 

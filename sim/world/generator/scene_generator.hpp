@@ -56,6 +56,7 @@ struct GeneratedScene {
   double reachable_share = 0.0;  // of the free space (robot_radius_m), from the origin
   int removed_for_reach = 0;     // objects taken out because they walled in free floor
   std::vector<std::string> notes;
+  std::vector<std::string> credits;  // "<pack>#<key>: Name by Creator, license", per model used
 };
 
 // Lays the scene out. Errors: invalid options, no furniture catalog, a role the layout
