@@ -24,5 +24,5 @@ thresholds:
   # last-pose seeding (its row stays in the summary): at least as successful, and never
   # a wrong pose believed.
   - {metric: success_gain_over_global_search, comparator: ">=", limit: 0.0,
-     expected_failure: "-0.46 measured (seed of this file): the add-on 0.54 (26 of 48), the whole-grid search 1.00; but per attempt 31 ms against 1281 ms p50 on this large map"}
+     expected_failure: "-0.46 measured (seed of this file, SLAM drift model on): the add-on 0.52 (25 of 48), the whole-grid search 0.98 (47 of 48); but per attempt 49 ms against 1576 ms p50 on this large map"}
   - {metric: wrong_accept_rate, comparator: "<=", limit: 0.01}

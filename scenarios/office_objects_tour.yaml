@@ -28,10 +28,10 @@ relocalization:
 detector: {box_noise_px: 1.5, miss_rate: 0.03, false_positive_rate: 0.05}
 thresholds:
   - {metric: objects.reconstruction.within_share, comparator: ">=", limit: 0.9,
-     expected_failure: "0.73 measured (43 of 59, seed 1): this path sees the desk rows beside the central aisle from one side only; office_objects_coverage, mapped along the coverage sweep, reaches 0.86-0.91"}
+     expected_failure: "0.42 measured (25 of 59, seed 1, with the SLAM drift model and the realistic detector; 0.73 before both): this path sees the desk rows beside the central aisle from one side only, so the SLAM pose error (p50 3 cm, max 9 cm) enters the depth of every fit; office_objects_coverage, mapped along the coverage sweep, reaches 0.87"}
   # Against what a LiDAR-only robot really does (the whole grid, every heading), not the
   # last-pose seeding (its row stays in the summary): at least as successful, and never
   # a wrong pose believed.
   - {metric: success_gain_over_global_search, comparator: ">=", limit: 0.0,
-     expected_failure: "-0.33 measured (seed of this file): the add-on 0.67 (8 of 12), the whole-grid search 1.00; per attempt 224 ms against 169 ms p50"}
+     expected_failure: "-0.33 measured (seed of this file): the add-on 0.67 (8 of 12), the whole-grid search 1.00; per attempt 82 ms against 233 ms p50"}
   - {metric: wrong_accept_rate, comparator: "<=", limit: 0.01}

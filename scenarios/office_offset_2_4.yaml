@@ -22,5 +22,5 @@ relocalization:
 detector: {box_noise_px: 1.5, miss_rate: 0.03, false_positive_rate: 0.05}
 thresholds:
   - {metric: objects.guess_error_m.p50, comparator: "<=", limit: 0.6,
-     expected_failure: "1.02 m measured (seed 1): single-image object relocalization among rows of like desks ranks a wrong place first in 5 of 16 attempts; multi-view relocalization (issue 19) is the method change it needs"}
+     expected_failure: "5.66 m measured (seed 1; 1.02 m with the near-perfect detector before issue 17): with box error that grows with size and occlusion and labels confused within their group, single-image object relocalization among rows of like desks ranks a wrong place first in most attempts; multi-view relocalization (issue 19) is the method change it needs"}
   - {metric: points.guess_error_m.p50, comparator: ">=", limit: 1.5}

@@ -28,3 +28,9 @@ relocalization:
   lighting: day
 thresholds:
   - {metric: success_gain_over_baseline, comparator: ">", limit: 0.0}
+  # Against what a LiDAR-only robot really does: NDT from a lattice of seeds over the
+  # whole cloud (4 m, every 30 deg; the 16 best by coarse score registered), not only the
+  # last-pose seeding above: at least as successful, and never a wrong pose believed.
+  - {metric: success_gain_over_global_search, comparator: ">=", limit: 0.0,
+     expected_failure: "-0.42 measured (seed of this file): the add-on 0.08 (1 of 12), the global search 0.50 (6 of 12); seeds 2-3 pooled 2 of 24 = 0.08 (95 % 0.02-0.26) against 13 of 24 = 0.54 (0.35-0.72), no wrong accepts by either; per attempt 13 ms against 5.4 s p50. Kidnapped at any heading beside a road mapped only along it, the cameras often see what no keyframe saw (5 of 12 attempts have no guess at all), and guesses 40-47 deg off in heading are beyond NDT's reach; multi-view relocalization and metric point guesses (issue 19) are the method changes it needs"}
+  - {metric: wrong_accept_rate, comparator: "<=", limit: 0.01}
