@@ -5,10 +5,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <functional>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
+#include <functional>
 #include <random>
 #include <string>
 #include <thread>
@@ -189,39 +188,8 @@ void RawPacket(RTCScene scene, const std::vector<RTCRayHit>& rays, int threads) 
   }
 }
 
-double ProcessCpuMs() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
-}
-
-struct Timing {
-  double wall_ms = 0.0;  // median wall time: what the numbers are
-  double cpu_ms = 0.0;   // median CPU time of all threads: robust when others load the machine
-};
-
-// Medians of several callables timed round-robin, so load from other processes on
-// this shared machine hits every contender alike.
-std::vector<Timing> InterleavedMedians(int repeats, const std::vector<std::function<void()>>& fns) {
-  std::vector<std::vector<double>> wall(fns.size()), cpu(fns.size());
-  for (int r = 0; r < repeats; ++r) {
-    for (std::size_t f = 0; f < fns.size(); ++f) {
-      const double cpu_start = ProcessCpuMs();
-      const auto start = std::chrono::steady_clock::now();
-      fns[f]();
-      const auto stop = std::chrono::steady_clock::now();
-      cpu[f].push_back(ProcessCpuMs() - cpu_start);
-      wall[f].push_back(std::chrono::duration<double, std::milli>(stop - start).count());
-    }
-  }
-  auto median = [](std::vector<double>& v) {
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
-  };
-  std::vector<Timing> medians;
-  for (std::size_t f = 0; f < fns.size(); ++f) medians.push_back({median(wall[f]), median(cpu[f])});
-  return medians;
-}
+using vireloc::bench::InterleavedMedians;
+using vireloc::bench::Timing;
 
 }  // namespace
 
@@ -253,16 +221,17 @@ int main() {
     std::uint64_t seed = 0;
     std::vector<RTCRayHit> work(world_rays.size());
     vireloc::render::LidarScan reused;  // a rig loop keeps its scan buffer
-    const std::vector<Timing> ms = InterleavedMedians(kRepeats, {
-        [&] {
-          if (!lidar->ScanInto(model, X_WL, ++seed, &reused)) std::abort();
-        },
-        [&] {
-          const auto scan = lidar->Scan(model, X_WL, ++seed);
-          if (scan.RayCount() != model.RayCount()) std::abort();
-        },
-        [&] { RawStream(raw_scene, world_rays, threads, work); },
-        [&] { RawPacket(raw_scene, world_rays, threads); }});
+    const auto scan_into = [&](int) {
+      if (!lidar->ScanInto(model, X_WL, ++seed, &reused)) std::abort();
+    };
+    const auto scan_allocating = [&](int) {
+      const auto scan = lidar->Scan(model, X_WL, ++seed);
+      if (scan.RayCount() != model.RayCount()) std::abort();
+    };
+    const auto stream = [&](int) { RawStream(raw_scene, world_rays, threads, work); };
+    const auto packet = [&](int) { RawPacket(raw_scene, world_rays, threads); };
+    const std::vector<Timing> ms =
+        InterleavedMedians(kRepeats, {scan_into, scan_allocating, stream, packet});
     const double ours_ms = ms[0].wall_ms;
     const double allocating_ms = ms[1].wall_ms;
     const double stream_ms = ms[2].wall_ms;
