@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "sim/common/stopwatch.hpp"
 #include "sim/localizer/global_search_2d.hpp"
@@ -140,12 +141,19 @@ RunResult Evaluate(const ScenarioSpec& spec, const World& world, const MappingOu
   result.baseline_seeding = result.kidnap ? kBaselineSeeding : "";
   result.baseline_global_search = global_search ? global_search->Description() : "";
   for (const AttemptOutput& output : outputs) result.attempts.push_back(EvaluateAttempt(output));
-  result.metrics = ComputeMetrics(result.attempts, spec.features);
+  std::optional<ObjectReconstructionStats> reconstruction;
   if (spec.features != FeatureMode::kPoints) {
-    result.metrics.object_reconstruction = ReconstructionSummary(
-        world, mapping.map_frame,
-        EvaluateObjectReconstruction(world, mapping.sightings, mapping.object_map, {},
-                                     mapping.map_frame));
+    reconstruction = EvaluateObjectReconstruction(world, mapping.sightings, mapping.object_map, {},
+                                                  mapping.map_frame);
+    for (std::size_t i = 0; i < outputs.size(); ++i) {
+      result.attempts[i].map_objects_in_view =
+          CountMappedObjects(*reconstruction, outputs[i].visible_object_ids);
+    }
+  }
+  result.metrics = ComputeMetrics(result.attempts, spec.features);
+  if (reconstruction) {
+    result.metrics.object_reconstruction =
+        ReconstructionSummary(world, mapping.map_frame, *reconstruction);
   }
   result.thresholds = EvaluateThresholds(result.metrics, spec.thresholds);
   result.mapping.frames = static_cast<int>(mapping.states.size());

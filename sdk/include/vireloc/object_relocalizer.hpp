@@ -72,7 +72,7 @@ struct ObjectPoseHypothesis {
 
 struct ObjectRelocalization {
   std::vector<ObjectPoseHypothesis> hypotheses;  // best (lowest score) first; may be empty
-  int usable_detections = 0;
+  int usable_detections = 0;                     // see CountUsable
   int triples_feasible = 0;   // label-consistent triples passing the depth/pair checks
   int triples_tried = 0;      // P3P calls
   int pairs_tried = 0;        // two-object planar solves (planar_base, no triple fitting)
@@ -94,6 +94,10 @@ class ObjectRelocalizer {
   // says why in `note`.
   Result<ObjectRelocalization> Relocalize(const CameraInfo& camera,
                                           const std::vector<Detection>& detections) const;
+
+  // How many of `detections` Relocalize would use: confident, with a valid box and a
+  // label the map holds. Known also when there are too few for a pose.
+  int CountUsable(const std::vector<Detection>& detections) const;
 
  private:
   struct Impl;

@@ -154,11 +154,15 @@ struct Relocalization {
   std::vector<PoseGuess> point_guesses, object_guesses;
   /// Per pipeline and camera, why it found nothing ("points (upward): too few features").
   std::vector<std::string> notes;
+  /// Detections the object pipeline could use, over all cameras (confident, a valid
+  /// box, a label the map holds; ObjectRelocalizer::CountUsable), also when too few for
+  /// a pose; 0 when objects are not used.
+  int usable_detections = 0;
   RelocalizationTimings timings;
 };
 
-/// The result as one line of JSON: status, reason, notes, timings and every list of
-/// guesses (pose as x y z qx qy qz qw, source, camera, score, matches, keyframe,
+/// The result as one line of JSON: status, reason, notes, usable detections, timings and
+/// every list of guesses (pose as x y z qx qy qz qw, source, camera, score, matches, keyframe,
 /// heading_known, covariance as 36 row-major numbers). What `vireloc relocalize` prints.
 std::string ToJson(const Relocalization& relocalization);
 

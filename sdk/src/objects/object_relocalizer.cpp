@@ -123,6 +123,12 @@ struct ObjectRelocalizer::Impl {
     return ProjectionCache(quadrics_W, centers_W, k, X_WC);
   }
 
+  // Confident, a valid box, and a label the map knows.
+  bool Usable(const Detection& d) const {
+    return d.confidence >= options.min_confidence && d.box.valid() &&
+           objects_by_label.count(d.label) > 0;
+  }
+
   // Scores X_WC against all `detections`; fills score, inliers and matches.
   ObjectPoseHypothesis Score(const std::vector<Detection>& detections,
                              const std::vector<int>& original_index, const CameraIntrinsics& k,
@@ -287,6 +293,11 @@ Result<std::unique_ptr<ObjectRelocalizer>> ObjectRelocalizer::Create(
 ObjectRelocalizer::ObjectRelocalizer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 ObjectRelocalizer::~ObjectRelocalizer() = default;
 
+int ObjectRelocalizer::CountUsable(const std::vector<Detection>& detections) const {
+  return static_cast<int>(std::count_if(detections.begin(), detections.end(),
+                                        [this](const Detection& d) { return impl_->Usable(d); }));
+}
+
 Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
     const CameraInfo& camera, const std::vector<Detection>& detected) const {
   const Impl& m = *impl_;
@@ -304,14 +315,12 @@ Result<ObjectRelocalization> ObjectRelocalizer::Relocalize(
     internal::UndistortDetections(k, m.options.border_margin_px, &undistorted, &border_uncut);
   }
   const std::vector<Detection>& detections = distorted ? undistorted : detected;
-  // Usable: confident, a valid box, and a label the map knows.
   std::vector<Detection> usable;
   std::vector<int> original_index;
   std::map<std::string, int> per_label;
   for (std::size_t i = 0; i < detections.size(); ++i) {
     const Detection& d = detections[i];
-    if (d.confidence < m.options.min_confidence || !d.box.valid()) continue;
-    if (m.objects_by_label.count(d.label) == 0) continue;
+    if (!m.Usable(d)) continue;
     usable.push_back(d);
     original_index.push_back(static_cast<int>(i));
     ++per_label[d.label];

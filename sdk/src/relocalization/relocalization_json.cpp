@@ -41,6 +41,7 @@ std::string ToJson(const Relocalization& relocalization) {
   const nlohmann::json out = {{"status", ToString(relocalization.status)},
                               {"reason", relocalization.reason},
                               {"notes", relocalization.notes},
+                              {"usable_detections", relocalization.usable_detections},
                               {"guesses", GuessesJson(relocalization.guesses)},
                               {"point_guesses", GuessesJson(relocalization.point_guesses)},
                               {"object_guesses", GuessesJson(relocalization.object_guesses)},

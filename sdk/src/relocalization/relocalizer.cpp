@@ -155,6 +155,7 @@ void Relocalizer::Impl::ObjectGuesses(const RelocalizationQuery& query, Relocali
       out->notes.push_back("objects (" + Label(view) + "): no detections given");
       continue;
     }
+    out->usable_detections += object_relocalizer->CountUsable(*view.detections);
     auto result = object_relocalizer->Relocalize(view.camera, *view.detections);
     if (!result.ok()) {
       out->notes.push_back("objects (" + Label(view) + "): " + result.message());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <tuple>
 
 #include "vireloc/units.hpp"
@@ -90,6 +91,16 @@ ObjectReconstructionStats EvaluateObjectReconstruction(
     if (nearest_m > options.ghost_distance_m) ++stats.ghosts;
   }
   return stats;
+}
+
+int CountMappedObjects(const ObjectReconstructionStats& stats,
+                       const std::vector<std::uint32_t>& instance_ids) {
+  std::set<std::uint32_t> mapped;
+  for (const ObjectReconstructionEntry& entry : stats.entries) {
+    if (entry.map_object_id >= 0) mapped.insert(entry.instance_id);
+  }
+  return static_cast<int>(std::count_if(instance_ids.begin(), instance_ids.end(),
+                                        [&](std::uint32_t id) { return mapped.count(id) > 0; }));
 }
 
 }  // namespace vireloc::sim

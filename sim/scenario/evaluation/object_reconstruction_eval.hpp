@@ -71,4 +71,9 @@ ObjectReconstructionStats EvaluateObjectReconstruction(
     const ObjectMap& map, const ObjectReconstructionOptions& options = {},
     const SlamMapFrame& map_frame = SlamMapFrame());
 
+// How many of `instance_ids` the map holds: true objects matched to a map object by
+// EvaluateObjectReconstruction (so only objects mapped often enough to qualify count).
+int CountMappedObjects(const ObjectReconstructionStats& stats,
+                       const std::vector<std::uint32_t>& instance_ids);
+
 }  // namespace vireloc::sim

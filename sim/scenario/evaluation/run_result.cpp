@@ -152,6 +152,14 @@ std::string GlobalSearchCells(const AttemptRecord& a) {
          "," + (a.baseline_global_wrong_accept ? "1" : "0") + "," + Cell(a.baseline_global_ms);
 }
 
+// What the guesses rest on; a count of -1 (no such guess, not evaluated) is empty.
+std::string EvidenceCells(const AttemptRecord& a) {
+  const auto count = [](int n) { return n < 0 ? std::string() : std::to_string(n); };
+  return count(a.top_point_guess_matches) + "," + Cell(a.top_object_guess_mean_iou) + "," +
+         count(a.top_object_guess_inliers) + "," + std::to_string(a.usable_detections) + "," +
+         count(a.map_objects_in_view);
+}
+
 std::string AttemptsCsv(const std::vector<AttemptRecord>& attempts) {
   std::string csv =
       "attempt,t_s,true_x_m,true_y_m,true_yaw_deg,guesses,top_guess_error_m,top_guess_error_deg,"
@@ -160,7 +168,8 @@ std::string AttemptsCsv(const std::vector<AttemptRecord>& attempts) {
       "accepted_rank,final_error_m,final_error_deg,success,baseline_final_error_m,baseline_success,"
       "capture_ms,points_ms,objects_ms,localizer_ms,wrong_accept,baseline_wrong_accept,"
       "global_search_final_error_m,global_search_success,global_search_wrong_accept,global_search_"
-      "ms\n";
+      "ms,top_point_guess_matches,top_object_guess_mean_iou,top_object_guess_inliers,usable_"
+      "detections,map_objects_in_view\n";
   for (const AttemptRecord& a : attempts) {
     const Eigen::Vector3d t = a.X_MB_true.translation();
     const double yaw_deg = YawOf(a.X_MB_true) * 180.0 / M_PI;
@@ -177,7 +186,7 @@ std::string AttemptsCsv(const std::vector<AttemptRecord>& attempts) {
            Cell(a.timing.objects_ms) + "," + Cell(a.timing.localizer_ms) + "," +
            (a.wrong_accept ? "1" : "0") + "," +
            (a.baseline_error ? (a.baseline_wrong_accept ? "1" : "0") : "") + "," +
-           GlobalSearchCells(a) + "\n";
+           GlobalSearchCells(a) + "," + EvidenceCells(a) + "\n";
   }
   return csv;
 }

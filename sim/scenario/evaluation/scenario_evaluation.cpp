@@ -32,6 +32,14 @@ AttemptRecord EvaluateAttempt(const AttemptOutput& output) {
   record.best_of_top_k = BestError(output.X_MB_true, output.guesses);
   record.top_point_guess = TopError(output.X_MB_true, output.point_guesses);
   record.top_object_guess = TopError(output.X_MB_true, output.object_guesses);
+  if (!output.point_guesses.empty()) {
+    record.top_point_guess_matches = output.point_guesses.front().matches;
+  }
+  if (!output.object_guesses.empty()) {
+    record.top_object_guess_mean_iou = 1.0 - output.object_guesses.front().score;
+    record.top_object_guess_inliers = output.object_guesses.front().matches;
+  }
+  record.usable_detections = output.usable_detections;
   if (output.final.found) {
     record.accepted_rank = output.final.guess_index;
     record.X_WB_final = output.final.X_WB;

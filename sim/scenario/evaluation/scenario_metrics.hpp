@@ -62,6 +62,15 @@ struct AttemptRecord {
   PoseError best_of_top_k;             // smallest position error among the top-K guesses
   PoseError top_point_guess;           // per pipeline (both mode records both; others one)
   PoseError top_object_guess;
+  // What the guesses rest on (the paper's Fig. 4 and 11): the top point guess's ORB
+  // matches, the top object guess's mean IoU (1 - its score) and inliers, the
+  // detections the object pipeline could use, and how many map objects the cameras
+  // truly saw (-1: not evaluated, e.g. points only). Missing guess: -1 / kMissing.
+  int top_point_guess_matches = -1;
+  double top_object_guess_mean_iou = kMissing;
+  int top_object_guess_inliers = -1;
+  int usable_detections = 0;
+  int map_objects_in_view = -1;
   int accepted_rank = -1;          // 0-based rank of the guess the localizer accepted, -1 none
   std::optional<Pose> X_WB_final;  // the localizer's pose, absent when "not found"
   PoseError final_error;

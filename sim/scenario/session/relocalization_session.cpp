@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 #include "sim/common/stopwatch.hpp"
 #include "sim/rig/lidar_points_from_scan.hpp"
@@ -54,7 +55,8 @@ class AttemptRunner {
     out.capture_ms = MsSince(start);
     // From here on only sensor data: images, detections, the scan.
     start = Clock::now();
-    const RelocalizationQuery query = Query(*capture, frame_index, out.time_s);
+    const RelocalizationQuery query =
+        Query(*capture, frame_index, out.time_s, &out.visible_object_ids);
     const double detector_ms = MsSince(start);
     auto found = context_.relocalizer->Relocalize(query);
     if (!found.ok()) return Status::Error("relocalizer: " + found.message());
@@ -62,6 +64,7 @@ class AttemptRunner {
     out.object_guesses = found->object_guesses;
     out.guesses = found->guesses;
     out.notes = found->notes;
+    out.usable_detections = found->usable_detections;
     out.points_ms = found->timings.points_ms;
     out.objects_ms = detector_ms + found->timings.objects_ms;
     const LidarPoints scan = Scan(*capture);
@@ -92,20 +95,28 @@ class AttemptRunner {
 
  private:
   // What the robot hands the SDK: each camera's image and, with objects, its detections.
-  RelocalizationQuery Query(const RigCapture& capture, std::uint64_t frame_index,
-                            double time_s) const {
+  // `visible_ids` receives what the detector's trace saw (truth, for evaluation only).
+  RelocalizationQuery Query(const RigCapture& capture, std::uint64_t frame_index, double time_s,
+                            std::vector<std::uint32_t>* visible_ids) const {
     RelocalizationQuery query;
     query.timestamp_s = time_s;
+    std::set<std::uint32_t> visible;
     for (const CameraCapture& camera : capture.cameras) {
       CameraImage view{cameras_[camera.camera_index], RgbView(camera.frame), std::nullopt};
       if (detector_) {
+        std::vector<SimulatedDetectionTrace> trace;
         view.detections = detector_->Detect(
             camera.frame, context_.rig->config().cameras[camera.camera_index].Pinhole(),
             camera.camera_index, time_s,
-            DetectorSeed(context_.spec->seed, frame_index, camera.camera_index));
+            DetectorSeed(context_.spec->seed, frame_index, camera.camera_index), &trace);
+        for (const SimulatedDetectionTrace& seen : trace) {
+          if (seen.visible_px >= detector_->options().min_visible_px)
+            visible.insert(seen.instance_id);
+        }
       }
       query.cameras.push_back(std::move(view));
     }
+    visible_ids->assign(visible.begin(), visible.end());
     return query;
   }
 

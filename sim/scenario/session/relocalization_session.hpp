@@ -35,6 +35,10 @@ struct AttemptOutput {
   double baseline_global_ms = 0;
   double capture_ms = 0, points_ms = 0, objects_ms = 0, localizer_ms = 0;
   std::vector<std::string> notes;  // SDK reasons when a pipeline found nothing
+  int usable_detections = 0;       // what the SDK's object pipeline could use
+  // Sensor truth, for evaluation only: the detectable instances with enough visible
+  // pixels in some camera for the detector to see them (its min_visible_px), ascending.
+  std::vector<std::uint32_t> visible_object_ids;
 };
 
 struct RelocalizationContext {

@@ -95,6 +95,33 @@ TEST_CASE("relocalizer stays within 0.3 m with 2 px box noise") {
   }
 }
 
+TEST_CASE("CountUsable counts what Relocalize uses: confident boxes of labels the map holds") {
+  const ObjectMap map = test::TenObjectMap();
+  const CameraInfo camera = test::RobotCamera();
+  auto relocalizer = ObjectRelocalizer::Create(map);
+  REQUIRE(relocalizer.ok());
+  std::mt19937_64 rng(1);
+  std::vector<Detection> detections = Detect(map, camera, kQueries[1], 0.0, rng);
+  REQUIRE(detections.size() >= 5);
+  const int all = static_cast<int>(detections.size());
+  CHECK((*relocalizer)->CountUsable(detections) == all);
+  const auto found = (*relocalizer)->Relocalize(camera, detections);
+  REQUIRE(found.ok());
+  CHECK(found->usable_detections == all);
+  // Three that the pipeline must pass over: a label the map lacks, a doubtful one, a
+  // box with no area.
+  Detection unknown = detections[0], doubtful = detections[1], empty = detections[2];
+  unknown.label = "unicorn";
+  doubtful.confidence = 0.01;
+  empty.box.x_max_px = empty.box.x_min_px;
+  detections.insert(detections.end(), {unknown, doubtful, empty});
+  CHECK((*relocalizer)->CountUsable(detections) == all);
+  const auto again = (*relocalizer)->Relocalize(camera, detections);
+  REQUIRE(again.ok());
+  CHECK(again->usable_detections == all);
+  CHECK((*relocalizer)->CountUsable({}) == 0);
+}
+
 TEST_CASE("degenerate relocalization input returns a status") {
   const ObjectMap map = test::TenObjectMap();
   const CameraInfo camera = test::RobotCamera();

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <map>
 #include <sstream>
+#include <string>
 
 #include "sim/scenario/evaluation/run_result.hpp"
 #include "sim/scenario/report/html_report.hpp"
@@ -106,6 +108,46 @@ TEST_CASE("attempts.csv has a header and one row per attempt", "[scenario][outpu
   for (const std::string& row : rows) CHECK(columns(row) == columns(rows[0]));
   CHECK(rows[0].rfind("attempt,t_s,true_x_m", 0) == 0);
   CHECK(rows[2].rfind("1,1.0000,1.0000,1.0000,5.7296,0,0.3000,2.0000,0.1000", 0) == 0);
+}
+
+// The cells of `row` (a CSV line without quoting) keyed by the header's names.
+std::map<std::string, std::string> CellsByName(const std::string& header, const std::string& row) {
+  std::map<std::string, std::string> cells;
+  std::stringstream names(header), values(row);
+  std::string name, value;
+  while (std::getline(names, name, ',')) {
+    if (!std::getline(values, value, ',')) value.clear();
+    cells[name] = value;
+  }
+  return cells;
+}
+
+TEST_CASE("attempts.csv says what each attempt's guesses rest on", "[scenario][outputs]") {
+  RunResult result = SampleResult(false);
+  AttemptRecord& with = result.attempts[1];
+  with.top_point_guess_matches = 87;
+  with.top_object_guess_mean_iou = 0.625;
+  with.top_object_guess_inliers = 4;
+  with.usable_detections = 6;
+  with.map_objects_in_view = 5;
+  std::istringstream lines(AttemptsCsv(result.attempts));
+  std::string header, row0, row1;
+  std::getline(lines, header);
+  std::getline(lines, row0);
+  std::getline(lines, row1);
+  const auto filled = CellsByName(header, row1);
+  CHECK(filled.at("top_point_guess_matches") == "87");
+  CHECK(filled.at("top_object_guess_mean_iou") == "0.6250");
+  CHECK(filled.at("top_object_guess_inliers") == "4");
+  CHECK(filled.at("usable_detections") == "6");
+  CHECK(filled.at("map_objects_in_view") == "5");
+  // No guess, not evaluated: empty cells; no usable detection is a count, 0.
+  const auto none = CellsByName(header, row0);
+  CHECK(none.at("top_point_guess_matches").empty());
+  CHECK(none.at("top_object_guess_mean_iou").empty());
+  CHECK(none.at("top_object_guess_inliers").empty());
+  CHECK(none.at("usable_detections") == "0");
+  CHECK(none.at("map_objects_in_view").empty());
 }
 
 TEST_CASE("CDF and top-view SVGs are well-formed", "[scenario][outputs]") {

@@ -2,6 +2,7 @@
 // the argument, a generation that cannot run exits 1, and a good one writes exactly the
 // generator's text (atomically: no temporary file left beside it).
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cstdlib>
@@ -39,7 +40,8 @@ struct CliResult {
 };
 
 CliResult RunCli(const std::vector<std::string>& args) {
-  const fs::path log = ScratchDir() / "cli.log";
+  // One log per test process: ctest -j runs this file's cases side by side.
+  const fs::path log = ScratchDir() / ("cli." + std::to_string(::getpid()) + ".log");
   std::string command = "'" + kCli + "'";
   for (const std::string& arg : args) command += " '" + arg + "'";
   command += " > '" + log.string() + "' 2>&1";
