@@ -119,8 +119,9 @@ int RunSeeds(const CLI::App& app, const std::string& scenario,
                                   .dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
                               "\n";
   const std::string attempts = sim::AttemptsCsv(pooled.attempts);
+  // summary.json last, as a single run writes it: it stands for a complete folder.
   for (const auto& [file, text] :
-       {std::pair{"/summary.json", &summary}, std::pair{"/attempts.csv", &attempts}}) {
+       {std::pair{"/attempts.csv", &attempts}, std::pair{"/summary.json", &summary}}) {
     if (Status s = WriteFileAtomically(out_dir + file,
                                        std::vector<std::uint8_t>(text->begin(), text->end()));
         !s.ok()) {

@@ -88,19 +88,19 @@ Status WriteRunOutputs(const std::string& out_dir, const RunResult& result, cons
     truth.push_back({attempt.time_s, attempt.X_MB_true});
     if (attempt.X_WB_final) estimate.push_back({attempt.time_s, *attempt.X_WB_final});
   }
+  // summary.json last: once it is there, so are the others (each file is atomic, the
+  // set is not), so a run killed while writing leaves no summary beside half its outputs.
   for (const Status& status :
-       {WriteText(
-            dir / "summary.json",
-            SummaryJson(result).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
-                "\n"),
-        WriteText(dir / "attempts.csv", AttemptsCsv(result.attempts)),
+       {WriteText(dir / "attempts.csv", AttemptsCsv(result.attempts)),
         WriteTum((dir / "groundtruth.tum").string(), truth),
         WriteTum((dir / "estimate.tum").string(), estimate),
         WriteText(dir / "report.html",
                   ReportHtml(result, MakeTopView(result, grid, objects, mapping_path_W)))}) {
     if (!status.ok()) return status;
   }
-  return Status::Ok();
+  return WriteText(
+      dir / "summary.json",
+      SummaryJson(result).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 }  // namespace vireloc::sim
