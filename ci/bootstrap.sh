@@ -11,7 +11,7 @@ PACKAGES=(
   libassimp-dev libompl-dev libboost-serialization-dev libboost-filesystem-dev
   libboost-system-dev catch2 nlohmann-json3-dev libyaml-cpp-dev libminizip-dev
   sweethome3d-furniture plasma-workspace-wallpapers opencv-doc mate-backgrounds unzip
-  chromium doxygen libcli11-dev
+  chromium doxygen libcli11-dev slurm-wlm munge parallel
 )
 
 missing=()

@@ -41,6 +41,17 @@ if(VIRELOC_BUILD_SIM)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/cli_bad_files_test.sh $<TARGET_FILE:vireloc_cli>
             ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_files)
   set_tests_properties(ci/cli_bad_files PROPERTIES TIMEOUT 120)
+  # Issue 22: an emitted sweep run by GNU parallel and by a real single-node Slurm, then
+  # collected, equals the local sweep; killed runs read as missing. The Slurm test exits
+  # 77 (skipped, never passed) when Slurm cannot start on the machine.
+  add_test(NAME ci/sweep_parallel
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/sweep_parallel_test.sh $<TARGET_FILE:vireloc_cli>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_parallel)
+  set_tests_properties(ci/sweep_parallel PROPERTIES TIMEOUT 600)
+  add_test(NAME ci/sweep_slurm
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/sweep_slurm_test.sh $<TARGET_FILE:vireloc_cli>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_slurm)
+  set_tests_properties(ci/sweep_slurm PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
   # The SDK as a robot gets it: installed, found with find_package, linked by a program
   # that knows nothing of this build (examples/embed).
   add_test(NAME ci/embed_example
