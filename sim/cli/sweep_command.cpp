@@ -236,27 +236,39 @@ int CollectOnly(const std::string& out_dir) {
   return Collect(out_dir, *plan);
 }
 
-// jobs.txt and sweep.sbatch, and the folder Slurm writes the tasks' own logs into.
-int EmitJobs(const SweepArgs& sweep, const sim::SweepPlan& plan) {
-  const fs::path dir = fs::absolute(sweep.out_dir).lexically_normal();
+// jobs.txt's text for runs under `dir` (absolute), or what makes one impossible.
+Result<std::string> JobsText(const sim::SweepPlan& plan, const fs::path& dir) {
   for (const std::string& path : {dir.string(), plan.cli, plan.scenario_file, plan.vocabulary}) {
-    if (!FitsJobFiles(path)) return Failed(path + ": a path in job files holds no '\"' or newline");
+    if (!FitsJobFiles(path))
+      return Status::Error(path + ": job files cannot name a path with '\"' or a newline");
   }
-  const std::vector<sim::SweepRun> runs = sim::CrossProduct(plan.axes);
   std::string jobs;
-  for (const sim::SweepRun& run : runs)
+  for (const sim::SweepRun& run : sim::CrossProduct(plan.axes)) {
+    for (const std::string& word : sim::RunArguments(plan, run, (dir / run.folder).string())) {
+      if (word.find('\n') != std::string::npos)
+        return Status::Error("run " + run.folder + ": " + word +
+                             ": jobs.txt has one line per run, so no newline");
+    }
     jobs += sim::JobLine(plan, run, (dir / run.folder).string()) + "\n";
+  }
+  return jobs;
+}
+
+// jobs.txt and sweep.sbatch, and the folder Slurm writes the tasks' own logs into.
+int EmitJobs(const SweepArgs& sweep, const sim::SweepPlan& plan, const fs::path& dir,
+             const std::string& jobs) {
+  const std::size_t run_count = sim::CrossProduct(plan.axes).size();
   std::error_code error;
   fs::create_directories(dir / "slurm", error);
   if (error) return Failed((dir / "slurm").string() + ": " + error.message());
   for (const Status& status :
        {WriteText(dir / "jobs.txt", jobs),
         WriteText(dir / "sweep.sbatch",
-                  sim::SbatchScript(plan.scenario_name, dir.string(), runs.size(), sweep.slurm))}) {
+                  sim::SbatchScript(plan.scenario_name, dir.string(), run_count, sweep.slurm))}) {
     if (!status.ok()) return Failed(status.message());
   }
   std::fprintf(stderr, "vireloc sweep: %zu runs; submit: sbatch %s, or: parallel -j N < %s\n",
-               runs.size(), (dir / "sweep.sbatch").c_str(), (dir / "jobs.txt").c_str());
+               run_count, (dir / "sweep.sbatch").c_str(), (dir / "jobs.txt").c_str());
   std::printf("%s\n", (dir / "jobs.txt").c_str());
   return 0;
 }
@@ -269,13 +281,19 @@ int RunSweepCommand(const Args& args) {
   if (!sweep.collect_dir.empty()) return CollectOnly(sweep.collect_dir);
   const std::optional<sim::SweepPlan> plan = MakePlan(sweep);
   if (!plan) return 2;
+  const fs::path dir = fs::absolute(sweep.out_dir).lexically_normal();
+  std::string jobs;
+  if (sweep.emit_jobs) {  // checked before anything is written
+    auto text = JobsText(*plan, dir);
+    if (!text.ok()) return Failed(text.message());
+    jobs = *text;
+  }
   std::error_code error;
   fs::create_directories(sweep.out_dir, error);
   if (error) return Failed(sweep.out_dir + ": " + error.message());
-  if (Status s = WriteText(fs::path(sweep.out_dir) / "sweep.json", sim::SweepPlanJson(*plan));
-      !s.ok())
+  if (Status s = WriteText(dir / "sweep.json", sim::SweepPlanJson(*plan)); !s.ok())
     return Failed(s.message());
-  if (sweep.emit_jobs) return EmitJobs(sweep, *plan);
+  if (sweep.emit_jobs) return EmitJobs(sweep, *plan, dir, jobs);
   RunAll(sweep, *plan, sim::CrossProduct(plan->axes));
   return Collect(sweep.out_dir, *plan);
 }

@@ -26,6 +26,21 @@ rm -rf "$work"
 mkdir -p "$work"
 emitted="$work/emitted sweep"
 
+step "bad input exits 2 naming what is wrong"
+expect_bad() {  # WHAT_THE_MESSAGE_NAMES, then the sweep arguments
+  local names="$1" status=0 out
+  shift
+  out=$("$cli" sweep "$@" 2>&1) || status=$?
+  [ "$status" -eq 2 ] || fail "sweep $*: exit $status, not 2: $out"
+  echo "$out" | grep -qF -- "$names" || fail "sweep $*: the message names no '$names': $out"
+}
+expect_bad "--time-limit 1h" "${sweep_args[@]}" --out "$work/bad" --emit-jobs --time-limit 1h
+expect_bad "--mem-per-run 2GB" "${sweep_args[@]}" --out "$work/bad" --emit-jobs --mem-per-run 2GB
+expect_bad "--cpus-per-run" "${sweep_args[@]}" --out "$work/bad" --cpus-per-run 2
+expect_bad "$work/none/sweep.json" --collect "$work/none"
+expect_bad "SCENARIO" --collect "$work/none" "$scenario"
+[ ! -e "$work/bad" ] || fail "bad input wrote $work/bad"
+
 step "local sweep: ${sweep_args[*]}"
 local_sweep "$work/local"
 
