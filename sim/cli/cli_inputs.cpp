@@ -64,6 +64,9 @@ Result<std::vector<Detection>> LoadDetectionsJson(const std::string& path, int c
       box[k] = item["box"][k].get<double>();
     }
     detection.box = {box[0], box[1], box[2], box[3]};
+    // value() would throw on a confidence that is not a number, past the file's name.
+    if (item.contains("confidence") && !item["confidence"].is_number())
+      return Status::Error(where + ".confidence: must be a number in [0, 1]");
     detection.confidence = item.value("confidence", 1.0);
     if (!detection.box.valid() || !std::isfinite(detection.confidence) ||
         detection.confidence < 0 || detection.confidence > 1) {

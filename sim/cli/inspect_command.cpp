@@ -56,7 +56,7 @@ int RunInspectCommand(const Args& args) {
   auto map = VisualMap::Load(map_path, *vocabulary);
   if (!map.ok()) return Bad(map.message());
   auto objects = LoadObjectMap(*map);
-  if (!objects.ok()) return Bad(objects.message());
+  if (!objects.ok()) return Bad(map_path + ": " + objects.message());
   const nlohmann::json report = {{"map", map_path},
                                  {"format_version", VisualMap::kFormatVersion},
                                  {"keyframes", KeyframesJson(*map)},

@@ -192,16 +192,18 @@ Eigen::Vector3d StrictYaml::Vector3(const std::string& key, double min, double m
   return {n[0], n[1], n[2]};
 }
 
-std::vector<Eigen::Vector2d> StrictYaml::Points(const std::string& key, std::size_t min_points) {
+std::vector<Eigen::Vector2d> StrictYaml::Points(const std::string& key, std::size_t min_points,
+                                                double max_abs) {
   const YAML::Node value = Get(key);
-  const std::string rule =
+  std::string rule =
       "must be a list of at least " + std::to_string(min_points) + " [x, y] points in metres";
+  if (max_abs < kInf) rule += ", each coordinate " + Range(-max_abs, max_abs);
   if (!value.IsSequence() || value.size() < min_points) Fail(key, rule);
   std::vector<Eigen::Vector2d> points;
   for (const YAML::Node& element : value) {
     double x = 0.0, y = 0.0;
     if (!element.IsSequence() || element.size() != 2 || !DecodeNumber(element[0], &x) ||
-        !DecodeNumber(element[1], &y)) {
+        !DecodeNumber(element[1], &y) || std::abs(x) > max_abs || std::abs(y) > max_abs) {
       Fail(key, rule + " (element " + std::to_string(points.size()) + " is not)");
     }
     points.emplace_back(x, y);

@@ -72,8 +72,9 @@ class StrictYaml {
                               double max = kInf);
   Eigen::Vector2d Vector2(const std::string& key, double min = -kInf, double max = kInf);
   Eigen::Vector3d Vector3(const std::string& key, double min = -kInf, double max = kInf);
-  // At least `min_points` [x, y] pairs.
-  std::vector<Eigen::Vector2d> Points(const std::string& key, std::size_t min_points);
+  // At least `min_points` [x, y] pairs, each coordinate within [-max_abs, max_abs].
+  std::vector<Eigen::Vector2d> Points(const std::string& key, std::size_t min_points,
+                                      double max_abs = kInf);
   YAML::Node Node(const std::string& key);  // the node as is; the caller validates it
   StrictYaml Child(const std::string& key);
 

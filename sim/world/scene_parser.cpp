@@ -10,6 +10,10 @@
 namespace vireloc::sim {
 namespace {
 
+// Every x and y in a scene (points, polygons, centres, positions) lies within 5 km of
+// the origin: far beyond any building or park, and small enough that transforms and
+// float geometry stay finite and precise (a 1e308 coordinate became inf on the way to
+// the renderers, and the error then blamed another file).
 constexpr double kMaxCoordinate_m = 5000.0;
 constexpr double kMaxIntensity = 1000.0;
 
@@ -79,7 +83,7 @@ std::vector<Wall> ParseWall(StrictYaml& in) {
   std::vector<Wall> walls;
   if (in.Has("points_m")) {
     if (in.Has("from_m") || in.Has("to_m")) in.Fail("points_m", "a wall has points_m or from_m/to_m, not both");
-    const auto points = in.Points("points_m", 2);
+    const auto points = in.Points("points_m", 2, kMaxCoordinate_m);
     const bool closed = in.FlagOr("closed", false);
     for (std::size_t i = 0; i + 1 < points.size() + (closed ? 1 : 0); ++i) {
       Wall wall = base;
@@ -109,7 +113,7 @@ std::vector<Wall> ParseWall(StrictYaml& in) {
 
 FloorArea ParseArea(StrictYaml& in, double default_z_m) {
   FloorArea area;
-  area.polygon_m = in.Points("polygon_m", 3);
+  area.polygon_m = in.Points("polygon_m", 3, kMaxCoordinate_m);
   area.z_m = in.NumberOr("z_m", default_z_m, -100.0, 100.0);
   area.material = in.Text("material");
   in.Finish();
@@ -183,7 +187,7 @@ LampSpec ParseLamp(StrictYaml& in, const std::string& default_name) {
 Lane ParseLane(StrictYaml& in, const std::string& default_name) {
   Lane lane;
   lane.name = in.TextOr("name", default_name);
-  lane.points_m = in.Points("points_m", 2);
+  lane.points_m = in.Points("points_m", 2, kMaxCoordinate_m);
   lane.width_m = in.NumberOr("width_m", lane.width_m, 0.3, 100.0);
   lane.material = in.TextOr("material", "");
   in.Finish();

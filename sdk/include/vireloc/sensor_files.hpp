@@ -35,7 +35,8 @@ struct Image {
 };
 
 /// Reads a PNG or JPEG file as 8-bit grey (what the SDK's ORB uses). Errors name the
-/// file: missing, not an image, empty.
+/// file: missing, not an image, empty, or a JPEG that does not end with its end-of-image
+/// marker (a truncated copy; trailing zero bytes after the marker are allowed).
 Result<Image> LoadGrayImageFile(const std::string& path);
 
 }  // namespace vireloc

@@ -8,6 +8,7 @@
 #include <opencv2/core/persistence.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "common/jpeg_completeness.hpp"
 #include "vireloc/file_io.hpp"
 
 namespace vireloc {
@@ -111,9 +112,13 @@ Result<Image> LoadGrayImageFile(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error))
     return Status::Error(path + ": no such image file");
+  auto bytes = ReadWholeFile(path);
+  if (!bytes.ok()) return bytes.status();
+  if (!internal::JpegEndsWithEoi(*bytes))
+    return Status::Error(path + ": truncated JPEG (no end-of-image marker FF D9 at its end)");
   cv::Mat gray;
   try {
-    gray = cv::imread(path, cv::IMREAD_GRAYSCALE);
+    gray = cv::imdecode(*bytes, cv::IMREAD_GRAYSCALE);
   } catch (const cv::Exception& e) {
     return Status::Error(path + ": cannot read image: " + e.msg);
   }

@@ -200,7 +200,7 @@ Result<Relocalizer> Relocalizer::Load(const RelocalizerOptions& options,
                                       std::shared_ptr<const Vocabulary> vocabulary) {
   if (!vocabulary) return Status::Error(map_path + ": no vocabulary given");
   auto map = VisualMap::Load(map_path, std::move(vocabulary));
-  if (!map.ok()) return Status::Error(map_path + ": " + map.message());
+  if (!map.ok()) return map.status();  // VisualMap::Load names the file
   auto relocalizer = Create(options, std::make_shared<const VisualMap>(std::move(*map)));
   if (!relocalizer.ok()) return Status::Error(map_path + ": " + relocalizer.message());
   return relocalizer;

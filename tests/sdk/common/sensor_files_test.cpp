@@ -5,6 +5,8 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <vector>
 
 namespace vireloc {
 namespace {
@@ -64,6 +66,43 @@ TEST_CASE("a camera_info file with an unknown model or the wrong coefficient cou
              Catch::Contains("/no/such/camera.yaml"));
   CHECK_THAT(LoadGrayImageFile("/no/such/image.png").message(),
              Catch::Contains("/no/such/image.png"));
+}
+
+}  // namespace vireloc
+
+namespace vireloc {
+
+// Issue 20: libjpeg decodes a truncated file with a warning only, so a half-copied
+// JPEG loaded as a whole image (exit 0). A file that lost its end is now an error.
+TEST_CASE("a truncated JPEG is an error naming the file and a whole one loads", "[sensor_files]") {
+  const fs::path dir = fs::path(VIRELOC_BINARY_DIR) / "test_scratch" / "sensor_files";
+  fs::create_directories(dir);
+  cv::Mat picture(48, 64, CV_8UC1);
+  cv::randu(picture, 0, 255);
+  std::vector<std::uint8_t> jpeg;
+  REQUIRE(cv::imencode(".jpg", picture, jpeg));
+  const auto write = [&](const std::string& name, const std::vector<std::uint8_t>& bytes) {
+    const std::string path = (dir / name).string();
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()),
+               static_cast<std::streamsize>(bytes.size()));
+    return path;
+  };
+  auto whole = LoadGrayImageFile(write("whole.jpg", jpeg));
+  REQUIRE(whole.ok());
+  CHECK(whole->width_px == 64);
+  CHECK(whole->height_px == 48);
+
+  std::vector<std::uint8_t> padded = jpeg;
+  padded.insert(padded.end(), 16, 0);  // some encoders pad after the end marker
+  CHECK(LoadGrayImageFile(write("padded.jpg", padded)).ok());
+
+  const std::vector<std::uint8_t> cut(jpeg.begin(), jpeg.begin() + jpeg.size() * 2 / 3);
+  const std::string cut_path = write("cut.jpg", cut);
+  auto truncated = LoadGrayImageFile(cut_path);
+  REQUIRE_FALSE(truncated.ok());
+  CHECK_THAT(truncated.message(), Catch::Contains(cut_path));
+  CHECK_THAT(truncated.message(), Catch::Contains("truncated JPEG"));
 }
 
 }  // namespace vireloc

@@ -92,6 +92,39 @@ TEST_CASE("an out-of-range value names the field, the value and the range") {
   CHECK(Contains(opening.message(), "walls[0].openings[0].along_m = 2.9"));
 }
 
+// Issue 20: a coordinate of 1e308 was accepted and turned into inf in the geometry, and
+// the render then failed blaming the rig file. Every point list keeps the scene bound.
+TEST_CASE("coordinates beyond 5 km in a polygon, a wall polyline or a lane are errors") {
+  const std::string far_floor =
+      "name: far\nmaterials:\n  grey: {color_rgb: [0.5, 0.5, 0.5]}\nfloors:\n"
+      "  - {polygon_m: [[-2, -2], [1e308, -2], [2, 2]], material: grey}\n";
+  auto floor = ParseSceneText(far_floor, "far_floor.yaml");
+  REQUIRE_FALSE(floor.ok());
+  CHECK(Contains(floor.message(), "far_floor.yaml: floors[0].polygon_m"));
+  CHECK(Contains(floor.message(), "[-5000, 5000]"));
+  CHECK(Contains(floor.message(), "element 1"));
+
+  auto wall = ParseSceneText(
+      Minimal("walls:\n  - {points_m: [[0, 0], [0, -1e308]], material: grey}\n"), "far_wall.yaml");
+  REQUIRE_FALSE(wall.ok());
+  CHECK(Contains(wall.message(), "far_wall.yaml: walls[0].points_m"));
+
+  auto lane =
+      ParseSceneText(Minimal("lanes:\n  - {points_m: [[0, 0], [5001, 0]]}\n"), "far_lane.yaml");
+  REQUIRE_FALSE(lane.ok());
+  CHECK(Contains(lane.message(), "far_lane.yaml: lanes[0].points_m"));
+
+  auto object = ParseSceneText(
+      Minimal("objects:\n  - {asset: 'p#k', label: chair, position_m: [1e308, 0]}\n"),
+      "far_object.yaml");
+  REQUIRE_FALSE(object.ok());
+  CHECK(Contains(object.message(), "far_object.yaml: objects[0].position_m"));
+
+  auto edge =
+      ParseSceneText(Minimal("lanes:\n  - {points_m: [[0, 0], [5000, -5000]]}\n"), "edge.yaml");
+  CHECK(edge.ok());
+}
+
 TEST_CASE("references to undefined materials and malformed asset ids are errors") {
   auto material = ParseSceneText(Minimal("pillars:\n  - {center_m: [1, 1], size_m: [0.5, 0.5, 3], material: marble}\n"), "bad_material.yaml");
   REQUIRE_FALSE(material.ok());
