@@ -17,6 +17,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 include(cmake/VirelocHelpers.cmake)
+include(cmake/VirelocSanitize.cmake)
 
 # Imported targets are directory-scoped: find everything once, here.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -47,4 +48,8 @@ endif()
 if(VIRELOC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# The fuzz targets (VIRELOC_FUZZ), and with the tests their replay programs.
+if(VIRELOC_FUZZ OR VIRELOC_BUILD_TESTS)
+  add_subdirectory(fuzz)
 endif()

@@ -39,8 +39,13 @@ if(VIRELOC_BUILD_SIM)
   add_test(NAME ci/cli_help COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/cli_help_test.sh $<TARGET_FILE:vireloc_cli>)
   add_test(NAME ci/cli_bad_files
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/cli_bad_files_test.sh $<TARGET_FILE:vireloc_cli>
-            ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_files)
+            ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_files ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(ci/cli_bad_files PROPERTIES TIMEOUT 120)
+  # Every command over every input of tests/data/fuzz/: no signal, no hang, exit 0-3.
+  add_test(NAME ci/cli_fuzz_inputs
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/cli_fuzz_inputs_test.sh $<TARGET_FILE:vireloc_cli>
+            ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_fuzz_inputs)
+  set_tests_properties(ci/cli_fuzz_inputs PROPERTIES TIMEOUT 600)
   # The SDK as a robot gets it: installed, found with find_package, linked by a program
   # that knows nothing of this build (examples/embed).
   add_test(NAME ci/embed_example
