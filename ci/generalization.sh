@@ -95,7 +95,7 @@ with open(os.path.join(out, "runs.tsv"), encoding="utf-8") as f:
         summary_file = os.path.join(run, "summary.json")
         if code not in ("0", "1") or not os.path.exists(summary_file):
             rows.append(f"| {kind} | {seed} | {size} | {objects} | {posters} | run failed "
-                        f"(exit {code}, see runs/{kind}_{seed}.log) | | | | | | {wall_s} |")
+                        f"(exit {code}, see runs/{kind}_{seed}.log) | | | | | | | {wall_s} |")
             continue
         with open(summary_file, encoding="utf-8") as s:
             summary = json.load(s)
@@ -109,6 +109,7 @@ with open(os.path.join(out, "runs.tsv"), encoding="utf-8") as f:
             f"{summary['wrong_accept_rate']:.2f}{interval(summary, 'wrong_accept_rate')} | "
             f"{glob.get('success_rate', float('nan')):.2f}"
             f"{interval(summary, 'baseline_global.success_rate')} | "
+            f"{glob.get('wrong_accept_rate', float('nan')):.2f} | "
             f"{points if points is None else f'{points:.2f}'} / "
             f"{objects_share if objects_share is None else f'{objects_share:.2f}'} | "
             f"{mapping.get('path_length_m', 0):.0f} m, {mapping.get('frames', '?')} frames | "
@@ -126,8 +127,9 @@ lines = [
     "5 m.",
     "",
     "| kind | seed | size | objects | posters | attempts | success [95 %] | wrong accepts [95 %] "
-    "| global LiDAR search [95 %] | points / objects within 5 m | mapping route | run s |",
-    "|---|---|---|---|---|---|---|---|---|---|---|---|",
+    "| global LiDAR search [95 %] | its wrong accepts | points / objects within 5 m "
+    "| mapping route | run s |",
+    "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     *rows,
     "",
     f"Whole study: {total_s} s ({total_s / 60:.1f} min).",
