@@ -16,6 +16,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -27,6 +28,14 @@
 #include "vireloc/status.hpp"
 
 namespace vireloc {
+
+// Size limits. Inputs beyond them are refused at once with an error naming the limit,
+// instead of planning for minutes or running out of memory: planning holds about 24
+// bytes per map cell (a 20000 x 20000 grid took 9.6 GB), and each key point and sweep
+// line is planned on its own.
+inline constexpr long long kMaxPlanningCells = 25'000'000;  // ~600 MB; 250 x 250 m at 5 cm
+inline constexpr std::size_t kMaxKeyPoints = 1000;
+inline constexpr double kMaxCoverageLanes = 10'000;  // the map's larger side / spacing_m
 
 struct MappingPlannerOptions {
   double robot_radius_m = 0.3;        // no pose comes closer to an obstacle cell centre
@@ -55,7 +64,8 @@ struct CoverageOptions {
 
 class MappingPlanner {
  public:
-  // Builds the inflation layer (distance transform). Errors: invalid map or options.
+  // Builds the inflation layer (distance transform). Errors: invalid map or options, a
+  // map of more than kMaxPlanningCells cells.
   static Result<MappingPlanner> Create(const GridMap& map, const MappingPlannerOptions& options);
   ~MappingPlanner();
   MappingPlanner(MappingPlanner&&) noexcept;
@@ -67,13 +77,14 @@ class MappingPlanner {
 
   // Key points in driving order (metres in W); points in the inflation layer are moved to
   // the nearest safe cell (reported in keypoint_adjustments). With reversed_round the
-  // path then drives the points back in reverse order. Errors: fewer than 2 points, a
-  // point with no safe cell within 2 m, an unreachable leg.
+  // path then drives the points back in reverse order. Errors: fewer than 2 or more than
+  // kMaxKeyPoints points, a point with no safe cell within 2 m, an unreachable leg.
   Result<MappingPath> PlanKeyPoints(const std::vector<Eigen::Vector2d>& keypoints_W,
                                     bool reversed_round = false) const;
 
   // Complete coverage of the free space reachable from the start. Errors: bad options,
-  // start in an obstacle, no free space. Cells not reachable are skipped (noted).
+  // more than kMaxCoverageLanes sweep lines across the map, start in an obstacle, no free
+  // space. Cells not reachable are skipped (noted).
   Result<MappingPath> PlanCoverage(const CoverageOptions& options) const;
 
   // Metrics of any path on this map (compute_time_ms left 0).

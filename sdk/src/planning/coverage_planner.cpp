@@ -215,6 +215,13 @@ Result<MappingPath> PlanCoveragePath(const InflationLayer& layer, const Coverage
     return Status::Error("coverage: coverage_radius_m and decomposition_cell_m must be >= 0");
   }
   const double res = layer.map().resolution_m();
+  const double extent_m = std::max(layer.map().width_cells(), layer.map().height_cells()) * res;
+  if (extent_m / coverage.spacing_m > kMaxCoverageLanes) {
+    return Status::Error(
+        "coverage: the map spans " + std::to_string(extent_m) +
+        " m: at spacing_m = " + std::to_string(coverage.spacing_m) + " that is more than " +
+        std::to_string(static_cast<int>(kMaxCoverageLanes)) + " sweep lines (kMaxCoverageLanes)");
+  }
   int component = -1;
   if (coverage.start_W) {
     if (!layer.IsSafe(*coverage.start_W)) {

@@ -35,6 +35,10 @@ Result<std::vector<Eigen::Vector2d>> LoadKeyPointsJson(const std::string& json_p
   }
   std::vector<Eigen::Vector2d> points;
   const auto& list = json["keypoints"];
+  if (list.size() > kMaxKeyPoints) {
+    return Status::Error(json_path + ": keypoints has " + std::to_string(list.size()) +
+                         " entries: at most " + std::to_string(kMaxKeyPoints) + " (kMaxKeyPoints)");
+  }
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string where = json_path + ": keypoints[" + std::to_string(i) + "]";
     const auto& point = list[i];

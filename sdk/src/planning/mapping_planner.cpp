@@ -55,6 +55,14 @@ Result<MappingPlanner> MappingPlanner::Create(const GridMap& map,
                                               const MappingPlannerOptions& options) {
   if (Status s = map.Validate(); !s.ok()) return s;
   if (Status s = ValidateMappingPlannerOptions(options); !s.ok()) return s;
+  const long long cells = static_cast<long long>(map.width_cells()) * map.height_cells();
+  if (cells > kMaxPlanningCells) {
+    return Status::Error("mapping planner: the grid has " + std::to_string(map.width_cells()) +
+                         " x " + std::to_string(map.height_cells()) + " = " +
+                         std::to_string(cells) + " cells, more than the limit of " +
+                         std::to_string(kMaxPlanningCells) +
+                         " (kMaxPlanningCells, about 600 MB): crop the map or coarsen it");
+  }
   return MappingPlanner(std::make_unique<Impl>(map, options));
 }
 
@@ -92,9 +100,10 @@ Result<MappingPath> MappingPlanner::PlanLane(const Eigen::Vector2d& from_W,
 Result<MappingPath> MappingPlanner::PlanKeyPoints(const std::vector<Eigen::Vector2d>& keypoints_W,
                                                   bool reversed_round) const {
   const auto start = std::chrono::steady_clock::now();
-  if (keypoints_W.size() < 2) {
+  if (keypoints_W.size() < 2 || keypoints_W.size() > kMaxKeyPoints) {
     return Status::Error("key-point planner: " + std::to_string(keypoints_W.size()) +
-                         " key points: need at least 2");
+                         " key points: need at least 2 and at most " +
+                         std::to_string(kMaxKeyPoints) + " (kMaxKeyPoints)");
   }
   constexpr double kMaxMoveM = 2.0;
   std::vector<Eigen::Vector2d> points;
