@@ -27,9 +27,12 @@ tests=(test_sdk_common test_sdk_points test_sdk_objects test_sdk_planning test_s
        vireloc_default_vocabulary)
 # The scenario replay links the scenario runner, and so the renderers: left out.
 replays=(map vocabulary objects grid_yaml grid_pgm keypoints camera_info image scene pcd)
+# Test folders without tests have no target: build those that exist.
+known=$(ninja -C "$BUILD_DIR" -t targets all | sed -n 's/^\([^:]*\): .*/\1/p')
 existing=()
-for t in "${tests[@]}"; do existing+=("$t"); done
-for r in "${replays[@]}"; do existing+=("vireloc_fuzz_replay_$r"); done
+for t in "${tests[@]}" $(printf 'vireloc_fuzz_replay_%s ' "${replays[@]}"); do
+  grep -qx "$t" <<< "$known" && existing+=("$t")
+done
 ninja -C "$BUILD_DIR" -j "${VIRELOC_JOBS:-2}" "${existing[@]}"
 build_s=$(( $(date +%s) - start ))
 
@@ -37,6 +40,7 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 # Only what was built (the rest of the project's tests need the renderers).
 test_start=$(date +%s)
+# `scene generate` tests drive the vireloc CLI, which links the renderers: left out too.
 ctest --test-dir "$BUILD_DIR" -j "${VIRELOC_JOBS:-2}" --output-on-failure \
-  -R '^(sdk/|sim/common/|sim/world/|fuzz/)' -E '^fuzz/replay_scenario$'
+  -R '^(sdk/|sim/common/|sim/world/|fuzz/)' -E '^(fuzz/replay_scenario|sim/world/scene generate:.*)$'
 echo "sanitize: ok (build ${build_s} s, tests $(( $(date +%s) - test_start )) s)" >&2

@@ -10,7 +10,7 @@ target_link_libraries(vireloc_sim_base INTERFACE vireloc yaml-cpp nlohmann_json:
   opencv_core opencv_imgproc opencv_imgcodecs Ceres::ceres)
 target_include_directories(vireloc_sim_base SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
 
-# What every harness module shares: the strict YAML reader.
+# What every harness module shares: the strict YAML reader, a run's time budget.
 vireloc_module(NAME vireloc_sim_common DIR common
   PUBLIC_DEPS vireloc_sim_base)
 vireloc_module(NAME vireloc_sim_world DIR world

@@ -1,8 +1,8 @@
 // `vireloc run SCENARIO.yaml --out DIR [--seed N | --seeds N,N,...] [--set key=value ...]
-// [--vocabulary FILE]`: one scenario end to end (sim/scenario/scenario_runner.hpp), or
-// one per seed with their attempts pooled (sim/scenario/evaluation/seed_pool.hpp). Progress on
-// stderr; the summary path on stdout. Exit 0 all thresholds hold, 1 a threshold failed, 2 bad input
-// or a run that could not complete.
+// [--vocabulary FILE] [--max-minutes M]`: one scenario end to end
+// (sim/scenario/scenario_runner.hpp), or one per seed with their attempts pooled
+// (sim/scenario/evaluation/seed_pool.hpp). Progress on stderr; the summary path on stdout. Exit 0
+// all thresholds hold, 1 a threshold failed, 2 bad input or a run that could not complete.
 #include <unistd.h>
 
 #include <algorithm>
@@ -45,11 +45,12 @@ void DrawProgress(const std::string& stage, int done, int total) {
 }
 
 Result<sim::RunResult> RunOnce(const sim::ScenarioSpec& spec, const std::string& out_dir,
-                               const std::string& vocabulary) {
+                               const std::string& vocabulary, const sim::Deadline& deadline) {
   sim::RunOptions options;
   options.out_dir = out_dir;
   options.vocabulary_file = vocabulary;
   options.progress = DrawProgress;
+  options.deadline = deadline;
   auto result = sim::RunScenario(spec, options);
   if (isatty(STDERR_FILENO) == 1) std::fprintf(stderr, "\n");
   return result;
@@ -99,7 +100,8 @@ Result<std::vector<std::uint64_t>> ParseSeeds(const std::string& text) {
 // Every seed into out_dir/seed_<N>, then the pool's summary.json and attempts.csv.
 int RunSeeds(const CLI::App& app, const std::string& scenario,
              std::vector<sim::ScenarioOverride> overrides, const std::vector<std::uint64_t>& seeds,
-             const std::string& out_dir, const std::string& vocabulary) {
+             const std::string& out_dir, const std::string& vocabulary,
+             const sim::Deadline& deadline) {
   std::vector<sim::RunResult> runs;
   std::optional<sim::ScenarioSpec> first;
   overrides.push_back({"seed", ""});
@@ -109,7 +111,7 @@ int RunSeeds(const CLI::App& app, const std::string& scenario,
     if (!spec.ok()) return BadInput(app, spec.message());
     if (!first) first = *spec;
     std::fprintf(stderr, "[seed %llu]\n", static_cast<unsigned long long>(seed));
-    auto result = RunOnce(*spec, out_dir + "/seed_" + std::to_string(seed), vocabulary);
+    auto result = RunOnce(*spec, out_dir + "/seed_" + std::to_string(seed), vocabulary, deadline);
     if (!result.ok()) return BadInput(app, result.message());
     PrintHeadline(*result);
     runs.push_back(std::move(*result));
@@ -153,7 +155,17 @@ int RunRunCommand(const Args& args) {
       ->excludes("--seed");
   app.add_option("--set", sets, "key.path=value, overriding a scenario key (repeatable)");
   app.add_option("--vocabulary", vocabulary, "the ORB vocabulary (default: the installed one)");
+  std::optional<double> max_minutes;
+  app.add_option("--max-minutes", max_minutes,
+                 "stop with exit 2 once the run (all seeds) has taken this many minutes, checked "
+                 "between mapping frames and attempts (default: no limit)");
   if (auto exit_code = ParseArgs(app, args)) return *exit_code;
+  if (max_minutes && !(*max_minutes > 0 && *max_minutes <= 1e6)) {
+    return BadInput(app, "--max-minutes = " + std::to_string(*max_minutes) +
+                             ": must be a number of minutes in (0, 1e6]");
+  }
+  const sim::Deadline deadline =
+      max_minutes ? sim::Deadline::AfterMinutes(*max_minutes) : sim::Deadline();
   std::vector<sim::ScenarioOverride> overrides;
   if (seed) overrides.push_back({"seed", std::to_string(*seed)});
   for (const std::string& item : sets) {
@@ -164,14 +176,14 @@ int RunRunCommand(const Args& args) {
   if (!seeds_text.empty()) {
     auto seeds = ParseSeeds(seeds_text);
     if (!seeds.ok()) return BadInput(app, seeds.message());
-    return RunSeeds(app, scenario, overrides, *seeds, out_dir, vocabulary);
+    return RunSeeds(app, scenario, overrides, *seeds, out_dir, vocabulary, deadline);
   }
   auto spec = sim::LoadScenario(scenario, overrides);
   if (!spec.ok()) return BadInput(app, spec.message());
   // The scenario's own `seeds:` list, unless --seed picks one.
   if (!spec->seeds.empty() && !seed)
-    return RunSeeds(app, scenario, overrides, spec->seeds, out_dir, vocabulary);
-  auto result = RunOnce(*spec, out_dir, vocabulary);
+    return RunSeeds(app, scenario, overrides, spec->seeds, out_dir, vocabulary, deadline);
+  auto result = RunOnce(*spec, out_dir, vocabulary, deadline);
   if (!result.ok()) return BadInput(app, result.message());
   PrintHeadline(*result);
   std::printf("%s/report.html\n", out_dir.c_str());

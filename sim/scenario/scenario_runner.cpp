@@ -244,7 +244,8 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
   auto rig = SensorRig::Create(*rig_config, world->geometry());
   if (!rig.ok()) return Status::Error(spec.rig_file + ": " + rig.message());
 
-  auto mapping = RunMappingSession({&spec, &*world, &*rig, shared_vocabulary, options.progress});
+  auto mapping = RunMappingSession(
+      {&spec, &*world, &*rig, shared_vocabulary, options.progress, options.deadline});
   if (!mapping.ok()) return mapping.status();
   Report(options, "saving maps");
   const Status saved = SaveMaps(spec, options.out_dir, *mapping);
@@ -276,7 +277,8 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
                               localizers->primary.get(),
                               &*relocalizer,
                               localizers->global_search.get(),
-                              options.progress};
+                              options.progress,
+                              options.deadline};
   auto outputs = RunRelocalizationSession(reloc, *attempt_poses);
   if (!outputs.ok()) return outputs.status();
 

@@ -21,6 +21,7 @@ struct RunOptions {
   std::string out_dir;
   std::string vocabulary_file;  // empty: the default vocabulary the build trained
   ProgressCallback progress;    // may be empty
+  Deadline deadline;            // `--max-minutes`: the run stops with an error past it
 };
 
 // File names inside the output folder.

@@ -334,6 +334,9 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context) {
                            cloud_builder ? &*cloud_builder : nullptr,
                            detector ? &*detector : nullptr, *lidar);
   for (std::size_t i = 0; i < out.states.size(); ++i) {
+    const Status in_time = context.deadline.Check("mapping frame " + std::to_string(i + 1) +
+                                                  " of " + std::to_string(out.states.size()));
+    if (!in_time.ok()) return in_time;
     const Status mapped = frame_mapper.Map(out.states[i], out.slam_poses_X_WB[i], lighting);
     if (!mapped.ok()) return mapped;
     if (context.progress)

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/common/deadline.hpp"
 #include "sim/rig/differential_drive.hpp"
 #include "sim/rig/sensor_rig.hpp"
 #include "sim/rig/slam_map_frame.hpp"
@@ -68,6 +69,7 @@ struct MappingContext {
   SensorRig* rig = nullptr;  // the mapping-time scene
   std::shared_ptr<const Vocabulary> vocabulary;
   ProgressCallback progress;
+  Deadline deadline;  // checked before every frame
 };
 
 // Lattice spacing of the LiDAR survey scans.

@@ -216,6 +216,9 @@ Result<std::vector<AttemptOutput>> RunRelocalizationSession(
   runner.SetLighting(context.world->Lighting(context.spec->relocalization.lighting));
   std::vector<AttemptOutput> outputs;
   for (std::size_t i = 0; i < attempt_poses_X_WB.size(); ++i) {
+    const Status in_time = context.deadline.Check("attempt " + std::to_string(i + 1) + " of " +
+                                                  std::to_string(attempt_poses_X_WB.size()));
+    if (!in_time.ok()) return in_time;
     auto attempt = runner.Run(static_cast<int>(i), attempt_poses_X_WB[i]);
     if (!attempt.ok()) return attempt.status();
     outputs.push_back(std::move(*attempt));

@@ -50,6 +50,7 @@ struct RelocalizationContext {
   const Relocalizer* relocalizer = nullptr;       // over the saved map, as loaded
   const GlobalSearch* global_search = nullptr;    // kidnap runs: the LiDAR-only search
   ProgressCallback progress;
+  Deadline deadline;  // checked before every attempt
 };
 
 // Where the attempts happen, in order. Offset mode: evenly along the offset path,

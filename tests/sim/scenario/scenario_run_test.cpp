@@ -75,6 +75,26 @@ TEST_CASE("vireloc run: bad input exits 2 naming file, key and value", "[scenari
   CHECK(RunCli({"run"}, dir / "log").exit_code == 2);
 }
 
+TEST_CASE("vireloc run --max-minutes stops a run at its budget with exit 2", "[scenario][run]") {
+  const fs::path dir = ScratchDir("max_minutes");
+  const std::string scenario = kSource + "/scenarios/fast/office_points_fast.yaml";
+  // A budget of 6 ms is over before the first mapping frame is rendered.
+  const CliResult stopped = RunCli(
+      {"run", scenario, "--out", (dir / "run").string(), "--max-minutes", "0.0001"}, dir / "log");
+  INFO(stopped.output);
+  CHECK(stopped.exit_code == 2);
+  CHECK_THAT(stopped.output, Catch::Contains("--max-minutes 0.0001"));
+  CHECK_THAT(stopped.output, Catch::Contains("mapping frame 1 of"));
+  CHECK_FALSE(fs::exists(dir / "run" / "summary.json"));
+  for (const char* bad : {"0", "-1", "nan", "inf", "soon"}) {
+    INFO(bad);
+    const CliResult refused = RunCli(
+        {"run", scenario, "--out", (dir / "bad").string(), "--max-minutes", bad}, dir / "log");
+    CHECK(refused.exit_code == 2);
+    CHECK_THAT(refused.output, Catch::Contains("--max-minutes"));
+  }
+}
+
 // Wall-clock times differ from run to run: the timing block and the per-attempt medians.
 nlohmann::json WithoutTiming(nlohmann::json summary) {
   summary.erase(kTimingKey);
