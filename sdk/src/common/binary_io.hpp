@@ -55,6 +55,8 @@ class ByteReader {
   Status GetArray(T* values, std::size_t count) {
     static_assert(std::is_trivially_copyable_v<T>);
     if (count > (size_ - offset_) / sizeof(T)) return Truncated(sizeof(T) * count);
+    // An empty vector's data() may be null, and memcpy must never be handed null.
+    if (count == 0) return Status::Ok();
     std::memcpy(values, data_ + offset_, sizeof(T) * count);
     offset_ += sizeof(T) * count;
     return Status::Ok();
