@@ -37,17 +37,23 @@ Result<std::vector<double>> ReadMatrix(const cv::FileNode& root, const std::stri
   return values;
 }
 
+// Larger than any camera's side, small enough for int pixel arithmetic.
+constexpr int kMaxCameraSidePx = 65536;
+
 Result<CameraInfo> ParseCameraInfo(const cv::FileNode& root, const std::string& file,
                                    int camera_id) {
   CameraInfo info;
   info.camera_id = camera_id;
   if (root["camera_name"].isString()) info.name = root["camera_name"].string();
   CameraIntrinsics& k = info.intrinsics;
-  k.width_px = static_cast<int>(root["image_width"].real());
-  k.height_px = static_cast<int>(root["image_height"].real());
-  if (k.width_px <= 0 || k.height_px <= 0) {
-    return Status::Error(file + ": image_width, image_height: must be given and > 0");
+  // Checked as read: a double beyond int's range is undefined behaviour to cast.
+  const double width = root["image_width"].real(), height = root["image_height"].real();
+  if (!(width >= 1 && width <= kMaxCameraSidePx && height >= 1 && height <= kMaxCameraSidePx)) {
+    return Status::Error(file + ": image_width, image_height: must be given, in [1, " +
+                         std::to_string(kMaxCameraSidePx) + "]");
   }
+  k.width_px = static_cast<int>(width);
+  k.height_px = static_cast<int>(height);
   auto matrix = ReadMatrix(root, file, "camera_matrix", 3, 3);
   if (!matrix.ok()) return matrix.status();
   const std::vector<double>& m = *matrix;

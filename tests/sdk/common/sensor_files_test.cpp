@@ -68,6 +68,23 @@ TEST_CASE("a camera_info file with an unknown model or the wrong coefficient cou
              Catch::Contains("/no/such/image.png"));
 }
 
+// Found by fuzz/camera_info: an image size beyond int (an empty `image_height:` reads
+// as 1.8e308) was cast to int, which is undefined behaviour; it is checked as read.
+TEST_CASE("a camera_info image size out of range is an error naming the file", "[sensor_files]") {
+  const fs::path dir = fs::path(VIRELOC_BINARY_DIR) / "test_scratch" / "sensor_files";
+  fs::create_directories(dir);
+  for (const char* height : {"1e308", "-5", "0", "70000", ".nan"}) {
+    INFO(height);
+    const fs::path path = dir / "bad_size.yaml";
+    std::ofstream(path) << "image_width: 640\nimage_height: " << height
+                        << "\ncamera_matrix:\n  rows: 3\n  cols: 3\n"
+                        << "  data: [500, 0, 320, 0, 505, 240, 0, 0, 1]\n";
+    const auto loaded = LoadCameraInfoFile(path.string());
+    REQUIRE_FALSE(loaded.ok());
+    CHECK_THAT(loaded.message(), Catch::Contains(path.string()) && Catch::Contains("[1, 65536]"));
+  }
+}
+
 }  // namespace vireloc
 
 namespace vireloc {
