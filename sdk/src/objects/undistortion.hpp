@@ -8,14 +8,12 @@
 
 #include <vector>
 
+#include "common/pixel_undistortion.hpp"
 #include "objects/conic_projection.hpp"
 #include "vireloc/detection.hpp"
 #include "vireloc/image.hpp"
 
 namespace vireloc::internal {
-
-// True when the model is not an ideal pinhole: any non-zero coefficient, or a fisheye.
-bool HasDistortion(const CameraIntrinsics& intrinsics);
 
 // The undistorted box (same fx, fy, cx, cy); the box itself without distortion.
 // An invalid box stays as it is.

@@ -1,0 +1,25 @@
+// Pixel positions of a distorted camera image mapped through the camera's lens model
+// (OpenCV's: cv::undistortPoints, or cv::fisheye::undistortPoints for a fisheye), to
+// ideal pinhole pixels (the object pipelines' boxes) or to normalized image coordinates
+// (the point pipelines' rays: x = X/Z, y = Y/Z in the camera frame).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "vireloc/image.hpp"
+
+namespace vireloc::internal {
+
+// True when the model is not an ideal pinhole: any non-zero coefficient, or a fisheye.
+bool HasDistortion(const CameraIntrinsics& intrinsics);
+
+// The same pixels as an ideal pinhole with the same fx, fy, cx, cy would see them.
+std::vector<Eigen::Vector2d> UndistortToPinholePixels(const std::vector<Eigen::Vector2d>& pixels,
+                                                      const CameraIntrinsics& intrinsics);
+
+// Normalized image coordinates of the pixels' rays.
+std::vector<Eigen::Vector2d> UndistortToNormalized(const std::vector<Eigen::Vector2d>& pixels,
+                                                   const CameraIntrinsics& intrinsics);
+
+}  // namespace vireloc::internal
