@@ -43,6 +43,8 @@ endfunction()
 vireloc_fuzz_target(map)
 vireloc_fuzz_target(vocabulary)
 vireloc_fuzz_target(objects)
+# The LMKS payload has no checksum of its own: its bytes go in as they are (TEXT).
+vireloc_fuzz_target(map_points TEXT DEPS vireloc_internal)
 vireloc_fuzz_target(grid_yaml TEXT)
 vireloc_fuzz_target(grid_pgm TEXT)
 vireloc_fuzz_target(keypoints TEXT)
@@ -53,7 +55,7 @@ if(VIRELOC_BUILD_SIM)
   vireloc_fuzz_target(scenario TEXT DEPS vireloc_sim_scenario)
   vireloc_fuzz_target(pcd TEXT DEPS vireloc_sim_localizer)
   add_executable(vireloc_fuzz_seeds write_seeds.cpp)
-  target_link_libraries(vireloc_fuzz_seeds PRIVATE vireloc_fuzz_support vireloc_sim_localizer
+  target_link_libraries(vireloc_fuzz_seeds PRIVATE vireloc_fuzz_support vireloc_sim_localizer vireloc_internal
     opencv_core opencv_imgcodecs)
   target_include_directories(vireloc_fuzz_seeds SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   set_target_properties(vireloc_fuzz_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "points/point_landmarks.hpp"
 #include "sim/localizer/ndt_point_cloud_3d.hpp"
 #include "tiny_fixtures.hpp"
 
@@ -35,6 +36,22 @@ void WriteBothModes(const fs::path& dir, const std::string& name,
   }
 }
 
+// Two keyframes' points and their camera (an LMKS payload).
+std::vector<std::uint8_t> TinyMapPoints() {
+  vireloc::internal::PointLandmarks points;
+  vireloc::CameraIntrinsics k;
+  k.width_px = 64;
+  k.height_px = 48;
+  k.fx_px = k.fy_px = 50;
+  k.cx_px = 31.5;
+  k.cy_px = 23.5;
+  points.SetCamera(0, k);
+  points.Add(0, 3, {1.0, 2.0, 0.5}, 0.05);
+  points.Add(0, 7, {4.0, -1.0, 1.5}, 0.2);
+  points.Add(1, 2, {1.0, 2.0, 0.5}, 0.04);
+  return points.Serialize();
+}
+
 std::vector<std::uint8_t> Encoded(const std::string& extension) {
   cv::Mat picture(48, 64, CV_8UC1);
   cv::randu(picture, 0, 255);
@@ -57,6 +74,7 @@ int main(int argc, char** argv) {
   WriteBothModes(dir / "vocabulary", "tiny", vocabulary);
   WriteBothModes(dir / "map", "tiny", map);
   WriteBothModes(dir / "objects", "tiny", TinyObjectMap().Serialize());
+  Write(dir / "map_points" / "tiny.lmks", TinyMapPoints());
   Write(dir / "grid_yaml" / "tiny.yaml", TinyGridYaml("grid.pgm"));
   Write(dir / "grid_pgm" / "tiny.pgm", TinyGridPgm());
   Write(dir / "image" / "tiny.png", Encoded(".png"));

@@ -43,11 +43,29 @@ struct WallPriorOptions {
   double min_strength = 0.4;
 };
 
+/// Map points: every new keyframe's features are matched along the epipolar lines of
+/// a few earlier keyframes of the same camera and triangulated from the SLAM poses, so
+/// a relocalizing robot can solve its pose metrically (PnP) instead of taking the
+/// keyframe's recorded pose. Partners are searched from the most recent keyframe back
+/// (the SLAM's error between poses close in time is its smallest: drift accumulates);
+/// each must stand at least twice as far as the previous one, from min_baseline_m on,
+/// so the pair set spans short baselines (wide overlap) and long ones (parallax for the
+/// points ahead of a camera driving forward).
+struct MapPointOptions {
+  bool enabled = true;
+  int partners = 4;                ///< earlier keyframes triangulated against, >= 1
+  double min_baseline_m = 0.25;    ///< the first partner's camera centre at least this far, > 0
+  double max_baseline_m = 4.0;     ///< and none farther than this, > min_baseline_m
+  double max_view_angle_deg = 45;  ///< optical axes at most this far apart, in (0, 180]
+  int look_back = 50;              ///< earlier keyframes of the camera considered, >= 1
+};
+
 /// Options of the Mapper. Validate() checks them.
 struct MapperOptions {
   bool map_points = true;   ///< point keyframes from every camera image
   bool map_objects = true;  ///< object landmarks from the detections given
   MappingOptions points;    ///< ORB, keyframe policy, direct index
+  MapPointOptions triangulation;  ///< map points for metric guesses (with map_points)
   ObjectMapperOptions objects;
   WallPriorOptions wall_prior;
 };
@@ -82,6 +100,9 @@ struct MapperSummary {
   int keyframes_added = 0;    ///< by this Mapper
   int skipped_too_close = 0;  ///< images the keyframe policy found redundant
   int skipped_too_few_features = 0;
+  /// Triangulated map points over all keyframes (a point in two keyframes counts
+  /// twice), earlier sessions included.
+  int triangulated_points = 0;
   int object_tracks = 0;           ///< object candidates of this session
   int objects = 0;                 ///< landmarks Save would write, earlier sessions included
   std::vector<std::string> notes;  ///< e.g. the wall prior it found, or why none

@@ -53,6 +53,13 @@ enum class PointRelocalizationStatus {
 };
 const char* ToString(PointRelocalizationStatus status);  // "found", "too_few_features", ...
 
+// A query feature matched to a keyframe feature (indices into the query's features
+// and the keyframe's stored ones, VisualMap::keyframe_features).
+struct PointMatch {
+  std::uint32_t query_feature = 0;
+  std::uint32_t keyframe_feature = 0;
+};
+
 // One initial pose guess: a keyframe and the robot pose recorded with it.
 struct PointGuess {
   std::uint32_t keyframe_id = 0;
@@ -63,6 +70,7 @@ struct PointGuess {
   int all_matches = 0;           // every match, any octave (what min_matches gates on)
   double bow_score = 0;          // DBoW2 L1 score in [0, 1]
   int shared_words = 0;
+  std::vector<PointMatch> feature_matches;  // all of them (all_matches)
 };
 
 struct PointRelocalization {

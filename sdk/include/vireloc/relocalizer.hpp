@@ -8,6 +8,8 @@
 /// PrimaryLocalizer.
 ///
 /// The merge rule (feature mode both):
+///  - Metric point guesses (PnP against triangulated map points) come first, by inliers:
+///    a geometric fit of many points, not a look-alike.
 ///  - An object guess comes first when its IoU score (mean 1 - IoU, lower is better) is
 ///    at most `object_trust_score` and a point guess lies within the LiDAR localizer's
 ///    window of it: object guesses are metric, point guesses are recorded keyframe poses
@@ -67,6 +69,30 @@ struct GuessUncertainty {
   double roll_pitch_sigma_deg = 2.0;     ///< > 0
 };
 
+/// Metric point guesses: a point guess's recorded keyframe pose replaced by a pose solved
+/// from the image. Two methods, tried in this order:
+///  - PnP (RANSAC over AP3P, then Levenberg-Marquardt on the inliers) of the query's ORB
+///    matches to the map points (Mapper, MapPointOptions) of the matched keyframe and of
+///    the other matched keyframes within 3 m of it (a local map). The map keeps only
+///    points whose position is known to 2 % of their depth, so in a map driven forward
+///    few points ahead of the camera qualify, and PnP fires mostly near the mapped path.
+///  - Optionally (`resection`), where PnP does not qualify: the essential matrix with
+///    each matched keyframe that has a matched neighbour gives the query camera's
+///    orientation and the direction from the keyframe towards it; the rays of keyframes
+///    agreeing on the orientation are intersected. Needs no map points, but a narrow
+///    camera confounds sideways motion with turning (the bas-relief ambiguity), and the
+///    five-point RANSAC costs 1-15 ms a keyframe: off by default.
+/// The keyframe pose stays when neither qualifies or the solution is not a ground
+/// robot's (tilted, or at another height than the keyframe).
+struct MetricPointOptions {
+  bool enabled = true;
+  bool resection = false;            ///< the second method (above)
+  int min_inliers = 15;              ///< PnP or essential-matrix inliers, >= 5
+  double max_reprojection_px = 3.0;  ///< PnP's RANSAC inlier threshold, > 0
+  double max_tilt_deg = 15.0;        ///< base z axis against W's, in (0, 90]
+  double max_height_offset_m = 1.0;  ///< base height against the matched keyframe's, > 0
+};
+
 /// Options of the Relocalizer. Validate() checks them.
 struct RelocalizerOptions {
   bool use_points = true;   ///< the point-feature pipeline (needs keyframes)
@@ -81,6 +107,7 @@ struct RelocalizerOptions {
   GuessUncertainty uncertainty;
   /// The point pipeline, per camera (its top_k bounds each camera's list).
   PointRelocalizerOptions points;
+  MetricPointOptions metric_points;
   /// The object pipeline, per camera.
   ObjectRelocalizerOptions objects;
 };
@@ -114,14 +141,20 @@ struct PoseGuess {
   Pose X_WB = Pose::Identity();  ///< the robot base in the map frame W
   GuessSource source = GuessSource::kPoints;
   int camera_id = 0;  ///< the CameraInfo::camera_id of the query image it came from
-  /// Points: matched ORB features (higher is better). Objects: mean over detections of
-  /// 1 - IoU of the projected map objects (lower is better, 0 perfect).
+  /// Points: PnP inliers of a metric guess, else matched ORB features (higher is
+  /// better). Objects: mean over detections of 1 - IoU of the projected map objects
+  /// (lower is better, 0 perfect).
   double score = 0;
   /// Points: matched ORB features. Objects: detections explained (inliers).
   int matches = 0;
+  /// X_WB was solved from the image: PnP against the map points for points
+  /// (MetricPointOptions), always for objects; false for a keyframe's recorded pose.
+  bool metric = false;
+  int inliers = 0;                ///< points: PnP inliers of a metric guess, else 0
   std::uint32_t keyframe_id = 0;  ///< points: the keyframe whose recorded pose this is
-  /// False for an upward camera's point guess: the ceiling looks alike at every heading,
-  /// so only the position is known; TryGuesses tries it at headings around the circle.
+  /// False for an upward camera's keyframe-pose guess: the ceiling looks alike at every
+  /// heading, so only the position is known; TryGuesses tries it at headings around the
+  /// circle. A metric guess knows its heading from any camera.
   bool heading_known = true;
   /// Covariance of X_WB in (x, y, z, roll, pitch, yaw), metres and radians, the layout of
   /// geometry_msgs/PoseWithCovariance; yaw's variance is pi^2 when !heading_known.
@@ -138,7 +171,8 @@ const char* ToString(RelocalizationStatus status);
 
 /// Stage timings of one Relocalize call, milliseconds.
 struct RelocalizationTimings {
-  double points_ms = 0;   ///< ORB, BoW and matching, all cameras
+  double points_ms = 0;   ///< ORB, BoW, matching and PnP, all cameras
+  double metric_ms = 0;   ///< of which PnP (metric point guesses)
   double objects_ms = 0;  ///< P3P, scoring and refinement, all cameras
   double merge_ms = 0;
   double total_ms = 0;

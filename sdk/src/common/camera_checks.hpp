@@ -1,6 +1,7 @@
 // The input checks the Mapper and the Relocalizer make on every camera they are handed.
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include "vireloc/relocalizer.hpp"
@@ -11,6 +12,13 @@ namespace vireloc::internal {
 inline std::string CameraName(const CameraImage& view) {
   return "camera " + std::to_string(view.camera.camera_id) +
          (view.camera.name.empty() ? "" : " (" + view.camera.name + ")");
+}
+
+// Whether the intrinsics give a pinhole at all (a camera handed over without them has
+// zeros): geometry from its pixels needs one.
+inline bool HasPinhole(const CameraIntrinsics& k) {
+  return k.fx_px > 0 && k.fy_px > 0 && std::isfinite(k.fx_px) && std::isfinite(k.fy_px) &&
+         std::isfinite(k.cx_px) && std::isfinite(k.cy_px);
 }
 
 // A finite mounting; with `needs_image` a non-empty image; an image whose size differs

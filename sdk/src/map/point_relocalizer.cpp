@@ -163,8 +163,19 @@ Result<PointRelocalization> PointRelocalizer::Run(const OrbFeatures& features,
     ++out.candidates_matched;
     out.best_matches = std::max(out.best_matches, all_matches);
     if (all_matches < options_.min_matches) continue;
-    accepted.push_back({candidate.keyframe, k.timestamp_s, k.camera_id, k.X_WB, matches, all_matches,
-                        candidate.score, static_cast<int>(candidate.shared_words)});
+    PointGuess guess{candidate.keyframe,
+                     k.timestamp_s,
+                     k.camera_id,
+                     k.X_WB,
+                     matches,
+                     all_matches,
+                     candidate.score,
+                     static_cast<int>(candidate.shared_words),
+                     {}};
+    guess.feature_matches.reserve(found.size());
+    for (const internal::FeatureMatch& m : found)
+      guess.feature_matches.push_back({m.query, m.keyframe});
+    accepted.push_back(std::move(guess));
   }
   out.match_ms = MsSince(start);
   std::sort(accepted.begin(), accepted.end(), [](const PointGuess& a, const PointGuess& b) {

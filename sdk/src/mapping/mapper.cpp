@@ -6,9 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "common/camera_checks.hpp"
 #include "common/stopwatch.hpp"
+#include "mapping/map_point_builder.hpp"
 #include "vireloc/object_map_section.hpp"
 #include "vireloc/units.hpp"
 #include "vireloc/wall_direction.hpp"
@@ -40,6 +42,23 @@ ObjectMap MergeSessions(const ObjectMap& earlier, const ObjectMap& added) {
   return merged;
 }
 
+Status ValidateTriangulation(const MapPointOptions& o) {
+  auto bad = [](const char* field, double value, const char* rule) {
+    char text[160];
+    std::snprintf(text, sizeof(text), "mapper.triangulation.%s = %g: %s", field, value, rule);
+    return Status::Error(text);
+  };
+  if (o.partners < 1) return bad("partners", o.partners, "must be >= 1");
+  if (o.look_back < 1) return bad("look_back", o.look_back, "must be >= 1");
+  if (!(o.min_baseline_m > 0) || !std::isfinite(o.min_baseline_m))
+    return bad("min_baseline_m", o.min_baseline_m, "must be finite and > 0");
+  if (!(o.max_baseline_m > o.min_baseline_m) || !std::isfinite(o.max_baseline_m))
+    return bad("max_baseline_m", o.max_baseline_m, "must be finite and > min_baseline_m");
+  if (!(o.max_view_angle_deg > 0 && o.max_view_angle_deg <= 180))
+    return bad("max_view_angle_deg", o.max_view_angle_deg, "must be in (0, 180]");
+  return Status::Ok();
+}
+
 }  // namespace
 
 Status Validate(const MapperOptions& options) {
@@ -54,6 +73,7 @@ Status Validate(const MapperOptions& options) {
   }
   if (Status s = Validate(options.objects); !s.ok())
     return Status::Error("mapper.objects: " + s.message());
+  if (Status s = ValidateTriangulation(options.triangulation); !s.ok()) return s;
   const double strength = options.wall_prior.min_strength;
   if (!(strength >= 0 && strength <= 1)) {
     return Status::Error("mapper.wall_prior.min_strength = " + std::to_string(strength) +
@@ -68,10 +88,12 @@ struct Mapper::Impl {
   ObjectMap earlier_objects;  // from the opened file
   std::unique_ptr<ObjectMapper>
       objects;  // created at the first frame (the wall prior is set by then)
+  std::optional<internal::MapPointBuilder> map_points;  // with options.map_points
   MapperSummary summary;
   bool started = false;
 
   Status StartObjects();
+  Status OpenMapPoints();
   Status AddPoints(const MappingFrame& frame, MappingFrameResult* result);
   Status AddDetections(const MappingFrame& frame, MappingFrameResult* result);
   ObjectMap Objects() const {
@@ -83,6 +105,14 @@ Status Mapper::Impl::StartObjects() {
   auto created = ObjectMapper::Create(options.objects);
   if (!created.ok()) return Status::Error("mapper.objects: " + created.message());
   objects = std::move(*created);
+  return Status::Ok();
+}
+
+Status Mapper::Impl::OpenMapPoints() {
+  if (!options.map_points) return Status::Ok();
+  auto builder = internal::MapPointBuilder::Open(*map, options.triangulation);
+  if (!builder.ok()) return builder.status();
+  map_points.emplace(std::move(*builder));
   return Status::Ok();
 }
 
@@ -99,6 +129,8 @@ Status Mapper::Impl::AddPoints(const MappingFrame& frame, MappingFrameResult* re
     switch (added->decision) {
       case FrameDecision::kKeyframeAdded:
         ++summary.keyframes_added;
+        if (Status s = map_points->AddKeyframe(*map, added->keyframe_id, view.camera); !s.ok())
+          return Status::Error(internal::CameraName(view) + ": map points: " + s.message());
         break;
       case FrameDecision::kSkippedTooClose:
         ++summary.skipped_too_close;
@@ -135,6 +167,7 @@ Result<Mapper> Mapper::Create(const MapperOptions& options,
   auto impl = std::make_unique<Impl>();
   impl->options = options;
   impl->map = std::make_shared<VisualMap>(std::move(*map));
+  if (Status s = impl->OpenMapPoints(); !s.ok()) return Status::Error("mapper: " + s.message());
   return Mapper(std::move(impl));
 }
 
@@ -151,6 +184,8 @@ Result<Mapper> Mapper::Open(const std::string& map_path, const MapperOptions& op
   impl->options.points = map->options();
   impl->earlier_objects = std::move(*objects);
   impl->map = std::make_shared<VisualMap>(std::move(*map));
+  if (Status s = impl->OpenMapPoints(); !s.ok())
+    return Status::Error(map_path + ": " + s.message());
   return Mapper(std::move(impl));
 }
 
@@ -216,12 +251,17 @@ Status Mapper::Save(const std::string& path) const {
   if (m.options.map_objects || !m.earlier_objects.empty()) {
     if (Status stored = StoreObjectMap(*m.map, m.Objects()); !stored.ok()) return stored;
   }
+  if (m.map_points) {
+    if (Status stored = m.map_points->Store(*m.map); !stored.ok()) return stored;
+  }
   return m.map->Save(path);
 }
 
 MapperSummary Mapper::Summary() const {
   MapperSummary summary = impl_->summary;
   summary.keyframes = static_cast<int>(impl_->map->keyframe_count());
+  summary.triangulated_points =
+      impl_->map_points ? static_cast<int>(impl_->map_points->point_count()) : 0;
   summary.object_tracks = impl_->objects ? static_cast<int>(impl_->objects->Tracks().size()) : 0;
   summary.objects = static_cast<int>(impl_->Objects().size());
   return summary;

@@ -29,8 +29,11 @@ bool Corroborated(const PoseGuess& object, const std::vector<PoseGuess>& points,
 }  // namespace
 
 std::vector<PoseGuess> SortPointGuesses(std::vector<PoseGuess> guesses) {
-  std::stable_sort(guesses.begin(), guesses.end(),
-                   [](const PoseGuess& a, const PoseGuess& b) { return a.score > b.score; });
+  // Metric guesses (scored by PnP inliers) before keyframe poses (scored by matches).
+  std::stable_sort(guesses.begin(), guesses.end(), [](const PoseGuess& a, const PoseGuess& b) {
+    if (a.metric != b.metric) return a.metric;
+    return a.score > b.score;
+  });
   return guesses;
 }
 
@@ -56,6 +59,10 @@ std::vector<PoseGuess> MergeGuesses(const std::vector<PoseGuess>& points,
                                     double object_trust_score, int top_k,
                                     const LocalizerWindow& window) {
   std::vector<PoseGuess> merged;
+  // Metric point guesses first (SortPointGuesses put them at the front).
+  std::size_t next_point = 0;
+  while (next_point < points.size() && points[next_point].metric)
+    merged.push_back(points[next_point++]);
   std::vector<PoseGuess> other_objects, weak_objects;
   for (const PoseGuess& object : objects) {
     const bool trusted = object.score <= object_trust_score && Corroborated(object, points, window);
@@ -64,7 +71,7 @@ std::vector<PoseGuess> MergeGuesses(const std::vector<PoseGuess>& points,
                                                : other_objects)
         .push_back(object);
   }
-  std::size_t next_point = 0, next_object = 0;
+  std::size_t next_object = 0;
   while (next_point < points.size() || next_object < other_objects.size()) {
     if (next_point < points.size()) merged.push_back(points[next_point++]);
     if (next_object < other_objects.size()) merged.push_back(other_objects[next_object++]);

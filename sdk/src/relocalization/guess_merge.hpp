@@ -9,8 +9,9 @@
 
 namespace vireloc::internal {
 
-// Points from several cameras: by matched features, descending (stable: camera order
-// breaks ties). Objects: by score, ascending.
+// Points from several cameras: metric guesses first, then by score (PnP inliers, or
+// matched features), descending (stable: camera order breaks ties). Objects: by score,
+// ascending.
 std::vector<PoseGuess> SortPointGuesses(std::vector<PoseGuess> guesses);
 std::vector<PoseGuess> SortObjectGuesses(std::vector<PoseGuess> guesses);
 

@@ -23,6 +23,8 @@ nlohmann::json GuessJson(const PoseGuess& guess) {
             {"qw", q.w()}}},
           {"score", guess.score},
           {"matches", guess.matches},
+          {"metric", guess.metric},
+          {"inliers", guess.inliers},
           {"keyframe", guess.keyframe_id},
           {"heading_known", guess.heading_known},
           {"covariance", covariance}};
@@ -47,6 +49,7 @@ std::string ToJson(const Relocalization& relocalization) {
                               {"object_guesses", GuessesJson(relocalization.object_guesses)},
                               {"timing_ms",
                                {{"points", t.points_ms},
+                                {"metric", t.metric_ms},
                                 {"objects", t.objects_ms},
                                 {"merge", t.merge_ms},
                                 {"total", t.total_ms}}}};

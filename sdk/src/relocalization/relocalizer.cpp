@@ -7,8 +7,10 @@
 
 #include "common/camera_checks.hpp"
 #include "common/stopwatch.hpp"
+#include "points/point_landmarks.hpp"
 #include "relocalization/guess_merge.hpp"
 #include "relocalization/heading_seeds.hpp"
+#include "relocalization/metric_point_guesses.hpp"
 #include "vireloc/object_map_section.hpp"
 #include "vireloc/units.hpp"
 
@@ -37,6 +39,22 @@ Status ValidateUncertainty(const GuessUncertainty& u) {
       return Status::Error(
           Field(std::string("uncertainty.") + name, value, "must be finite and > 0"));
     }
+  }
+  return Status::Ok();
+}
+
+Status ValidateMetricPoints(const MetricPointOptions& o) {
+  if (o.min_inliers < 5)
+    return Status::Error(Field("metric_points.min_inliers", o.min_inliers, "must be >= 5"));
+  if (!(o.max_reprojection_px > 0) || !std::isfinite(o.max_reprojection_px)) {
+    return Status::Error(Field("metric_points.max_reprojection_px", o.max_reprojection_px,
+                               "must be finite and > 0"));
+  }
+  if (!(o.max_tilt_deg > 0 && o.max_tilt_deg <= 90))
+    return Status::Error(Field("metric_points.max_tilt_deg", o.max_tilt_deg, "must be in (0, 90]"));
+  if (!(o.max_height_offset_m > 0) || !std::isfinite(o.max_height_offset_m)) {
+    return Status::Error(Field("metric_points.max_height_offset_m", o.max_height_offset_m,
+                               "must be finite and > 0"));
   }
   return Status::Ok();
 }
@@ -105,6 +123,7 @@ Status Validate(const RelocalizerOptions& options) {
                                options.upward_camera_min_elevation_deg, "must be in [0, 90]"));
   }
   if (Status s = ValidateUncertainty(options.uncertainty); !s.ok()) return s;
+  if (Status s = ValidateMetricPoints(options.metric_points); !s.ok()) return s;
   if (Status s = ValidatePointRelocalizerOptions(options.points); !s.ok()) {
     return Status::Error("relocalizer.points: " + s.message());
   }
@@ -117,6 +136,7 @@ struct Relocalizer::Impl {
   RelocalizerOptions options;
   std::shared_ptr<const VisualMap> map;
   ObjectMap objects;
+  internal::PointLandmarks landmarks;  // the map's points, for metric point guesses
   std::optional<PointRelocalizer> points;
   std::unique_ptr<ObjectRelocalizer> object_relocalizer;
 
@@ -128,19 +148,29 @@ Status Relocalizer::Impl::PointGuesses(const RelocalizationQuery& query,
                                        Relocalization* out) const {
   std::vector<PoseGuess> all;
   for (const CameraImage& view : query.cameras) {
-    auto result = points->Relocalize(view.image);
+    auto features = ExtractOrbFeatures(view.image, points->options().orb);
+    if (!features.ok()) return Status::Error("points (" + Label(view) + "): " + features.message());
+    auto result = points->RelocalizeFeatures(*features);
     if (!result.ok()) return Status::Error("points (" + Label(view) + "): " + result.message());
     if (result->status != PointRelocalizationStatus::kFound) {
       out->notes.push_back("points (" + Label(view) + "): " + result->reason);
     }
     const bool heading_known =
         !internal::IsUpwardCamera(view.camera.X_BC, options.upward_camera_min_elevation_deg);
+    std::vector<PoseGuess> guesses;
     for (const PointGuess& found : result->guesses) {
       PoseGuess guess = MakeGuess(options.uncertainty, GuessSource::kPoints, found.X_WB, view,
                                   found.matches, found.matches, heading_known);
       guess.keyframe_id = found.keyframe_id;
-      all.push_back(guess);
+      guesses.push_back(guess);
     }
+    if (options.metric_points.enabled && internal::HasPinhole(view.camera.intrinsics)) {
+      const auto metric_start = Clock::now();
+      internal::MetricPointSolver(*map, landmarks, options.metric_points)
+          .Solve(view, *features, result->guesses, &guesses);
+      out->timings.metric_ms += MsSince(metric_start);
+    }
+    all.insert(all.end(), guesses.begin(), guesses.end());
   }
   out->point_guesses =
       internal::Deduplicate(internal::SortPointGuesses(std::move(all)), options.top_k);
@@ -164,8 +194,10 @@ void Relocalizer::Impl::ObjectGuesses(const RelocalizationQuery& query, Relocali
     if (result->hypotheses.empty())
       out->notes.push_back("objects (" + Label(view) + "): " + result->note);
     for (const ObjectPoseHypothesis& hypothesis : result->hypotheses) {
-      all.push_back(MakeGuess(options.uncertainty, GuessSource::kObjects, hypothesis.X_WB, view,
-                              hypothesis.score, hypothesis.inlier_count, true));
+      PoseGuess guess = MakeGuess(options.uncertainty, GuessSource::kObjects, hypothesis.X_WB, view,
+                                  hypothesis.score, hypothesis.inlier_count, true);
+      guess.metric = true;
+      all.push_back(guess);
     }
   }
   out->object_guesses =
@@ -182,6 +214,13 @@ Result<Relocalizer> Relocalizer::Create(const RelocalizerOptions& options,
   auto objects = LoadObjectMap(*map);
   if (!objects.ok()) return objects.status();
   impl->objects = std::move(*objects);
+  if (const auto bytes = map->Section(internal::kPointLandmarksSectionTag)) {
+    auto landmarks = internal::PointLandmarks::Deserialize(
+        bytes->data(), bytes->size(), static_cast<std::uint32_t>(map->keyframe_count()),
+        std::string("visual map section ") + internal::kPointLandmarksSectionTag);
+    if (!landmarks.ok()) return landmarks.status();
+    impl->landmarks = std::move(*landmarks);
+  }
   if (options.use_points) {
     auto points = PointRelocalizer::Create(map, options.points);
     if (!points.ok()) return Status::Error("relocalizer.points: " + points.message());

@@ -40,8 +40,18 @@ fs::path Scratch(const std::string& name) {
   return dir;
 }
 
+// The walk as a camera looking at the photograph would see it: to the robot's left
+// (+y_B), x along the walk, the photo a plane 500 / kPixelsPerMetre = 2.5 m away, so the
+// views are the geometry of a real walk along a wall (the forward Camera() is not).
+CameraImage WallCamera(const cv::Mat& gray) {
+  CameraImage view = Camera(gray);
+  view.camera.X_BC.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+  return view;
+}
+
 // Maps the walk past one photograph, frame every 0.3 m; returns the saved map's path.
-std::string MapWalk(const testing::PhotoWalk& walk, const fs::path& dir, MapperSummary* summary) {
+std::string MapWalk(const testing::PhotoWalk& walk, const fs::path& dir, MapperSummary* summary,
+                    CameraImage (*camera)(const cv::Mat&) = Camera) {
   MapperOptions options;
   options.map_objects = false;
   auto mapper = Mapper::Create(options, DefaultVocabulary());
@@ -51,7 +61,7 @@ std::string MapWalk(const testing::PhotoWalk& walk, const fs::path& dir, MapperS
     MappingFrame frame;
     frame.timestamp_s = x;
     frame.X_WB = testing::PhotoWalk::PoseAt(x);
-    frame.cameras.push_back(Camera(view));
+    frame.cameras.push_back(camera(view));
     REQUIRE(mapper->AddFrame(frame).ok());
   }
   const std::string path = (dir / "walk.vmap").string();
@@ -76,6 +86,7 @@ TEST_CASE("a Relocalizer loaded from a Mapper's file finds where a view was take
   const std::string map_path = MapWalk(walk, dir, &summary);
   CHECK(summary.keyframes >= 3);
   CHECK(summary.keyframes == summary.keyframes_added);
+  INFO("map points " << summary.triangulated_points);
   CHECK(summary.keyframes_added + summary.skipped_too_close + summary.skipped_too_few_features ==
         summary.camera_images);
 
@@ -104,6 +115,44 @@ TEST_CASE("a Relocalizer loaded from a Mapper's file finds where a view was take
   CHECK(top.covariance(0, 0) == Approx(4.0));  // the default 2 m point sigma
   CHECK(static_cast<int>(found->guesses.size()) <= relocalizer->options().top_k);
   CHECK_THAT(ToJson(*found), Catch::Contains("\"status\":\"found\""));
+}
+
+TEST_CASE("map points give a metric pose between the keyframes", "[relocalizer][mapper]") {
+  const testing::PhotoWalk walk("Path");
+  const fs::path dir = Scratch("metric");
+  MapperSummary summary;
+  const std::string map_path = MapWalk(walk, dir, &summary, WallCamera);
+  INFO("map points " << summary.triangulated_points << " over " << summary.keyframes
+                     << " keyframes");
+  REQUIRE(summary.triangulated_points > 50 * summary.keyframes / 2);
+  // Halfway between two keyframes (0.3 m apart): a keyframe pose is 0.15 m off.
+  const double query_x_m = 0.3 * std::floor(0.5 * walk.length_m() / 0.3) + 0.15;
+  RelocalizationQuery query;
+  const cv::Mat view = walk.ViewAt(query_x_m);
+  query.cameras.push_back(WallCamera(view));
+  auto metric = Relocalizer::Load(PointsOnly(), map_path, DefaultVocabulary());
+  REQUIRE(metric.ok());
+  auto found = metric->Relocalize(query);
+  REQUIRE(found.ok());
+  REQUIRE_FALSE(found->guesses.empty());
+  const PoseGuess& top = found->guesses.front();
+  CHECK(top.metric);
+  CHECK(top.inliers >= 15);
+  CHECK(std::abs(top.X_WB.translation().x() - query_x_m) < 0.05);
+  CHECK(std::abs(top.X_WB.translation().y()) < 0.05);
+  CHECK(std::abs(YawOf(top.X_WB)) < DegToRad(1.0));
+  CHECK(top.covariance(0, 0) < 0.5 * 0.5);  // its own, not the 2 m keyframe prior
+  CHECK_THAT(ToJson(*found), Catch::Contains("\"metric\":true"));
+  // Without: the recorded pose of the keyframe matched, 0.15 m away.
+  RelocalizerOptions keyframe_poses = PointsOnly();
+  keyframe_poses.metric_points.enabled = false;
+  auto plain = Relocalizer::Load(keyframe_poses, map_path, DefaultVocabulary());
+  REQUIRE(plain.ok());
+  auto recorded = plain->Relocalize(query);
+  REQUIRE(recorded.ok());
+  REQUIRE_FALSE(recorded->guesses.empty());
+  CHECK_FALSE(recorded->guesses.front().metric);
+  CHECK(std::abs(recorded->guesses.front().X_WB.translation().x() - query_x_m) > 0.1);
 }
 
 TEST_CASE("a reopened Mapper grows the map it was saved as", "[relocalizer][mapper]") {
@@ -147,6 +196,21 @@ TEST_CASE("the entry points reject bad input with the field or camera named",
   bad_relocalizer = {};
   bad_relocalizer.window.angle_deg = 0;
   CHECK_THAT(Validate(bad_relocalizer).message(), Catch::Contains("window.angle_deg"));
+  bad_relocalizer = {};
+  bad_relocalizer.metric_points.min_inliers = 4;
+  CHECK_THAT(Validate(bad_relocalizer).message(),
+             Catch::Contains("relocalizer.metric_points.min_inliers = 4"));
+  bad_relocalizer = {};
+  bad_relocalizer.metric_points.max_tilt_deg = 0;
+  CHECK_THAT(Validate(bad_relocalizer).message(), Catch::Contains("metric_points.max_tilt_deg"));
+  MapperOptions bad_triangulation;
+  bad_triangulation.triangulation.partners = 0;
+  CHECK_THAT(Validate(bad_triangulation).message(),
+             Catch::Contains("mapper.triangulation.partners = 0"));
+  bad_triangulation = {};
+  bad_triangulation.triangulation.max_baseline_m = bad_triangulation.triangulation.min_baseline_m;
+  CHECK_THAT(Validate(bad_triangulation).message(),
+             Catch::Contains("mapper.triangulation.max_baseline_m"));
 
   auto mapper = Mapper::Create({}, DefaultVocabulary());
   REQUIRE(mapper.ok());
@@ -178,6 +242,25 @@ TEST_CASE("the entry points reject bad input with the field or camera named",
   CHECK_THAT(Relocalizer::Load(PointsOnly(), (dir / "missing.vmap").string(), DefaultVocabulary())
                  .message(),
              Catch::Contains("missing.vmap"));
+
+  // A map-point section cut short (its section checksum intact, as if written so) is an
+  // error naming the section for the Relocalizer and for a Mapper growing the map.
+  auto loaded = VisualMap::Load(map_path, DefaultVocabulary());
+  REQUIRE(loaded.ok());
+  const auto points = loaded->Section("LMKS");
+  REQUIRE(points);
+  for (std::size_t cut : {std::size_t{0}, std::size_t{3}, points->size() / 2, points->size() - 1}) {
+    INFO("cut to " << cut << " of " << points->size() << " bytes");
+    auto reloaded = VisualMap::Load(map_path, DefaultVocabulary());
+    REQUIRE(reloaded.ok());
+    auto damaged = std::make_shared<VisualMap>(std::move(*reloaded));
+    REQUIRE(damaged->SetSection("LMKS", {points->begin(), points->begin() + cut}).ok());
+    CHECK_THAT(Relocalizer::Create(PointsOnly(), damaged).message(), Catch::Contains("LMKS"));
+    const std::string damaged_path = (dir / "damaged.vmap").string();
+    REQUIRE(damaged->Save(damaged_path).ok());
+    CHECK_THAT(Mapper::Open(damaged_path, {}, DefaultVocabulary()).message(),
+               Catch::Contains("LMKS"));
+  }
 }
 
 }  // namespace vireloc
