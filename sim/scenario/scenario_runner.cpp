@@ -158,6 +158,7 @@ RunResult Evaluate(const ScenarioSpec& spec, const World& world, const MappingOu
   result.thresholds = EvaluateThresholds(result.metrics, spec.thresholds);
   result.mapping.frames = static_cast<int>(mapping.states.size());
   result.mapping.keyframes = mapping.summary.keyframes;
+  result.mapping.map_points = mapping.summary.triangulated_points;
   result.mapping.objects = static_cast<int>(mapping.object_map.size());
   result.mapping.path_length_m = PathLength(mapping.path_W);
   AddSlamError(mapping, &result.mapping);

@@ -87,7 +87,10 @@ struct GuessUncertainty {
 struct MetricPointOptions {
   bool enabled = true;
   bool resection = false;            ///< the second method (above)
-  int min_inliers = 15;              ///< PnP or essential-matrix inliers, >= 5
+  /// PnP (or essential-matrix) inliers after refinement, >= 5. ORB-SLAM accepts a
+  /// relocalization at 50; 15 found more right places in the office kidnaps but also
+  /// put a 6 m-off pose first in the park (note of issue 19).
+  int min_inliers = 50;
   double max_reprojection_px = 3.0;  ///< PnP's RANSAC inlier threshold, > 0
   double max_tilt_deg = 15.0;        ///< base z axis against W's, in (0, 90]
   double max_height_offset_m = 1.0;  ///< base height against the matched keyframe's, > 0

@@ -118,6 +118,7 @@ nlohmann::json SummaryJson(const RunResult& result) {
   }
   summary["mapping"] = {{"frames", result.mapping.frames},
                         {"keyframes", result.mapping.keyframes},
+                        {"map_points", result.mapping.map_points},
                         {"objects", result.mapping.objects},
                         {"path_length_m", result.mapping.path_length_m},
                         {"slam_error_m_p50", result.mapping.slam_error_m_p50},
@@ -157,7 +158,7 @@ std::string EvidenceCells(const AttemptRecord& a) {
   const auto count = [](int n) { return n < 0 ? std::string() : std::to_string(n); };
   return count(a.top_point_guess_matches) + "," + Cell(a.top_object_guess_mean_iou) + "," +
          count(a.top_object_guess_inliers) + "," + std::to_string(a.usable_detections) + "," +
-         count(a.map_objects_in_view);
+         count(a.map_objects_in_view) + "," + count(a.top_point_guess_inliers);
 }
 
 std::string AttemptsCsv(const std::vector<AttemptRecord>& attempts) {
@@ -169,7 +170,7 @@ std::string AttemptsCsv(const std::vector<AttemptRecord>& attempts) {
       "capture_ms,points_ms,objects_ms,localizer_ms,wrong_accept,baseline_wrong_accept,"
       "global_search_final_error_m,global_search_success,global_search_wrong_accept,global_search_"
       "ms,top_point_guess_matches,top_object_guess_mean_iou,top_object_guess_inliers,usable_"
-      "detections,map_objects_in_view\n";
+      "detections,map_objects_in_view,top_point_guess_inliers\n";
   for (const AttemptRecord& a : attempts) {
     const Eigen::Vector3d t = a.X_MB_true.translation();
     const double yaw_deg = YawOf(a.X_MB_true) * 180.0 / M_PI;

@@ -19,6 +19,7 @@ namespace vireloc::sim {
 struct MappingStats {
   int frames = 0;
   int keyframes = 0;  // in the visual map (points)
+  int map_points = 0;  // triangulated, per keyframe feature (MapperSummary::triangulated_points)
   int objects = 0;    // in the object map
   double path_length_m = 0;
   // The primary SLAM's error over the mapping frames (its estimate, drift and jitter,

@@ -34,6 +34,8 @@ AttemptRecord EvaluateAttempt(const AttemptOutput& output) {
   record.top_object_guess = TopError(output.X_MB_true, output.object_guesses);
   if (!output.point_guesses.empty()) {
     record.top_point_guess_matches = output.point_guesses.front().matches;
+    if (output.point_guesses.front().metric)
+      record.top_point_guess_inliers = output.point_guesses.front().inliers;
   }
   if (!output.object_guesses.empty()) {
     record.top_object_guess_mean_iou = 1.0 - output.object_guesses.front().score;

@@ -67,6 +67,7 @@ struct AttemptRecord {
   // detections the object pipeline could use, and how many map objects the cameras
   // truly saw (-1: not evaluated, e.g. points only). Missing guess: -1 / kMissing.
   int top_point_guess_matches = -1;
+  int top_point_guess_inliers = -1;  // PnP inliers when the top point guess is metric
   double top_object_guess_mean_iou = kMissing;
   int top_object_guess_inliers = -1;
   int usable_detections = 0;

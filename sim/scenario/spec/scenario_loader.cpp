@@ -322,6 +322,10 @@ void ReadSdkOptions(StrictYaml& root, ScenarioSpec* spec) {
   relocalizer.objects.planar_base = root.FlagOr("planar_base", true);
   relocalizer.object_trust_score =
       root.NumberOr("object_trust_score", relocalizer.object_trust_score, 0.0, 1.0);
+  // Map points while mapping and metric point guesses from them (MetricPointOptions).
+  mapper.triangulation.enabled = relocalizer.metric_points.enabled =
+      root.FlagOr("metric_point_guesses", true);
+  relocalizer.metric_points.resection = root.FlagOr("metric_resection", false);
   const PrimaryLocalizerSpec& localizer = spec->primary_localizer;
   // NDT has no angular window of its own: the 2D one's angle stands.
   relocalizer.window.distance_m = localizer.kind == LocalizerKind::k3D

@@ -130,6 +130,7 @@ TEST_CASE("attempts.csv says what each attempt's guesses rest on", "[scenario][o
   with.top_object_guess_inliers = 4;
   with.usable_detections = 6;
   with.map_objects_in_view = 5;
+  with.top_point_guess_inliers = 41;
   std::istringstream lines(AttemptsCsv(result.attempts));
   std::string header, row0, row1;
   std::getline(lines, header);
@@ -141,6 +142,7 @@ TEST_CASE("attempts.csv says what each attempt's guesses rest on", "[scenario][o
   CHECK(filled.at("top_object_guess_inliers") == "4");
   CHECK(filled.at("usable_detections") == "6");
   CHECK(filled.at("map_objects_in_view") == "5");
+  CHECK(filled.at("top_point_guess_inliers") == "41");
   // No guess, not evaluated: empty cells; no usable detection is a count, 0.
   const auto none = CellsByName(header, row0);
   CHECK(none.at("top_point_guess_matches").empty());
@@ -148,6 +150,7 @@ TEST_CASE("attempts.csv says what each attempt's guesses rest on", "[scenario][o
   CHECK(none.at("top_object_guess_inliers").empty());
   CHECK(none.at("usable_detections") == "0");
   CHECK(none.at("map_objects_in_view").empty());
+  CHECK(none.at("top_point_guess_inliers").empty());
 }
 
 TEST_CASE("CDF and top-view SVGs are well-formed", "[scenario][outputs]") {

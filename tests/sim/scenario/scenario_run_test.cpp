@@ -107,9 +107,9 @@ TEST_CASE("same seed, same summary, and the saved map is checked on load", "[sce
   auto spec = LoadScenario(kSource + "/scenarios/fast/office_kidnap_fast.yaml");
   REQUIRE(spec.ok());
   const fs::path first = ScratchDir("determinism_1"), second = ScratchDir("determinism_2");
-  auto run_a = RunScenario(*spec, {first.string(), "", nullptr});
+  auto run_a = RunScenario(*spec, {first.string(), "", nullptr, Deadline{}});
   REQUIRE(run_a.ok());
-  auto run_b = RunScenario(*spec, {second.string(), "", nullptr});
+  auto run_b = RunScenario(*spec, {second.string(), "", nullptr, Deadline{}});
   REQUIRE(run_b.ok());
   const auto summary_a = nlohmann::json::parse(ReadText(first / "summary.json"));
   const auto summary_b = nlohmann::json::parse(ReadText(second / "summary.json"));
@@ -132,6 +132,8 @@ TEST_CASE("same seed, same summary, and the saved map is checked on load", "[sce
             .find(",wrong_accept,baseline_wrong_accept,global_search_final_error_m,") !=
         std::string::npos);
   CHECK(summary_a["mapping"]["keyframes"].get<int>() > 0);
+  CHECK(summary_a["mapping"]["map_points"].get<int>() > 0);  // triangulated (metric guesses)
+  CHECK(ReadText(first / "attempts.csv").find(",top_point_guess_inliers\n") != std::string::npos);
   // What the guesses rest on: with objects on, every attempt is evaluated for the
   // mapped objects truly in view; this short route maps no object (too few sightings),
   // so no detection has a map label to be usable and none of them is in the map.
@@ -150,6 +152,16 @@ TEST_CASE("same seed, same summary, and the saved map is checked on load", "[sce
   auto other = LoadScenario(kSource + "/scenarios/fast/office_kidnap_fast.yaml", {{"seed", "8"}});
   REQUIRE(other.ok());
   CHECK(other->seed == 8);
+  // Metric point guesses are on unless the scenario says otherwise, for both halves.
+  CHECK(spec->mapper.triangulation.enabled);
+  CHECK(spec->relocalizer.metric_points.enabled);
+  CHECK_FALSE(spec->relocalizer.metric_points.resection);
+  auto plain = LoadScenario(kSource + "/scenarios/fast/office_kidnap_fast.yaml",
+                            {{"metric_point_guesses", "false"}, {"metric_resection", "true"}});
+  REQUIRE(plain.ok());
+  CHECK_FALSE(plain->mapper.triangulation.enabled);
+  CHECK_FALSE(plain->relocalizer.metric_points.enabled);
+  CHECK(plain->relocalizer.metric_points.resection);
 
   // `vireloc inspect` reads the saved map back: the same keyframes the summary counts.
   const CliResult inspected = RunCli({"inspect", (first / kVisualMapFile).string()}, first / "inspect.json");

@@ -40,8 +40,8 @@ TEST_CASE("with SLAM drift the saved LiDAR map differs from the map without",
   const ScenarioSpec spec_still = LoadWithDrift("0");
   const ScenarioSpec spec_drifting = LoadWithDrift("0.02");
   CHECK(spec_drifting.mapping.slam_drift.drift_m_per_m == 0.02);
-  REQUIRE(RunScenario(spec_still, {still.string(), "", nullptr}).ok());
-  REQUIRE(RunScenario(spec_drifting, {drifting.string(), "", nullptr}).ok());
+  REQUIRE(RunScenario(spec_still, {still.string(), "", nullptr, Deadline{}}).ok());
+  REQUIRE(RunScenario(spec_drifting, {drifting.string(), "", nullptr, Deadline{}}).ok());
   const std::string map_still = ReadText(still / "lidar_map.pgm");
   const std::string map_drifting = ReadText(drifting / "lidar_map.pgm");
   REQUIRE_FALSE(map_still.empty());
@@ -49,7 +49,7 @@ TEST_CASE("with SLAM drift the saved LiDAR map differs from the map without",
   CHECK(map_still != map_drifting);
   // Without drift and jitter a second run gives the same map: the difference is the drift's.
   const fs::path again = FreshDir("vireloc_slam_drift_", "drift_0_again");
-  REQUIRE(RunScenario(spec_still, {again.string(), "", nullptr}).ok());
+  REQUIRE(RunScenario(spec_still, {again.string(), "", nullptr, Deadline{}}).ok());
   CHECK(ReadText(again / "lidar_map.pgm") == map_still);
 }
 
@@ -64,7 +64,7 @@ TEST_CASE("the LiDAR map is built at the poses the SDK was told", "[scenario][sl
   auto vocabulary = LoadDefaultVocabulary();
   REQUIRE(vocabulary.ok());
   auto shared = std::make_shared<const Vocabulary>(std::move(*vocabulary));
-  auto mapping = RunMappingSession({&spec, &*world, &*rig, shared, nullptr});
+  auto mapping = RunMappingSession({&spec, &*world, &*rig, shared, nullptr, Deadline{}});
   REQUIRE(mapping.ok());
   const std::vector<Pose>& told = mapping->slam_poses_X_WB;
   REQUIRE(told.size() == mapping->states.size());
