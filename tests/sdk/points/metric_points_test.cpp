@@ -63,6 +63,20 @@ PosedFeatures Posed(const OrbFeatures& features, const Pose& X_WC) {
   return posed;
 }
 
+// A new keyframe (view 0) and two partners of it, each with the scene points it sees.
+struct ThreeViews {
+  ThreeViews(const SyntheticScene& scene, std::vector<Pose> poses) : X_WC(std::move(poses)) {
+    for (std::size_t v = 0; v < X_WC.size(); ++v) views.push_back(View(scene, X_WC[v], &index[v]));
+  }
+  PosedFeatures Key() const { return Posed(views[0], X_WC[0]); }
+  std::vector<PosedFeatures> Partners() const {
+    return {Posed(views[1], X_WC[1]), Posed(views[2], X_WC[2])};
+  }
+  std::vector<Pose> X_WC;
+  std::vector<std::vector<int>> index = std::vector<std::vector<int>>(3);
+  std::vector<OrbFeatures> views;
+};
+
 // A camera looking to the robot's left (+y_B), level: driving forward moves it across
 // its view, the geometry that fixes depth well.
 Pose SidewaysMount() {
@@ -78,13 +92,13 @@ TEST_CASE("posed keyframes triangulate the points they share") {
   std::mt19937_64 rng(7);
   const SyntheticScene scene = MakeScene(600, &rng);
   const Pose X_BC = SidewaysMount();
-  const std::vector<Pose> X_WC = {PlanarPose(0.0, 0.0, 0.0) * X_BC,
-                                  PlanarPose(-0.5, 0.05, 0.02) * X_BC,
-                                  PlanarPose(-1.0, 0.1, 0.05) * X_BC};
-  std::vector<std::vector<int>> index(3);
-  std::vector<OrbFeatures> views;
-  for (int v = 0; v < 3; ++v) views.push_back(View(scene, X_WC[v], &index[v]));
-  const std::vector<PosedFeatures> partners = {Posed(views[1], X_WC[1]), Posed(views[2], X_WC[2])};
+  const ThreeViews three(scene,
+                         {PlanarPose(0.0, 0.0, 0.0) * X_BC, PlanarPose(-0.5, 0.05, 0.02) * X_BC,
+                          PlanarPose(-1.0, 0.1, 0.05) * X_BC});
+  const std::vector<Pose>& X_WC = three.X_WC;
+  const std::vector<std::vector<int>>& index = three.index;
+  const std::vector<OrbFeatures>& views = three.views;
+  const std::vector<PosedFeatures> partners = three.Partners();
   const std::vector<TriangulatedTrack> tracks =
       TriangulateTracks(Posed(views[0], X_WC[0]), partners, TriangulationOptions{});
   INFO(views[0].keypoints.size() << " features, " << tracks.size() << " points");
@@ -186,12 +200,6 @@ TEST_CASE("PnP refuses what a ground robot cannot be and too few matches") {
   CHECK(why.find("< 15") != std::string::npos);
 }
 
-}  // namespace
-}  // namespace vireloc::internal
-
-namespace vireloc::internal {
-namespace {
-
 // Matched rays of the scene points both cameras see.
 void MatchedRays(const SyntheticScene& scene, const Pose& X_WK, const Pose& X_WQ,
                  std::vector<Eigen::Vector2d>* keyframe, std::vector<Eigen::Vector2d>* query) {
@@ -236,41 +244,26 @@ TEST_CASE("keyframe rays meet at a query camera beside the mapping path") {
   CHECK(resection->rays == 3);
 }
 
-}  // namespace
-}  // namespace vireloc::internal
-
-namespace vireloc::internal {
-namespace {
-
 TEST_CASE("a camera driving forward keeps only the points whose depth it knows") {
   // Ahead of a forward camera the rays of a 1 m baseline are nearly parallel: the depth
   // of the points near the direction of travel is too uncertain to keep.
   std::mt19937_64 rng(12);
   const SyntheticScene scene = MakeScene(600, &rng);
   const Pose X_BC = test::ForwardMount({0.2, 0.0, 1.0});
-  const std::vector<Pose> X_WC = {PlanarPose(0.0, 0.0, 0.0) * X_BC,
-                                  PlanarPose(-0.5, 0.0, 0.0) * X_BC,
-                                  PlanarPose(-1.0, 0.0, 0.0) * X_BC};
-  std::vector<std::vector<int>> index(3);
-  std::vector<OrbFeatures> views;
-  for (int v = 0; v < 3; ++v) views.push_back(View(scene, X_WC[v], &index[v]));
-  const std::vector<PosedFeatures> partners = {Posed(views[1], X_WC[1]), Posed(views[2], X_WC[2])};
+  const ThreeViews three(scene,
+                         {PlanarPose(0.0, 0.0, 0.0) * X_BC, PlanarPose(-0.5, 0.0, 0.0) * X_BC,
+                          PlanarPose(-1.0, 0.0, 0.0) * X_BC});
+  const std::vector<Pose>& X_WC = three.X_WC;
   TriangulationOptions loose;
   loose.max_relative_sigma = 1.0;
-  const auto all = TriangulateTracks(Posed(views[0], X_WC[0]), partners, loose);
-  const auto kept = TriangulateTracks(Posed(views[0], X_WC[0]), partners, TriangulationOptions{});
+  const auto all = TriangulateTracks(three.Key(), three.Partners(), loose);
+  const auto kept = TriangulateTracks(three.Key(), three.Partners(), TriangulationOptions{});
   INFO(all.size() << " triangulated, " << kept.size() << " kept");
   CHECK(all.size() > 100);
   CHECK(kept.size() < all.size());
   CHECK(!kept.empty());
   for (const TriangulatedTrack& t : kept) CHECK(t.sigma_m <= 0.1 * (X_WC[0].inverse() * t.p_W).z());
 }
-
-}  // namespace
-}  // namespace vireloc::internal
-
-namespace vireloc::internal {
-namespace {
 
 TEST_CASE("PnP weighs each map point by its depth error as the query sees it") {
   // Map points triangulated by a forward camera are off in depth, along the keyframe's
