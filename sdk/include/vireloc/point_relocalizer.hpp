@@ -3,8 +3,9 @@
 // (shared-word filter, L1 score) -> ORB matching against each candidate through the
 // direct index (Hamming threshold, ratio test, orientation consistency) -> the
 // candidates sorted by their number of matched features. Each guess carries the
-// keyframe's recorded X_WB for the primary LiDAR localizer to refine; this class
-// never estimates a pose itself.
+// keyframe's recorded X_WB and its feature matches; this class never estimates a pose
+// itself (the Relocalizer solves metric poses from the matches: relocalizer.hpp,
+// MetricPointOptions).
 //
 // Thread-safety: Relocalize* are const and may run concurrently from many threads,
 // also while the map is being extended (AddFrame) — each call reads the map under

@@ -12,7 +12,7 @@
 ///    a geometric fit of many points, not a look-alike.
 ///  - An object guess comes first when its IoU score (mean 1 - IoU, lower is better) is
 ///    at most `object_trust_score` and a point guess lies within the LiDAR localizer's
-///    window of it: object guesses are metric, point guesses are recorded keyframe poses
+///    window of it: object guesses are metric, the other point guesses recorded keyframe poses
 ///    (they carry the distance between the mapping and the working path), but repeated
 ///    objects (desks in rows) fit a wrong place well, so a good score alone is not enough.
 ///  - The rest are interleaved by rank, points first: P1, O1, P2, O2, ... Object guesses
