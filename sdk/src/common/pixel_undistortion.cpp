@@ -59,4 +59,12 @@ std::vector<Eigen::Vector2d> UndistortToNormalized(const std::vector<Eigen::Vect
   return out;
 }
 
+std::vector<Eigen::Vector2d> UndistortToNormalized(const std::vector<Keypoint>& keypoints,
+                                                   const CameraIntrinsics& intrinsics) {
+  std::vector<Eigen::Vector2d> pixels;
+  pixels.reserve(keypoints.size());
+  for (const Keypoint& k : keypoints) pixels.emplace_back(k.x_px, k.y_px);
+  return UndistortToNormalized(pixels, intrinsics);
+}
+
 }  // namespace vireloc::internal

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "vireloc/image.hpp"
+#include "vireloc/orb_features.hpp"
 
 namespace vireloc::internal {
 
@@ -21,5 +22,12 @@ std::vector<Eigen::Vector2d> UndistortToPinholePixels(const std::vector<Eigen::V
 // Normalized image coordinates of the pixels' rays.
 std::vector<Eigen::Vector2d> UndistortToNormalized(const std::vector<Eigen::Vector2d>& pixels,
                                                    const CameraIntrinsics& intrinsics);
+
+// The same for ORB keypoints (their x_px, y_px), in their order.
+std::vector<Eigen::Vector2d> UndistortToNormalized(const std::vector<Keypoint>& keypoints,
+                                                   const CameraIntrinsics& intrinsics);
+
+// Pixels per normalized unit, for thresholds given in pixels: the mean of fx and fy.
+inline double FocalPx(const CameraIntrinsics& k) { return 0.5 * (k.fx_px + k.fy_px); }
 
 }  // namespace vireloc::internal

@@ -13,13 +13,9 @@ Result<MapPointBuilder> MapPointBuilder::Open(const VisualMap& map,
                                               const MapPointOptions& options) {
   MapPointBuilder builder;
   builder.options_ = options;
-  if (const auto bytes = map.Section(kPointLandmarksSectionTag)) {
-    auto loaded = PointLandmarks::Deserialize(
-        bytes->data(), bytes->size(), static_cast<std::uint32_t>(map.keyframe_count()),
-        std::string("visual map section ") + kPointLandmarksSectionTag);
-    if (!loaded.ok()) return loaded.status();
-    builder.landmarks_ = std::move(*loaded);
-  }
+  auto loaded = LoadPointLandmarks(map);
+  if (!loaded.ok()) return loaded.status();
+  builder.landmarks_ = std::move(*loaded);
   for (std::uint32_t id = 0; id < map.keyframe_count(); ++id) {
     const auto info = map.keyframe(id);
     if (!info.ok()) return info.status();
@@ -57,14 +53,11 @@ Result<PosedFeatures> MapPointBuilder::Posed(const VisualMap& map, std::uint32_t
   auto features = map.keyframe_features(id);
   if (!features.ok()) return features.status();
   *storage = std::move(*features);
-  std::vector<Eigen::Vector2d> pixels;
-  pixels.reserve(storage->keypoints.size());
-  for (const Keypoint& k : storage->keypoints) pixels.emplace_back(k.x_px, k.y_px);
   PosedFeatures posed;
   posed.features = storage;
-  posed.normalized = UndistortToNormalized(pixels, intrinsics);
+  posed.normalized = UndistortToNormalized(storage->keypoints, intrinsics);
   posed.X_WC = X_WC;
-  posed.focal_px = 0.5 * (intrinsics.fx_px + intrinsics.fy_px);
+  posed.focal_px = FocalPx(intrinsics);
   posed.scale_factor = map.options().orb.scale_factor;
   return posed;
 }

@@ -187,6 +187,21 @@ void ApplyFloors(const MetricPoseOptions& options, Matrix6d* covariance) {
 
 }  // namespace
 
+std::string NotAGroundRobotPose(const Pose& X_WB, const Pose& reference_X_WB, double max_tilt_deg,
+                                double max_height_offset_m) {
+  if (!X_WB.matrix().allFinite()) return "not finite";
+  const double tilt_deg = RadToDeg(std::acos(std::clamp(X_WB.linear()(2, 2), -1.0, 1.0)));
+  const double height_offset_m =
+      std::abs(X_WB.translation().z() - reference_X_WB.translation().z());
+  if (tilt_deg <= max_tilt_deg && height_offset_m <= max_height_offset_m) return "";
+  char text[160];
+  std::snprintf(text, sizeof(text),
+                "not a ground robot's: tilted %.1f deg (max %.1f), %.2f m off the keyframe's "
+                "height (max %.2f)",
+                tilt_deg, max_tilt_deg, height_offset_m, max_height_offset_m);
+  return text;
+}
+
 std::optional<MetricPose> SolveMetricPose(const std::vector<PointCorrespondence>& correspondences,
                                           const Pose& X_BC, double focal_px,
                                           const Pose& reference_X_WB,
@@ -213,17 +228,10 @@ std::optional<MetricPose> SolveMetricPose(const std::vector<PointCorrespondence>
     return std::nullopt;
   }
   X_WB = Refine(whitener, inliers, X_WB, X_BC);
-  const double tilt_deg = RadToDeg(std::acos(std::clamp(X_WB.linear()(2, 2), -1.0, 1.0)));
-  const double height_offset_m =
-      std::abs(X_WB.translation().z() - reference_X_WB.translation().z());
-  if (!X_WB.matrix().allFinite() || tilt_deg > options.max_tilt_deg ||
-      height_offset_m > options.max_height_offset_m) {
-    char text[160];
-    std::snprintf(text, sizeof(text),
-                  "PnP pose is not a ground robot's: tilted %.1f deg (max %.1f), %.2f m off the "
-                  "keyframe's height (max %.2f)",
-                  tilt_deg, options.max_tilt_deg, height_offset_m, options.max_height_offset_m);
-    *why = text;
+  if (const std::string bad = NotAGroundRobotPose(X_WB, reference_X_WB, options.max_tilt_deg,
+                                                  options.max_height_offset_m);
+      !bad.empty()) {
+    *why = "PnP pose is " + bad;
     return std::nullopt;
   }
   MetricPose pose;

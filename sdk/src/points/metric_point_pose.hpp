@@ -54,6 +54,12 @@ struct MetricPose {
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Identity();
 };
 
+// Why X_WB cannot be a ground robot's pose on the floor the reference (a keyframe's
+// X_WB) stands on -- not finite, tilted more than max_tilt_deg, or farther than
+// max_height_offset_m above or below it -- or "" when it can.
+std::string NotAGroundRobotPose(const Pose& X_WB, const Pose& reference_X_WB, double max_tilt_deg,
+                                double max_height_offset_m);
+
 // The pose of the base (camera mounted at X_BC, focal length focal_px for the pixel
 // thresholds); nullopt with `why` filled when too few correspondences or inliers, or the
 // pose is not a ground robot's (reference_X_WB: the keyframe the query matched).

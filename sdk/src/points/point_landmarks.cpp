@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/binary_io.hpp"
+#include "common/camera_checks.hpp"
 
 namespace vireloc::internal {
 namespace {
@@ -15,10 +16,7 @@ constexpr std::uint32_t kMaxCameras = 1024;
 constexpr std::uint32_t kMaxPointsPerKeyframe = 1u << 20;
 
 bool ValidIntrinsics(const CameraIntrinsics& k) {
-  const double values[] = {k.fx_px, k.fy_px, k.cx_px, k.cy_px};
-  return std::all_of(std::begin(values), std::end(values),
-                     [](double v) { return std::isfinite(v); }) &&
-         k.fx_px > 0 && k.fy_px > 0 && k.width_px >= 0 && k.height_px >= 0 &&
+  return HasPinhole(k) && k.width_px >= 0 && k.height_px >= 0 &&
          std::all_of(k.distortion.begin(), k.distortion.end(),
                      [](double v) { return std::isfinite(v); });
 }
@@ -173,6 +171,14 @@ Result<PointLandmarks> PointLandmarks::Deserialize(const std::uint8_t* data, std
     return Status::Error(what + ": " + std::to_string(r.remaining()) + " bytes after the end");
   }
   return out;
+}
+
+Result<PointLandmarks> LoadPointLandmarks(const VisualMap& map) {
+  const auto bytes = map.Section(kPointLandmarksSectionTag);
+  if (!bytes) return PointLandmarks{};
+  return PointLandmarks::Deserialize(
+      bytes->data(), bytes->size(), static_cast<std::uint32_t>(map.keyframe_count()),
+      std::string("visual map section ") + kPointLandmarksSectionTag);
 }
 
 }  // namespace vireloc::internal

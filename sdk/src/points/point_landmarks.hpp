@@ -22,6 +22,7 @@
 
 #include "vireloc/image.hpp"
 #include "vireloc/status.hpp"
+#include "vireloc/visual_map.hpp"
 
 namespace vireloc::internal {
 
@@ -61,5 +62,9 @@ class PointLandmarks {
   std::map<int, CameraIntrinsics> cameras_;
   std::map<std::uint32_t, std::vector<KeyframePoint>> points_;  // sorted by feature
 };
+
+// The points stored in `map`: empty when the map has no LMKS section, an error naming the
+// section when its bytes are damaged (the Relocalizer and a reopened Mapper read it).
+Result<PointLandmarks> LoadPointLandmarks(const VisualMap& map);
 
 }  // namespace vireloc::internal

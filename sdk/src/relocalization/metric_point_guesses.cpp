@@ -1,22 +1,11 @@
 #include "relocalization/metric_point_guesses.hpp"
 
-#include <cmath>
 #include <map>
 
 #include "common/pixel_undistortion.hpp"
-#include "vireloc/units.hpp"
 
 namespace vireloc::internal {
 namespace {
-
-std::vector<Eigen::Vector2d> Pixels(const std::vector<Keypoint>& keypoints) {
-  std::vector<Eigen::Vector2d> pixels;
-  pixels.reserve(keypoints.size());
-  for (const Keypoint& p : keypoints) pixels.emplace_back(p.x_px, p.y_px);
-  return pixels;
-}
-
-double FocalPx(const CameraIntrinsics& k) { return 0.5 * (k.fx_px + k.fy_px); }
 
 // Keyframes of one camera this close to the matched one show the same place.
 constexpr double kLocalMapRadiusM = 3.0;
@@ -35,13 +24,6 @@ MetricPointSolver::MetricPointSolver(const VisualMap& map, const PointLandmarks&
   pnp_.max_reprojection_px = options.max_reprojection_px;
   pnp_.max_tilt_deg = options.max_tilt_deg;
   pnp_.max_height_offset_m = options.max_height_offset_m;
-}
-
-bool MetricPointSolver::Accept(const Pose& X_WB, const PointGuess& found) const {
-  if (!X_WB.matrix().allFinite()) return false;
-  const double tilt_deg = RadToDeg(std::acos(std::clamp(X_WB.linear()(2, 2), -1.0, 1.0)));
-  const double height_m = std::abs(X_WB.translation().z() - found.X_WB.translation().z());
-  return tilt_deg <= options_.max_tilt_deg && height_m <= options_.max_height_offset_m;
 }
 
 bool MetricPointSolver::SolvePnp(const Query& query, const std::vector<PointGuess>& found,
@@ -125,7 +107,7 @@ void MetricPointSolver::Solve(const CameraImage& view, const OrbFeatures& featur
                               const std::vector<PointGuess>& found,
                               std::vector<PoseGuess>* guesses) const {
   if (found.empty()) return;
-  Query query{&view, UndistortToNormalized(Pixels(features.keypoints), view.camera.intrinsics)};
+  Query query{&view, UndistortToNormalized(features.keypoints, view.camera.intrinsics)};
   const Pose C_B = view.camera.X_BC.inverse();
   std::vector<std::optional<KeyframeBearing>> bearings;  // computed when first needed
   std::vector<KeyframeBearing> valid;
@@ -133,7 +115,8 @@ void MetricPointSolver::Solve(const CameraImage& view, const OrbFeatures& featur
   for (std::size_t i = 0; i < found.size(); ++i) {
     PoseGuess& guess = (*guesses)[i];
     PoseGuess solved = guess;
-    bool ok = SolvePnp(query, found, i, &solved) && Accept(solved.X_WB, found[i]);
+    // SolveMetricPose has checked its pose is a ground robot's.
+    bool ok = SolvePnp(query, found, i, &solved);
     if (!ok && options_.resection) {
       if (bearings.empty()) {
         bearings = Bearings(query, found);
@@ -150,7 +133,9 @@ void MetricPointSolver::Solve(const CameraImage& view, const OrbFeatures& featur
       if (!resection) continue;
       solved.X_WB = resection->X_WQ * C_B;
       solved.inliers = resection->inliers;
-      ok = Accept(solved.X_WB, found[i]);
+      ok = NotAGroundRobotPose(solved.X_WB, found[i].X_WB, options_.max_tilt_deg,
+                               options_.max_height_offset_m)
+               .empty();
     }
     if (!ok) continue;
     solved.metric = true;

@@ -33,7 +33,6 @@ class MetricPointSolver {
                 PoseGuess* guess) const;
   std::vector<std::optional<KeyframeBearing>> Bearings(const Query& query,
                                                        const std::vector<PointGuess>& found) const;
-  bool Accept(const Pose& X_WB, const PointGuess& found) const;
 
   const VisualMap& map_;
   const PointLandmarks& landmarks_;

@@ -214,13 +214,9 @@ Result<Relocalizer> Relocalizer::Create(const RelocalizerOptions& options,
   auto objects = LoadObjectMap(*map);
   if (!objects.ok()) return objects.status();
   impl->objects = std::move(*objects);
-  if (const auto bytes = map->Section(internal::kPointLandmarksSectionTag)) {
-    auto landmarks = internal::PointLandmarks::Deserialize(
-        bytes->data(), bytes->size(), static_cast<std::uint32_t>(map->keyframe_count()),
-        std::string("visual map section ") + internal::kPointLandmarksSectionTag);
-    if (!landmarks.ok()) return landmarks.status();
-    impl->landmarks = std::move(*landmarks);
-  }
+  auto landmarks = internal::LoadPointLandmarks(*map);
+  if (!landmarks.ok()) return landmarks.status();
+  impl->landmarks = std::move(*landmarks);
   if (options.use_points) {
     auto points = PointRelocalizer::Create(map, options.points);
     if (!points.ok()) return Status::Error("relocalizer.points: " + points.message());

@@ -53,11 +53,9 @@ OrbFeatures View(const SyntheticScene& scene, const Pose& X_WC, std::vector<int>
 
 PosedFeatures Posed(const OrbFeatures& features, const Pose& X_WC) {
   const CameraIntrinsics k = test::TestIntrinsics();
-  std::vector<Eigen::Vector2d> pixels;
-  for (const Keypoint& p : features.keypoints) pixels.emplace_back(p.x_px, p.y_px);
   PosedFeatures posed;
   posed.features = &features;
-  posed.normalized = UndistortToNormalized(pixels, k);
+  posed.normalized = UndistortToNormalized(features.keypoints, k);
   posed.X_WC = X_WC;
   posed.focal_px = k.fx_px;
   return posed;
