@@ -5,7 +5,9 @@
 /// (point features: point_relocalizer.hpp; objects: object_relocalizer.hpp), their
 /// merge, the ranking across cameras, the heading expansion of upward cameras and the
 /// de-duplication; TryGuesses() is the loop that hands the guesses to the robot's
-/// PrimaryLocalizer.
+/// PrimaryLocalizer, and with the query's images checks every pose the localizer accepts
+/// against the visual map before believing it (VisualCheckOptions; CheckPose() is the
+/// same check for a pose from anywhere, such as the robot's own global search).
 ///
 /// The merge rule (feature mode both):
 ///  - Metric point guesses (PnP against triangulated map points) come first, by inliers:
@@ -21,7 +23,7 @@
 ///  - A guess within 0.3 m and 5 deg of an earlier one is a duplicate and dropped; the
 ///    list is cut to `top_k`.
 ///
-/// Thread-safety: Relocalize(), Seeds() and TryGuesses() are const and may run
+/// Thread-safety: Relocalize(), Seeds(), TryGuesses() and CheckPose() are const and may run
 /// concurrently from several threads on one instance. The map is shared read-only: a
 /// Relocalizer created on a Mapper's live visual_map() sees keyframes added later (the
 /// VisualMap locks), while its object landmarks are those at Create.
@@ -96,6 +98,42 @@ struct MetricPointOptions {
   double max_height_offset_m = 1.0;  ///< base height against the matched keyframe's, > 0
 };
 
+/// The visual check of the LiDAR localizer's answer (the paper's future work). In a
+/// repetitive place (a corridor, a row of identical rooms) a 2D or 3D scan matches an
+/// alias as well as the right place, and the localizer accepts it. The images still
+/// differ: at the accepted pose, the map points of the nearest keyframes of each camera
+/// (same camera, centre within `max_keyframe_distance_m`, optical axis within
+/// `max_axis_angle_deg`) are projected into the current image and searched for among
+/// its ORB features near their projection (`search_radius_px` plus the point's own
+/// uncertainty). Each camera counts its best-agreeing keyframe among those predicting at
+/// least `min_predicted_points` in view (points of one keyframe are distinct features;
+/// several keyframes' overlap). The pose is consistent when, over the cameras with such a
+/// keyframe, at least `min_matched_fraction` of the predicted points found their feature,
+/// inconsistent when fewer did, and unknown when no camera has evidence (a map without
+/// points there, or none seen from this direction): an unknown pose stays the localizer's
+/// call unless `refuse_unverified`. Pooled over cameras, the camera that predicts more
+/// points weighs more: a ceiling of identical tiles agrees with an alias as well as with
+/// the right place, the walls ahead do not.
+struct VisualCheckOptions {
+  bool enabled = true;
+  double max_keyframe_distance_m = 3.0;  ///< > 0
+  double max_axis_angle_deg = 45.0;      ///< in (0, 180]
+  int max_keyframes = 5;                 ///< nearest keyframes judged per camera, >= 1
+  /// The localizer's own pose error as seen in the image (1 deg is ~9 px at 530 px focal
+  /// length), > 0.
+  double search_radius_px = 10.0;
+  /// A point's feature: the query feature nearest in descriptor within the window, at
+  /// most this many bits of 256 away, in [1, 256]. No ratio test: the window is the
+  /// constraint, and a ratio test drops the right match among repeated textures.
+  int max_hamming_distance = 50;
+  int min_predicted_points = 20;       ///< per camera, >= 1
+  double min_matched_fraction = 0.25;  ///< in (0, 1]
+  /// Refuse a pose no camera has evidence for (verdict unknown) too: safer where the map
+  /// holds few views of a place (a corridor mapped along its axis, the robot facing a
+  /// wall), at the cost of right poses nothing could confirm.
+  bool refuse_unverified = false;
+};
+
 /// Options of the Relocalizer. Validate() checks them.
 struct RelocalizerOptions {
   bool use_points = true;   ///< the point-feature pipeline (needs keyframes)
@@ -113,6 +151,8 @@ struct RelocalizerOptions {
   MetricPointOptions metric_points;
   /// The object pipeline, per camera.
   ObjectRelocalizerOptions objects;
+  /// TryGuesses' check of the localizer's answer against the images.
+  VisualCheckOptions visual_check;
 };
 
 /// "relocalizer.top_k = 0: must be >= 1" style message (nested options named with
@@ -203,6 +243,32 @@ struct Relocalization {
 /// heading_known, covariance as 36 row-major numbers). What `vireloc relocalize` prints.
 std::string ToJson(const Relocalization& relocalization);
 
+/// What the visual check (VisualCheckOptions) concluded about a pose.
+enum class PoseCheckVerdict {
+  kConsistent,    ///< a camera's images agree with the map at this pose, none disagrees
+  kInconsistent,  ///< a camera's map points are not where the pose puts them
+  kUnknown,       ///< no camera has enough map points in view to tell
+};
+/// "consistent", "inconsistent" or "unknown".
+const char* ToString(PoseCheckVerdict verdict);
+
+/// One camera's evidence: its best keyframe's counts.
+struct CameraCheck {
+  int camera_id = 0;
+  PoseCheckVerdict verdict = PoseCheckVerdict::kUnknown;
+  int keyframes = 0;              ///< nearby keyframes predicting enough points
+  std::uint32_t keyframe_id = 0;  ///< the one judged (when any keyframe was near)
+  int predicted_points = 0;       ///< its map points that should be in view
+  int matched_points = 0;         ///< of which found their feature near their projection
+};
+
+/// The visual check of one pose.
+struct PoseCheck {
+  PoseCheckVerdict verdict = PoseCheckVerdict::kUnknown;
+  std::vector<CameraCheck> cameras;  ///< in query order
+  double ms = 0;                     ///< including ORB extraction
+};
+
 /// One initial pose to hand to the LiDAR localizer, and the guess it comes from.
 struct LocalizerSeed {
   Pose X_WB = Pose::Identity();
@@ -218,6 +284,17 @@ struct VerifiedPose {
   /// when nothing was accepted.
   int guess_index = -1;
   int seeds_given = 0;  ///< seeds handed over (upward guesses count once per heading)
+  /// The visual check of the accepted pose; nullopt when nothing was accepted or no check
+  /// ran (no query given, or VisualCheckOptions::enabled false).
+  std::optional<PoseCheck> check;
+  /// Poses the localizer accepted that the visual check refused, in the order they came:
+  /// each time, the localizer went on with the seeds after the refused one. Without the
+  /// check, the first of these would have been the answer.
+  struct Refusal {
+    PrimaryLocalization localization;  ///< guess_index as in VerifiedPose
+    PoseCheck check;
+  };
+  std::vector<Refusal> refused;
 };
 
 /// Relocalization against one visual map (keyframes and object landmarks).
@@ -244,10 +321,19 @@ class Relocalizer {
 
   /// The loop a lost robot runs: hands the guesses, best first, to `localizer` with the
   /// current scan (a guess of unknown heading becomes one seed per heading step of the
-  /// window, its own heading first) and reports which guess, if any, was accepted.
-  /// Errors only when the localizer reports an invalid call.
+  /// window, its own heading first) and reports which guess, if any, was accepted. With
+  /// `query` (the images the guesses came from) every accepted pose is checked against
+  /// them first (VisualCheckOptions): an inconsistent one is refused and the localizer
+  /// goes on with the next seed. Errors only when the localizer reports an invalid call
+  /// or the query is invalid.
   Result<VerifiedPose> TryGuesses(const Relocalization& relocalization,
-                                  const PrimaryLocalizer& localizer, const LidarPoints& scan) const;
+                                  const PrimaryLocalizer& localizer, const LidarPoints& scan,
+                                  const RelocalizationQuery* query = nullptr) const;
+
+  /// The visual check of one pose against the query's images, whatever proposed it (the
+  /// robot's own LiDAR localizer after a global search, say). Errors on an invalid query,
+  /// a non-finite pose or a map without camera intrinsics for points.
+  Result<PoseCheck> CheckPose(const RelocalizationQuery& query, const Pose& X_WB) const;
 
   const RelocalizerOptions& options() const;
   /// The map's keyframes (shared, read-only).

@@ -11,6 +11,7 @@
 #include "relocalization/guess_merge.hpp"
 #include "relocalization/heading_seeds.hpp"
 #include "relocalization/metric_point_guesses.hpp"
+#include "relocalization/visual_pose_check.hpp"
 #include "vireloc/object_map_section.hpp"
 #include "vireloc/units.hpp"
 
@@ -59,6 +60,37 @@ Status ValidateMetricPoints(const MetricPointOptions& o) {
   return Status::Ok();
 }
 
+Status ValidateVisualCheck(const VisualCheckOptions& o) {
+  const auto positive = [](double v) { return v > 0 && std::isfinite(v); };
+  if (!positive(o.max_keyframe_distance_m)) {
+    return Status::Error(Field("visual_check.max_keyframe_distance_m", o.max_keyframe_distance_m,
+                               "must be finite and > 0"));
+  }
+  if (!(o.max_axis_angle_deg > 0 && o.max_axis_angle_deg <= 180)) {
+    return Status::Error(
+        Field("visual_check.max_axis_angle_deg", o.max_axis_angle_deg, "must be in (0, 180]"));
+  }
+  if (o.max_keyframes < 1)
+    return Status::Error(Field("visual_check.max_keyframes", o.max_keyframes, "must be >= 1"));
+  if (!positive(o.search_radius_px)) {
+    return Status::Error(
+        Field("visual_check.search_radius_px", o.search_radius_px, "must be finite and > 0"));
+  }
+  if (o.max_hamming_distance < 1 || o.max_hamming_distance > 256) {
+    return Status::Error(
+        Field("visual_check.max_hamming_distance", o.max_hamming_distance, "must be in [1, 256]"));
+  }
+  if (o.min_predicted_points < 1) {
+    return Status::Error(
+        Field("visual_check.min_predicted_points", o.min_predicted_points, "must be >= 1"));
+  }
+  if (!(o.min_matched_fraction > 0 && o.min_matched_fraction <= 1)) {
+    return Status::Error(
+        Field("visual_check.min_matched_fraction", o.min_matched_fraction, "must be in (0, 1]"));
+  }
+  return Status::Ok();
+}
+
 // Covariance in (x, y, z, roll, pitch, yaw) of geometry_msgs/PoseWithCovariance.
 Eigen::Matrix<double, 6, 6> GuessCovariance(const GuessUncertainty& u, GuessSource source,
                                             bool heading_known) {
@@ -96,6 +128,18 @@ const char* ToString(GuessSource source) {
   return source == GuessSource::kPoints ? "points" : "objects";
 }
 
+const char* ToString(PoseCheckVerdict verdict) {
+  switch (verdict) {
+    case PoseCheckVerdict::kConsistent:
+      return "consistent";
+    case PoseCheckVerdict::kInconsistent:
+      return "inconsistent";
+    case PoseCheckVerdict::kUnknown:
+      break;
+  }
+  return "unknown";
+}
+
 const char* ToString(RelocalizationStatus status) {
   return status == RelocalizationStatus::kFound ? "found" : "not_found";
 }
@@ -124,6 +168,7 @@ Status Validate(const RelocalizerOptions& options) {
   }
   if (Status s = ValidateUncertainty(options.uncertainty); !s.ok()) return s;
   if (Status s = ValidateMetricPoints(options.metric_points); !s.ok()) return s;
+  if (Status s = ValidateVisualCheck(options.visual_check); !s.ok()) return s;
   if (Status s = ValidatePointRelocalizerOptions(options.points); !s.ok()) {
     return Status::Error("relocalizer.points: " + s.message());
   }
@@ -291,23 +336,73 @@ std::vector<LocalizerSeed> Relocalizer::Seeds(const Relocalization& relocalizati
   return out;
 }
 
+Result<PoseCheck> Relocalizer::CheckPose(const RelocalizationQuery& query, const Pose& X_WB) const {
+  const auto start = Clock::now();
+  if (query.cameras.empty()) return Status::Error("visual check: no camera");
+  if (!X_WB.matrix().allFinite()) return Status::Error("visual check: the pose is not finite");
+  const OrbOptions& orb = impl_->points ? impl_->points->options().orb : impl_->map->options().orb;
+  PoseCheck check;
+  for (const CameraImage& view : query.cameras) {
+    if (Status ok = internal::CheckCameraImage(view, true); !ok.ok())
+      return Status::Error("visual check: " + ok.message());
+    CameraCheck camera;
+    camera.camera_id = view.camera.camera_id;
+    if (internal::HasPinhole(view.camera.intrinsics) && !impl_->landmarks.empty()) {
+      auto features = ExtractOrbFeatures(view.image, orb);
+      if (!features.ok())
+        return Status::Error("visual check (" + Label(view) + "): " + features.message());
+      camera = internal::CheckCameraPose(*impl_->map, impl_->landmarks, view, *features, X_WB,
+                                         impl_->options.visual_check);
+    }
+    check.cameras.push_back(camera);
+  }
+  check.verdict = internal::CombineCameraChecks(check.cameras, impl_->options.visual_check);
+  check.ms = MsSince(start);
+  return check;
+}
+
 Result<VerifiedPose> Relocalizer::TryGuesses(const Relocalization& relocalization,
                                              const PrimaryLocalizer& localizer,
-                                             const LidarPoints& scan) const {
+                                             const LidarPoints& scan,
+                                             const RelocalizationQuery* query) const {
   const std::vector<LocalizerSeed> seeds = Seeds(relocalization);
-  std::vector<Pose> seeds_X_WB;
-  for (const LocalizerSeed& seed : seeds) seeds_X_WB.push_back(seed.X_WB);
-  auto localized = localizer.Localize(seeds_X_WB, scan);
-  if (!localized.ok())
-    return Status::Error("primary localizer " + localizer.Name() + ": " + localized.message());
+  const bool check = query && impl_->options.visual_check.enabled;
   VerifiedPose out;
-  out.localization = *localized;
   out.seeds_given = static_cast<int>(seeds.size());
-  const int seed = out.localization.guess_index;
-  if (out.localization.found && seed >= 0 && seed < static_cast<int>(seeds.size())) {
-    out.guess_index = seeds[seed].guess_index;
+  int guesses_tried = 0;
+  // Each round hands the localizer the seeds after the last refused one.
+  for (std::size_t first = 0; first < seeds.size() || first == 0;) {
+    std::vector<Pose> seeds_X_WB;
+    for (std::size_t i = first; i < seeds.size(); ++i) seeds_X_WB.push_back(seeds[i].X_WB);
+    auto localized = localizer.Localize(seeds_X_WB, scan);
+    if (!localized.ok())
+      return Status::Error("primary localizer " + localizer.Name() + ": " + localized.message());
+    out.localization = *localized;
+    guesses_tried += localized->guesses_tried;
+    const int round_seed = out.localization.guess_index;
+    const bool found = out.localization.found && round_seed >= 0 &&
+                       round_seed < static_cast<int>(seeds_X_WB.size());
+    out.guess_index = found ? seeds[first + round_seed].guess_index : -1;
+    out.localization.guess_index = out.guess_index;
+    out.localization.guesses_tried = guesses_tried;
+    if (!found || !check) break;
+    auto verdict = CheckPose(*query, out.localization.X_WB);
+    if (!verdict.ok()) return verdict.status();
+    const bool refuse = verdict->verdict == PoseCheckVerdict::kInconsistent ||
+                        (verdict->verdict == PoseCheckVerdict::kUnknown &&
+                         impl_->options.visual_check.refuse_unverified);
+    if (!refuse) {
+      out.check = std::move(*verdict);
+      break;
+    }
+    out.refused.push_back({out.localization, std::move(*verdict)});
+    first += static_cast<std::size_t>(round_seed) + 1;
+    out.localization = PrimaryLocalization{};
+    out.localization.reason = "every accepted pose was refused by the visual check";
+    out.localization.guesses_tried = guesses_tried;
+    out.guess_index = -1;
+    if (first >= seeds.size()) break;
   }
-  out.localization.guess_index = out.guess_index;
   return out;
 }
 

@@ -76,6 +76,29 @@ RelocalizerOptions PointsOnly() {
   return options;
 }
 
+// A LiDAR localizer that accepts the first seed it is given, as it is: the kind that
+// accepts an alias, for the visual check to catch.
+class AcceptsFirstSeed : public PrimaryLocalizer {
+ public:
+  Result<PrimaryLocalization> Localize(const std::vector<Pose>& guesses_X_WB,
+                                       const LidarPoints&) const override {
+    PrimaryLocalization out;
+    out.guesses_tried = guesses_X_WB.empty() ? 0 : 1;
+    if (guesses_X_WB.empty()) return out;
+    out.found = true;
+    out.X_WB = guesses_X_WB.front();
+    out.guess_index = 0;
+    return out;
+  }
+  std::string Name() const override { return "accepts_first_seed"; }
+};
+
+PoseGuess GuessAt(const Pose& X_WB) {
+  PoseGuess guess;
+  guess.X_WB = X_WB;
+  return guess;
+}
+
 }  // namespace
 
 TEST_CASE("a Relocalizer loaded from a Mapper's file finds where a view was taken",
@@ -155,6 +178,94 @@ TEST_CASE("map points give a metric pose between the keyframes", "[relocalizer][
   CHECK(std::abs(recorded->guesses.front().X_WB.translation().x() - query_x_m) > 0.1);
 }
 
+TEST_CASE("the visual check confirms the pose a view was taken at and refuses a shifted one",
+          "[relocalizer][mapper]") {
+  const testing::PhotoWalk walk("Path");
+  const fs::path dir = Scratch("visual_check");
+  MapperSummary summary;
+  const std::string map_path = MapWalk(walk, dir, &summary, WallCamera);
+  auto relocalizer = Relocalizer::Load(PointsOnly(), map_path, DefaultVocabulary());
+  REQUIRE(relocalizer.ok());
+  const double query_x_m = 0.5 * walk.length_m() + 0.1;
+  const cv::Mat view = walk.ViewAt(query_x_m);
+  RelocalizationQuery query;
+  query.cameras.push_back(WallCamera(view));
+  const Pose right = testing::PhotoWalk::PoseAt(query_x_m);
+  // 1 m along the wall: 200 px at the photo's 2.5 m, the map shows other texture there.
+  const Pose shifted = testing::PhotoWalk::PoseAt(query_x_m + 1.0);
+
+  auto at_right = relocalizer->CheckPose(query, right);
+  REQUIRE(at_right.ok());
+  REQUIRE(at_right->cameras.size() == 1);
+  const CameraCheck& seen = at_right->cameras.front();
+  INFO("right pose: " << seen.matched_points << " of " << seen.predicted_points);
+  CHECK(at_right->verdict == PoseCheckVerdict::kConsistent);
+  CHECK(seen.camera_id == 3);
+  CHECK(seen.predicted_points >= relocalizer->options().visual_check.min_predicted_points);
+  CHECK(seen.matched_points >= seen.predicted_points / 2);
+
+  auto at_shifted = relocalizer->CheckPose(query, shifted);
+  REQUIRE(at_shifted.ok());
+  INFO("shifted pose: " << at_shifted->cameras.front().matched_points << " of "
+                        << at_shifted->cameras.front().predicted_points);
+  CHECK(at_shifted->verdict == PoseCheckVerdict::kInconsistent);
+
+  // Nowhere near a keyframe: nothing to tell, the localizer's call.
+  auto far_away = relocalizer->CheckPose(query, testing::PhotoWalk::PoseAt(-50.0));
+  REQUIRE(far_away.ok());
+  CHECK(far_away->verdict == PoseCheckVerdict::kUnknown);
+  CHECK(far_away->cameras.front().predicted_points == 0);
+
+  SECTION("TryGuesses refuses the alias and goes on to the next guess") {
+    Relocalization found;
+    found.status = RelocalizationStatus::kFound;
+    found.guesses = {GuessAt(shifted), GuessAt(right)};
+    const AcceptsFirstSeed localizer;
+    auto checked = relocalizer->TryGuesses(found, localizer, LidarPoints{}, &query);
+    REQUIRE(checked.ok());
+    CHECK(checked->guess_index == 1);
+    CHECK(checked->localization.found);
+    CHECK(checked->localization.guesses_tried == 2);
+    REQUIRE(checked->check);
+    CHECK(checked->check->verdict == PoseCheckVerdict::kConsistent);
+    REQUIRE(checked->refused.size() == 1);
+    CHECK(checked->refused.front().localization.guess_index == 0);
+    CHECK(checked->refused.front().check.verdict == PoseCheckVerdict::kInconsistent);
+    // Without the images the localizer's first accept stands.
+    auto unchecked = relocalizer->TryGuesses(found, localizer, LidarPoints{});
+    REQUIRE(unchecked.ok());
+    CHECK(unchecked->guess_index == 0);
+    CHECK(unchecked->refused.empty());
+    CHECK_FALSE(unchecked->check);
+    // Only the alias: refused, nothing left, not found.
+    found.guesses = {GuessAt(shifted)};
+    auto alone = relocalizer->TryGuesses(found, localizer, LidarPoints{}, &query);
+    REQUIRE(alone.ok());
+    CHECK_FALSE(alone->localization.found);
+    CHECK(alone->guess_index == -1);
+    CHECK(alone->refused.size() == 1);
+  }
+  SECTION("strict: a pose nothing can confirm is refused too") {
+    RelocalizerOptions strict = PointsOnly();
+    strict.visual_check.refuse_unverified = true;
+    auto strict_relocalizer = Relocalizer::Load(strict, map_path, DefaultVocabulary());
+    REQUIRE(strict_relocalizer.ok());
+    Relocalization found;
+    found.guesses = {GuessAt(testing::PhotoWalk::PoseAt(-50.0)), GuessAt(right)};
+    auto checked = strict_relocalizer->TryGuesses(found, AcceptsFirstSeed(), LidarPoints{}, &query);
+    REQUIRE(checked.ok());
+    CHECK(checked->guess_index == 1);
+    REQUIRE(checked->refused.size() == 1);
+    CHECK(checked->refused.front().check.verdict == PoseCheckVerdict::kUnknown);
+  }
+  SECTION("bad input is an error") {
+    Pose lost = right;
+    lost.translation().x() = std::numeric_limits<double>::quiet_NaN();
+    CHECK_THAT(relocalizer->CheckPose(query, lost).message(), Catch::Contains("not finite"));
+    CHECK_THAT(relocalizer->CheckPose({}, right).message(), Catch::Contains("no camera"));
+  }
+}
+
 TEST_CASE("a reopened Mapper grows the map it was saved as", "[relocalizer][mapper]") {
   const testing::PhotoWalk walk("Path");
   const fs::path dir = Scratch("grow");
@@ -200,6 +311,14 @@ TEST_CASE("the entry points reject bad input with the field or camera named",
   bad_relocalizer.metric_points.min_inliers = 4;
   CHECK_THAT(Validate(bad_relocalizer).message(),
              Catch::Contains("relocalizer.metric_points.min_inliers = 4"));
+  bad_relocalizer = {};
+  bad_relocalizer.visual_check.min_matched_fraction = 0;
+  CHECK_THAT(Validate(bad_relocalizer).message(),
+             Catch::Contains("relocalizer.visual_check.min_matched_fraction = 0"));
+  bad_relocalizer = {};
+  bad_relocalizer.visual_check.max_hamming_distance = 300;
+  CHECK_THAT(Validate(bad_relocalizer).message(),
+             Catch::Contains("visual_check.max_hamming_distance"));
   bad_relocalizer = {};
   bad_relocalizer.metric_points.max_tilt_deg = 0;
   CHECK_THAT(Validate(bad_relocalizer).message(), Catch::Contains("metric_points.max_tilt_deg"));
