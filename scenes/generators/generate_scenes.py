@@ -54,6 +54,9 @@ FORKLIFT = "BlendSwap-CC-0#forkLift"
 PALM = "Scopia#sabalPalmeto"
 CYPRESS = "Scopia#cypress"
 STREET_LIGHT = "Scopia#candelabre"
+BED = "BlendSwap-CC-0#bed2"
+BEDSIDE_TABLE = "BlendSwap-CC-0#bedsideTable2"
+WARDROBE = "Scopia#wardrobe1"
 
 
 def photo_materials(scene):
@@ -220,6 +223,96 @@ def corridor():
               intensity=2.2, range_m=6.0, group="west" if x < 0 else "east")
     s.add("lanes", name="corridor", points_m=[[-19.0, 0.0], [19.0, 0.0]], width_m=1.6)
     return s
+
+# ------------------------------------------------------------------------------ hotel
+def hotel():
+    """A hotel floor of identical rooms: the case a 2D scan cannot tell apart (issue 19).
+
+    Eight rooms each side of a corridor, 3.6 m apart, every one with the same walls,
+    doorway and furniture (the north rooms mirror the south ones across the corridor):
+    a scan in one room matches every other room of its side, and one in the corridor
+    matches the corridor 3.6 m on. What differs is what hotels vary: the picture above
+    each bed and the prints on the corridor walls, drawn from the same 12 photographs (so
+    rooms far apart may share one, as real hotels reuse their art).
+    """
+    rng = random.Random(20261225)
+    rooms, room_w, room_d, corridor_half, h, t = 8, 3.6, 5.0, 1.1, 2.6, 0.15
+    x0 = -rooms * room_w / 2
+    x1 = -x0
+    y_out = corridor_half + room_d
+    s = Scene("hotel", f"Hotel floor, {2 * x1:g} x {2 * y_out:g} m, {h:g} m ceiling: "
+              f"{rooms} identical rooms each side of a {2 * corridor_half:g} m corridor (same "
+              "doorway, bed, wardrobe, desk and lamp in each; the north ones mirrored), a "
+              "different picture above each bed, prints between the doors, a lamp per room "
+              "and per corridor bay.")
+    s.ambient_rgb = [0.38, 0.38, 0.38]
+    s.sun = {"elevation_deg": 30, "azimuth_deg": 200, "intensity": 0.3}
+    s.material("carpet", procedural="carpet", seed=31, tile_m=1.5, color_rgb=[0.6, 0.45, 0.4],
+               specular=0)
+    s.material("ceiling_paint", procedural="noise", seed=32, tile_m=3.0,
+               color_rgb=[0.95, 0.94, 0.92], specular=0)
+    s.material("wall_paint", procedural="noise", seed=33, tile_m=2.5, color_rgb=[0.9, 0.86, 0.78])
+    photos = photo_materials(s)
+    outline = [[x0, -y_out], [x1, -y_out], [x1, y_out], [x0, y_out]]
+    s.add("floors", polygon_m=outline, material="carpet")
+    s.add("ceilings", polygon_m=outline, z_m=h, material="ceiling_paint")
+    box_walls(s, x0, -y_out, x1, y_out, h, t, "wall_paint")
+    door_u, door_w = 0.75, 0.9  # the doorway's centre from the room's west wall
+    for side in (-1, +1):  # south rooms (y < 0), north rooms (y > 0)
+        wall_y = side * corridor_half
+        # The corridor wall runs +x on the south side, -x on the north side, so its
+        # left face (posters' side +1) is the corridor's on both.
+        a, b = ((x0, wall_y), (x1, wall_y)) if side < 0 else ((x1, wall_y), (x0, wall_y))
+        openings = []
+        for k in range(rooms):
+            centre_x = x0 + k * room_w + door_u
+            along = centre_x - x0 if side < 0 else x1 - centre_x
+            openings.append({"along_m": along, "width_m": door_w, "height_m": 2.1})
+        s.add("walls", from_m=list(a), to_m=list(b), height_m=h, thickness_m=t,
+              material="wall_paint", openings=sorted(openings, key=lambda o: o["along_m"]))
+        for k in range(1, rooms):
+            x = x0 + k * room_w
+            s.add("walls", from_m=[x, wall_y], to_m=[x, side * y_out], height_m=h,
+                  thickness_m=0.12, material="wall_paint")
+        for k in range(rooms):
+            hotel_room(s, x0 + k * room_w, side, corridor_half, room_w, room_d, h)
+            # Prints on the corridor wall between this room's doorway and the next.
+            if (k + (side > 0)) % 2 == 0:
+                x = x0 + k * room_w + 2.4
+                along = x - x0 if side < 0 else x1 - x
+                s.poster_on_wall(rng.choice(photos), a, b, along, 1.5, 0.8, 0.6, +1, t)
+            # The picture above the bed, on the outer wall (its left face is the room's
+            # when the wall runs -x on the south side and +x on the north side).
+            bx = x0 + k * room_w + 1.9
+            wa, wb = ((x1, -y_out), (x0, -y_out)) if side < 0 else ((x0, y_out), (x1, y_out))
+            along = x1 - bx if side < 0 else bx - x0
+            s.poster_on_wall(photos[(3 * k + (side > 0) * 5) % len(photos)], wa, wb, along, 1.55,
+                             1.0, 0.7, -1, t)
+    for x in (x0, x1):  # fire doors and a print at both ends of the corridor
+        s.obj(DOOR, "door", x, 0.0, 0.0 if x < 0 else 180.0)
+    for k in range(rooms):
+        s.add("lamps", name=s.unique_name("corridor_lamp"),
+              position_m=[x0 + (k + 0.5) * room_w, 0.0, h - 0.1], intensity=1.8, range_m=5.0,
+              group="corridor")
+    s.add("lanes", name="corridor", points_m=[[x0 + 0.6, 0.0], [x1 - 0.6, 0.0]],
+          width_m=2 * corridor_half - 0.4)
+    return s
+
+
+def hotel_room(s, xa, side, corridor_half, room_w, room_d, h):
+    """One room, west wall at x = xa; v is the depth from the corridor wall."""
+    def at(u, v):
+        return xa + u, side * (corridor_half + v)
+    facing_corridor = -90.0 * side  # yaw of a front facing the corridor
+    s.obj(WARDROBE, "wardrobe", *at(room_w - 0.3, 1.45), 180.0)
+    s.obj(BED, "bed", *at(1.9, room_d - 1.1), facing_corridor)
+    s.obj(BEDSIDE_TABLE, "table", *at(0.85, room_d - 0.3), facing_corridor)
+    s.obj(BEDSIDE_TABLE, "table", *at(2.95, room_d - 0.3), facing_corridor)
+    s.obj(DESK, "desk", *at(0.4, 2.4), 0.0)
+    s.obj(CHAIR, "chair", *at(1.0, 2.4), 180.0)
+    s.obj(PLANT_POT, "plant", *at(0.35, 3.6), 0.0)
+    s.add("lamps", name=s.unique_name("room_lamp"), position_m=[*at(1.8, room_d / 2), h - 0.1],
+          intensity=2.0, range_m=5.0, group="rooms")
 
 
 # ------------------------------------------------------------------------------- hall
@@ -502,7 +595,7 @@ def write_credits(scenes):
 
 
 def main():
-    scenes = (office(), corridor(), hall(), garage(), park())
+    scenes = (office(), corridor(), hall(), garage(), park(), hotel())
     for scene in scenes:
         path = os.path.join(SCENES_DIR, scene.name + ".yaml")
         scene.write(path)

@@ -116,6 +116,19 @@ nlohmann::json SummaryJson(const RunResult& result) {
         {"final_error_m", DistributionJson(m.baseline_global->final_error_m)},
         {"time_ms_p50", Number(m.baseline_global->time_ms_p50)}};
   }
+  {
+    const RunMetrics::VisualCheck& c = m.visual_check;
+    summary["visual_check"] = {{"unchecked_success_rate", c.unchecked_success_rate},
+                               {"unchecked_wrong_accept_rate", c.unchecked_wrong_accept_rate},
+                               {"refusals", c.refusals},
+                               {"refusals_of_right_poses", c.refusals_of_right_poses},
+                               {"unverified_accepts", c.unverified_accepts}};
+    if (c.global_checked_success_rate) {
+      summary["baseline_global_checked"] = {
+          {"success_rate", *c.global_checked_success_rate},
+          {"wrong_accept_rate", *c.global_checked_wrong_accept_rate}};
+    }
+  }
   summary["mapping"] = {{"frames", result.mapping.frames},
                         {"keyframes", result.mapping.keyframes},
                         {"map_points", result.mapping.map_points},
@@ -161,6 +174,19 @@ std::string EvidenceCells(const AttemptRecord& a) {
          count(a.map_objects_in_view) + "," + count(a.top_point_guess_inliers);
 }
 
+// What the visual check did: the pose without it, refusals, the final pose's evidence,
+// and the global search's answer after it (empty where it did not run).
+std::string VisualCheckCells(const AttemptRecord& a) {
+  std::string global = ",";
+  if (a.baseline_global_refused) {
+    global = std::string(*a.baseline_global_refused ? "1" : "0") + "," +
+             (a.baseline_global_checked_wrong_accept ? "1" : "0");
+  }
+  return Cell(a.unchecked_error.position_m) + "," + (a.unchecked_wrong_accept ? "1" : "0") + "," +
+         std::to_string(a.refusals) + "," + std::to_string(a.refusals_of_right_poses) + "," +
+         a.check_verdict + "," + a.check_cameras + "," + global;
+}
+
 std::string AttemptsCsv(const std::vector<AttemptRecord>& attempts) {
   std::string csv =
       "attempt,t_s,true_x_m,true_y_m,true_yaw_deg,guesses,top_guess_error_m,top_guess_error_deg,"
@@ -170,7 +196,10 @@ std::string AttemptsCsv(const std::vector<AttemptRecord>& attempts) {
       "capture_ms,points_ms,objects_ms,localizer_ms,wrong_accept,baseline_wrong_accept,"
       "global_search_final_error_m,global_search_success,global_search_wrong_accept,global_search_"
       "ms,top_point_guess_matches,top_object_guess_mean_iou,top_object_guess_inliers,usable_"
-      "detections,map_objects_in_view,top_point_guess_inliers\n";
+      "detections,map_objects_in_view,top_point_guess_inliers,unchecked_final_error_m,unchecked_"
+      "wrong_"
+      "accept,refusals,refusals_of_right_poses,check_verdict,check_matched_of_predicted,global_"
+      "search_refused,global_search_checked_wrong_accept\n";
   for (const AttemptRecord& a : attempts) {
     const Eigen::Vector3d t = a.X_MB_true.translation();
     const double yaw_deg = YawOf(a.X_MB_true) * 180.0 / M_PI;
@@ -187,7 +216,7 @@ std::string AttemptsCsv(const std::vector<AttemptRecord>& attempts) {
            Cell(a.timing.objects_ms) + "," + Cell(a.timing.localizer_ms) + "," +
            (a.wrong_accept ? "1" : "0") + "," +
            (a.baseline_error ? (a.baseline_wrong_accept ? "1" : "0") : "") + "," +
-           GlobalSearchCells(a) + "," + EvidenceCells(a) + "\n";
+           GlobalSearchCells(a) + "," + EvidenceCells(a) + "," + VisualCheckCells(a) + "\n";
   }
   return csv;
 }

@@ -19,6 +19,44 @@ PoseError BestError(const Pose& X_MB_true, const std::vector<PoseGuess>& guesses
 
 bool Success(const PoseError& error) { return error.within(kSuccessMaxM, kSuccessMaxDeg); }
 
+std::string CameraCells(const PoseCheck& check) {
+  std::string cells;
+  for (const CameraCheck& camera : check.cameras) {
+    if (!cells.empty()) cells += ' ';
+    cells += std::to_string(camera.matched_points) + "/" + std::to_string(camera.predicted_points);
+  }
+  return cells;
+}
+
+// The attempt as it would have ended without the visual check, and what the check did.
+void EvaluateVisualCheck(const AttemptOutput& output, AttemptRecord* record) {
+  const PrimaryLocalization* first = !output.refused.empty() ? &output.refused.front().localization
+                                     : output.final.found    ? &output.final
+                                                             : nullptr;
+  if (first) {
+    record->unchecked_error = ComparePoses(output.X_MB_true, first->X_WB);
+    record->unchecked_success = Success(record->unchecked_error);
+    record->unchecked_wrong_accept = IsWrongAccept(true, record->unchecked_error);
+  }
+  record->refusals = static_cast<int>(output.refused.size());
+  for (const VerifiedPose::Refusal& refusal : output.refused) {
+    record->refusals_of_right_poses +=
+        !IsWrongAccept(true, ComparePoses(output.X_MB_true, refusal.localization.X_WB));
+  }
+  if (output.final_check) {
+    record->check_verdict = ToString(output.final_check->verdict);
+    record->check_cameras = CameraCells(*output.final_check);
+  } else if (!output.refused.empty()) {
+    record->check_cameras = CameraCells(output.refused.back().check);
+  }
+  if (output.baseline_global && output.visual_check) {
+    const bool refused = output.baseline_global_refused;
+    record->baseline_global_refused = refused;
+    record->baseline_global_checked_success = !refused && record->baseline_global_success;
+    record->baseline_global_checked_wrong_accept = !refused && record->baseline_global_wrong_accept;
+  }
+}
+
 }  // namespace
 
 AttemptRecord EvaluateAttempt(const AttemptOutput& output) {
@@ -65,6 +103,7 @@ AttemptRecord EvaluateAttempt(const AttemptOutput& output) {
         IsWrongAccept(global.found, *record.baseline_global_error);
     record.baseline_global_ms = output.baseline_global_ms;
   }
+  EvaluateVisualCheck(output, &record);
   record.timing = {output.capture_ms, output.points_ms, output.objects_ms, output.localizer_ms};
   return record;
 }

@@ -90,9 +90,23 @@ std::map<std::string, MetricGetter> MetricTable() {
   table["success_gain_over_baseline"] = [](const RunMetrics& m) {
     return m.baseline_success_rate ? m.success_rate - *m.baseline_success_rate : NAN;
   };
+  table["unchecked.success_rate"] = [](const RunMetrics& m) {
+    return m.visual_check.unchecked_success_rate;
+  };
+  table["unchecked.wrong_accept_rate"] = [](const RunMetrics& m) {
+    return m.visual_check.unchecked_wrong_accept_rate;
+  };
+  table["baseline_global_checked.success_rate"] = [](const RunMetrics& m) {
+    return m.visual_check.global_checked_success_rate.value_or(NAN);
+  };
+  table["baseline_global_checked.wrong_accept_rate"] = [](const RunMetrics& m) {
+    return m.visual_check.global_checked_wrong_accept_rate.value_or(NAN);
+  };
   for (const char* rate :
        {"success_rate", "wrong_accept_rate", "baseline.success_rate", "baseline.wrong_accept_rate",
-        "baseline_global.success_rate", "baseline_global.wrong_accept_rate"}) {
+        "baseline_global.success_rate", "baseline_global.wrong_accept_rate",
+        "unchecked.success_rate", "unchecked.wrong_accept_rate",
+        "baseline_global_checked.success_rate", "baseline_global_checked.wrong_accept_rate"}) {
     const std::string name = rate;
     table[name + ".lower95"] = [name](const RunMetrics& m) {
       const auto found = m.rate_intervals.find(name);
@@ -211,6 +225,40 @@ std::optional<RunMetrics::GlobalBaseline> GlobalBaselineOf(
   return global;
 }
 
+RunMetrics::VisualCheck VisualCheckOf(const std::vector<AttemptRecord>& attempts,
+                                      RunMetrics* metrics) {
+  RunMetrics::VisualCheck check;
+  int successes = 0, wrong_accepts = 0, global_trials = 0, global_successes = 0,
+      global_wrong_accepts = 0;
+  for (const AttemptRecord& a : attempts) {
+    successes += a.unchecked_success;
+    wrong_accepts += a.unchecked_wrong_accept;
+    check.refusals += a.refusals;
+    check.refusals_of_right_poses += a.refusals_of_right_poses;
+    check.unverified_accepts += a.check_verdict == "unknown";
+    if (a.baseline_global_refused) {
+      ++global_trials;
+      global_successes += a.baseline_global_checked_success;
+      global_wrong_accepts += a.baseline_global_checked_wrong_accept;
+    }
+  }
+  const int trials = static_cast<int>(attempts.size());
+  check.unchecked_success_rate = static_cast<double>(successes) / trials;
+  check.unchecked_wrong_accept_rate = static_cast<double>(wrong_accepts) / trials;
+  metrics->rate_intervals["unchecked.success_rate"] = WilsonInterval(successes, trials);
+  metrics->rate_intervals["unchecked.wrong_accept_rate"] = WilsonInterval(wrong_accepts, trials);
+  if (global_trials > 0) {
+    check.global_checked_success_rate = static_cast<double>(global_successes) / global_trials;
+    check.global_checked_wrong_accept_rate =
+        static_cast<double>(global_wrong_accepts) / global_trials;
+    metrics->rate_intervals["baseline_global_checked.success_rate"] =
+        WilsonInterval(global_successes, global_trials);
+    metrics->rate_intervals["baseline_global_checked.wrong_accept_rate"] =
+        WilsonInterval(global_wrong_accepts, global_trials);
+  }
+  return check;
+}
+
 RunMetrics ComputeMetrics(const std::vector<AttemptRecord>& attempts, FeatureMode mode) {
   RunMetrics metrics;
   metrics.attempts = static_cast<int>(attempts.size());
@@ -263,6 +311,7 @@ RunMetrics ComputeMetrics(const std::vector<AttemptRecord>& attempts, FeatureMod
     attempt_ms.push_back(a.timing.points_ms + a.timing.objects_ms + a.timing.localizer_ms);
   metrics.attempt_time_ms_p50 = Percentile(attempt_ms, 0.5);
   metrics.baseline_global = GlobalBaselineOf(attempts, &metrics);
+  metrics.visual_check = VisualCheckOf(attempts, &metrics);
   const int trials = static_cast<int>(attempts.size());
   metrics.rate_intervals["success_rate"] = WilsonInterval(successes, trials);
   metrics.rate_intervals["wrong_accept_rate"] = WilsonInterval(wrong_accepts, trials);

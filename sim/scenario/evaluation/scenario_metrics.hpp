@@ -87,6 +87,19 @@ struct AttemptRecord {
   bool baseline_global_success = false;
   bool baseline_global_wrong_accept = false;
   double baseline_global_ms = 0;
+  // The visual check of the LiDAR stage's accepts (VisualCheckOptions). Without it the
+  // first accepted pose would have been final: `unchecked_*` judge that pose.
+  PoseError unchecked_error;
+  bool unchecked_success = false;
+  bool unchecked_wrong_accept = false;
+  int refusals = 0;                 // accepts the check refused
+  int refusals_of_right_poses = 0;  // ... of which within 0.5 m and 5 deg (a lost success)
+  std::string check_verdict;        // of the final pose: "consistent", "unknown"; "" unchecked
+  std::string check_cameras;        // per camera "matched/predicted", space-separated
+  // The global search's answer after the check (refused: not found), when it was checked.
+  std::optional<bool> baseline_global_refused;
+  bool baseline_global_checked_success = false;
+  bool baseline_global_checked_wrong_accept = false;
   AttemptTiming timing;
 };
 
@@ -159,6 +172,15 @@ struct RunMetrics {
     Distribution final_error_m;
   };
   std::optional<GlobalBaseline> baseline_global;
+  // The visual check's effect: the add-on without it (its first accept final), what it
+  // refused, and the global search with the check (present when its answers were checked).
+  struct VisualCheck {
+    double unchecked_success_rate = 0, unchecked_wrong_accept_rate = 0;
+    int refusals = 0, refusals_of_right_poses = 0;
+    int unverified_accepts = 0;  // final poses the check could not judge ("unknown")
+    std::optional<double> global_checked_success_rate, global_checked_wrong_accept_rate;
+  };
+  VisualCheck visual_check;
   std::optional<Distribution> baseline_final_error_m;
   double mean_accepted_rank = kMissing;                        // over accepted attempts
   std::optional<ReconstructionMetrics> object_reconstruction;  // set by the runner

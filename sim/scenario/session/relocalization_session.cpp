@@ -69,10 +69,13 @@ class AttemptRunner {
     out.objects_ms = detector_ms + found->timings.objects_ms;
     const LidarPoints scan = Scan(*capture);
     start = Clock::now();
-    auto verified = context_.relocalizer->TryGuesses(*found, *context_.localizer, scan);
+    auto verified = context_.relocalizer->TryGuesses(*found, *context_.localizer, scan, &query);
     if (!verified.ok()) return verified.status();
     out.final = verified->localization;
     out.final.guess_index = verified->guess_index;
+    out.visual_check = spec.relocalizer.visual_check.enabled;
+    out.final_check = verified->check;
+    out.refused = verified->refused;
     out.localizer_ms = MsSince(start);
     if (spec.relocalization.kidnap_count) {
       auto baseline = context_.localizer->Localize({last_known_X_WB_, Pose::Identity()}, scan);
@@ -86,6 +89,15 @@ class AttemptRunner {
           return Status::Error("primary localizer (global search): " + global.message());
         out.baseline_global = *global;
         out.baseline_global_ms = MsSince(start);
+        if (global->found && spec.relocalizer.visual_check.enabled) {
+          auto check = context_.relocalizer->CheckPose(query, global->X_WB);
+          if (!check.ok()) return Status::Error("visual check (global search): " + check.message());
+          const VisualCheckOptions& options = spec.relocalizer.visual_check;
+          out.baseline_global_refused =
+              check->verdict == PoseCheckVerdict::kInconsistent ||
+              (check->verdict == PoseCheckVerdict::kUnknown && options.refuse_unverified);
+          out.baseline_global_check = *check;
+        }
       }
     }
     return out;

@@ -30,9 +30,18 @@ struct AttemptOutput {
   std::vector<PoseGuess> object_guesses;  // sorted, deduplicated
   std::vector<PoseGuess> guesses;         // what the localizer was given, best first
   PrimaryLocalization final;
+  bool visual_check = false;             // the LiDAR stage's accepts were checked
+  std::optional<PoseCheck> final_check;  // the visual check of `final` (accepted, check on)
+  // Accepts the visual check refused, in order (without the check the first one would
+  // have been final).
+  std::vector<VerifiedPose::Refusal> refused;
   std::optional<PrimaryLocalization> baseline;         // last known pose, then the map origin
   std::optional<PrimaryLocalization> baseline_global;  // the whole map at every heading
   double baseline_global_ms = 0;
+  // The visual check of the global search's accepted pose (check on): what a LiDAR-only
+  // robot with the add-on's check would conclude.
+  std::optional<PoseCheck> baseline_global_check;
+  bool baseline_global_refused = false;  // ... and the check refused it
   double capture_ms = 0, points_ms = 0, objects_ms = 0, localizer_ms = 0;
   std::vector<std::string> notes;  // SDK reasons when a pipeline found nothing
   int usable_detections = 0;       // what the SDK's object pipeline could use

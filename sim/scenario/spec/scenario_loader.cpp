@@ -326,6 +326,11 @@ void ReadSdkOptions(StrictYaml& root, ScenarioSpec* spec) {
   mapper.triangulation.enabled = relocalizer.metric_points.enabled =
       root.FlagOr("metric_point_guesses", true);
   relocalizer.metric_points.resection = root.FlagOr("metric_resection", false);
+  // The LiDAR stage's accepts checked against the images (VisualCheckOptions): on, off,
+  // or strict (a pose no camera has evidence for is refused too).
+  const std::string check = root.Choice("visual_check", "on", {"on", "off", "strict"});
+  relocalizer.visual_check.enabled = check != "off";
+  relocalizer.visual_check.refuse_unverified = check == "strict";
   const PrimaryLocalizerSpec& localizer = spec->primary_localizer;
   // NDT has no angular window of its own: the 2D one's angle stands.
   relocalizer.window.distance_m = localizer.kind == LocalizerKind::k3D

@@ -102,6 +102,42 @@ TEST_CASE("wrong accepts: accepted poses off by more than 0.5 m or 5 deg, add-on
   CHECK(MetricValue(m, "baseline.wrong_accept_rate") == Approx(0.25));
 }
 
+TEST_CASE("the visual check: the add-on without it, its refusals, the global search with it",
+          "[scenario][metrics]") {
+  // Attempt 1 ended right after a refused alias (without the check: a wrong accept);
+  // attempt 2 was right all along; attempt 3 accepted an alias nothing could judge.
+  std::vector<AttemptRecord> attempts = {Attempt(1, 0.05, true), Attempt(2, 0.05, true),
+                                         Attempt(3, 7.2, false)};
+  attempts[0].unchecked_error = PoseError{3.6, 0.2};
+  attempts[0].unchecked_wrong_accept = true;
+  attempts[0].refusals = 1;
+  attempts[1].unchecked_success = true;
+  attempts[1].refusals = 2;
+  attempts[1].refusals_of_right_poses = 1;
+  attempts[2].wrong_accept = attempts[2].unchecked_wrong_accept = true;
+  attempts[2].check_verdict = "unknown";
+  for (AttemptRecord& attempt : attempts) attempt.baseline_global_error = PoseError{7.2, 0};
+  attempts[0].baseline_global_wrong_accept = attempts[1].baseline_global_wrong_accept = true;
+  attempts[0].baseline_global_refused = true;  // refused: not found after the check
+  attempts[1].baseline_global_refused = false;
+  attempts[1].baseline_global_checked_wrong_accept = true;
+  const RunMetrics m = ComputeMetrics(attempts, FeatureMode::kPoints);
+  CHECK(m.visual_check.unchecked_wrong_accept_rate == Approx(2.0 / 3));
+  CHECK(m.visual_check.unchecked_success_rate == Approx(1.0 / 3));
+  CHECK(m.visual_check.refusals == 3);
+  CHECK(m.visual_check.refusals_of_right_poses == 1);
+  CHECK(m.visual_check.unverified_accepts == 1);
+  CHECK(MetricValue(m, "unchecked.wrong_accept_rate") == Approx(2.0 / 3));
+  CHECK(MetricValue(m, "unchecked.wrong_accept_rate.upper95") > 2.0 / 3);
+  // Only attempts whose global answer was checked count: 1 wrong of 2.
+  CHECK(MetricValue(m, "baseline_global_checked.wrong_accept_rate") == Approx(0.5));
+  CHECK(MetricValue(m, "baseline_global.wrong_accept_rate") == Approx(2.0 / 3));
+  // Without checked global answers the metric is absent, not 0.
+  for (AttemptRecord& attempt : attempts) attempt.baseline_global_refused.reset();
+  CHECK(std::isnan(MetricValue(ComputeMetrics(attempts, FeatureMode::kPoints),
+                               "baseline_global_checked.wrong_accept_rate")));
+}
+
 TEST_CASE("rates carry 95 % Wilson intervals, and thresholds can name their bounds",
           "[scenario][metrics]") {
   // Reference values of the Wilson score interval (z = 1.96).

@@ -133,7 +133,16 @@ TEST_CASE("same seed, same summary, and the saved map is checked on load", "[sce
         std::string::npos);
   CHECK(summary_a["mapping"]["keyframes"].get<int>() > 0);
   CHECK(summary_a["mapping"]["map_points"].get<int>() > 0);  // triangulated (metric guesses)
-  CHECK(ReadText(first / "attempts.csv").find(",top_point_guess_inliers\n") != std::string::npos);
+  CHECK(ReadText(first / "attempts.csv").find(",top_point_guess_inliers,") != std::string::npos);
+  // The visual check ran on the LiDAR stage's accepts: the add-on without it beside.
+  REQUIRE(summary_a.contains("visual_check"));
+  CHECK(summary_a["visual_check"]["unchecked_wrong_accept_rate"].get<double>() >= 0.0);
+  CHECK(summary_a["visual_check"]["refusals"].get<int>() >= 0);
+  CHECK(ReadText(first / "attempts.csv")
+            .find(",check_verdict,check_matched_of_predicted,global_search_refused,") !=
+        std::string::npos);
+  CHECK(spec->relocalizer.visual_check.enabled);
+  CHECK_FALSE(spec->relocalizer.visual_check.refuse_unverified);
   // What the guesses rest on: with objects on, every attempt is evaluated for the
   // mapped objects truly in view; this short route maps no object (too few sightings),
   // so no detection has a map label to be usable and none of them is in the map.
@@ -162,6 +171,17 @@ TEST_CASE("same seed, same summary, and the saved map is checked on load", "[sce
   CHECK_FALSE(plain->mapper.triangulation.enabled);
   CHECK_FALSE(plain->relocalizer.metric_points.enabled);
   CHECK(plain->relocalizer.metric_points.resection);
+  auto strict = LoadScenario(kSource + "/scenarios/fast/office_kidnap_fast.yaml",
+                             {{"visual_check", "strict"}});
+  REQUIRE(strict.ok());
+  CHECK(strict->relocalizer.visual_check.refuse_unverified);
+  auto unchecked =
+      LoadScenario(kSource + "/scenarios/fast/office_kidnap_fast.yaml", {{"visual_check", "off"}});
+  REQUIRE(unchecked.ok());
+  CHECK_FALSE(unchecked->relocalizer.visual_check.enabled);
+  CHECK_FALSE(
+      LoadScenario(kSource + "/scenarios/fast/office_kidnap_fast.yaml", {{"visual_check", "maybe"}})
+          .ok());
 
   // `vireloc inspect` reads the saved map back: the same keyframes the summary counts.
   const CliResult inspected = RunCli({"inspect", (first / kVisualMapFile).string()}, first / "inspect.json");
