@@ -174,6 +174,13 @@ struct RelocalizationQuery {
   std::vector<CameraImage> cameras;  ///< at least one
 };
 
+/// A view the robot took earlier in the same relocalization (it has turned in place, or
+/// moved a little, since), and where its base was then according to its odometry.
+struct PastView {
+  RelocalizationQuery query;
+  Pose X_BnowBthen = Pose::Identity();  ///< the base then, in the base frame now
+};
+
 /// Which pipeline a guess came from.
 enum class GuessSource { kPoints, kObjects };
 /// "points" or "objects".
@@ -194,6 +201,9 @@ struct PoseGuess {
   /// (MetricPointOptions), always for objects; false for a keyframe's recorded pose.
   bool metric = false;
   int inliers = 0;                ///< points: PnP inliers of a metric guess, else 0
+  /// Multi-view relocalization: the views with a guess within the localizer's window of
+  /// this one (itself included); 1 for a single view.
+  int views = 1;
   std::uint32_t keyframe_id = 0;  ///< points: the keyframe whose recorded pose this is
   /// False for an upward camera's keyframe-pose guess: the ceiling looks alike at every
   /// heading, so only the position is known; TryGuesses tries it at headings around the
@@ -265,7 +275,7 @@ struct CameraCheck {
 /// The visual check of one pose.
 struct PoseCheck {
   PoseCheckVerdict verdict = PoseCheckVerdict::kUnknown;
-  std::vector<CameraCheck> cameras;  ///< in query order
+  std::vector<CameraCheck> cameras;  ///< in query order (past views' after the current's)
   double ms = 0;                     ///< including ORB extraction
 };
 
@@ -314,6 +324,17 @@ class Relocalizer {
   /// its intrinsics); finding nothing is a result with status kNotFound and reasons.
   Result<Relocalization> Relocalize(const RelocalizationQuery& query) const;
 
+  /// Multi-view relocalization: the robot looked around (turned in place) while lost.
+  /// Every view is relocalized on its own; its guesses are moved to the base now through
+  /// the odometry (a guess of unknown heading is dropped when the robot moved more than
+  /// 0.1 m: its position now depends on the heading); each guess counts the views with a
+  /// guess within `window` of it (PoseGuess::views), and guesses rank by that count, then
+  /// by their rank within their own view: a place several views agree on beats one view's
+  /// best look-alike. `point_guesses` and `object_guesses` are the current view's; notes
+  /// and timings cover all views. With no past views this is Relocalize(now).
+  Result<Relocalization> Relocalize(const RelocalizationQuery& now,
+                                    const std::vector<PastView>& past) const;
+
   /// The seeds TryGuesses hands over, in order: one per guess of known heading, one per
   /// heading step of the window (its own heading first) for a guess of unknown heading.
   /// For robots that hand guesses to their localizer themselves.
@@ -326,14 +347,19 @@ class Relocalizer {
   /// them first (VisualCheckOptions): an inconsistent one is refused and the localizer
   /// goes on with the next seed. Errors only when the localizer reports an invalid call
   /// or the query is invalid.
+  /// With `past` views too, the check looks through all of them (each at the accepted pose
+  /// moved back through the odometry): more directions, fewer poses nothing can judge.
   Result<VerifiedPose> TryGuesses(const Relocalization& relocalization,
                                   const PrimaryLocalizer& localizer, const LidarPoints& scan,
-                                  const RelocalizationQuery* query = nullptr) const;
+                                  const RelocalizationQuery* query = nullptr,
+                                  const std::vector<PastView>* past = nullptr) const;
 
   /// The visual check of one pose against the query's images, whatever proposed it (the
   /// robot's own LiDAR localizer after a global search, say). Errors on an invalid query,
   /// a non-finite pose or a map without camera intrinsics for points.
-  Result<PoseCheck> CheckPose(const RelocalizationQuery& query, const Pose& X_WB) const;
+  /// `past` views are checked too, their cameras pooled with the current ones.
+  Result<PoseCheck> CheckPose(const RelocalizationQuery& query, const Pose& X_WB,
+                              const std::vector<PastView>& past = {}) const;
 
   const RelocalizerOptions& options() const;
   /// The map's keyframes (shared, read-only).

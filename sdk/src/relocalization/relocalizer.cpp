@@ -11,6 +11,7 @@
 #include "relocalization/guess_merge.hpp"
 #include "relocalization/heading_seeds.hpp"
 #include "relocalization/metric_point_guesses.hpp"
+#include "relocalization/view_fusion.hpp"
 #include "relocalization/visual_pose_check.hpp"
 #include "vireloc/object_map_section.hpp"
 #include "vireloc/units.hpp"
@@ -186,6 +187,8 @@ struct Relocalizer::Impl {
   std::unique_ptr<ObjectRelocalizer> object_relocalizer;
 
   Status PointGuesses(const RelocalizationQuery& query, Relocalization* out) const;
+  // The visual check's evidence of every camera of `query` at X_WB, appended.
+  Status CheckCameras(const RelocalizationQuery& query, const Pose& X_WB, PoseCheck* check) const;
   void ObjectGuesses(const RelocalizationQuery& query, Relocalization* out) const;
 };
 
@@ -327,6 +330,44 @@ Result<Relocalization> Relocalizer::Relocalize(const RelocalizationQuery& query)
   return out;
 }
 
+Result<Relocalization> Relocalizer::Relocalize(const RelocalizationQuery& now,
+                                               const std::vector<PastView>& past) const {
+  auto fused = Relocalize(now);
+  if (!fused.ok() || past.empty()) return fused;
+  std::vector<std::vector<PoseGuess>> per_view = {fused->guesses};
+  for (std::size_t v = 0; v < past.size(); ++v) {
+    const std::string view = "view " + std::to_string(v + 1) + " of the past ones";
+    if (!past[v].X_BnowBthen.matrix().allFinite())
+      return Status::Error(view + ": X_BnowBthen is not finite");
+    auto found = Relocalize(past[v].query);
+    if (!found.ok()) return Status::Error(view + ": " + found.message());
+    std::vector<PoseGuess> moved;
+    for (const PoseGuess& guess : found->guesses) {
+      if (auto now_guess = internal::MoveToNow(guess, past[v].X_BnowBthen))
+        moved.push_back(*now_guess);
+    }
+    per_view.push_back(std::move(moved));
+    for (const std::string& note : found->notes) fused->notes.push_back(view + ": " + note);
+    fused->usable_detections += found->usable_detections;
+    RelocalizationTimings& t = fused->timings;
+    t.points_ms += found->timings.points_ms;
+    t.metric_ms += found->timings.metric_ms;
+    t.objects_ms += found->timings.objects_ms;
+    t.merge_ms += found->timings.merge_ms;
+    t.total_ms += found->timings.total_ms;
+  }
+  const auto fuse_start = Clock::now();
+  fused->guesses = internal::FuseViews(per_view, impl_->options.window, impl_->options.top_k);
+  fused->timings.merge_ms += MsSince(fuse_start);
+  fused->status =
+      fused->guesses.empty() ? RelocalizationStatus::kNotFound : RelocalizationStatus::kFound;
+  fused->reason = fused->guesses.empty()
+                      ? "no guess in any of " + std::to_string(past.size() + 1) + " views"
+                      : "found " + std::to_string(fused->guesses.size()) + " guesses over " +
+                            std::to_string(past.size() + 1) + " views";
+  return fused;
+}
+
 std::vector<LocalizerSeed> Relocalizer::Seeds(const Relocalization& relocalization) const {
   const internal::LocalizerSeeds seeds =
       internal::SeedsFromGuesses(relocalization.guesses, impl_->options.window.angle_deg);
@@ -336,25 +377,39 @@ std::vector<LocalizerSeed> Relocalizer::Seeds(const Relocalization& relocalizati
   return out;
 }
 
-Result<PoseCheck> Relocalizer::CheckPose(const RelocalizationQuery& query, const Pose& X_WB) const {
-  const auto start = Clock::now();
+Status Relocalizer::Impl::CheckCameras(const RelocalizationQuery& query, const Pose& X_WB,
+                                       PoseCheck* check) const {
   if (query.cameras.empty()) return Status::Error("visual check: no camera");
-  if (!X_WB.matrix().allFinite()) return Status::Error("visual check: the pose is not finite");
-  const OrbOptions& orb = impl_->points ? impl_->points->options().orb : impl_->map->options().orb;
-  PoseCheck check;
+  const OrbOptions& orb = points ? points->options().orb : map->options().orb;
   for (const CameraImage& view : query.cameras) {
     if (Status ok = internal::CheckCameraImage(view, true); !ok.ok())
       return Status::Error("visual check: " + ok.message());
     CameraCheck camera;
     camera.camera_id = view.camera.camera_id;
-    if (internal::HasPinhole(view.camera.intrinsics) && !impl_->landmarks.empty()) {
+    if (internal::HasPinhole(view.camera.intrinsics) && !landmarks.empty()) {
       auto features = ExtractOrbFeatures(view.image, orb);
       if (!features.ok())
         return Status::Error("visual check (" + Label(view) + "): " + features.message());
-      camera = internal::CheckCameraPose(*impl_->map, impl_->landmarks, view, *features, X_WB,
-                                         impl_->options.visual_check);
+      camera =
+          internal::CheckCameraPose(*map, landmarks, view, *features, X_WB, options.visual_check);
     }
-    check.cameras.push_back(camera);
+    check->cameras.push_back(camera);
+  }
+  return Status::Ok();
+}
+
+Result<PoseCheck> Relocalizer::CheckPose(const RelocalizationQuery& query, const Pose& X_WB,
+                                         const std::vector<PastView>& past) const {
+  const auto start = Clock::now();
+  if (!X_WB.matrix().allFinite()) return Status::Error("visual check: the pose is not finite");
+  PoseCheck check;
+  if (Status s = impl_->CheckCameras(query, X_WB, &check); !s.ok()) return s;
+  for (std::size_t v = 0; v < past.size(); ++v) {
+    const std::string view = "visual check: past view " + std::to_string(v + 1);
+    if (!past[v].X_BnowBthen.matrix().allFinite())
+      return Status::Error(view + ": X_BnowBthen is not finite");
+    const Status s = impl_->CheckCameras(past[v].query, X_WB * past[v].X_BnowBthen, &check);
+    if (!s.ok()) return Status::Error(view + ": " + s.message());
   }
   check.verdict = internal::CombineCameraChecks(check.cameras, impl_->options.visual_check);
   check.ms = MsSince(start);
@@ -364,7 +419,8 @@ Result<PoseCheck> Relocalizer::CheckPose(const RelocalizationQuery& query, const
 Result<VerifiedPose> Relocalizer::TryGuesses(const Relocalization& relocalization,
                                              const PrimaryLocalizer& localizer,
                                              const LidarPoints& scan,
-                                             const RelocalizationQuery* query) const {
+                                             const RelocalizationQuery* query,
+                                             const std::vector<PastView>* past) const {
   const std::vector<LocalizerSeed> seeds = Seeds(relocalization);
   const bool check = query && impl_->options.visual_check.enabled;
   VerifiedPose out;
@@ -386,7 +442,7 @@ Result<VerifiedPose> Relocalizer::TryGuesses(const Relocalization& relocalizatio
     out.localization.guess_index = out.guess_index;
     out.localization.guesses_tried = guesses_tried;
     if (!found || !check) break;
-    auto verdict = CheckPose(*query, out.localization.X_WB);
+    auto verdict = CheckPose(*query, out.localization.X_WB, past ? *past : std::vector<PastView>{});
     if (!verdict.ok()) return verdict.status();
     const bool refuse = verdict->verdict == PoseCheckVerdict::kInconsistent ||
                         (verdict->verdict == PoseCheckVerdict::kUnknown &&

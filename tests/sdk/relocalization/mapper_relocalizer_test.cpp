@@ -258,6 +258,32 @@ TEST_CASE("the visual check confirms the pose a view was taken at and refuses a 
     REQUIRE(checked->refused.size() == 1);
     CHECK(checked->refused.front().check.verdict == PoseCheckVerdict::kUnknown);
   }
+  SECTION("several views: fused guesses, and the check looks through all of them") {
+    // 0.6 m back along the wall a moment ago (odometry): the base then, from now.
+    const cv::Mat earlier_view = walk.ViewAt(query_x_m - 0.6);
+    const Pose X_BnowBthen = testing::PhotoWalk::PoseAt(-0.6);
+    const std::vector<PastView> past = {
+        {RelocalizationQuery{0.0, {WallCamera(earlier_view)}}, X_BnowBthen}};
+    auto fused = relocalizer->Relocalize(query, past);
+    REQUIRE(fused.ok());
+    REQUIRE_FALSE(fused->guesses.empty());
+    const PoseGuess& top = fused->guesses.front();
+    CHECK(top.views == 2);
+    CHECK(std::abs(top.X_WB.translation().x() - query_x_m) < 0.3);
+    CHECK_THAT(fused->reason, Catch::Contains("2 views"));
+    auto both = relocalizer->CheckPose(query, right, past);
+    REQUIRE(both.ok());
+    CHECK(both->cameras.size() == 2);
+    CHECK(both->verdict == PoseCheckVerdict::kConsistent);
+    CHECK(relocalizer->CheckPose(query, shifted, past)->verdict == PoseCheckVerdict::kInconsistent);
+    // The past view alone, checked where the odometry puts it, agrees as well.
+    CHECK(relocalizer->CheckPose(past[0].query, right * X_BnowBthen)->verdict ==
+          PoseCheckVerdict::kConsistent);
+    std::vector<PastView> lost_odometry = past;
+    lost_odometry[0].X_BnowBthen.translation().x() = std::numeric_limits<double>::quiet_NaN();
+    CHECK_THAT(relocalizer->Relocalize(query, lost_odometry).message(),
+               Catch::Contains("X_BnowBthen"));
+  }
   SECTION("bad input is an error") {
     Pose lost = right;
     lost.translation().x() = std::numeric_limits<double>::quiet_NaN();
