@@ -250,7 +250,7 @@ struct Relocalization {
 
 /// The result as one line of JSON: status, reason, notes, usable detections, timings and
 /// every list of guesses (pose as x y z qx qy qz qw, source, camera, score, matches, keyframe,
-/// heading_known, covariance as 36 row-major numbers). What `vireloc relocalize` prints.
+/// heading_known, views, covariance as 36 row-major numbers). What `vireloc relocalize` prints.
 std::string ToJson(const Relocalization& relocalization);
 
 /// What the visual check (VisualCheckOptions) concluded about a pose.

@@ -25,6 +25,7 @@ nlohmann::json GuessJson(const PoseGuess& guess) {
           {"matches", guess.matches},
           {"metric", guess.metric},
           {"inliers", guess.inliers},
+          {"views", guess.views},
           {"keyframe", guess.keyframe_id},
           {"heading_known", guess.heading_known},
           {"covariance", covariance}};
