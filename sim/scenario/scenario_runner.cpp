@@ -140,6 +140,8 @@ RunResult Evaluate(const ScenarioSpec& spec, const World& world, const MappingOu
   result.kidnap = spec.relocalization.kidnap_count.has_value();
   result.baseline_seeding = result.kidnap ? kBaselineSeeding : "";
   result.baseline_global_search = global_search ? global_search->Description() : "";
+  result.view_count = spec.relocalization.view_count;
+  result.view_turn_deg = spec.relocalization.view_turn_deg;
   for (const AttemptOutput& output : outputs) result.attempts.push_back(EvaluateAttempt(output));
   std::optional<ObjectReconstructionStats> reconstruction;
   if (spec.features != FeatureMode::kPoints) {

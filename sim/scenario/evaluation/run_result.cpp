@@ -55,6 +55,11 @@ nlohmann::json SummaryJson(const RunResult& result) {
   summary["seed"] = result.seed;
   summary["features"] = ToString(result.features);
   summary["relocalization"] = result.kidnap ? "kidnap" : "offset_path";
+  summary["views"] = {{"count", result.view_count}, {"turn_deg", result.view_turn_deg}};
+  if (m.single_view) {
+    summary["single_view"] = {{"success_rate", m.single_view->success_rate},
+                              {"wrong_accept_rate", m.single_view->wrong_accept_rate}};
+  }
   summary["attempts"] = m.attempts;
   summary["success_rate"] = m.success_rate;
   summary["wrong_accept_rate"] = m.wrong_accept_rate;

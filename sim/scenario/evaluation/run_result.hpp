@@ -39,6 +39,8 @@ struct RunResult {
   bool kidnap = false;
   std::string baseline_seeding;        // "last known pose" etc; empty without a baseline
   std::string baseline_global_search;  // what the global search covered; empty without one
+  int view_count = 1;                  // views per attempt (multi-view relocalization)
+  double view_turn_deg = 0;            // the turn in place between them
   MappingStats mapping;
   Polyline2d mapping_path_W;
   std::vector<AttemptRecord> attempts;

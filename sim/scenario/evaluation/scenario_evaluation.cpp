@@ -104,6 +104,13 @@ AttemptRecord EvaluateAttempt(const AttemptOutput& output) {
     record.baseline_global_ms = output.baseline_global_ms;
   }
   EvaluateVisualCheck(output, &record);
+  if (output.single_view) {
+    const PrimaryLocalization& single = *output.single_view;
+    const PoseError error =
+        single.found ? ComparePoses(output.X_MB_true, single.X_WB) : PoseError{};
+    record.single_view_success = single.found && Success(error);
+    record.single_view_wrong_accept = IsWrongAccept(single.found, error);
+  }
   record.timing = {output.capture_ms, output.points_ms, output.objects_ms, output.localizer_ms};
   return record;
 }

@@ -96,6 +96,12 @@ std::map<std::string, MetricGetter> MetricTable() {
   table["unchecked.wrong_accept_rate"] = [](const RunMetrics& m) {
     return m.visual_check.unchecked_wrong_accept_rate;
   };
+  table["single_view.success_rate"] = [](const RunMetrics& m) {
+    return m.single_view ? m.single_view->success_rate : NAN;
+  };
+  table["single_view.wrong_accept_rate"] = [](const RunMetrics& m) {
+    return m.single_view ? m.single_view->wrong_accept_rate : NAN;
+  };
   table["baseline_global_checked.success_rate"] = [](const RunMetrics& m) {
     return m.visual_check.global_checked_success_rate.value_or(NAN);
   };
@@ -106,7 +112,8 @@ std::map<std::string, MetricGetter> MetricTable() {
        {"success_rate", "wrong_accept_rate", "baseline.success_rate", "baseline.wrong_accept_rate",
         "baseline_global.success_rate", "baseline_global.wrong_accept_rate",
         "unchecked.success_rate", "unchecked.wrong_accept_rate",
-        "baseline_global_checked.success_rate", "baseline_global_checked.wrong_accept_rate"}) {
+        "baseline_global_checked.success_rate", "baseline_global_checked.wrong_accept_rate",
+        "single_view.success_rate", "single_view.wrong_accept_rate"}) {
     const std::string name = rate;
     table[name + ".lower95"] = [name](const RunMetrics& m) {
       const auto found = m.rate_intervals.find(name);
@@ -312,6 +319,22 @@ RunMetrics ComputeMetrics(const std::vector<AttemptRecord>& attempts, FeatureMod
   metrics.attempt_time_ms_p50 = Percentile(attempt_ms, 0.5);
   metrics.baseline_global = GlobalBaselineOf(attempts, &metrics);
   metrics.visual_check = VisualCheckOf(attempts, &metrics);
+  int single_trials = 0, single_successes = 0, single_wrong = 0;
+  for (const AttemptRecord& a : attempts) {
+    if (!a.single_view_success) continue;
+    ++single_trials;
+    single_successes += *a.single_view_success;
+    single_wrong += a.single_view_wrong_accept;
+  }
+  if (single_trials > 0) {
+    metrics.single_view =
+        RunMetrics::SingleView{static_cast<double>(single_successes) / single_trials,
+                               static_cast<double>(single_wrong) / single_trials};
+    metrics.rate_intervals["single_view.success_rate"] =
+        WilsonInterval(single_successes, single_trials);
+    metrics.rate_intervals["single_view.wrong_accept_rate"] =
+        WilsonInterval(single_wrong, single_trials);
+  }
   const int trials = static_cast<int>(attempts.size());
   metrics.rate_intervals["success_rate"] = WilsonInterval(successes, trials);
   metrics.rate_intervals["wrong_accept_rate"] = WilsonInterval(wrong_accepts, trials);

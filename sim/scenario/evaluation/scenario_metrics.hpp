@@ -100,6 +100,9 @@ struct AttemptRecord {
   std::optional<bool> baseline_global_refused;
   bool baseline_global_checked_success = false;
   bool baseline_global_checked_wrong_accept = false;
+  // Multi-view attempts: the same attempt with the last view alone.
+  std::optional<bool> single_view_success;
+  bool single_view_wrong_accept = false;
   AttemptTiming timing;
 };
 
@@ -181,6 +184,11 @@ struct RunMetrics {
     std::optional<double> global_checked_success_rate, global_checked_wrong_accept_rate;
   };
   VisualCheck visual_check;
+  // Multi-view runs: the attempts with their last view alone (present when multi-view).
+  struct SingleView {
+    double success_rate = 0, wrong_accept_rate = 0;
+  };
+  std::optional<SingleView> single_view;
   std::optional<Distribution> baseline_final_error_m;
   double mean_accepted_rank = kMissing;                        // over accepted attempts
   std::optional<ReconstructionMetrics> object_reconstruction;  // set by the runner

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <set>
 
 #include "sim/common/stopwatch.hpp"
@@ -10,6 +11,7 @@
 #include "sim/rig/sensor_seeds.hpp"
 #include "sim/scenario/session/camera_images.hpp"
 #include "sim/scenario/session/detector_seed.hpp"
+#include "vireloc/units.hpp"
 
 namespace vireloc::sim {
 namespace {
@@ -17,6 +19,8 @@ namespace {
 // Relocalization frames get their own frame indices (independent sensor noise).
 constexpr std::uint64_t kRelocalizationFrameBase = 10'000'000;
 constexpr std::uint64_t kKidnapStream = 0x4B49'444EULL;  // "KIDN"
+// Frame indices of the earlier views of a multi-view attempt: k views back.
+constexpr std::uint64_t kPastViewFrameStride = 1'000'000;
 // Seconds between attempts in the TUM files.
 constexpr double kAttemptSpacingS = 1.0;
 
@@ -58,7 +62,21 @@ class AttemptRunner {
     const RelocalizationQuery query =
         Query(*capture, frame_index, out.time_s, &out.visible_object_ids);
     const double detector_ms = MsSince(start);
-    auto found = context_.relocalizer->Relocalize(query);
+    // The robot turned in place between views, the last one here: it looked around
+    // before asking (odometry: the turn, as its gyro measured it).
+    std::vector<PastView> past;
+    std::deque<RigCapture> past_captures;  // the images the past views point into
+    for (int k = 1; k < spec.relocalization.view_count; ++k) {
+      const Pose X_BnowBthen = PlanarPose(0, 0, -DegToRad(k * spec.relocalization.view_turn_deg));
+      const std::uint64_t past_frame = frame_index + k * kPastViewFrameStride;
+      auto earlier =
+          context_.rig->CaptureSettled(X_WB_true * X_BnowBthen, lighting_, spec.seed, past_frame);
+      if (!earlier.ok()) return earlier.status();
+      past_captures.push_back(std::move(*earlier));
+      std::vector<std::uint32_t> seen;
+      past.push_back({Query(past_captures.back(), past_frame, out.time_s, &seen), X_BnowBthen});
+    }
+    auto found = context_.relocalizer->Relocalize(query, past);
     if (!found.ok()) return Status::Error("relocalizer: " + found.message());
     out.point_guesses = found->point_guesses;
     out.object_guesses = found->object_guesses;
@@ -69,7 +87,8 @@ class AttemptRunner {
     out.objects_ms = detector_ms + found->timings.objects_ms;
     const LidarPoints scan = Scan(*capture);
     start = Clock::now();
-    auto verified = context_.relocalizer->TryGuesses(*found, *context_.localizer, scan, &query);
+    auto verified =
+        context_.relocalizer->TryGuesses(*found, *context_.localizer, scan, &query, &past);
     if (!verified.ok()) return verified.status();
     out.final = verified->localization;
     out.final.guess_index = verified->guess_index;
@@ -77,6 +96,15 @@ class AttemptRunner {
     out.final_check = verified->check;
     out.refused = verified->refused;
     out.localizer_ms = MsSince(start);
+    if (!past.empty()) {
+      // The same attempt with the last view alone, for the single-view numbers beside.
+      auto single = context_.relocalizer->Relocalize(query);
+      if (!single.ok()) return Status::Error("relocalizer (single view): " + single.message());
+      auto single_verified =
+          context_.relocalizer->TryGuesses(*single, *context_.localizer, scan, &query);
+      if (!single_verified.ok()) return single_verified.status();
+      out.single_view = single_verified->localization;
+    }
     if (spec.relocalization.kidnap_count) {
       auto baseline = context_.localizer->Localize({last_known_X_WB_, Pose::Identity()}, scan);
       if (!baseline.ok())
@@ -90,7 +118,7 @@ class AttemptRunner {
         out.baseline_global = *global;
         out.baseline_global_ms = MsSince(start);
         if (global->found && spec.relocalizer.visual_check.enabled) {
-          auto check = context_.relocalizer->CheckPose(query, global->X_WB);
+          auto check = context_.relocalizer->CheckPose(query, global->X_WB, past);
           if (!check.ok()) return Status::Error("visual check (global search): " + check.message());
           const VisualCheckOptions& options = spec.relocalizer.visual_check;
           out.baseline_global_refused =

@@ -31,7 +31,10 @@ struct AttemptOutput {
   std::vector<PoseGuess> guesses;         // what the localizer was given, best first
   PrimaryLocalization final;
   bool visual_check = false;             // the LiDAR stage's accepts were checked
-  std::optional<PoseCheck> final_check;  // the visual check of `final` (accepted, check on)
+  std::optional<PoseCheck> final_check;
+  // Multi-view attempts: the last view alone, relocalized and checked the same way.
+  std::optional<PrimaryLocalization>
+      single_view;  // the visual check of `final` (accepted, check on)
   // Accepts the visual check refused, in order (without the check the first one would
   // have been final).
   std::vector<VerifiedPose::Refusal> refused;

@@ -194,6 +194,12 @@ RelocalizationSpec ReadRelocalization(StrictYaml& root) {
   }
   reloc.attempts = map.IntegerOr("attempts", reloc.attempts);
   map.Check(reloc.attempts >= 1 && reloc.attempts <= 10000, "attempts", "must be in [1, 10000]");
+  if (map.Has("views")) {
+    StrictYaml views = map.Child("views");
+    reloc.view_count = views.IntegerOr("count", reloc.view_count, 1, 12);
+    reloc.view_turn_deg = views.NumberOr("turn_deg", reloc.view_turn_deg, -180.0, 180.0);
+    views.Finish();
+  }
   reloc.lighting = ReadLighting(map, "lighting");
   if (map.Has("scene_changes")) {
     const YAML::Node list = map.Node("scene_changes");

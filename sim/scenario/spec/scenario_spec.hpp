@@ -84,6 +84,10 @@ struct RelocalizationSpec {
   // within the area it works in (and was mapped), not anywhere in the scene.
   std::optional<double> kidnap_max_path_distance_m;
   int attempts = 20;  // offset mode: attempts spaced evenly along the path
+  // Multi-view relocalization: the robot turns in place turn_deg (left) between views,
+  // the last view at the attempt's pose; one view is the paper's setting.
+  int view_count = 1;
+  double view_turn_deg = 90.0;
   LightingSpec lighting;
   std::vector<SceneChange> scene_changes;
 };

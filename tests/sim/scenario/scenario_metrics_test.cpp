@@ -138,6 +138,21 @@ TEST_CASE("the visual check: the add-on without it, its refusals, the global sea
                                "baseline_global_checked.wrong_accept_rate")));
 }
 
+TEST_CASE("multi-view runs report the last view alone beside", "[scenario][metrics]") {
+  std::vector<AttemptRecord> attempts = {Attempt(1, 0.05, true), Attempt(2, 0.05, true)};
+  CHECK_FALSE(ComputeMetrics(attempts, FeatureMode::kPoints).single_view);
+  CHECK(std::isnan(
+      MetricValue(ComputeMetrics(attempts, FeatureMode::kPoints), "single_view.success_rate")));
+  attempts[0].single_view_success = true;
+  attempts[1].single_view_success = false;
+  attempts[1].single_view_wrong_accept = true;
+  const RunMetrics m = ComputeMetrics(attempts, FeatureMode::kPoints);
+  REQUIRE(m.single_view);
+  CHECK(MetricValue(m, "single_view.success_rate") == Approx(0.5));
+  CHECK(MetricValue(m, "single_view.wrong_accept_rate") == Approx(0.5));
+  CHECK(MetricValue(m, "single_view.wrong_accept_rate.lower95") < 0.5);
+}
+
 TEST_CASE("rates carry 95 % Wilson intervals, and thresholds can name their bounds",
           "[scenario][metrics]") {
   // Reference values of the Wilson score interval (z = 1.96).

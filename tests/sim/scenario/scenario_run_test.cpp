@@ -182,6 +182,16 @@ TEST_CASE("same seed, same summary, and the saved map is checked on load", "[sce
   CHECK_FALSE(
       LoadScenario(kSource + "/scenarios/fast/office_kidnap_fast.yaml", {{"visual_check", "maybe"}})
           .ok());
+  // One view unless the scenario asks for more (the robot turning in place between them).
+  CHECK(spec->relocalization.view_count == 1);
+  auto looking_around = LoadScenario(kSource + "/scenarios/fast/office_kidnap_fast.yaml",
+                                     {{"relocalization.views", "{count: 4, turn_deg: 90}"}});
+  REQUIRE(looking_around.ok());
+  CHECK(looking_around->relocalization.view_count == 4);
+  CHECK(looking_around->relocalization.view_turn_deg == Approx(90));
+  CHECK_FALSE(LoadScenario(kSource + "/scenarios/fast/office_kidnap_fast.yaml",
+                           {{"relocalization.views", "{count: 0}"}})
+                  .ok());
 
   // `vireloc inspect` reads the saved map back: the same keyframes the summary counts.
   const CliResult inspected = RunCli({"inspect", (first / kVisualMapFile).string()}, first / "inspect.json");
