@@ -132,6 +132,15 @@ struct VisualCheckOptions {
   /// holds few views of a place (a corridor mapped along its axis, the robot facing a
   /// wall), at the cost of right poses nothing could confirm.
   bool refuse_unverified = false;
+  /// Hand the localizer every seed, not only up to the first pose believed. When it accepts
+  /// more than one place for one scan, the scan cannot tell them apart (a corridor,
+  /// identical rooms) and the images decide: of the consistent places, the one whose
+  /// points found their features in the larger share, when that share beats the
+  /// runner-up's beyond chance (two-proportion z >= 2: furniture every identical room has
+  /// matches in both, the picture above the bed only in the right one); a tie, or places
+  /// none of which is consistent, is ambiguous, and nothing is believed. Costs the
+  /// localizer's time for the remaining seeds.
+  bool arbitrate = true;
 };
 
 /// Options of the Relocalizer. Validate() checks them.
@@ -297,14 +306,21 @@ struct VerifiedPose {
   /// The visual check of the accepted pose; nullopt when nothing was accepted or no check
   /// ran (no query given, or VisualCheckOptions::enabled false).
   std::optional<PoseCheck> check;
-  /// Poses the localizer accepted that the visual check refused, in the order they came:
-  /// each time, the localizer went on with the seeds after the refused one. Without the
-  /// check, the first of these would have been the answer.
+  /// Poses the localizer accepted that were not believed, in the order they came (each
+  /// time the localizer went on with the seeds after the accepted one). Without the
+  /// check, the first accepted pose would have been the answer.
   struct Refusal {
     PrimaryLocalization localization;  ///< guess_index as in VerifiedPose
     PoseCheck check;
+    /// "inconsistent", "unverified" (refuse_unverified), "ambiguous" (several places
+    /// accepted and the images tell none clearly best), "outranked" (another accepted
+    /// place fitted the images better).
+    std::string reason;
   };
   std::vector<Refusal> refused;
+  /// The localizer's first accepted pose, believed or not: what a robot without the
+  /// check would have believed (guess_index as above); nullopt when it accepted none.
+  std::optional<PrimaryLocalization> first_accepted;
 };
 
 /// Relocalization against one visual map (keyframes and object landmarks).

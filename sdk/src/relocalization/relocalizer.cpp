@@ -8,6 +8,7 @@
 #include "common/camera_checks.hpp"
 #include "common/stopwatch.hpp"
 #include "points/point_landmarks.hpp"
+#include "relocalization/alias_arbitration.hpp"
 #include "relocalization/guess_merge.hpp"
 #include "relocalization/heading_seeds.hpp"
 #include "relocalization/metric_point_guesses.hpp"
@@ -422,43 +423,68 @@ Result<VerifiedPose> Relocalizer::TryGuesses(const Relocalization& relocalizatio
                                              const RelocalizationQuery* query,
                                              const std::vector<PastView>* past) const {
   const std::vector<LocalizerSeed> seeds = Seeds(relocalization);
-  const bool check = query && impl_->options.visual_check.enabled;
+  const VisualCheckOptions& options = impl_->options.visual_check;
+  const bool check = query && options.enabled;
   VerifiedPose out;
   out.seeds_given = static_cast<int>(seeds.size());
+  // Every pose the localizer accepts, each round handing it the seeds after the last
+  // accepted one: without the check the first is the answer; with it, every one is
+  // checked, and with `arbitrate` all seeds are tried.
+  std::vector<internal::CheckedAccept> accepts;
+  PrimaryLocalization last;
   int guesses_tried = 0;
-  // Each round hands the localizer the seeds after the last refused one.
   for (std::size_t first = 0; first < seeds.size() || first == 0;) {
     std::vector<Pose> seeds_X_WB;
     for (std::size_t i = first; i < seeds.size(); ++i) seeds_X_WB.push_back(seeds[i].X_WB);
     auto localized = localizer.Localize(seeds_X_WB, scan);
     if (!localized.ok())
       return Status::Error("primary localizer " + localizer.Name() + ": " + localized.message());
-    out.localization = *localized;
+    last = *localized;
     guesses_tried += localized->guesses_tried;
-    const int round_seed = out.localization.guess_index;
-    const bool found = out.localization.found && round_seed >= 0 &&
-                       round_seed < static_cast<int>(seeds_X_WB.size());
-    out.guess_index = found ? seeds[first + round_seed].guess_index : -1;
-    out.localization.guess_index = out.guess_index;
-    out.localization.guesses_tried = guesses_tried;
-    if (!found || !check) break;
-    auto verdict = CheckPose(*query, out.localization.X_WB, past ? *past : std::vector<PastView>{});
-    if (!verdict.ok()) return verdict.status();
-    const bool refuse = verdict->verdict == PoseCheckVerdict::kInconsistent ||
-                        (verdict->verdict == PoseCheckVerdict::kUnknown &&
-                         impl_->options.visual_check.refuse_unverified);
-    if (!refuse) {
-      out.check = std::move(*verdict);
+    const int round_seed = last.guess_index;
+    if (!last.found || round_seed < 0 || round_seed >= static_cast<int>(seeds_X_WB.size())) break;
+    internal::CheckedAccept accept{last, {}};
+    accept.localization.guess_index = seeds[first + round_seed].guess_index;
+    if (!check) {
+      accepts.push_back(accept);
       break;
     }
-    out.refused.push_back({out.localization, std::move(*verdict)});
+    auto verdict = CheckPose(*query, last.X_WB, past ? *past : std::vector<PastView>{});
+    if (!verdict.ok()) return verdict.status();
+    accept.check = std::move(*verdict);
+    accepts.push_back(std::move(accept));
+    const bool believed =
+        accepts.back().check.verdict == PoseCheckVerdict::kConsistent ||
+        (accepts.back().check.verdict == PoseCheckVerdict::kUnknown && !options.refuse_unverified);
+    if (believed && !options.arbitrate) break;
     first += static_cast<std::size_t>(round_seed) + 1;
-    out.localization = PrimaryLocalization{};
-    out.localization.reason = "every accepted pose was refused by the visual check";
-    out.localization.guesses_tried = guesses_tried;
-    out.guess_index = -1;
     if (first >= seeds.size()) break;
   }
+  if (!accepts.empty()) out.first_accepted = accepts.front().localization;
+  internal::Arbitration decided;
+  if (!check) {
+    decided.chosen = accepts.empty() ? -1 : 0;
+  } else {
+    decided = internal::Arbitrate(accepts, impl_->options.window, options);
+  }
+  for (const auto& [index, reason] : decided.set_aside) {
+    out.refused.push_back({accepts[index].localization, accepts[index].check, reason});
+  }
+  if (decided.chosen >= 0) {
+    out.localization = accepts[decided.chosen].localization;
+    out.guess_index = out.localization.guess_index;
+    if (check) out.check = accepts[decided.chosen].check;
+  } else {
+    out.localization = last;
+    out.localization.found = false;
+    out.localization.guess_index = -1;
+    if (!accepts.empty()) {
+      out.localization.reason =
+          std::to_string(accepts.size()) + " accepted poses, none believed: " +
+          (out.refused.empty() ? std::string("refused") : out.refused.front().reason);
+    }
+  }
+  out.localization.guesses_tried = guesses_tried;
   return out;
 }
 

@@ -30,10 +30,7 @@ std::string CameraCells(const PoseCheck& check) {
 
 // The attempt as it would have ended without the visual check, and what the check did.
 void EvaluateVisualCheck(const AttemptOutput& output, AttemptRecord* record) {
-  const PrimaryLocalization* first = !output.refused.empty() ? &output.refused.front().localization
-                                     : output.final.found    ? &output.final
-                                                             : nullptr;
-  if (first) {
+  if (const std::optional<PrimaryLocalization>& first = output.first_accepted) {
     record->unchecked_error = ComparePoses(output.X_MB_true, first->X_WB);
     record->unchecked_success = Success(record->unchecked_error);
     record->unchecked_wrong_accept = IsWrongAccept(true, record->unchecked_error);

@@ -95,6 +95,7 @@ class AttemptRunner {
     out.visual_check = spec.relocalizer.visual_check.enabled;
     out.final_check = verified->check;
     out.refused = verified->refused;
+    out.first_accepted = verified->first_accepted;
     out.localizer_ms = MsSince(start);
     if (!past.empty()) {
       // The same attempt with the last view alone, for the single-view numbers beside.

@@ -38,6 +38,7 @@ struct AttemptOutput {
   // Accepts the visual check refused, in order (without the check the first one would
   // have been final).
   std::vector<VerifiedPose::Refusal> refused;
+  std::optional<PrimaryLocalization> first_accepted;   // what the robot believed without the check
   std::optional<PrimaryLocalization> baseline;         // last known pose, then the map origin
   std::optional<PrimaryLocalization> baseline_global;  // the whole map at every heading
   double baseline_global_ms = 0;
