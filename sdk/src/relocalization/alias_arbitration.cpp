@@ -9,6 +9,8 @@ namespace vireloc::internal {
 namespace {
 
 constexpr double kMinZ = 2.0;
+constexpr double kSameSeedM = 0.3;
+constexpr double kSameSeedDeg = 5.0;
 
 bool SamePlace(const Pose& a, const Pose& b, const LocalizerWindow& window) {
   return (a.translation() - b.translation()).norm() <= window.distance_m &&
@@ -24,6 +26,11 @@ double ZOver(double a, int n_a, double b, int n_b) {
 }
 
 }  // namespace
+
+bool AtAcceptedPose(const Pose& seed_X_WB, const Pose& accepted_X_WB) {
+  return (seed_X_WB.translation() - accepted_X_WB.translation()).norm() <= kSameSeedM &&
+         AngleBetween(seed_X_WB, accepted_X_WB) <= DegToRad(kSameSeedDeg);
+}
 
 double MatchedShare(const PoseCheck& check, int* predicted) {
   int matched = 0, total = 0;

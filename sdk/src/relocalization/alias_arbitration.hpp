@@ -28,6 +28,11 @@ struct Arbitration {
   std::vector<std::pair<int, std::string>> set_aside;
 };
 
+// A seed this close to a pose the localizer accepted (0.3 m, 5 deg: a duplicate guess)
+// converges to it again:
+// it is not tried for another place.
+bool AtAcceptedPose(const Pose& seed_X_WB, const Pose& accepted_X_WB);
+
 // The matched share of the predicted points over the cameras with evidence; -1 without.
 double MatchedShare(const PoseCheck& check, int* predicted = nullptr);
 

@@ -433,9 +433,11 @@ Result<VerifiedPose> Relocalizer::TryGuesses(const Relocalization& relocalizatio
   std::vector<internal::CheckedAccept> accepts;
   PrimaryLocalization last;
   int guesses_tried = 0;
-  for (std::size_t first = 0; first < seeds.size() || first == 0;) {
+  std::vector<std::size_t> remaining(seeds.size());
+  for (std::size_t i = 0; i < seeds.size(); ++i) remaining[i] = i;
+  do {
     std::vector<Pose> seeds_X_WB;
-    for (std::size_t i = first; i < seeds.size(); ++i) seeds_X_WB.push_back(seeds[i].X_WB);
+    for (std::size_t i : remaining) seeds_X_WB.push_back(seeds[i].X_WB);
     auto localized = localizer.Localize(seeds_X_WB, scan);
     if (!localized.ok())
       return Status::Error("primary localizer " + localizer.Name() + ": " + localized.message());
@@ -444,7 +446,7 @@ Result<VerifiedPose> Relocalizer::TryGuesses(const Relocalization& relocalizatio
     const int round_seed = last.guess_index;
     if (!last.found || round_seed < 0 || round_seed >= static_cast<int>(seeds_X_WB.size())) break;
     internal::CheckedAccept accept{last, {}};
-    accept.localization.guess_index = seeds[first + round_seed].guess_index;
+    accept.localization.guess_index = seeds[remaining[round_seed]].guess_index;
     if (!check) {
       accepts.push_back(accept);
       break;
@@ -457,9 +459,15 @@ Result<VerifiedPose> Relocalizer::TryGuesses(const Relocalization& relocalizatio
         accepts.back().check.verdict == PoseCheckVerdict::kConsistent ||
         (accepts.back().check.verdict == PoseCheckVerdict::kUnknown && !options.refuse_unverified);
     if (believed && !options.arbitrate) break;
-    first += static_cast<std::size_t>(round_seed) + 1;
-    if (first >= seeds.size()) break;
-  }
+    // On with the later seeds, except those at the pose just accepted: they would
+    // converge to it again.
+    std::vector<std::size_t> later;
+    for (std::size_t r = static_cast<std::size_t>(round_seed) + 1; r < remaining.size(); ++r) {
+      if (!internal::AtAcceptedPose(seeds[remaining[r]].X_WB, last.X_WB))
+        later.push_back(remaining[r]);
+    }
+    remaining = std::move(later);
+  } while (!remaining.empty());
   if (!accepts.empty()) out.first_accepted = accepts.front().localization;
   internal::Arbitration decided;
   if (!check) {
