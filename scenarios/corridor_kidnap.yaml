@@ -1,8 +1,9 @@
 # The long corridor, kidnapped: mapped end to end in both directions (a lane each way,
 # 0.4 m either side of the centre line), then the robot is put down at random free spots
 # facing anywhere. Two parallel walls match a 2D scan anywhere along the corridor, so
-# the LiDAR stage can accept a wrong stretch; the doors, posters and recesses are what
-# tell the stretches apart. Points and objects (plants, cabinets, doors).
+# the LiDAR stage can accept a wrong stretch (or the corridor turned round); the doors,
+# posters and recesses are what tell the stretches apart, and the visual check of every
+# accepted pose uses them. Points and objects (plants, cabinets, doors).
 name: corridor_kidnap
 scene: ../scenes/corridor.yaml
 rig: rigs/forward_upward.yaml
@@ -17,11 +18,16 @@ mapping:
   lighting: day
 relocalization:
   kidnap: {count: 30, clearance_m: 0.4}
+  # Lost, the robot looks around before it asks: four views, turning 90 deg in place
+  # between them (summary.json `single_view`: the same attempts with the last view alone).
+  views: {count: 4, turn_deg: 90}
   lighting: day
 thresholds:
-  - {metric: success_gain_over_global_search, comparator: ">=", limit: 0.0,
-     expected_failure: "-0.13 measured (seed of this file): the add-on 0.50 (15 of 30), the whole-grid search 0.63; seeds 1-3 pooled 43 of 90 = 0.48 (95 % 0.38-0.58) against 65 of 90 = 0.72 (0.62-0.80). Kidnapped at any heading in a 2.5 m corridor mapped along its axis, the forward camera often faces a wall no keyframe saw (issue 19: multi-view relocalization)"}
-  - {metric: wrong_accept_rate, comparator: "<=", limit: 0.01,
-     expected_failure: "0.40 measured (seed of this file) with the visual check, 0.57 without it (visual_check.unchecked_wrong_accept_rate); seeds 1-3 pooled 33 of 90 = 0.37 with, 42 of 90 = 0.47 without. Every wrong accept left was a pose the check could not judge (no camera with 20 map points in view from there); `visual_check: strict` refuses those too: 2 of 90 wrong, success 35 of 90 (issue 19)"}
+  - {metric: success_gain_over_global_search, comparator: ">=", limit: 0.0}
+  # Seeds 1-3 pooled: 3 of 90 wrong (95 % 0.01-0.09), success 68 of 90 = 0.76 (0.66-0.83)
+  # against the whole-grid search's 65 of 90 with 21 of 90 wrong.
+  - {metric: wrong_accept_rate, comparator: "<=", limit: 0.01}
+  - {metric: single_view.wrong_accept_rate, comparator: "<=", limit: 0.01,
+     expected_failure: "0.033 measured (seed of this file; seeds 1-3 pooled 3 of 90, 95 % 0.01-0.09, success 42 of 90): one view, the accepted pose checked and aliases arbitrated; without the check 42 of 90 were wrong. Facing a wall, no camera has map points in view and a lone alias the LiDAR accepts cannot be judged (issue 19)"}
   - {metric: baseline_global_checked.wrong_accept_rate, comparator: "<=", limit: 0.01,
-     expected_failure: "0.17 measured (seed of this file): the global search's answers checked, against 0.30 unchecked at the same success (0.63); seeds 1-3 pooled 13 of 90 = 0.14 against 21 of 90 = 0.23 (issue 19)"}
+     expected_failure: "0.033 measured (seed of this file): the whole-grid search's one answer checked through the four views, against 0.30 unchecked at the same success (0.63); seeds 1-3 pooled 2 of 90 against 21 of 90 (issue 19)"}

@@ -39,11 +39,15 @@ mapping:
   lighting: day
 relocalization:
   kidnap: {count: 30, clearance_m: 0.35}
+  # Lost, the robot looks around before it asks: four views, turning 90 deg in place
+  # between them (summary.json `single_view`: the same attempts with the last view alone).
+  views: {count: 4, turn_deg: 90}
   lighting: day
 thresholds:
   - {metric: wrong_accept_rate, comparator: "<=", limit: 0.01,
-     expected_failure: "0.23 measured (seed of this file) with the visual check, 0.27 without it; seeds 1-3 pooled 17 of 90 = 0.19 (95 % 0.12-0.28) with, 21 of 90 = 0.23 without, success 21 of 90 = 0.23 either way. The add-on's own guesses point at the wrong room as often as the LiDAR (top guess p50 14.7 m): the rooms' furniture is the same everywhere, the one picture above the bed is a small part of the view, so a wrong room agrees with the map nearly as well as the right one, and 7 of 30 final poses had no camera with map points in view (issue 19)"}
+     expected_failure: "0.067 measured (seed of this file); seeds 1-3 pooled 11 of 90 = 0.12 (95 % 0.07-0.21) with the visual check and the arbitration of aliases, 31 of 90 = 0.34 without (what the LiDAR stage accepted first); success 41 of 90 = 0.46 with, 52 of 90 without. The rooms' furniture is the same everywhere and the picture above the bed a small part of a view: a wrong room can fit the images as well as the right one, and where the map holds no view from the robot's place (one spur into each room) neither can be told (issue 19)"}
+  - {metric: single_view.wrong_accept_rate, comparator: "<=", limit: 0.01,
+     expected_failure: "0.133 measured (seed of this file); seeds 1-3 pooled 7 of 90 = 0.08 (0.04-0.15), success 19 of 90 = 0.21: one view finds the right room less often (issue 19)"}
   - {metric: baseline_global_checked.wrong_accept_rate, comparator: "<=", limit: 0.01,
-     expected_failure: "0.47 measured (seed of this file): the whole-grid search accepts an alias 3.6-25 m off in 0.60 of the kidnaps (the rooms repeat every 3.6 m), the check refuses a fifth of them; seeds 1-3 pooled 36 of 90 = 0.40 wrong with the check, 48 of 90 = 0.53 without, success 31 of 90 = 0.34 with against 38 of 90 = 0.42 without (it also refuses right poses here: a room seen from where no keyframe looked) (issue 19)"}
-  - {metric: success_gain_over_global_search, comparator: ">=", limit: 0.0,
-     expected_failure: "-0.10 measured (seed of this file): the add-on 0.23, the global search 0.33; seeds 1-3 pooled 21 of 90 = 0.23 against 38 of 90 = 0.42 (issue 19)"}
+     expected_failure: "0.133 measured (seed of this file): the whole-grid search accepts an alias 3.6-25 m off in 0.60 of the kidnaps (the rooms repeat every 3.6 m); checked through the four views, seeds 1-3 pooled 8 of 90 = 0.09 wrong against 48 of 90 = 0.53 unchecked, success 34 of 90 against 38 of 90 (issue 19)"}
+  - {metric: success_gain_over_global_search, comparator: ">=", limit: 0.0}
