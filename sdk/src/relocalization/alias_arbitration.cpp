@@ -3,19 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "vireloc/units.hpp"
+#include "relocalization/guess_merge.hpp"
 
 namespace vireloc::internal {
 namespace {
 
 constexpr double kMinZ = 2.0;
-constexpr double kSameSeedM = 0.3;
-constexpr double kSameSeedDeg = 5.0;
-
-bool SamePlace(const Pose& a, const Pose& b, const LocalizerWindow& window) {
-  return (a.translation() - b.translation()).norm() <= window.distance_m &&
-         AngleBetween(a, b) <= DegToRad(window.angle_deg);
-}
 
 // Two-proportion z statistic of share a (of n_a) over share b (of n_b).
 double ZOver(double a, int n_a, double b, int n_b) {
@@ -28,8 +21,7 @@ double ZOver(double a, int n_a, double b, int n_b) {
 }  // namespace
 
 bool AtAcceptedPose(const Pose& seed_X_WB, const Pose& accepted_X_WB) {
-  return (seed_X_WB.translation() - accepted_X_WB.translation()).norm() <= kSameSeedM &&
-         AngleBetween(seed_X_WB, accepted_X_WB) <= DegToRad(kSameSeedDeg);
+  return IsDuplicate(seed_X_WB, accepted_X_WB);
 }
 
 double MatchedShare(const PoseCheck& check, int* predicted) {
@@ -58,7 +50,7 @@ Arbitration Arbitrate(const std::vector<CheckedAccept>& accepts, const Localizer
       continue;
     }
     const bool known_place = std::any_of(places.begin(), places.end(), [&](int p) {
-      return SamePlace(accepts[p].localization.X_WB, accepts[i].localization.X_WB, window);
+      return WithinWindow(accepts[p].localization.X_WB, accepts[i].localization.X_WB, window);
     });
     if (!known_place) places.push_back(i);
   }

@@ -13,20 +13,27 @@ constexpr double kDuplicateAngleRad = DegToRad(5.0);
 // many places among like objects.
 constexpr int kMinInterleavedSupport = 3;
 
-bool SamePlace(const PoseGuess& a, const PoseGuess& b) {
-  return (a.X_WB.translation() - b.X_WB.translation()).norm() < kDuplicateDistanceM &&
-         AngleBetween(a.X_WB, b.X_WB) < kDuplicateAngleRad;
-}
+bool SamePlace(const PoseGuess& a, const PoseGuess& b) { return IsDuplicate(a.X_WB, b.X_WB); }
 
 bool Corroborated(const PoseGuess& object, const std::vector<PoseGuess>& points,
                   const LocalizerWindow& window) {
   return std::any_of(points.begin(), points.end(), [&](const PoseGuess& point) {
-    return (point.X_WB.translation() - object.X_WB.translation()).norm() <= window.distance_m &&
-           AngleBetween(point.X_WB, object.X_WB) <= DegToRad(window.angle_deg);
+    return WithinWindow(point.X_WB, object.X_WB, window);
   });
 }
 
 }  // namespace
+
+bool WithinWindow(const Pose& a, const Pose& b, const LocalizerWindow& window,
+                  bool compare_heading) {
+  return (a.translation() - b.translation()).norm() <= window.distance_m &&
+         (!compare_heading || AngleBetween(a, b) <= DegToRad(window.angle_deg));
+}
+
+bool IsDuplicate(const Pose& a, const Pose& b) {
+  return (a.translation() - b.translation()).norm() < kDuplicateDistanceM &&
+         AngleBetween(a, b) < kDuplicateAngleRad;
+}
 
 std::vector<PoseGuess> SortPointGuesses(std::vector<PoseGuess> guesses) {
   // Metric guesses (scored by PnP inliers) before keyframe poses (scored by matches).

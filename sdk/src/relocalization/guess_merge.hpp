@@ -23,6 +23,14 @@ std::vector<PoseGuess> MergeGuesses(const std::vector<PoseGuess>& points,
                                     double object_trust_score, int top_k,
                                     const LocalizerWindow& window = {});
 
+// Within the localizer's window of each other (a seed at one converges to the other); the
+// heading is compared only with `compare_heading`.
+bool WithinWindow(const Pose& a, const Pose& b, const LocalizerWindow& window,
+                  bool compare_heading = true);
+
+// The same guess twice (0.3 m, 5 deg).
+bool IsDuplicate(const Pose& a, const Pose& b);
+
 // Drops duplicates (0.3 m, 5 deg) keeping the first, then cuts to top_k.
 std::vector<PoseGuess> Deduplicate(const std::vector<PoseGuess>& guesses, int top_k);
 

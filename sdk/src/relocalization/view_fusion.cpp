@@ -4,7 +4,6 @@
 #include <set>
 
 #include "relocalization/guess_merge.hpp"
-#include "vireloc/units.hpp"
 
 namespace vireloc::internal {
 namespace {
@@ -13,9 +12,7 @@ namespace {
 constexpr double kInPlaceM = 0.1;
 
 bool Agree(const PoseGuess& a, const PoseGuess& b, const LocalizerWindow& window) {
-  if ((a.X_WB.translation() - b.X_WB.translation()).norm() > window.distance_m) return false;
-  return !a.heading_known || !b.heading_known ||
-         AngleBetween(a.X_WB, b.X_WB) <= DegToRad(window.angle_deg);
+  return WithinWindow(a.X_WB, b.X_WB, window, a.heading_known && b.heading_known);
 }
 
 struct Candidate {
