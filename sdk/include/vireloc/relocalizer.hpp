@@ -285,7 +285,7 @@ struct CameraCheck {
 struct PoseCheck {
   PoseCheckVerdict verdict = PoseCheckVerdict::kUnknown;
   std::vector<CameraCheck> cameras;  ///< in query order (past views' after the current's)
-  double ms = 0;                     ///< including ORB extraction
+  double ms = 0;  ///< including ORB extraction (TryGuesses: extracted once, at its first check)
 };
 
 /// One initial pose to hand to the LiDAR localizer, and the guess it comes from.

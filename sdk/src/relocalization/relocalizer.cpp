@@ -188,8 +188,20 @@ struct Relocalizer::Impl {
   std::unique_ptr<ObjectRelocalizer> object_relocalizer;
 
   Status PointGuesses(const RelocalizationQuery& query, Relocalization* out) const;
-  // The visual check's evidence of every camera of `query` at X_WB, appended.
-  Status CheckCameras(const RelocalizationQuery& query, const Pose& X_WB, PoseCheck* check) const;
+  // The visual check's inputs: per view (now, then the past ones) and camera, the image's
+  // ORB features (none where the check cannot use the camera: no pinhole model, no map
+  // points). They do not depend on the pose, so TryGuesses extracts them once for all
+  // the poses it checks.
+  using CheckFeatures = std::vector<std::optional<OrbFeatures>>;
+  struct CheckInputs {
+    std::vector<CheckFeatures> views;
+    double ms = 0;  // the extraction's
+  };
+  Result<CheckFeatures> ExtractCheckFeatures(const RelocalizationQuery& query) const;
+  Result<CheckInputs> PrepareCheck(const RelocalizationQuery& query,
+                                   const std::vector<PastView>& past) const;
+  PoseCheck Check(const RelocalizationQuery& query, const std::vector<PastView>& past,
+                  const CheckInputs& inputs, const Pose& X_WB) const;
   void ObjectGuesses(const RelocalizationQuery& query, Relocalization* out) const;
 };
 
@@ -378,42 +390,76 @@ std::vector<LocalizerSeed> Relocalizer::Seeds(const Relocalization& relocalizati
   return out;
 }
 
-Status Relocalizer::Impl::CheckCameras(const RelocalizationQuery& query, const Pose& X_WB,
-                                       PoseCheck* check) const {
+Result<Relocalizer::Impl::CheckFeatures> Relocalizer::Impl::ExtractCheckFeatures(
+    const RelocalizationQuery& query) const {
   if (query.cameras.empty()) return Status::Error("visual check: no camera");
   const OrbOptions& orb = points ? points->options().orb : map->options().orb;
+  CheckFeatures features;
   for (const CameraImage& view : query.cameras) {
     if (Status ok = internal::CheckCameraImage(view, true); !ok.ok())
       return Status::Error("visual check: " + ok.message());
-    CameraCheck camera;
-    camera.camera_id = view.camera.camera_id;
-    if (internal::HasPinhole(view.camera.intrinsics) && !landmarks.empty()) {
-      auto features = ExtractOrbFeatures(view.image, orb);
-      if (!features.ok())
-        return Status::Error("visual check (" + Label(view) + "): " + features.message());
-      camera =
-          internal::CheckCameraPose(*map, landmarks, view, *features, X_WB, options.visual_check);
-    }
-    check->cameras.push_back(camera);
+    features.emplace_back();
+    if (!internal::HasPinhole(view.camera.intrinsics) || landmarks.empty()) continue;
+    auto extracted = ExtractOrbFeatures(view.image, orb);
+    if (!extracted.ok())
+      return Status::Error("visual check (" + Label(view) + "): " + extracted.message());
+    features.back() = std::move(*extracted);
   }
-  return Status::Ok();
+  return features;
 }
 
-Result<PoseCheck> Relocalizer::CheckPose(const RelocalizationQuery& query, const Pose& X_WB,
-                                         const std::vector<PastView>& past) const {
+Result<Relocalizer::Impl::CheckInputs> Relocalizer::Impl::PrepareCheck(
+    const RelocalizationQuery& query, const std::vector<PastView>& past) const {
   const auto start = Clock::now();
-  if (!X_WB.matrix().allFinite()) return Status::Error("visual check: the pose is not finite");
-  PoseCheck check;
-  if (Status s = impl_->CheckCameras(query, X_WB, &check); !s.ok()) return s;
+  CheckInputs inputs;
+  auto now = ExtractCheckFeatures(query);
+  if (!now.ok()) return now.status();
+  inputs.views.push_back(std::move(*now));
   for (std::size_t v = 0; v < past.size(); ++v) {
     const std::string view = "visual check: past view " + std::to_string(v + 1);
     if (!past[v].X_BnowBthen.matrix().allFinite())
       return Status::Error(view + ": X_BnowBthen is not finite");
-    const Status s = impl_->CheckCameras(past[v].query, X_WB * past[v].X_BnowBthen, &check);
-    if (!s.ok()) return Status::Error(view + ": " + s.message());
+    auto then = ExtractCheckFeatures(past[v].query);
+    if (!then.ok()) return Status::Error(view + ": " + then.message());
+    inputs.views.push_back(std::move(*then));
   }
-  check.verdict = internal::CombineCameraChecks(check.cameras, impl_->options.visual_check);
+  inputs.ms = MsSince(start);
+  return inputs;
+}
+
+PoseCheck Relocalizer::Impl::Check(const RelocalizationQuery& query,
+                                   const std::vector<PastView>& past, const CheckInputs& inputs,
+                                   const Pose& X_WB) const {
+  const auto start = Clock::now();
+  PoseCheck check;
+  // View 0 is now, at X_WB; past view v at the accepted pose moved back by its odometry.
+  for (std::size_t v = 0; v < inputs.views.size(); ++v) {
+    const RelocalizationQuery& views_query = v == 0 ? query : past[v - 1].query;
+    const Pose X_WBv = v == 0 ? X_WB : X_WB * past[v - 1].X_BnowBthen;
+    for (std::size_t c = 0; c < views_query.cameras.size(); ++c) {
+      const CameraImage& camera_view = views_query.cameras[c];
+      const std::optional<OrbFeatures>& features = inputs.views[v][c];
+      CameraCheck camera;
+      camera.camera_id = camera_view.camera.camera_id;
+      if (features) {
+        camera = internal::CheckCameraPose(*map, landmarks, camera_view, *features, X_WBv,
+                                           options.visual_check);
+      }
+      check.cameras.push_back(camera);
+    }
+  }
+  check.verdict = internal::CombineCameraChecks(check.cameras, options.visual_check);
   check.ms = MsSince(start);
+  return check;
+}
+
+Result<PoseCheck> Relocalizer::CheckPose(const RelocalizationQuery& query, const Pose& X_WB,
+                                         const std::vector<PastView>& past) const {
+  if (!X_WB.matrix().allFinite()) return Status::Error("visual check: the pose is not finite");
+  auto inputs = impl_->PrepareCheck(query, past);
+  if (!inputs.ok()) return inputs.status();
+  PoseCheck check = impl_->Check(query, past, *inputs, X_WB);
+  check.ms += inputs->ms;
   return check;
 }
 
@@ -433,6 +479,9 @@ Result<VerifiedPose> Relocalizer::TryGuesses(const Relocalization& relocalizatio
   std::vector<internal::CheckedAccept> accepts;
   PrimaryLocalization last;
   int guesses_tried = 0;
+  const std::vector<PastView> no_past;
+  const std::vector<PastView>& past_views = past ? *past : no_past;
+  std::optional<Impl::CheckInputs> check_inputs;  // extracted at the first accept
   std::vector<std::size_t> remaining(seeds.size());
   for (std::size_t i = 0; i < seeds.size(); ++i) remaining[i] = i;
   do {
@@ -451,9 +500,17 @@ Result<VerifiedPose> Relocalizer::TryGuesses(const Relocalization& relocalizatio
       accepts.push_back(accept);
       break;
     }
-    auto verdict = CheckPose(*query, last.X_WB, past ? *past : std::vector<PastView>{});
-    if (!verdict.ok()) return verdict.status();
-    accept.check = std::move(*verdict);
+    if (!last.X_WB.matrix().allFinite())
+      return Status::Error("visual check: the pose is not finite");
+    double extraction_ms = 0;
+    if (!check_inputs) {
+      auto inputs = impl_->PrepareCheck(*query, past_views);
+      if (!inputs.ok()) return inputs.status();
+      check_inputs = std::move(*inputs);
+      extraction_ms = check_inputs->ms;
+    }
+    accept.check = impl_->Check(*query, past_views, *check_inputs, last.X_WB);
+    accept.check.ms += extraction_ms;
     accepts.push_back(std::move(accept));
     const bool believed =
         accepts.back().check.verdict == PoseCheckVerdict::kConsistent ||
