@@ -288,6 +288,11 @@ struct PoseCheck {
   double ms = 0;  ///< including ORB extraction (TryGuesses: extracted once, at its first check)
 };
 
+/// Whether a pose with this check may be believed on its own: consistent, or unknown
+/// unless `refuse_unverified`. TryGuesses refuses the others, then arbitrates among the
+/// places left (VisualCheckOptions::arbitrate).
+bool Believable(const PoseCheck& check, const VisualCheckOptions& options);
+
 /// One initial pose to hand to the LiDAR localizer, and the guess it comes from.
 struct LocalizerSeed {
   Pose X_WB = Pose::Identity();

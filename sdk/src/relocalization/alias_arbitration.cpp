@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "relocalization/guess_merge.hpp"
+#include "relocalization/visual_pose_check.hpp"
 
 namespace vireloc::internal {
 namespace {
@@ -25,14 +26,9 @@ bool AtAcceptedPose(const Pose& seed_X_WB, const Pose& accepted_X_WB) {
 }
 
 double MatchedShare(const PoseCheck& check, int* predicted) {
-  int matched = 0, total = 0;
-  for (const CameraCheck& camera : check.cameras) {
-    if (camera.verdict == PoseCheckVerdict::kUnknown) continue;
-    matched += camera.matched_points;
-    total += camera.predicted_points;
-  }
-  if (predicted) *predicted = total;
-  return total > 0 ? static_cast<double>(matched) / total : -1.0;
+  const PooledEvidence pooled = Pool(check.cameras);
+  if (predicted) *predicted = pooled.predicted;
+  return pooled.predicted > 0 ? static_cast<double>(pooled.matched) / pooled.predicted : -1.0;
 }
 
 Arbitration Arbitrate(const std::vector<CheckedAccept>& accepts, const LocalizerWindow& window,
@@ -40,13 +36,9 @@ Arbitration Arbitrate(const std::vector<CheckedAccept>& accepts, const Localizer
   Arbitration out;
   std::vector<int> places;  // one accept per distinct place, the earliest
   for (int i = 0; i < static_cast<int>(accepts.size()); ++i) {
-    const PoseCheckVerdict verdict = accepts[i].check.verdict;
-    if (verdict == PoseCheckVerdict::kInconsistent) {
-      out.set_aside.push_back({i, "inconsistent"});
-      continue;
-    }
-    if (verdict == PoseCheckVerdict::kUnknown && options.refuse_unverified) {
-      out.set_aside.push_back({i, "unverified"});
+    if (!Believable(accepts[i].check, options)) {
+      const bool inconsistent = accepts[i].check.verdict == PoseCheckVerdict::kInconsistent;
+      out.set_aside.push_back({i, inconsistent ? "inconsistent" : "unverified"});
       continue;
     }
     const bool known_place = std::any_of(places.begin(), places.end(), [&](int p) {

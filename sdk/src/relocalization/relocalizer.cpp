@@ -142,6 +142,11 @@ const char* ToString(PoseCheckVerdict verdict) {
   return "unknown";
 }
 
+bool Believable(const PoseCheck& check, const VisualCheckOptions& options) {
+  return check.verdict == PoseCheckVerdict::kConsistent ||
+         (check.verdict == PoseCheckVerdict::kUnknown && !options.refuse_unverified);
+}
+
 const char* ToString(RelocalizationStatus status) {
   return status == RelocalizationStatus::kFound ? "found" : "not_found";
 }
@@ -512,10 +517,7 @@ Result<VerifiedPose> Relocalizer::TryGuesses(const Relocalization& relocalizatio
     accept.check = impl_->Check(*query, past_views, *check_inputs, last.X_WB);
     accept.check.ms += extraction_ms;
     accepts.push_back(std::move(accept));
-    const bool believed =
-        accepts.back().check.verdict == PoseCheckVerdict::kConsistent ||
-        (accepts.back().check.verdict == PoseCheckVerdict::kUnknown && !options.refuse_unverified);
-    if (believed && !options.arbitrate) break;
+    if (Believable(accepts.back().check, options) && !options.arbitrate) break;
     // On with the later seeds, except those at the pose just accepted: they would
     // converge to it again.
     std::vector<std::size_t> later;

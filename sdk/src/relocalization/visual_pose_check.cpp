@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "common/pixel_undistortion.hpp"
 #include "points/hamming.hpp"
@@ -170,6 +171,16 @@ class ProjectionMatcher {
   std::vector<Eigen::Vector2d> rays_;
 };
 
+// Whether keyframe evidence `a` should judge the camera rather than `b`: one predicting
+// enough points beats one that does not; of two that do, the larger matched share; of
+// two that do not, the one predicting more.
+bool BetterJudge(const KeyframeEvidence& a, const KeyframeEvidence& b, int min_predicted) {
+  const bool a_enough = a.predicted >= min_predicted, b_enough = b.predicted >= min_predicted;
+  if (a_enough != b_enough) return a_enough;
+  if (a_enough) return a.matched * b.predicted > b.matched * a.predicted;
+  return a.predicted > b.predicted;
+}
+
 bool Agrees(int matched, int predicted, const VisualCheckOptions& options) {
   return matched >= options.min_matched_fraction * predicted;
 }
@@ -182,47 +193,44 @@ CameraCheck CheckCameraPose(const VisualMap& map, const PointLandmarks& landmark
   CameraCheck check;
   check.camera_id = view.camera.camera_id;
   const ProjectionMatcher matcher(view, query, X_WB, options);
-  bool have_best = false;
-  KeyframeEvidence best;
+  std::optional<KeyframeEvidence> best;
   for (const NearbyKeyframe& keyframe :
        NearbyKeyframes(map, view.camera.camera_id, matcher.X_WC(), options)) {
     const auto features = map.keyframe_features(keyframe.id);
     if (!features.ok()) continue;
     const KeyframeEvidence evidence = matcher.Evidence(keyframe, landmarks, *features);
-    const bool enough = evidence.predicted >= options.min_predicted_points;
-    check.keyframes += enough;
-    // The best-agreeing keyframe with evidence; without evidence, the one nearest to it.
-    const bool better =
-        !have_best ||
-        (enough && (best.predicted < options.min_predicted_points ||
-                    evidence.matched * best.predicted > best.matched * evidence.predicted)) ||
-        (!enough && best.predicted < options.min_predicted_points &&
-         evidence.predicted > best.predicted);
-    if (better) {
-      have_best = true;
+    check.keyframes += evidence.predicted >= options.min_predicted_points;
+    if (!best || BetterJudge(evidence, *best, options.min_predicted_points)) {
       best = evidence;
       check.keyframe_id = keyframe.id;
     }
   }
-  check.predicted_points = best.predicted;
-  check.matched_points = best.matched;
-  check.verdict = best.predicted < options.min_predicted_points   ? PoseCheckVerdict::kUnknown
-                  : Agrees(best.matched, best.predicted, options) ? PoseCheckVerdict::kConsistent
-                                                                  : PoseCheckVerdict::kInconsistent;
+  if (!best) return check;  // no keyframe near: unknown
+  check.predicted_points = best->predicted;
+  check.matched_points = best->matched;
+  check.verdict = best->predicted < options.min_predicted_points ? PoseCheckVerdict::kUnknown
+                  : Agrees(best->matched, best->predicted, options)
+                      ? PoseCheckVerdict::kConsistent
+                      : PoseCheckVerdict::kInconsistent;
   return check;
+}
+
+PooledEvidence Pool(const std::vector<CameraCheck>& cameras) {
+  PooledEvidence pooled;
+  for (const CameraCheck& camera : cameras) {
+    if (camera.verdict == PoseCheckVerdict::kUnknown) continue;
+    pooled.matched += camera.matched_points;
+    pooled.predicted += camera.predicted_points;
+  }
+  return pooled;
 }
 
 PoseCheckVerdict CombineCameraChecks(const std::vector<CameraCheck>& cameras,
                                      const VisualCheckOptions& options) {
-  int matched = 0, predicted = 0;
-  for (const CameraCheck& camera : cameras) {
-    if (camera.verdict == PoseCheckVerdict::kUnknown) continue;
-    matched += camera.matched_points;
-    predicted += camera.predicted_points;
-  }
-  if (predicted == 0) return PoseCheckVerdict::kUnknown;
-  return Agrees(matched, predicted, options) ? PoseCheckVerdict::kConsistent
-                                             : PoseCheckVerdict::kInconsistent;
+  const PooledEvidence pooled = Pool(cameras);
+  if (pooled.predicted == 0) return PoseCheckVerdict::kUnknown;
+  return Agrees(pooled.matched, pooled.predicted, options) ? PoseCheckVerdict::kConsistent
+                                                           : PoseCheckVerdict::kInconsistent;
 }
 
 }  // namespace vireloc::internal

@@ -20,8 +20,15 @@ CameraCheck CheckCameraPose(const VisualMap& map, const PointLandmarks& landmark
                             const CameraImage& view, const OrbFeatures& query, const Pose& X_WB,
                             const VisualCheckOptions& options);
 
-// The verdict over cameras (VisualCheckOptions): the matched share of the points predicted
-// by the cameras with evidence, pooled; unknown when no camera has evidence.
+// The points of the cameras with evidence (verdict not unknown), pooled.
+struct PooledEvidence {
+  int matched = 0;
+  int predicted = 0;
+};
+PooledEvidence Pool(const std::vector<CameraCheck>& cameras);
+
+// The verdict over cameras (VisualCheckOptions): the matched share of the pooled points;
+// unknown when no camera has evidence.
 PoseCheckVerdict CombineCameraChecks(const std::vector<CameraCheck>& cameras,
                                      const VisualCheckOptions& options);
 

@@ -121,11 +121,7 @@ class AttemptRunner {
         if (global->found && spec.relocalizer.visual_check.enabled) {
           auto check = context_.relocalizer->CheckPose(query, global->X_WB, past);
           if (!check.ok()) return Status::Error("visual check (global search): " + check.message());
-          const VisualCheckOptions& options = spec.relocalizer.visual_check;
-          out.baseline_global_refused =
-              check->verdict == PoseCheckVerdict::kInconsistent ||
-              (check->verdict == PoseCheckVerdict::kUnknown && options.refuse_unverified);
-          out.baseline_global_check = *check;
+          out.baseline_global_refused = !Believable(*check, spec.relocalizer.visual_check);
         }
       }
     }

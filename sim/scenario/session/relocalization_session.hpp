@@ -31,21 +31,19 @@ struct AttemptOutput {
   std::vector<PoseGuess> guesses;         // what the localizer was given, best first
   PrimaryLocalization final;
   bool visual_check = false;             // the LiDAR stage's accepts were checked
-  std::optional<PoseCheck> final_check;
-  // Multi-view attempts: the last view alone, relocalized and checked the same way.
-  std::optional<PrimaryLocalization>
-      single_view;  // the visual check of `final` (accepted, check on)
-  // Accepts the visual check refused, in order (without the check the first one would
-  // have been final).
+  std::optional<PoseCheck> final_check;  // the visual check of `final` (accepted, check on)
+  // Accepted poses not believed (VerifiedPose::refused), and the first accepted pose:
+  // what the robot would have believed without the check.
   std::vector<VerifiedPose::Refusal> refused;
-  std::optional<PrimaryLocalization> first_accepted;   // what the robot believed without the check
+  std::optional<PrimaryLocalization> first_accepted;
+  // Multi-view attempts: the last view alone, relocalized and checked the same way.
+  std::optional<PrimaryLocalization> single_view;
   std::optional<PrimaryLocalization> baseline;         // last known pose, then the map origin
   std::optional<PrimaryLocalization> baseline_global;  // the whole map at every heading
   double baseline_global_ms = 0;
-  // The visual check of the global search's accepted pose (check on): what a LiDAR-only
-  // robot with the add-on's check would conclude.
-  std::optional<PoseCheck> baseline_global_check;
-  bool baseline_global_refused = false;  // ... and the check refused it
+  // The global search's accepted pose failed the visual check (check on): what a
+  // LiDAR-only robot with the add-on's check would conclude.
+  bool baseline_global_refused = false;
   double capture_ms = 0, points_ms = 0, objects_ms = 0, localizer_ms = 0;
   std::vector<std::string> notes;  // SDK reasons when a pipeline found nothing
   int usable_detections = 0;       // what the SDK's object pipeline could use
