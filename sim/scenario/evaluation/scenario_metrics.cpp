@@ -266,6 +266,22 @@ RunMetrics::VisualCheck VisualCheckOf(const std::vector<AttemptRecord>& attempts
   return check;
 }
 
+std::optional<RunMetrics::SingleView> SingleViewOf(const std::vector<AttemptRecord>& attempts,
+                                                   RunMetrics* metrics) {
+  int trials = 0, successes = 0, wrong_accepts = 0;
+  for (const AttemptRecord& a : attempts) {
+    if (!a.single_view_success) continue;
+    ++trials;
+    successes += *a.single_view_success;
+    wrong_accepts += a.single_view_wrong_accept;
+  }
+  if (trials == 0) return std::nullopt;
+  metrics->rate_intervals["single_view.success_rate"] = WilsonInterval(successes, trials);
+  metrics->rate_intervals["single_view.wrong_accept_rate"] = WilsonInterval(wrong_accepts, trials);
+  return RunMetrics::SingleView{static_cast<double>(successes) / trials,
+                                static_cast<double>(wrong_accepts) / trials};
+}
+
 RunMetrics ComputeMetrics(const std::vector<AttemptRecord>& attempts, FeatureMode mode) {
   RunMetrics metrics;
   metrics.attempts = static_cast<int>(attempts.size());
@@ -319,22 +335,7 @@ RunMetrics ComputeMetrics(const std::vector<AttemptRecord>& attempts, FeatureMod
   metrics.attempt_time_ms_p50 = Percentile(attempt_ms, 0.5);
   metrics.baseline_global = GlobalBaselineOf(attempts, &metrics);
   metrics.visual_check = VisualCheckOf(attempts, &metrics);
-  int single_trials = 0, single_successes = 0, single_wrong = 0;
-  for (const AttemptRecord& a : attempts) {
-    if (!a.single_view_success) continue;
-    ++single_trials;
-    single_successes += *a.single_view_success;
-    single_wrong += a.single_view_wrong_accept;
-  }
-  if (single_trials > 0) {
-    metrics.single_view =
-        RunMetrics::SingleView{static_cast<double>(single_successes) / single_trials,
-                               static_cast<double>(single_wrong) / single_trials};
-    metrics.rate_intervals["single_view.success_rate"] =
-        WilsonInterval(single_successes, single_trials);
-    metrics.rate_intervals["single_view.wrong_accept_rate"] =
-        WilsonInterval(single_wrong, single_trials);
-  }
+  metrics.single_view = SingleViewOf(attempts, &metrics);
   const int trials = static_cast<int>(attempts.size());
   metrics.rate_intervals["success_rate"] = WilsonInterval(successes, trials);
   metrics.rate_intervals["wrong_accept_rate"] = WilsonInterval(wrong_accepts, trials);
