@@ -14,7 +14,7 @@ seconds="${1:-60}"
 shift || true
 targets=("$@")
 [ "${#targets[@]}" -gt 0 ] || targets=(map vocabulary objects scenario scene grid_yaml grid_pgm
-                                      keypoints camera_info image pcd)
+                                      keypoints camera_info image pcd credibility_model)
 
 if ! command -v clang++ > /dev/null; then
   export DEBIAN_FRONTEND=noninteractive

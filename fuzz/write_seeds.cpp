@@ -14,6 +14,7 @@
 #include "points/point_landmarks.hpp"
 #include "sim/localizer/ndt_point_cloud_3d.hpp"
 #include "tiny_fixtures.hpp"
+#include "vireloc/credibility.hpp"
 
 namespace fs = std::filesystem;
 
@@ -79,6 +80,12 @@ int main(int argc, char** argv) {
   Write(dir / "grid_pgm" / "tiny.pgm", TinyGridPgm());
   Write(dir / "image" / "tiny.png", Encoded(".png"));
   Write(dir / "image" / "tiny.jpg", Encoded(".jpg"));
+  const fs::path model = dir / "credibility_model" / "default.json";
+  fs::create_directories(model.parent_path());
+  if (!vireloc::SaveCredibilityModel(model.string(), vireloc::DefaultCredibilityModel()).ok()) {
+    std::fprintf(stderr, "vireloc_fuzz_seeds: cannot write %s\n", model.c_str());
+    return 1;
+  }
   const fs::path cloud = dir / "pcd" / "tiny.pcd";
   fs::create_directories(cloud.parent_path());
   if (!vireloc::sim::SavePointCloudPcd(cloud.string(), {{0, 0, 0}, {1, 2, 3}, {-1.5, 0.25, 2}})

@@ -9,6 +9,11 @@
 /// against the visual map before believing it (VisualCheckOptions; CheckPose() is the
 /// same check for a pose from anywhere, such as the robot's own global search).
 ///
+/// The order: by credibility (CredibilityOptions, credibility.hpp), the calibrated
+/// probability that a guess lies within the localizer's window, over both pipelines'
+/// lists; duplicates (0.3 m, 5 deg) dropped, cut to `top_k`. With
+/// `credibility.order_guesses` false, the merge rule below orders instead.
+///
 /// The merge rule (feature mode both):
 ///  - Metric point guesses (PnP against triangulated map points) come first, by inliers:
 ///    a geometric fit of many points, not a look-alike.
@@ -36,12 +41,14 @@
 #include <string>
 #include <vector>
 
+#include "vireloc/credibility.hpp"
 #include "vireloc/detection.hpp"
 #include "vireloc/frames.hpp"
 #include "vireloc/image.hpp"
 #include "vireloc/object_map.hpp"
 #include "vireloc/object_relocalizer.hpp"
 #include "vireloc/point_relocalizer.hpp"
+#include "vireloc/pose_guess.hpp"
 #include "vireloc/primary_localizer.hpp"
 #include "vireloc/status.hpp"
 #include "vireloc/visual_map.hpp"
@@ -143,6 +150,13 @@ struct VisualCheckOptions {
   bool arbitrate = true;
 };
 
+/// The credibility of each guess (credibility.hpp): always computed; by default it also
+/// orders the merged list, over both pipelines' guesses, in place of the merge rule above.
+struct CredibilityOptions {
+  bool order_guesses = true;  ///< false: the merge rule orders, credibility only reported
+  CredibilityModel model = DefaultCredibilityModel();  ///< finite weights
+};
+
 /// Options of the Relocalizer. Validate() checks them.
 struct RelocalizerOptions {
   bool use_points = true;   ///< the point-feature pipeline (needs keyframes)
@@ -162,6 +176,7 @@ struct RelocalizerOptions {
   ObjectRelocalizerOptions objects;
   /// TryGuesses' check of the localizer's answer against the images.
   VisualCheckOptions visual_check;
+  CredibilityOptions credibility;
 };
 
 /// "relocalizer.top_k = 0: must be >= 1" style message (nested options named with
@@ -188,39 +203,6 @@ struct RelocalizationQuery {
 struct PastView {
   RelocalizationQuery query;
   Pose X_BnowBthen = Pose::Identity();  ///< the base then, in the base frame now
-};
-
-/// Which pipeline a guess came from.
-enum class GuessSource { kPoints, kObjects };
-/// "points" or "objects".
-const char* ToString(GuessSource source);
-
-/// One initial pose guess for the robot's LiDAR localizer.
-struct PoseGuess {
-  Pose X_WB = Pose::Identity();  ///< the robot base in the map frame W
-  GuessSource source = GuessSource::kPoints;
-  int camera_id = 0;  ///< the CameraInfo::camera_id of the query image it came from
-  /// Points: PnP inliers of a metric guess, else matched ORB features (higher is
-  /// better). Objects: mean over detections of 1 - IoU of the projected map objects
-  /// (lower is better, 0 perfect).
-  double score = 0;
-  /// Points: matched ORB features. Objects: detections explained (inliers).
-  int matches = 0;
-  /// X_WB was solved from the image: PnP against the map points for points
-  /// (MetricPointOptions), always for objects; false for a keyframe's recorded pose.
-  bool metric = false;
-  int inliers = 0;                ///< points: PnP inliers of a metric guess, else 0
-  /// Multi-view relocalization: the views with a guess within the localizer's window of
-  /// this one (itself included); 1 for a single view.
-  int views = 1;
-  std::uint32_t keyframe_id = 0;  ///< points: the keyframe whose recorded pose this is
-  /// False for an upward camera's keyframe-pose guess: the ceiling looks alike at every
-  /// heading, so only the position is known; TryGuesses tries it at headings around the
-  /// circle. A metric guess knows its heading from any camera.
-  bool heading_known = true;
-  /// Covariance of X_WB in (x, y, z, roll, pitch, yaw), metres and radians, the layout of
-  /// geometry_msgs/PoseWithCovariance; yaw's variance is pi^2 when !heading_known.
-  Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Identity();
 };
 
 /// Whether Relocalize found anything.
@@ -259,7 +241,8 @@ struct Relocalization {
 
 /// The result as one line of JSON: status, reason, notes, usable detections, timings and
 /// every list of guesses (pose as x y z qx qy qz qw, source, camera, score, matches, keyframe,
-/// heading_known, views, covariance as 36 row-major numbers). What `vireloc relocalize` prints.
+/// heading_known, views, credibility and agreement, covariance as 36 row-major numbers). What
+/// `vireloc relocalize` prints.
 std::string ToJson(const Relocalization& relocalization);
 
 /// What the visual check (VisualCheckOptions) concluded about a pose.

@@ -30,6 +30,10 @@ bool WithinWindow(const Pose& a, const Pose& b, const LocalizerWindow& window,
          (!compare_heading || AngleBetween(a, b) <= DegToRad(window.angle_deg));
 }
 
+bool GuessesAgree(const PoseGuess& a, const PoseGuess& b, const LocalizerWindow& window) {
+  return WithinWindow(a.X_WB, b.X_WB, window, a.heading_known && b.heading_known);
+}
+
 bool IsDuplicate(const Pose& a, const Pose& b) {
   return (a.translation() - b.translation()).norm() < kDuplicateDistanceM &&
          AngleBetween(a, b) < kDuplicateAngleRad;

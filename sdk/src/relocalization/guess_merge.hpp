@@ -28,6 +28,10 @@ std::vector<PoseGuess> MergeGuesses(const std::vector<PoseGuess>& points,
 bool WithinWindow(const Pose& a, const Pose& b, const LocalizerWindow& window,
                   bool compare_heading = true);
 
+// Two guesses within the localizer's window of each other, the heading compared only when
+// both know it.
+bool GuessesAgree(const PoseGuess& a, const PoseGuess& b, const LocalizerWindow& window);
+
 // The same guess twice (0.3 m, 5 deg).
 bool IsDuplicate(const Pose& a, const Pose& b);
 

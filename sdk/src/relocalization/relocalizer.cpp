@@ -4,11 +4,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "common/camera_checks.hpp"
 #include "common/stopwatch.hpp"
 #include "points/point_landmarks.hpp"
 #include "relocalization/alias_arbitration.hpp"
+#include "relocalization/guess_credibility.hpp"
 #include "relocalization/guess_merge.hpp"
 #include "relocalization/heading_seeds.hpp"
 #include "relocalization/metric_point_guesses.hpp"
@@ -176,6 +178,11 @@ Status Validate(const RelocalizerOptions& options) {
   if (Status s = ValidateUncertainty(options.uncertainty); !s.ok()) return s;
   if (Status s = ValidateMetricPoints(options.metric_points); !s.ok()) return s;
   if (Status s = ValidateVisualCheck(options.visual_check); !s.ok()) return s;
+  for (int i = 0; i < kCredibilityFeatureCount; ++i) {
+    if (!std::isfinite(options.credibility.model.weights[i]))
+      return Status::Error(std::string("relocalizer.credibility.model.weights.") +
+                           CredibilityFeatureNames()[i] + ": must be finite");
+  }
   if (Status s = ValidatePointRelocalizerOptions(options.points); !s.ok()) {
     return Status::Error("relocalizer.points: " + s.message());
   }
@@ -208,7 +215,20 @@ struct Relocalizer::Impl {
   PoseCheck Check(const RelocalizationQuery& query, const std::vector<PastView>& past,
                   const CheckInputs& inputs, const Pose& X_WB) const;
   void ObjectGuesses(const RelocalizationQuery& query, Relocalization* out) const;
+  // Where the map's keyframes are (x, y), now: a live map grows.
+  std::vector<Eigen::Vector2d> KeyframePositions() const;
 };
+
+std::vector<Eigen::Vector2d> Relocalizer::Impl::KeyframePositions() const {
+  std::vector<Eigen::Vector2d> positions;
+  const std::size_t count = map->keyframe_count();
+  positions.reserve(count);
+  for (std::uint32_t id = 0; id < count; ++id) {
+    if (auto info = map->keyframe(id); info.ok())
+      positions.push_back(info->X_WB.translation().head<2>());
+  }
+  return positions;
+}
 
 Status Relocalizer::Impl::PointGuesses(const RelocalizationQuery& query,
                                        Relocalization* out) const {
@@ -328,12 +348,21 @@ Result<Relocalization> Relocalizer::Relocalize(const RelocalizationQuery& query)
     out.timings.objects_ms = MsSince(objects_start);
   }
   const auto merge_start = Clock::now();
-  out.guesses =
-      !options.use_objects ? out.point_guesses
-      : !options.use_points
-          ? out.object_guesses
-          : internal::MergeGuesses(out.point_guesses, out.object_guesses,
-                                   options.object_trust_score, options.top_k, options.window);
+  internal::AnnotateGuesses(&out.point_guesses, &out.object_guesses, impl_->KeyframePositions(),
+                            options.window, options.credibility.model);
+  // By credibility, the merge rule's order breaks ties within a place; the merge rule
+  // alone otherwise.
+  const int merged_k =
+      options.credibility.order_guesses ? std::numeric_limits<int>::max() : options.top_k;
+  out.guesses = !options.use_objects ? out.point_guesses
+                : !options.use_points
+                    ? out.object_guesses
+                    : internal::MergeGuesses(out.point_guesses, out.object_guesses,
+                                             options.object_trust_score, merged_k, options.window);
+  if (options.credibility.order_guesses) {
+    out.guesses = internal::Deduplicate(
+        internal::OrderByPlaceCredibility(std::move(out.guesses), options.window), options.top_k);
+  }
   out.timings.merge_ms = MsSince(merge_start);
   out.status = out.guesses.empty() ? RelocalizationStatus::kNotFound : RelocalizationStatus::kFound;
   if (out.guesses.empty()) {
@@ -375,7 +404,8 @@ Result<Relocalization> Relocalizer::Relocalize(const RelocalizationQuery& now,
     t.total_ms += found->timings.total_ms;
   }
   const auto fuse_start = Clock::now();
-  fused->guesses = internal::FuseViews(per_view, impl_->options.window, impl_->options.top_k);
+  fused->guesses = internal::FuseViews(per_view, impl_->options.window, impl_->options.top_k,
+                                       impl_->options.credibility);
   fused->timings.merge_ms += MsSince(fuse_start);
   fused->status =
       fused->guesses.empty() ? RelocalizationStatus::kNotFound : RelocalizationStatus::kFound;

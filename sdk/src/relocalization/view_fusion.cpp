@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "relocalization/guess_credibility.hpp"
 #include "relocalization/guess_merge.hpp"
 
 namespace vireloc::internal {
@@ -10,10 +11,6 @@ namespace {
 
 // Odometry this short is a turn in place.
 constexpr double kInPlaceM = 0.1;
-
-bool Agree(const PoseGuess& a, const PoseGuess& b, const LocalizerWindow& window) {
-  return WithinWindow(a.X_WB, b.X_WB, window, a.heading_known && b.heading_known);
-}
 
 struct Candidate {
   PoseGuess guess;
@@ -31,7 +28,8 @@ std::optional<PoseGuess> MoveToNow(const PoseGuess& guess, const Pose& X_BnowBth
 }
 
 std::vector<PoseGuess> FuseViews(const std::vector<std::vector<PoseGuess>>& per_view,
-                                 const LocalizerWindow& window, int top_k) {
+                                 const LocalizerWindow& window, int top_k,
+                                 const CredibilityOptions& credibility) {
   std::vector<Candidate> pool;
   for (std::size_t v = 0; v < per_view.size(); ++v) {
     for (std::size_t r = 0; r < per_view[v].size(); ++r)
@@ -40,9 +38,12 @@ std::vector<PoseGuess> FuseViews(const std::vector<std::vector<PoseGuess>>& per_
   for (Candidate& c : pool) {
     std::set<int> agreeing = {c.view};
     for (const Candidate& other : pool) {
-      if (Agree(c.guess, other.guess, window)) agreeing.insert(other.view);
+      if (GuessesAgree(c.guess, other.guess, window)) agreeing.insert(other.view);
     }
     c.guess.views = static_cast<int>(agreeing.size());
+    c.guess.agreement.view_agreement =
+        per_view.size() > 1 ? (c.guess.views - 1.0) / (per_view.size() - 1.0) : 0.0;
+    c.guess.credibility = Credibility(credibility.model, c.guess);
   }
   std::stable_sort(pool.begin(), pool.end(), [](const Candidate& a, const Candidate& b) {
     if (a.guess.views != b.guess.views) return a.guess.views > b.guess.views;
@@ -51,6 +52,7 @@ std::vector<PoseGuess> FuseViews(const std::vector<std::vector<PoseGuess>>& per_
   });
   std::vector<PoseGuess> ordered;
   for (const Candidate& c : pool) ordered.push_back(c.guess);
+  if (credibility.order_guesses) ordered = OrderByPlaceCredibility(std::move(ordered), window);
   return Deduplicate(ordered, top_k);
 }
 

@@ -18,9 +18,12 @@ std::optional<PoseGuess> MoveToNow(const PoseGuess& guess, const Pose& X_BnowBth
 
 // per_view[v]: view v's guesses, best first, already moved to now (view 0 = now).
 // Every guess gets `views`: the number of views with a guess within `window` of it (the
-// heading compared only when both know it); ordered by that, then by the rank within
-// its own view, then by view; de-duplicated and cut to top_k.
+// heading compared only when both know it), its view_agreement and its credibility anew;
+// ordered by views, then by the rank within its own view, then by view, and that order
+// then by place credibility (OrderByPlaceCredibility) when credibility.order_guesses;
+// de-duplicated and cut to top_k.
 std::vector<PoseGuess> FuseViews(const std::vector<std::vector<PoseGuess>>& per_view,
-                                 const LocalizerWindow& window, int top_k);
+                                 const LocalizerWindow& window, int top_k,
+                                 const CredibilityOptions& credibility);
 
 }  // namespace vireloc::internal

@@ -138,6 +138,20 @@ TEST_CASE("a Relocalizer loaded from a Mapper's file finds where a view was take
   CHECK(top.covariance(0, 0) == Approx(4.0));  // the default 2 m point sigma
   CHECK(static_cast<int>(found->guesses.size()) <= relocalizer->options().top_k);
   CHECK_THAT(ToJson(*found), Catch::Contains("\"status\":\"found\""));
+  // Every guess carries its credibility, the most credible place goes first (the top
+  // guess lies within the window of the most credible guess), and what the model read is
+  // there: the walk's keyframes lie around the top guess.
+  const PoseGuess* most = &top;
+  for (const PoseGuess& guess : found->guesses) {
+    CHECK(guess.credibility > 0.0);
+    CHECK(guess.credibility < 1.0);
+    CHECK(guess.credibility ==
+          Approx(Credibility(relocalizer->options().credibility.model, guess)));
+    if (guess.credibility > most->credibility) most = &guess;
+  }
+  CHECK((most->X_WB.translation() - top.X_WB.translation()).norm() <= 5.0);
+  CHECK(top.agreement.map_share > 0.0);
+  CHECK_THAT(ToJson(*found), Catch::Contains("\"credibility\":"));
 }
 
 TEST_CASE("map points give a metric pose between the keyframes", "[relocalizer][mapper]") {

@@ -16,6 +16,9 @@ PoseGuess At(double x, double y, double yaw_deg, bool heading_known = true) {
   return guess;
 }
 
+// The views' own rule (credibility does not order): what these cases are about.
+const CredibilityOptions kByViews{false, {}};
+
 }  // namespace
 
 TEST_CASE("fused views: the place two views agree on beats one view's best look-alike",
@@ -24,7 +27,7 @@ TEST_CASE("fused views: the place two views agree on beats one view's best look-
   // View 0 (now) ranks an alias first; view 1 (turned) only sees the right place.
   const std::vector<PoseGuess> now = {At(20, 0, 0), At(1, 0, 0)};
   const std::vector<PoseGuess> turned = {At(2, 0.5, 10)};
-  const std::vector<PoseGuess> fused = FuseViews({now, turned}, window, 5);
+  const std::vector<PoseGuess> fused = FuseViews({now, turned}, window, 5, kByViews);
   REQUIRE(fused.size() == 3);
   // The two guesses of the right place first (both agree with each other: two views),
   // view 1's best before view 0's second.
@@ -35,10 +38,10 @@ TEST_CASE("fused views: the place two views agree on beats one view's best look-
   CHECK(fused[2].X_WB.translation().x() == Approx(20));
   CHECK(fused[2].views == 1);
   // Another heading is another hypothesis, unless one of them does not know its heading.
-  CHECK(FuseViews({{At(0, 0, 0)}, {At(0, 0, 90)}}, window, 5).front().views == 1);
-  CHECK(FuseViews({{At(0, 0, 0)}, {At(0, 0, 90, false)}}, window, 5).front().views == 2);
+  CHECK(FuseViews({{At(0, 0, 0)}, {At(0, 0, 90)}}, window, 5, kByViews).front().views == 1);
+  CHECK(FuseViews({{At(0, 0, 0)}, {At(0, 0, 90, false)}}, window, 5, kByViews).front().views == 2);
   // One view alone keeps its order; the list is cut to top_k.
-  const std::vector<PoseGuess> single = FuseViews({now}, window, 1);
+  const std::vector<PoseGuess> single = FuseViews({now}, window, 1, kByViews);
   REQUIRE(single.size() == 1);
   CHECK(single[0].X_WB.translation().x() == Approx(20));
 }

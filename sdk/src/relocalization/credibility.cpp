@@ -1,0 +1,80 @@
+#include "vireloc/credibility.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vireloc {
+namespace {
+
+double Sigmoid(double logit) {
+  // Either branch keeps exp() from overflowing.
+  if (logit >= 0) return 1.0 / (1.0 + std::exp(-logit));
+  const double e = std::exp(logit);
+  return e / (1.0 + e);
+}
+
+}  // namespace
+
+const std::array<const char*, kCredibilityFeatureCount>& CredibilityFeatureNames() {
+  static const std::array<const char*, kCredibilityFeatureCount> names = {
+      "bias",           "objects",       "metric_points", "log_matches",   "log_inliers",
+      "mean_iou",       "log_explained", "corroborated",  "share_of_best", "heading_unknown",
+      "view_agreement", "rival_share",   "map_share"};
+  return names;
+}
+
+CredibilityFeatureVector CredibilityFeatures(const PoseGuess& guess) {
+  const bool objects = guess.source == GuessSource::kObjects;
+  const bool metric_points = !objects && guess.metric;
+  CredibilityFeatureVector x{};
+  x[0] = 1.0;
+  x[1] = objects ? 1.0 : 0.0;
+  x[2] = metric_points ? 1.0 : 0.0;
+  x[3] = objects ? 0.0 : std::log1p(std::max(0, guess.matches));
+  x[4] = metric_points ? std::log1p(std::max(0, guess.inliers)) : 0.0;
+  x[5] = objects ? std::clamp(1.0 - guess.score, 0.0, 1.0) : 0.0;
+  x[6] = objects ? std::log1p(std::max(0, guess.matches)) : 0.0;
+  x[7] = guess.agreement.corroborated ? 1.0 : 0.0;
+  x[8] = std::clamp(guess.agreement.share_of_best, 0.0, 1.0);
+  x[9] = guess.heading_known ? 0.0 : 1.0;
+  x[10] = std::clamp(guess.agreement.view_agreement, 0.0, 1.0);
+  x[11] = std::clamp(guess.agreement.rival_share, 0.0, 1.0);
+  x[12] = std::clamp(guess.agreement.map_share, 0.0, 1.0);
+  return x;
+}
+
+// Fitted by ci/calibrate_credibility.sh (layout seeds 21 and 22 of the generated office,
+// lab and warehouse; four views on seed 21) to 2,067 ranked guesses, 965 of them within
+// the window: in-sample ROC AUC 0.83, ECE 0.03. Refit with that script when a feature
+// changes; never on the shipped scenarios, which are what the model is judged on.
+CredibilityModel DefaultCredibilityModel() {
+  CredibilityModel model;
+  model.weights = {
+      +0.919958,  // bias
+      -0.473351,  // objects
+      -0.115331,  // metric_points
+      +0.617661,  // log_matches
+      +0.070462,  // log_inliers
+      +0.696119,  // mean_iou
+      +0.048394,  // log_explained
+      +0.979742,  // corroborated
+      -1.656827,  // share_of_best
+      -0.854844,  // heading_unknown
+      +0.992259,  // view_agreement
+      -3.976021,  // rival_share
+      +1.059836,  // map_share
+  };
+  model.provenance =
+      "DefaultCredibilityModel: ci/calibrate_credibility.sh, seeds 21 22, c180f15; fitted to 2067 "
+      "guesses (965 within the window)";
+  return model;
+}
+
+double Credibility(const CredibilityModel& model, const PoseGuess& guess) {
+  const CredibilityFeatureVector x = CredibilityFeatures(guess);
+  double logit = 0;
+  for (int i = 0; i < kCredibilityFeatureCount; ++i) logit += model.weights[i] * x[i];
+  return Sigmoid(logit);
+}
+
+}  // namespace vireloc
