@@ -13,6 +13,7 @@ int RunRenderCommand(const Args& args);
 int RunPlanCommand(const Args& args);
 int RunInspectCommand(const Args& args);
 int RunSceneCommand(const Args& args);
+int RunCredibilityCommand(const Args& args);
 
 const std::vector<Command>& AllCommands() {
   static const std::vector<Command> commands = {
@@ -29,6 +30,8 @@ const std::vector<Command>& AllCommands() {
       {"inspect", "print what a visual map holds: keyframes per camera, sections, objects (JSON)",
        RunInspectCommand},
       {"scene", "generate a seeded office, lab or warehouse scene file", RunSceneCommand},
+      {"credibility", "fit or check the guess credibility model on runs' guesses.csv",
+       RunCredibilityCommand},
   };
   return commands;
 }

@@ -142,7 +142,8 @@ RunResult Evaluate(const ScenarioSpec& spec, const World& world, const MappingOu
   result.baseline_global_search = global_search ? global_search->Description() : "";
   result.view_count = spec.relocalization.view_count;
   result.view_turn_deg = spec.relocalization.view_turn_deg;
-  for (const AttemptOutput& output : outputs) result.attempts.push_back(EvaluateAttempt(output));
+  for (const AttemptOutput& output : outputs)
+    result.attempts.push_back(EvaluateAttempt(output, spec.relocalizer.window));
   std::optional<ObjectReconstructionStats> reconstruction;
   if (spec.features != FeatureMode::kPoints) {
     reconstruction = EvaluateObjectReconstruction(world, mapping.sightings, mapping.object_map, {},

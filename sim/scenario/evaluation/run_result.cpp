@@ -32,6 +32,20 @@ nlohmann::json SharesJson(const Shares& shares) {
           {"within_1m", shares.within_1m}};
 }
 
+nlohmann::json CalibrationJson(const CredibilityCalibration& c) {
+  nlohmann::json bins = nlohmann::json::array();
+  for (const ReliabilityBin& bin : c.bins) {
+    bins.push_back({{"low", bin.low},
+                    {"high", bin.high},
+                    {"guesses", bin.guesses},
+                    {"within", bin.within},
+                    {"mean_predicted", bin.mean_predicted}});
+  }
+  return {
+      {"guesses", c.guesses}, {"within", c.within}, {"brier", c.brier}, {"log_loss", c.log_loss},
+      {"ece", c.ece},         {"auc", c.auc},       {"bins", bins}};
+}
+
 std::string Cell(double value) {
   if (!std::isfinite(value)) return "";
   char text[32];
@@ -120,6 +134,10 @@ nlohmann::json SummaryJson(const RunResult& result) {
         {"wrong_accept_rate", m.baseline_global->wrong_accept_rate},
         {"final_error_m", DistributionJson(m.baseline_global->final_error_m)},
         {"time_ms_p50", Number(m.baseline_global->time_ms_p50)}};
+  }
+  if (m.credibility) {
+    summary["credibility"] = {{"all", CalibrationJson(m.credibility->all)},
+                              {"top", CalibrationJson(m.credibility->top)}};
   }
   {
     const RunMetrics::VisualCheck& c = m.visual_check;

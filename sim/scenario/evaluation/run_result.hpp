@@ -1,5 +1,6 @@
 // Everything one scenario run produced, and its two tabular outputs: summary.json
-// (the contract in ARCHITECTURE.md) and attempts.csv (one row per attempt).
+// (the contract in ARCHITECTURE.md) and attempts.csv (one row per attempt); guesses.csv
+// is guesses_csv.hpp.
 // Wall-clock numbers live only under the summary's `timing` key, so a determinism
 // check compares the summary with that one key removed.
 #pragma once

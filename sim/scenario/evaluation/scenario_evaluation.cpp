@@ -17,6 +17,20 @@ PoseError BestError(const Pose& X_MB_true, const std::vector<PoseGuess>& guesses
   return best;
 }
 
+// What the credibility predicts: the guess lies within the localizer's window of the
+// truth (the heading compared only when the guess knows it).
+std::vector<GuessOutcome> JudgeGuesses(const Pose& X_MB_true, const std::vector<PoseGuess>& guesses,
+                                       const LocalizerWindow& window) {
+  std::vector<GuessOutcome> outcomes;
+  for (const PoseGuess& guess : guesses) {
+    GuessOutcome outcome{guess, ComparePoses(X_MB_true, guess.X_WB)};
+    outcome.within_window = outcome.error.position_m <= window.distance_m &&
+                            (!guess.heading_known || outcome.error.angle_deg <= window.angle_deg);
+    outcomes.push_back(outcome);
+  }
+  return outcomes;
+}
+
 bool Success(const PoseError& error) { return error.within(kSuccessMaxM, kSuccessMaxDeg); }
 
 std::string CameraCells(const PoseCheck& check) {
@@ -56,12 +70,13 @@ void EvaluateVisualCheck(const AttemptOutput& output, AttemptRecord* record) {
 
 }  // namespace
 
-AttemptRecord EvaluateAttempt(const AttemptOutput& output) {
+AttemptRecord EvaluateAttempt(const AttemptOutput& output, const LocalizerWindow& window) {
   AttemptRecord record;
   record.index = output.index;
   record.time_s = output.time_s;
   record.X_MB_true = output.X_MB_true;
   record.guesses = static_cast<int>(output.guesses.size());
+  record.ranked = JudgeGuesses(output.X_MB_true, output.guesses, window);
   record.top_guess = TopError(output.X_MB_true, output.guesses);
   if (!output.guesses.empty()) record.X_WB_top_guess = output.guesses.front().X_WB;
   record.best_of_top_k = BestError(output.X_MB_true, output.guesses);

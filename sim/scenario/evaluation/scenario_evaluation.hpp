@@ -8,6 +8,7 @@
 
 namespace vireloc::sim {
 
-AttemptRecord EvaluateAttempt(const AttemptOutput& output);
+// `window`: the localizer's, which a guess must fall in to count as within it.
+AttemptRecord EvaluateAttempt(const AttemptOutput& output, const LocalizerWindow& window);
 
 }  // namespace vireloc::sim

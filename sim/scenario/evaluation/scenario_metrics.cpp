@@ -282,6 +282,29 @@ std::optional<RunMetrics::SingleView> SingleViewOf(const std::vector<AttemptReco
                                 static_cast<double>(wrong_accepts) / trials};
 }
 
+namespace {
+
+// The calibration of the ranked guesses' credibility, all and top only.
+std::optional<RunMetrics::Credibility> CredibilityOf(const std::vector<AttemptRecord>& attempts) {
+  std::vector<double> all_p, top_p;
+  std::vector<bool> all_y, top_y;
+  for (const AttemptRecord& attempt : attempts) {
+    for (std::size_t r = 0; r < attempt.ranked.size(); ++r) {
+      const GuessOutcome& outcome = attempt.ranked[r];
+      all_p.push_back(outcome.guess.credibility);
+      all_y.push_back(outcome.within_window);
+      if (r == 0) {
+        top_p.push_back(outcome.guess.credibility);
+        top_y.push_back(outcome.within_window);
+      }
+    }
+  }
+  if (all_p.empty()) return std::nullopt;
+  return RunMetrics::Credibility{Calibrate(all_p, all_y), Calibrate(top_p, top_y)};
+}
+
+}  // namespace
+
 RunMetrics ComputeMetrics(const std::vector<AttemptRecord>& attempts, FeatureMode mode) {
   RunMetrics metrics;
   metrics.attempts = static_cast<int>(attempts.size());
@@ -336,6 +359,7 @@ RunMetrics ComputeMetrics(const std::vector<AttemptRecord>& attempts, FeatureMod
   metrics.baseline_global = GlobalBaselineOf(attempts, &metrics);
   metrics.visual_check = VisualCheckOf(attempts, &metrics);
   metrics.single_view = SingleViewOf(attempts, &metrics);
+  metrics.credibility = CredibilityOf(attempts);
   const int trials = static_cast<int>(attempts.size());
   metrics.rate_intervals["success_rate"] = WilsonInterval(successes, trials);
   metrics.rate_intervals["wrong_accept_rate"] = WilsonInterval(wrong_accepts, trials);

@@ -10,8 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "sim/scenario/evaluation/credibility_calibration.hpp"
 #include "sim/scenario/spec/scenario_spec.hpp"
 #include "vireloc/frames.hpp"
+#include "vireloc/pose_guess.hpp"
 
 namespace vireloc::sim {
 
@@ -49,6 +51,14 @@ struct AttemptTiming {
   double localizer_ms = 0;
 };
 
+// One guess of the ranked list and how far it was from the truth: whether it lay within
+// the localizer's window is what its credibility predicts.
+struct GuessOutcome {
+  PoseGuess guess;
+  PoseError error;
+  bool within_window = false;
+};
+
 // One relocalization attempt as the evaluation sees it.
 struct AttemptRecord {
   int index = 0;
@@ -57,6 +67,7 @@ struct AttemptRecord {
   // below is measured against: the map is the SLAM's, with its drift.
   Pose X_MB_true = Pose::Identity();
   int guesses = 0;                     // guesses the add-on returned (<= top_k)
+  std::vector<GuessOutcome> ranked;    // those guesses, best first, judged
   std::optional<Pose> X_WB_top_guess;  // the add-on's first guess, if any
   PoseError top_guess;                 // error of the add-on's first guess
   PoseError best_of_top_k;             // smallest position error among the top-K guesses
@@ -189,6 +200,12 @@ struct RunMetrics {
     double success_rate = 0, wrong_accept_rate = 0;
   };
   std::optional<SingleView> single_view;
+  // The guesses' credibility against their outcomes: every ranked guess, and the top
+  // guesses alone (what a robot handing one pose over relies on). Absent without guesses.
+  struct Credibility {
+    CredibilityCalibration all, top;
+  };
+  std::optional<Credibility> credibility;
   std::optional<Distribution> baseline_final_error_m;
   double mean_accepted_rank = kMissing;                        // over accepted attempts
   std::optional<ReconstructionMetrics> object_reconstruction;  // set by the runner

@@ -81,6 +81,32 @@ std::string GuessPlot(const RunResult& result) {
                 PlotRange(result.metrics));
 }
 
+ReliabilitySeries SeriesOf(const std::string& label, const std::string& color,
+                           const CredibilityCalibration& calibration) {
+  ReliabilitySeries series{label, color, {}};
+  for (const ReliabilityBin& bin : calibration.bins) {
+    if (bin.guesses == 0) continue;
+    const RateInterval interval = WilsonInterval(bin.within, bin.guesses);
+    series.points.push_back({bin.mean_predicted, static_cast<double>(bin.within) / bin.guesses,
+                             interval.low, interval.high, bin.guesses});
+  }
+  return series;
+}
+
+// The reliability diagram of the guesses' credibility, or nothing without guesses.
+std::string CredibilityPlot(const RunResult& result) {
+  const auto& credibility = result.metrics.credibility;
+  if (!credibility) return "";
+  const auto label = [](const char* what, const CredibilityCalibration& c) {
+    return std::string(what) + " (" + std::to_string(c.guesses) + ", ECE " + Value(c.ece, "%.3f") +
+           ", Brier " + Value(c.brier, "%.3f") + ")";
+  };
+  return ReliabilitySvg(
+      "Credibility: predicted vs observed (within the LiDAR window)",
+      {SeriesOf(label("all ranked guesses", credibility->all), "#1f77b4", credibility->all),
+       SeriesOf(label("top guesses", credibility->top), "#d62728", credibility->top)});
+}
+
 std::string FinalPlot(const RunResult& result) {
   std::vector<CdfSeries> series;
   series.push_back(
@@ -167,7 +193,8 @@ std::string ReportHtml(const RunResult& result, const TopView& view) {
   html += "<h2>Summary</h2>\n" + Headline(result);
   html += "<h2>Thresholds</h2>\n" + ThresholdTable(result);
   html += "<h2>Error distributions</h2>\n<div class=\"plots\">\n<div>" + GuessPlot(result) +
-          "</div>\n<div>" + FinalPlot(result) + "</div>\n</div>\n";
+          "</div>\n<div>" + FinalPlot(result) + "</div>\n<div>" + CredibilityPlot(result) +
+          "</div>\n</div>\n";
   html +=
       "<h2>Map (top view)</h2>\n<p>Dark cells: the LiDAR map's obstacles (2D: occupied grid "
       "cells; 3D: the point cloud's points 0.3-4 m above the floor, in 0.5 m cells). Blue "

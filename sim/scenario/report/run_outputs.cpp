@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "sim/scenario/evaluation/guesses_csv.hpp"
 #include "sim/scenario/report/html_report.hpp"
 #include "sim/scenario/report/tum_trajectory.hpp"
 #include "sim/scenario/scenario_runner.hpp"
@@ -92,6 +93,7 @@ Status WriteRunOutputs(const std::string& out_dir, const RunResult& result, cons
   // set is not), so a run killed while writing leaves no summary beside half its outputs.
   for (const Status& status :
        {WriteText(dir / "attempts.csv", AttemptsCsv(result.attempts)),
+        WriteText(dir / "guesses.csv", GuessesCsv(result.attempts)),
         WriteTum((dir / "groundtruth.tum").string(), truth),
         WriteTum((dir / "estimate.tum").string(), estimate),
         WriteText(dir / "report.html",

@@ -22,7 +22,8 @@ struct Frame {
   double Y(double share) const { return top + (1.0 - share) * height; }
 };
 
-std::string Axes(const Frame& frame, double x_max, const std::string& x_label) {
+std::string Axes(const Frame& frame, double x_max, const std::string& x_label,
+                 const std::string& y_label = "CDF") {
   std::string svg;
   svg += "<rect x=\"" + Num(frame.left) + "\" y=\"" + Num(frame.top) + "\" width=\"" +
          Num(frame.width) + "\" height=\"" + Num(frame.height) +
@@ -44,7 +45,7 @@ std::string Axes(const Frame& frame, double x_max, const std::string& x_label) {
          XmlEscape(x_label) + "</text>\n";
   svg += "<text x=\"14\" y=\"" + Num(frame.top + frame.height / 2) +
          "\" font-size=\"12\" transform=\"rotate(-90 14 " + Num(frame.top + frame.height / 2) +
-         ")\" text-anchor=\"middle\">CDF</text>\n";
+         ")\" text-anchor=\"middle\">" + XmlEscape(y_label) + "</text>\n";
   return svg;
 }
 
@@ -122,6 +123,52 @@ std::string CdfSvg(const std::string& title, const std::string& x_label,
   }
   svg += "</svg>\n";
   return svg;
+}
+
+std::string ReliabilitySvg(const std::string& title, const std::vector<ReliabilitySeries>& series) {
+  const Frame frame;
+  const double height = frame.top + frame.height + 45 + 16 * static_cast<double>(series.size());
+  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"640\" height=\"" +
+                    Num(height) + "\" viewBox=\"0 0 640 " + Num(height) +
+                    "\" font-family=\"sans-serif\">\n";
+  svg += "<text x=\"" + Num(frame.left) + "\" y=\"18\" font-size=\"14\" font-weight=\"bold\">" +
+         XmlEscape(title) + "</text>\n";
+  svg += Axes(frame, 1.0, "predicted probability (credibility)", "observed frequency");
+  svg += "<line x1=\"" + Num(frame.X(0)) + "\" y1=\"" + Num(frame.Y(0)) + "\" x2=\"" +
+         Num(frame.X(1)) + "\" y2=\"" + Num(frame.Y(1)) +
+         "\" stroke=\"#999\" stroke-dasharray=\"4,4\"/>\n";
+  int total = 0;
+  for (const ReliabilitySeries& one : series)
+    for (const ReliabilityPoint& point : one.points) total = std::max(total, point.count);
+  for (const ReliabilitySeries& one : series) {
+    const std::string color = XmlEscape(one.color);
+    std::string line;
+    for (const ReliabilityPoint& point : one.points) {
+      const double x = frame.X(point.predicted), y = frame.Y(point.observed);
+      line += (line.empty() ? "M" : " L") + Num(x) + "," + Num(y);
+      svg += "<line x1=\"" + Num(x) + "\" y1=\"" + Num(frame.Y(point.observed_low)) + "\" x2=\"" +
+             Num(x) + "\" y2=\"" + Num(frame.Y(point.observed_high)) + "\" stroke=\"" + color +
+             "\" stroke-opacity=\"0.5\"/>\n";
+      const double radius =
+          2.0 + 6.0 * std::sqrt(static_cast<double>(point.count) / std::max(1, total));
+      svg += "<circle cx=\"" + Num(x) + "\" cy=\"" + Num(y) + "\" r=\"" + Num(radius) +
+             "\" fill=\"" + color + "\"><title>" + std::to_string(point.count) +
+             " guesses: predicted " + Fmt("%.2f", point.predicted) + ", observed " +
+             Fmt("%.2f", point.observed) + "</title></circle>\n";
+    }
+    if (!line.empty())
+      svg += "<path d=\"" + line + "\" fill=\"none\" stroke=\"" + color +
+             "\" stroke-width=\"1.5\"/>\n";
+  }
+  double y = frame.top + frame.height + 50;
+  for (const ReliabilitySeries& one : series) {
+    svg += "<circle cx=\"" + Num(frame.left + 12) + "\" cy=\"" + Num(y - 4) + "\" r=\"4\" fill=\"" +
+           XmlEscape(one.color) + "\"/>\n";
+    svg += "<text x=\"" + Num(frame.left + 30) + "\" y=\"" + Num(y) + "\" font-size=\"11\">" +
+           XmlEscape(one.label) + "</text>\n";
+    y += 16;
+  }
+  return svg + "</svg>\n";
 }
 
 std::string ErrorColor(double error_m) {

@@ -29,6 +29,23 @@ struct CdfSeries {
 std::string CdfSvg(const std::string& title, const std::string& x_label,
                    const std::vector<CdfSeries>& series, double x_max);
 
+// One bin of a reliability diagram: the mean predicted probability of its members, the
+// share of them that came true with its 95 % interval, and how many there were.
+struct ReliabilityPoint {
+  double predicted = 0, observed = 0, observed_low = 0, observed_high = 1;
+  int count = 0;
+};
+struct ReliabilitySeries {
+  std::string label;
+  std::string color = "#1f77b4";
+  std::vector<ReliabilityPoint> points;  // bins with members only
+};
+
+// Predicted probability (x) against observed frequency (y), both [0, 1], with the
+// diagonal of perfect calibration; a dot per bin (area by count, a bar for its
+// interval), the series' dots joined.
+std::string ReliabilitySvg(const std::string& title, const std::vector<ReliabilitySeries>& series);
+
 // An occupancy image for drawing (ROS convention: row 0 at the lowest y, values -1
 // unknown, 0..100 occupancy), independent of the grid map class.
 struct OccupancyImage {

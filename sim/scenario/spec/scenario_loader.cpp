@@ -313,7 +313,7 @@ SimulatedDetectorOptions ReadDetector(StrictYaml& root) {
 
 // The SDK's options from the top-level switches, the features and the primary
 // localizer (whose search window is what the Relocalizer's guesses must fall in).
-void ReadSdkOptions(StrictYaml& root, ScenarioSpec* spec) {
+void ReadSdkOptions(StrictYaml& root, const fs::path& base_dir, ScenarioSpec* spec) {
   MapperOptions& mapper = spec->mapper;
   RelocalizerOptions& relocalizer = spec->relocalizer;
   mapper.map_points = relocalizer.use_points = spec->features != FeatureMode::kObjects;
@@ -337,6 +337,20 @@ void ReadSdkOptions(StrictYaml& root, ScenarioSpec* spec) {
   const std::string check = root.Choice("visual_check", "on", {"on", "off", "strict"});
   relocalizer.visual_check.enabled = check != "off";
   relocalizer.visual_check.refuse_unverified = check == "strict";
+  // The credibility of each guess (CredibilityOptions): whether it orders the guesses,
+  // and a fitted model file in place of the SDK's default.
+  if (root.Has("credibility")) {
+    StrictYaml credibility = root.Child("credibility");
+    relocalizer.credibility.order_guesses =
+        credibility.FlagOr("order", relocalizer.credibility.order_guesses);
+    if (credibility.Has("model")) {
+      const std::string model_file = ResolveExistingFile(credibility, "model", base_dir);
+      auto model = LoadCredibilityModel(model_file);
+      if (!model.ok()) credibility.Fail("model", model.message());
+      relocalizer.credibility.model = *model;
+    }
+    credibility.Finish();
+  }
   const PrimaryLocalizerSpec& localizer = spec->primary_localizer;
   // NDT has no angular window of its own: the 2D one's angle stands.
   relocalizer.window.distance_m = localizer.kind == LocalizerKind::k3D
@@ -405,7 +419,7 @@ ScenarioSpec ReadScenario(const YAML::Node& root_node, const std::string& file) 
                   : features == "objects" ? FeatureMode::kObjects
                                           : FeatureMode::kBoth;
   spec.primary_localizer = ReadLocalizer(root);
-  ReadSdkOptions(root, &spec);
+  ReadSdkOptions(root, base_dir, &spec);
   spec.mapping = ReadMapping(root, base_dir);
   spec.relocalization = ReadRelocalization(root);
   spec.detector = ReadDetector(root);

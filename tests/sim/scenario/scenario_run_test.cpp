@@ -13,6 +13,7 @@
 #include <string>
 
 #include "scratch_files.hpp"
+#include "sim/scenario/evaluation/guesses_csv.hpp"
 #include "sim/scenario/scenario_runner.hpp"
 #include "sim/scenario/spec/scenario_loader.hpp"
 
@@ -152,8 +153,42 @@ TEST_CASE("same seed, same summary, and the saved map is checked on load", "[sce
     CHECK(attempt.usable_detections == 0);
     CHECK(attempt.top_point_guess_matches != 0);
   }
-  for (const char* file : {"summary.json", "attempts.csv", "groundtruth.tum", "estimate.tum", "report.html",
-                           kVisualMapFile, kGridMapFile}) {
+  // Every ranked guess with its credibility and its outcome: summary, guesses.csv, report.
+  REQUIRE(summary_a.contains("credibility"));
+  int ranked = 0;
+  for (const AttemptRecord& attempt : run_a->attempts)
+    ranked += static_cast<int>(attempt.ranked.size());
+  CHECK(summary_a["credibility"]["all"]["guesses"] == ranked);
+  CHECK(summary_a["credibility"]["top"]["guesses"].get<int>() <= 4);
+  auto samples = ReadGuessesCsv((first / "guesses.csv").string());
+  REQUIRE(samples.ok());
+  CHECK(static_cast<int>(samples->size()) == ranked);
+  CHECK_THAT(ReadText(first / "report.html"),
+             Catch::Contains("Credibility: predicted vs observed"));
+  // `vireloc credibility check` scores a model file on the run's guesses; the scenario
+  // key `credibility` loads the same file and can leave the order to the merge rule.
+  CredibilityModel model;
+  model.weights[0] = -1.0;
+  const std::string model_file = (first / "model.json").string();
+  REQUIRE(SaveCredibilityModel(model_file, model).ok());
+  const CliResult checked =
+      RunCli({"credibility", "check", model_file, (first / "guesses.csv").string()},
+             first / "credibility.json");
+  REQUIRE(checked.exit_code == 0);
+  CHECK(nlohmann::json::parse(checked.output)["calibration"]["samples"] == ranked);
+  auto with_model = LoadScenario(kSource + "/scenarios/fast/office_kidnap_fast.yaml",
+                                 {{"credibility", "{order: false, model: " + model_file + "}"}});
+  REQUIRE(with_model.ok());
+  CHECK_FALSE(with_model->relocalizer.credibility.order_guesses);
+  CHECK(with_model->relocalizer.credibility.model.weights[0] == -1.0);
+  CHECK(spec->relocalizer.credibility.order_guesses);
+  const auto broken_model =
+      LoadScenario(kSource + "/scenarios/fast/office_kidnap_fast.yaml",
+                   {{"credibility", "{model: " + (first / "attempts.csv").string() + "}"}});
+  REQUIRE_FALSE(broken_model.ok());
+  CHECK_THAT(broken_model.message(), Catch::Contains("credibility.model"));
+  for (const char* file : {"summary.json", "attempts.csv", "guesses.csv", "groundtruth.tum",
+                           "estimate.tum", "report.html", kVisualMapFile, kGridMapFile}) {
     INFO(file);
     CHECK(fs::exists(first / file));
   }
