@@ -29,12 +29,11 @@ namespace vireloc {
 ///  5 mean_iou        objects: mean IoU of the projected map objects (1 - score), else 0
 ///  6 log_explained   objects: ln(1 + detections explained), else 0
 ///  7 corroborated    1 when GuessAgreement::corroborated
-///  8 share_of_best   GuessAgreement::share_of_best
-///  9 heading_unknown 1 when !heading_known (an upward camera's keyframe pose)
-/// 10 view_agreement  GuessAgreement::view_agreement
-/// 11 rival_share     GuessAgreement::rival_share
-/// 12 map_share       GuessAgreement::map_share
-inline constexpr int kCredibilityFeatureCount = 13;
+///  8 rival_share     GuessAgreement::rival_share
+///  9 map_share       GuessAgreement::map_share
+/// 10 heading_unknown 1 when !heading_known (an upward camera's keyframe pose)
+/// 11 view_agreement  GuessAgreement::view_agreement
+inline constexpr int kCredibilityFeatureCount = 12;
 using CredibilityFeatureVector = std::array<double, kCredibilityFeatureCount>;
 
 /// The names above, as model files spell them.

@@ -17,13 +17,11 @@ struct GuessAgreement {
   /// guess) lies within the localizer's window of this one: two independent kinds of
   /// evidence point at one place.
   bool corroborated = false;
-  /// This guess's support over the best of its pipeline in the query, in [0, 1]: matched
-  /// features for points, detections explained for objects. A look-alike rarely matches
-  /// as much as the right place; a lone strong guess has share 1 and its runners-up less.
-  double share_of_best = 1;
   /// The strongest rival: the best guess of the same pipeline outside the window of this
   /// one, as its support over both (rival / (rival + this)), in [0, 1): 0 when there is
-  /// none, 0.5 when another place matches as well. Support as for share_of_best.
+  /// none, 0.5 when another place matches as well. Support is matched features for
+  /// points, detections explained for objects: a look-alike rarely matches as much as the
+  /// right place, and the right place has no rival as strong as itself.
   double rival_share = 0;
   /// The share of the map's keyframes whose position lies within the window's distance
   /// of this guess: the chance a guess anywhere near here lands in the window anyway (in

@@ -8,13 +8,6 @@ namespace vireloc::internal {
 namespace {
 
 // Support is matched features for points, detections explained for objects.
-void SetShareOfBest(std::vector<PoseGuess>* guesses) {
-  int best = 0;
-  for (const PoseGuess& guess : *guesses) best = std::max(best, guess.matches);
-  for (PoseGuess& guess : *guesses)
-    guess.agreement.share_of_best = best > 0 ? static_cast<double>(guess.matches) / best : 0.0;
-}
-
 void SetRivalShare(std::vector<PoseGuess>* guesses, const LocalizerWindow& window) {
   for (PoseGuess& guess : *guesses) {
     int rival = 0;
@@ -53,7 +46,6 @@ void AnnotateGuesses(std::vector<PoseGuess>* points, std::vector<PoseGuess>* obj
                      const std::vector<Eigen::Vector2d>& keyframes_W, const LocalizerWindow& window,
                      const CredibilityModel& model) {
   for (std::vector<PoseGuess>* list : {points, objects}) {
-    SetShareOfBest(list);
     SetRivalShare(list, window);
     SetMapShare(list, keyframes_W, window);
   }

@@ -8,7 +8,7 @@
 
 namespace vireloc::internal {
 
-// Fills agreement (corroborated, share_of_best, rival_share, map_share) and credibility of
+// Fills agreement (corroborated, rival_share, map_share) and credibility of
 // both pipelines' guesses of one view; either list may be empty. `keyframes_W`: the map's
 // keyframe positions (x, y).
 void AnnotateGuesses(std::vector<PoseGuess>* points, std::vector<PoseGuess>* objects,

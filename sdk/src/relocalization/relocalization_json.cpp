@@ -28,7 +28,6 @@ nlohmann::json GuessJson(const PoseGuess& guess) {
           {"views", guess.views},
           {"credibility", guess.credibility},
           {"corroborated", guess.agreement.corroborated},
-          {"share_of_best", guess.agreement.share_of_best},
           {"rival_share", guess.agreement.rival_share},
           {"map_share", guess.agreement.map_share},
           {"view_agreement", guess.agreement.view_agreement},

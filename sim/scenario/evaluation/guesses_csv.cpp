@@ -8,7 +8,7 @@
 namespace vireloc::sim {
 namespace {
 
-constexpr int kColumns = 19;
+constexpr int kColumns = 18;
 
 std::string Cell(double value) {
   if (!std::isfinite(value)) return "";
@@ -52,10 +52,10 @@ std::string GuessesCsv(const std::vector<AttemptRecord>& attempts) {
              std::to_string(g.camera_id) + "," + Flag(g.metric) + "," + Flag(g.heading_known) +
              "," + std::to_string(g.matches) + "," + std::to_string(g.inliers) + "," +
              Cell(g.score) + "," + std::to_string(g.views) + "," + Flag(g.agreement.corroborated) +
-             "," + Cell(g.agreement.share_of_best) + "," + Cell(g.agreement.view_agreement) + "," +
-             Cell(g.agreement.rival_share) + "," + Cell(g.agreement.map_share) + "," +
-             Cell(g.credibility) + "," + Cell(o.error.position_m) + "," + Cell(o.error.angle_deg) +
-             "," + Flag(o.within_window) + "\n";
+             "," + Cell(g.agreement.view_agreement) + "," + Cell(g.agreement.rival_share) + "," +
+             Cell(g.agreement.map_share) + "," + Cell(g.credibility) + "," +
+             Cell(o.error.position_m) + "," + Cell(o.error.angle_deg) + "," +
+             Flag(o.within_window) + "\n";
     }
   }
   return csv;
@@ -96,11 +96,10 @@ Result<std::vector<CredibilitySample>> ReadGuessesCsv(const std::string& path) {
                                                         {8, &g.score},
                                                         {9, &views},
                                                         {10, &corroborated},
-                                                        {11, &g.agreement.share_of_best},
-                                                        {12, &g.agreement.view_agreement},
-                                                        {13, &g.agreement.rival_share},
-                                                        {14, &g.agreement.map_share},
-                                                        {18, &within}}) {
+                                                        {11, &g.agreement.view_agreement},
+                                                        {12, &g.agreement.rival_share},
+                                                        {13, &g.agreement.map_share},
+                                                        {17, &within}}) {
       if (Status ok = number_at(column, value); !ok.ok()) return ok;
     }
     g.metric = metric != 0;

@@ -13,7 +13,7 @@ namespace vireloc::sim {
 
 constexpr const char* kGuessesCsvHeader =
     "attempt,rank,source,camera,metric,heading_known,matches,inliers,score,views,corroborated,"
-    "share_of_best,view_agreement,rival_share,map_share,credibility,error_m,error_deg,within_"
+    "view_agreement,rival_share,map_share,credibility,error_m,error_deg,within_"
     "window";
 
 std::string GuessesCsv(const std::vector<AttemptRecord>& attempts);

@@ -49,7 +49,7 @@ std::vector<CredibilitySample> DrawnFrom(const CredibilityModel& truth, int coun
   std::vector<CredibilitySample> samples;
   for (int i = 0; i < count; ++i) {
     CredibilitySample sample{APointGuess(matches(random)), false};
-    sample.guess.agreement.share_of_best = share(random);
+    sample.guess.agreement.rival_share = share(random);
     sample.within_window = coin(random) < Credibility(truth, sample.guess);
     samples.push_back(sample);
   }
@@ -68,7 +68,7 @@ TEST_CASE("credibility features: each pipeline's evidence in its own features",
           "[relocalizer][credibility]") {
   PoseGuess point = APointGuess(99, true, 63);
   point.heading_known = false;
-  point.agreement = {true, 0.5, 0.3, 0.4, 0.25};
+  point.agreement = {true, 0.3, 0.4, 0.25};
   const CredibilityFeatureVector p = CredibilityFeatures(point);
   CHECK(p[0] == 1);
   CHECK(p[1] == 0);
@@ -78,11 +78,10 @@ TEST_CASE("credibility features: each pipeline's evidence in its own features",
   CHECK(p[5] == 0);
   CHECK(p[6] == 0);
   CHECK(p[7] == 1);
-  CHECK(p[8] == Approx(0.5));
-  CHECK(p[9] == 1);
-  CHECK(p[10] == Approx(0.25));
-  CHECK(p[11] == Approx(0.3));
-  CHECK(p[12] == Approx(0.4));
+  CHECK(p[8] == Approx(0.3));
+  CHECK(p[9] == Approx(0.4));
+  CHECK(p[10] == 1);
+  CHECK(p[11] == Approx(0.25));
   const CredibilityFeatureVector o = CredibilityFeatures(AnObjectGuess(0.3, 4));
   CHECK(o[1] == 1);
   CHECK(o[2] == 0);  // objects are metric, but not metric points
@@ -90,7 +89,7 @@ TEST_CASE("credibility features: each pipeline's evidence in its own features",
   CHECK(o[4] == 0);
   CHECK(o[5] == Approx(0.7));
   CHECK(o[6] == Approx(std::log(5.0)));
-  CHECK(CredibilityFeatureNames()[8] == std::string("share_of_best"));
+  CHECK(CredibilityFeatureNames()[8] == std::string("rival_share"));
 }
 
 TEST_CASE("credibility: a logistic model's probability, monotone in its evidence",
@@ -113,14 +112,14 @@ TEST_CASE("credibility: a logistic model's probability, monotone in its evidence
 TEST_CASE("credibility fit: recovers the model its samples were drawn from",
           "[relocalizer][credibility]") {
   CredibilityModel truth;
-  truth.weights[0] = -4.0;
+  truth.weights[0] = -2.0;
   truth.weights[3] = 0.8;  // log_matches
-  truth.weights[8] = 2.5;  // share_of_best
+  truth.weights[8] = -2.5;  // rival_share
   auto fitted = FitCredibility(DrawnFrom(truth, 20000, 7), 1.0);
   REQUIRE(fitted.ok());
-  CHECK(fitted->weights[0] == Approx(-4.0).margin(0.4));
+  CHECK(fitted->weights[0] == Approx(-2.0).margin(0.4));
   CHECK(fitted->weights[3] == Approx(0.8).margin(0.1));
-  CHECK(fitted->weights[8] == Approx(2.5).margin(0.3));
+  CHECK(fitted->weights[8] == Approx(-2.5).margin(0.3));
   // Features absent from the data get no weight from it.
   CHECK(std::abs(fitted->weights[1]) < 1e-6);
   CHECK(std::abs(fitted->weights[7]) < 1e-6);
@@ -209,16 +208,13 @@ TEST_CASE("credibility in a query: agreement between pipelines and among rivals"
   std::vector<PoseGuess> objects = {At(AnObjectGuess(0.3, 4), 2, 1)};
   CredibilityModel model;
   model.weights[7] = 2.0;  // corroborated
-  model.weights[8] = 1.0;  // share_of_best
+  model.weights[8] = -1.0;  // rival_share
   // Keyframes: three near the origin, one 20 m off.
   const std::vector<Eigen::Vector2d> keyframes = {{0, 0}, {1, 0}, {0, 3}, {20, 1}};
   internal::AnnotateGuesses(&points, &objects, keyframes, LocalizerWindow{}, model);
   CHECK(points[0].agreement.corroborated);
   CHECK_FALSE(points[1].agreement.corroborated);
   CHECK(objects[0].agreement.corroborated);
-  CHECK(points[0].agreement.share_of_best == Approx(1.0));
-  CHECK(points[1].agreement.share_of_best == Approx(0.5));
-  CHECK(objects[0].agreement.share_of_best == Approx(1.0));
   // Each point guess's rival is the other place (80 vs 40 matches); the lone object has none.
   CHECK(points[0].agreement.rival_share == Approx(40.0 / 120.0));
   CHECK(points[1].agreement.rival_share == Approx(80.0 / 120.0));
@@ -226,8 +222,8 @@ TEST_CASE("credibility in a query: agreement between pipelines and among rivals"
   CHECK(points[0].agreement.map_share == Approx(0.75));
   CHECK(points[1].agreement.map_share == Approx(0.25));
   CHECK(objects[0].agreement.map_share == Approx(0.75));
-  CHECK(points[0].credibility == Approx(1.0 / (1.0 + std::exp(-3.0))));
-  CHECK(points[1].credibility == Approx(1.0 / (1.0 + std::exp(-0.5))));
+  CHECK(points[0].credibility == Approx(1.0 / (1.0 + std::exp(-(2.0 - 1.0 / 3.0)))));
+  CHECK(points[1].credibility == Approx(1.0 / (1.0 + std::exp(2.0 / 3.0))));
 }
 
 TEST_CASE("credibility orders places and within a place the pipelines' order stands",

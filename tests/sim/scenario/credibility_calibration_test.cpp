@@ -57,7 +57,7 @@ TEST_CASE("guesses.csv: what a run writes reads back as samples", "[scenario][cr
   point.inliers = 51;
   point.score = 51;
   point.heading_known = false;
-  point.agreement = {true, 0.75, 0.25, 0.125, 0.5};
+  point.agreement = {true, 0.25, 0.125, 0.5};
   point.views = 3;
   point.credibility = 0.8;
   PoseGuess object;
@@ -83,7 +83,6 @@ TEST_CASE("guesses.csv: what a run writes reads back as samples", "[scenario][cr
   CHECK(a.guess.inliers == 51);
   CHECK(a.guess.views == 3);
   CHECK(a.guess.agreement.corroborated);
-  CHECK(a.guess.agreement.share_of_best == Approx(0.75));
   CHECK(a.guess.agreement.view_agreement == Approx(0.5));
   CHECK(a.guess.agreement.rival_share == Approx(0.25));
   CHECK(a.guess.agreement.map_share == Approx(0.125));
@@ -101,9 +100,9 @@ TEST_CASE("guesses.csv: what a run writes reads back as samples", "[scenario][cr
   };
   fails_with("attempt,rank\n", "line 1: not a guesses.csv header");
   const std::string header = std::string(kGuessesCsvHeader) + "\n";
-  fails_with(header + "0,0,points,0\n", "line 2: 4 cells, expected 19");
-  fails_with(header + "0,0,lidar,0,0,1,5,0,5,1,0,1,0,0,0,0.5,1,1,1\n", "source = 'lidar'");
-  fails_with(header + "0,0,points,0,0,1,five,0,5,1,0,1,0,0,0,0.5,1,1,1\n", "column 7 = 'five'");
+  fails_with(header + "0,0,points,0\n", "line 2: 4 cells, expected 18");
+  fails_with(header + "0,0,lidar,0,0,1,5,0,5,1,0,0,0,0,0.5,1,1,1\n", "source = 'lidar'");
+  fails_with(header + "0,0,points,0,0,1,five,0,5,1,0,0,0,0,0.5,1,1,1\n", "column 7 = 'five'");
   std::filesystem::remove(path);
   CHECK_THAT(ReadGuessesCsv(path).message(), Catch::Contains("cannot open"));
 }
