@@ -36,5 +36,5 @@ thresholds:
   # last-pose seeding (its row stays in the summary): at least as successful, and never
   # a wrong pose believed.
   - {metric: success_gain_over_global_search, comparator: ">=", limit: 0.0,
-     expected_failure: "-0.35 measured (seed of this file, SLAM drift model and realistic detector on): the add-on 0.65 (13 of 20), the whole-grid search 1.00; on seeds 1-3 pooled 43 of 60 = 0.72 (95 % 0.59-0.81) against 60 of 60 (0.94-1.00), no wrong accepts by either; per attempt 271 ms against 180 ms p50. The office's walls and furniture make its 2D scan distinctive enough for a global search; the add-on misses where the right place ranks beyond top_k (issue 19)"}
+     expected_failure: "-0.25 measured (seed of this file, SLAM drift model and realistic detector on): the add-on 0.75 (15 of 20) with its guesses ordered by credibility (0.65, 13 of 20, by the merge rule), the whole-grid search 1.00; on seeds 1-3 pooled 40 of 60 = 0.67 (95 % 0.54-0.77) by credibility, 43 of 60 = 0.72 (0.59-0.81) by the merge rule, against 60 of 60 (0.94-1.00), no wrong accepts by either; per attempt 271 ms against 180 ms p50. The office's walls and furniture make its 2D scan distinctive enough for a global search; the add-on misses where the right place ranks beyond top_k (issue 19)"}
   - {metric: wrong_accept_rate, comparator: "<=", limit: 0.01}

@@ -33,5 +33,5 @@ thresholds:
   # last-pose seeding (its row stays in the summary): at least as successful, and never
   # a wrong pose believed.
   - {metric: success_gain_over_global_search, comparator: ">=", limit: 0.0,
-     expected_failure: "-0.42 measured (seed of this file): the add-on 0.58 (7 of 12), the whole-grid search 1.00; the visual check refused one right pose (0 of the 25 points its nearest keyframe predicted found: a view the keyframes 1-3 m away do not share), 0.67 (8 of 12) without it; per attempt 458 ms against 233 ms p50 (the localizer is handed every seed: VisualCheckOptions::arbitrate)"}
+     expected_failure: "-0.50 measured (seed of this file): the add-on 0.50 (6 of 12) with its guesses ordered by credibility, 0.58 (7 of 12) by the merge rule (credibility.order false), the whole-grid search 1.00; the visual check refused one right pose (0 of the 25 points its nearest keyframe predicted found: a view the keyframes 1-3 m away do not share), 0.67 (8 of 12) without it; per attempt 458 ms against 233 ms p50 (the localizer is handed every seed: VisualCheckOptions::arbitrate)"}
   - {metric: wrong_accept_rate, comparator: "<=", limit: 0.01}
