@@ -34,6 +34,8 @@ if(VIRELOC_BUILD_SIM)
   # The SweetHome3D furniture packs are ZIP files; the world reads them in place.
   pkg_check_modules(MINIZIP REQUIRED IMPORTED_TARGET GLOBAL minizip)
   find_package(yaml-cpp REQUIRED)
+  # libyaml checks a file's syntax before yaml-cpp builds its nodes (strict_yaml.cpp).
+  pkg_check_modules(LIBYAML REQUIRED IMPORTED_TARGET GLOBAL yaml-0.1)
 endif()
 if(VIRELOC_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)

@@ -9,7 +9,7 @@ PACKAGES=(
   g++ cmake ninja-build pkg-config ccache python3 python3-onnx
   libopencv-dev libeigen3-dev libceres-dev libembree-dev libosmesa6-dev
   libassimp-dev libompl-dev libboost-serialization-dev libboost-filesystem-dev
-  libboost-system-dev catch2 nlohmann-json3-dev libyaml-cpp-dev libminizip-dev
+  libboost-system-dev catch2 nlohmann-json3-dev libyaml-cpp-dev libyaml-dev libminizip-dev
   sweethome3d-furniture plasma-workspace-wallpapers opencv-doc mate-backgrounds unzip
   chromium doxygen libcli11-dev slurm-wlm munge parallel
 )

@@ -6,7 +6,7 @@ target_include_directories(vireloc_sim_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR
 target_compile_definitions(vireloc_sim_base INTERFACE VIRELOC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The harness drives the SDK through its public API only (sdk/include); OpenCV reads and
 # writes image files, Ceres refines the LiDAR stand-in's scan matches.
-target_link_libraries(vireloc_sim_base INTERFACE vireloc yaml-cpp nlohmann_json::nlohmann_json
+target_link_libraries(vireloc_sim_base INTERFACE vireloc yaml-cpp PkgConfig::LIBYAML nlohmann_json::nlohmann_json
   opencv_core opencv_imgproc opencv_imgcodecs Ceres::ceres)
 target_include_directories(vireloc_sim_base SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
 

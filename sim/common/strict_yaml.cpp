@@ -1,5 +1,7 @@
 #include "sim/common/strict_yaml.hpp"
 
+#include <yaml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -46,7 +48,38 @@ std::string DescribeYaml(const YAML::Node& node) {
   return text;
 }
 
+// yaml-cpp 0.7 (Debian 12) loops allocating without bound on some malformed text: a
+// flow sequence followed by a comma at the top level ("  [1, 2], [3, 4]") took 24 GB
+// and was killed (found by the scenario fuzz target). libyaml's event parser reads the
+// text once, in constant memory per nesting level, and rejects what is not YAML with
+// its line, so only well-formed text reaches yaml-cpp.
+void CheckYamlSyntax(const std::string& text, const std::string& file) {
+  yaml_parser_t parser;
+  if (!yaml_parser_initialize(&parser)) throw YamlError(file + ": cannot start the YAML parser");
+  yaml_parser_set_input_string(&parser, reinterpret_cast<const unsigned char*>(text.data()),
+                               text.size());
+  std::string problem;
+  std::size_t line = 0;
+  for (bool done = false; !done && problem.empty();) {
+    yaml_event_t event;
+    if (!yaml_parser_parse(&parser, &event)) {
+      problem = parser.problem ? parser.problem : "unreadable";
+      if (parser.context) problem += std::string(" ") + parser.context;
+      line = parser.problem_mark.line + 1;
+      break;
+    }
+    done = event.type == YAML_STREAM_END_EVENT;
+    yaml_event_delete(&event);
+  }
+  yaml_parser_delete(&parser);
+  if (!problem.empty()) {
+    throw YamlError(file + ": not valid YAML: syntax error at line " + std::to_string(line) + ": " +
+                    problem);
+  }
+}
+
 YAML::Node ParseYamlDocument(const std::string& text, const std::string& file) {
+  CheckYamlSyntax(text, file);
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(text);

@@ -67,6 +67,10 @@ TEST_CASE("strict means strict: unknown and repeated keys, quoted numbers, sever
              Catch::Contains("2 YAML documents"));
   CHECK_THAT(ErrorOf([] { ParseYamlDocument("a: [1, 2\n", "t.yaml"); }),
              Catch::Contains("t.yaml: not valid YAML"));
+  // yaml-cpp alone runs out of memory on this (tests/data/fuzz/scenario/ has the input the
+  // fuzzer found); the syntax pass refuses it with its line.
+  CHECK_THAT(ErrorOf([] { ParseYamlDocument("   [1, 2], [3, 4]\n", "t.yaml"); }),
+             Catch::Contains("t.yaml: not valid YAML: syntax error at line 1"));
   CHECK_THAT(ErrorOf([] { ParseYamlDocument("", "t.yaml"); }),
              Catch::Contains("t.yaml: the file is empty"));
   CHECK_THAT(ErrorOf([] { Root("- a\n- b\n"); }), Catch::Contains("must be a mapping"));
