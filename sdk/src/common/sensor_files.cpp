@@ -20,9 +20,10 @@ Result<std::vector<double>> ReadMatrix(const cv::FileNode& root, const std::stri
   if (node.empty() || !node.isMap())
     return Status::Error(file + ": " + field + ": missing (a rows/cols/data map)");
   const cv::FileNode data = node["data"];
-  if (static_cast<int>(node["rows"].real()) != rows ||
-      static_cast<int>(node["cols"].real()) != cols || !data.isSeq() ||
-      static_cast<int>(data.size()) != rows * cols) {
+  // Compared as read, not cast to int: an empty or huge value reads as up to 1.8e308,
+  // which no int holds (undefined behaviour to cast; found by the camera_info fuzz target).
+  if (node["rows"].real() != rows || node["cols"].real() != cols || !data.isSeq() ||
+      data.size() != static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols)) {
     return Status::Error(file + ": " + field + ": must be " + std::to_string(rows) + "x" +
                          std::to_string(cols));
   }

@@ -83,6 +83,18 @@ TEST_CASE("a camera_info image size out of range is an error naming the file", "
     REQUIRE_FALSE(loaded.ok());
     CHECK_THAT(loaded.message(), Catch::Contains(path.string()) && Catch::Contains("[1, 65536]"));
   }
+  // The same for a matrix's rows and cols (found by fuzz/camera_info: an empty `cols:`
+  // was cast to int): compared as read, an error naming the field.
+  for (const char* cols : {"1e308", "-1e308", ".nan", "3.5", "~"}) {
+    INFO(cols);
+    const fs::path path = dir / "bad_cols.yaml";
+    std::ofstream(path) << "image_width: 640\nimage_height: 480\ncamera_matrix:\n  rows: 3\n"
+                        << "  cols: " << cols << "\n  data: [500, 0, 320, 0, 505, 240, 0, 0, 1]\n";
+    const auto loaded = LoadCameraInfoFile(path.string());
+    REQUIRE_FALSE(loaded.ok());
+    CHECK_THAT(loaded.message(),
+               Catch::Contains(path.string()) && Catch::Contains("camera_matrix"));
+  }
 }
 
 }  // namespace vireloc
