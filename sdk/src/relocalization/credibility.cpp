@@ -3,17 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "relocalization/logistic.hpp"
+
 namespace vireloc {
-namespace {
-
-double Sigmoid(double logit) {
-  // Either branch keeps exp() from overflowing.
-  if (logit >= 0) return 1.0 / (1.0 + std::exp(-logit));
-  const double e = std::exp(logit);
-  return e / (1.0 + e);
-}
-
-}  // namespace
 
 const std::array<const char*, kCredibilityFeatureCount>& CredibilityFeatureNames() {
   static const std::array<const char*, kCredibilityFeatureCount> names = {
@@ -70,10 +62,7 @@ CredibilityModel DefaultCredibilityModel() {
 }
 
 double Credibility(const CredibilityModel& model, const PoseGuess& guess) {
-  const CredibilityFeatureVector x = CredibilityFeatures(guess);
-  double logit = 0;
-  for (int i = 0; i < kCredibilityFeatureCount; ++i) logit += model.weights[i] * x[i];
-  return Sigmoid(logit);
+  return internal::Sigmoid(internal::Logit(model.weights, CredibilityFeatures(guess)));
 }
 
 }  // namespace vireloc

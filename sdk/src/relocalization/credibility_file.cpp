@@ -34,10 +34,12 @@ Status CheckTopLevel(const nlohmann::json& json, const std::string& path) {
 }
 
 // JSON readers keep the last of repeated keys silently; a model file with a weight given
-// twice is an error instead. Returns the first repeated key, or "".
-std::string FirstRepeatedKey(const std::vector<std::uint8_t>& bytes) {
+// twice is an error instead. The document (discarded when not JSON), and in `repeated`
+// the first repeated key, or "".
+nlohmann::json ParseNotingRepeatedKeys(const std::vector<std::uint8_t>& bytes,
+                                       std::string* repeated_key) {
   std::vector<std::set<std::string>> open_objects;
-  std::string repeated;
+  std::string& repeated = *repeated_key;
   const auto callback = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
     using Event = nlohmann::json::parse_event_t;
     if (event == Event::object_start) open_objects.emplace_back();
@@ -47,8 +49,7 @@ std::string FirstRepeatedKey(const std::vector<std::uint8_t>& bytes) {
       repeated = parsed.get<std::string>();
     return true;
   };
-  (void)nlohmann::json::parse(bytes.begin(), bytes.end(), callback, false);
-  return repeated;
+  return nlohmann::json::parse(bytes.begin(), bytes.end(), callback, false);
 }
 
 }  // namespace
@@ -72,10 +73,10 @@ Status SaveCredibilityModel(const std::string& path, const CredibilityModel& mod
 Result<CredibilityModel> LoadCredibilityModel(const std::string& path) {
   auto bytes = ReadWholeFile(path);
   if (!bytes.ok()) return bytes.status();
-  const nlohmann::json json = nlohmann::json::parse(bytes->begin(), bytes->end(), nullptr, false);
+  std::string repeated;
+  const nlohmann::json json = ParseNotingRepeatedKeys(*bytes, &repeated);
   if (json.is_discarded()) return Status::Error(path + ": not valid JSON");
-  if (const std::string key = FirstRepeatedKey(*bytes); !key.empty())
-    return Status::Error(path + ": key '" + key + "' given twice");
+  if (!repeated.empty()) return Status::Error(path + ": key '" + repeated + "' given twice");
   if (Status ok = CheckTopLevel(json, path); !ok.ok()) return ok;
   const nlohmann::json& weights = json["weights"];
   CredibilityModel model;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "relocalization/logistic.hpp"
 #include "vireloc/credibility.hpp"
 
 namespace vireloc {
@@ -22,10 +23,6 @@ struct Row {
 // ln(1 + e^z) without overflow.
 double Softplus(double z) { return z > 0 ? z + std::log1p(std::exp(-z)) : std::log1p(std::exp(z)); }
 
-double Sigmoid(double z) {
-  return z >= 0 ? 1.0 / (1.0 + std::exp(-z)) : std::exp(z) / (1.0 + std::exp(z));
-}
-
 class PenalizedLogLoss final : public ceres::FirstOrderFunction {
  public:
   PenalizedLogLoss(std::vector<Row> rows, double l2) : rows_(std::move(rows)), l2_(l2) {}
@@ -37,12 +34,13 @@ class PenalizedLogLoss final : public ceres::FirstOrderFunction {
     *cost = 0;
     if (gradient) std::fill(gradient, gradient + kCredibilityFeatureCount, 0.0);
     for (const Row& row : rows_) {
-      double z = 0;
-      for (int i = 0; i < kCredibilityFeatureCount; ++i) z += w[i] * row.x[i];
+      CredibilityFeatureVector weights;
+      std::copy(w, w + kCredibilityFeatureCount, weights.begin());
+      const double z = internal::Logit(weights, row.x);
       // -y ln p - (1 - y) ln(1 - p) = softplus(z) - y z
       *cost += (Softplus(z) - row.y * z) / n;
       if (gradient) {
-        const double residual = (Sigmoid(z) - row.y) / n;
+        const double residual = (internal::Sigmoid(z) - row.y) / n;
         for (int i = 0; i < kCredibilityFeatureCount; ++i) gradient[i] += residual * row.x[i];
       }
     }

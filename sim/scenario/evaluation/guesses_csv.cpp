@@ -5,17 +5,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "sim/scenario/evaluation/run_result.hpp"
+
 namespace vireloc::sim {
 namespace {
 
 constexpr int kColumns = 18;
-
-std::string Cell(double value) {
-  if (!std::isfinite(value)) return "";
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.4f", value);
-  return text;
-}
 
 std::string Flag(bool value) { return value ? "1" : "0"; }
 
@@ -51,11 +46,11 @@ std::string GuessesCsv(const std::vector<AttemptRecord>& attempts) {
       csv += std::to_string(a.index) + "," + std::to_string(rank) + "," + ToString(g.source) + "," +
              std::to_string(g.camera_id) + "," + Flag(g.metric) + "," + Flag(g.heading_known) +
              "," + std::to_string(g.matches) + "," + std::to_string(g.inliers) + "," +
-             Cell(g.score) + "," + std::to_string(g.views) + "," + Flag(g.agreement.corroborated) +
-             "," + Cell(g.agreement.view_agreement) + "," + Cell(g.agreement.rival_share) + "," +
-             Cell(g.agreement.map_share) + "," + Cell(g.credibility) + "," +
-             Cell(o.error.position_m) + "," + Cell(o.error.angle_deg) + "," +
-             Flag(o.within_window) + "\n";
+             CsvCell(g.score) + "," + std::to_string(g.views) + "," +
+             Flag(g.agreement.corroborated) + "," + CsvCell(g.agreement.view_agreement) + "," +
+             CsvCell(g.agreement.rival_share) + "," + CsvCell(g.agreement.map_share) + "," +
+             CsvCell(g.credibility) + "," + CsvCell(o.error.position_m) + "," +
+             CsvCell(o.error.angle_deg) + "," + Flag(o.within_window) + "\n";
     }
   }
   return csv;

@@ -46,14 +46,14 @@ nlohmann::json CalibrationJson(const CredibilityCalibration& c) {
       {"ece", c.ece},         {"auc", c.auc},       {"bins", bins}};
 }
 
-std::string Cell(double value) {
+}  // namespace
+
+std::string CsvCell(double value) {
   if (!std::isfinite(value)) return "";
   char text[32];
   std::snprintf(text, sizeof(text), "%.4f", value);
   return text;
 }
-
-}  // namespace
 
 bool RunResult::AllThresholdsPass() const {
   for (const ThresholdResult& threshold : thresholds) {
@@ -185,14 +185,15 @@ nlohmann::json SummaryJson(const RunResult& result) {
 // The global search's columns of attempts.csv (empty where it did not run).
 std::string GlobalSearchCells(const AttemptRecord& a) {
   if (!a.baseline_global_error) return ",,,";
-  return Cell(a.baseline_global_error->position_m) + "," + (a.baseline_global_success ? "1" : "0") +
-         "," + (a.baseline_global_wrong_accept ? "1" : "0") + "," + Cell(a.baseline_global_ms);
+  return CsvCell(a.baseline_global_error->position_m) + "," +
+         (a.baseline_global_success ? "1" : "0") + "," +
+         (a.baseline_global_wrong_accept ? "1" : "0") + "," + CsvCell(a.baseline_global_ms);
 }
 
 // What the guesses rest on; a count of -1 (no such guess, not evaluated) is empty.
 std::string EvidenceCells(const AttemptRecord& a) {
   const auto count = [](int n) { return n < 0 ? std::string() : std::to_string(n); };
-  return count(a.top_point_guess_matches) + "," + Cell(a.top_object_guess_mean_iou) + "," +
+  return count(a.top_point_guess_matches) + "," + CsvCell(a.top_object_guess_mean_iou) + "," +
          count(a.top_object_guess_inliers) + "," + std::to_string(a.usable_detections) + "," +
          count(a.map_objects_in_view) + "," + count(a.top_point_guess_inliers);
 }
@@ -205,8 +206,8 @@ std::string VisualCheckCells(const AttemptRecord& a) {
     global = std::string(*a.baseline_global_refused ? "1" : "0") + "," +
              (a.baseline_global_checked_wrong_accept ? "1" : "0");
   }
-  return Cell(a.unchecked_error.position_m) + "," + (a.unchecked_wrong_accept ? "1" : "0") + "," +
-         std::to_string(a.refusals) + "," + std::to_string(a.refusals_of_right_poses) + "," +
+  return CsvCell(a.unchecked_error.position_m) + "," + (a.unchecked_wrong_accept ? "1" : "0") +
+         "," + std::to_string(a.refusals) + "," + std::to_string(a.refusals_of_right_poses) + "," +
          a.check_verdict + "," + a.check_cameras + "," + global;
 }
 
@@ -226,17 +227,17 @@ std::string AttemptsCsv(const std::vector<AttemptRecord>& attempts) {
   for (const AttemptRecord& a : attempts) {
     const Eigen::Vector3d t = a.X_MB_true.translation();
     const double yaw_deg = YawOf(a.X_MB_true) * 180.0 / M_PI;
-    csv += std::to_string(a.index) + "," + Cell(a.time_s) + "," + Cell(t.x()) + "," + Cell(t.y()) +
-           "," + Cell(yaw_deg) + "," + std::to_string(a.guesses) + "," +
-           Cell(a.top_guess.position_m) + "," + Cell(a.top_guess.angle_deg) + "," +
-           Cell(a.best_of_top_k.position_m) + "," + Cell(a.best_of_top_k.angle_deg) + "," +
-           Cell(a.top_point_guess.position_m) + "," + Cell(a.top_object_guess.position_m) + "," +
-           std::to_string(a.accepted_rank) + "," + Cell(a.final_error.position_m) + "," +
-           Cell(a.final_error.angle_deg) + "," + (a.success ? "1" : "0") + "," +
-           (a.baseline_error ? Cell(a.baseline_error->position_m) : "") + "," +
+    csv += std::to_string(a.index) + "," + CsvCell(a.time_s) + "," + CsvCell(t.x()) + "," +
+           CsvCell(t.y()) + "," + CsvCell(yaw_deg) + "," + std::to_string(a.guesses) + "," +
+           CsvCell(a.top_guess.position_m) + "," + CsvCell(a.top_guess.angle_deg) + "," +
+           CsvCell(a.best_of_top_k.position_m) + "," + CsvCell(a.best_of_top_k.angle_deg) + "," +
+           CsvCell(a.top_point_guess.position_m) + "," + CsvCell(a.top_object_guess.position_m) +
+           "," + std::to_string(a.accepted_rank) + "," + CsvCell(a.final_error.position_m) + "," +
+           CsvCell(a.final_error.angle_deg) + "," + (a.success ? "1" : "0") + "," +
+           (a.baseline_error ? CsvCell(a.baseline_error->position_m) : "") + "," +
            (a.baseline_error ? (a.baseline_success ? "1" : "0") : "") + "," +
-           Cell(a.timing.capture_ms) + "," + Cell(a.timing.points_ms) + "," +
-           Cell(a.timing.objects_ms) + "," + Cell(a.timing.localizer_ms) + "," +
+           CsvCell(a.timing.capture_ms) + "," + CsvCell(a.timing.points_ms) + "," +
+           CsvCell(a.timing.objects_ms) + "," + CsvCell(a.timing.localizer_ms) + "," +
            (a.wrong_accept ? "1" : "0") + "," +
            (a.baseline_error ? (a.baseline_wrong_accept ? "1" : "0") : "") + "," +
            GlobalSearchCells(a) + "," + EvidenceCells(a) + "," + VisualCheckCells(a) + "\n";

@@ -61,4 +61,7 @@ constexpr const char* kTimingKey = "timing";
 nlohmann::json SummaryJson(const RunResult& result);
 std::string AttemptsCsv(const std::vector<AttemptRecord>& attempts);
 
+// A number as the run's CSV files write it: 4 decimals, empty when missing (not finite).
+std::string CsvCell(double value);
+
 }  // namespace vireloc::sim
