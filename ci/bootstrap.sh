@@ -12,6 +12,11 @@ PACKAGES=(
   libboost-system-dev catch2 nlohmann-json3-dev libyaml-cpp-dev libyaml-dev libminizip-dev
   sweethome3d-furniture plasma-workspace-wallpapers opencv-doc mate-backgrounds unzip
   chromium doxygen libcli11-dev slurm-wlm munge parallel
+  # ROS 1 (ros/): bags, the message headers, cv_bridge, tf2; roscpp for the node, and
+  # roscore / rosbag / rostopic for its test
+  librosbag-dev libroscpp-dev libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev
+  libstd-msgs-dev libtf2-msgs-dev libtf2-dev libtf2-ros-dev libstd-srvs-dev
+  libdiagnostic-msgs-dev libcv-bridge-dev ros-core python3-rosbag python3-rostopic
 )
 
 missing=()

@@ -64,6 +64,16 @@ if(VIRELOC_BUILD_SIM)
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/embed_example)
   set_tests_properties(ci/embed_example PROPERTIES TIMEOUT 600)
 endif()
+# The ROS 1 adapter (issue 21), where it is built.
+if(VIRELOC_ROS)
+  vireloc_test_folder(ros DEPS vireloc_ros_record)
+  # ROS 1's message headers need C++17 (ros/CMakeLists.txt).
+  set_target_properties(test_ros PROPERTIES CXX_STANDARD 17)
+  add_test(NAME ci/ros_bag_roundtrip
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/ros_bag_roundtrip_test.sh $<TARGET_FILE:vireloc_cli>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ros_bag_roundtrip)
+  set_tests_properties(ci/ros_bag_roundtrip PROPERTIES TIMEOUT 600)
+endif()
 if(VIRELOC_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -72,6 +72,14 @@ inline Result<std::vector<CameraGroup>> GroupByCamera(const CLI::App& app,
   return groups;
 }
 
+// Whether `name` ("--bag") is among the arguments, as "--bag X" or "--bag=X": for
+// commands whose option set depends on it.
+inline bool HasOption(const Args& args, const std::string& name) {
+  return std::any_of(args.begin(), args.end(), [&](const std::string& arg) {
+    return arg == name || arg.rfind(name + "=", 0) == 0;
+  });
+}
+
 // Bad input found after parsing (a file that does not load, a combination that makes no
 // sense): the message on stderr, exit code 2.
 inline int BadInput(const CLI::App& app, const std::string& message) {

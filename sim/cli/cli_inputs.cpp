@@ -43,7 +43,12 @@ Result<Pose> ParseMountingPose(const std::string& text) {
 Result<std::vector<Detection>> LoadDetectionsJson(const std::string& path, int camera_id) {
   auto bytes = ReadWholeFile(path);
   if (!bytes.ok()) return bytes.status();
-  const nlohmann::json json = nlohmann::json::parse(bytes->begin(), bytes->end(), nullptr, false);
+  return ParseDetectionsJson(std::string(bytes->begin(), bytes->end()), path, camera_id);
+}
+
+Result<std::vector<Detection>> ParseDetectionsJson(const std::string& text, const std::string& path,
+                                                   int camera_id) {
+  const nlohmann::json json = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
   if (json.is_discarded() || !json.is_array())
     return Status::Error(path + ": must be a JSON array of detections");
   std::vector<Detection> detections;

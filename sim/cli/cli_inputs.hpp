@@ -24,5 +24,8 @@ Result<Pose> ParseMountingPose(const std::string& text);
 
 // Errors name the file and the entry.
 Result<std::vector<Detection>> LoadDetectionsJson(const std::string& path, int camera_id);
+// The same from text; errors start with `where` (a file, or a bag's topic and time).
+Result<std::vector<Detection>> ParseDetectionsJson(const std::string& text,
+                                                   const std::string& where, int camera_id);
 
 }  // namespace vireloc::cli

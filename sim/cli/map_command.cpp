@@ -8,7 +8,8 @@
 // are the robot base's X_WB; a single camera without it takes them as its own X_WC.
 // Detections (optional, a detector's output per image) are DIR/<image stem>.json in the
 // layout of cli_inputs.hpp; with them the map also gets object landmarks. --append grows
-// the map in --out (Mapper::Open).
+// the map in --out (Mapper::Open). `vireloc map --bag ...` reads a ROS bag instead
+// (map_bag_command.cpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -102,7 +103,11 @@ Result<std::shared_ptr<const Vocabulary>> LoadCliVocabulary(const std::string& p
   return std::make_shared<const Vocabulary>(std::move(vocabulary).value());
 }
 
+int RunMapBagCommand(const Args& args);  // map_bag_command.cpp
+
 int RunMapCommand(const Args& args) {
+  // From a ROS bag: another set of options (map_bag_command.cpp).
+  if (HasOption(args, "--bag")) return RunMapBagCommand(args);
   std::string poses_path, vocab_path, out_path;
   std::vector<std::string> camera_files, image_dirs, detection_dirs, mountings, camera_ids;
   double max_dt_s = 0.02;

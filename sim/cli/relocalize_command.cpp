@@ -4,7 +4,9 @@
 // guesses and each pipeline's. Each --camera starts another camera of the query; the
 // --image, --detections and --X_BC after it belong to it. Exit 0 when a guess was
 // found, 1 when none qualified (the JSON says why), 2 on bad input.
-// The detections file is cli_inputs.hpp's.
+// The detections file is cli_inputs.hpp's. `vireloc relocalize --bag ...` relocalizes
+// at the moments a ROS bag marks instead (relocalize_bag_command.cpp).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -26,7 +28,11 @@ struct CameraArgs {
 
 }  // namespace
 
+int RunRelocalizeBagCommand(const Args& args);  // relocalize_bag_command.cpp
+
 int RunRelocalizeCommand(const Args& args) {
+  // At the moments a ROS bag marks: another set of options (relocalize_bag_command.cpp).
+  if (HasOption(args, "--bag")) return RunRelocalizeBagCommand(args);
   std::string map_path, vocab_path;
   std::vector<std::string> camera_files, image_files, detection_files, mountings;
   int top_k = 5;

@@ -1,13 +1,15 @@
 // `vireloc run SCENARIO.yaml --out DIR [--seed N | --seeds N,N,...] [--set key=value ...]
-// [--vocabulary FILE] [--max-minutes M]`: one scenario end to end
+// [--vocabulary FILE] [--max-minutes M] [--record-bag FILE]`: one scenario end to end
 // (sim/scenario/scenario_runner.hpp), or one per seed with their attempts pooled
 // (sim/scenario/evaluation/seed_pool.hpp). Progress on stderr; the summary path on stdout. Exit 0
 // all thresholds hold, 1 a threshold failed, 2 bad input or a run that could not complete.
+// --record-bag (ROS builds) also writes the run as a ROS 1 bag (bag_session_recorder.hpp).
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -17,6 +19,9 @@
 #include "sim/scenario/scenario_runner.hpp"
 #include "sim/scenario/spec/scenario_loader.hpp"
 #include "vireloc/file_io.hpp"
+#ifdef VIRELOC_WITH_ROS
+#include "ros/record/bag_session_recorder.hpp"
+#endif
 
 namespace vireloc::cli {
 namespace {
@@ -45,8 +50,10 @@ void DrawProgress(const std::string& stage, int done, int total) {
 }
 
 Result<sim::RunResult> RunOnce(const sim::ScenarioSpec& spec, const std::string& out_dir,
-                               const std::string& vocabulary, const sim::Deadline& deadline) {
+                               const std::string& vocabulary, const sim::Deadline& deadline,
+                               sim::SessionRecorder* recorder = nullptr) {
   sim::RunOptions options;
+  options.recorder = recorder;
   options.out_dir = out_dir;
   options.vocabulary_file = vocabulary;
   options.progress = DrawProgress;
@@ -159,6 +166,10 @@ int RunRunCommand(const Args& args) {
   app.add_option("--max-minutes", max_minutes,
                  "stop with exit 2 once the run (all seeds) has taken this many minutes, checked "
                  "between mapping frames and attempts (default: no limit)");
+  std::string record_bag;
+  app.add_option("--record-bag", record_bag,
+                 "also write the run (images, camera_info, scans, tf, ground truth) as a ROS 1 "
+                 "bag; one seed only");
   if (auto exit_code = ParseArgs(app, args)) return *exit_code;
   if (max_minutes && !(*max_minutes > 0 && *max_minutes <= 1e6)) {
     return BadInput(app, "--max-minutes = " + std::to_string(*max_minutes) +
@@ -173,6 +184,8 @@ int RunRunCommand(const Args& args) {
     if (!parsed.ok()) return BadInput(app, parsed.message());
     overrides.push_back(*parsed);
   }
+  if (!record_bag.empty() && !seeds_text.empty())
+    return BadInput(app, "--record-bag records one run: give --seed, not --seeds");
   if (!seeds_text.empty()) {
     auto seeds = ParseSeeds(seeds_text);
     if (!seeds.ok()) return BadInput(app, seeds.message());
@@ -181,11 +194,26 @@ int RunRunCommand(const Args& args) {
   auto spec = sim::LoadScenario(scenario, overrides);
   if (!spec.ok()) return BadInput(app, spec.message());
   // The scenario's own `seeds:` list, unless --seed picks one.
-  if (!spec->seeds.empty() && !seed)
+  if (!spec->seeds.empty() && !seed) {
+    if (!record_bag.empty())
+      return BadInput(app, "--record-bag records one run: the scenario lists seeds, give --seed");
     return RunSeeds(app, scenario, overrides, spec->seeds, out_dir, vocabulary, deadline);
-  auto result = RunOnce(*spec, out_dir, vocabulary, deadline);
+  }
+  std::unique_ptr<sim::SessionRecorder> recorder;
+  if (!record_bag.empty()) {
+#ifdef VIRELOC_WITH_ROS
+    recorder = std::make_unique<ros1::BagSessionRecorder>(record_bag);
+#else
+    return BadInput(app,
+                    "--record-bag: this vireloc was built without ROS (Debian's ROS 1 "
+                    "packages were not found when it was configured; ci/bootstrap.sh "
+                    "installs them)");
+#endif
+  }
+  auto result = RunOnce(*spec, out_dir, vocabulary, deadline, recorder.get());
   if (!result.ok()) return BadInput(app, result.message());
   PrintHeadline(*result);
+  if (!record_bag.empty()) std::fprintf(stderr, "bag: %s\n", record_bag.c_str());
   std::printf("%s/report.html\n", out_dir.c_str());
   return result->AllThresholdsPass() ? 0 : 1;
 }

@@ -248,8 +248,11 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
   auto rig = SensorRig::Create(*rig_config, world->geometry());
   if (!rig.ok()) return Status::Error(spec.rig_file + ": " + rig.message());
 
-  auto mapping = RunMappingSession(
-      {&spec, &*world, &*rig, shared_vocabulary, options.progress, options.deadline});
+  if (options.recorder) {
+    if (Status began = options.recorder->Begin(*rig_config); !began.ok()) return began;
+  }
+  auto mapping = RunMappingSession({&spec, &*world, &*rig, shared_vocabulary, options.progress,
+                                    options.deadline, options.recorder});
   if (!mapping.ok()) return mapping.status();
   Report(options, "saving maps");
   const Status saved = SaveMaps(spec, options.out_dir, *mapping);
@@ -282,9 +285,13 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
                               &*relocalizer,
                               localizers->global_search.get(),
                               options.progress,
-                              options.deadline};
+                              options.deadline,
+                              options.recorder};
   auto outputs = RunRelocalizationSession(reloc, *attempt_poses);
   if (!outputs.ok()) return outputs.status();
+  if (options.recorder) {
+    if (Status finished = options.recorder->Finish(); !finished.ok()) return finished;
+  }
 
   RunResult result = Evaluate(spec, *world, *mapping, *outputs, localizers->global_search.get());
   AddTiming(*mapping, *outputs, &result);

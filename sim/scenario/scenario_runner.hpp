@@ -22,6 +22,9 @@ struct RunOptions {
   std::string vocabulary_file;  // empty: the default vocabulary the build trained
   ProgressCallback progress;    // may be empty
   Deadline deadline;            // `--max-minutes`: the run stops with an error past it
+  // Optional: records every mapping frame and attempt (`--record-bag`); Begin and
+  // Finish are called here, Finish only when the sessions succeeded.
+  SessionRecorder* recorder = nullptr;
 };
 
 // File names inside the output folder.

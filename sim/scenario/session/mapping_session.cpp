@@ -159,6 +159,16 @@ class FrameMapper {
       out_->lidar_scan_poses_X_MB.push_back(X_WB_slam);
     }
     out_->grid_ms += MsSince(start);
+    if (context_.recorder) {
+      RecordedInstant instant{state.time_s,
+                              -1,
+                              X_WB_slam,
+                              state.X_WB,
+                              out_->map_frame.ToMap(state.X_WB),
+                              &frame.cameras,
+                              &capture->lidars};
+      if (Status recorded = context_.recorder->Record(instant); !recorded.ok()) return recorded;
+    }
     return Status::Ok();
   }
 

@@ -31,6 +31,7 @@
 #include "sim/rig/slam_map_frame.hpp"
 #include "sim/scenario/evaluation/object_reconstruction_eval.hpp"
 #include "sim/scenario/session/path_geometry.hpp"
+#include "sim/scenario/session/session_recorder.hpp"
 #include "sim/scenario/spec/scenario_spec.hpp"
 #include "sim/world/world.hpp"
 #include "vireloc/grid_map.hpp"
@@ -70,6 +71,7 @@ struct MappingContext {
   std::shared_ptr<const Vocabulary> vocabulary;
   ProgressCallback progress;
   Deadline deadline;  // checked before every frame
+  SessionRecorder* recorder = nullptr;  // optional: gets every mapping frame (Begin done)
 };
 
 // Lattice spacing of the LiDAR survey scans.

@@ -62,6 +62,11 @@ class AttemptRunner {
     const RelocalizationQuery query =
         Query(*capture, frame_index, out.time_s, &out.visible_object_ids);
     const double detector_ms = MsSince(start);
+    if (context_.recorder) {
+      const RecordedInstant instant{out.time_s,    index,          std::nullopt,    out.X_WB_true,
+                                    out.X_MB_true, &query.cameras, &capture->lidars};
+      if (Status recorded = context_.recorder->Record(instant); !recorded.ok()) return recorded;
+    }
     // The robot turned in place between views, the last one here: it looked around
     // before asking (odometry: the turn, as its gyro measured it).
     std::vector<PastView> past;

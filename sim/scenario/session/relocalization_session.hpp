@@ -62,6 +62,7 @@ struct RelocalizationContext {
   const GlobalSearch* global_search = nullptr;    // kidnap runs: the LiDAR-only search
   ProgressCallback progress;
   Deadline deadline;  // checked before every attempt
+  SessionRecorder* recorder = nullptr;  // optional: gets every attempt's last view
 };
 
 // Where the attempts happen, in order. Offset mode: evenly along the offset path,
