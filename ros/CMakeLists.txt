@@ -1,16 +1,19 @@
 # The ROS 1 adapter: a thin layer over the SDK (and, for recording, the simulator's
 # session recorder), built only when Debian's ROS 1 packages are found (ci/bootstrap.sh
 # installs them). A ROS 2 port replaces this folder and nothing else.
-#   bag/     ROS messages <-> SDK types; reading a mapping robot's bag (SDK only)
-#   record/  a scenario run written as a bag (`vireloc run --record-bag`)
+#   messages/  ROS messages <-> SDK types
+#   bag/       reading a robot's bag for the Mapper and the Relocalizer (SDK only)
+#   record/    a scenario run written as a bag (`vireloc run --record-bag`; the simulator)
+#   node/      vireloc_node: relocalization on a live robot (/initialpose)
 
 add_library(vireloc_ros_base INTERFACE)
 target_include_directories(vireloc_ros_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
-vireloc_module(NAME vireloc_ros_bag DIR bag
+vireloc_module(NAME vireloc_ros_messages DIR messages
   PUBLIC_DEPS vireloc_ros_base vireloc Ros1::bag opencv_core opencv_imgproc opencv_imgcodecs)
+vireloc_module(NAME vireloc_ros_bag DIR bag PUBLIC_DEPS vireloc_ros_messages)
 vireloc_module(NAME vireloc_ros_record DIR record
-  PUBLIC_DEPS vireloc_ros_bag vireloc_sim_rig PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PUBLIC_DEPS vireloc_ros_messages vireloc_sim_rig)
 # ROS 1's generated messages use std::allocator<void>::rebind, gone in C++20; the
 # adapter's headers include no ROS header, so the rest of the build stays C++20.
-set_target_properties(vireloc_ros_bag vireloc_ros_record PROPERTIES CXX_STANDARD 17)
+set_target_properties(vireloc_ros_messages vireloc_ros_bag vireloc_ros_record PROPERTIES CXX_STANDARD 17)

@@ -28,7 +28,7 @@ file(GLOB cli_sources CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(vireloc_cli ${cli_sources})
 target_link_libraries(vireloc_cli PRIVATE vireloc_sim_scenario)
 if(VIRELOC_ROS)  # `run --record-bag`, `map --bag` (ros/)
-  target_link_libraries(vireloc_cli PRIVATE vireloc_ros_record)
+  target_link_libraries(vireloc_cli PRIVATE vireloc_ros_record vireloc_ros_bag)
   target_compile_definitions(vireloc_cli PRIVATE VIRELOC_WITH_ROS=1)
 endif()
 set_target_properties(vireloc_cli PROPERTIES OUTPUT_NAME vireloc

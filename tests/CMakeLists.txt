@@ -66,7 +66,7 @@ if(VIRELOC_BUILD_SIM)
 endif()
 # The ROS 1 adapter (issue 21), where it is built.
 if(VIRELOC_ROS)
-  vireloc_test_folder(ros DEPS vireloc_ros_record)
+  vireloc_test_folder(ros DEPS vireloc_ros_record vireloc_ros_bag)
   # ROS 1's message headers need C++17 (ros/CMakeLists.txt).
   set_target_properties(test_ros PROPERTIES CXX_STANDARD 17)
   add_test(NAME ci/ros_bag_roundtrip

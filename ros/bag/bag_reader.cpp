@@ -16,7 +16,7 @@
 #include <memory>
 #include <set>
 
-#include "ros/bag/ros_messages.hpp"
+#include "ros/messages/ros_messages.hpp"
 
 namespace vireloc::ros1 {
 namespace {

@@ -34,8 +34,8 @@ struct BagCameraTopics {
   // sensor_msgs/CameraInfo; empty: the image topic's sibling "camera_info"
   // (/cam/image_raw -> /cam/camera_info, the image_transport convention)
   std::string info_topic;
-  // std_msgs/String holding cli_inputs.hpp's detections JSON, one message per image
-  // at the image's stamp; empty: no detections for this camera
+  // std_msgs/String holding the detections JSON of vireloc/detections_json.hpp, one message per
+  // image at the image's stamp; empty: no detections for this camera
   std::string detections_topic;
 };
 

@@ -15,9 +15,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
-#include <nlohmann/json.hpp>
 
-#include "ros/bag/ros_messages.hpp"
+#include "ros/messages/ros_messages.hpp"
+#include "vireloc/detections_json.hpp"
 
 namespace vireloc::ros1 {
 namespace {
@@ -37,17 +37,6 @@ geometry_msgs::TransformStamped Stamped(const Pose& X_AB, const std::string& par
   t.child_frame_id = child;
   t.transform = ToTransformMsg(X_AB);
   return t;
-}
-
-// The detections JSON of cli_inputs.hpp.
-std::string DetectionsJson(const std::vector<Detection>& detections) {
-  nlohmann::json json = nlohmann::json::array();
-  for (const Detection& d : detections) {
-    json.push_back({{"label", d.label},
-                    {"box", {d.box.x_min_px, d.box.y_min_px, d.box.x_max_px, d.box.y_max_px}},
-                    {"confidence", d.confidence}});
-  }
-  return json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 sensor_msgs::LaserScan LaserScanOf(const render::LidarModel& model, const render::LidarScan& scan) {
@@ -204,7 +193,7 @@ Status BagSessionRecorder::WriteCameras(const sim::RecordedInstant& instant, dou
     bag_->write(topic + "/camera_info", stamp, info);
     if (view.detections) {
       std_msgs::String detections;
-      detections.data = DetectionsJson(*view.detections);
+      detections.data = DetectionsToJson(*view.detections);
       bag_->write(topic + "/detections", stamp, detections);
     }
   }

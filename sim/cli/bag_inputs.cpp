@@ -5,7 +5,7 @@
 #include <sstream>
 #include <utility>
 
-#include "sim/cli/cli_inputs.hpp"
+#include "vireloc/detections_json.hpp"
 
 namespace vireloc::cli {
 namespace {

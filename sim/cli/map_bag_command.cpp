@@ -16,7 +16,6 @@
 
 #include "sim/cli/bag_inputs.hpp"
 #include "sim/cli/cli_app.hpp"
-#include "sim/cli/cli_inputs.hpp"
 #include "sim/cli/commands.hpp"
 #include "vireloc/grid_map.hpp"
 #include "vireloc/mapper.hpp"

@@ -7,8 +7,8 @@
 // TUM pose with the nearest timestamp (within --max-dt seconds). With --X_BC the poses
 // are the robot base's X_WB; a single camera without it takes them as its own X_WC.
 // Detections (optional, a detector's output per image) are DIR/<image stem>.json in the
-// layout of cli_inputs.hpp; with them the map also gets object landmarks. --append grows
-// the map in --out (Mapper::Open). `vireloc map --bag ...` reads a ROS bag instead
+// layout of vireloc/detections_json.hpp; with them the map also gets object landmarks. --append
+// grows the map in --out (Mapper::Open). `vireloc map --bag ...` reads a ROS bag instead
 // (map_bag_command.cpp).
 #include <algorithm>
 #include <cmath>
@@ -21,6 +21,7 @@
 #include "sim/cli/cli_app.hpp"
 #include "sim/cli/cli_inputs.hpp"
 #include "sim/scenario/report/tum_trajectory.hpp"
+#include "vireloc/detections_json.hpp"
 #include "vireloc/file_io.hpp"
 #include "vireloc/mapper.hpp"
 #include "vireloc/sensor_files.hpp"
@@ -193,7 +194,7 @@ int RunMapCommand(const Args& args) {
         (std::filesystem::path(image.path).stem().string() + ".json");
     if (!detections_dir.empty() && std::filesystem::exists(detections_file)) {
       auto detections =
-          LoadDetectionsJson(detections_file.string(), cameras[image.camera].camera_id);
+          LoadDetectionsFile(detections_file.string(), cameras[image.camera].camera_id);
       if (!detections.ok()) return Bad(detections.message());
       view.detections = std::move(*detections);
     }

@@ -4,7 +4,7 @@
 // guesses and each pipeline's. Each --camera starts another camera of the query; the
 // --image, --detections and --X_BC after it belong to it. Exit 0 when a guess was
 // found, 1 when none qualified (the JSON says why), 2 on bad input.
-// The detections file is cli_inputs.hpp's. `vireloc relocalize --bag ...` relocalizes
+// The detections file: vireloc/detections_json.hpp. `vireloc relocalize --bag ...` relocalizes
 // at the moments a ROS bag marks instead (relocalize_bag_command.cpp).
 #include <algorithm>
 #include <cmath>
@@ -15,6 +15,7 @@
 
 #include "sim/cli/cli_app.hpp"
 #include "sim/cli/cli_inputs.hpp"
+#include "vireloc/detections_json.hpp"
 #include "vireloc/relocalizer.hpp"
 #include "vireloc/sensor_files.hpp"
 
@@ -93,7 +94,7 @@ int RunRelocalizeCommand(const Args& args) {
     if (!camera.detections_file.empty()) {
       if (camera.camera_file.empty())
         return Bad(camera.detections_file + ": detections need the camera's --camera intrinsics");
-      auto detections = LoadDetectionsJson(camera.detections_file, static_cast<int>(c));
+      auto detections = LoadDetectionsFile(camera.detections_file, static_cast<int>(c));
       if (!detections.ok()) return Bad(detections.message());
       view.detections = std::move(*detections);
       any_detections = true;

@@ -15,7 +15,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "ros/bag/ros_messages.hpp"
+#include "ros/messages/ros_messages.hpp"
 
 namespace vireloc::ros1 {
 namespace {

@@ -19,7 +19,7 @@
 #include <filesystem>
 #include <map>
 
-#include "ros/bag/ros_messages.hpp"
+#include "ros/messages/ros_messages.hpp"
 
 namespace vireloc::ros1 {
 namespace {

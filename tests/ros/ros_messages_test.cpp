@@ -1,5 +1,5 @@
-// ROS messages <-> SDK types (ros/bag/ros_messages.hpp): round trips and every refusal.
-#include "ros/bag/ros_messages.hpp"
+// ROS messages <-> SDK types (ros/messages/ros_messages.hpp): round trips and every refusal.
+#include "ros/messages/ros_messages.hpp"
 
 #include <sensor_msgs/image_encodings.h>
 

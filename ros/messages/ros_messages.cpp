@@ -1,4 +1,4 @@
-#include "ros/bag/ros_messages.hpp"
+#include "ros/messages/ros_messages.hpp"
 
 #include <cv_bridge/cv_bridge.h>
 #include <sensor_msgs/image_encodings.h>
