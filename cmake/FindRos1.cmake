@@ -7,7 +7,7 @@
 # Defines Ros1_FOUND and, when found, the imported targets
 #   Ros1::bag   reading and writing bags: rosbag_storage, the message headers,
 #               cv_bridge and tf2's BufferCore (no ROS master needed)
-#   Ros1::node  a node: roscpp and tf2_ros, on top of Ros1::bag
+#   Ros1::node  a node: roscpp, tf2_ros and topic_tools, on top of Ros1::bag
 
 include(FindPackageHandleStandardArgs)
 
@@ -26,10 +26,11 @@ find_path(Ros1_RCPPUTILS_INCLUDE_DIR rcpputils/shared_library.hpp PATH_SUFFIXES 
 find_path(Ros1_RCUTILS_INCLUDE_DIR rcutils/types.h PATH_SUFFIXES rcutils)
 find_path(Ros1_ROSCPP_INCLUDE_DIR ros/node_handle.h)
 find_path(Ros1_TF2_ROS_INCLUDE_DIR tf2_ros/transform_broadcaster.h)
+find_path(Ros1_TOPIC_TOOLS_INCLUDE_DIR topic_tools/shape_shifter.h)
 
 set(_ros1_bag_libraries rosbag_storage roscpp_serialization rostime cpp_common cv_bridge
     class_loader console_bridge roslz4 tf2)
-set(_ros1_node_libraries roscpp rosconsole xmlrpcpp tf2_ros)
+set(_ros1_node_libraries roscpp rosconsole xmlrpcpp tf2_ros topic_tools message_filters)
 set(_ros1_library_vars)
 foreach(name IN LISTS _ros1_bag_libraries _ros1_node_libraries)
   find_library(Ros1_${name}_LIBRARY ${name})
@@ -42,7 +43,7 @@ find_package_handle_standard_args(Ros1
                 Ros1_CV_BRIDGE_INCLUDE_DIR Ros1_PLUGINLIB_INCLUDE_DIR
                 Ros1_CLASS_LOADER_INCLUDE_DIR Ros1_AMENT_INDEX_INCLUDE_DIR
                 Ros1_RCPPUTILS_INCLUDE_DIR Ros1_RCUTILS_INCLUDE_DIR Ros1_ROSCPP_INCLUDE_DIR
-                Ros1_TF2_ROS_INCLUDE_DIR ${_ros1_library_vars})
+                Ros1_TF2_ROS_INCLUDE_DIR Ros1_TOPIC_TOOLS_INCLUDE_DIR ${_ros1_library_vars})
 
 if(Ros1_FOUND AND NOT TARGET Ros1::bag)
   find_package(Boost REQUIRED COMPONENTS filesystem system)
@@ -59,7 +60,7 @@ if(Ros1_FOUND AND NOT TARGET Ros1::bag)
 
   add_library(Ros1::node INTERFACE IMPORTED GLOBAL)
   target_include_directories(Ros1::node SYSTEM INTERFACE ${Ros1_ROSCPP_INCLUDE_DIR}
-                             ${Ros1_TF2_ROS_INCLUDE_DIR})
+                             ${Ros1_TF2_ROS_INCLUDE_DIR} ${Ros1_TOPIC_TOOLS_INCLUDE_DIR})
   foreach(name IN LISTS _ros1_node_libraries)
     target_link_libraries(Ros1::node INTERFACE ${Ros1_${name}_LIBRARY})
   endforeach()

@@ -14,6 +14,18 @@ vireloc_module(NAME vireloc_ros_messages DIR messages
 vireloc_module(NAME vireloc_ros_bag DIR bag PUBLIC_DEPS vireloc_ros_messages)
 vireloc_module(NAME vireloc_ros_record DIR record
   PUBLIC_DEPS vireloc_ros_messages vireloc_sim_rig)
+# The node: its library (parameters, the node class) and the executable.
+file(GLOB node_sources CONFIGURE_DEPENDS node/*.cpp)
+list(FILTER node_sources EXCLUDE REGEX "node_main\\.cpp$")
+add_library(vireloc_ros_node STATIC ${node_sources})
+target_link_libraries(vireloc_ros_node PUBLIC vireloc_ros_bag Ros1::node)
+vireloc_warnings(vireloc_ros_node)
+add_executable(vireloc_node node/node_main.cpp)
+target_link_libraries(vireloc_node PRIVATE vireloc_ros_node)
+set_target_properties(vireloc_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+vireloc_warnings(vireloc_node)
+
 # ROS 1's generated messages use std::allocator<void>::rebind, gone in C++20; the
 # adapter's headers include no ROS header, so the rest of the build stays C++20.
-set_target_properties(vireloc_ros_messages vireloc_ros_bag vireloc_ros_record PROPERTIES CXX_STANDARD 17)
+set_target_properties(vireloc_ros_messages vireloc_ros_bag vireloc_ros_record vireloc_ros_node
+  vireloc_node PROPERTIES CXX_STANDARD 17)

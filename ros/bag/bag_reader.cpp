@@ -447,6 +447,17 @@ std::string SiblingCameraInfoTopic(const std::string& image_topic) {
          "camera_info";
 }
 
+std::vector<std::string> SplitTopicList(const std::string& text) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (!text.empty() && start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    parts.push_back(text.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return parts;
+}
+
 Result<BagReadSummary> ReadMappingBag(const std::string& path, const BagMappingOptions& options,
                                       const BagCamerasCallback& on_cameras,
                                       const BagFrameCallback& on_frame) {

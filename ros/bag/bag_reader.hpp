@@ -59,6 +59,10 @@ struct BagQueryOptions {
 // "/cam/image_raw" -> "/cam/camera_info".
 std::string SiblingCameraInfoTopic(const std::string& image_topic);
 
+// "a,b" -> {"a", "b"}; "a,,b" keeps the empty entry (a default), "" is no entry: topic
+// lists, one entry per camera, as the CLI and the node take them.
+std::vector<std::string> SplitTopicList(const std::string& text);
+
 struct BagCameraImage {
   int camera = 0;  // index into the options' cameras
   double stamp_s = 0;

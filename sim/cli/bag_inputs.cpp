@@ -2,32 +2,18 @@
 
 #ifdef VIRELOC_WITH_ROS
 
-#include <sstream>
 #include <utility>
 
 #include "vireloc/detections_json.hpp"
 
 namespace vireloc::cli {
-namespace {
-
-std::vector<std::string> SplitCommas(const std::string& text) {
-  std::vector<std::string> parts;
-  if (text.empty()) return parts;
-  std::stringstream stream(text);
-  std::string part;
-  while (std::getline(stream, part, ',')) parts.push_back(part);
-  if (text.back() == ',') parts.push_back("");
-  return parts;
-}
-
-}  // namespace
 
 Result<std::vector<ros1::BagCameraTopics>> ParseBagCameraTopics(
     const std::string& images_text, const std::string& infos_text,
     const std::string& detections_text) {
-  const std::vector<std::string> images = SplitCommas(images_text);
-  const std::vector<std::string> infos = SplitCommas(infos_text);
-  const std::vector<std::string> detections = SplitCommas(detections_text);
+  const std::vector<std::string> images = ros1::SplitTopicList(images_text);
+  const std::vector<std::string> infos = ros1::SplitTopicList(infos_text);
+  const std::vector<std::string> detections = ros1::SplitTopicList(detections_text);
   if (images.empty()) return Status::Error("--camera-topic: no topic");
   for (const auto& [name, list] :
        {std::pair{"--camera-info-topic", &infos}, std::pair{"--detections-topic", &detections}}) {
