@@ -29,3 +29,13 @@ vireloc_warnings(vireloc_node)
 # adapter's headers include no ROS header, so the rest of the build stays C++20.
 set_target_properties(vireloc_ros_messages vireloc_ros_bag vireloc_ros_record vireloc_ros_node
   vireloc_node PROPERTIES CXX_STANDARD 17)
+
+# The node as roslaunch finds it (the catkin layout): lib/vireloc/vireloc_node beside
+# share/vireloc/package.xml and its launch file. `cmake --install BUILD --component ros`.
+install(TARGETS vireloc_node RUNTIME DESTINATION lib/vireloc COMPONENT ros)
+install(FILES package.xml DESTINATION share/vireloc COMPONENT ros)
+install(FILES launch/vireloc.launch DESTINATION share/vireloc/launch COMPONENT ros)
+# roslaunch looks for lib/<package>/ only under /usr and under CMAKE_PREFIX_PATH entries
+# holding catkin's marker file, which catkin's own installs write too.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/catkin_marker "")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/catkin_marker DESTINATION . RENAME .catkin COMPONENT ros)

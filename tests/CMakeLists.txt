@@ -75,7 +75,7 @@ if(VIRELOC_ROS)
   set_tests_properties(ci/ros_bag_roundtrip PROPERTIES TIMEOUT 600)
   add_test(NAME ci/ros_node
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci/ros_node_test.sh $<TARGET_FILE:vireloc_cli>
-            $<TARGET_FILE:vireloc_node> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ros_node)
+            ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ros_node)
   set_tests_properties(ci/ros_node PROPERTIES TIMEOUT 600)
 endif()
 if(VIRELOC_BUILD_BENCH)

@@ -9,12 +9,12 @@
 # the ground truth of the next attempt must fail, so a check that accepts anything fails
 # this test too.
 #
-#   tests/ci/ros_node_test.sh VIRELOC_CLI VIRELOC_NODE SOURCE_DIR WORK_DIR
+#   tests/ci/ros_node_test.sh VIRELOC_CLI BUILD_DIR SOURCE_DIR WORK_DIR
 set -euo pipefail
 
-[ "$#" -eq 4 ] || { echo "usage: $0 VIRELOC_CLI VIRELOC_NODE SOURCE_DIR WORK_DIR" >&2; exit 2; }
+[ "$#" -eq 4 ] || { echo "usage: $0 VIRELOC_CLI BUILD_DIR SOURCE_DIR WORK_DIR" >&2; exit 2; }
 cli="$1"
-node="$2"
+build_dir="$2"
 source_dir="$3"
 work="$4"
 python=/usr/bin/python3  # Debian's, where python3-rosbag lives
@@ -40,17 +40,39 @@ status=0
   > "$work/run.log" 2>&1 || status=$?
 [ "$status" -le 1 ] || { cat "$work/run.log" >&2; fail "run --record-bag exited $status"; }
 
+step "install the node"
+cmake --install "$build_dir" --prefix "$work/prefix" --component ros > "$work/install.log"
+node="$work/prefix/lib/vireloc/vireloc_node"
+[ -x "$node" ] || fail "the install has no lib/vireloc/vireloc_node"
+
 step "roscore on $ROS_MASTER_URI"
 roscore -p "${ROS_MASTER_URI##*:}" > "$work/roscore.log" 2>&1 &
 pids+=($!)
 for _ in $(seq 1 60); do rosparam list > /dev/null 2>&1 && break; sleep 0.5; done
 rosparam list > /dev/null 2>&1 || { cat "$work/roscore.log" >&2; fail "roscore did not come up"; }
-rosparam set /use_sim_time true
 
-step "vireloc_node"
-"$node" _map:="$work/run/visual_map.vmap" _camera_topics:=/forward/image_raw,/upward/image_raw \
-  _detections_topics:=/forward/detections,/upward/detections _upright_objects:=true \
-  > "$work/node.log" 2>&1 &
+step "vireloc_node refuses bad parameters with exit 2"
+expect_bad() {  # PATTERN ARGS...
+  local pattern="$1"; shift
+  local status=0
+  rosparam delete /vireloc_node > /dev/null 2>&1 || true  # _name:= values stay on the master
+  timeout 60 "$node" "$@" > "$work/bad.log" 2>&1 || status=$?
+  [ "$status" -eq 2 ] || { cat "$work/bad.log" >&2; fail "vireloc_node $* exited $status, not 2"; }
+  grep -q -- "$pattern" "$work/bad.log" || { cat "$work/bad.log" >&2; fail "vireloc_node $*: no '$pattern'"; }
+}
+expect_bad "~map: the visual map file must be given" _camera_topics:=/forward/image_raw
+expect_bad "~top_k = 0: must be in \[1, 100\]" _map:=x.vmap _camera_topics:=/a/image_raw _top_k:=0
+expect_bad "~detections_topics: 1 topics for 2 cameras" _map:=x.vmap _camera_topics:=/a/image_raw,/b/image_raw \
+  _detections_topics:=/a/detections
+expect_bad "$work/missing.vmap" _map:="$work/missing.vmap" _camera_topics:=/a/image_raw
+
+step "roslaunch vireloc vireloc.launch"
+rosparam delete /vireloc_node > /dev/null 2>&1 || true
+ROS_PACKAGE_PATH="$work/prefix/share" CMAKE_PREFIX_PATH="$work/prefix" \
+  roslaunch vireloc vireloc.launch map:="$work/run/visual_map.vmap" \
+  camera_topics:=/forward/image_raw,/upward/image_raw \
+  detections_topics:=/forward/detections,/upward/detections upright_objects:=true \
+  use_sim_time:=true > "$work/node.log" 2>&1 &
 pids+=($!)
 for _ in $(seq 1 60); do rosservice list 2> /dev/null | grep -q /vireloc_node/relocalize && break; sleep 0.5; done
 rosservice list 2> /dev/null | grep -q /vireloc_node/relocalize || { cat "$work/node.log" >&2; fail "vireloc_node did not come up"; }
