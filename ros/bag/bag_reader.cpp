@@ -43,6 +43,18 @@ std::string InfoTopic(const BagCameraTopics& camera) {
   return camera.info_topic.empty() ? SiblingCameraInfoTopic(camera.image_topic) : camera.info_topic;
 }
 
+// A message as T, or an error naming it: rosbag hands over null when the message's type or
+// checksum is not T's (a damaged connection record).
+template <typename T>
+Result<boost::shared_ptr<T>> As(const rosbag::MessageInstance& m, const char* type) {
+  boost::shared_ptr<T> message = m.instantiate<T>();
+  if (!message) {
+    return Status::Error("a message on " + m.getTopic() + " at " + Seconds(m.getTime().toSec()) +
+                         " is not a valid " + type);
+  }
+  return message;
+}
+
 std_msgs::Header HeaderOf(const rosbag::MessageInstance& m) {
   if (const auto raw = m.instantiate<sensor_msgs::Image>()) return raw->header;
   if (const auto compressed = m.instantiate<sensor_msgs::CompressedImage>())
@@ -114,8 +126,9 @@ class BagSource {
       const bool is_static = std::string(topic) == "/tf_static";
       for (const rosbag::MessageInstance& m : rosbag::View(bag_, rosbag::TopicQuery(topic))) {
         // Held here: a range-for over a temporary's member would outlive the message.
-        const auto message = m.instantiate<tf2_msgs::TFMessage>();
-        for (const geometry_msgs::TransformStamped& t : message->transforms) {
+        const auto message = As<tf2_msgs::TFMessage>(m, kTf);
+        if (!message.ok()) return Error(message.message());
+        for (const geometry_msgs::TransformStamped& t : (*message)->transforms) {
           const std::string where = std::string(topic) + " at " + Seconds(t.header.stamp.toSec()) +
                                     " (" + t.header.frame_id + " -> " + t.child_frame_id + ")";
           if (auto pose = FromTransformMsg(t.transform, where); !pose.ok())
@@ -138,8 +151,9 @@ class BagSource {
       const std::string info_topic = InfoTopic(topics);
       rosbag::View infos(bag_, rosbag::TopicQuery(info_topic));
       if (infos.size() == 0) return Error("camera_info topic " + info_topic + " has no messages");
-      auto intrinsics =
-          FromCameraInfoMsg(*infos.begin()->instantiate<sensor_msgs::CameraInfo>(), info_topic);
+      const auto info = As<sensor_msgs::CameraInfo>(*infos.begin(), kCameraInfo);
+      if (!info.ok()) return Error(info.message());
+      auto intrinsics = FromCameraInfoMsg(**info, info_topic);
       if (!intrinsics.ok()) return Error(intrinsics.message());
       camera.intrinsics = *intrinsics;
       rosbag::View images(bag_, rosbag::TopicQuery(topics.image_topic));
@@ -161,7 +175,7 @@ class BagSource {
       }
       cameras.push_back(camera);
     }
-    LoadDetections();
+    if (Status s = LoadDetections(); !s.ok()) return s;
     return cameras;
   }
 
@@ -169,10 +183,13 @@ class BagSource {
   Result<BagCameraImage> Take(int camera, const rosbag::MessageInstance& m) {
     const std_msgs::Header header = HeaderOf(m);
     const std::string where = m.getTopic() + " at " + Seconds(header.stamp.toSec());
-    auto image =
-        m.instantiate<sensor_msgs::Image>()
-            ? FromImageMsg(*m.instantiate<sensor_msgs::Image>(), where)
-            : FromCompressedImageMsg(*m.instantiate<sensor_msgs::CompressedImage>(), where);
+    Result<Image> image =
+        Status::Error(where + ": not a valid " + std::string(kImage) + " or " + kCompressedImage);
+    if (const auto raw = m.instantiate<sensor_msgs::Image>()) {
+      image = FromImageMsg(*raw, where);
+    } else if (const auto compressed = m.instantiate<sensor_msgs::CompressedImage>()) {
+      image = FromCompressedImageMsg(*compressed, where);
+    }
     if (!image.ok()) return Error(image.message());
     BagCameraImage taken{camera, header.stamp.toSec(), std::move(*image), std::nullopt};
     if (!topics_[camera].detections_topic.empty()) {
@@ -199,14 +216,18 @@ class BagSource {
  private:
   // Detections by camera and bag time (nanoseconds): the recorder writes each at its
   // image's stamp.
-  void LoadDetections() {
+  Status LoadDetections() {
     detections_.assign(topics_.size(), {});
     for (std::size_t c = 0; c < topics_.size(); ++c) {
       const std::string& topic = topics_[c].detections_topic;
       if (topic.empty()) continue;
-      for (const rosbag::MessageInstance& m : rosbag::View(bag_, rosbag::TopicQuery(topic)))
-        detections_[c][m.getTime().toNSec()] = m.instantiate<std_msgs::String>()->data;
+      for (const rosbag::MessageInstance& m : rosbag::View(bag_, rosbag::TopicQuery(topic))) {
+        const auto detections = As<std_msgs::String>(m, kString);
+        if (!detections.ok()) return Error(detections.message());
+        detections_[c][m.getTime().toNSec()] = (*detections)->data;
+      }
     }
+    return Status::Ok();
   }
 
   std::string path_;
@@ -300,6 +321,10 @@ class MappingReader {
     } else if (const auto stamped = m.instantiate<geometry_msgs::PoseStamped>()) {
       t.header = stamped->header;
       pose = stamped->pose;
+    } else {
+      return source_.Error("a message on " + options_.pose_topic + " at " +
+                           Seconds(m.getTime().toSec()) + " is not a valid " + kOdometry + " or " +
+                           kPoseStamped);
     }
     const std::string where = options_.pose_topic + " at " + Seconds(t.header.stamp.toSec());
     if (t.header.frame_id != options_.map_frame) {

@@ -4,7 +4,7 @@
 # the exit code is 0, 1, 2 or 3. Each input becomes the file its loader reads (the fuzz
 # target's replay program applies the mode byte and checksum repair), and is handed to
 # every command in every role a file has there: map, vocabulary, image, camera,
-# detections, grid YAML, grid image, key points, poses, scene, scenario.
+# detections, grid YAML, grid image, key points, poses, scene, scenario, ROS bag.
 #   tests/ci/cli_fuzz_inputs_test.sh VIRELOC_CLI BUILD_DIR SOURCE_DIR SCRATCH_DIR
 set -euo pipefail
 cli="$1"
@@ -35,6 +35,8 @@ for input in "$inputs"/*/*; do
   target=$(basename "$(dirname "$input")")
   name="$target/$(basename "$input")"
   replay="$build/vireloc_fuzz_replay_$target"
+  # ROS bags only where the ROS adapter is built.
+  [ "$target" = bag ] && [ ! -x "$replay" ] && continue
   [ -x "$replay" ] || fail "$name: no replay program $replay"
   f="$dir/work/file"
   "$replay" --loader-file "$input" "$f"
@@ -61,6 +63,12 @@ for input in "$inputs"/*/*; do
   run "$name" "$cli" vocab train "$out/images" --out "$out/vocab.vvoc" --k 2 --levels 1
   run "$name" "$cli" render "$f" --pose 0,0,0 --out "$out/render"
   run "$name" "$cli" run "$f" --out "$out/run"
+  if [ "$target" = bag ]; then
+    run "$name" "$cli" map --bag "$f" --camera-topic /cam/image_raw --detections-topic /cam/detections \
+      --vocab "$good/tiny.vvoc" --out "$out/bag.vmap"
+    run "$name" "$cli" relocalize --bag "$f" --map "$good/tiny.vmap" --vocab "$good/tiny.vvoc" \
+      --camera-topic /cam/image_raw
+  fi
 done
 [ "$count" -gt 0 ] || fail "no inputs under $inputs"
 echo "cli_fuzz_inputs: ok ($count inputs, $runs commands)"
