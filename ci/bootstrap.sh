@@ -17,7 +17,7 @@ PACKAGES=(
   librosbag-dev libroscpp-dev libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev
   libstd-msgs-dev libtf2-msgs-dev libtf2-dev libtf2-ros-dev libstd-srvs-dev
   libdiagnostic-msgs-dev libcv-bridge-dev ros-core python3-rosbag python3-rostopic
-  python3-geometry-msgs
+  python3-geometry-msgs libbz2-dev
 )
 
 missing=()

@@ -14,7 +14,7 @@ seconds="${1:-60}"
 shift || true
 targets=("$@")
 [ "${#targets[@]}" -gt 0 ] || targets=(map vocabulary objects scenario scene grid_yaml grid_pgm
-                                      keypoints camera_info image pcd credibility_model)
+                                      keypoints camera_info image pcd credibility_model bag)
 
 if ! command -v clang++ > /dev/null; then
   export DEBIAN_FRONTEND=noninteractive
@@ -41,6 +41,7 @@ cp scenes/*.yaml "$seeds/scene/"
 cp scenarios/*.yaml scenarios/fast/*.yaml scenarios/templates/*.yaml "$seeds/scenario/"
 cp scenarios/rigs/cameras/*.yaml "$seeds/camera_info/"
 cp scenarios/paths/*.json "$seeds/keypoints/"
+mkdir -p "$seeds/bag" && cp tests/data/fuzz/bag/small_mapping_run.bag "$seeds/bag/"
 
 [ "$seconds" -gt 0 ] || { echo "fuzz: built and seeded, not run" >&2; exit 0; }
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:allocator_may_return_null=1"

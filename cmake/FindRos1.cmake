@@ -56,7 +56,9 @@ if(Ros1_FOUND AND NOT TARGET Ros1::bag)
   foreach(name IN LISTS _ros1_bag_libraries)
     target_link_libraries(Ros1::bag INTERFACE ${Ros1_${name}_LIBRARY})
   endforeach()
-  target_link_libraries(Ros1::bag INTERFACE Boost::filesystem Boost::system)
+  # bag_structure.cpp decompresses chunks itself: roslz4 (above) and libbz2.
+  find_package(BZip2 REQUIRED)
+  target_link_libraries(Ros1::bag INTERFACE Boost::filesystem Boost::system BZip2::BZip2)
 
   add_library(Ros1::node INTERFACE IMPORTED GLOBAL)
   target_include_directories(Ros1::node SYSTEM INTERFACE ${Ros1_ROSCPP_INCLUDE_DIR}

@@ -16,6 +16,7 @@
 #include <memory>
 #include <set>
 
+#include "ros/bag/bag_structure.hpp"
 #include "ros/messages/ros_messages.hpp"
 
 namespace vireloc::ros1 {
@@ -77,6 +78,8 @@ class BagSource {
   Status Open() {
     std::error_code error;
     if (!std::filesystem::is_regular_file(path_, error)) return Error("no such bag file");
+    if (Status s = CheckBagStructure(path_); !s.ok())
+      return Error("not a readable ROS bag (truncated or damaged?): " + s.message());
     bag_.open(path_, rosbag::bagmode::Read);
     rosbag::View all(bag_);
     for (const rosbag::ConnectionInfo* connection : all.getConnections())
