@@ -17,6 +17,7 @@
 #include <set>
 
 #include "ros/bag/bag_structure.hpp"
+#include "ros/bag/message_layout.hpp"
 #include "ros/messages/ros_messages.hpp"
 
 namespace vireloc::ros1 {
@@ -44,23 +45,52 @@ std::string InfoTopic(const BagCameraTopics& camera) {
   return camera.info_topic.empty() ? SiblingCameraInfoTopic(camera.image_topic) : camera.info_topic;
 }
 
-// A message as T, or an error naming it: rosbag hands over null when the message's type or
-// checksum is not T's (a damaged connection record).
+// The layout that matches a message's type name.
+MessageLayout LayoutOf(const std::string& type) {
+  if (type == kImage) return MessageLayout::kImage;
+  if (type == kCompressedImage) return MessageLayout::kCompressedImage;
+  if (type == kCameraInfo) return MessageLayout::kCameraInfo;
+  if (type == kTf) return MessageLayout::kTfMessage;
+  if (type == kOdometry) return MessageLayout::kOdometry;
+  if (type == kPoseStamped) return MessageLayout::kPoseStamped;
+  return MessageLayout::kString;
+}
+
+// A message as T, or an error naming it. Its bytes are checked first (roscpp sizes arrays
+// from lengths it has not checked: message_layout.hpp); rosbag hands over null when the
+// message's type or checksum is not T's (a damaged connection record).
 template <typename T>
 Result<boost::shared_ptr<T>> As(const rosbag::MessageInstance& m, const char* type) {
+  const std::string where = "a message on " + m.getTopic() + " at " + Seconds(m.getTime().toSec());
+  std::vector<std::uint8_t> bytes(m.size());
+  ros::serialization::OStream stream(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
+  m.write(stream);
+  if (Status s = CheckMessageLayout(bytes.data(), bytes.size(), LayoutOf(type)); !s.ok())
+    return Status::Error(where + " (" + type + "): " + s.message());
   boost::shared_ptr<T> message = m.instantiate<T>();
-  if (!message) {
-    return Status::Error("a message on " + m.getTopic() + " at " + Seconds(m.getTime().toSec()) +
-                         " is not a valid " + type);
-  }
+  if (!message) return Status::Error(where + " is not a valid " + type);
   return message;
 }
 
-std_msgs::Header HeaderOf(const rosbag::MessageInstance& m) {
-  if (const auto raw = m.instantiate<sensor_msgs::Image>()) return raw->header;
-  if (const auto compressed = m.instantiate<sensor_msgs::CompressedImage>())
-    return compressed->header;
-  return {};
+// A camera topic's message, raw or compressed.
+struct ImageMessage {
+  boost::shared_ptr<sensor_msgs::Image> raw;
+  boost::shared_ptr<sensor_msgs::CompressedImage> compressed;
+  const std_msgs::Header& header() const { return raw ? raw->header : compressed->header; }
+};
+
+Result<ImageMessage> ImageOf(const rosbag::MessageInstance& m) {
+  ImageMessage image;
+  if (m.getDataType() == kImage) {
+    auto raw = As<sensor_msgs::Image>(m, kImage);
+    if (!raw.ok()) return raw.status();
+    image.raw = *raw;
+  } else {
+    auto compressed = As<sensor_msgs::CompressedImage>(m, kCompressedImage);
+    if (!compressed.ok()) return compressed.status();
+    image.compressed = *compressed;
+  }
+  return image;
 }
 
 // What both readers need: the bag, its topics' types, the tf tree, the cameras (their
@@ -162,7 +192,9 @@ class BagSource {
       rosbag::View images(bag_, rosbag::TopicQuery(topics.image_topic));
       if (images.size() == 0)
         return Error("image topic " + topics.image_topic + " has no messages");
-      camera.frame_id = HeaderOf(*images.begin()).frame_id;
+      auto first = ImageOf(*images.begin());
+      if (!first.ok()) return Error(first.message());
+      camera.frame_id = first->header().frame_id;
       if (camera.frame_id.empty())
         return Error("image topic " + topics.image_topic + ": images have no frame_id");
       try {
@@ -184,15 +216,12 @@ class BagSource {
 
   // An image message decoded, with its detections when the camera has a topic for them.
   Result<BagCameraImage> Take(int camera, const rosbag::MessageInstance& m) {
-    const std_msgs::Header header = HeaderOf(m);
+    auto message = ImageOf(m);
+    if (!message.ok()) return Error(message.message());
+    const std_msgs::Header& header = message->header();
     const std::string where = m.getTopic() + " at " + Seconds(header.stamp.toSec());
-    Result<Image> image =
-        Status::Error(where + ": not a valid " + std::string(kImage) + " or " + kCompressedImage);
-    if (const auto raw = m.instantiate<sensor_msgs::Image>()) {
-      image = FromImageMsg(*raw, where);
-    } else if (const auto compressed = m.instantiate<sensor_msgs::CompressedImage>()) {
-      image = FromCompressedImageMsg(*compressed, where);
-    }
+    auto image = message->raw ? FromImageMsg(*message->raw, where)
+                              : FromCompressedImageMsg(*message->compressed, where);
     if (!image.ok()) return Error(image.message());
     BagCameraImage taken{camera, header.stamp.toSec(), std::move(*image), std::nullopt};
     if (!topics_[camera].detections_topic.empty()) {
@@ -318,16 +347,16 @@ class MappingReader {
   Status AddPoseMessage(const rosbag::MessageInstance& m) {
     geometry_msgs::TransformStamped t;
     geometry_msgs::Pose pose;
-    if (const auto odometry = m.instantiate<nav_msgs::Odometry>()) {
-      t.header = odometry->header;
-      pose = odometry->pose.pose;
-    } else if (const auto stamped = m.instantiate<geometry_msgs::PoseStamped>()) {
-      t.header = stamped->header;
-      pose = stamped->pose;
+    if (m.getDataType() == kOdometry) {
+      const auto odometry = As<nav_msgs::Odometry>(m, kOdometry);
+      if (!odometry.ok()) return source_.Error(odometry.message());
+      t.header = (*odometry)->header;
+      pose = (*odometry)->pose.pose;
     } else {
-      return source_.Error("a message on " + options_.pose_topic + " at " +
-                           Seconds(m.getTime().toSec()) + " is not a valid " + kOdometry + " or " +
-                           kPoseStamped);
+      const auto stamped = As<geometry_msgs::PoseStamped>(m, kPoseStamped);
+      if (!stamped.ok()) return source_.Error(stamped.message());
+      t.header = (*stamped)->header;
+      pose = (*stamped)->pose;
     }
     const std::string where = options_.pose_topic + " at " + Seconds(t.header.stamp.toSec());
     if (t.header.frame_id != options_.map_frame) {
@@ -408,7 +437,9 @@ class QueryReader {
     std::vector<std::map<double, rosbag::MessageInstance>> images(options_.cameras.size());
     for (const rosbag::MessageInstance& m :
          rosbag::View(source_.bag(), rosbag::TopicQuery(source_.ImageTopics()))) {
-      images[source_.CameraOf(m.getTopic())].emplace(HeaderOf(m).stamp.toSec(), m);
+      auto image = ImageOf(m);
+      if (!image.ok()) return source_.Error(image.message());
+      images[source_.CameraOf(m.getTopic())].emplace(image->header().stamp.toSec(), m);
       ++summary_.images;
     }
     for (const rosbag::MessageInstance& trigger :
@@ -469,7 +500,13 @@ Result<BagReadSummary> ReadBag(const std::string& path, const Options& options,
 
 }  // namespace
 
-std::string SiblingCameraInfoTopic(const std::string& image_topic) {
+std::string SiblingCameraInfoTopic(const std::string& topic) {
+  // image_transport's compressed stream lives one level down: /cam/image_raw/compressed.
+  const std::string suffix = "/compressed";
+  const bool compressed = topic.size() > suffix.size() &&
+                          topic.compare(topic.size() - suffix.size(), suffix.size(), suffix) == 0;
+  const std::string image_topic =
+      compressed ? topic.substr(0, topic.size() - suffix.size()) : topic;
   const std::size_t slash = image_topic.rfind('/');
   return (slash == std::string::npos ? std::string() : image_topic.substr(0, slash + 1)) +
          "camera_info";

@@ -32,7 +32,8 @@ namespace vireloc::ros1 {
 struct BagCameraTopics {
   std::string image_topic;  // sensor_msgs/Image or sensor_msgs/CompressedImage
   // sensor_msgs/CameraInfo; empty: the image topic's sibling "camera_info"
-  // (/cam/image_raw -> /cam/camera_info, the image_transport convention)
+  // (/cam/image_raw and /cam/image_raw/compressed -> /cam/camera_info, the
+  // image_transport convention)
   std::string info_topic;
   // std_msgs/String holding the detections JSON of vireloc/detections_json.hpp, one message per
   // image at the image's stamp; empty: no detections for this camera
@@ -56,7 +57,8 @@ struct BagQueryOptions {
   double max_image_dt_s = 0.1;  // each camera's nearest image at most this far from it
 };
 
-// "/cam/image_raw" -> "/cam/camera_info".
+// "/cam/image_raw" -> "/cam/camera_info"; "/cam/image_raw/compressed" (image_transport's
+// compressed stream) -> "/cam/camera_info" too.
 std::string SiblingCameraInfoTopic(const std::string& image_topic);
 
 // "a,b" -> {"a", "b"}; "a,,b" keeps the empty entry (a default), "" is no entry: topic

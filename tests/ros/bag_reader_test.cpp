@@ -14,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgcodecs.hpp>
 
 #include "ros/messages/ros_messages.hpp"
 
@@ -48,6 +49,7 @@ struct BagSpec {
   bool detections = true;  // /cam/detections at each image's stamp
   bool lost = true;        // /vireloc/lost at kStart + 4
   bool pose_topic = true;  // /slam_pose (PoseStamped in map) with the odom samples
+  bool compressed = false;  // images as PNG on /cam/image_raw/compressed instead
 };
 
 // The base drives along x at 1 m/s from x = 0 at kStart.
@@ -88,7 +90,15 @@ std::string WriteBag(const std::string& name, const BagSpec& spec) {
     sensor_msgs::Image msg = ToImageMsg(image.view());
     msg.header.stamp = stamp;
     msg.header.frame_id = "cam_optical";
-    bag.write("/cam/image_raw", stamp, msg);
+    if (spec.compressed) {
+      sensor_msgs::CompressedImage png;
+      png.header = msg.header;
+      png.format = "mono8; png compressed";
+      cv::imencode(".png", cv::Mat(6, 8, CV_8UC1, image.pixels.data()), png.data);
+      bag.write("/cam/image_raw/compressed", stamp, png);
+    } else {
+      bag.write("/cam/image_raw", stamp, msg);
+    }
     if (spec.camera_info) {
       sensor_msgs::CameraInfo info = ToCameraInfoMsg(k);
       info.header = msg.header;
@@ -157,6 +167,20 @@ TEST_CASE("bag reader: mapping frames get the tf pose, the mounting and the dete
     REQUIRE(frames[i].images[0].detections_json);
     CHECK(frames[i].images[0].detections_json->find("chair") != std::string::npos);
   }
+}
+
+TEST_CASE("bag reader: compressed images decode, their camera_info one level up", "[ros]") {
+  BagSpec spec;
+  spec.compressed = true;
+  BagMappingOptions options;
+  options.cameras.push_back({"/cam/image_raw/compressed", "", ""});
+  std::vector<BagFrame> frames;
+  auto read = ReadFrames(WriteBag("compressed", spec), options, &frames);
+  REQUIRE(read.ok());
+  REQUIRE(frames.size() == 4);
+  CHECK(frames[2].images[0].image.format == PixelFormat::kGray8);
+  CHECK(frames[2].images[0].image.width_px == 8);
+  CHECK(frames[2].images[0].image.pixels[0] == 2);
 }
 
 TEST_CASE("bag reader: the pose between two samples is interpolated", "[ros]") {
@@ -302,6 +326,7 @@ TEST_CASE("bag reader: the camera_info sibling of an image topic", "[ros]") {
   CHECK(SiblingCameraInfoTopic("/cam/image_raw") == "/cam/camera_info");
   CHECK(SiblingCameraInfoTopic("/a/b/image_rect") == "/a/b/camera_info");
   CHECK(SiblingCameraInfoTopic("image") == "camera_info");
+  CHECK(SiblingCameraInfoTopic("/cam/image_raw/compressed") == "/cam/camera_info");
 }
 
 }  // namespace vireloc::ros1
