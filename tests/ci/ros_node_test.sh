@@ -74,8 +74,10 @@ ROS_PACKAGE_PATH="$work/prefix/share" CMAKE_PREFIX_PATH="$work/prefix" \
   detections_topics:=/forward/detections,/upward/detections upright_objects:=true \
   use_sim_time:=true > "$work/node.log" 2>&1 &
 pids+=($!)
-for _ in $(seq 1 60); do rosservice list 2> /dev/null | grep -q /vireloc_node/relocalize && break; sleep 0.5; done
-rosservice list 2> /dev/null | grep -q /vireloc_node/relocalize || { cat "$work/node.log" >&2; fail "vireloc_node did not come up"; }
+# Not `rosservice list | grep -q`: with pipefail, grep leaving early fails the pipe.
+node_up() { local services; services=$(rosservice list 2> /dev/null) || true; grep -q /vireloc_node/relocalize <<< "$services"; }
+for _ in $(seq 1 60); do node_up && break; sleep 0.5; done
+node_up || { cat "$work/node.log" >&2; fail "vireloc_node did not come up"; }
 rostopic echo -p /initialpose > "$work/initialpose.csv" 2> "$work/echo.log" &
 pids+=($!)
 sleep 2  # the subscriber connects before the first message
