@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "sim/cli/bag_inputs.hpp"
+#include "sim/cli/bag_options.hpp"
 #include "sim/cli/cli_app.hpp"
 #include "sim/cli/commands.hpp"
 #include "vireloc/grid_map.hpp"
@@ -46,7 +47,8 @@ Status ParsePoseSource(const std::string& text, ros1::BagMappingOptions* options
 }  // namespace
 
 int RunMapBagCommand(const Args& args) {
-  std::string bag_path, camera_topics, info_topics, detection_topics, pose_source, pose_topic;
+  std::string bag_path, pose_source, pose_topic;
+  BagTopicArgs topic_args;
   std::string out_path, vocab_path, grid_path;
   double max_pose_gap_s = 0.5;
   bool append = false, upright = false;
@@ -54,14 +56,7 @@ int RunMapBagCommand(const Args& args) {
                "vireloc map --bag");
   app.option_defaults()->always_capture_default();
   app.add_option("--bag", bag_path, "the ROS 1 bag")->required();
-  app.add_option("--camera-topic", camera_topics,
-                 "T[,T2]: each camera's sensor_msgs/Image or CompressedImage topic")
-      ->required();
-  app.add_option("--camera-info-topic", info_topics,
-                 "T[,T2]: each camera's CameraInfo (default: the image topic's camera_info)");
-  app.add_option("--detections-topic", detection_topics,
-                 "T[,T2]: each camera's detections, std_msgs/String with the JSON of "
-                 "`relocalize --detections` at the image's stamp (default: none, no objects)");
+  AddBagTopicOptions(app, &topic_args);
   app.add_option("--pose-source", pose_source,
                  "tf:PARENT>CHILD: the SLAM pose from tf (default tf:map>base_link)");
   app.add_option("--pose-topic", pose_topic,
@@ -80,9 +75,7 @@ int RunMapBagCommand(const Args& args) {
   app.add_flag("--append", append, "grow the map in --out instead of starting anew");
   if (auto exit_code = ParseArgs(app, args)) return *exit_code;
 #ifndef VIRELOC_WITH_ROS
-  return BadInput(app,
-                  "--bag: this vireloc was built without ROS (Debian's ROS 1 packages were "
-                  "not found when it was configured; ci/bootstrap.sh installs them)");
+  return BadInput(app, std::string("--bag: ") + kBuiltWithoutRos);
 #else
   const auto Bad = [&app](const std::string& message) { return BadInput(app, message); };
   ros1::BagMappingOptions options;
@@ -91,7 +84,7 @@ int RunMapBagCommand(const Args& args) {
   if (!pose_source.empty()) {
     if (Status s = ParsePoseSource(pose_source, &options); !s.ok()) return Bad(s.message());
   }
-  auto topics = ParseBagCameraTopics(camera_topics, info_topics, detection_topics);
+  auto topics = ParseBagCameraTopics(topic_args.images, topic_args.infos, topic_args.detections);
   if (!topics.ok()) return Bad(topics.message());
   options.cameras = *topics;
   auto vocabulary = LoadCliVocabulary(vocab_path);

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/cli/bag_options.hpp"
 #include "sim/cli/cli_app.hpp"
 #include "sim/cli/commands.hpp"
 #include "vireloc/relocalizer.hpp"
@@ -21,7 +22,8 @@
 namespace vireloc::cli {
 
 int RunRelocalizeBagCommand(const Args& args) {
-  std::string bag_path, map_path, camera_topics, info_topics, detection_topics, vocab_path;
+  std::string bag_path, map_path, vocab_path;
+  BagTopicArgs topic_args;
   std::string at_topic = "/vireloc/lost";
   double max_image_dt_s = 0.1;
   bool upright = false;
@@ -31,13 +33,7 @@ int RunRelocalizeBagCommand(const Args& args) {
   app.option_defaults()->always_capture_default();
   app.add_option("--bag", bag_path, "the ROS 1 bag")->required();
   app.add_option("--map", map_path, "the visual map")->required();
-  app.add_option("--camera-topic", camera_topics,
-                 "T[,T2]: each camera's sensor_msgs/Image or CompressedImage topic")
-      ->required();
-  app.add_option("--camera-info-topic", info_topics,
-                 "T[,T2]: each camera's CameraInfo (default: the image topic's camera_info)");
-  app.add_option("--detections-topic", detection_topics,
-                 "T[,T2]: each camera's detections (std_msgs/String JSON; default: points only)");
+  AddBagTopicOptions(app, &topic_args);
   app.add_option("--at-topic", at_topic, "relocalize at each message of this topic");
   app.add_option("--max-image-dt", max_image_dt_s,
                  "each camera's image at most this many seconds from the moment")
@@ -48,12 +44,10 @@ int RunRelocalizeBagCommand(const Args& args) {
   app.add_option("--vocab", vocab_path, "the vocabulary (default: the installed one)");
   if (auto exit_code = ParseArgs(app, args)) return *exit_code;
 #ifndef VIRELOC_WITH_ROS
-  return BadInput(app,
-                  "--bag: this vireloc was built without ROS (Debian's ROS 1 packages were "
-                  "not found when it was configured; ci/bootstrap.sh installs them)");
+  return BadInput(app, std::string("--bag: ") + kBuiltWithoutRos);
 #else
   const auto Bad = [&app](const std::string& message) { return BadInput(app, message); };
-  auto topics = ParseBagCameraTopics(camera_topics, info_topics, detection_topics);
+  auto topics = ParseBagCameraTopics(topic_args.images, topic_args.infos, topic_args.detections);
   if (!topics.ok()) return Bad(topics.message());
   ros1::BagQueryOptions options;
   options.cameras = *topics;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/cli/bag_options.hpp"
 #include "sim/cli/cli_app.hpp"
 #include "sim/scenario/evaluation/seed_pool.hpp"
 #include "sim/scenario/scenario_runner.hpp"
@@ -204,10 +205,7 @@ int RunRunCommand(const Args& args) {
 #ifdef VIRELOC_WITH_ROS
     recorder = std::make_unique<ros1::BagSessionRecorder>(record_bag);
 #else
-    return BadInput(app,
-                    "--record-bag: this vireloc was built without ROS (Debian's ROS 1 "
-                    "packages were not found when it was configured; ci/bootstrap.sh "
-                    "installs them)");
+    return BadInput(app, std::string("--record-bag: ") + kBuiltWithoutRos);
 #endif
   }
   auto result = RunOnce(*spec, out_dir, vocabulary, deadline, recorder.get());
