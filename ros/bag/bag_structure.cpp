@@ -190,6 +190,13 @@ class Walker {
         if (!index_pos.ok()) return index_pos.status();
         index_pos_ = *index_pos;
         have_header_ = true;
+        // An encrypted bag makes rosbag load the named plugin (pluginlib) and ask GPG for
+        // keys; the chunks would not be records we could check anyway.
+        if (auto encryptor = fields->find("encryptor");
+            encryptor != fields->end() && encryptor->second != "rosbag/NoEncryptor") {
+          return Status::Error(At(start, "an encrypted bag ('" + encryptor->second +
+                                             "'): decrypt it with rosbag first"));
+        }
         return Status::Ok();
       }
       case kChunk: {

@@ -4,7 +4,8 @@
 // This walks every record of the file and of every chunk (decompressed: none, lz4, bz2)
 // and checks that each length fits what holds it, that every index entry points at a
 // message record of the chunk before it, and that the bag header and the chunk infos
-// point at records. What rosbag then reads is in bounds.
+// point at records. What rosbag then reads is in bounds. Encrypted bags (an encryptor
+// plugin named in the bag header) are refused.
 #pragma once
 
 #include <string>

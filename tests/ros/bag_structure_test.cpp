@@ -25,7 +25,46 @@ std::string Copy(const std::string& from, std::size_t bytes, const std::string& 
   return path;
 }
 
+// One record of format 2.0: the header's fields, then the data.
+std::string Record(const std::vector<std::pair<std::string, std::string>>& fields,
+                   const std::string& data) {
+  const auto U32 = [](std::uint32_t v) {
+    return std::string(reinterpret_cast<const char*>(&v), 4);
+  };
+  std::string header;
+  for (const auto& [name, value] : fields) {
+    header += U32(static_cast<std::uint32_t>(name.size() + 1 + value.size())) + name + "=" + value;
+  }
+  return U32(static_cast<std::uint32_t>(header.size())) + header +
+         U32(static_cast<std::uint32_t>(data.size())) + data;
+}
+
 }  // namespace
+
+TEST_CASE("bag structure: an encrypted bag is refused before rosbag loads its plugin", "[ros]") {
+  const std::string index_pos(8, '\0'), count(4, '\0');
+  const std::string bag = "#ROSBAG V2.0\n" + Record({{"op", std::string(1, '\x03')},
+                                                     {"index_pos", index_pos},
+                                                     {"conn_count", count},
+                                                     {"chunk_count", count},
+                                                     {"encryptor", "rosbag/AesCbcEncryptor"}},
+                                                    std::string(16, ' '));
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "vireloc_structure_encrypted.bag").string();
+  std::ofstream(path, std::ios::binary) << bag;
+  const Status refused = CheckBagStructure(path);
+  REQUIRE_FALSE(refused.ok());
+  CHECK(refused.message() ==
+        "byte 13: an encrypted bag ('rosbag/AesCbcEncryptor'): decrypt it with rosbag first");
+  // The same header without the encryptor is a (empty, unindexed) bag.
+  const std::string plain = "#ROSBAG V2.0\n" + Record({{"op", std::string(1, '\x03')},
+                                                       {"index_pos", index_pos},
+                                                       {"conn_count", count},
+                                                       {"chunk_count", count}},
+                                                      std::string(16, ' '));
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << plain;
+  CHECK(CheckBagStructure(path).ok());
+}
 
 TEST_CASE("bag structure: a bag rosbag wrote passes", "[ros]") {
   CHECK(CheckBagStructure(kInputs + "small_mapping_run.bag").ok());
