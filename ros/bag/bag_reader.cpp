@@ -62,7 +62,8 @@ MessageLayout LayoutOf(const std::string& type) {
 template <typename T>
 Result<boost::shared_ptr<T>> As(const rosbag::MessageInstance& m, const char* type) {
   const std::string where = "a message on " + m.getTopic() + " at " + Seconds(m.getTime().toSec());
-  std::vector<std::uint8_t> bytes(m.size());
+  thread_local std::vector<std::uint8_t> bytes;  // reused: images are large and alike
+  bytes.resize(m.size());
   ros::serialization::OStream stream(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
   m.write(stream);
   if (Status s = CheckMessageLayout(bytes.data(), bytes.size(), LayoutOf(type)); !s.ok())

@@ -105,34 +105,37 @@ Result<std::set<std::uint32_t>> ChunkMessages(const std::vector<std::uint8_t>& c
   return messages;
 }
 
-Result<std::vector<std::uint8_t>> Decompress(const Fields& fields, std::vector<std::uint8_t> data,
-                                             std::uint64_t offset) {
+// The chunk's records into `out` (its buffer reused from chunk to chunk: a bag's chunks
+// are all about the same size, and fresh buffers cost more than the decompression).
+Status Decompress(const Fields& fields, std::vector<std::uint8_t>* data,
+                  std::vector<std::uint8_t>* out, std::uint64_t offset) {
   auto size = Number<std::uint32_t>(fields, "size", offset);
   if (!size.ok()) return size.status();
   auto compression = fields.find("compression");
   if (compression == fields.end()) return Status::Error(At(offset, "a chunk without compression"));
   if (*size > kMaxChunkBytes) return Status::Error(At(offset, "a chunk of more than 1 GiB"));
   if (compression->second == "none") {
-    if (data.size() != *size) return Status::Error(At(offset, "a chunk's size is not its data's"));
-    return data;
+    if (data->size() != *size) return Status::Error(At(offset, "a chunk's size is not its data's"));
+    out->swap(*data);
+    return Status::Ok();
   }
-  std::vector<std::uint8_t> out(*size);
+  out->resize(*size);
   unsigned int out_size = *size;
   bool ok = false;
   if (compression->second == "lz4") {
-    ok = roslz4_buffToBuffDecompress(reinterpret_cast<char*>(data.data()),
-                                     static_cast<unsigned int>(data.size()),
-                                     reinterpret_cast<char*>(out.data()), &out_size) == ROSLZ4_OK;
+    ok = roslz4_buffToBuffDecompress(reinterpret_cast<char*>(data->data()),
+                                     static_cast<unsigned int>(data->size()),
+                                     reinterpret_cast<char*>(out->data()), &out_size) == ROSLZ4_OK;
   } else if (compression->second == "bz2") {
-    ok = BZ2_bzBuffToBuffDecompress(reinterpret_cast<char*>(out.data()), &out_size,
-                                    reinterpret_cast<char*>(data.data()),
-                                    static_cast<unsigned int>(data.size()), 0, 0) == BZ_OK;
+    ok = BZ2_bzBuffToBuffDecompress(reinterpret_cast<char*>(out->data()), &out_size,
+                                    reinterpret_cast<char*>(data->data()),
+                                    static_cast<unsigned int>(data->size()), 0, 0) == BZ_OK;
   } else {
     return Status::Error(At(offset, "a chunk compressed as '" + compression->second + "'"));
   }
   if (!ok || out_size != *size)
     return Status::Error(At(offset, "a chunk that does not decompress to its size"));
-  return out;
+  return Status::Ok();
 }
 
 // Walks the file's records in order.
@@ -157,13 +160,19 @@ class Walker {
 
  private:
   Result<std::vector<std::uint8_t>> Read(std::uint64_t offset, std::uint64_t length) {
+    std::vector<std::uint8_t> bytes;
+    if (Status s = ReadInto(offset, length, &bytes); !s.ok()) return s;
+    return bytes;
+  }
+
+  Status ReadInto(std::uint64_t offset, std::uint64_t length, std::vector<std::uint8_t>* bytes) {
     if (length > size_ - offset) return Status::Error(At(offset, "a record runs past the file"));
     if (length > kMaxChunkBytes) return Status::Error(At(offset, "a record of more than 1 GiB"));
-    std::vector<std::uint8_t> bytes(length);
+    bytes->resize(length);
     in_.seekg(static_cast<std::streamoff>(offset));
-    in_.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(length));
+    in_.read(reinterpret_cast<char*>(bytes->data()), static_cast<std::streamsize>(length));
     if (!in_) return Status::Error(At(offset, "cannot read"));
-    return bytes;
+    return Status::Ok();
   }
 
   Status Record(std::uint64_t& offset) {
@@ -200,11 +209,9 @@ class Walker {
         return Status::Ok();
       }
       case kChunk: {
-        auto data = Read(data_offset, length);
-        if (!data.ok()) return data.status();
-        auto chunk = Decompress(*fields, std::move(*data), start);
-        if (!chunk.ok()) return chunk.status();
-        auto messages = ChunkMessages(*chunk, start);
+        if (Status s = ReadInto(data_offset, length, &compressed_); !s.ok()) return s;
+        if (Status s = Decompress(*fields, &compressed_, &chunk_, start); !s.ok()) return s;
+        auto messages = ChunkMessages(chunk_, start);
         if (!messages.ok()) return messages.status();
         chunk_messages_ = std::move(*messages);
         chunks_.insert(start);
@@ -260,6 +267,7 @@ class Walker {
   std::uint64_t size_;
   std::set<std::uint64_t> starts_, chunks_, chunk_positions_;
   std::set<std::uint32_t> chunk_messages_;
+  std::vector<std::uint8_t> compressed_, chunk_;  // reused
   std::uint64_t index_pos_ = 0;
   bool have_header_ = false, have_chunk_ = false;
 };
