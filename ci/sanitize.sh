@@ -26,7 +26,8 @@ tests=(test_sdk_common test_sdk_points test_sdk_objects test_sdk_planning test_s
        test_sdk_relocalization test_sdk_mapping test_sim_common test_sim_world
        vireloc_default_vocabulary)
 # The scenario replay links the scenario runner, and so the renderers: left out.
-replays=(map vocabulary objects grid_yaml grid_pgm keypoints camera_info image scene pcd bag)
+replays=(map vocabulary objects map_points grid_yaml grid_pgm keypoints camera_info image scene pcd
+         credibility_model bag)
 # Test folders without tests have no target: build those that exist.
 known=$(ninja -C "$BUILD_DIR" -t targets all | sed -n 's/^\([^:]*\): .*/\1/p')
 existing=()
