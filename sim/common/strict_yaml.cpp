@@ -52,7 +52,10 @@ std::string DescribeYaml(const YAML::Node& node) {
 // flow sequence followed by a comma at the top level ("  [1, 2], [3, 4]") took 24 GB
 // and was killed (found by the scenario fuzz target). libyaml's event parser reads the
 // text once, in constant memory per nesting level, and rejects what is not YAML with
-// its line, so only well-formed text reaches yaml-cpp.
+// its line, so only well-formed text reaches yaml-cpp. It also loops forever on valid
+// YAML: a top-level scalar with a tag or an anchor continued on a line that starts with
+// a comma ("! F\n,2", found by the scenario fuzz target). Every file read here is a
+// mapping at the top, so any other non-empty top-level node is refused first.
 void CheckYamlSyntax(const std::string& text, const std::string& file) {
   yaml_parser_t parser;
   if (!yaml_parser_initialize(&parser)) throw YamlError(file + ": cannot start the YAML parser");
@@ -60,6 +63,7 @@ void CheckYamlSyntax(const std::string& text, const std::string& file) {
                                text.size());
   std::string problem;
   std::size_t line = 0;
+  bool at_document_root = false;  // the next event is a document's top-level node
   for (bool done = false; !done && problem.empty();) {
     yaml_event_t event;
     if (!yaml_parser_parse(&parser, &event)) {
@@ -69,6 +73,14 @@ void CheckYamlSyntax(const std::string& text, const std::string& file) {
       break;
     }
     done = event.type == YAML_STREAM_END_EVENT;
+    if (at_document_root) {
+      const bool empty_scalar = event.type == YAML_SCALAR_EVENT && event.data.scalar.length == 0;
+      if (event.type != YAML_MAPPING_START_EVENT && !empty_scalar) {
+        problem = "the document must be a mapping of keys to values";
+        line = event.start_mark.line + 1;
+      }
+    }
+    at_document_root = event.type == YAML_DOCUMENT_START_EVENT;
     yaml_event_delete(&event);
   }
   yaml_parser_delete(&parser);

@@ -71,6 +71,13 @@ TEST_CASE("strict means strict: unknown and repeated keys, quoted numbers, sever
   // fuzzer found); the syntax pass refuses it with its line.
   CHECK_THAT(ErrorOf([] { ParseYamlDocument("   [1, 2], [3, 4]\n", "t.yaml"); }),
              Catch::Contains("t.yaml: not valid YAML: syntax error at line 1"));
+  // yaml-cpp 0.7 loops forever on this valid YAML (a tagged top-level scalar continued
+  // on a line starting with a comma; found by the scenario fuzz target).
+  CHECK_THAT(ErrorOf([] { ParseYamlDocument("! F\n,2[ m\" 0]", "t.yaml"); }),
+             Catch::Contains("t.yaml: not valid YAML: syntax error at line 1: the document must be "
+                             "a mapping of keys to values"));
+  CHECK_THAT(ErrorOf([] { ParseYamlDocument("- a\n- b\n", "t.yaml"); }),
+             Catch::Contains("must be a mapping of keys to values"));
   CHECK_THAT(ErrorOf([] { ParseYamlDocument("", "t.yaml"); }),
              Catch::Contains("t.yaml: the file is empty"));
   CHECK_THAT(ErrorOf([] { Root("- a\n- b\n"); }), Catch::Contains("must be a mapping"));
