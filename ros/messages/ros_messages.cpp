@@ -95,10 +95,8 @@ sensor_msgs::CameraInfo ToCameraInfoMsg(const CameraIntrinsics& k) {
   msg.width = static_cast<std::uint32_t>(k.width_px);
   msg.height = static_cast<std::uint32_t>(k.height_px);
   msg.distortion_model = ToString(k.distortion_model);
-  const int count = k.distortion_model == DistortionModel::kPlumbBob             ? 5
-                    : k.distortion_model == DistortionModel::kRationalPolynomial ? 8
-                                                                                 : 4;
-  msg.D.assign(k.distortion.begin(), k.distortion.begin() + count);
+  msg.D.assign(k.distortion.begin(),
+               k.distortion.begin() + DistortionCoefficientCount(k.distortion_model));
   msg.K = {k.fx_px, 0, k.cx_px, 0, k.fy_px, k.cy_px, 0, 0, 1};
   msg.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   msg.P = {k.fx_px, 0, k.cx_px, 0, 0, k.fy_px, k.cy_px, 0, 0, 0, 1, 0};
@@ -127,20 +125,11 @@ Result<CameraIntrinsics> FromCameraInfoMsg(const sensor_msgs::CameraInfo& msg,
       K[7] != 0 || K[8] != 1) {
     return Status::Error(where + ": K: must be [fx 0 cx; 0 fy cy; 0 0 1] with fx, fy > 0");
   }
-  std::size_t count = 0;
-  if (msg.distortion_model == "plumb_bob") {
-    k.distortion_model = DistortionModel::kPlumbBob;
-    count = 5;
-  } else if (msg.distortion_model == "rational_polynomial") {
-    k.distortion_model = DistortionModel::kRationalPolynomial;
-    count = 8;
-  } else if (msg.distortion_model == "equidistant") {
-    k.distortion_model = DistortionModel::kEquidistant;
-    count = 4;
-  } else {
+  if (!DistortionModelFromString(msg.distortion_model, &k.distortion_model)) {
     return Status::Error(where + ": distortion_model = \"" + msg.distortion_model +
                          "\": must be plumb_bob, rational_polynomial or equidistant");
   }
+  const auto count = static_cast<std::size_t>(DistortionCoefficientCount(k.distortion_model));
   // camera_calibration writes 5 coefficients for plumb_bob; fewer are allowed as zeros
   // (an ideal lens is often published with D empty), more are an error.
   if (msg.D.size() > count) {

@@ -35,6 +35,10 @@ enum class DistortionModel { kPlumbBob, kRationalPolynomial, kEquidistant };
 
 // "plumb_bob", "rational_polynomial", "equidistant" (the ROS names).
 const char* ToString(DistortionModel model);
+// The model a ROS name stands for; false (and `model` untouched) for any other name.
+bool DistortionModelFromString(const std::string& name, DistortionModel* model);
+// The coefficients the model takes: 5, 8 and 4, in the order above.
+int DistortionCoefficientCount(DistortionModel model);
 
 // Pinhole intrinsics (ROS camera_info layout) and the lens distortion. Images are
 // handed over as the camera delivers them (distorted); the SDK undistorts the pixel

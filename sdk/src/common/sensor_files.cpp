@@ -69,21 +69,12 @@ Result<CameraInfo> ParseCameraInfo(const cv::FileNode& root, const std::string& 
   }
   const std::string model =
       root["distortion_model"].isString() ? root["distortion_model"].string() : "";
-  int count = 0;
-  if (model == "plumb_bob") {
-    k.distortion_model = DistortionModel::kPlumbBob;
-    count = 5;
-  } else if (model == "rational_polynomial") {
-    k.distortion_model = DistortionModel::kRationalPolynomial;
-    count = 8;
-  } else if (model == "equidistant") {
-    k.distortion_model = DistortionModel::kEquidistant;
-    count = 4;
-  } else {
+  if (!DistortionModelFromString(model, &k.distortion_model)) {
     return Status::Error(file + ": distortion_model = \"" + model +
                          "\": must be plumb_bob, rational_polynomial or equidistant");
   }
-  auto coefficients = ReadMatrix(root, file, "distortion_coefficients", 1, count);
+  auto coefficients = ReadMatrix(root, file, "distortion_coefficients", 1,
+                                 DistortionCoefficientCount(k.distortion_model));
   if (!coefficients.ok()) return Status::Error(coefficients.message() + " for " + model);
   std::copy(coefficients->begin(), coefficients->end(), k.distortion.begin());
   return info;

@@ -47,4 +47,27 @@ const char* ToString(DistortionModel model) {
   return "unknown";
 }
 
+bool DistortionModelFromString(const std::string& name, DistortionModel* model) {
+  for (DistortionModel known : {DistortionModel::kPlumbBob, DistortionModel::kRationalPolynomial,
+                                DistortionModel::kEquidistant}) {
+    if (name == ToString(known)) {
+      *model = known;
+      return true;
+    }
+  }
+  return false;
+}
+
+int DistortionCoefficientCount(DistortionModel model) {
+  switch (model) {
+    case DistortionModel::kPlumbBob:
+      return 5;
+    case DistortionModel::kRationalPolynomial:
+      return 8;
+    case DistortionModel::kEquidistant:
+      return 4;
+  }
+  return 0;
+}
+
 }  // namespace vireloc

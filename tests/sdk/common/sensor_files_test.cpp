@@ -135,3 +135,24 @@ TEST_CASE("a truncated JPEG is an error naming the file and a whole one loads", 
 }
 
 }  // namespace vireloc
+
+namespace vireloc {
+
+TEST_CASE("distortion model names and coefficient counts, both ways", "[sensor_files]") {
+  const std::vector<std::pair<DistortionModel, int>> models = {
+      {DistortionModel::kPlumbBob, 5},
+      {DistortionModel::kRationalPolynomial, 8},
+      {DistortionModel::kEquidistant, 4}};
+  for (const auto& [model, count] : models) {
+    DistortionModel parsed = DistortionModel::kEquidistant;
+    REQUIRE(DistortionModelFromString(ToString(model), &parsed));
+    CHECK(parsed == model);
+    CHECK(DistortionCoefficientCount(model) == count);
+  }
+  DistortionModel untouched = DistortionModel::kRationalPolynomial;
+  CHECK_FALSE(DistortionModelFromString("fisheye", &untouched));
+  CHECK_FALSE(DistortionModelFromString("", &untouched));
+  CHECK(untouched == DistortionModel::kRationalPolynomial);
+}
+
+}  // namespace vireloc
