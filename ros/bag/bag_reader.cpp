@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -45,32 +46,82 @@ std::string InfoTopic(const BagCameraTopics& camera) {
   return camera.info_topic.empty() ? SiblingCameraInfoTopic(camera.image_topic) : camera.info_topic;
 }
 
-// The layout that matches a message's type name.
-MessageLayout LayoutOf(const std::string& type) {
-  if (type == kImage) return MessageLayout::kImage;
-  if (type == kCompressedImage) return MessageLayout::kCompressedImage;
-  if (type == kCameraInfo) return MessageLayout::kCameraInfo;
-  if (type == kTf) return MessageLayout::kTfMessage;
-  if (type == kOdometry) return MessageLayout::kOdometry;
-  if (type == kPoseStamped) return MessageLayout::kPoseStamped;
+// The layout of each message type the reader takes (only these: another does not compile).
+template <typename T>
+MessageLayout LayoutOf();
+template <>
+MessageLayout LayoutOf<sensor_msgs::Image>() {
+  return MessageLayout::kImage;
+}
+template <>
+MessageLayout LayoutOf<sensor_msgs::CompressedImage>() {
+  return MessageLayout::kCompressedImage;
+}
+template <>
+MessageLayout LayoutOf<sensor_msgs::CameraInfo>() {
+  return MessageLayout::kCameraInfo;
+}
+template <>
+MessageLayout LayoutOf<tf2_msgs::TFMessage>() {
+  return MessageLayout::kTfMessage;
+}
+template <>
+MessageLayout LayoutOf<std_msgs::String>() {
   return MessageLayout::kString;
 }
+template <>
+MessageLayout LayoutOf<geometry_msgs::PoseStamped>() {
+  return MessageLayout::kPoseStamped;
+}
+template <>
+MessageLayout LayoutOf<nav_msgs::Odometry>() {
+  return MessageLayout::kOdometry;
+}
 
-// A message as T, or an error naming it. Its bytes are checked first (roscpp sizes arrays
-// from lengths it has not checked: message_layout.hpp); rosbag hands over null when the
-// message's type or checksum is not T's (a damaged connection record).
+// A message's serialized bytes, checked against its layout (roscpp sizes arrays from
+// lengths it has not checked: message_layout.hpp). The buffer is reused from message to
+// message (images are large and alike): valid until the next call.
 template <typename T>
-Result<boost::shared_ptr<T>> As(const rosbag::MessageInstance& m, const char* type) {
-  const std::string where = "a message on " + m.getTopic() + " at " + Seconds(m.getTime().toSec());
-  thread_local std::vector<std::uint8_t> bytes;  // reused: images are large and alike
+Result<const std::vector<std::uint8_t>*> CheckedBytes(const rosbag::MessageInstance& m) {
+  thread_local std::vector<std::uint8_t> bytes;
   bytes.resize(m.size());
   ros::serialization::OStream stream(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
   m.write(stream);
-  if (Status s = CheckMessageLayout(bytes.data(), bytes.size(), LayoutOf(type)); !s.ok())
-    return Status::Error(where + " (" + type + "): " + s.message());
+  if (Status s = CheckMessageLayout(bytes.data(), bytes.size(), LayoutOf<T>()); !s.ok()) {
+    return Status::Error("a message on " + m.getTopic() + " at " + Seconds(m.getTime().toSec()) +
+                         " (" + ros::message_traits::datatype<T>() + "): " + s.message());
+  }
+  return &bytes;
+}
+
+// A message as T, or an error naming it: its bytes checked first, and rosbag hands over
+// null when the message's type or checksum is not T's (a damaged connection record).
+template <typename T>
+Result<boost::shared_ptr<T>> As(const rosbag::MessageInstance& m) {
+  if (auto bytes = CheckedBytes<T>(m); !bytes.ok()) return bytes.status();
   boost::shared_ptr<T> message = m.instantiate<T>();
-  if (!message) return Status::Error(where + " is not a valid " + type);
+  if (!message) {
+    return Status::Error("a message on " + m.getTopic() + " at " + Seconds(m.getTime().toSec()) +
+                         " is not a valid " + ros::message_traits::datatype<T>());
+  }
   return message;
+}
+
+// An image message's header stamp, read from its checked bytes without deserializing the
+// pixels (both image types start with std_msgs/Header: seq, then stamp secs and nsecs).
+template <typename T>
+Result<double> StampOf(const rosbag::MessageInstance& m) {
+  auto bytes = CheckedBytes<T>(m);
+  if (!bytes.ok()) return bytes.status();
+  std::uint32_t secs = 0, nsecs = 0;
+  std::memcpy(&secs, (*bytes)->data() + 4, 4);
+  std::memcpy(&nsecs, (*bytes)->data() + 8, 4);
+  return ros::Time(secs, nsecs).toSec();
+}
+
+Result<double> ImageStamp(const rosbag::MessageInstance& m) {
+  return m.getDataType() == kImage ? StampOf<sensor_msgs::Image>(m)
+                                   : StampOf<sensor_msgs::CompressedImage>(m);
 }
 
 // A camera topic's message, raw or compressed.
@@ -83,11 +134,11 @@ struct ImageMessage {
 Result<ImageMessage> ImageOf(const rosbag::MessageInstance& m) {
   ImageMessage image;
   if (m.getDataType() == kImage) {
-    auto raw = As<sensor_msgs::Image>(m, kImage);
+    auto raw = As<sensor_msgs::Image>(m);
     if (!raw.ok()) return raw.status();
     image.raw = *raw;
   } else {
-    auto compressed = As<sensor_msgs::CompressedImage>(m, kCompressedImage);
+    auto compressed = As<sensor_msgs::CompressedImage>(m);
     if (!compressed.ok()) return compressed.status();
     image.compressed = *compressed;
   }
@@ -104,7 +155,6 @@ class BagSource {
   Status Error(const std::string& what) const { return Status::Error(path_ + ": " + what); }
   rosbag::Bag& bag() { return bag_; }
   tf2::BufferCore& tf() { return *tf_; }
-  const std::vector<BagCameraTopics>& topics() const { return topics_; }
 
   Status Open() {
     std::error_code error;
@@ -160,7 +210,7 @@ class BagSource {
       const bool is_static = std::string(topic) == "/tf_static";
       for (const rosbag::MessageInstance& m : rosbag::View(bag_, rosbag::TopicQuery(topic))) {
         // Held here: a range-for over a temporary's member would outlive the message.
-        const auto message = As<tf2_msgs::TFMessage>(m, kTf);
+        const auto message = As<tf2_msgs::TFMessage>(m);
         if (!message.ok()) return Error(message.message());
         for (const geometry_msgs::TransformStamped& t : (*message)->transforms) {
           const std::string where = std::string(topic) + " at " + Seconds(t.header.stamp.toSec()) +
@@ -185,7 +235,7 @@ class BagSource {
       const std::string info_topic = InfoTopic(topics);
       rosbag::View infos(bag_, rosbag::TopicQuery(info_topic));
       if (infos.size() == 0) return Error("camera_info topic " + info_topic + " has no messages");
-      const auto info = As<sensor_msgs::CameraInfo>(*infos.begin(), kCameraInfo);
+      const auto info = As<sensor_msgs::CameraInfo>(*infos.begin());
       if (!info.ok()) return Error(info.message());
       auto intrinsics = FromCameraInfoMsg(**info, info_topic);
       if (!intrinsics.ok()) return Error(intrinsics.message());
@@ -255,7 +305,7 @@ class BagSource {
       const std::string& topic = topics_[c].detections_topic;
       if (topic.empty()) continue;
       for (const rosbag::MessageInstance& m : rosbag::View(bag_, rosbag::TopicQuery(topic))) {
-        const auto detections = As<std_msgs::String>(m, kString);
+        const auto detections = As<std_msgs::String>(m);
         if (!detections.ok()) return Error(detections.message());
         detections_[c][m.getTime().toNSec()] = (*detections)->data;
       }
@@ -349,12 +399,12 @@ class MappingReader {
     geometry_msgs::TransformStamped t;
     geometry_msgs::Pose pose;
     if (m.getDataType() == kOdometry) {
-      const auto odometry = As<nav_msgs::Odometry>(m, kOdometry);
+      const auto odometry = As<nav_msgs::Odometry>(m);
       if (!odometry.ok()) return source_.Error(odometry.message());
       t.header = (*odometry)->header;
       pose = (*odometry)->pose.pose;
     } else {
-      const auto stamped = As<geometry_msgs::PoseStamped>(m, kPoseStamped);
+      const auto stamped = As<geometry_msgs::PoseStamped>(m);
       if (!stamped.ok()) return source_.Error(stamped.message());
       t.header = (*stamped)->header;
       pose = (*stamped)->pose;
@@ -438,9 +488,9 @@ class QueryReader {
     std::vector<std::map<double, rosbag::MessageInstance>> images(options_.cameras.size());
     for (const rosbag::MessageInstance& m :
          rosbag::View(source_.bag(), rosbag::TopicQuery(source_.ImageTopics()))) {
-      auto image = ImageOf(m);
-      if (!image.ok()) return source_.Error(image.message());
-      images[source_.CameraOf(m.getTopic())].emplace(image->header().stamp.toSec(), m);
+      auto stamp = ImageStamp(m);
+      if (!stamp.ok()) return source_.Error(stamp.message());
+      images[source_.CameraOf(m.getTopic())].emplace(*stamp, m);
       ++summary_.images;
     }
     for (const rosbag::MessageInstance& trigger :

@@ -191,16 +191,15 @@ void RelocalizationNode::OnTimer(const ros::TimerEvent&) {
   PublishDiagnostics(last_level_, last_message_);
 }
 
-bool RelocalizationNode::TryPending() {
-  if (!pending_) return false;
+void RelocalizationNode::TryPending() {
+  if (!pending_) return;
   const std::vector<const BufferedImage*> images = ImagesAt(*pending_);
   for (const BufferedImage* image : images) {
-    if (!image) return false;
+    if (!image) return;
   }
   pending_.reset();
   auto outcome = Relocalize(images);
   if (!outcome.ok()) ROS_WARN("%s", outcome.message().c_str());
-  return true;
 }
 
 std::vector<const RelocalizationNode::BufferedImage*> RelocalizationNode::ImagesAt(

@@ -75,8 +75,8 @@ class RelocalizationNode {
   void OnTimer(const ros::TimerEvent& event);
 
   // Relocalizes at `moment` once every camera has an image near it (with its detections
-  // where a topic gives them); false while it waits.
-  bool TryPending();
+  // where a topic gives them); until then it waits.
+  void TryPending();
   // Each camera's image nearest `moment`, or nullptr for a camera that has none within
   // ~max_image_dt (or whose detections have not come yet).
   std::vector<const BufferedImage*> ImagesAt(const ros::Time& moment) const;

@@ -133,24 +133,21 @@ Status BagSessionRecorder::Record(const sim::RecordedInstant& instant) {
       bag_->write("/tf_static", *stamp, mounts);
       mounts_written_ = true;
     }
-    if (instant.X_MB_slam) {
-      if (Status s = WriteSlamPose(*instant.X_MB_slam, time_s); !s.ok()) return s;
-    }
+    if (instant.X_MB_slam) WriteSlamPose(*instant.X_MB_slam, *stamp);
     if (instant.attempt >= 0) {
       std_msgs::Int32 lost;
       lost.data = instant.attempt;
       bag_->write("/vireloc/lost", *stamp, lost);
     }
-    if (Status s = WriteTruth(instant, time_s); !s.ok()) return s;
-    if (Status s = WriteCameras(instant, time_s); !s.ok()) return s;
-    return WriteLidars(instant, time_s);
+    WriteTruth(instant, *stamp);
+    if (Status s = WriteCameras(instant, *stamp); !s.ok()) return s;
+    return WriteLidars(instant, *stamp);
   } catch (const std::exception& error) {  // rosbag::BagIOException: disk full, ...
     return Status::Error(path_ + ": cannot write the bag: " + error.what());
   }
 }
 
-Status BagSessionRecorder::WriteSlamPose(const Pose& X_MB, double time_s) {
-  const ros::Time stamp(time_s);
+void BagSessionRecorder::WriteSlamPose(const Pose& X_MB, const ros::Time& stamp) {
   tf2_msgs::TFMessage tf;
   tf.transforms.push_back(Stamped(Pose::Identity(), kMapFrame, kOdomFrame, stamp));
   tf.transforms.push_back(Stamped(X_MB, kOdomFrame, kBaseFrame, stamp));
@@ -161,11 +158,9 @@ Status BagSessionRecorder::WriteSlamPose(const Pose& X_MB, double time_s) {
   odometry.child_frame_id = kBaseFrame;
   odometry.pose.pose = ToPoseMsg(X_MB);
   bag_->write("/odom", stamp, odometry);
-  return Status::Ok();
 }
 
-Status BagSessionRecorder::WriteTruth(const sim::RecordedInstant& instant, double time_s) {
-  const ros::Time stamp(time_s);
+void BagSessionRecorder::WriteTruth(const sim::RecordedInstant& instant, const ros::Time& stamp) {
   geometry_msgs::PoseStamped truth;
   truth.header.stamp = stamp;
   truth.header.frame_id = kWorldFrame;
@@ -174,11 +169,10 @@ Status BagSessionRecorder::WriteTruth(const sim::RecordedInstant& instant, doubl
   truth.header.frame_id = kMapFrame;
   truth.pose = ToPoseMsg(instant.X_MB_true);
   bag_->write("/ground_truth/pose_in_map", stamp, truth);
-  return Status::Ok();
 }
 
-Status BagSessionRecorder::WriteCameras(const sim::RecordedInstant& instant, double time_s) {
-  const ros::Time stamp(time_s);
+Status BagSessionRecorder::WriteCameras(const sim::RecordedInstant& instant,
+                                        const ros::Time& stamp) {
   for (const CameraImage& view : *instant.cameras) {
     const std::size_t c = static_cast<std::size_t>(view.camera.camera_id);
     if (c >= camera_names_.size())
@@ -200,8 +194,8 @@ Status BagSessionRecorder::WriteCameras(const sim::RecordedInstant& instant, dou
   return Status::Ok();
 }
 
-Status BagSessionRecorder::WriteLidars(const sim::RecordedInstant& instant, double time_s) {
-  const ros::Time stamp(time_s);
+Status BagSessionRecorder::WriteLidars(const sim::RecordedInstant& instant,
+                                       const ros::Time& stamp) {
   for (const sim::LidarCapture& capture : *instant.lidars) {
     const std::size_t l = static_cast<std::size_t>(capture.lidar_index);
     if (l >= lidars_.size())

@@ -33,6 +33,9 @@
 namespace rosbag {
 class Bag;
 }
+namespace ros {
+class Time;
+}
 
 namespace vireloc::ros1 {
 
@@ -50,10 +53,12 @@ class BagSessionRecorder : public sim::SessionRecorder {
   Status Finish() override;
 
  private:
-  Status WriteCameras(const sim::RecordedInstant& instant, double time_s);
-  Status WriteLidars(const sim::RecordedInstant& instant, double time_s);
-  Status WriteTruth(const sim::RecordedInstant& instant, double time_s);
-  Status WriteSlamPose(const Pose& X_MB, double time_s);
+  // Each writes at `stamp` (rosbag throws on an I/O error: Record catches it); the two
+  // with a Status refuse an index the rig does not have.
+  Status WriteCameras(const sim::RecordedInstant& instant, const ros::Time& stamp);
+  Status WriteLidars(const sim::RecordedInstant& instant, const ros::Time& stamp);
+  void WriteTruth(const sim::RecordedInstant& instant, const ros::Time& stamp);
+  void WriteSlamPose(const Pose& X_MB, const ros::Time& stamp);
 
   std::string path_, temp_path_;
   std::unique_ptr<rosbag::Bag> bag_;
