@@ -1,11 +1,12 @@
 // `vireloc inspect MAP [--vocab FILE]`: prints what a visual map holds as JSON — its
-// keyframes per camera, its sections and every object landmark (label, centre,
-// semi-axes, observations) — so a map can be checked without writing code.
-// Exit 0, or 2 when the map cannot be read (the message says why).
+// keyframes per camera and per mapping session, its sections and every object landmark (label,
+// centre, semi-axes, observations) — so a map can be checked without writing code. Exit 0, or 2
+// when the map cannot be read (the message says why).
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "sim/cli/cli_app.hpp"
 #include "vireloc/object_map_section.hpp"
@@ -19,13 +20,19 @@ nlohmann::json Vector3Json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z
 
 nlohmann::json KeyframesJson(const VisualMap& map) {
   std::map<int, int> per_camera;
+  std::vector<int> per_session(map.session_count(), 0);
   for (std::uint32_t id = 0; id < map.keyframe_count(); ++id) {
     const Result<KeyframeInfo> info = map.keyframe(id);
-    if (info.ok()) ++per_camera[info->camera_id];
+    if (!info.ok()) continue;
+    ++per_camera[info->camera_id];
+    ++per_session.at(info->session);  // the map checked session < session_count on Load
   }
   nlohmann::json cameras = nlohmann::json::object();
   for (const auto& [camera_id, count] : per_camera) cameras[std::to_string(camera_id)] = count;
-  return {{"count", map.keyframe_count()}, {"per_camera_id", cameras}};
+  return {{"count", map.keyframe_count()},
+          {"per_camera_id", cameras},
+          {"sessions", map.session_count()},
+          {"per_session", per_session}};
 }
 
 nlohmann::json ObjectsJson(const ObjectMap& objects) {

@@ -9,9 +9,15 @@
 /// Lifecycle: Create (a new map) or Open (grow an existing map file) -> SetWallGrid
 /// (optional, before the first frame) -> AddFrame ... -> Save (as often as wanted).
 ///
-/// Growing a map (Open) adds keyframes (ids continue) and new objects; the objects of
-/// earlier sessions are kept as they are, and a new object of the same label whose centre
-/// lies inside an existing one's ellipsoid is taken for that object and not added again.
+/// Sessions: Open starts a new mapping session on a saved map and keeps it current
+/// while the robot works in it. Keyframes: a frame is added only where the place looks
+/// different from what the map holds (RevisitPolicy in visual_map.hpp), so a pass
+/// through an unchanged place adds next to nothing, and a changed one (another light,
+/// moved things) gets keyframes of the new session beside the old. Objects
+/// (ObjectUpdateOptions): an earlier object this session reconstructs again is
+/// re-estimated where it stands now (a moved chair); one that is not detected where it
+/// should be seen, often enough, is retired; new ones are added. Every keyframe records
+/// its session (KeyframeInfo::session) and the file the session count.
 ///
 /// Thread-safety: not thread-safe: call every method from one thread (or serialize the
 /// calls). What the accessors return stays valid and independent afterwards (copies, and
@@ -60,6 +66,42 @@ struct MapPointOptions {
   int look_back = 50;              ///< earlier keyframes of the camera considered, >= 1
 };
 
+/// Keeping the objects of earlier sessions current (Mapper::Open). Every camera image
+/// with detections is a test of each earlier object it should show: in front of the
+/// camera, its projected box wholly inside the image (border_margin_px of the object
+/// options) and at least min_box_px wide and high, within max_range_m, and not behind
+/// a wall of the robot's grid map (SetWallGrid; without one only the range guards
+/// against walls). It is seen when a confident detection of its label covers the
+/// projected box at min_seen_iou. At the end of the session (Save, object_map()):
+/// - an earlier object this session reconstructed again (same label, one centre inside
+///   the other's ellipsoid) takes the new estimate: the place it stands now;
+/// - otherwise, one expected in at least min_expected_views images and seen in at most
+///   max_seen_share of them is retired (it was moved away or removed);
+/// - this session's objects that match no earlier one are added.
+/// The detector misses objects now and then and looks past occluders the grid does not
+/// hold, so one miss retires nothing: only a clear majority of misses over several
+/// views does.
+struct ObjectUpdateOptions {
+  bool enabled = true;          ///< false: earlier objects are kept as they are, new ones added
+  double max_range_m = 8.0;     ///< > 0
+  double min_box_px = 24.0;     ///< >= 0
+  double min_seen_iou = 0.3;    ///< in (0, 1]
+  int min_expected_views = 5;   ///< >= 1
+  double max_seen_share = 0.2;  ///< in [0, 1)
+};
+
+/// What happened to one object of an earlier session in this one.
+struct EarlierObjectUpdate {
+  enum class Outcome { kKept, kReestimated, kRetired };
+  int id = 0;  ///< its id in the map (kept when re-estimated)
+  std::string label;
+  int expected_views = 0;  ///< images it should have been seen in
+  int seen_views = 0;      ///< of those, with a matching detection
+  Outcome outcome = Outcome::kKept;
+  double moved_m = 0;  ///< kReestimated: how far its centre moved
+};
+const char* ToString(EarlierObjectUpdate::Outcome outcome);
+
 /// Options of the Mapper. Validate() checks them.
 struct MapperOptions {
   bool map_points = true;   ///< point keyframes from every camera image
@@ -68,6 +110,7 @@ struct MapperOptions {
   MapPointOptions triangulation;  ///< map points for metric guesses (with map_points)
   ObjectMapperOptions objects;
   WallPriorOptions wall_prior;
+  ObjectUpdateOptions object_updates;  ///< earlier sessions' objects (Open)
 };
 
 /// "mapper.points.policy.min_features = 0: must be >= 1" style message (nested options
@@ -105,6 +148,12 @@ struct MapperSummary {
   int triangulated_points = 0;
   int object_tracks = 0;           ///< object candidates of this session
   int objects = 0;                 ///< landmarks Save would write, earlier sessions included
+  int skipped_known_view = 0;      ///< images an earlier session's keyframe holds (RevisitPolicy)
+  int session = 0;                 ///< this Mapper's session in the map, 0 for a new map
+  int sessions = 1;                ///< sessions in the map, this one included
+  int objects_reestimated = 0;     ///< earlier objects moved to this session's estimate
+  int objects_retired = 0;         ///< earlier objects missed where they should be seen
+  int objects_added = 0;           ///< this session's objects new to the map
   std::vector<std::string> notes;  ///< e.g. the wall prior it found, or why none
 };
 
@@ -114,14 +163,16 @@ class Mapper {
   /// A new, empty map. Fails on invalid options or a null vocabulary.
   static Result<Mapper> Create(const MapperOptions& options,
                                std::shared_ptr<const Vocabulary> vocabulary);
-  /// Continues the map in `map_path` (written by Save with the same vocabulary).
-  /// Its keyframe options are the file's own; `options.points` is not used.
+  /// Continues the map in `map_path` (written by Save with the same vocabulary) in a
+  /// new session. Its keyframe options are the file's own; of `options.points` only the
+  /// revisit policy is used.
   static Result<Mapper> Open(const std::string& map_path, const MapperOptions& options,
                              std::shared_ptr<const Vocabulary> vocabulary);
 
-  /// The robot's 2D grid map (ROS map_server values), for the objects' wall prior.
-  /// Call before the first frame; later it is an error (tracks already fitted).
-  /// Without a call, or when the grid shows no dominant direction, there is no prior.
+  /// The robot's 2D grid map (ROS map_server values), for the objects' wall prior and
+  /// the line of sight to earlier objects (ObjectUpdateOptions). Call before the first
+  /// frame; later it is an error (tracks already fitted). Without a call, or when the
+  /// grid shows no dominant direction, there is no prior.
   Status SetWallGrid(const GridMap& grid);
 
   /// Feeds one frame. Errors only on invalid input (no camera, an empty image, a
@@ -138,6 +189,9 @@ class Mapper {
   ObjectMap object_map() const;
   /// Every object track of this session, reconstructed or not.
   std::vector<ObjectTrackInfo> object_tracks() const;
+  /// The earlier sessions' objects and what this session did to them (empty for a
+  /// new map), as Save would write them.
+  std::vector<EarlierObjectUpdate> earlier_object_updates() const;
 
   Mapper(Mapper&&) noexcept;
   Mapper& operator=(Mapper&&) noexcept;

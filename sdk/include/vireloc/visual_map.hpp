@@ -9,6 +9,12 @@
 // Lifecycle: Create (new map) or Load (existing map, to relocalize or to keep
 // mapping: ids continue) -> AddFrame ... -> Save.
 //
+// Sessions: every keyframe carries the id of the mapping session that added it (0 for
+// the first); Save keeps them and the session count. To keep mapping a loaded map,
+// BeginSession() first: keyframes added from then on belong to the new session, and a
+// frame the map already holds (RevisitPolicy) is not added again, so a map does not
+// grow on every pass through an unchanged place.
+//
 // Thread-safety: all const methods may run concurrently with each other and with
 // AddFrame / AddKeyframe / SetSection (an internal reader-writer lock; the slow ORB
 // extraction of AddFrame runs outside it). A PointRelocalizer may therefore query the
@@ -44,9 +50,34 @@ struct KeyframePolicy {
   int min_features = 100;              // >= 1
 };
 
+// When a frame of a later session shows what an earlier session's keyframe already
+// holds. That keyframe must be of the same camera and within the keyframe policy's
+// own spacing (min_translation_m, min_rotation_deg: the frame is as close to it as to
+// a last keyframe the policy would skip), and at least min_match_share of the frame's
+// ORB features must match it (the point relocalizer's matching: direct index, Hamming
+// and ratio tests, one rotation). A view that matches less says the place looks
+// different (another light, moved things, a repainted wall), and the frame becomes a
+// keyframe of the new session beside the old. Not stored in the map file: a property
+// of how the map is grown, not of the map. The default asks for five times the point
+// relocalizer's min_matches (20) out of ~1000 features: a view the relocalizer would
+// match with a wide margin. On photographs (tests/sdk/relocalization), a second pass
+// 0.12-0.18 m beside the first, re-lit with noise, matched 0.11-0.63 of its features
+// (median 0.31); the same poses before other photographs at most 0.01.
+// A place that never matches (a plain wall, whose features are the sensor's noise)
+// would get a keyframe on every pass: once keyframes of max_sessions_per_place earlier
+// sessions stand within the spacing (say its day, dusk and night looks), no more are
+// added there, so a map stops growing where it cannot improve. (Culling the least
+// useful of them instead needs keyframe removal, which the map does not have yet.)
+struct RevisitPolicy {
+  bool enabled = true;
+  double min_match_share = 0.1;    // in (0, 1]
+  int max_sessions_per_place = 3;  // >= 1
+};
+
 struct MappingOptions {
   OrbOptions orb;
   KeyframePolicy policy;
+  RevisitPolicy revisit;  // not stored (see above): after Load, as given to SetRevisitPolicy
   // Direct index level, counted up from the leaves (k=10, L=5: 3 -> 100 groups).
   int direct_index_levels_up = 3;
 };
@@ -64,7 +95,12 @@ struct CameraFrame {
   Pose X_BC = Pose::Identity();
 };
 
-enum class FrameDecision { kKeyframeAdded, kSkippedTooFewFeatures, kSkippedTooClose };
+enum class FrameDecision {
+  kKeyframeAdded,
+  kSkippedTooFewFeatures,
+  kSkippedTooClose,
+  kSkippedKnownView,  // an earlier session's keyframe holds this view (RevisitPolicy)
+};
 
 struct FrameResult {
   FrameDecision decision = FrameDecision::kSkippedTooClose;
@@ -83,6 +119,7 @@ struct KeyframeInfo {
   Pose X_BC = Pose::Identity();
   int feature_count = 0;
   int word_count = 0;  // distinct words of its BoW vector
+  std::uint32_t session = 0;  // the mapping session that added it, 0 the first
 };
 
 class VisualMap {
@@ -115,6 +152,16 @@ class VisualMap {
   Result<std::uint32_t> AddKeyframe(double timestamp_s, int camera_id, const Pose& X_WB,
                                     const Pose& X_BC, const OrbFeatures& features);
 
+  // Starts a new mapping session on this map (after Load, before its first frame):
+  // later keyframes carry the returned id (the earlier session count), and the
+  // RevisitPolicy skips frames the earlier sessions' keyframes already hold.
+  std::uint32_t BeginSession();
+  // Sessions that added to this map (1 for a new map; a map file from before sessions
+  // were recorded reads as one session).
+  std::uint32_t session_count() const;
+  // Replaces the revisit policy (a Load gives the default). Errors on a bad value.
+  Status SetRevisitPolicy(const RevisitPolicy& revisit);
+
   std::size_t keyframe_count() const;
   // Error when `id` >= keyframe_count().
   Result<KeyframeInfo> keyframe(std::uint32_t id) const;
@@ -130,7 +177,7 @@ class VisualMap {
   std::size_t MemoryBytes() const;
 
   // Extra file sections owned by other components, stored and saved verbatim. `tag`
-  // is 4 printable ASCII characters; "META" and "KFRM" are the map's own. The object
+  // is 4 printable ASCII characters; "META", "KFRM" and "SESS" are the map's own. The object
   // map uses "OBJM". Setting a tag again replaces its bytes.
   Status SetSection(const std::string& tag, std::vector<std::uint8_t> bytes);
   std::optional<std::vector<std::uint8_t>> Section(const std::string& tag) const;

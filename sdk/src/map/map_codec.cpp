@@ -205,4 +205,44 @@ Status DecodeKeyframes(const SectionView& section, const Vocabulary& vocabulary,
   return Status::Ok();
 }
 
+std::vector<std::uint8_t> EncodeSessions(std::uint32_t session_count,
+                                         const std::vector<std::uint32_t>& keyframe_sessions) {
+  ByteWriter w;
+  w.Put(session_count);
+  w.Put(static_cast<std::uint32_t>(keyframe_sessions.size()));
+  for (std::uint32_t session : keyframe_sessions) w.Put(session);
+  return std::move(w.bytes());
+}
+
+Status DecodeSessions(const SectionView& section, std::uint32_t keyframe_count,
+                      const std::string& what, std::uint32_t* session_count,
+                      std::vector<std::uint32_t>* keyframe_sessions) {
+  const std::string where = what + ": section SESS";
+  ByteReader r(section.data, section.size, where);
+  std::uint32_t count = 0;
+  if (Status s = r.Get(session_count); !s.ok()) return s;
+  if (Status s = r.Get(&count); !s.ok()) return s;
+  if (*session_count == 0) return Status::Error(where + ": session count 0: must be >= 1");
+  if (count != keyframe_count) {
+    return Status::Error(where + ": " + std::to_string(count) + " keyframe sessions for " +
+                         std::to_string(keyframe_count) + " keyframes");
+  }
+  keyframe_sessions->assign(count, 0);
+  if (Status s = r.GetArray(keyframe_sessions->data(), count); !s.ok()) return s;
+  if (r.remaining() != 0) {
+    return Status::Error(where + ": " + std::to_string(r.remaining()) + " bytes after the end");
+  }
+  std::uint32_t previous = 0;
+  for (std::uint32_t id = 0; id < count; ++id) {
+    const std::uint32_t session = (*keyframe_sessions)[id];
+    if (session >= *session_count || session < previous) {
+      return Status::Error(where + ": keyframe " + std::to_string(id) + " in session " +
+                           std::to_string(session) + ": must be in [" + std::to_string(previous) +
+                           ", " + std::to_string(*session_count) + ")");
+    }
+    previous = session;
+  }
+  return Status::Ok();
+}
+
 }  // namespace vireloc::internal

@@ -1,5 +1,7 @@
 // Encoding of the map's own sections: "META" (vocabulary identity and the mapping
-// options) and "KFRM" (every keyframe with its features, direct index and BoW).
+// options), "KFRM" (every keyframe with its features, direct index and BoW) and
+// "SESS" (the session count and each keyframe's session; absent in maps from before
+// sessions were recorded, which read as one session).
 // Decoding checks every count and index against the vocabulary, so a file that
 // passed its checksums but is inconsistent still fails cleanly.
 #pragma once
@@ -27,5 +29,12 @@ std::vector<std::uint8_t> EncodeKeyframes(const KeyframeDatabase& database);
 Status DecodeKeyframes(const SectionView& section, const Vocabulary& vocabulary,
                        std::uint32_t keyframe_count, const std::string& what,
                        KeyframeDatabase* database);
+
+// Session ids never decrease along the keyframe ids (keyframes are appended).
+std::vector<std::uint8_t> EncodeSessions(std::uint32_t session_count,
+                                         const std::vector<std::uint32_t>& keyframe_sessions);
+Status DecodeSessions(const SectionView& section, std::uint32_t keyframe_count,
+                      const std::string& what, std::uint32_t* session_count,
+                      std::vector<std::uint32_t>* keyframe_sessions);
 
 }  // namespace vireloc::internal

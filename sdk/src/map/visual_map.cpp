@@ -1,12 +1,16 @@
 #include "vireloc/visual_map.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <mutex>
+#include <optional>
 
 #include "common/atomic_file.hpp"
 #include "map/keyframe_policy.hpp"
 #include "map/map_codec.hpp"
 #include "map/visual_map_impl.hpp"
+#include "points/guided_matcher.hpp"
 #include "points/keypoint_checks.hpp"
 
 namespace vireloc {
@@ -14,10 +18,21 @@ namespace {
 
 constexpr const char* kMetaTag = "META";
 constexpr const char* kKeyframesTag = "KFRM";
+constexpr const char* kSessionsTag = "SESS";
 
 bool IsRigid(const Pose& X) {
   return X.matrix().allFinite() &&
          (X.linear().transpose() * X.linear()).isApprox(Eigen::Matrix3d::Identity(), 1e-6);
+}
+
+internal::GroupedFeatures Grouped(const internal::StoredKeyframe& k) {
+  internal::GroupedFeatures g;
+  g.keypoints = k.keypoints.data();
+  g.descriptors = k.descriptors.data();
+  g.group_nodes = k.group_nodes.data();
+  g.group_begin = k.group_begin.data();
+  g.group_count = static_cast<std::uint32_t>(k.group_nodes.size());
+  return g;
 }
 
 std::vector<std::uint32_t> WordsOf(const BowVector& bow) {
@@ -48,6 +63,14 @@ Status ValidateMappingOptions(const MappingOptions& options) {
     return Status::Error("mapping.policy.min_features = " + std::to_string(p.min_features) +
                          ": must be >= 1");
   }
+  if (!(options.revisit.min_match_share > 0 && options.revisit.min_match_share <= 1)) {
+    return Status::Error("mapping.revisit.min_match_share = " +
+                         std::to_string(options.revisit.min_match_share) + ": must be in (0, 1]");
+  }
+  if (options.revisit.max_sessions_per_place < 1) {
+    return Status::Error("mapping.revisit.max_sessions_per_place = " +
+                         std::to_string(options.revisit.max_sessions_per_place) + ": must be >= 1");
+  }
   if (options.direct_index_levels_up < 0 || options.direct_index_levels_up > 8) {
     return Status::Error("mapping.direct_index_levels_up = " +
                          std::to_string(options.direct_index_levels_up) + ": must be in [0, 8]");
@@ -64,7 +87,9 @@ Result<VisualMap> VisualMap::Create(std::shared_ptr<const Vocabulary> vocabulary
                                     const MappingOptions& options) {
   if (!vocabulary) return Status::Error("visual map: no vocabulary given");
   if (Status s = ValidateMappingOptions(options); !s.ok()) return s;
-  return VisualMap(std::make_unique<Impl>(std::move(vocabulary), options));
+  auto impl = std::make_unique<Impl>(std::move(vocabulary), options);
+  impl->created_empty = true;
+  return VisualMap(std::move(impl));
 }
 
 Result<VisualMap> VisualMap::Load(const std::string& path,
@@ -82,9 +107,11 @@ Result<VisualMap> VisualMap::FromBytes(const std::vector<std::uint8_t>& bytes,
   if (!sections.ok()) return sections.status();
   const internal::SectionView* meta = nullptr;
   const internal::SectionView* keyframes = nullptr;
+  const internal::SectionView* sessions = nullptr;
   for (const auto& section : *sections) {
     if (section.tag == kMetaTag) meta = &section;
     if (section.tag == kKeyframesTag) keyframes = &section;
+    if (section.tag == kSessionsTag) sessions = &section;
   }
   if (!meta || !keyframes) {
     return Status::Error(what + ": missing section '" + (meta ? kKeyframesTag : kMetaTag) + "'");
@@ -102,8 +129,18 @@ Result<VisualMap> VisualMap::FromBytes(const std::vector<std::uint8_t>& bytes,
     return s;
   }
   impl->database.ShrinkToFit();
+  if (sessions) {
+    if (Status s = internal::DecodeSessions(*sessions, keyframe_count, what, &impl->session_count,
+                                            &impl->keyframe_sessions);
+        !s.ok()) {
+      return s;
+    }
+  } else {
+    impl->keyframe_sessions.assign(keyframe_count, 0);  // a map from before sessions
+  }
+  impl->session = impl->session_count - 1;
   for (const auto& section : *sections) {
-    if (&section == meta || &section == keyframes) continue;
+    if (&section == meta || &section == keyframes || &section == sessions) continue;
     impl->extra_sections[section.tag].assign(section.data, section.data + section.size);
   }
   return VisualMap(std::move(impl));
@@ -115,6 +152,8 @@ std::vector<std::uint8_t> VisualMap::ToBytes() const {
   sections.push_back({kMetaTag, internal::EncodeMeta(*impl_->vocabulary, impl_->options,
                                                      static_cast<std::uint32_t>(impl_->database.size()))});
   sections.push_back({kKeyframesTag, internal::EncodeKeyframes(impl_->database)});
+  sections.push_back(
+      {kSessionsTag, internal::EncodeSessions(impl_->session_count, impl_->keyframe_sessions)});
   for (const auto& [tag, bytes] : impl_->extra_sections) sections.push_back({tag, bytes});
   return internal::WriteSections(kFormatVersion, sections);
 }
@@ -163,7 +202,14 @@ Result<FrameResult> VisualMap::AddFrame(const CameraFrame& frame) {
   keyframe.camera_id = frame.camera_id;
   keyframe.X_WB = frame.X_WB;
   keyframe.X_BC = frame.X_BC;
-  result.keyframe_id = impl_->database.Add(std::move(keyframe), bow);
+  if (const auto known = impl_->FindKnownView(keyframe, X_WC)) {
+    result.decision = FrameDecision::kSkippedKnownView;
+    result.reason = known->reason;
+    // The policy goes on from that keyframe, as if this session had added it.
+    impl_->last_by_camera[frame.camera_id] = {X_WC, std::move(words)};
+    return result;
+  }
+  result.keyframe_id = impl_->AddToDatabase(std::move(keyframe), bow);
   result.decision = FrameDecision::kKeyframeAdded;
   impl_->last_by_camera[frame.camera_id] = {X_WC, std::move(words)};
   return result;
@@ -199,9 +245,86 @@ Result<std::uint32_t> VisualMap::AddKeyframe(double timestamp_s, int camera_id, 
   keyframe.X_WB = X_WB;
   keyframe.X_BC = X_BC;
   std::unique_lock lock(impl_->mutex);
-  const std::uint32_t id = impl_->database.Add(std::move(keyframe), bow);
+  const std::uint32_t id = impl_->AddToDatabase(std::move(keyframe), bow);
   impl_->last_by_camera[camera_id] = {X_WB * X_BC, WordsOf(bow)};
   return id;
+}
+
+std::uint32_t VisualMap::Impl::AddToDatabase(internal::StoredKeyframe keyframe,
+                                             const BowVector& bow) {
+  keyframe_sessions.push_back(session);
+  created_empty = false;
+  return database.Add(std::move(keyframe), bow);
+}
+
+std::optional<VisualMap::Impl::KnownView> VisualMap::Impl::FindKnownView(
+    const internal::StoredKeyframe& frame, const Pose& X_WC) const {
+  const RevisitPolicy& revisit = options.revisit;
+  const KeyframePolicy& policy = options.policy;
+  if (!revisit.enabled || earlier_keyframes == 0) return std::nullopt;
+  std::optional<KnownView> best;
+  double best_share = revisit.min_match_share;
+  std::vector<std::uint32_t> sessions_here;  // sorted
+  for (std::uint32_t id = 0; id < earlier_keyframes; ++id) {
+    const internal::StoredKeyframe& k = database.keyframe(id);
+    if (k.camera_id != frame.camera_id) continue;
+    const Pose X_WK = k.X_WB * k.X_BC;
+    const double moved_m = (X_WK.translation() - X_WC.translation()).norm();
+    const double turned_deg = AngleBetween(X_WK, X_WC) * 180.0 / M_PI;
+    if (moved_m > policy.min_translation_m || turned_deg > policy.min_rotation_deg) continue;
+    const auto at =
+        std::lower_bound(sessions_here.begin(), sessions_here.end(), keyframe_sessions[id]);
+    if (at == sessions_here.end() || *at != keyframe_sessions[id])
+      sessions_here.insert(at, keyframe_sessions[id]);
+    const std::size_t matches =
+        internal::MatchByDirectIndex(Grouped(frame), Grouped(k), internal::MatchOptions{}).size();
+    const double share = double(matches) / double(frame.keypoints.size());
+    if (share < best_share) continue;
+    best_share = share;
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "the map holds this view: keyframe %u of session %u, %.3f m and %.2f deg "
+                  "away, %zu matches (%.2f of the features >= %.2f)",
+                  id, keyframe_sessions[id], moved_m, turned_deg, matches, share,
+                  revisit.min_match_share);
+    best = KnownView{id, X_WK, text};
+  }
+  const int sessions = static_cast<int>(sessions_here.size());
+  if (!best && sessions >= revisit.max_sessions_per_place) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "keyframes of %d sessions hold this place (max_sessions_per_place %d), none "
+                  "matching %.2f of the features",
+                  sessions, revisit.max_sessions_per_place, revisit.min_match_share);
+    best = KnownView{0, X_WC, text};
+  }
+  return best;
+}
+
+std::uint32_t VisualMap::BeginSession() {
+  std::unique_lock lock(impl_->mutex);
+  const std::uint32_t earlier = static_cast<std::uint32_t>(impl_->database.size());
+  // A map just created has no earlier session to revisit: it stays session 0.
+  if (!(impl_->created_empty && earlier == 0)) {
+    impl_->session = impl_->session_count++;
+    impl_->earlier_keyframes = earlier;
+    impl_->last_by_camera.clear();
+  }
+  return impl_->session;
+}
+
+std::uint32_t VisualMap::session_count() const {
+  std::shared_lock lock(impl_->mutex);
+  return impl_->session_count;
+}
+
+Status VisualMap::SetRevisitPolicy(const RevisitPolicy& revisit) {
+  MappingOptions options = impl_->options;
+  options.revisit = revisit;
+  if (Status s = ValidateMappingOptions(options); !s.ok()) return s;
+  std::unique_lock lock(impl_->mutex);
+  impl_->options.revisit = revisit;
+  return Status::Ok();
 }
 
 std::size_t VisualMap::keyframe_count() const {
@@ -216,8 +339,14 @@ Result<KeyframeInfo> VisualMap::keyframe(std::uint32_t id) const {
                          std::to_string(impl_->database.size()) + " keyframes");
   }
   const internal::StoredKeyframe& k = impl_->database.keyframe(id);
-  return KeyframeInfo{id, k.timestamp_s, k.camera_id, k.X_WB, k.X_BC,
-                      static_cast<int>(k.keypoints.size()), static_cast<int>(k.word_count)};
+  return KeyframeInfo{id,
+                      k.timestamp_s,
+                      k.camera_id,
+                      k.X_WB,
+                      k.X_BC,
+                      static_cast<int>(k.keypoints.size()),
+                      static_cast<int>(k.word_count),
+                      impl_->keyframe_sessions[id]};
 }
 
 Result<OrbFeatures> VisualMap::keyframe_features(std::uint32_t id) const {

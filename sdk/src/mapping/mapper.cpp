@@ -10,6 +10,7 @@
 
 #include "common/camera_checks.hpp"
 #include "common/stopwatch.hpp"
+#include "mapping/earlier_objects.hpp"
 #include "mapping/map_point_builder.hpp"
 #include "vireloc/object_map_section.hpp"
 #include "vireloc/units.hpp"
@@ -22,25 +23,6 @@ using internal::Clock;
 using internal::MsSince;
 
 bool FinitePose(const Pose& X) { return X.matrix().allFinite(); }
-
-// Objects of an earlier session stay; a new one whose centre lies inside a same-label
-// old one is that object seen again. New ids are the tracker's, shifted past the
-// largest old id (unchanged in a new map).
-ObjectMap MergeSessions(const ObjectMap& earlier, const ObjectMap& added) {
-  ObjectMap merged = earlier;
-  int id_offset = 0;
-  for (const MapObject& object : earlier.objects()) id_offset = std::max(id_offset, object.id + 1);
-  for (MapObject object : added.objects()) {
-    bool seen_before = false;
-    for (const MapObject& old : earlier.objects()) {
-      seen_before |= old.label == object.label && old.ellipsoid.Contains(object.ellipsoid.center_W);
-    }
-    if (seen_before) continue;
-    object.id += id_offset;
-    merged.Add(object);  // valid: ObjectMapper only builds valid objects, ids are fresh
-  }
-  return merged;
-}
 
 Status ValidateTriangulation(const MapPointOptions& o) {
   auto bad = [](const char* field, double value, const char* rule) {
@@ -59,7 +41,38 @@ Status ValidateTriangulation(const MapPointOptions& o) {
   return Status::Ok();
 }
 
+Status ValidateObjectUpdates(const ObjectUpdateOptions& o) {
+  auto bad = [](const char* field, double value, const char* rule) {
+    char text[160];
+    std::snprintf(text, sizeof(text), "mapper.object_updates.%s = %g: %s", field, value, rule);
+    return Status::Error(text);
+  };
+  if (!(o.max_range_m > 0) || !std::isfinite(o.max_range_m))
+    return bad("max_range_m", o.max_range_m, "must be finite and > 0");
+  if (!(o.min_box_px >= 0) || !std::isfinite(o.min_box_px))
+    return bad("min_box_px", o.min_box_px, "must be finite and >= 0");
+  if (!(o.min_seen_iou > 0 && o.min_seen_iou <= 1))
+    return bad("min_seen_iou", o.min_seen_iou, "must be in (0, 1]");
+  if (o.min_expected_views < 1)
+    return bad("min_expected_views", o.min_expected_views, "must be >= 1");
+  if (!(o.max_seen_share >= 0 && o.max_seen_share < 1))
+    return bad("max_seen_share", o.max_seen_share, "must be in [0, 1)");
+  return Status::Ok();
+}
+
 }  // namespace
+
+const char* ToString(EarlierObjectUpdate::Outcome outcome) {
+  switch (outcome) {
+    case EarlierObjectUpdate::Outcome::kKept:
+      return "kept";
+    case EarlierObjectUpdate::Outcome::kReestimated:
+      return "reestimated";
+    case EarlierObjectUpdate::Outcome::kRetired:
+      return "retired";
+  }
+  return "?";
+}
 
 Status Validate(const MapperOptions& options) {
   if (!options.map_points && !options.map_objects) {
@@ -74,6 +87,7 @@ Status Validate(const MapperOptions& options) {
   if (Status s = Validate(options.objects); !s.ok())
     return Status::Error("mapper.objects: " + s.message());
   if (Status s = ValidateTriangulation(options.triangulation); !s.ok()) return s;
+  if (Status s = ValidateObjectUpdates(options.object_updates); !s.ok()) return s;
   const double strength = options.wall_prior.min_strength;
   if (!(strength >= 0 && strength <= 1)) {
     return Status::Error("mapper.wall_prior.min_strength = " + std::to_string(strength) +
@@ -85,7 +99,7 @@ Status Validate(const MapperOptions& options) {
 struct Mapper::Impl {
   MapperOptions options;
   std::shared_ptr<VisualMap> map;
-  ObjectMap earlier_objects;  // from the opened file
+  internal::EarlierObjects earlier_objects;  // from the opened file
   std::unique_ptr<ObjectMapper>
       objects;  // created at the first frame (the wall prior is set by then)
   std::optional<internal::MapPointBuilder> map_points;  // with options.map_points
@@ -96,8 +110,8 @@ struct Mapper::Impl {
   Status OpenMapPoints();
   Status AddPoints(const MappingFrame& frame, MappingFrameResult* result);
   Status AddDetections(const MappingFrame& frame, MappingFrameResult* result);
-  ObjectMap Objects() const {
-    return objects ? MergeSessions(earlier_objects, objects->BuildMap()) : earlier_objects;
+  ObjectMap Objects(std::vector<EarlierObjectUpdate>* updates = nullptr) const {
+    return earlier_objects.Merge(objects ? objects->BuildMap() : ObjectMap{}, updates);
   }
 };
 
@@ -138,6 +152,9 @@ Status Mapper::Impl::AddPoints(const MappingFrame& frame, MappingFrameResult* re
       case FrameDecision::kSkippedTooFewFeatures:
         ++summary.skipped_too_few_features;
         break;
+      case FrameDecision::kSkippedKnownView:
+        ++summary.skipped_known_view;
+        break;
     }
     result->points.push_back(*added);
   }
@@ -150,6 +167,7 @@ Status Mapper::Impl::AddDetections(const MappingFrame& frame, MappingFrameResult
       result->object_ids.emplace_back();
       continue;
     }
+    earlier_objects.Observe(view.camera, frame.X_WB, *view.detections);
     auto associated = objects->AddFrame(view.camera, frame.X_WB, *view.detections);
     if (!associated.ok())
       return Status::Error(internal::CameraName(view) + ": objects: " + associated.message());
@@ -179,10 +197,15 @@ Result<Mapper> Mapper::Open(const std::string& map_path, const MapperOptions& op
   if (!map.ok()) return Status::Error(map_path + ": " + map.message());
   auto objects = LoadObjectMap(*map);
   if (!objects.ok()) return Status::Error(map_path + ": " + objects.message());
+  if (Status s = map->SetRevisitPolicy(options.points.revisit); !s.ok())
+    return Status::Error("mapper.points." + s.message());
   auto impl = std::make_unique<Impl>();
   impl->options = options;
   impl->options.points = map->options();
-  impl->earlier_objects = std::move(*objects);
+  impl->earlier_objects =
+      internal::EarlierObjects(std::move(*objects), options.object_updates,
+                               options.objects.min_confidence, options.objects.border_margin_px);
+  impl->summary.session = static_cast<int>(map->BeginSession());
   impl->map = std::make_shared<VisualMap>(std::move(*map));
   if (Status s = impl->OpenMapPoints(); !s.ok())
     return Status::Error(map_path + ": " + s.message());
@@ -193,6 +216,7 @@ Status Mapper::SetWallGrid(const GridMap& grid) {
   Impl& m = *impl_;
   if (m.started)
     return Status::Error("mapper: SetWallGrid after the first frame (object tracks already exist)");
+  m.earlier_objects.SetGrid(grid);
   if (!m.options.map_objects || !m.options.objects.upright_objects ||
       !m.options.wall_prior.enabled) {
     return Status::Ok();  // the prior only shapes upright objects
@@ -248,7 +272,7 @@ Result<MappingFrameResult> Mapper::AddFrame(const MappingFrame& frame) {
 
 Status Mapper::Save(const std::string& path) const {
   const Impl& m = *impl_;
-  if (m.options.map_objects || !m.earlier_objects.empty()) {
+  if (m.options.map_objects || !m.earlier_objects.objects().empty()) {
     if (Status stored = StoreObjectMap(*m.map, m.Objects()); !stored.ok()) return stored;
   }
   if (m.map_points) {
@@ -263,8 +287,22 @@ MapperSummary Mapper::Summary() const {
   summary.triangulated_points =
       impl_->map_points ? static_cast<int>(impl_->map_points->point_count()) : 0;
   summary.object_tracks = impl_->objects ? static_cast<int>(impl_->objects->Tracks().size()) : 0;
-  summary.objects = static_cast<int>(impl_->Objects().size());
+  std::vector<EarlierObjectUpdate> updates;
+  summary.objects = static_cast<int>(impl_->Objects(&updates).size());
+  summary.sessions = static_cast<int>(impl_->map->session_count());
+  for (const EarlierObjectUpdate& update : updates) {
+    summary.objects_reestimated += update.outcome == EarlierObjectUpdate::Outcome::kReestimated;
+    summary.objects_retired += update.outcome == EarlierObjectUpdate::Outcome::kRetired;
+  }
+  const int kept = static_cast<int>(updates.size()) - summary.objects_retired;
+  summary.objects_added = summary.objects - kept;
   return summary;
+}
+
+std::vector<EarlierObjectUpdate> Mapper::earlier_object_updates() const {
+  std::vector<EarlierObjectUpdate> updates;
+  impl_->Objects(&updates);
+  return updates;
 }
 
 std::shared_ptr<const VisualMap> Mapper::visual_map() const { return impl_->map; }

@@ -2,11 +2,13 @@
 
 #include <catch2/catch.hpp>
 #include <cstdio>
+#include <cstring>
 
 #include "common/atomic_file.hpp"
 #include "common/binary_io.hpp"
-#include <cstring>
 #include "map/keyframe_policy.hpp"
+#include "map/map_codec.hpp"
+#include "map/map_sections.hpp"
 #include "sdk/map/photo_walk.hpp"
 
 namespace vireloc {
@@ -148,6 +150,78 @@ TEST_CASE("incremental mapping: load, add keyframes, save, load again") {
   CHECK(again->keyframe(0)->camera_id == 0);
   CHECK(again->keyframe(last_id)->camera_id == 1);
   std::remove(path.c_str());
+}
+
+TEST_CASE("sessions: each keyframe's session survives save and load") {
+  auto vocabulary = DefaultVocabulary();
+  VisualMap first = MapOfWalk(vocabulary, "Path", 0.5, 0);
+  const std::uint32_t first_count = static_cast<std::uint32_t>(first.keyframe_count());
+  CHECK(first.session_count() == 1);
+  auto grown = VisualMap::FromBytes(first.ToBytes(), vocabulary);
+  REQUIRE(grown.ok());
+  CHECK(grown->BeginSession() == 1);
+  CHECK(grown->session_count() == 2);
+  const testing::PhotoWalk walk("Autumn");
+  const cv::Mat view = walk.ViewAt(0.5);
+  auto added = grown->AddFrame({testing::View(view), 900, 0, PlanarPose(0.5, 10, 0)});
+  REQUIRE(added.ok());
+  REQUIRE(added->decision == FrameDecision::kKeyframeAdded);
+  auto again = VisualMap::FromBytes(grown->ToBytes(), vocabulary);
+  REQUIRE(again.ok());
+  CHECK(again->session_count() == 2);
+  CHECK(again->keyframe(0)->session == 0);
+  CHECK(again->keyframe(first_count - 1)->session == 0);
+  CHECK(again->keyframe(first_count)->session == 1);
+
+  SECTION("a new, empty map has no earlier session: BeginSession keeps session 0") {
+    auto fresh = VisualMap::Create(vocabulary);
+    REQUIRE(fresh.ok());
+    CHECK(fresh->BeginSession() == 0);
+    CHECK(fresh->session_count() == 1);
+  }
+  SECTION("a map from before sessions were recorded reads as one session") {
+    const std::vector<std::uint8_t> bytes = first.ToBytes();
+    auto sections = internal::ReadSections(bytes, VisualMap::kFormatVersion, "old");
+    REQUIRE(sections.ok());
+    std::vector<internal::SectionBytes> kept;
+    for (const auto& section : *sections) {
+      if (section.tag != "SESS")
+        kept.push_back({section.tag, {section.data, section.data + section.size}});
+    }
+    REQUIRE(kept.size() + 1 == sections->size());
+    auto old = VisualMap::FromBytes(internal::WriteSections(VisualMap::kFormatVersion, kept),
+                                    vocabulary, "old.vmap");
+    REQUIRE(old.ok());
+    CHECK(old->session_count() == 1);
+    CHECK(old->keyframe(first_count - 1)->session == 0);
+    CHECK(old->BeginSession() == 1);
+  }
+  SECTION("a SESS section that disagrees with the keyframes is refused, naming it") {
+    auto decode = [&](std::uint32_t count, std::vector<std::uint32_t> sessions) {
+      const std::vector<std::uint8_t> bytes = internal::EncodeSessions(count, sessions);
+      const internal::SectionView view{"SESS", bytes.data(), bytes.size()};
+      std::uint32_t session_count = 0;
+      std::vector<std::uint32_t> decoded;
+      return internal::DecodeSessions(view, 3, "m.vmap", &session_count, &decoded);
+    };
+    CHECK(decode(2, {0, 1, 1}).ok());
+    CHECK_THAT(decode(0, {0, 0, 0}).message(),
+               Catch::Equals("m.vmap: section SESS: session count 0: must be >= 1"));
+    CHECK_THAT(decode(2, {0, 1}).message(), Catch::Contains("2 keyframe sessions for 3 keyframes"));
+    CHECK_THAT(decode(2, {0, 2, 1}).message(),
+               Catch::Contains("keyframe 1 in session 2: must be in [0, 2)"));
+    CHECK_THAT(decode(2, {1, 0, 1}).message(),
+               Catch::Contains("keyframe 1 in session 0: must be in [1, 2)"));
+    const std::vector<std::uint8_t> bytes = internal::EncodeSessions(2, {0, 1, 1});
+    for (std::size_t size = 0; size < bytes.size(); ++size) {
+      const internal::SectionView cut{"SESS", bytes.data(), size};
+      std::uint32_t session_count = 0;
+      std::vector<std::uint32_t> decoded;
+      INFO("size " << size);
+      CHECK_THAT(internal::DecodeSessions(cut, 3, "m.vmap", &session_count, &decoded).message(),
+                 Catch::Contains("truncated"));
+    }
+  }
 }
 
 TEST_CASE("corrupted, truncated, wrong-version and other-vocabulary maps are errors") {

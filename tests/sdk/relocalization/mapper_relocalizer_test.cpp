@@ -333,6 +333,138 @@ TEST_CASE("a reopened Mapper grows the map it was saved as", "[relocalizer][mapp
   CHECK(static_cast<int>(reloaded->visual_map().keyframe_count()) == first.keyframes + 1);
 }
 
+// A corridor of photographs one after another along x, 3 m of each every 4 m (the
+// same poses whatever the photographs): long enough that a share of its keyframes is
+// a fine measure.
+struct PhotoCorridor {
+  static constexpr double kWallM = 3.0;  // every wallpaper's walk is longer
+  std::vector<testing::PhotoWalk> walls;
+  std::vector<double> start_m;
+  explicit PhotoCorridor(const std::vector<std::string>& photos) {
+    for (const std::string& photo : photos) {
+      walls.emplace_back(photo);
+      REQUIRE(walls.back().length_m() >= kWallM);
+      start_m.push_back(4.0 * static_cast<double>(start_m.size()));
+    }
+  }
+};
+
+// Drives the corridor frame every 0.3 m from shift_m on each wall; returns the summary.
+// `mirrored`: the photographs flipped left to right, as new to ORB as other ones.
+MapperSummary DriveCorridor(Mapper& mapper, const PhotoCorridor& corridor, double shift_m,
+                            const testing::ViewChange& change = {}, bool mirrored = false) {
+  for (std::size_t w = 0; w < corridor.walls.size(); ++w) {
+    const testing::PhotoWalk& wall = corridor.walls[w];
+    for (double x = shift_m; x <= PhotoCorridor::kWallM; x += 0.3) {
+      MappingFrame frame;
+      frame.timestamp_s = corridor.start_m[w] + x;
+      frame.X_WB = testing::PhotoWalk::PoseAt(corridor.start_m[w] + x);
+      cv::Mat view = wall.ViewAt(x, change);
+      if (mirrored) cv::flip(view, view, 1);
+      frame.cameras.push_back(Camera(view));
+      REQUIRE(mapper.AddFrame(frame).ok());
+    }
+  }
+  return mapper.Summary();
+}
+
+TEST_CASE("a later session adds keyframes only where the place looks different",
+          "[relocalizer][mapper][sessions]") {
+  // Textured photographs: on plain ones most features are the sensor's noise, which
+  // no second pass repeats (the last section is about them).
+  const PhotoCorridor corridor({"Path", "Autumn", "FallenLeaf", "Canopee"});
+  const fs::path dir = Scratch("sessions");
+  MapperOptions options;
+  options.map_objects = false;
+  const std::string map_path = (dir / "corridor.vmap").string();
+  MapperSummary first;
+  {
+    auto mapper = Mapper::Create(options, DefaultVocabulary());
+    REQUIRE(mapper.ok());
+    testing::ViewChange sensor_noise;  // both passes: the camera's own noise
+    sensor_noise.noise_sigma = 3;
+    first = DriveCorridor(*mapper, corridor, 0.0, sensor_noise);
+    REQUIRE(mapper->Save(map_path).ok());
+  }
+  REQUIRE(first.keyframes >= 40);
+  CHECK(first.session == 0);
+  CHECK(first.sessions == 1);
+
+  SECTION("an unchanged place revisited adds under 5 % keyframes") {
+    auto revisit = Mapper::Open(map_path, options, DefaultVocabulary());
+    REQUIRE(revisit.ok());
+    // Frames between the first session's, re-lit, other noise: a second pass.
+    testing::ViewChange second_pass;
+    second_pass.brightness = 12;
+    second_pass.noise_sigma = 3;
+    second_pass.seed = 2;
+    const MapperSummary summary = DriveCorridor(*revisit, corridor, 0.12, second_pass);
+    INFO("added " << summary.keyframes_added << " of " << first.keyframes << ", known "
+                  << summary.skipped_known_view << ", close " << summary.skipped_too_close
+                  << ", few features " << summary.skipped_too_few_features);
+    CHECK(summary.session == 1);
+    CHECK(summary.sessions == 2);
+    CHECK(summary.keyframes_added < 0.05 * first.keyframes);
+    CHECK(summary.skipped_known_view > 0.8 * first.keyframes);
+  }
+  SECTION("a changed place gets keyframes of the new session beside the old") {
+    auto changed = Mapper::Open(map_path, options, DefaultVocabulary());
+    REQUIRE(changed.ok());
+    // Other photographs at the same poses: the walls were repainted.
+    const PhotoCorridor repainted({"Kite", "Flow", "Shell", "Volna"});  // as below
+    const MapperSummary summary = DriveCorridor(*changed, repainted, 0.12);
+    INFO("added " << summary.keyframes_added << ", known " << summary.skipped_known_view);
+    CHECK(summary.keyframes_added > 0.8 * (summary.frames - summary.skipped_too_few_features));
+    CHECK(summary.skipped_known_view < 0.1 * summary.frames);
+    REQUIRE(changed->Save(map_path).ok());
+    auto reloaded = VisualMap::Load(map_path, DefaultVocabulary());
+    REQUIRE(reloaded.ok());
+    CHECK(reloaded->session_count() == 2);
+    REQUIRE(static_cast<int>(reloaded->keyframe_count()) == summary.keyframes);
+    for (std::uint32_t id = 0; id < reloaded->keyframe_count(); ++id) {
+      INFO("keyframe " << id);
+      CHECK(reloaded->keyframe(id)->session == (id < std::uint32_t(first.keyframes) ? 0u : 1u));
+    }
+    // A third session counts on.
+    auto third = Mapper::Open(map_path, options, DefaultVocabulary());
+    REQUIRE(third.ok());
+    CHECK(third->Summary().session == 2);
+    CHECK(third->Summary().sessions == 3);
+  }
+  SECTION("with the revisit policy off, every frame the keyframe policy keeps is added") {
+    options.points.revisit.enabled = false;
+    auto unchecked = Mapper::Open(map_path, options, DefaultVocabulary());
+    REQUIRE(unchecked.ok());
+    const MapperSummary summary = DriveCorridor(*unchecked, corridor, 0.12);
+    CHECK(summary.skipped_known_view == 0);
+    CHECK(summary.keyframes_added > 0.8 * first.keyframes);
+  }
+  SECTION("a place that never matches stops growing after max_sessions_per_place looks") {
+    // Every session sees other textured walls at the same poses: nothing ever matches.
+    const PhotoCorridor other({"Kite", "Flow", "Shell", "Volna"});
+    const std::vector<std::pair<const PhotoCorridor*, bool>> repaintings = {
+        {&other, false}, {&corridor, true}, {&other, true}};
+    std::vector<int> added;
+    for (const auto& [walls, mirrored] : repaintings) {
+      auto session = Mapper::Open(map_path, options, DefaultVocabulary());
+      REQUIRE(session.ok());
+      added.push_back(DriveCorridor(*session, *walls, 0.12, {}, mirrored).keyframes_added);
+      REQUIRE(session->Save(map_path).ok());
+    }
+    INFO("keyframes added per session: " << added[0] << ", " << added[1] << ", " << added[2]);
+    CHECK(added[0] > 0.5 * first.keyframes);
+    CHECK(added[1] > 0.5 * first.keyframes);
+    // Sessions 0-2 hold every place now (the default max_sessions_per_place is 3).
+    CHECK(added[2] < 0.05 * first.keyframes);
+  }
+  SECTION("a bad revisit policy is refused with its name") {
+    options.points.revisit.min_match_share = 0;
+    auto refused = Mapper::Open(map_path, options, DefaultVocabulary());
+    REQUIRE_FALSE(refused.ok());
+    CHECK_THAT(refused.message(), Catch::Contains("revisit.min_match_share"));
+  }
+}
+
 TEST_CASE("the entry points reject bad input with the field or camera named",
           "[relocalizer][mapper]") {
   MapperOptions bad_mapper;
