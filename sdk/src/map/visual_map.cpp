@@ -373,7 +373,7 @@ std::size_t VisualMap::MemoryBytes() const {
 
 Status VisualMap::SetSection(const std::string& tag, std::vector<std::uint8_t> bytes) {
   if (Status s = internal::ValidateSectionTag(tag); !s.ok()) return s;
-  if (tag == kMetaTag || tag == kKeyframesTag) {
+  if (tag == kMetaTag || tag == kKeyframesTag || tag == kSessionsTag) {
     return Status::Error("section tag '" + tag + "': reserved for the visual map itself");
   }
   std::unique_lock lock(impl_->mutex);

@@ -11,10 +11,20 @@ namespace {
 
 // The robot's own footprint around the camera holds no wall between it and anything.
 constexpr double kCameraClearanceM = 0.3;
+// Views in which a track's detection fell on an earlier object before it counts as that
+// object: one view can be a coincidence of two like objects in line, three are not.
+constexpr int kMinVotes = 3;
 
-bool Overlap(const MapObject& a, const MapObject& b) {
-  return a.label == b.label &&
-         (a.ellipsoid.Contains(b.ellipsoid.center_W) || b.ellipsoid.Contains(a.ellipsoid.center_W));
+// One object seen in two sessions: same label, and one centre inside the other's
+// ellipsoid or the centres closer than the larger mean semi-axis (fits of a thin desk
+// from other views differ by more than its thickness; a chair moved by more than its
+// size is another object).
+bool SameObject(const MapObject& a, const MapObject& b) {
+  if (a.label != b.label) return false;
+  if (a.ellipsoid.Contains(b.ellipsoid.center_W) || b.ellipsoid.Contains(a.ellipsoid.center_W))
+    return true;
+  const double size_m = std::max(a.ellipsoid.semi_axes_m.mean(), b.ellipsoid.semi_axes_m.mean());
+  return (a.ellipsoid.center_W - b.ellipsoid.center_W).norm() <= size_m;
 }
 
 bool InsideImage(const BoxPx& box, const CameraIntrinsics& intrinsics, double margin_px) {
@@ -63,11 +73,15 @@ bool EarlierObjects::Expected(const MapObject& object, const CameraInfo& camera,
 }
 
 void EarlierObjects::Observe(const CameraInfo& camera, const Pose& X_WB,
-                             const std::vector<Detection>& detections) {
+                             const std::vector<Detection>& detections,
+                             const std::vector<int>& track_ids) {
   if (!options_.enabled || objects_.empty()) return;
   std::vector<Detection> undistorted;
-  for (const Detection& d : detections) {
-    if (d.confidence >= min_confidence_ && d.box.valid()) undistorted.push_back(d);
+  std::vector<int> tracks;  // per undistorted detection
+  for (std::size_t d = 0; d < detections.size(); ++d) {
+    if (detections[d].confidence < min_confidence_ || !detections[d].box.valid()) continue;
+    undistorted.push_back(detections[d]);
+    tracks.push_back(d < track_ids.size() ? track_ids[d] : -1);
   }
   UndistortDetections(camera.intrinsics, border_margin_px_, &undistorted, nullptr);
   const Pose X_WC = X_WB * camera.X_BC;
@@ -76,11 +90,34 @@ void EarlierObjects::Observe(const CameraInfo& camera, const Pose& X_WB,
     BoxPx projected;
     if (!Expected(object, camera, X_WC, &projected)) continue;
     ++expected_[i];
-    const bool seen = std::any_of(undistorted.begin(), undistorted.end(), [&](const Detection& d) {
-      return d.label == object.label && IoU(d.box, projected) >= options_.min_seen_iou;
-    });
+    bool seen = false;
+    for (std::size_t d = 0; d < undistorted.size(); ++d) {
+      if (undistorted[d].label != object.label ||
+          IoU(undistorted[d].box, projected) < options_.min_seen_iou) {
+        continue;
+      }
+      seen = true;
+      if (tracks[d] >= 0) ++votes_[tracks[d]][static_cast<int>(i)];
+    }
     if (seen) ++seen_[i];
   }
+}
+
+int EarlierObjects::VotedFor(const MapObject& added) const {
+  const auto track = votes_.find(added.id);  // BuildMap's ids are the track ids
+  if (track == votes_.end()) return -1;
+  int best = -1, best_votes = 0, second_votes = 0;
+  for (const auto& [index, count] : track->second) {
+    if (count > best_votes) {
+      second_votes = best_votes;
+      best = index, best_votes = count;
+    } else {
+      second_votes = std::max(second_votes, count);
+    }
+  }
+  // Several views agree, and clearly on one earlier object (a track that took the boxes
+  // of two like neighbours is none of them).
+  return best_votes >= kMinVotes && best_votes >= 2 * second_votes ? best : -1;
 }
 
 ObjectMap EarlierObjects::Merge(const ObjectMap& added,
@@ -93,11 +130,14 @@ ObjectMap EarlierObjects::Merge(const ObjectMap& added,
     MapObject object = objects_.objects()[i];
     EarlierObjectUpdate update{
         object.id, object.label, expected_[i], seen_[i], EarlierObjectUpdate::Outcome::kKept, 0.0};
-    // The best-observed untaken object of this session standing where this one does.
+    // The best-observed untaken object of this session that is this one: by its
+    // detections, or standing where this one does.
     int match = -1;
     for (std::size_t j = 0; j < added.size(); ++j) {
       const MapObject& candidate = added.objects()[j];
-      if (taken[j] || !Overlap(object, candidate)) continue;
+      const int voted = VotedFor(candidate);
+      const bool same = voted >= 0 ? voted == static_cast<int>(i) : SameObject(object, candidate);
+      if (taken[j] || !same) continue;
       if (match < 0 || candidate.observation_count > added.objects()[match].observation_count)
         match = static_cast<int>(j);
     }
@@ -120,6 +160,12 @@ ObjectMap EarlierObjects::Merge(const ObjectMap& added,
   for (std::size_t j = 0; j < added.size(); ++j) {
     if (taken[j]) continue;
     MapObject object = added.objects()[j];
+    // A second fit of an object the map holds (the tracker split it) is not new.
+    if (VotedFor(object) >= 0) continue;
+    const auto& kept = merged.objects();
+    if (std::any_of(kept.begin(), kept.end(),
+                    [&](const MapObject& m) { return SameObject(m, object); }))
+      continue;
     object.id = next_id + object.id;  // the tracker's ids are unique and >= 0
     merged.Add(object);
   }

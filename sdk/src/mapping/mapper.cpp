@@ -167,10 +167,10 @@ Status Mapper::Impl::AddDetections(const MappingFrame& frame, MappingFrameResult
       result->object_ids.emplace_back();
       continue;
     }
-    earlier_objects.Observe(view.camera, frame.X_WB, *view.detections);
     auto associated = objects->AddFrame(view.camera, frame.X_WB, *view.detections);
     if (!associated.ok())
       return Status::Error(internal::CameraName(view) + ": objects: " + associated.message());
+    earlier_objects.Observe(view.camera, frame.X_WB, *view.detections, *associated);
     result->object_ids.push_back(std::move(*associated));
   }
   return Status::Ok();

@@ -96,6 +96,7 @@ TEST_CASE("map save and load round trip keeps keyframes, BoW and extra sections"
   REQUIRE(map.keyframe_count() >= 7);
   REQUIRE(map.SetSection("OBJM", {1, 2, 3, 4, 5}).ok());
   CHECK_FALSE(map.SetSection("KFRM", {}).ok());
+  CHECK_FALSE(map.SetSection("SESS", {}).ok());
   CHECK_FALSE(map.SetSection("toolong", {}).ok());
   const std::string path = TempPath("roundtrip.vmap");
   REQUIRE(map.Save(path).ok());

@@ -17,7 +17,8 @@ using Outcome = EarlierObjectUpdate::Outcome;
 std::vector<MapObject> SceneNow(const std::map<int, Eigen::Vector3d>& moved,
                                 const std::vector<int>& gone) {
   std::vector<MapObject> scene;
-  for (MapObject object : test::TenObjectMap().objects()) {
+  const ObjectMap room = test::TenObjectMap();  // alive through the loop
+  for (MapObject object : room.objects()) {
     if (std::find(gone.begin(), gone.end(), object.id) != gone.end()) continue;
     if (auto it = moved.find(object.id); it != moved.end()) object.ellipsoid.center_W += it->second;
     scene.push_back(object);
@@ -26,22 +27,26 @@ std::vector<MapObject> SceneNow(const std::map<int, Eigen::Vector3d>& moved,
 }
 
 // The robot turns a full circle at four spots of the room, a frame every 15 deg; every
-// object of `scene` it can see fully is detected (noise-free boxes).
-void Tour(internal::EarlierObjects* earlier, const std::vector<MapObject>& scene) {
+// object of `scene` it can see fully is detected (noise-free boxes). `with_tracks`: each
+// detection is handed with its object's id as its track (a tracker that never errs).
+void Tour(internal::EarlierObjects* earlier, const std::vector<MapObject>& scene,
+          bool with_tracks = false) {
   const CameraInfo camera = test::RobotCamera();
   for (const Eigen::Vector2d spot : {Eigen::Vector2d(2.0, 0.0), Eigen::Vector2d(5.5, 1.8),
                                      Eigen::Vector2d(7.0, -0.5), Eigen::Vector2d(3.5, -1.0)}) {
     for (int step = 0; step < 24; ++step) {
       const Pose X_WB = PlanarPose(spot.x(), spot.y(), step * M_PI / 12);
       std::vector<Detection> detections;
+      std::vector<int> tracks;
       for (const MapObject& object : scene) {
         auto image = ProjectEllipsoid(object.ellipsoid, camera.intrinsics, X_WB * camera.X_BC);
         if (!image.ok()) continue;
         const BoxPx box = ClipToImage(image->box, 640, 480);
         if (box.width_px() < 12 || box.height_px() < 12) continue;
         detections.push_back({object.label, box, 0.9, camera.camera_id, 0.0});
+        tracks.push_back(object.id);
       }
-      earlier->Observe(camera, X_WB, detections);
+      earlier->Observe(camera, X_WB, detections, with_tracks ? tracks : std::vector<int>{});
     }
   }
 }
@@ -115,6 +120,40 @@ TEST_CASE("a later session re-estimates, retires and adds objects") {
   CHECK(chairs_at_new_place == 1);
   CHECK(after.Find(110) != nullptr);  // tracker id 0 + 110
   CHECK(after.Find(112) != nullptr);
+}
+
+TEST_CASE("an object whose detections fell on an earlier one is that one, however far its fit") {
+  const ObjectMap before = test::TenObjectMap();
+  internal::EarlierObjects earlier(before, ObjectUpdateOptions{}, 0.3, 2.0);
+  Tour(&earlier, SceneNow({}, {}), /*with_tracks=*/true);
+  ObjectMap added;  // this session's fit of table 103 (its track) 0.9 m off: no 3D overlap
+  MapObject far_fit = Estimate(103, *before.Find(103), {0, 0.9, 0});
+  far_fit.observation_count = 10;
+  REQUIRE(added.Add(far_fit).ok());
+  std::vector<EarlierObjectUpdate> updates;
+  const ObjectMap after = earlier.Merge(added, &updates);
+  CHECK(after.size() == before.size());
+  CHECK(ById(updates).at(103).outcome == Outcome::kReestimated);
+  CHECK(ById(updates).at(103).moved_m == Approx(0.9));
+
+  // Without the votes the same fit is a new object beside the old table.
+  internal::EarlierObjects unvoted(before, ObjectUpdateOptions{}, 0.3, 2.0);
+  Tour(&unvoted, SceneNow({}, {}));
+  CHECK(unvoted.Merge(added, nullptr).size() == before.size() + 1);
+}
+
+TEST_CASE("a second fit of an object the map holds is not added as a new one") {
+  const ObjectMap before = test::TenObjectMap();
+  internal::EarlierObjects earlier(before, ObjectUpdateOptions{}, 0.3, 2.0);
+  Tour(&earlier, SceneNow({}, {}));
+  ObjectMap added;  // the tracker split table 103 in two fits 0.1 and 0.35 m off
+  REQUIRE(added.Add(Estimate(0, *before.Find(103), {0.1, 0, 0})).ok());
+  REQUIRE(added.Add(Estimate(1, *before.Find(103), {0, 0.35, 0})).ok());
+  std::vector<EarlierObjectUpdate> updates;
+  const ObjectMap after = earlier.Merge(added, &updates);
+  CHECK(after.size() == before.size());
+  CHECK(ById(updates).at(103).outcome == Outcome::kReestimated);
+  CHECK(ById(updates).at(103).moved_m == Approx(0.1));
 }
 
 TEST_CASE("an object behind a wall of the robot's grid is not expected, so not retired") {
