@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <optional>
 
 #include "sim/common/stopwatch.hpp"
@@ -17,6 +18,7 @@
 #include "sim/scenario/evaluation/object_reconstruction_eval.hpp"
 #include "sim/scenario/evaluation/scenario_evaluation.hpp"
 #include "sim/scenario/report/cloud_top_view.hpp"
+#include "sim/scenario/session/later_mapping_session.hpp"
 #include "sim/scenario/session/relocalization_session.hpp"
 #include "sim/scenario/session/scene_changes.hpp"
 #include "vireloc/grid_map.hpp"
@@ -215,6 +217,123 @@ void AddAttemptNotes(const std::vector<AttemptOutput>& outputs, RunResult* resul
   }
 }
 
+// A copy written beside and renamed into place: never a half-written file.
+Status CopyAtomically(const fs::path& from, const fs::path& to) {
+  const fs::path temporary = to.string() + ".tmp";
+  std::error_code error;
+  fs::copy_file(from, temporary, fs::copy_options::overwrite_existing, error);
+  if (!error) fs::rename(temporary, to, error);
+  if (error) {
+    fs::remove(temporary, error);
+    return Status::Error(to.string() + ": cannot copy " + from.string() + ": " + error.message());
+  }
+  return Status::Ok();
+}
+
+// The nearest map object of `label` to p_M, or infinity.
+double NearestOfLabel(const ObjectMap& map, const std::string& label, const Eigen::Vector3d& p_M) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const MapObject& object : map.objects()) {
+    if (object.label == label)
+      nearest = std::min(nearest, (object.ellipsoid.center_W - p_M).norm());
+  }
+  return nearest;
+}
+
+// What a later session did, judged against the scene it saw (evaluation truth).
+LaterSessionStats SessionStats(const ScenarioSpec& spec, const World& world,
+                               const SlamMapFrame& map_frame, const ObjectMap& before,
+                               const LaterSessionOutput& session) {
+  LaterSessionStats stats;
+  stats.name = session.name;
+  stats.frames = session.frames;
+  stats.keyframes = session.summary.keyframes;
+  stats.keyframes_added = session.summary.keyframes_added;
+  stats.skipped_known_view = session.summary.skipped_known_view;
+  stats.objects = static_cast<int>(session.object_map.size());
+  stats.objects_reestimated = session.summary.objects_reestimated;
+  stats.objects_retired = session.summary.objects_retired;
+  stats.objects_added = session.summary.objects_added;
+  const ChangedScene& scene = session.scene;
+  std::vector<double> new_place_errors_m;
+  for (std::size_t i = 0; i < scene.moved_ids.size(); ++i) {
+    const SceneObject* object = world.FindObject(scene.moved_ids[i]);
+    const auto seen = session.sightings.find(scene.moved_ids[i]);
+    if (!object || seen == session.sightings.end() ||
+        seen->second.frames < spec.mapper.objects.min_map_observations) {
+      continue;
+    }
+    const Eigen::Vector3d old_W = object->center_W_m;
+    const Eigen::Vector3d new_W =
+        old_W + Eigen::Vector3d(scene.moves_m[i].x(), scene.moves_m[i].y(), 0);
+    const double at_new = NearestOfLabel(session.object_map, object->label, map_frame.ToMap(new_W));
+    ++stats.moved_objects;
+    new_place_errors_m.push_back(at_new);
+    stats.moved_at_new_place += at_new <= kSessionObjectRadiusM;
+    stats.moved_left_at_old_place +=
+        NearestOfLabel(session.object_map, object->label, map_frame.ToMap(old_W)) <=
+        kSessionObjectRadiusM;
+  }
+  stats.moved_new_place_error_m_p50 =
+      new_place_errors_m.empty() ? NAN : Percentile(new_place_errors_m, 0.5);
+  for (std::uint32_t id : scene.removed_ids) {
+    const SceneObject* object = world.FindObject(id);
+    if (!object) continue;
+    const Eigen::Vector3d old_M = map_frame.ToMap(object->center_W_m);
+    if (NearestOfLabel(before, object->label, old_M) > kSessionObjectRadiusM) continue;
+    ++stats.removed_objects;
+    stats.removed_left_in_map +=
+        NearestOfLabel(session.object_map, object->label, old_M) <= kSessionObjectRadiusM;
+  }
+  return stats;
+}
+
+// `sessions:`: keeps the first session's map, then runs every later session on the
+// saved map in turn.
+Result<std::vector<LaterSessionStats>> RunLaterSessions(
+    const ScenarioSpec& spec, const World& world, const RigConfig& rig_config,
+    const MappingOutput& mapping, std::shared_ptr<const Vocabulary> vocabulary,
+    const RunOptions& options, RunResult* timing) {
+  std::vector<LaterSessionStats> stats;
+  if (spec.sessions.empty()) return stats;
+  const fs::path map_path = fs::path(options.out_dir) / kVisualMapFile;
+  if (Status copied = CopyAtomically(map_path, fs::path(options.out_dir) / kFirstSessionMapFile);
+      !copied.ok()) {
+    return copied;
+  }
+  ObjectMap before = mapping.object_map;
+  for (std::size_t i = 0; i < spec.sessions.size(); ++i) {
+    Report(options, "mapping session " + std::to_string(i + 2) + ": " + spec.sessions[i].name);
+    LaterSessionContext context{&spec,
+                                &world,
+                                &rig_config,
+                                &mapping,
+                                vocabulary,
+                                map_path.string(),
+                                static_cast<int>(i),
+                                options.progress,
+                                options.deadline};
+    auto session = RunLaterMappingSession(context);
+    if (!session.ok()) return session.status();
+    stats.push_back(SessionStats(spec, world, mapping.map_frame, before, *session));
+    before = session->object_map;
+    timing->timing_ms["sessions_capture"] += session->capture_ms;
+    timing->timing_ms["sessions_points"] += session->points_ms;
+    timing->timing_ms["sessions_objects"] += session->objects_ms;
+  }
+  return stats;
+}
+
+FirstSessionMapMetrics FirstSessionMetrics(const RunMetrics& m) {
+  FirstSessionMapMetrics f;
+  f.success_rate = m.success_rate;
+  f.wrong_accept_rate = m.wrong_accept_rate;
+  f.shares = m.guess_shares;
+  f.points_shares = m.points_guess_shares;
+  f.objects_shares = m.objects_guess_shares;
+  return f;
+}
+
 }  // namespace
 
 Result<Relocalizer> LoadRelocalizer(const ScenarioSpec& spec, const std::string& out_dir,
@@ -257,6 +376,10 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
   Report(options, "saving maps");
   const Status saved = SaveMaps(spec, options.out_dir, *mapping);
   if (!saved.ok()) return saved;
+  RunResult session_timing;
+  auto later_sessions = RunLaterSessions(spec, *world, *rig_config, *mapping, shared_vocabulary,
+                                         options, &session_timing);
+  if (!later_sessions.ok()) return later_sessions.status();
 
   // Relocalize as a restarted robot would: from the files.
   auto relocalizer = LoadRelocalizer(spec, options.out_dir, shared_vocabulary);
@@ -292,8 +415,28 @@ Result<RunResult> RunScenario(const ScenarioSpec& spec, const RunOptions& option
   if (options.recorder) {
     if (Status finished = options.recorder->Finish(); !finished.ok()) return finished;
   }
+  // The same attempts against the first session's map: what the later sessions changed.
+  std::optional<FirstSessionMapMetrics> first_session_map;
+  if (!spec.sessions.empty()) {
+    Report(options, "relocalizing on the first session's map");
+    auto first_relocalizer = Relocalizer::Load(
+        spec.relocalizer, (fs::path(options.out_dir) / kFirstSessionMapFile).string(),
+        shared_vocabulary);
+    if (!first_relocalizer.ok()) return first_relocalizer.status();
+    RelocalizationContext first_reloc = reloc;
+    first_reloc.relocalizer = &*first_relocalizer;
+    first_reloc.global_search = nullptr;  // the same LiDAR-only search: run once
+    first_reloc.recorder = nullptr;
+    auto first_outputs = RunRelocalizationSession(first_reloc, *attempt_poses);
+    if (!first_outputs.ok()) return first_outputs.status();
+    first_session_map =
+        FirstSessionMetrics(Evaluate(spec, *world, *mapping, *first_outputs, nullptr).metrics);
+  }
 
   RunResult result = Evaluate(spec, *world, *mapping, *outputs, localizers->global_search.get());
+  result.sessions = std::move(*later_sessions);
+  result.first_session_map = first_session_map;
+  for (const auto& [stage, ms] : session_timing.timing_ms) result.timing_ms[stage] = ms;
   AddTiming(*mapping, *outputs, &result);
   result.timing_ms["lidar_map_load"] = localizer_load_ms;
   AddAttemptNotes(*outputs, &result);

@@ -31,6 +31,9 @@ struct RunOptions {
 inline constexpr const char* kVisualMapFile = "visual_map.vmap";
 inline constexpr const char* kGridMapFile = "lidar_map.yaml";
 inline constexpr const char* kPointCloudMapFile = "lidar_map.pcd";  // 3d (ndt_point_cloud_3d.hpp)
+// With `sessions:`: the visual map as the first session left it (kVisualMapFile is the
+// map after every session).
+inline constexpr const char* kFirstSessionMapFile = "visual_map.session1.vmap";
 
 // Runs the scenario. An error means the run could not happen (bad scene, rig,
 // lighting, offset path off the map, unreadable vocabulary or map file ...): the

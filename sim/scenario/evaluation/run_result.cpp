@@ -62,6 +62,33 @@ bool RunResult::AllThresholdsPass() const {
   return true;
 }
 
+namespace {
+
+nlohmann::json SessionsJson(const RunResult& result) {
+  nlohmann::json sessions = nlohmann::json::array();
+  for (const LaterSessionStats& s : result.sessions) {
+    sessions.push_back({{"name", s.name},
+                        {"frames", s.frames},
+                        {"keyframes", s.keyframes},
+                        {"keyframes_added", s.keyframes_added},
+                        {"skipped_known_view", s.skipped_known_view},
+                        {"objects", s.objects},
+                        {"objects_reestimated", s.objects_reestimated},
+                        {"objects_retired", s.objects_retired},
+                        {"objects_added", s.objects_added},
+                        {"moved_objects", s.moved_objects},
+                        {"moved_at_new_place", s.moved_at_new_place},
+                        {"moved_left_at_old_place", s.moved_left_at_old_place},
+                        {"moved_new_place_error_m_p50", Number(s.moved_new_place_error_m_p50)},
+                        {"removed_objects", s.removed_objects},
+                        {"removed_left_in_map", s.removed_left_in_map},
+                        {"object_radius_m", kSessionObjectRadiusM}});
+  }
+  return sessions;
+}
+
+}  // namespace
+
 nlohmann::json SummaryJson(const RunResult& result) {
   const RunMetrics& m = result.metrics;
   nlohmann::json summary;
@@ -163,6 +190,17 @@ nlohmann::json SummaryJson(const RunResult& result) {
                         {"slam_loop_closures", result.mapping.slam_loop_closures},
                         {"visual_map", result.mapping.visual_map_file},
                         {"grid_map", result.mapping.grid_map_file}};
+  if (!result.sessions.empty()) summary["sessions"] = SessionsJson(result);
+  if (result.first_session_map) {
+    const FirstSessionMapMetrics& f = *result.first_session_map;
+    summary["first_session_map"] = {{"success_rate", f.success_rate},
+                                    {"wrong_accept_rate", f.wrong_accept_rate},
+                                    {"shares", SharesJson(f.shares)}};
+    if (f.points_shares)
+      summary["first_session_map"]["points"] = {{"shares", SharesJson(*f.points_shares)}};
+    if (f.objects_shares)
+      summary["first_session_map"]["objects"] = {{"shares", SharesJson(*f.objects_shares)}};
+  }
   nlohmann::json thresholds = nlohmann::json::array();
   for (const ThresholdResult& threshold : result.thresholds) {
     thresholds.push_back({{"metric", threshold.spec.metric},

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,34 @@ struct MappingStats {
   std::string grid_map_file;
 };
 
+// One later mapping session (`sessions:`): what the Mapper did, and, for the objects
+// the scene moved, whether the map followed them (within kSessionObjectRadiusM of the
+// true centre in the map frame, same label: at the new place, and none left at the old).
+struct LaterSessionStats {
+  std::string name;
+  int frames = 0;
+  int keyframes = 0;        // in the map after it
+  int keyframes_added = 0;  // by it
+  int skipped_known_view = 0;
+  int objects = 0;  // in the map after it
+  int objects_reestimated = 0, objects_retired = 0, objects_added = 0;
+  int moved_objects = 0;  // moved objects the session detected in >= min_map_observations frames
+  int moved_at_new_place = 0;              // ... with a map object at the new place
+  int moved_left_at_old_place = 0;         // ... still with a map object at the old place
+  double moved_new_place_error_m_p50 = 0;  // ... nearest same-label map object to the new place
+  int removed_objects = 0;                 // removed objects the map held before the session
+  int removed_left_in_map = 0;             // ... that it still holds after
+};
+inline constexpr double kSessionObjectRadiusM = 0.15;
+
+// Relocalization against the first session's map, the same attempts as the run's
+// (which use the map after every session): what incremental mapping changed.
+struct FirstSessionMapMetrics {
+  double success_rate = 0, wrong_accept_rate = 0;
+  Shares shares;  // the top guess's
+  std::optional<Shares> points_shares, objects_shares;
+};
+
 struct RunResult {
   std::string scenario;
   std::uint64_t seed = 0;
@@ -46,6 +75,8 @@ struct RunResult {
   Polyline2d mapping_path_W;
   std::vector<AttemptRecord> attempts;
   RunMetrics metrics;
+  std::vector<LaterSessionStats> sessions;                  // with `sessions:` only
+  std::optional<FirstSessionMapMetrics> first_session_map;  // idem
   std::vector<ThresholdResult> thresholds;
   std::map<std::string, double> timing_ms;  // total per stage
   std::vector<std::string> notes;           // pieces that were unavailable, and why

@@ -11,8 +11,7 @@
 #include "sim/localizer/occupancy_grid_builder_2d.hpp"
 #include "sim/rig/lidar_points_from_scan.hpp"
 #include "sim/rig/primary_slam_pose.hpp"
-#include "sim/scenario/session/camera_images.hpp"
-#include "sim/scenario/session/detector_seed.hpp"
+#include "sim/scenario/session/frame_mapper.hpp"
 #include "vireloc/mapping_planner.hpp"
 
 namespace vireloc::sim {
@@ -103,108 +102,6 @@ Status CheckWaypoints(const ScenarioSpec& spec, const World& world, const Polyli
   }
   return Status::Ok();
 }
-
-// Everything per mapping frame: render, the detector, the SDK's Mapper, the LiDAR.
-class FrameMapper {
- public:
-  // Exactly one of grid_builder (2d) and cloud_builder (3d) is set; detector is null
-  // when objects are not mapped.
-  FrameMapper(const MappingContext& context, MappingOutput* out,
-              OccupancyGridBuilder2D* grid_builder, VoxelCloudBuilder3D* cloud_builder,
-              const SimulatedDetector* detector, int lidar)
-      : context_(context),
-        out_(out),
-        grid_builder_(grid_builder),
-        cloud_builder_(cloud_builder),
-        detector_(detector),
-        lidar_(lidar),
-        cameras_(context.rig->config().CameraInfos()) {}
-
-  Status Map(const RobotState& state, const Pose& X_WB_slam, const render::Lighting& lighting) {
-    const ScenarioSpec& spec = *context_.spec;
-    auto start = Clock::now();
-    // The first frame: the cameras were on before the robot set off, settled.
-    auto capture =
-        exposure_settled_
-            ? context_.rig->Capture(state.X_WB, lighting, spec.seed, state.frame_index)
-            : context_.rig->CaptureSettled(state.X_WB, lighting, spec.seed, state.frame_index);
-    if (!capture.ok()) return capture.status();
-    exposure_settled_ = true;
-    out_->capture_ms += MsSince(start);
-    start = Clock::now();
-    MappingFrame frame;
-    frame.timestamp_s = state.time_s;
-    frame.X_WB = X_WB_slam;
-    for (const CameraCapture& camera : capture->cameras) {
-      CameraImage view{cameras_[camera.camera_index], RgbView(camera.frame), std::nullopt};
-      if (detector_) view.detections = Detect(camera, state);
-      frame.cameras.push_back(std::move(view));
-    }
-    const double detector_ms = MsSince(start);
-    auto mapped = out_->mapper->AddFrame(frame);
-    if (!mapped.ok())
-      return Status::Error("mapping frame " + std::to_string(state.frame_index) + ": " +
-                           mapped.message());
-    out_->points_ms += mapped->points_ms;
-    out_->objects_ms += detector_ms + mapped->objects_ms;
-    start = Clock::now();
-    for (const LidarCapture& scan : capture->lidars) {
-      if (scan.lidar_index != lidar_) continue;
-      const LidarPoints points =
-          ToLidarPoints(scan.scan, context_.rig->config().lidars[lidar_].X_BL, state.time_s);
-      // The LiDAR map is what the robot's SLAM accumulates: scans at its own poses,
-      // the ones the SDK was told.
-      if (cloud_builder_) cloud_builder_->AddScan(X_WB_slam, points);
-      if (grid_builder_) grid_builder_->AddScan(X_WB_slam, points);
-      out_->lidar_scan_poses_X_MB.push_back(X_WB_slam);
-    }
-    out_->grid_ms += MsSince(start);
-    if (context_.recorder) {
-      RecordedInstant instant{state.time_s,
-                              -1,
-                              X_WB_slam,
-                              state.X_WB,
-                              out_->map_frame.ToMap(state.X_WB),
-                              &frame.cameras,
-                              &capture->lidars};
-      if (Status recorded = context_.recorder->Record(instant); !recorded.ok()) return recorded;
-    }
-    return Status::Ok();
-  }
-
- private:
-  std::vector<Detection> Detect(const CameraCapture& camera, const RobotState& state) {
-    const render::PinholeModel pinhole =
-        context_.rig->config().cameras[camera.camera_index].Pinhole();
-    std::vector<SimulatedDetectionTrace> trace;
-    std::vector<Detection> detections = detector_->Detect(
-        camera.frame, pinhole, camera.camera_index, state.time_s,
-        DetectorSeed(context_.spec->seed, state.frame_index, camera.camera_index), &trace);
-    for (const SimulatedDetectionTrace& object : trace) {
-      if (object.detected) RecordSighting(object.instance_id, camera.X_WC);
-    }
-    return detections;
-  }
-
-  // Evaluation only: which true object the detector reported, and from where.
-  void RecordSighting(std::uint32_t instance_id, const Pose& X_WC) {
-    ObjectSightings& seen = out_->sightings[instance_id];
-    ++seen.frames;
-    const SceneObject* object = context_.world->FindObject(instance_id);
-    if (!object) return;
-    const Eigen::Vector3d to_camera = X_WC.translation() - object->center_W_m;
-    seen.bearings_rad.push_back(std::atan2(to_camera.y(), to_camera.x()));
-  }
-
-  const MappingContext& context_;
-  MappingOutput* out_;
-  OccupancyGridBuilder2D* grid_builder_;
-  VoxelCloudBuilder3D* cloud_builder_;
-  const SimulatedDetector* detector_;
-  int lidar_;
-  std::vector<CameraInfo> cameras_;
-  bool exposure_settled_ = false;
-};
 
 Result<Polyline2d> MappingPath(const MappingContext& context, const GridMap& grid,
                                std::vector<std::string>* notes) {
@@ -347,7 +244,8 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context) {
     const Status in_time = context.deadline.Check("mapping frame " + std::to_string(i + 1) +
                                                   " of " + std::to_string(out.states.size()));
     if (!in_time.ok()) return in_time;
-    const Status mapped = frame_mapper.Map(out.states[i], out.slam_poses_X_WB[i], lighting);
+    const Status mapped = frame_mapper.Map(out.states[i], out.slam_poses_X_WB[i], lighting,
+                                           out.states[i].frame_index);
     if (!mapped.ok()) return mapped;
     if (context.progress)
       context.progress("mapping", static_cast<int>(i + 1), static_cast<int>(out.states.size()));

@@ -14,7 +14,8 @@ constexpr std::uint64_t kSceneChangeStream = 0x5343'4E45ULL;  // "SCNE"
 }  // namespace
 
 Result<ChangedScene> ApplySceneChanges(const World& world, const std::vector<SceneChange>& changes,
-                                       std::uint64_t seed, const std::string& scenario_file) {
+                                       std::uint64_t seed, const std::string& scenario_file,
+                                       const std::string& key_path) {
   ChangedScene changed;
   changed.geometry = world.geometry();
   std::set<std::uint32_t> removed;
@@ -26,7 +27,7 @@ Result<ChangedScene> ApplySceneChanges(const World& world, const std::vector<Sce
       if (object.label == change.label) ids.push_back(object.instance_id);
     }
     if (ids.empty()) {
-      return Status::Error(scenario_file + ": relocalization.scene_changes[" + std::to_string(c) +
+      return Status::Error(scenario_file + ": " + key_path + "[" + std::to_string(c) +
                            "].label = " + change.label + ": no object of the scene has this label");
     }
     // A seeded partial shuffle picks which share of them changes.
@@ -43,6 +44,7 @@ Result<ChangedScene> ApplySceneChanges(const World& world, const std::vector<Sce
       } else {
         moves.emplace_back(ids[i], change.move_m);
         changed.moved_ids.push_back(ids[i]);
+        changed.moves_m.push_back(change.move_m);
       }
     }
   }

@@ -161,6 +161,37 @@ SceneChange ReadSceneChange(const YAML::Node& node, const std::string& file,
   return change;
 }
 
+std::vector<SceneChange> ReadSceneChanges(StrictYaml& map) {
+  std::vector<SceneChange> changes;
+  if (!map.Has("scene_changes")) return changes;
+  const YAML::Node list = map.Node("scene_changes");
+  if (!list.IsSequence()) map.Fail("scene_changes", "must be a list");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    changes.push_back(ReadSceneChange(
+        list[i], map.file(), map.KeyPath("scene_changes") + "[" + std::to_string(i) + "]"));
+  }
+  return changes;
+}
+
+// `sessions: [{name: evening, lighting: evening, scene_changes: [...]}, ...]`.
+std::vector<LaterSessionSpec> ReadSessions(StrictYaml& root) {
+  std::vector<LaterSessionSpec> sessions;
+  if (!root.Has("sessions")) return sessions;
+  const YAML::Node list = root.Node("sessions");
+  if (!list.IsSequence() || list.size() == 0) root.Fail("sessions", "must be a non-empty list");
+  if (list.size() > 20) root.Fail("sessions", "at most 20 later sessions");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    StrictYaml map(list[i], root.file(), root.KeyPath("sessions") + "[" + std::to_string(i) + "]");
+    LaterSessionSpec session;
+    session.name = map.TextOr("name", "session " + std::to_string(i + 2));
+    if (map.Has("lighting")) session.lighting = ReadLighting(map, "lighting");
+    session.scene_changes = ReadSceneChanges(map);
+    map.Finish();
+    sessions.push_back(std::move(session));
+  }
+  return sessions;
+}
+
 RelocalizationSpec ReadRelocalization(StrictYaml& root) {
   StrictYaml map = root.Child("relocalization");
   RelocalizationSpec reloc;
@@ -201,14 +232,7 @@ RelocalizationSpec ReadRelocalization(StrictYaml& root) {
     views.Finish();
   }
   reloc.lighting = ReadLighting(map, "lighting");
-  if (map.Has("scene_changes")) {
-    const YAML::Node list = map.Node("scene_changes");
-    if (!list.IsSequence()) map.Fail("scene_changes", "must be a list");
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      reloc.scene_changes.push_back(ReadSceneChange(
-          list[i], map.file(), map.KeyPath("scene_changes") + "[" + std::to_string(i) + "]"));
-    }
-  }
+  reloc.scene_changes = ReadSceneChanges(map);
   map.Finish();
   return reloc;
 }
@@ -421,6 +445,7 @@ ScenarioSpec ReadScenario(const YAML::Node& root_node, const std::string& file) 
   spec.primary_localizer = ReadLocalizer(root);
   ReadSdkOptions(root, base_dir, &spec);
   spec.mapping = ReadMapping(root, base_dir);
+  spec.sessions = ReadSessions(root);
   spec.relocalization = ReadRelocalization(root);
   spec.detector = ReadDetector(root);
   spec.thresholds = ReadThresholds(root);

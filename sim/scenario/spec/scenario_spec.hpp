@@ -73,6 +73,17 @@ struct SceneChange {
   Eigen::Vector2d move_m{0.0, 0.0};  // kMove: displacement in W
 };
 
+// A later mapping session (`sessions:`): the robot, localized in the LiDAR map of the
+// first session, drives the first session's path again under its own lighting and
+// scene, and the SDK's Mapper keeps the saved visual map current (Mapper::Open).
+// Scene changes are relative to the scene file, like relocalization's: each session
+// states the scene as it stands then.
+struct LaterSessionSpec {
+  std::string name;                      // `name:` or "session N" (N from 2)
+  std::optional<LightingSpec> lighting;  // unset: the first session's
+  std::vector<SceneChange> scene_changes;
+};
+
 struct RelocalizationSpec {
   // Exactly one of offset_m (a path parallel to the mapping path at this lateral
   // distance, left positive) and kidnap_count (random free spots) is set.
@@ -123,6 +134,7 @@ struct ScenarioSpec {
   RelocalizerOptions relocalizer;
   PrimaryLocalizerSpec primary_localizer;
   MappingSpec mapping;
+  std::vector<LaterSessionSpec> sessions;  // after `mapping`, in order; may be empty
   RelocalizationSpec relocalization;
   // The simulated detector (its options named as the scenario's detector: keys).
   SimulatedDetectorOptions detector;
