@@ -157,15 +157,17 @@ ObjectMap EarlierObjects::Merge(const ObjectMap& added,
     if (updates) updates->push_back(update);
     if (update.outcome != EarlierObjectUpdate::Outcome::kRetired) merged.Add(object);
   }
+  // Against the earlier objects only: this session's own its ObjectMapper kept apart.
+  const std::vector<MapObject> earlier_kept = merged.objects();
   for (std::size_t j = 0; j < added.size(); ++j) {
     if (taken[j]) continue;
     MapObject object = added.objects()[j];
     // A second fit of an object the map holds (the tracker split it) is not new.
     if (VotedFor(object) >= 0) continue;
-    const auto& kept = merged.objects();
-    if (std::any_of(kept.begin(), kept.end(),
-                    [&](const MapObject& m) { return SameObject(m, object); }))
+    if (std::any_of(earlier_kept.begin(), earlier_kept.end(),
+                    [&](const MapObject& m) { return SameObject(m, object); })) {
       continue;
+    }
     object.id = next_id + object.id;  // the tracker's ids are unique and >= 0
     merged.Add(object);
   }

@@ -176,6 +176,37 @@ std::string Headline(const RunResult& result) {
 
 }  // namespace
 
+// `sessions:` runs: each later session, and relocalization against both maps.
+std::string SessionsTable(const RunResult& result) {
+  std::string html =
+      "<table><tr><th>session</th><th>keyframes (added / known views)</th><th>objects "
+      "(re-estimated / retired / added)</th><th>moved objects seen: at the new place / left at "
+      "the old (within " +
+      Value(kSessionObjectRadiusM, "%.2f") + " m)</th></tr>\n";
+  for (const LaterSessionStats& s : result.sessions) {
+    html += "<tr><td>" + XmlEscape(s.name) + "</td><td>" + std::to_string(s.keyframes) + " (" +
+            std::to_string(s.keyframes_added) + " / " + std::to_string(s.skipped_known_view) +
+            ")</td><td>" + std::to_string(s.objects) + " (" +
+            std::to_string(s.objects_reestimated) + " / " + std::to_string(s.objects_retired) +
+            " / " + std::to_string(s.objects_added) + ")</td><td>" +
+            std::to_string(s.moved_objects) + ": " + std::to_string(s.moved_at_new_place) + " / " +
+            std::to_string(s.moved_left_at_old_place) + "</td></tr>\n";
+  }
+  html += "</table>\n";
+  if (!result.first_session_map) return html;
+  const FirstSessionMapMetrics& first = *result.first_session_map;
+  html +=
+      "<table><tr><th>relocalization against</th><th>success</th><th>wrong accepts</th>"
+      "<th>top guess within 5 m</th></tr>\n";
+  html += "<tr><td>the map after every session</td><td>" + Percent(result.metrics.success_rate) +
+          "</td><td>" + Percent(result.metrics.wrong_accept_rate) + "</td><td>" +
+          Percent(result.metrics.guess_shares.within_5m) + "</td></tr>\n";
+  html += "<tr><td>the first session's map</td><td>" + Percent(first.success_rate) + "</td><td>" +
+          Percent(first.wrong_accept_rate) + "</td><td>" + Percent(first.shares.within_5m) +
+          "</td></tr>\n</table>\n";
+  return html;
+}
+
 std::string ReportHtml(const RunResult& result, const TopView& view) {
   std::string html =
       "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n"
@@ -192,6 +223,7 @@ std::string ReportHtml(const RunResult& result, const TopView& view) {
           (result.AllThresholdsPass() ? "All thresholds hold." : "A threshold failed.") + "</p>\n";
   html += "<h2>Summary</h2>\n" + Headline(result);
   html += "<h2>Thresholds</h2>\n" + ThresholdTable(result);
+  if (!result.sessions.empty()) html += "<h2>Mapping sessions</h2>\n" + SessionsTable(result);
   html += "<h2>Error distributions</h2>\n<div class=\"plots\">\n<div>" + GuessPlot(result) +
           "</div>\n<div>" + FinalPlot(result) + "</div>\n<div>" + CredibilityPlot(result) +
           "</div>\n</div>\n";

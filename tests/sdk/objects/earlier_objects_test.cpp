@@ -142,6 +142,15 @@ TEST_CASE("an object whose detections fell on an earlier one is that one, howeve
   CHECK(unvoted.Merge(added, nullptr).size() == before.size() + 1);
 }
 
+TEST_CASE("a new map keeps every object of its session, however close") {
+  internal::EarlierObjects none(ObjectMap{}, ObjectUpdateOptions{}, 0.3, 2.0);
+  const ObjectMap room = test::TenObjectMap();
+  ObjectMap added;  // two like chairs side by side, 0.2 m apart: the ObjectMapper's call
+  REQUIRE(added.Add(Estimate(0, *room.Find(100), {0, 0, 0})).ok());
+  REQUIRE(added.Add(Estimate(1, *room.Find(100), {0.2, 0, 0})).ok());
+  CHECK(none.Merge(added, nullptr).size() == 2);
+}
+
 TEST_CASE("a second fit of an object the map holds is not added as a new one") {
   const ObjectMap before = test::TenObjectMap();
   internal::EarlierObjects earlier(before, ObjectUpdateOptions{}, 0.3, 2.0);

@@ -112,6 +112,9 @@ TEST_CASE("a run with sessions maps again on the saved map and compares both map
   CHECK(summary["first_session_map"]["success_rate"].is_number());
   CHECK(summary["first_session_map"]["shares"]["within_5m"].is_number());
   CHECK(summary["first_session_map"]["objects"]["shares"]["within_5m"].is_number());
+  const std::string report = ReadText(out / "report.html");
+  CHECK(report.find("<h2>Mapping sessions</h2>") != std::string::npos);
+  CHECK(report.find("the first session's map") != std::string::npos);
 }
 
 TEST_CASE("a session's scene change that matches nothing is an error naming it",
