@@ -26,4 +26,5 @@ relocalization:
   scene_changes: [{label: chair, fraction: 0.3, action: move, move_m: [0.7, 0]}]
 detector: {box_noise_px: 1.5, miss_rate: 0.03, false_positive_rate: 0.05}
 thresholds:
-  - {metric: success_rate, comparator: ">=", limit: 0.8}
+  # The robot's safety, whatever the map: never a wrong pose believed.
+  - {metric: wrong_accept_rate, comparator: "<=", limit: 0.01}

@@ -166,6 +166,7 @@ RunResult Evaluate(const ScenarioSpec& spec, const World& world, const MappingOu
   result.mapping.map_points = mapping.summary.triangulated_points;
   result.mapping.objects = static_cast<int>(mapping.object_map.size());
   result.mapping.path_length_m = PathLength(mapping.path_W);
+  result.mapping.spins = mapping.spins;
   AddSlamError(mapping, &result.mapping);
   result.mapping.visual_map_file = kVisualMapFile;
   const bool is_3d = spec.primary_localizer.kind == LocalizerKind::k3D;

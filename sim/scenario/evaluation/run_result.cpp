@@ -184,6 +184,7 @@ nlohmann::json SummaryJson(const RunResult& result) {
                         {"map_points", result.mapping.map_points},
                         {"objects", result.mapping.objects},
                         {"path_length_m", result.mapping.path_length_m},
+                        {"spins", result.mapping.spins},
                         {"slam_error_m_p50", result.mapping.slam_error_m_p50},
                         {"slam_error_m_max", result.mapping.slam_error_m_max},
                         {"slam_error_deg_max", result.mapping.slam_error_deg_max},

@@ -24,6 +24,7 @@ struct MappingStats {
   int map_points = 0;  // triangulated, per keyframe feature (MapperSummary::triangulated_points)
   int objects = 0;    // in the object map
   double path_length_m = 0;
+  int spins = 0;  // turns in place driven and captured (mapping.path.spin_every_m)
   // The primary SLAM's error over the mapping frames (its estimate, drift and jitter,
   // against the truth): what the map's distortion is made of.
   double slam_error_m_p50 = 0;

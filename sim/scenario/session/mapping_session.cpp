@@ -53,12 +53,21 @@ Result<std::vector<SurveyScan>> ScanSurvey(SensorRig& rig, int lidar, const Worl
   return scans;
 }
 
-Result<Polyline2d> PlannedPath(const ScenarioSpec& spec, const GridMap& grid,
+// The mapping path as a polyline (geometry: offset paths, kidnap areas, the report) and
+// as the drive: the same points plus the planner's turns in place.
+struct DrivenPath {
+  Polyline2d path_W;
+  std::vector<Waypoint> drive;
+  int spins = 0;
+};
+
+Result<DrivenPath> PlannedPath(const ScenarioSpec& spec, const GridMap& grid,
                                std::vector<std::string>* notes) {
   const PathSpec& path = spec.mapping.path;
   MappingPlannerOptions options;
   options.robot_radius_m = std::max(0.05, path.inflation_m);
   options.seed = static_cast<std::uint32_t>(spec.seed & 0xffffffffu);
+  options.spin_every_m = path.spin_every_m;
   MappingPathRequest request;
   if (path.source == PathSpec::Source::kLane) {
     request.planner = MappingPlannerKind::kLane;
@@ -81,15 +90,26 @@ Result<Polyline2d> PlannedPath(const ScenarioSpec& spec, const GridMap& grid,
                          "): " + planned.message());
   }
   for (const std::string& note : planned->notes) notes->push_back("planner: " + note);
-  Polyline2d waypoints;
-  for (const PathPose& pose : planned->poses) {
-    // Spins and repeated poses add nothing to a waypoint list.
-    if (waypoints.empty() || (waypoints.back() - pose.p_W()).norm() > 1e-6)
-      waypoints.push_back(pose.p_W());
+  // The planner's turns in place: its kSpin segments' poses, each a heading to turn to.
+  std::vector<bool> in_spin(planned->poses.size(), false);
+  DrivenPath driven;
+  for (const PathSegment& segment : planned->segments) {
+    if (segment.reason != SegmentReason::kSpin) continue;
+    ++driven.spins;
+    for (std::size_t i = segment.first_pose; i <= segment.last_pose && i < in_spin.size(); ++i)
+      in_spin[i] = true;
   }
-  if (waypoints.size() < 2)
+  for (std::size_t i = 0; i < planned->poses.size(); ++i) {
+    const PathPose& pose = planned->poses[i];
+    const bool moved = driven.path_W.empty() || (driven.path_W.back() - pose.p_W()).norm() > 1e-6;
+    if (moved) driven.path_W.push_back(pose.p_W());
+    if (moved || in_spin[i])
+      driven.drive.push_back(
+          {pose.x_m, pose.y_m, in_spin[i] ? std::optional(pose.yaw_rad) : std::nullopt});
+  }
+  if (driven.path_W.size() < 2)
     return Status::Error(spec.file + ": mapping.path: the planner returned fewer than 2 poses");
-  return waypoints;
+  return driven;
 }
 
 Status CheckWaypoints(const ScenarioSpec& spec, const World& world, const Polyline2d& path_W) {
@@ -103,13 +123,17 @@ Status CheckWaypoints(const ScenarioSpec& spec, const World& world, const Polyli
   return Status::Ok();
 }
 
-Result<Polyline2d> MappingPath(const MappingContext& context, const GridMap& grid,
+Result<DrivenPath> MappingPath(const MappingContext& context, const GridMap& grid,
                                std::vector<std::string>* notes) {
   const ScenarioSpec& spec = *context.spec;
   if (spec.mapping.path.source == PathSpec::Source::kWaypoints) {
     const Status free = CheckWaypoints(spec, *context.world, spec.mapping.path.waypoints_W);
     if (!free.ok()) return free;
-    return spec.mapping.path.waypoints_W;
+    DrivenPath driven;
+    driven.path_W = spec.mapping.path.waypoints_W;
+    for (const Eigen::Vector2d& p_W : driven.path_W)
+      driven.drive.push_back({p_W.x(), p_W.y(), std::nullopt});
+    return driven;
   }
   return PlannedPath(spec, grid, notes);
 }
@@ -185,13 +209,12 @@ Result<MappingOutput> RunMappingSession(const MappingContext& context) {
   start = Clock::now();
   auto path = MappingPath(context, planning_grid, &out.notes);
   if (!path.ok()) return path.status();
-  out.path_W = *path;
+  out.path_W = path->path_W;
+  out.spins = path->spins;
   out.planning_ms = MsSince(start);
 
-  // 3. Drive it; the primary SLAM's estimate drifts and jitters.
-  std::vector<Waypoint> waypoints;
-  for (const Eigen::Vector2d& p_W : out.path_W)
-    waypoints.push_back({p_W.x(), p_W.y(), std::nullopt});
+  // 3. Drive it (turns in place included); the primary SLAM's estimate drifts and jitters.
+  const std::vector<Waypoint>& waypoints = path->drive;
   DifferentialDriveOptions drive;
   drive.linear_speed_mps = spec.mapping.speed_mps;
   drive.frame_rate_hz = spec.mapping.frame_rate_hz;

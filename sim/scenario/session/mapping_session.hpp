@@ -47,6 +47,7 @@ struct MappingOutput {
   GridMap grid;                          // the LiDAR map (ROS map_server values); 2d only
   std::vector<Eigen::Vector3d> cloud_W;  // the 3D LiDAR map (voxel centroids); 3d only
   Polyline2d path_W;                     // the mapping path as driven (waypoints)
+  int spins = 0;                         // turns in place driven along it (planner spins)
   std::vector<RobotState> states;        // ground truth per frame: evaluation/report only
   // What the SDK was told, per frame: the SLAM's estimate in its map frame M (drift
   // and jitter). The name keeps the SDK's convention, where the map frame is "W".

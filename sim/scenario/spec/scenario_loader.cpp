@@ -110,6 +110,9 @@ PathSpec ReadPath(StrictYaml& mapping, const fs::path& base_dir) {
   map.Check(path.spacing_m >= 0.2 && path.spacing_m <= 20.0, "spacing_m", "must be in [0.2, 20]");
   path.inflation_m = map.NumberOr("inflation_m", path.inflation_m);
   map.Check(path.inflation_m >= 0.0 && path.inflation_m <= 3.0, "inflation_m", "must be in [0, 3]");
+  path.spin_every_m = map.NumberOr("spin_every_m", path.spin_every_m);
+  map.Check(path.spin_every_m == 0.0 || (path.spin_every_m >= 1.0 && path.spin_every_m <= 1000.0),
+            "spin_every_m", "must be 0 (no spins) or in [1, 1000]");
   map.Finish();
   return path;
 }

@@ -50,6 +50,9 @@ struct PathSpec {
   std::string keypoints_file;
   double spacing_m = 1.5;     // coverage: distance between boustrophedon lanes
   double inflation_m = 0.35;  // obstacle inflation for planning
+  // Planners: a turn in place (a full circle) after every this many metres, driven and
+  // captured like the rest of the path; 0: none.
+  double spin_every_m = 0.0;
 };
 
 struct MappingSpec {
