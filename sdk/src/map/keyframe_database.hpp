@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "points/guided_matcher.hpp"
 #include "vireloc/frames.hpp"
 #include "vireloc/orb_features.hpp"
 #include "vireloc/vocabulary.hpp"
@@ -75,6 +76,17 @@ class KeyframeDatabase {
   std::vector<StoredKeyframe> keyframes_;
   std::vector<std::vector<Posting>> inverted_;  // per word
 };
+
+// A stored keyframe's features as the guided matcher reads them (no copy).
+inline GroupedFeatures GroupedView(const StoredKeyframe& k) {
+  GroupedFeatures view;
+  view.keypoints = k.keypoints.data();
+  view.descriptors = k.descriptors.data();
+  view.group_nodes = k.group_nodes.data();
+  view.group_begin = k.group_begin.data();
+  view.group_count = static_cast<std::uint32_t>(k.group_nodes.size());
+  return view;
+}
 
 // Reorders features by the direct-index groups of `groups` into a StoredKeyframe.
 StoredKeyframe MakeStoredKeyframe(const OrbFeatures& features, const FeatureGroups& groups);

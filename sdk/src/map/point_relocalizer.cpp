@@ -15,16 +15,6 @@ namespace {
 using internal::Clock;
 using internal::MsSince;
 
-internal::GroupedFeatures ViewOfKeyframe(const internal::StoredKeyframe& k) {
-  internal::GroupedFeatures view;
-  view.keypoints = k.keypoints.data();
-  view.descriptors = k.descriptors.data();
-  view.group_nodes = k.group_nodes.data();
-  view.group_begin = k.group_begin.data();
-  view.group_count = static_cast<std::uint32_t>(k.group_nodes.size());
-  return view;
-}
-
 std::string Format(const char* format, double a, double b = 0, double c = 0) {
   char text[256];
   std::snprintf(text, sizeof text, format, a, b, c);
@@ -154,7 +144,8 @@ Result<PointRelocalization> PointRelocalizer::Run(const OrbFeatures& features,
     // a corridor). Whether the place is recognized at all is decided on every match:
     // a robot put down elsewhere sees the place from other distances, and gating on
     // same-octave matches rejected true places (the garage kidnaps).
-    const std::vector<internal::FeatureMatch> found = internal::MatchByDirectIndex(query, ViewOfKeyframe(k), match);
+    const std::vector<internal::FeatureMatch> found =
+        internal::MatchByDirectIndex(query, internal::GroupedView(k), match);
     int matches = 0;
     for (const internal::FeatureMatch& m : found) {
       matches += features.keypoints[m.query].octave == k.keypoints[m.keyframe].octave;

@@ -25,16 +25,6 @@ bool IsRigid(const Pose& X) {
          (X.linear().transpose() * X.linear()).isApprox(Eigen::Matrix3d::Identity(), 1e-6);
 }
 
-internal::GroupedFeatures Grouped(const internal::StoredKeyframe& k) {
-  internal::GroupedFeatures g;
-  g.keypoints = k.keypoints.data();
-  g.descriptors = k.descriptors.data();
-  g.group_nodes = k.group_nodes.data();
-  g.group_begin = k.group_begin.data();
-  g.group_count = static_cast<std::uint32_t>(k.group_nodes.size());
-  return g;
-}
-
 std::vector<std::uint32_t> WordsOf(const BowVector& bow) {
   std::vector<std::uint32_t> words;
   words.reserve(bow.size());
@@ -277,7 +267,9 @@ std::optional<VisualMap::Impl::KnownView> VisualMap::Impl::FindKnownView(
     if (at == sessions_here.end() || *at != keyframe_sessions[id])
       sessions_here.insert(at, keyframe_sessions[id]);
     const std::size_t matches =
-        internal::MatchByDirectIndex(Grouped(frame), Grouped(k), internal::MatchOptions{}).size();
+        internal::MatchByDirectIndex(internal::GroupedView(frame), internal::GroupedView(k),
+                                     internal::MatchOptions{})
+            .size();
     const double share = double(matches) / double(frame.keypoints.size());
     if (share < best_share) continue;
     best_share = share;
