@@ -26,6 +26,8 @@ sessions:
   - name: two_weeks_later
     lighting: evening
     scene_changes: [{label: car, fraction: 0.4, action: move, move_m: [3, 0]}]
+# The outdoor detector of park_kidnap: it reaches 20 m before misses grow.
+detector: {miss_start_distance_m: 20, miss_per_m: 0.02}
 relocalization:
   offset_m: 2.4
   attempts: 20
