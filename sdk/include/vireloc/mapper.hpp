@@ -73,11 +73,16 @@ struct MapPointOptions {
 /// a wall of the robot's grid map (SetWallGrid; without one only the range guards
 /// against walls). It is seen when a confident detection of its label covers the
 /// projected box at min_seen_iou. At the end of the session (Save, object_map()):
-/// - an earlier object this session reconstructed again (same label, one centre inside
-///   the other's ellipsoid) takes the new estimate: the place it stands now;
+/// - an earlier object this session reconstructed again takes the new estimate (the place
+///   it stands now) and keeps its id. "Again": the new object's detections fell on the
+///   earlier one's projection in several views, clearly more than on any other; without
+///   such evidence, the same label and one centre inside the other's ellipsoid or closer
+///   than the larger mean semi-axis (two sessions' fits of one object differ by both
+///   reconstruction errors, often more than its size; its detections land on one spot);
 /// - otherwise, one expected in at least min_expected_views images and seen in at most
 ///   max_seen_share of them is retired (it was moved away or removed);
-/// - this session's objects that match no earlier one are added.
+/// - this session's objects that match no earlier one are added; a second fit of an
+///   earlier object (its track split) is not.
 /// The detector misses objects now and then and looks past occluders the grid does not
 /// hold, so one miss retires nothing: only a clear majority of misses over several
 /// views does.
