@@ -32,7 +32,7 @@ std::vector<MapObject> SceneNow(const std::map<int, Eigen::Vector3d>& moved,
 void Tour(internal::EarlierObjects* earlier, const std::vector<MapObject>& scene,
           bool with_tracks = false) {
   const CameraInfo camera = test::RobotCamera();
-  for (const Eigen::Vector2d spot : {Eigen::Vector2d(2.0, 0.0), Eigen::Vector2d(5.5, 1.8),
+  for (const Eigen::Vector2d& spot : {Eigen::Vector2d(2.0, 0.0), Eigen::Vector2d(5.5, 1.8),
                                      Eigen::Vector2d(7.0, -0.5), Eigen::Vector2d(3.5, -1.0)}) {
     for (int step = 0; step < 24; ++step) {
       const Pose X_WB = PlanarPose(spot.x(), spot.y(), step * M_PI / 12);
