@@ -128,7 +128,6 @@ Result<VisualMap> VisualMap::FromBytes(const std::vector<std::uint8_t>& bytes,
   } else {
     impl->keyframe_sessions.assign(keyframe_count, 0);  // a map from before sessions
   }
-  impl->session = impl->session_count - 1;
   for (const auto& section : *sections) {
     if (&section == meta || &section == keyframes || &section == sessions) continue;
     impl->extra_sections[section.tag].assign(section.data, section.data + section.size);
@@ -194,8 +193,8 @@ Result<FrameResult> VisualMap::AddFrame(const CameraFrame& frame) {
   keyframe.X_BC = frame.X_BC;
   if (const auto known = impl_->FindKnownView(keyframe, X_WC)) {
     result.decision = FrameDecision::kSkippedKnownView;
-    result.reason = known->reason;
-    // The policy goes on from that keyframe, as if this session had added it.
+    result.reason = *known;
+    // The policy goes on from this view, as if it had been kept: the map holds it.
     impl_->last_by_camera[frame.camera_id] = {X_WC, std::move(words)};
     return result;
   }
@@ -242,17 +241,17 @@ Result<std::uint32_t> VisualMap::AddKeyframe(double timestamp_s, int camera_id, 
 
 std::uint32_t VisualMap::Impl::AddToDatabase(internal::StoredKeyframe keyframe,
                                              const BowVector& bow) {
-  keyframe_sessions.push_back(session);
+  keyframe_sessions.push_back(session_count - 1);
   created_empty = false;
   return database.Add(std::move(keyframe), bow);
 }
 
-std::optional<VisualMap::Impl::KnownView> VisualMap::Impl::FindKnownView(
-    const internal::StoredKeyframe& frame, const Pose& X_WC) const {
+std::optional<std::string> VisualMap::Impl::FindKnownView(const internal::StoredKeyframe& frame,
+                                                          const Pose& X_WC) const {
   const RevisitPolicy& revisit = options.revisit;
   const KeyframePolicy& policy = options.policy;
   if (!revisit.enabled || earlier_keyframes == 0) return std::nullopt;
-  std::optional<KnownView> best;
+  std::optional<std::string> best;
   double best_share = revisit.min_match_share;
   std::vector<std::uint32_t> sessions_here;  // sorted
   for (std::uint32_t id = 0; id < earlier_keyframes; ++id) {
@@ -279,7 +278,7 @@ std::optional<VisualMap::Impl::KnownView> VisualMap::Impl::FindKnownView(
                   "away, %zu matches (%.2f of the features >= %.2f)",
                   id, keyframe_sessions[id], moved_m, turned_deg, matches, share,
                   revisit.min_match_share);
-    best = KnownView{id, X_WK, text};
+    best = text;
   }
   const int sessions = static_cast<int>(sessions_here.size());
   if (!best && sessions >= revisit.max_sessions_per_place) {
@@ -288,7 +287,7 @@ std::optional<VisualMap::Impl::KnownView> VisualMap::Impl::FindKnownView(
                   "keyframes of %d sessions hold this place (max_sessions_per_place %d), none "
                   "matching %.2f of the features",
                   sessions, revisit.max_sessions_per_place, revisit.min_match_share);
-    best = KnownView{0, X_WC, text};
+    best = text;
   }
   return best;
 }
@@ -298,11 +297,11 @@ std::uint32_t VisualMap::BeginSession() {
   const std::uint32_t earlier = static_cast<std::uint32_t>(impl_->database.size());
   // A map just created has no earlier session to revisit: it stays session 0.
   if (!(impl_->created_empty && earlier == 0)) {
-    impl_->session = impl_->session_count++;
+    ++impl_->session_count;
     impl_->earlier_keyframes = earlier;
     impl_->last_by_camera.clear();
   }
-  return impl_->session;
+  return impl_->session_count - 1;
 }
 
 std::uint32_t VisualMap::session_count() const {

@@ -30,9 +30,9 @@ struct VisualMap::Impl {
   mutable std::shared_mutex mutex;  // readers: queries, getters, Save; writer: adds
   internal::KeyframeDatabase database;
   std::map<int, LastKeyframe> last_by_camera;
-  // Sessions: the count, and per keyframe (by id) the session that added it.
+  // Sessions: the count, and per keyframe (by id) the session that added it. AddFrame
+  // adds to the last, session_count - 1.
   std::uint32_t session_count = 1;
-  std::uint32_t session = 0;  // the one AddFrame adds to
   std::vector<std::uint32_t> keyframe_sessions;
   // Keyframes with a smaller id are the earlier sessions' (set by BeginSession; 0 in a
   // map's first session): the revisit check looks at them.
@@ -41,15 +41,11 @@ struct VisualMap::Impl {
 
   // The caller holds the lock (exclusive for AddToDatabase).
   std::uint32_t AddToDatabase(internal::StoredKeyframe keyframe, const BowVector& bow);
-  struct KnownView {
-    std::uint32_t id = 0;
-    Pose X_WC = Pose::Identity();
-    std::string reason;
-  };
-  // The earlier session's keyframe holding this view best (fewest new words), per the
-  // RevisitPolicy (most matches), or nullopt.
-  std::optional<KnownView> FindKnownView(const internal::StoredKeyframe& frame,
-                                         const Pose& X_WC) const;
+  // Why the map already holds this view, per the RevisitPolicy: the earlier session's
+  // keyframe matching most of its features, or the earlier sessions filling the place;
+  // nullopt: the frame is new to the map.
+  std::optional<std::string> FindKnownView(const internal::StoredKeyframe& frame,
+                                           const Pose& X_WC) const;
   std::map<std::string, std::vector<std::uint8_t>> extra_sections;
 };
 

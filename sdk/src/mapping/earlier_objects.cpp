@@ -124,6 +124,8 @@ ObjectMap EarlierObjects::Merge(const ObjectMap& added,
                                 std::vector<EarlierObjectUpdate>* updates) const {
   ObjectMap merged;
   std::vector<bool> taken(added.size(), false);
+  std::vector<int> voted(added.size());  // per new object: the earlier one by votes, or -1
+  for (std::size_t j = 0; j < added.size(); ++j) voted[j] = VotedFor(added.objects()[j]);
   int next_id = 0;
   for (const MapObject& object : objects_.objects()) next_id = std::max(next_id, object.id + 1);
   for (std::size_t i = 0; i < objects_.size(); ++i) {
@@ -135,8 +137,8 @@ ObjectMap EarlierObjects::Merge(const ObjectMap& added,
     int match = -1;
     for (std::size_t j = 0; j < added.size(); ++j) {
       const MapObject& candidate = added.objects()[j];
-      const int voted = VotedFor(candidate);
-      const bool same = voted >= 0 ? voted == static_cast<int>(i) : SameObject(object, candidate);
+      const bool same =
+          voted[j] >= 0 ? voted[j] == static_cast<int>(i) : SameObject(object, candidate);
       if (taken[j] || !same) continue;
       if (match < 0 || candidate.observation_count > added.objects()[match].observation_count)
         match = static_cast<int>(j);
@@ -157,13 +159,14 @@ ObjectMap EarlierObjects::Merge(const ObjectMap& added,
     if (updates) updates->push_back(update);
     if (update.outcome != EarlierObjectUpdate::Outcome::kRetired) merged.Add(object);
   }
-  // Against the earlier objects only: this session's own its ObjectMapper kept apart.
+  // Against the earlier objects only: this session's own ObjectMapper kept its objects
+  // apart.
   const std::vector<MapObject> earlier_kept = merged.objects();
   for (std::size_t j = 0; j < added.size(); ++j) {
     if (taken[j]) continue;
     MapObject object = added.objects()[j];
     // A second fit of an object the map holds (the tracker split it) is not new.
-    if (VotedFor(object) >= 0) continue;
+    if (voted[j] >= 0) continue;
     if (std::any_of(earlier_kept.begin(), earlier_kept.end(),
                     [&](const MapObject& m) { return SameObject(m, object); })) {
       continue;

@@ -25,8 +25,11 @@ class EarlierObjects {
   EarlierObjects(ObjectMap objects, const ObjectUpdateOptions& options, double min_confidence,
                  double border_margin_px);
 
-  // The robot's grid for the line of sight; without one, only the range limits it.
-  void SetGrid(const GridMap& grid) { grid_ = grid; }
+  // The robot's grid for the line of sight; without one, only the range limits it. Kept
+  // only when there are earlier objects to look at (a grid can be tens of MB).
+  void SetGrid(const GridMap& grid) {
+    if (!objects_.empty()) grid_ = grid;
+  }
 
   // One camera image and its detections (as detected: boxes are undistorted here), with
   // the object track this session's ObjectMapper put each in (-1: none). A detection
