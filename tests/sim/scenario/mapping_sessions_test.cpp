@@ -34,9 +34,7 @@ Result<ScenarioSpec> ParseWith(const std::string& sessions) {
 }
 
 std::shared_ptr<const Vocabulary> DefaultVocabulary() {
-  auto file = DefaultVocabularyFile();
-  REQUIRE(file.ok());
-  auto vocabulary = Vocabulary::Load(*file);
+  auto vocabulary = LoadDefaultVocabulary();
   REQUIRE(vocabulary.ok());
   return std::make_shared<const Vocabulary>(std::move(*vocabulary));
 }
